@@ -1,0 +1,40 @@
+# rasterstep: a step-through visualizer of the classic rendering pipeline.
+# Parts (see CONVENTIONS.md and docs/): core/ (no OpenGL), app/glref (the OpenGL oracle),
+# app/cli (rasterstep-cli), tests/ (GoogleTest through ctest).
+cmake_minimum_required(VERSION 3.25)
+project(rasterstep VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(RASTERSTEP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(RASTERSTEP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings for our own targets only (third-party headers are system headers).
+add_library(rs_warnings INTERFACE)
+target_compile_options(rs_warnings INTERFACE -Wall -Wextra -Werror)
+
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(GTest CONFIG REQUIRED)
+find_package(benchmark CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+set(RASTERSTEP_ASSETS ${CMAKE_SOURCE_DIR}/assets)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,2 @@
+add_subdirectory(glref)
+add_subdirectory(cli)

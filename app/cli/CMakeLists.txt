@@ -1,0 +1,2 @@
+add_executable(rasterstep-cli main.cpp common.cpp verb_glref.cpp verb_compare.cpp)
+target_link_libraries(rasterstep-cli PRIVATE rs_glref_osmesa rs_core_io CLI11::CLI11 nlohmann_json::nlohmann_json rs_warnings)

@@ -1,0 +1,144 @@
+// app/glref/glref.cpp: a Scene through glLoadMatrixf, glLightfv, glMaterialfv, glBegin.
+#include "app/glref/glref.h"
+
+#include <GL/gl.h>
+
+#include <algorithm>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace rs::glref {
+
+namespace {
+
+void setColor(GLenum light, GLenum name, glm::vec3 c) {
+    GLfloat rgba[4] = {c.r, c.g, c.b, 1.0f};
+    glLightfv(light, name, rgba);
+}
+
+// The lights, given while the modelview matrix is V: OpenGL moves their positions into
+// eye space with it, as core's toEyeSpace does.
+void setLights(const Scene& scene) {
+    GLfloat ambient[4] = {scene.globalAmbient.r, scene.globalAmbient.g, scene.globalAmbient.b, 1.0f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    for (int i = 0; i < kMaxLights; ++i) glDisable(GL_LIGHT0 + i);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        GLenum id = GL_LIGHT0 + GLenum(i);
+        glEnable(id);
+        glLightfv(id, GL_POSITION, glm::value_ptr(light.position));
+        setColor(id, GL_AMBIENT, light.ambient);
+        setColor(id, GL_DIFFUSE, light.diffuse);
+        setColor(id, GL_SPECULAR, light.specular);
+        glLightf(id, GL_CONSTANT_ATTENUATION, light.constantAttenuation);
+        glLightf(id, GL_LINEAR_ATTENUATION, light.linearAttenuation);
+        glLightf(id, GL_QUADRATIC_ATTENUATION, light.quadraticAttenuation);
+    }
+}
+
+void setMaterial(const Material& m) {
+    auto set = [](GLenum name, glm::vec3 c) {
+        GLfloat rgba[4] = {c.r, c.g, c.b, 1.0f};
+        glMaterialfv(GL_FRONT_AND_BACK, name, rgba);
+    };
+    set(GL_AMBIENT, m.ambient);
+    set(GL_DIFFUSE, m.diffuse);
+    set(GL_SPECULAR, m.specular);
+    set(GL_EMISSION, m.emission);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+}
+
+// Triangles and quads as themselves (their provoking vertex is the last), n-gons as
+// GL_POLYGON (provoking vertex the first).
+GLenum primitiveFor(std::size_t corners) {
+    return corners == 3 ? GL_TRIANGLES : corners == 4 ? GL_QUADS : GL_POLYGON;
+}
+
+void drawMesh(const Mesh& mesh, bool lit) {
+    for (const auto& face : mesh.faces) {
+        glBegin(primitiveFor(face.size()));
+        for (int index : face) {
+            if (lit) glNormal3fv(glm::value_ptr(mesh.normals[index]));
+            else glColor3fv(glm::value_ptr(mesh.colors[index]));
+            if (!mesh.texcoords.empty()) glTexCoord2fv(glm::value_ptr(mesh.texcoords[index]));
+            glVertex3fv(glm::value_ptr(mesh.positions[index]));
+        }
+        glEnd();
+    }
+}
+
+void drawObjects(const Scene& scene) {
+    bool lit = !scene.lights.empty();
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix()));
+    glMatrixMode(GL_MODELVIEW);
+    glm::mat4 V = scene.camera.viewMatrix();
+    glLoadMatrixf(scene.camera.modelViewArray().data());  // the notes' setModelViewMatrix
+    if (lit) {
+        glEnable(GL_LIGHTING);
+        setLights(scene);
+    } else {
+        glDisable(GL_LIGHTING);
+    }
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    for (const auto& object : scene.objects) {
+        glLoadMatrixf(glm::value_ptr(V * object.transform));
+        if (lit) setMaterial(scene.materials[object.material]);
+        drawMesh(object.mesh, lit);
+    }
+}
+
+// Screen polygons: window coordinates straight through an orthographic projection.
+void drawScreenPolygons(const Scene& scene) {
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, scene.width, 0, scene.height, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    for (const auto& polygon : scene.screenPolygons) {
+        glBegin(primitiveFor(polygon.vertices.size()));
+        for (std::size_t i = 0; i < polygon.vertices.size(); ++i) {
+            glColor3fv(glm::value_ptr(polygon.colors[i]));
+            glVertex2fv(glm::value_ptr(polygon.vertices[i]));
+        }
+        glEnd();
+    }
+}
+
+}  // namespace
+
+void draw(const Scene& scene) {
+    // The frame: viewport, no dithering, cleared color and depth.
+    glViewport(0, 0, scene.width, scene.height);
+    glDisable(GL_DITHER);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_TEXTURE_2D);
+    glEnable(GL_NORMALIZE);
+    glShadeModel(scene.shading == ShadingMode::flat ? GL_FLAT : GL_SMOOTH);
+    glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    drawObjects(scene);
+    drawScreenPolygons(scene);
+    glFinish();
+}
+
+Image readPixels(int width, int height) {
+    // glReadPixels gives the bottom row first; Image wants the top row first.
+    Image upsideDown(width, height);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, upsideDown.rgb.data());
+    Image image(width, height);
+    std::size_t row = std::size_t(width) * 3;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(&upsideDown.rgb[std::size_t(height - 1 - y) * row], row, &image.rgb[std::size_t(y) * row]);
+    return image;
+}
+
+}  // namespace rs::glref

@@ -1,0 +1,24 @@
+# core: the algorithms of the lecture notes, C++20 and GLM only.
+# core_io adds loading and saving (JSON scenes, OBJ meshes, PNG/BMP images) with
+# nlohmann-json and stb. Neither links OpenGL, GLFW or ImGui, and boundary.h makes
+# their headers fail to compile here.
+add_library(rs_core STATIC
+  camera/camera.cpp
+  shading/shading.cpp
+  scene/mesh.cpp
+  scene/scene.cpp
+  image/compare.cpp
+)
+target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(rs_core PUBLIC glm::glm PRIVATE rs_warnings)
+target_compile_options(rs_core PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
+
+add_library(rs_core_io STATIC
+  io/json_reader.cpp
+  io/scene_json.cpp
+  io/obj.cpp
+  io/image_io.cpp
+)
+target_link_libraries(rs_core_io PUBLIC rs_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB rs_warnings)
+target_compile_options(rs_core_io PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
+target_compile_definitions(rs_core_io PRIVATE RASTERSTEP_ASSETS="${RASTERSTEP_ASSETS}")

@@ -1,0 +1,32 @@
+// core/image/image.h: an 8-bit RGB picture, stored top row first (as PNG stores it).
+//
+// Renderers think in OpenGL window coordinates (y up, row 0 at the bottom); at(x, y)
+// here is PNG order, row 0 at the top. See CONVENTIONS.md.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace rs {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgb;  // width * height * 3 bytes, top row first
+
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), rgb(static_cast<std::size_t>(w) * h * 3, 0) {}
+
+    std::uint8_t* at(int x, int y) { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+    const std::uint8_t* at(int x, int y) const {
+        return &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
+    }
+};
+
+// A color channel in [0, 1] to 0..255, rounding to nearest as Mesa does.
+inline std::uint8_t toByte(float c) {
+    c = c < 0 ? 0 : (c > 1 ? 1 : c);
+    return static_cast<std::uint8_t>(c * 255.0f + 0.5f);
+}
+
+}  // namespace rs

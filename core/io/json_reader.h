@@ -1,0 +1,61 @@
+// core/io/json_reader.h: reading JSON fields with their paths, for one-line errors.
+//
+// Internal to core/io. A FieldReader walks one JSON object: each read names a field,
+// checks its type and range, and remembers the name; finish() then refuses any field
+// that was never asked for, so a misspelt field is an error, not a silent default.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/io/load_error.h"
+
+namespace rs {
+
+using Json = nlohmann::json;
+
+// Where a value sits: the file and the path inside it.
+struct JsonPlace {
+    std::string file;
+    std::string path;  // "" for the document itself
+    JsonPlace field(const std::string& name) const;
+    JsonPlace index(std::size_t i) const;
+    [[noreturn]] void fail(const std::string& what) const;
+};
+
+// Plain readers for a value at a place.
+double readNumber(const Json& value, const JsonPlace& place, double lo, double hi);
+int readInteger(const Json& value, const JsonPlace& place, int lo, int hi);
+std::string readString(const Json& value, const JsonPlace& place);
+// n finite numbers; also accepts sizes listed in alsoAccepted (e.g. 4 for RGBA colors).
+std::vector<double> readNumbers(const Json& value, const JsonPlace& place, std::size_t n,
+                                std::size_t alsoAccepted = 0);
+glm::vec3 readColor(const Json& value, const JsonPlace& place);  // 3 or 4 numbers >= 0
+const Json& readArray(const Json& value, const JsonPlace& place, std::size_t minSize = 0);
+std::string describe(const Json& value);  // "a string", "the number 3", ...
+
+class FieldReader {
+public:
+    FieldReader(const Json& object, JsonPlace place);
+    bool has(const std::string& name);  // and marks the field as known
+    const Json& get(const std::string& name);
+    JsonPlace place(const std::string& name) const { return place_.field(name); }
+    const JsonPlace& here() const { return place_; }
+    double number(const std::string& name, double fallback, double lo, double hi);
+    int integer(const std::string& name, int fallback, int lo, int hi);
+    glm::vec3 vec3(const std::string& name, glm::vec3 fallback);
+    glm::vec3 color(const std::string& name, glm::vec3 fallback);
+    std::string choice(const std::string& name, const std::string& fallback,
+                       const std::vector<std::string>& allowed);
+    void finish() const;  // throws LoadError on the first field never asked for
+
+private:
+    const Json& object_;
+    JsonPlace place_;
+    std::set<std::string> known_;
+};
+
+}  // namespace rs

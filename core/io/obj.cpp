@@ -1,0 +1,112 @@
+// core/io/obj.cpp: a small OBJ reader.
+#include "core/io/obj.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/io/load_error.h"
+
+namespace rs {
+
+namespace {
+
+struct ObjData {
+    std::vector<glm::vec3> v, vn;
+    std::vector<glm::vec2> vt;
+};
+
+// Turns a 1-based (or negative, counted from the end) OBJ index into a 0-based one.
+int resolveIndex(const std::string& token, std::size_t count, const std::string& where) {
+    std::size_t used = 0;
+    long index = 0;
+    try {
+        index = std::stol(token, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != token.size() || index == 0) throw LoadError(where + ": bad index \"" + token + "\"");
+    long resolved = index > 0 ? index - 1 : long(count) + index;
+    if (resolved < 0 || resolved >= long(count))
+        throw LoadError(where + ": index " + token + " is out of range (" + std::to_string(count) + " defined)");
+    return int(resolved);
+}
+
+std::vector<float> readFloats(std::istringstream& line, int n, const std::string& where) {
+    std::vector<float> out(n);
+    for (float& x : out)
+        if (!(line >> x) || !std::isfinite(x)) throw LoadError(where + ": expected " + std::to_string(n) + " finite numbers");
+    return out;
+}
+
+void readFace(std::istringstream& line, const ObjData& data, Mesh& mesh, const std::string& where) {
+    std::vector<int> face;
+    std::string corner;
+    while (line >> corner) {
+        // Split v/vt/vn.
+        std::string parts[3];
+        int part = 0;
+        for (char ch : corner) {
+            if (ch == '/') { if (++part > 2) throw LoadError(where + ": bad corner \"" + corner + "\""); }
+            else parts[part] += ch;
+        }
+        int v = resolveIndex(parts[0], data.v.size(), where);
+        if (parts[1].empty() && parts[2].empty()) { face.push_back(v); continue; }
+        // A corner with its own vt or vn becomes a vertex of its own.
+        mesh.positions.push_back(data.v[v]);
+        if (!parts[1].empty()) mesh.texcoords.push_back(data.vt[resolveIndex(parts[1], data.vt.size(), where)]);
+        if (!parts[2].empty()) mesh.normals.push_back(data.vn[resolveIndex(parts[2], data.vn.size(), where)]);
+        face.push_back(int(mesh.positions.size()) - 1);
+    }
+    if (face.size() < 3) throw LoadError(where + ": a face needs at least 3 corners");
+    mesh.faces.push_back(face);
+}
+
+}  // namespace
+
+Mesh parseObj(const std::string& text, const std::string& file) {
+    ObjData data;
+    Mesh mesh;
+    bool sharedVertices = false, ownVertices = false;
+    std::istringstream in(text);
+    std::string raw;
+    for (int number = 1; std::getline(in, raw); ++number) {
+        std::string where = file + ": line " + std::to_string(number);
+        std::istringstream line(raw);
+        std::string keyword;
+        if (!(line >> keyword) || keyword[0] == '#') continue;
+        if (keyword == "v") {
+            std::vector<float> p = readFloats(line, 3, where);
+            data.v.push_back({p[0], p[1], p[2]});
+        } else if (keyword == "vn") {
+            std::vector<float> p = readFloats(line, 3, where);
+            data.vn.push_back({p[0], p[1], p[2]});
+        } else if (keyword == "vt") {
+            std::vector<float> p = readFloats(line, 2, where);
+            data.vt.push_back({p[0], p[1]});
+        } else if (keyword == "f") {
+            // Plain "f 1 2 3" faces share the v list; v/vt/vn corners get their own vertices.
+            (raw.find('/') == std::string::npos ? sharedVertices : ownVertices) = true;
+            if (sharedVertices && ownVertices)
+                throw LoadError(where + ": mixes plain \"f 1 2 3\" faces with v/vt/vn faces");
+            readFace(line, data, mesh, where);
+        }
+    }
+    if (sharedVertices) mesh.positions = data.v;
+    if (mesh.faces.empty()) throw LoadError(file + ": no faces (f lines) in the OBJ file");
+    if (!mesh.texcoords.empty() && mesh.texcoords.size() != mesh.positions.size())
+        throw LoadError(file + ": some face corners have texture coordinates and some do not");
+    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
+        throw LoadError(file + ": some face corners have normals and some do not");
+    return mesh;
+}
+
+Mesh loadObj(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw LoadError(path + ": cannot open the mesh file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseObj(text.str(), path);
+}
+
+}  // namespace rs

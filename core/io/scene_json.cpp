@@ -1,0 +1,314 @@
+// core/io/scene_json.cpp: JSON -> Scene, field by field, with defaults and checks.
+#include "core/io/scene_json.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/io/json_reader.h"
+#include "core/io/obj.h"
+
+namespace rs {
+
+namespace {
+
+constexpr int kMaxImageSide = 8192;
+
+// Everything the object readers need to know about the rest of the file.
+struct Context {
+    std::string file;
+    std::filesystem::path folder;               // where relative mesh paths start
+    std::map<std::string, int> materialByName;  // name -> index in Scene::materials
+    Convention convention = Convention::opengl;
+};
+
+Material readMaterial(const Json& value, const JsonPlace& place, Convention convention) {
+    FieldReader r(value, place);
+    Material m;
+    // GL_AMBIENT_AND_DIFFUSE style: one color for both, as the notes' colorBlue.
+    if (r.has("ambientAndDiffuse")) {
+        if (r.has("ambient") || r.has("diffuse"))
+            r.place("ambientAndDiffuse").fail("give either ambientAndDiffuse or ambient/diffuse, not both");
+        m.ambient = m.diffuse = r.color("ambientAndDiffuse", m.ambient);
+    } else {
+        m.ambient = r.color("ambient", m.ambient);
+        m.diffuse = r.color("diffuse", m.diffuse);
+    }
+    m.specular = r.color("specular", m.specular);
+    m.emission = r.color("emission", m.emission);
+    // f: the notes allow 1..200; OpenGL's GL_SHININESS stops at 128. f <= 0 is refused.
+    double fmax = convention == Convention::opengl ? 128 : 200;
+    if (r.has("shininess")) {
+        double f = readNumber(r.get("shininess"), r.place("shininess"), -HUGE_VAL, HUGE_VAL);
+        if (!(f > 0 && f <= fmax))
+            r.place("shininess").fail("expected a specular exponent f with 0 < f <= " +
+                                      std::to_string(int(fmax)) +
+                                      (fmax == 128 ? " (OpenGL's limit)" : "") + ", got " +
+                                      r.get("shininess").dump());
+        m.shininess = float(f);
+    }
+    r.finish();
+    return m;
+}
+
+Light readLight(const Json& value, const JsonPlace& place) {
+    FieldReader r(value, place);
+    Light light;
+    if (r.has("position")) {
+        std::vector<double> p = readNumbers(r.get("position"), r.place("position"), 4);
+        if (p[3] != 0 && p[3] != 1)
+            r.place("position").index(3).fail("expected w = 1 (a point light) or w = 0 (a direction)");
+        if (p[3] == 0 && p[0] == 0 && p[1] == 0 && p[2] == 0)
+            r.place("position").fail("a directional light (w = 0) needs a nonzero direction");
+        light.position = glm::vec4(p[0], p[1], p[2], p[3]);
+    }
+    light.ambient = r.color("ambient", light.ambient);
+    light.diffuse = r.color("diffuse", light.diffuse);
+    light.specular = r.color("specular", light.specular);
+    if (r.has("attenuation")) {
+        std::vector<double> k = readNumbers(r.get("attenuation"), r.place("attenuation"), 3);
+        if (k[0] < 0 || k[1] < 0 || k[2] < 0 || k[0] + k[1] + k[2] <= 0)
+            r.place("attenuation").fail("expected [constant, linear, quadratic], each >= 0, not all 0");
+        light.constantAttenuation = float(k[0]);
+        light.linearAttenuation = float(k[1]);
+        light.quadraticAttenuation = float(k[2]);
+    }
+    r.finish();
+    return light;
+}
+
+Camera readCamera(const Json& value, const JsonPlace& place, const Scene& scene, bool& aspectFromImage) {
+    FieldReader r(value, place);
+    glm::vec3 eye = r.vec3("eye", {4, 4, 4});
+    glm::vec3 look = r.vec3("look", {0, 0, 0});
+    glm::vec3 up = r.vec3("up", {0, 1, 0});
+    double viewAngle = r.number("viewAngle", 30, 1e-3, 179.999);
+    aspectFromImage = !r.has("aspect");
+    double aspect = r.number("aspect", double(scene.width) / scene.height, 1e-3, 1e3);
+    double nearDist = r.number("nearDist", 0.5, 1e-6, 1e9);
+    double farDist = r.number("farDist", 50, 1e-6, 1e9);
+    if (!(farDist > nearDist)) r.place("farDist").fail("expected farDist > nearDist");
+    r.finish();
+    Camera camera;
+    try {
+        camera.set(eye, look, up);
+    } catch (const std::invalid_argument& e) {
+        place.fail(std::string(e.what()).substr(std::string("camera: ").size()));
+    }
+    camera.setShape(float(viewAngle), float(aspect), float(nearDist), float(farDist));
+    return camera;
+}
+
+// A transform like glTranslate(translate); glRotate(each rotate); glScale(scale).
+glm::mat4 readTransform(FieldReader& r) {
+    glm::mat4 M(1.0f);
+    M = glm::translate(M, r.vec3("translate", {0, 0, 0}));
+    if (r.has("rotate")) {
+        const Json& rotate = r.get("rotate");
+        JsonPlace place = r.place("rotate");
+        // One [angle, x, y, z], or a list of them applied left to right.
+        bool many = rotate.is_array() && !rotate.empty() && rotate[0].is_array();
+        std::size_t count = many ? rotate.size() : 1;
+        for (std::size_t i = 0; i < count; ++i) {
+            JsonPlace at = many ? place.index(i) : place;
+            std::vector<double> a = readNumbers(many ? rotate[i] : rotate, at, 4);
+            glm::vec3 axis(a[1], a[2], a[3]);
+            if (glm::length(axis) == 0) at.fail("expected [angle, x, y, z] with a nonzero axis");
+            M = glm::rotate(M, glm::radians(float(a[0])), axis);
+        }
+    }
+    if (r.has("scale")) {
+        const Json& s = r.get("scale");
+        glm::vec3 scale = s.is_number()
+            ? glm::vec3(float(readNumber(s, r.place("scale"), -1e6, 1e6)))
+            : r.vec3("scale", {1, 1, 1});
+        if (scale.x == 0 || scale.y == 0 || scale.z == 0) r.place("scale").fail("expected a nonzero scale");
+        M = glm::scale(M, scale);
+    }
+    return M;
+}
+
+// One row of numbers (or one color) per vertex of an inline polygon; empty if absent.
+// count = 0 takes any number of rows; width is 2 or 3 (colors: 3, or 4 with alpha).
+std::vector<glm::vec3> readRows(FieldReader& r, const std::string& name, std::size_t count,
+                                std::size_t width, bool isColor = false) {
+    std::vector<glm::vec3> out;
+    if (!r.has(name)) return out;
+    const Json& list = readArray(r.get(name), r.place(name));
+    if (count && list.size() != count)
+        r.place(name).fail("expected " + std::to_string(count) + " entries, one per vertex, got " +
+                           std::to_string(list.size()));
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        JsonPlace at = r.place(name).index(i);
+        if (isColor) {
+            out.push_back(readColor(list[i], at));
+            continue;
+        }
+        std::vector<double> x = readNumbers(list[i], at, width);
+        out.push_back(glm::vec3(x[0], x[1], width == 3 ? x[2] : 0.0));
+    }
+    return out;
+}
+
+std::vector<glm::vec2> toVec2(const std::vector<glm::vec3>& rows) {
+    std::vector<glm::vec2> out;
+    for (glm::vec3 row : rows) out.push_back(glm::vec2(row));
+    return out;
+}
+
+ScreenPolygon readScreenPolygon(FieldReader& r) {
+    ScreenPolygon polygon;
+    readArray(r.get("vertices"), r.place("vertices"), 3);
+    polygon.vertices = toVec2(readRows(r, "vertices", 0, 2));
+    std::size_t n = polygon.vertices.size();
+    polygon.colors = readRows(r, "colors", n, 3, true);
+    if (polygon.colors.empty()) polygon.colors.assign(n, glm::vec3(1));
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 2; ++k)
+            if (std::abs(polygon.vertices[i][k]) > 1e7)
+                r.place("vertices").index(i).fail("expected screen coordinates within +-1e7 pixels");
+    return polygon;
+}
+
+Mesh readInlinePolygon(FieldReader& r) {
+    Mesh mesh;
+    readArray(r.get("vertices"), r.place("vertices"), 3);
+    mesh.positions = readRows(r, "vertices", 0, 3);
+    std::size_t n = mesh.positions.size();
+    mesh.normals = readRows(r, "normals", n, 3);
+    mesh.colors = readRows(r, "colors", n, 3, true);
+    mesh.texcoords = toVec2(readRows(r, "texcoords", n, 2));
+    std::vector<int> face;
+    for (std::size_t i = 0; i < n; ++i) face.push_back(int(i));
+    mesh.faces.push_back(face);
+    for (std::size_t i = 0; i < mesh.normals.size(); ++i)
+        if (glm::length(mesh.normals[i]) == 0) r.place("normals").index(i).fail("expected a nonzero normal");
+    if (mesh.normals.empty()) computeNormals(mesh);
+    return mesh;
+}
+
+Mesh readMesh(FieldReader& r, const std::string& shape, const Context& context) {
+    if (shape == "quad") return makeQuad();
+    if (shape == "cube") return makeCube();
+    if (shape == "sphere") return makeSphere(r.integer("segments", 24, 4, 512) / 2 * 2);
+    if (shape == "plane") return makePlane(r.integer("divisions", 1, 1, 512));
+    if (shape == "polygon") return readInlinePolygon(r);
+    std::filesystem::path file = std::filesystem::path(assetsDirectory()) / "teapot.obj";
+    if (shape == "obj") {
+        file = readString(r.get("file"), r.place("file"));
+        if (file.is_relative()) file = context.folder / file;
+    }
+    Mesh mesh = loadObj(file.string());
+    if (mesh.normals.empty()) computeNormals(mesh);
+    return mesh;
+}
+
+int readObjectMaterial(FieldReader& r, Scene& scene, const Context& context) {
+    if (!r.has("material")) return 0;
+    const Json& value = r.get("material");
+    if (value.is_string()) {
+        auto found = context.materialByName.find(value.get<std::string>());
+        if (found == context.materialByName.end())
+            r.place("material").fail("no material named " + value.dump() + " in \"materials\"");
+        return found->second;
+    }
+    scene.materials.push_back(readMaterial(value, r.place("material"), context.convention));
+    return int(scene.materials.size()) - 1;
+}
+
+void readObject(const Json& value, const JsonPlace& place, Scene& scene, const Context& context) {
+    FieldReader r(value, place);
+    std::string shape = r.choice("shape", "", {"screen", "polygon", "quad", "cube", "sphere", "plane", "teapot", "obj"});
+    if (shape.empty()) place.fail("missing the required field \"shape\"");
+    if (shape == "screen") {
+        scene.screenPolygons.push_back(readScreenPolygon(r));
+    } else {
+        Object object;
+        object.mesh = readMesh(r, shape, context);
+        // One color for every vertex, shown when the scene has no lights.
+        if (r.has("color")) object.mesh.colors.assign(object.mesh.positions.size(), readColor(r.get("color"), r.place("color")));
+        if (object.mesh.colors.empty()) object.mesh.colors.assign(object.mesh.positions.size(), glm::vec3(1));
+        object.material = readObjectMaterial(r, scene, context);
+        object.transform = readTransform(r);
+        scene.objects.push_back(std::move(object));
+    }
+    r.finish();
+}
+
+}  // namespace
+
+std::string assetsDirectory() {
+    const char* fromEnvironment = std::getenv("RASTERSTEP_ASSETS");
+    return fromEnvironment && *fromEnvironment ? fromEnvironment : RASTERSTEP_ASSETS;
+}
+
+Scene parseScene(const std::string& text, const std::string& file) {
+    Json document;
+    try {
+        document = Json::parse(text);
+    } catch (const Json::parse_error& e) {
+        std::string what = e.what();
+        auto at = what.find("parse error");
+        throw LoadError(file + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at)));
+    }
+
+    Scene scene;
+    Context context{file, std::filesystem::path(file).parent_path(), {}, Convention::opengl};
+    FieldReader r(document, JsonPlace{file, ""});
+    r.has("description");  // free text for the lesson; not used by the renderer
+
+    // The image and how it is drawn.
+    scene.width = r.integer("width", scene.width, 1, kMaxImageSide);
+    scene.height = r.integer("height", scene.height, 1, kMaxImageSide);
+    scene.background = r.color("background", scene.background);
+    context.convention = scene.convention =
+        r.choice("convention", "opengl", {"textbook", "opengl"}) == "textbook" ? Convention::textbook
+                                                                                : Convention::opengl;
+    std::string shading = r.choice("shading", "gouraud", {"flat", "gouraud", "phong"});
+    scene.shading = shading == "flat" ? ShadingMode::flat
+                    : shading == "phong" ? ShadingMode::phong : ShadingMode::gouraud;
+
+    // The camera, the lights and the materials.
+    scene.camera = defaultCamera(float(scene.width) / scene.height);
+    if (r.has("camera")) scene.camera = readCamera(r.get("camera"), r.place("camera"), scene, scene.aspectFromImage);
+    scene.globalAmbient = glm::vec3(scene.convention == Convention::opengl ? 0.2f : 0.0f);
+    scene.globalAmbient = r.color("globalAmbient", scene.globalAmbient);
+    if (r.has("lights")) {
+        const Json& lights = readArray(r.get("lights"), r.place("lights"));
+        if (lights.size() > kMaxLights) r.place("lights").fail("expected at most 8 lights (GL_LIGHT0..GL_LIGHT7)");
+        for (std::size_t i = 0; i < lights.size(); ++i)
+            scene.lights.push_back(readLight(lights[i], r.place("lights").index(i)));
+    }
+    if (r.has("materials")) {
+        const Json& materials = r.get("materials");
+        if (!materials.is_object()) r.place("materials").fail("expected an object of named materials, got " + describe(materials));
+        for (const auto& item : materials.items()) {
+            scene.materials.push_back(readMaterial(item.value(), r.place("materials").field(item.key()), scene.convention));
+            context.materialByName[item.key()] = int(scene.materials.size()) - 1;
+        }
+    }
+
+    // The objects, in order.
+    if (r.has("objects")) {
+        const Json& objects = readArray(r.get("objects"), r.place("objects"));
+        for (std::size_t i = 0; i < objects.size(); ++i)
+            readObject(objects[i], r.place("objects").index(i), scene, context);
+    }
+    r.finish();
+    return scene;
+}
+
+Scene loadScene(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw LoadError(path + ": cannot open the scene file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseScene(text.str(), path);
+}
+
+}  // namespace rs

@@ -1,0 +1,23 @@
+// core/io/scene_json.h: scenes from JSON files (the format is docs/scene-format.md).
+//
+// Every field has a default, so a scene says only what its lesson needs. Anything
+// wrong (malformed JSON, an unknown field, a wrong type, a value out of range, a
+// missing mesh file) throws LoadError with one line naming the file and field path.
+#pragma once
+
+#include <string>
+
+#include "core/scene/scene.h"
+
+namespace rs {
+
+// Reads and checks a scene file. Mesh files are found relative to the scene's folder.
+Scene loadScene(const std::string& path);
+
+// The same for JSON text; file names the source in messages and anchors mesh paths.
+Scene parseScene(const std::string& text, const std::string& file);
+
+// Where the shipped assets live (assets/ of the source tree, or $RASTERSTEP_ASSETS).
+std::string assetsDirectory();
+
+}  // namespace rs

@@ -1,0 +1,63 @@
+// core/scene/scene.h: what a scene holds, and only that (DESIGN.md, "model no more than
+// a scene needs").
+//
+// A tiler lesson may be one polygon in screen coordinates with four vertex colors and
+// no camera or light; a lit lesson adds a camera, lights and materials and 3D meshes.
+// io/scene_json.h reads scenes from JSON; docs/scene-format.md documents every field
+// and its default.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "core/camera/camera.h"
+#include "core/scene/mesh.h"
+#include "core/shading/light.h"
+#include "core/shading/shading.h"
+
+namespace rs {
+
+// How the color is found in each pixel (Topic 2).
+enum class ShadingMode { flat, gouraud, phong };
+
+// A polygon given directly in screen coordinates: OpenGL window coordinates in pixels,
+// (0, 0) the bottom-left corner of the image, y up. Never lit: it shows its colors.
+struct ScreenPolygon {
+    std::vector<glm::vec2> vertices;  // (x, y) in pixels
+    std::vector<glm::vec3> colors;    // one RGB color per vertex, 0..1
+};
+
+// A mesh placed in the world.
+struct Object {
+    Mesh mesh;
+    glm::mat4 transform{1.0f};  // model -> world: translate * rotate * scale
+    int material = 0;           // index into Scene::materials
+};
+
+struct Scene {
+    int width = 640;                   // image size in pixels
+    int height = 480;
+    glm::vec3 background{1, 1, 1};     // the clear color (the notes' initGL: white)
+    Convention convention = Convention::opengl;
+    ShadingMode shading = ShadingMode::gouraud;
+
+    Camera camera;                     // the notes' cam.set((4,4,4),(0,0,0),(0,1,0)) by default
+    bool aspectFromImage = true;       // the camera's aspect follows width / height
+
+    std::vector<Light> lights;         // none: 3D objects show their vertex colors, unlit
+    glm::vec3 globalAmbient{0.2f};     // OpenGL's GL_LIGHT_MODEL_AMBIENT; textbook default 0
+    std::vector<Material> materials{Material{}};  // [0] is the default material
+
+    std::vector<Object> objects;              // 3D meshes, drawn with the depth test
+    std::vector<ScreenPolygon> screenPolygons;  // drawn after them, in order, no depth test
+};
+
+// The notes' camera: cam.set((4,4,4), (0,0,0), (0,1,0)); cam.setShape(30, aspect, 0.5, 50).
+Camera defaultCamera(float aspect);
+
+// Renders the same picture at another size: screen polygons are scaled with the image,
+// and the camera's aspect follows the new size unless the scene fixed it.
+void resize(Scene& scene, int width, int height);
+
+}  // namespace rs

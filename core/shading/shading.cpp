@@ -1,0 +1,84 @@
+// core/shading/shading.cpp: Topic 1's I = ambient + diffuse + specular, term by term.
+#include "core/shading/shading.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rs {
+
+float shadeChannel(float Ia, float rhoA, float Id, float rhoD, float Isp, float rhoS,
+                   float lambert, float phongf) {
+    return Ia * rhoA + Id * rhoD * lambert + Isp * rhoS * phongf;
+}
+
+namespace {
+
+// The per-light geometry: s, m, v, r (or h), lambert, phong, phong^f, attenuation.
+LightTerms lightGeometry(Convention convention, glm::vec3 P, glm::vec3 m, const Light& light,
+                         float f) {
+    LightTerms t;
+    t.m = glm::normalize(m);
+
+    // s: towards a local source, or along a remote source's direction (w = 0).
+    glm::vec3 toLight = glm::vec3(light.position);
+    if (light.position.w != 0) toLight = glm::vec3(light.position) / light.position.w - P;
+    float d = glm::length(toLight);
+    t.s = toLight / d;
+    t.lambert = std::max(0.0f, glm::dot(t.s, t.m));
+
+    if (convention == Convention::textbook) {
+        // v points from P to the eye at the origin; r is s mirrored about m.
+        t.v = glm::normalize(-P);
+        t.r = 2 * glm::dot(t.s, t.m) * t.m - t.s;
+        t.phong = std::max(0.0f, glm::dot(t.r, t.v) / glm::length(t.r));
+    } else {
+        // Non-local viewer: v = (0, 0, 1); Blinn's halfway vector h = normalize(s + v).
+        t.v = glm::vec3(0, 0, 1);
+        t.r = glm::normalize(t.s + t.v);
+        t.phong = std::max(0.0f, glm::dot(t.m, t.r));
+        if (light.position.w != 0)
+            t.attenuation = 1.0f / (light.constantAttenuation + light.linearAttenuation * d +
+                                    light.quadraticAttenuation * d * d);
+    }
+    // Specular only where the light reaches the front of the face (s.m > 0).
+    if (glm::dot(t.s, t.m) <= 0) t.phong = 0;
+    t.phongf = t.phong > 0 ? std::pow(t.phong, f) : 0.0f;
+    return t;
+}
+
+}  // namespace
+
+Shading shade(Convention convention, glm::vec3 P, glm::vec3 m, const Material& material,
+              const Light* lights, int lightCount, glm::vec3 globalAmbient) {
+    Shading out;
+    bool opengl = convention == Convention::opengl;
+    if (opengl) out.emission = material.emission;
+    out.globalAmbient = globalAmbient * material.ambient;
+    out.sum = out.emission + out.globalAmbient;
+    out.lightCount = std::min(lightCount, kMaxLights);
+
+    // Each light: the geometric terms once, then the notes' formula per channel.
+    for (int i = 0; i < out.lightCount; ++i) {
+        const Light& light = lights[i];
+        LightTerms t = lightGeometry(convention, P, m, light, material.shininess);
+        t.ambient = t.attenuation * light.ambient * material.ambient;
+        t.diffuse = t.attenuation * light.diffuse * material.diffuse * t.lambert;
+        t.specular = t.attenuation * light.specular * material.specular * t.phongf;
+        for (int c = 0; c < 3; ++c)
+            out.sum[c] += t.attenuation * shadeChannel(light.ambient[c], material.ambient[c],
+                                                       light.diffuse[c], material.diffuse[c],
+                                                       light.specular[c], material.specular[c],
+                                                       t.lambert, t.phongf);
+        out.lights[i] = t;
+    }
+    out.color = glm::clamp(out.sum, 0.0f, 1.0f);
+    return out;
+}
+
+Light toEyeSpace(const Light& light, const glm::mat4& V) {
+    Light eye = light;
+    eye.position = V * light.position;
+    return eye;
+}
+
+}  // namespace rs
