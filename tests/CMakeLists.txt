@@ -1,1 +1,31 @@
+# Every test goes through ctest. Core tests link core only (no OpenGL); the oracle tests
+# run glref under OSMesa; the CLI tests run rasterstep-cli as a user would.
+include(GoogleTest)
 
+function(rs_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main rs_warnings)
+  target_compile_definitions(${name} PRIVATE RASTERSTEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+rs_test(core_tests camera_test.cpp shading_test.cpp mesh_test.cpp compare_test.cpp)
+target_link_libraries(core_tests PRIVATE rs_core)
+
+rs_test(io_tests scene_json_test.cpp obj_test.cpp image_io_test.cpp)
+target_link_libraries(io_tests PRIVATE rs_core_io)
+
+rs_test(oracle_tests glref_oracle_test.cpp)
+target_link_libraries(oracle_tests PRIVATE rs_glref_osmesa rs_core_io)
+
+# rasterstep-cli as a user runs it: exit codes, one-line errors, nothing half-written.
+add_test(NAME CliBehavesAsDocumented
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:rasterstep-cli> ${CMAKE_SOURCE_DIR})
+
+# The core boundary: a core file that includes OpenGL must not compile.
+add_library(core_boundary_probe OBJECT EXCLUDE_FROM_ALL core_boundary_probe.cpp)
+target_compile_options(core_boundary_probe PRIVATE -include ${CMAKE_SOURCE_DIR}/core/boundary.h)
+target_link_libraries(core_boundary_probe PRIVATE rs_core)
+add_test(NAME CoreCannotIncludeOpenGL
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target core_boundary_probe)
+set_tests_properties(CoreCannotIncludeOpenGL PROPERTIES PASS_REGULAR_EXPRESSION "poisoned")

@@ -251,10 +251,11 @@ Scene parseScene(const std::string& text, const std::string& file) {
     Json document;
     try {
         document = Json::parse(text);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {
+        // Syntax errors, and numbers too large for a double (1e999: JSON has no infinity or NaN).
         std::string what = e.what();
-        auto at = what.find("parse error");
-        throw LoadError(file + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at)));
+        auto at = what.find("] ");
+        throw LoadError(file + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at + 2)));
     }
 
     Scene scene;

@@ -1,0 +1,134 @@
+// The oracle: core's shading function in the opengl convention against real OpenGL
+// (glref under OSMesa, Mesa's llvmpipe) on flat-shaded tiles.
+//
+// Each scene is a 16 x 16 grid of tiles, each a quad with its own random unit normal,
+// random material and random depth, lit by 1 to 8 random lights (directional, and
+// positional with attenuation). Flat shading colors a quad by its last (provoking)
+// vertex, so core shades that vertex and the tile's center pixel must equal it.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "app/glref/osmesa_context.h"
+#include "core/image/image.h"
+#include "core/scene/scene.h"
+#include "core/shading/shading.h"
+
+namespace rs {
+namespace {
+
+constexpr int kTiles = 16;      // tiles per side
+constexpr int kTilePixels = 16;  // pixels per tile side
+constexpr int kSide = kTiles * kTilePixels;
+
+struct Random {
+    std::mt19937 engine;
+    float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(engine); }
+    glm::vec3 color(float hi = 1) { return {uniform(0, hi), uniform(0, hi), uniform(0, hi)}; }
+    glm::vec3 unitVector() {
+        for (;;) {
+            glm::vec3 p(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+            float length = glm::length(p);
+            if (length > 0.1f && length <= 1) return p / length;
+        }
+    }
+};
+
+Light randomLight(Random& random) {
+    Light light;
+    if (random.uniform(0, 1) < 0.5f) {
+        light.position = glm::vec4(random.unitVector(), 0);  // directional
+    } else {
+        light.position = glm::vec4(random.uniform(-6, 6), random.uniform(-6, 6), random.uniform(-9, 3), 1);
+        light.constantAttenuation = random.uniform(0.5f, 1.5f);
+        light.linearAttenuation = random.uniform(0, 0.3f);
+        light.quadraticAttenuation = random.uniform(0, 0.1f);
+    }
+    light.ambient = random.color(0.5f);
+    light.diffuse = random.color();
+    light.specular = random.color();
+    return light;
+}
+
+Material randomMaterial(Random& random) {
+    Material m;
+    m.ambient = random.color();
+    m.diffuse = random.color();
+    m.specular = random.color();
+    m.emission = random.color(0.3f);
+    m.shininess = random.uniform(1, 128);
+    return m;
+}
+
+// A camera at the origin looking down -z, so world coordinates are eye coordinates
+// and a tile's corners can be placed on exact pixel boundaries at any depth.
+Scene tileScene(Random& random) {
+    Scene scene;
+    scene.width = scene.height = kSide;
+    scene.shading = ShadingMode::flat;
+    scene.camera.set({0, 0, 0}, {0, 0, -1}, {0, 1, 0});
+    scene.camera.setShape(90, 1, 0.5f, 100);
+    scene.globalAmbient = random.color(0.3f);
+    int lightCount = 1 + int(random.uniform(0, 8)) % 8;
+    for (int i = 0; i < lightCount; ++i) scene.lights.push_back(randomLight(random));
+    scene.materials.clear();
+    for (int ty = 0; ty < kTiles; ++ty)
+        for (int tx = 0; tx < kTiles; ++tx) {
+            // Window x in [x0, x0 + 16] maps to ndc x / 128 - 1, and at depth z (< 0) with a
+            // 90 degree view the eye x is ndc * -z.
+            float z = random.uniform(-8, -1.5f);
+            auto corner = [&](int px, int py) {
+                return glm::vec3((float(px) / (kSide / 2) - 1) * -z, (float(py) / (kSide / 2) - 1) * -z, z);
+            };
+            int x0 = tx * kTilePixels, y0 = ty * kTilePixels;
+            Object tile;
+            tile.mesh.positions = {corner(x0, y0), corner(x0 + kTilePixels, y0),
+                                   corner(x0 + kTilePixels, y0 + kTilePixels), corner(x0, y0 + kTilePixels)};
+            tile.mesh.normals.assign(4, random.unitVector());
+            tile.mesh.colors.assign(4, glm::vec3(1));
+            tile.mesh.faces = {{0, 1, 2, 3}};
+            tile.material = int(scene.materials.size());
+            scene.materials.push_back(randomMaterial(random));
+            scene.objects.push_back(tile);
+        }
+    return scene;
+}
+
+TEST(GlrefOracle, FlatTilesMatchCoreShadingExactly) {
+    Random random{std::mt19937(20261212)};
+    int scenes = 24, compared = 0, differing = 0, maxDifference = 0, interior = 0;
+    for (int s = 0; s < scenes; ++s) {
+        Scene scene = tileScene(random);
+        Image gl = glref::renderOsmesa(scene);
+        std::vector<Light> eyeLights;
+        for (const Light& light : scene.lights) eyeLights.push_back(toEyeSpace(light, scene.camera.viewMatrix()));
+
+        for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+            const Object& tile = scene.objects[k];
+            // Core: the provoking (last) vertex of the quad, shaded the OpenGL way.
+            Shading shading = shade(Convention::opengl, tile.mesh.positions[3], tile.mesh.normals[3],
+                                    scene.materials[tile.material], eyeLights.data(), int(eyeLights.size()),
+                                    scene.globalAmbient);
+            // OpenGL: the tile's center pixel (window y up; Image rows top first).
+            int cx = int(k % kTiles) * kTilePixels + kTilePixels / 2;
+            int cy = int(k / kTiles) * kTilePixels + kTilePixels / 2;
+            const std::uint8_t* pixel = gl.at(cx, kSide - 1 - cy);
+            int difference = 0;
+            for (int c = 0; c < 3; ++c) {
+                difference = std::max(difference, std::abs(int(pixel[c]) - int(toByte(shading.color[c]))));
+                interior += pixel[c] > 0 && pixel[c] < 255;  // a channel not clamped away
+            }
+            ++compared;
+            differing += difference > 0;
+            maxDifference = std::max(maxDifference, difference);
+        }
+    }
+    std::printf("oracle: %d tiles in %d scenes, %d differ, max difference %d (0..255); %d of %d channels "
+                "inside 1..254\n", compared, scenes, differing, maxDifference, interior, 3 * compared);
+    EXPECT_EQ(maxDifference, 0);
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(interior, compared);  // most channels carry a real value, not a clamped 0 or 255
+}
+
+}  // namespace
+}  // namespace rs

@@ -1,0 +1,43 @@
+// OBJ meshes: face forms, indices, and bad lines named by number.
+#include <gtest/gtest.h>
+
+#include "core/io/load_error.h"
+#include "core/io/obj.h"
+
+namespace rs {
+namespace {
+
+std::string errorFor(const std::string& text) {
+    try {
+        parseObj(text, "m.obj");
+    } catch (const LoadError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(Obj, PlainFacesShareVertices) {
+    Mesh mesh = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n", "m.obj");
+    EXPECT_EQ(mesh.positions.size(), 4u);
+    ASSERT_EQ(mesh.faces.size(), 2u);
+    EXPECT_EQ(mesh.faces[1], (std::vector<int>{1, 3, 2}));
+}
+
+TEST(Obj, CornersWithNormalsAndTexcoordsBecomeVertices) {
+    Mesh mesh = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5 0.25\nvn 0 0 1\nf 1/1/1 2/1/1 -1/1/-1\n", "m.obj");
+    ASSERT_EQ(mesh.positions.size(), 3u);
+    EXPECT_EQ(mesh.positions[2], glm::vec3(0, 1, 0));  // -1 is the last v
+    EXPECT_EQ(mesh.texcoords[1], glm::vec2(0.5f, 0.25f));
+    EXPECT_EQ(mesh.normals[0], glm::vec3(0, 0, 1));
+}
+
+TEST(Obj, BadLinesAreNamedByNumber) {
+    EXPECT_EQ(errorFor("v 0 0 0\nv 1 0\n").rfind("m.obj: line 2: expected 3 finite numbers", 0), 0u);
+    EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n").rfind("m.obj: line 4: index 9 is out of range", 0), 0u);
+    EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 0\nf 1 2\n").rfind("m.obj: line 3: a face needs at least 3", 0), 0u);
+    EXPECT_EQ(errorFor("v 0 0 0\n").rfind("m.obj: no faces", 0), 0u);
+    EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 x 3\n").rfind("m.obj: line 4: bad index \"x\"", 0), 0u);
+}
+
+}  // namespace
+}  // namespace rs

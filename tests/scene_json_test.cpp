@@ -1,0 +1,173 @@
+// Scene files: defaults, the notes' Topic 6 example, and one clear line for bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/io/load_error.h"
+#include "core/io/scene_json.h"
+
+namespace rs {
+namespace {
+
+const std::string kScenes = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
+
+// The message parseScene gives for text, or "" if it loads.
+std::string errorFor(const std::string& text) {
+    try {
+        parseScene(text, "bad.json");
+    } catch (const LoadError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// The error names the file and the field and says what it expected, on one line.
+void expectError(const std::string& text, const std::string& path, const std::string& expected) {
+    std::string message = errorFor(text);
+    ASSERT_FALSE(message.empty()) << text << " loaded, but should not";
+    EXPECT_EQ(message.rfind("bad.json: " + path, 0), 0u) << message;
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+TEST(SceneJson, EmptySceneTakesDocumentedDefaults) {
+    Scene scene = parseScene("{}", "empty.json");
+    EXPECT_EQ(scene.width, 640);
+    EXPECT_EQ(scene.height, 480);
+    EXPECT_EQ(scene.background, glm::vec3(1));
+    EXPECT_EQ(scene.convention, Convention::opengl);
+    EXPECT_EQ(scene.shading, ShadingMode::gouraud);
+    EXPECT_EQ(scene.globalAmbient, glm::vec3(0.2f));
+    EXPECT_TRUE(scene.lights.empty());
+    EXPECT_TRUE(scene.objects.empty());
+    // The notes' camera, cam.set((4,4,4), (0,0,0), (0,1,0)), aspect from the image.
+    EXPECT_EQ(scene.camera.eye(), glm::vec3(4));
+    EXPECT_FLOAT_EQ(scene.camera.aspect(), 640.0f / 480.0f);
+    EXPECT_FLOAT_EQ(scene.camera.viewAngle(), 30.0f);
+}
+
+TEST(SceneJson, TextbookSceneHasNoGlobalAmbient) {
+    Scene scene = parseScene(R"({"convention": "textbook"})", "t.json");
+    EXPECT_EQ(scene.globalAmbient, glm::vec3(0));
+}
+
+TEST(SceneJson, NotesTopic6ExampleLoadsAsWritten) {
+    Scene scene = loadScene(kScenes + "topic6-triangle.json");
+    ASSERT_EQ(scene.lights.size(), 1u);
+    EXPECT_EQ(scene.lights[0].position, glm::vec4(3, 6, 5, 1));
+    EXPECT_EQ(scene.lights[0].ambient, glm::vec3(0.2f, 0.4f, 0.6f));  // amb0
+    EXPECT_EQ(scene.lights[0].diffuse, glm::vec3(0.8f, 0.9f, 0.5f));  // diff0
+    EXPECT_EQ(scene.lights[0].specular, glm::vec3(1.0f, 0.8f, 1.0f)); // spec0
+    ASSERT_EQ(scene.objects.size(), 1u);
+    const Object& triangle = scene.objects[0];
+    const Material& blue = scene.materials[triangle.material];
+    EXPECT_EQ(blue.ambient, glm::vec3(0, 0, 1));  // GL_AMBIENT_AND_DIFFUSE colorBlue
+    EXPECT_EQ(blue.diffuse, glm::vec3(0, 0, 1));
+    ASSERT_EQ(triangle.mesh.positions.size(), 3u);
+    EXPECT_EQ(triangle.mesh.positions[1], glm::vec3(0, -1, 0));
+    // No normals given: the face's own, (0, 0, 1), as OpenGL's default normal.
+    EXPECT_EQ(triangle.mesh.normals[0], glm::vec3(0, 0, 1));
+}
+
+TEST(SceneJson, EveryExampleSceneLoads) {
+    int count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(kScenes)) {
+        EXPECT_NO_THROW(loadScene(entry.path().string())) << entry.path();
+        ++count;
+    }
+    EXPECT_GE(count, 5);
+}
+
+TEST(SceneJson, TransformAppliesTranslateRotateScaleInGlOrder) {
+    Scene scene = parseScene(R"({"objects": [{"shape": "quad", "translate": [1, 0, 0],
+        "rotate": [90, 0, 0, 1], "scale": 2}]})", "t.json");
+    // (1, 0, 0) scaled to (2, 0, 0), turned 90 degrees about z to (0, 2, 0), moved to (1, 2, 0).
+    glm::vec4 p = scene.objects[0].transform * glm::vec4(1, 0, 0, 1);
+    EXPECT_NEAR(p.x, 1, 1e-6f);
+    EXPECT_NEAR(p.y, 2, 1e-6f);
+}
+
+TEST(SceneJson, MalformedJsonNamesTheFile) {
+    std::string message = errorFor("{\"width\": 64,,}");
+    EXPECT_EQ(message.rfind("bad.json: malformed JSON", 0), 0u) << message;
+    EXPECT_NE(message.find("line 1"), std::string::npos) << message;
+}
+
+TEST(SceneJson, UnknownFieldIsAnError) {
+    expectError(R"({"widht": 64})", "widht", "unknown field");
+    expectError(R"({"objects": [{"shape": "cube", "colour": [1, 0, 0]}]})", "objects[0].colour", "unknown field");
+    expectError(R"({"objects": [{"shape": "cube", "segments": 8}]})", "objects[0].segments", "unknown field");
+}
+
+TEST(SceneJson, WrongTypeIsAnError) {
+    expectError(R"({"width": "big"})", "width", "expected a whole number");
+    expectError(R"({"lights": {"position": [1, 2, 3, 1]}})", "lights", "expected an array");
+    expectError(R"({"background": [1, 0]})", "background", "expected an array of 3 or 4 numbers");
+    expectError(R"({"shading": "smooth"})", "shading", "expected one of flat, gouraud, phong");
+}
+
+TEST(SceneJson, OutOfRangeSizesAreRefused) {
+    expectError(R"({"width": -5})", "width", "from 1 to 8192");
+    expectError(R"({"height": 0})", "height", "from 1 to 8192");
+    expectError(R"({"width": 8193})", "width", "from 1 to 8192");
+    expectError(R"({"width": 64.5})", "width", "expected a whole number");
+}
+
+TEST(SceneJson, ShininessMustBePositiveAndWithinRange) {
+    auto with = [](const std::string& convention, const std::string& f) {
+        return R"({"convention": ")" + convention + R"(", "materials": {"m": {"shininess": )" + f + "}}}";
+    };
+    expectError(with("opengl", "0"), "materials.m.shininess", "0 < f <= 128");
+    expectError(with("opengl", "-3"), "materials.m.shininess", "0 < f <= 128");
+    expectError(with("opengl", "150"), "materials.m.shininess", "OpenGL's limit");
+    expectError(with("textbook", "201"), "materials.m.shininess", "0 < f <= 200");
+    EXPECT_EQ(errorFor(with("textbook", "150")), "");  // the notes allow up to 200
+}
+
+TEST(SceneJson, NonFiniteOrNegativeValuesAreRefused) {
+    // JSON has no NaN or infinity; a number too large for a double is refused as it is read.
+    expectError(R"({"camera": {"eye": [1e999, 0, 0]}})", "malformed JSON", "1e999");
+    expectError(R"({"camera": {"eye": [NaN, 0, 0]}})", "malformed JSON", "line 1, column 21");
+    expectError(R"({"lights": [{"diffuse": [1, -0.5, 1]}]})", "lights[0].diffuse[1]", ">= 0");
+    expectError(R"({"objects": [{"shape": "screen", "vertices": [[0, 0], [1e8, 0], [0, 5]]}]})",
+                "objects[0].vertices[1]", "within +-1e7");
+}
+
+TEST(SceneJson, CameraUpParallelToViewIsRefused) {
+    expectError(R"({"camera": {"eye": [0, 5, 0], "look": [0, 0, 0], "up": [0, 1, 0]}})", "camera", "parallel");
+    expectError(R"({"camera": {"eye": [1, 1, 1], "look": [1, 1, 1]}})", "camera", "same point");
+    expectError(R"({"camera": {"nearDist": 5, "farDist": 2}})", "camera.farDist", "farDist > nearDist");
+}
+
+TEST(SceneJson, ObjectsAreChecked) {
+    expectError(R"({"objects": [{"shape": "torus"}]})", "objects[0].shape", "expected one of");
+    expectError(R"({"objects": [{}]})", "objects[0]", "\"shape\"");
+    expectError(R"({"objects": [{"shape": "screen", "vertices": [[0, 0], [1, 1]]}]})",
+                "objects[0].vertices", "at least 3");
+    expectError(R"({"objects": [{"shape": "screen", "vertices": [[0, 0], [1, 1], [0, 2]], "colors": [[1, 0, 0]]}]})",
+                "objects[0].colors", "one per vertex");
+    expectError(R"({"objects": [{"shape": "cube", "material": "gold"}]})", "objects[0].material", "no material named");
+    expectError(R"({"objects": [{"shape": "sphere", "segments": 2}]})", "objects[0].segments", "from 4 to 512");
+    expectError(R"({"lights": [{}, {}, {}, {}, {}, {}, {}, {}, {}]})", "lights", "at most 8");
+    expectError(R"({"lights": [{"position": [1, 1, 1, 2]}]})", "lights[0].position[3]", "w = 1");
+}
+
+TEST(SceneJson, AmbientAndDiffuseExcludesTheSeparateColors) {
+    expectError(R"({"materials": {"m": {"ambientAndDiffuse": [0, 0, 1], "diffuse": [1, 0, 0]}}})",
+                "materials.m.ambientAndDiffuse", "not both");
+}
+
+TEST(SceneJson, MissingMeshFileIsNamed) {
+    std::string message = errorFor(R"({"objects": [{"shape": "obj", "file": "nowhere.obj"}]})");
+    EXPECT_NE(message.find("nowhere.obj: cannot open the mesh file"), std::string::npos) << message;
+}
+
+TEST(SceneJson, TeapotComesFromTheAssets) {
+    Scene scene = parseScene(R"({"objects": [{"shape": "teapot"}]})", "t.json");
+    ASSERT_EQ(scene.objects.size(), 1u);
+    EXPECT_EQ(scene.objects[0].mesh.positions.size(), 792u);  // as assets/teapot.obj says
+    EXPECT_EQ(scene.objects[0].mesh.faces.size(), 992u);
+}
+
+}  // namespace
+}  // namespace rs
