@@ -2,11 +2,14 @@
 # run glref under OSMesa; the CLI tests run rasterstep-cli as a user would.
 include(GoogleTest)
 
+# Under the sanitizers, Mesa's own leaks are suppressed (see lsan.supp); reports fail the test.
+set(RS_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+
 function(rs_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main rs_warnings)
   target_compile_definitions(${name} PRIVATE RASTERSTEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}")
 endfunction()
 
 rs_test(core_tests camera_test.cpp shading_test.cpp mesh_test.cpp compare_test.cpp)
@@ -21,6 +24,7 @@ target_link_libraries(oracle_tests PRIVATE rs_glref_osmesa rs_core_io)
 # rasterstep-cli as a user runs it: exit codes, one-line errors, nothing half-written.
 add_test(NAME CliBehavesAsDocumented
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:rasterstep-cli> ${CMAKE_SOURCE_DIR})
+set_tests_properties(CliBehavesAsDocumented PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}")
 
 # The core boundary: a core file that includes OpenGL must not compile.
 add_library(core_boundary_probe OBJECT EXCLUDE_FROM_ALL core_boundary_probe.cpp)

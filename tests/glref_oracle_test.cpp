@@ -130,5 +130,48 @@ TEST(GlrefOracle, FlatTilesMatchCoreShadingExactly) {
     EXPECT_GT(interior, compared);  // most channels carry a real value, not a clamped 0 or 255
 }
 
+TEST(GlrefOracle, ImageTopRowIsTheTop) {
+    // A red rectangle over the bottom half in window coordinates (y up): rows 0..7 of the
+    // 16-row image, counted from the bottom, so the image's top 8 rows stay background.
+    Scene scene;
+    scene.width = 8;
+    scene.height = 16;
+    scene.background = glm::vec3(0);
+    scene.screenPolygons.push_back({{{0, 0}, {8, 0}, {8, 8}, {0, 8}}, std::vector<glm::vec3>(4, {1, 0, 0})});
+    Image image = glref::renderOsmesa(scene);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 8; ++x) EXPECT_EQ(image.at(x, y)[0], y < 8 ? 0 : 255) << x << "," << y;
+}
+
+TEST(GlrefOracle, NotesTriangleIsBlueOnWhite) {
+    // Topic 6: the blue triangle under GL_LIGHT0; no red or green anywhere on it (colorBlue
+    // reflects only blue), and white around it.
+    Scene scene;
+    scene.width = 64;
+    scene.height = 48;
+    Light light;
+    light.position = {3, 6, 5, 1};
+    light.ambient = {0.2f, 0.4f, 0.6f};
+    light.diffuse = {0.8f, 0.9f, 0.5f};
+    scene.lights = {light};
+    scene.materials[0].ambient = scene.materials[0].diffuse = {0, 0, 1};
+    Object triangle;
+    triangle.mesh.positions = {{-1, 0, 0}, {0, -1, 0}, {1, 0, 0}};
+    triangle.mesh.normals.assign(3, {0, 0, 1});
+    triangle.mesh.faces = {{0, 1, 2}};
+    scene.objects.push_back(triangle);
+    scene.camera = defaultCamera(64.0f / 48);
+    Image image = glref::renderOsmesa(scene);
+    int blue = 0, white = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            blue += p[0] == 0 && p[1] == 0 && p[2] > 0;
+            white += p[0] == 255 && p[1] == 255 && p[2] == 255;
+        }
+    EXPECT_GT(blue, 20);
+    EXPECT_EQ(blue + white, 64 * 48);
+}
+
 }  // namespace
 }  // namespace rs

@@ -37,7 +37,7 @@ Action addCompareVerb(CLI::App& app) {
             prepareOutput(options->heatMap);
             writePng(options->heatMap, heatMap(a, b));
         }
-        nlohmann::json line = {{"pixels", c.pixels}, {"differing", c.differing}, {"max", c.max}, {"mean", c.mean}};
+        nlohmann::ordered_json line = {{"pixels", c.pixels}, {"differing", c.differing}, {"max", c.max}, {"mean", c.mean}};
         std::cout << line.dump() << "\n";
         return options->tolerance >= 0 && c.max > options->tolerance ? 1 : 0;
     };
