@@ -152,5 +152,24 @@ TEST(Shading, LightMovesIntoEyeSpaceLikeGlLightfv) {
     EXPECT_EQ(toEyeSpace(direction, V).position, glm::vec4(3, 6, 5, 0));
 }
 
+TEST(Shading, LightAtThePointOrZeroNormalGivesNoNaN) {
+    // Where the method fails: s = (L - P)/|L - P| with L = P, and a zero normal.
+    Material m;
+    m.specular = glm::vec3(1);
+    Light point;
+    point.position = {1, 2, -3, 1};
+    for (Convention c : {Convention::opengl, Convention::textbook}) {
+        Shading atLight = shade(c, {1, 2, -3}, {0, 0, 1}, m, &point, 1, glm::vec3(0.2f));
+        Shading noNormal = shade(c, {0, 0, -3}, {0, 0, 0}, m, &point, 1, glm::vec3(0.2f));
+        Shading atEye = shade(c, {0, 0, 0}, {0, 0, 1}, m, &point, 1, glm::vec3(0.2f));
+        for (const Shading* s : {&atLight, &noNormal, &atEye}) {
+            for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(s->color[k]));
+            EXPECT_EQ(s->lights[0].diffuse, glm::vec3(0));
+        }
+        // What is left is the ambient: rho_a (0.2) times Ia (0) and the global 0.2.
+        EXPECT_NEAR(atLight.color.r, 0.04f, 1e-6f);
+    }
+}
+
 }  // namespace
 }  // namespace rs

@@ -47,7 +47,8 @@ void setMaterial(const Material& m) {
     set(GL_DIFFUSE, m.diffuse);
     set(GL_SPECULAR, m.specular);
     set(GL_EMISSION, m.emission);
-    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+    // GL_SHININESS stops at 128; a textbook scene may ask for up to 200 (the notes).
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, std::min(m.shininess, 128.0f));
 }
 
 // Triangles and quads as themselves (their provoking vertex is the last), n-gons as
@@ -60,8 +61,12 @@ void drawMesh(const Mesh& mesh, bool lit) {
     for (const auto& face : mesh.faces) {
         glBegin(primitiveFor(face.size()));
         for (int index : face) {
-            if (lit) glNormal3fv(glm::value_ptr(mesh.normals[index]));
-            else glColor3fv(glm::value_ptr(mesh.colors[index]));
+            // A mesh made in code may lack normals or colors: OpenGL's current ones stand.
+            if (lit && !mesh.normals.empty()) glNormal3fv(glm::value_ptr(mesh.normals[index]));
+            if (!lit) {
+                if (mesh.colors.empty()) glColor3f(1, 1, 1);
+                else glColor3fv(glm::value_ptr(mesh.colors[index]));
+            }
             if (!mesh.texcoords.empty()) glTexCoord2fv(glm::value_ptr(mesh.texcoords[index]));
             glVertex3fv(glm::value_ptr(mesh.positions[index]));
         }

@@ -80,6 +80,7 @@ Mesh parseObj(const std::string& text, const std::string& file) {
             data.v.push_back({p[0], p[1], p[2]});
         } else if (keyword == "vn") {
             std::vector<float> p = readFloats(line, 3, where);
+            if (p[0] == 0 && p[1] == 0 && p[2] == 0) throw LoadError(where + ": a normal vn must not be zero");
             data.vn.push_back({p[0], p[1], p[2]});
         } else if (keyword == "vt") {
             std::vector<float> p = readFloats(line, 2, where);

@@ -21,7 +21,6 @@ constexpr int kMaxImageSide = 8192;
 
 // Everything the object readers need to know about the rest of the file.
 struct Context {
-    std::string file;
     std::filesystem::path folder;               // where relative mesh paths start
     std::map<std::string, int> materialByName;  // name -> index in Scene::materials
     Convention convention = Convention::opengl;
@@ -247,36 +246,35 @@ std::string assetsDirectory() {
     return fromEnvironment && *fromEnvironment ? fromEnvironment : RASTERSTEP_ASSETS;
 }
 
-Scene parseScene(const std::string& text, const std::string& file) {
-    Json document;
+namespace {
+
+Json parseJson(const std::string& text, const std::string& file) {
     try {
-        document = Json::parse(text);
+        return Json::parse(text);
     } catch (const Json::exception& e) {
         // Syntax errors, and numbers too large for a double (1e999: JSON has no infinity or NaN).
         std::string what = e.what();
         auto at = what.find("] ");
         throw LoadError(file + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at + 2)));
     }
+}
 
-    Scene scene;
-    Context context{file, std::filesystem::path(file).parent_path(), {}, Convention::opengl};
-    FieldReader r(document, JsonPlace{file, ""});
-    r.has("description");  // free text for the lesson; not used by the renderer
-
-    // The image and how it is drawn.
+// The image and how it is drawn: size, background, convention, shading, camera.
+void readImageSettings(FieldReader& r, Scene& scene) {
     scene.width = r.integer("width", scene.width, 1, kMaxImageSide);
     scene.height = r.integer("height", scene.height, 1, kMaxImageSide);
     scene.background = r.color("background", scene.background);
-    context.convention = scene.convention =
-        r.choice("convention", "opengl", {"textbook", "opengl"}) == "textbook" ? Convention::textbook
-                                                                                : Convention::opengl;
+    bool textbook = r.choice("convention", "opengl", {"textbook", "opengl"}) == "textbook";
+    scene.convention = textbook ? Convention::textbook : Convention::opengl;
     std::string shading = r.choice("shading", "gouraud", {"flat", "gouraud", "phong"});
     scene.shading = shading == "flat" ? ShadingMode::flat
                     : shading == "phong" ? ShadingMode::phong : ShadingMode::gouraud;
-
-    // The camera, the lights and the materials.
     scene.camera = defaultCamera(float(scene.width) / scene.height);
     if (r.has("camera")) scene.camera = readCamera(r.get("camera"), r.place("camera"), scene, scene.aspectFromImage);
+}
+
+// The lights (GL_LIGHT0..7), the global ambient, and the named materials.
+void readLighting(FieldReader& r, Scene& scene, Context& context) {
     scene.globalAmbient = glm::vec3(scene.convention == Convention::opengl ? 0.2f : 0.0f);
     scene.globalAmbient = r.color("globalAmbient", scene.globalAmbient);
     if (r.has("lights")) {
@@ -287,12 +285,26 @@ Scene parseScene(const std::string& text, const std::string& file) {
     }
     if (r.has("materials")) {
         const Json& materials = r.get("materials");
-        if (!materials.is_object()) r.place("materials").fail("expected an object of named materials, got " + describe(materials));
+        if (!materials.is_object())
+            r.place("materials").fail("expected an object of named materials, got " + describe(materials));
         for (const auto& item : materials.items()) {
-            scene.materials.push_back(readMaterial(item.value(), r.place("materials").field(item.key()), scene.convention));
+            JsonPlace place = r.place("materials").field(item.key());
+            scene.materials.push_back(readMaterial(item.value(), place, scene.convention));
             context.materialByName[item.key()] = int(scene.materials.size()) - 1;
         }
     }
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& file) {
+    Json document = parseJson(text, file);
+    Scene scene;
+    FieldReader r(document, JsonPlace{file, ""});
+    r.has("description");  // free text for the lesson; not used by the renderer
+    readImageSettings(r, scene);
+    Context context{std::filesystem::path(file).parent_path(), {}, scene.convention};
+    readLighting(r, scene, context);
 
     // The objects, in order.
     if (r.has("objects")) {

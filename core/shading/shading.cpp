@@ -17,20 +17,27 @@ namespace {
 LightTerms lightGeometry(Convention convention, glm::vec3 P, glm::vec3 m, const Light& light,
                          float f) {
     LightTerms t;
-    t.m = glm::normalize(m);
+    // m and s made unit length; a zero normal, or a light sitting exactly at P, has no
+    // direction: it stays the zero vector and lights nothing (never a NaN).
+    auto unit = [](glm::vec3 a) {
+        float length = glm::length(a);
+        return length > 0 ? a / length : glm::vec3(0);
+    };
+    t.m = unit(m);
 
     // s: towards a local source, or along a remote source's direction (w = 0).
     glm::vec3 toLight = glm::vec3(light.position);
     if (light.position.w != 0) toLight = glm::vec3(light.position) / light.position.w - P;
     float d = glm::length(toLight);
-    t.s = toLight / d;
+    t.s = unit(toLight);
     t.lambert = std::max(0.0f, glm::dot(t.s, t.m));
 
     if (convention == Convention::textbook) {
         // v points from P to the eye at the origin; r is s mirrored about m.
-        t.v = glm::normalize(-P);
+        t.v = unit(-P);
         t.r = 2 * glm::dot(t.s, t.m) * t.m - t.s;
-        t.phong = std::max(0.0f, glm::dot(t.r, t.v) / glm::length(t.r));
+        float rLength = glm::length(t.r);
+        t.phong = rLength > 0 ? std::max(0.0f, glm::dot(t.r, t.v) / rLength) : 0.0f;
     } else {
         // Non-local viewer: v = (0, 0, 1); Blinn's halfway vector h = normalize(s + v).
         t.v = glm::vec3(0, 0, 1);
