@@ -144,8 +144,10 @@ TEST(GlrefOracle, ImageTopRowIsTheTop) {
 }
 
 TEST(GlrefOracle, NotesTriangleIsBlueOnWhite) {
-    // Topic 6: the blue triangle under GL_LIGHT0; no red or green anywhere on it (colorBlue
-    // reflects only blue), and white around it.
+    // Topic 6: the blue triangle under GL_LIGHT0, by hand. colorBlue reflects only blue, so
+    // red = green = 0. Blue = 0.2 (global ambient) + 0.6 (amb0) + 0.5 (diff0) * lambert, and
+    // lambert = 5 / |L - P| is smallest at the corner (-1, 0, 0): 5 / |(4, 6, 5)| = 0.570,
+    // so blue >= 1.085 everywhere: every pixel of it is exactly (0, 0, 255), on white.
     Scene scene;
     scene.width = 64;
     scene.height = 48;
@@ -166,7 +168,7 @@ TEST(GlrefOracle, NotesTriangleIsBlueOnWhite) {
     for (int y = 0; y < 48; ++y)
         for (int x = 0; x < 64; ++x) {
             const std::uint8_t* p = image.at(x, y);
-            blue += p[0] == 0 && p[1] == 0 && p[2] > 0;
+            blue += p[0] == 0 && p[1] == 0 && p[2] == 255;
             white += p[0] == 255 && p[1] == 255 && p[2] == 255;
         }
     EXPECT_GT(blue, 20);
