@@ -17,6 +17,7 @@ add_library(rs_core_io STATIC
   io/json_reader.cpp
   io/scene_json.cpp
   io/obj.cpp
+  io/files.cpp
   io/image_io.cpp
 )
 target_link_libraries(rs_core_io PUBLIC rs_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB rs_warnings)

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/image/compare.h"
+#include "core/io/files.h"
 #include "core/io/image_io.h"
 #include "core/io/load_error.h"
 

@@ -33,32 +33,21 @@ void Camera::slide(float delU, float delV, float delN) {
     eye_ += delU * u_ + delV * v_ + delN * n_;
 }
 
-void Camera::roll(float angle) {
+// The notes' three rotations share one pattern: turn axis a towards axis b through the
+// angle, and b along with it (the third axis is the one rotated about).
+//     a' = cos * a - sin * b,    b' = sin * a + cos * b
+void Camera::rotate(glm::vec3& a, glm::vec3& b, float angle) {
     float cs = std::cos(kPi / 180 * angle);
     float sn = std::sin(kPi / 180 * angle);
-    glm::vec3 t = u_;  // remember old u
-    u_ = cs * t - sn * v_;
-    v_ = sn * t + cs * v_;
+    glm::vec3 t = a;  // remember old a
+    a = cs * t - sn * b;
+    b = sn * t + cs * b;
     afterRotation();
 }
 
-void Camera::pitch(float angle) {
-    float cs = std::cos(kPi / 180 * angle);
-    float sn = std::sin(kPi / 180 * angle);
-    glm::vec3 t = v_;  // remember old v
-    v_ = cs * t - sn * n_;
-    n_ = sn * t + cs * n_;
-    afterRotation();
-}
-
-void Camera::yaw(float angle) {
-    float cs = std::cos(kPi / 180 * angle);
-    float sn = std::sin(kPi / 180 * angle);
-    glm::vec3 t = n_;  // remember old n
-    n_ = cs * t - sn * u_;
-    u_ = sn * t + cs * u_;
-    afterRotation();
-}
+void Camera::roll(float angle) { rotate(u_, v_, angle); }   // about n
+void Camera::pitch(float angle) { rotate(v_, n_, angle); }  // about u
+void Camera::yaw(float angle) { rotate(n_, u_, angle); }    // about v
 
 void Camera::afterRotation() {
     if (!keepOrthonormal) return;

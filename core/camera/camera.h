@@ -53,6 +53,7 @@ public:
     float farDist() const { return farDist_; }
 
 private:
+    void rotate(glm::vec3& a, glm::vec3& b, float angle);
     void afterRotation();
 
     glm::vec3 eye_{0, 0, 0};  // the eye, in world coordinates

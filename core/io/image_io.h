@@ -1,7 +1,4 @@
 // core/io/image_io.h: PNG and BMP files in and out (stb_image, stb_image_write).
-//
-// Writing never leaves a half-written file: the image goes to a temporary name beside
-// the target and is renamed over it only when complete.
 #pragma once
 
 #include <string>
@@ -13,10 +10,7 @@ namespace rs {
 // Reads a PNG, BMP (the notes' 24-bit BMP) or other stb-readable image as 8-bit RGB.
 Image readImage(const std::string& path);  // throws LoadError
 
-// Writes a PNG atomically; throws std::runtime_error naming the path on failure.
+// Writes a PNG atomically (files.h); throws std::runtime_error naming the path on failure.
 void writePng(const std::string& path, const Image& image);
-
-// Writes text atomically, as writePng does (for SVG, CSV, JSON outputs).
-void writeTextFile(const std::string& path, const std::string& text);
 
 }  // namespace rs

@@ -2,9 +2,9 @@
 #include "core/io/obj.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
+#include "core/io/files.h"
 #include "core/io/load_error.h"
 
 namespace rs {
@@ -102,12 +102,6 @@ Mesh parseObj(const std::string& text, const std::string& file) {
     return mesh;
 }
 
-Mesh loadObj(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw LoadError(path + ": cannot open the mesh file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseObj(text.str(), path);
-}
+Mesh loadObj(const std::string& path) { return parseObj(readTextFile(path, "mesh"), path); }
 
 }  // namespace rs

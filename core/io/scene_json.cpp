@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/io/files.h"
 #include "core/io/json_reader.h"
 #include "core/io/obj.h"
 
@@ -316,12 +316,6 @@ Scene parseScene(const std::string& text, const std::string& file) {
     return scene;
 }
 
-Scene loadScene(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw LoadError(path + ": cannot open the scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseScene(text.str(), path);
-}
+Scene loadScene(const std::string& path) { return parseScene(readTextFile(path, "scene"), path); }
 
 }  // namespace rs

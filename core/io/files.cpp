@@ -1,0 +1,47 @@
+// core/io/files.cpp: reading whole files, and writing through a temporary name.
+#include "core/io/files.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/io/load_error.h"
+
+namespace rs {
+
+std::string readTextFile(const std::string& path, const std::string& what) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw LoadError(path + ": cannot open the " + what + " file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void writeAtomically(const std::string& path, const std::function<bool(const std::string&)>& write) {
+    // A temporary name beside the target, unique to this process.
+    std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+    if (!write(temporary)) {
+        std::remove(temporary.c_str());
+        throw std::runtime_error(path + ": cannot write (is the folder there and writable?)");
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+        std::string why = std::strerror(errno);
+        std::remove(temporary.c_str());
+        throw std::runtime_error(path + ": cannot write: " + why);
+    }
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+    writeAtomically(path, [&](const std::string& temporary) {
+        std::ofstream out(temporary, std::ios::binary);
+        out << text;
+        return bool(out.flush());
+    });
+}
+
+}  // namespace rs
