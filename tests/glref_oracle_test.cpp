@@ -1,7 +1,7 @@
 // The oracle: core's shading function in the opengl convention against real OpenGL
 // (glref under OSMesa, Mesa's llvmpipe) on flat-shaded tiles.
 //
-// Each scene is a 16 x 16 grid of tiles, each a quad with its own random unit normal,
+// Each scene is an 8 x 8 grid of tiles, each a quad with its own random unit normal,
 // random material and random depth, lit by 1 to 8 random lights (directional, and
 // positional with attenuation). Flat shading colors a quad by its last (provoking)
 // vertex, so core shades that vertex and the tile's center pixel must equal it.
@@ -17,7 +17,7 @@
 namespace rs {
 namespace {
 
-constexpr int kTiles = 16;      // tiles per side
+constexpr int kTiles = 8;       // tiles per side
 constexpr int kTilePixels = 16;  // pixels per tile side
 constexpr int kSide = kTiles * kTilePixels;
 
@@ -96,10 +96,13 @@ Scene tileScene(Random& random) {
 
 TEST(GlrefOracle, FlatTilesMatchCoreShadingExactly) {
     Random random{std::mt19937(20261212)};
-    int scenes = 24, compared = 0, differing = 0, maxDifference = 0, interior = 0;
+    int scenes = 500, compared = 0, differing = 0, maxDifference = 0, interior = 0;
+    int directional = 0, positional = 0;  // lights, counted
+    glref::OsmesaRenderer renderer;
     for (int s = 0; s < scenes; ++s) {
         Scene scene = tileScene(random);
-        Image gl = glref::renderOsmesa(scene);
+        Image gl = renderer.render(scene);
+        for (const Light& light : scene.lights) (light.position.w == 0 ? directional : positional)++;
         std::vector<Light> eyeLights;
         for (const Light& light : scene.lights) eyeLights.push_back(toEyeSpace(light, scene.camera.viewMatrix()));
 
@@ -123,8 +126,9 @@ TEST(GlrefOracle, FlatTilesMatchCoreShadingExactly) {
             maxDifference = std::max(maxDifference, difference);
         }
     }
-    std::printf("oracle: %d tiles in %d scenes, %d differ, max difference %d (0..255); %d of %d channels "
-                "inside 1..254\n", compared, scenes, differing, maxDifference, interior, 3 * compared);
+    std::printf("oracle: %d tiles in %d scenes under %d directional and %d positional lights: %d differ, "
+                "max difference %d (0..255); %d of %d channels inside 1..254\n", compared, scenes, directional,
+                positional, differing, maxDifference, interior, 3 * compared);
     EXPECT_EQ(maxDifference, 0);
     EXPECT_EQ(differing, 0);
     EXPECT_GT(interior, compared);  // most channels carry a real value, not a clamped 0 or 255

@@ -1,13 +1,34 @@
 // app/glref/osmesa_context.h: headless OpenGL (Mesa's llvmpipe on the CPU) for glref.
 #pragma once
 
+#include <memory>
+#include <vector>
+
 #include "core/image/image.h"
 #include "core/scene/scene.h"
 
+struct osmesa_context;
+
 namespace rs::glref {
 
-// Draws the scene with glref in a fresh OSMesa context of the scene's size and returns
-// the picture, top row first. Throws std::runtime_error if no context can be made.
+// One OSMesa context, kept across renders so that Mesa compiles its shaders once.
+// Throws std::runtime_error if no context can be made.
+class OsmesaRenderer {
+public:
+    OsmesaRenderer();
+    ~OsmesaRenderer();
+    OsmesaRenderer(const OsmesaRenderer&) = delete;
+    OsmesaRenderer& operator=(const OsmesaRenderer&) = delete;
+
+    // Draws the scene with glref at the scene's size; the picture, top row first.
+    Image render(const Scene& scene);
+
+private:
+    osmesa_context* context_ = nullptr;
+    std::vector<unsigned char> buffer_;  // RGBA, what OSMesa draws into
+};
+
+// A one-off render in a fresh context.
 Image renderOsmesa(const Scene& scene);
 
 }  // namespace rs::glref
