@@ -97,6 +97,8 @@ TEST(SceneJson, UnknownFieldIsAnError) {
     expectError(R"({"widht": 64})", "widht", "unknown field");
     expectError(R"({"objects": [{"shape": "cube", "colour": [1, 0, 0]}]})", "objects[0].colour", "unknown field");
     expectError(R"({"objects": [{"shape": "cube", "segments": 8}]})", "objects[0].segments", "unknown field");
+    expectError(R"({"objects": [{"shape": "screen", "vertices": [[0, 0], [1, 0], [0, 1]], "material": "m"}]})",
+                "objects[0].material", "unknown field; expected one of: colors, shape, vertices");
 }
 
 TEST(SceneJson, WrongTypeIsAnError) {

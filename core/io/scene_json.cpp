@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -229,9 +228,11 @@ void readObject(const Json& value, const JsonPlace& place, Scene& scene, const C
     } else {
         Object object;
         object.mesh = readMesh(r, shape, context);
-        // One color for every vertex, shown when the scene has no lights.
-        if (r.has("color")) object.mesh.colors.assign(object.mesh.positions.size(), readColor(r.get("color"), r.place("color")));
-        if (object.mesh.colors.empty()) object.mesh.colors.assign(object.mesh.positions.size(), glm::vec3(1));
+        // One color for every vertex (a polygon gives its own "colors"), shown when the
+        // scene has no lights; white by default.
+        std::size_t n = object.mesh.positions.size();
+        if (shape != "polygon" && r.has("color")) object.mesh.colors.assign(n, readColor(r.get("color"), r.place("color")));
+        if (object.mesh.colors.empty()) object.mesh.colors.assign(n, glm::vec3(1));
         object.material = readObjectMaterial(r, scene, context);
         object.transform = readTransform(r);
         scene.objects.push_back(std::move(object));
