@@ -84,6 +84,30 @@ TEST(Camera, RollThirtyThenYawTwentyFromNotes) {
     expectNear(cam.v(), {0.0f, 0.70711f, -0.70711f}, 1e-4f);
 }
 
+TEST(Camera, NotesSequenceGivesHandWorkedViewMatrix) {
+    // The notes' example in order: set, slide(-1, 0, -2), roll(30), yaw(20).
+    Camera cam = notesCamera();
+    cam.slide(-1, 0, -2);
+    cam.roll(30);
+    cam.yaw(20);
+    std::array<float, 16> m = cam.modelViewArray();
+    // Rows u'', v', n' from the two tests above; the translation column by hand with
+    // eye = (2.13818, 2.84530, 3.55240):
+    //   -eye.u'' = -(2.06273 - 0.52968 - 0.66132) = -0.87175
+    //   -eye.v'  = -(0.70711 * (2.84530 - 3.55240)) = +0.50000
+    //   -eye.n'  = -(0.56292 + 0.68216 * 6.39770)   = -4.92719
+    EXPECT_NEAR(m[0], 0.96473f, 1e-4f);
+    EXPECT_NEAR(m[5], 0.70711f, 1e-4f);
+    EXPECT_NEAR(m[10], 0.68216f, 1e-4f);
+    EXPECT_NEAR(m[12], -0.87175f, 1e-4f);
+    EXPECT_NEAR(m[13], 0.50000f, 1e-4f);
+    EXPECT_NEAR(m[14], -4.92719f, 1e-4f);
+    // And it is still what glm::lookAt makes of the same eye and axes.
+    glm::mat4 expected = glm::lookAt(cam.eye(), cam.eye() - cam.n(), cam.v());
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) EXPECT_NEAR(cam.viewMatrix()[c][r], expected[c][r], 1e-5f);
+}
+
 TEST(Camera, PitchTurnsVTowardsMinusN) {
     Camera cam;
     cam.set({0, 0, 5}, {0, 0, 0}, {0, 1, 0});  // u = x, v = y, n = z
