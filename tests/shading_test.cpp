@@ -162,6 +162,11 @@ TEST(Shading, LightAtThePointOrZeroNormalGivesNoNaN) {
         Shading atLight = shade(c, {1, 2, -3}, {0, 0, 1}, m, &point, 1, glm::vec3(0.2f));
         Shading noNormal = shade(c, {0, 0, -3}, {0, 0, 0}, m, &point, 1, glm::vec3(0.2f));
         Shading atEye = shade(c, {0, 0, 0}, {0, 0, 1}, m, &point, 1, glm::vec3(0.2f));
+        // s = -v exactly: the light straight behind, where h = normalize(s + v) has no direction.
+        Light behind;
+        behind.position = {0, 0, -1, 0};
+        Shading opposite = shade(c, {0, 0, -3}, {0, 0, -1}, m, &behind, 1, glm::vec3(0.2f));
+        for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(opposite.lights[0].r[k]));
         for (const Shading* s : {&atLight, &noNormal, &atEye}) {
             for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(s->color[k]));
             EXPECT_EQ(s->lights[0].diffuse, glm::vec3(0));

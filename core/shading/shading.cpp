@@ -41,7 +41,7 @@ LightTerms lightGeometry(Convention convention, glm::vec3 P, glm::vec3 m, const 
     } else {
         // Non-local viewer: v = (0, 0, 1); Blinn's halfway vector h = normalize(s + v).
         t.v = glm::vec3(0, 0, 1);
-        t.r = glm::normalize(t.s + t.v);
+        t.r = unit(t.s + t.v);  // zero only when s = -v, a light straight behind
         t.phong = std::max(0.0f, glm::dot(t.m, t.r));
         if (light.position.w != 0)
             t.attenuation = 1.0f / (light.constantAttenuation + light.linearAttenuation * d +
