@@ -8,6 +8,14 @@ add_library(rs_core STATIC
   scene/mesh.cpp
   scene/scene.cpp
   image/compare.cpp
+  raster/edges.cpp
+  raster/tiler.cpp
+  pipeline/clip.cpp
+  pipeline/vertex_stage.cpp
+  pipeline/faces.cpp
+  pipeline/pipeline.cpp
+  pipeline/explain.cpp
+  trace/timeline.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rs_core PUBLIC glm::glm PRIVATE rs_warnings)

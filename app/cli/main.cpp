@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
     CLI::App app{"rasterstep-cli: render, compare and inspect rasterstep scenes headlessly"};
     app.require_subcommand(1);
     std::map<CLI::App*, rs::cli::Action> actions;
-    for (auto add : {rs::cli::addGlrefVerb, rs::cli::addCompareVerb}) {
+    for (auto add : {rs::cli::addRenderVerb, rs::cli::addTraceVerb, rs::cli::addExplainVerb,
+                     rs::cli::addBenchVerb, rs::cli::addGlrefVerb, rs::cli::addCompareVerb}) {
         rs::cli::Action action = add(app);
         actions[app.get_subcommands({}).back()] = action;
     }

@@ -21,6 +21,10 @@ using Action = std::function<int()>;
 
 Action addGlrefVerb(CLI::App& app);
 Action addCompareVerb(CLI::App& app);
+Action addRenderVerb(CLI::App& app);
+Action addTraceVerb(CLI::App& app);
+Action addExplainVerb(CLI::App& app);
+Action addBenchVerb(CLI::App& app);
 
 // "WxH" -> width, height (each 1..8192); throws UsageError otherwise.
 void parseSize(const std::string& text, int& width, int& height);

@@ -4,6 +4,8 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <array>
+#include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -51,27 +53,38 @@ void setMaterial(const Material& m) {
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, std::min(m.shininess, 128.0f));
 }
 
-// Triangles and quads as themselves (their provoking vertex is the last), n-gons as
-// GL_POLYGON (provoking vertex the first).
-GLenum primitiveFor(std::size_t corners) {
-    return corners == 3 ? GL_TRIANGLES : corners == 4 ? GL_QUADS : GL_POLYGON;
+// Each face as GL_TRIANGLES, split with its provoking vertex last in every triangle: a
+// quad as 0 1 3 and 1 2 3 (the last corner provokes, as in GL_QUADS), a larger polygon as
+// the fan i, i+1, 0 (the first corner provokes, as in GL_POLYGON). GL_QUADS and
+// GL_POLYGON leave the split to the implementation, and Mesa's depends on whether a
+// draw needs clipping; naming it here keeps the oracle well defined.
+std::vector<std::array<int, 3>> triangles(std::size_t corners) {
+    if (corners == 3) return {{0, 1, 2}};
+    if (corners == 4) return {{0, 1, 3}, {1, 2, 3}};
+    std::vector<std::array<int, 3>> fan;
+    for (int i = 1; i + 1 < int(corners); ++i) fan.push_back({i, i + 1, 0});
+    return fan;
 }
 
 void drawMesh(const Mesh& mesh, bool lit) {
+    glBegin(GL_TRIANGLES);
     for (const auto& face : mesh.faces) {
-        glBegin(primitiveFor(face.size()));
-        for (int index : face) {
-            // A mesh made in code may lack normals or colors: OpenGL's current ones stand.
-            if (lit && !mesh.normals.empty()) glNormal3fv(glm::value_ptr(mesh.normals[index]));
-            if (!lit) {
-                if (mesh.colors.empty()) glColor3f(1, 1, 1);
-                else glColor3fv(glm::value_ptr(mesh.colors[index]));
+        if (face.size() < 3) continue;
+        for (const auto& triangle : triangles(face.size())) {
+            for (int corner : triangle) {
+                int index = face[corner];
+                // A mesh made in code may lack normals or colors: OpenGL's current ones stand.
+                if (lit && !mesh.normals.empty()) glNormal3fv(glm::value_ptr(mesh.normals[index]));
+                if (!lit) {
+                    if (mesh.colors.empty()) glColor3f(1, 1, 1);
+                    else glColor3fv(glm::value_ptr(mesh.colors[index]));
+                }
+                if (!mesh.texcoords.empty()) glTexCoord2fv(glm::value_ptr(mesh.texcoords[index]));
+                glVertex3fv(glm::value_ptr(mesh.positions[index]));
             }
-            if (!mesh.texcoords.empty()) glTexCoord2fv(glm::value_ptr(mesh.texcoords[index]));
-            glVertex3fv(glm::value_ptr(mesh.positions[index]));
         }
-        glEnd();
     }
+    glEnd();
 }
 
 void drawObjects(const Scene& scene) {
@@ -105,14 +118,17 @@ void drawScreenPolygons(const Scene& scene) {
     glOrtho(0, scene.width, 0, scene.height, -1, 1);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
+    glBegin(GL_TRIANGLES);
     for (const auto& polygon : scene.screenPolygons) {
-        glBegin(primitiveFor(polygon.vertices.size()));
-        for (std::size_t i = 0; i < polygon.vertices.size(); ++i) {
-            glColor3fv(glm::value_ptr(polygon.colors[i]));
-            glVertex2fv(glm::value_ptr(polygon.vertices[i]));
+        if (polygon.vertices.size() < 3) continue;
+        for (const auto& triangle : triangles(polygon.vertices.size())) {
+            for (int i : triangle) {
+                glColor3fv(glm::value_ptr(polygon.colors[i]));
+                glVertex2fv(glm::value_ptr(polygon.vertices[i]));
+            }
         }
-        glEnd();
     }
+    glEnd();
 }
 
 }  // namespace

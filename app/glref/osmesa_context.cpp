@@ -20,11 +20,15 @@ OsmesaRenderer::~OsmesaRenderer() {
     OSMesaDestroyContext(context_);
 }
 
-Image OsmesaRenderer::render(const Scene& scene) {
+void OsmesaRenderer::drawOnly(const Scene& scene) {
     buffer_.resize(std::size_t(scene.width) * scene.height * 4);
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, scene.width, scene.height))
         throw std::runtime_error("OSMesa: cannot make the context current at this size");
-    draw(scene);
+    draw(scene);  // ends with glFinish
+}
+
+Image OsmesaRenderer::render(const Scene& scene) {
+    drawOnly(scene);
     return readPixels(scene.width, scene.height);
 }
 

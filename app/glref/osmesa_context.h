@@ -23,6 +23,10 @@ public:
     // Draws the scene with glref at the scene's size; the picture, top row first.
     Image render(const Scene& scene);
 
+    // Draws the scene and waits for OpenGL to finish (glFinish), without reading the
+    // picture back: what `bench` times.
+    void drawOnly(const Scene& scene);
+
 private:
     osmesa_context* context_ = nullptr;
     std::vector<unsigned char> buffer_;  // RGBA, what OSMesa draws into

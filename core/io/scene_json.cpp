@@ -270,6 +270,15 @@ void readImageSettings(FieldReader& r, Scene& scene) {
     std::string shading = r.choice("shading", "gouraud", {"flat", "gouraud", "phong"});
     scene.shading = shading == "flat" ? ShadingMode::flat
                     : shading == "phong" ? ShadingMode::phong : ShadingMode::gouraud;
+    std::string interpolation = r.choice("interpolation", "convention", {"convention", "screen", "perspective"});
+    scene.interpolation = interpolation == "screen"        ? Interpolation::screen
+                          : interpolation == "perspective" ? Interpolation::perspective
+                                                           : Interpolation::byConvention;
+    if (r.has("renormalize")) {
+        if (!r.get("renormalize").is_boolean())
+            r.place("renormalize").fail("expected true or false, got " + describe(r.get("renormalize")));
+        scene.renormalize = r.get("renormalize").get<bool>();
+    }
     scene.camera = defaultCamera(float(scene.width) / scene.height);
     if (r.has("camera")) scene.camera = readCamera(r.get("camera"), r.place("camera"), scene, scene.aspectFromImage);
 }

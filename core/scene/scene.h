@@ -21,6 +21,10 @@ namespace rs {
 // How the color is found in each pixel (Topic 2).
 enum class ShadingMode { flat, gouraud, phong };
 
+// How values are interpolated across a polygon: as the convention says (textbook:
+// linear in screen space; opengl: perspective-correct), or either one, by choice.
+enum class Interpolation { byConvention, screen, perspective };
+
 // A polygon given directly in screen coordinates: OpenGL window coordinates in pixels,
 // (0, 0) the bottom-left corner of the image, y up. Never lit: it shows its colors.
 struct ScreenPolygon {
@@ -41,6 +45,8 @@ struct Scene {
     glm::vec3 background{1, 1, 1};     // the clear color (the notes' initGL: white)
     Convention convention = Convention::opengl;
     ShadingMode shading = ShadingMode::gouraud;
+    Interpolation interpolation = Interpolation::byConvention;
+    bool renormalize = true;           // Phong shading: renormalize the lerped normal at each pixel
 
     Camera camera;                     // the notes' cam.set((4,4,4),(0,0,0),(0,1,0)) by default
     bool aspectFromImage = true;       // the camera's aspect follows width / height

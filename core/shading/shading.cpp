@@ -15,7 +15,7 @@ namespace {
 
 // The per-light geometry: s, m, v, r (or h), lambert, phong, phong^f, attenuation.
 LightTerms lightGeometry(Convention convention, glm::vec3 P, glm::vec3 m, const Light& light,
-                         float f) {
+                         float f, bool normalizeM) {
     LightTerms t;
     // m and s made unit length; a zero normal, or a light sitting exactly at P, has no
     // direction: it stays the zero vector and lights nothing (never a NaN).
@@ -23,7 +23,7 @@ LightTerms lightGeometry(Convention convention, glm::vec3 P, glm::vec3 m, const 
         float length = glm::length(a);
         return length > 0 ? a / length : glm::vec3(0);
     };
-    t.m = unit(m);
+    t.m = normalizeM ? unit(m) : m;
 
     // s: towards a local source, or along a remote source's direction (w = 0).
     glm::vec3 toLight = glm::vec3(light.position);
@@ -56,7 +56,7 @@ LightTerms lightGeometry(Convention convention, glm::vec3 P, glm::vec3 m, const 
 }  // namespace
 
 Shading shade(Convention convention, glm::vec3 P, glm::vec3 m, const Material& material,
-              const Light* lights, int lightCount, glm::vec3 globalAmbient) {
+              const Light* lights, int lightCount, glm::vec3 globalAmbient, bool normalizeM) {
     Shading out;
     bool opengl = convention == Convention::opengl;
     if (opengl) out.emission = material.emission;
@@ -67,7 +67,7 @@ Shading shade(Convention convention, glm::vec3 P, glm::vec3 m, const Material& m
     // Each light: the geometric terms once, then the notes' formula per channel.
     for (int i = 0; i < out.lightCount; ++i) {
         const Light& light = lights[i];
-        LightTerms t = lightGeometry(convention, P, m, light, material.shininess);
+        LightTerms t = lightGeometry(convention, P, m, light, material.shininess, normalizeM);
         t.ambient = t.attenuation * light.ambient * material.ambient;
         t.diffuse = t.attenuation * light.diffuse * material.diffuse * t.lambert;
         t.specular = t.attenuation * light.specular * material.specular * t.phongf;

@@ -56,10 +56,13 @@ struct Shading {
 float shadeChannel(float Ia, float rhoA, float Id, float rhoD, float Isp, float rhoS,
                    float lambert, float phongf);
 
-// Shade point P with normal m (both in eye space; m need not be unit length).
+// Shade point P with normal m (both in eye space; m need not be unit length: it is
+// normalized first, unless normalizeM is false, which shows what Phong shading does
+// when the lerped normal is not renormalized).
 // lights must be in eye space too (see toEyeSpace) and number at most kMaxLights.
 Shading shade(Convention convention, glm::vec3 P, glm::vec3 m, const Material& material,
-              const Light* lights, int lightCount, glm::vec3 globalAmbient);
+              const Light* lights, int lightCount, glm::vec3 globalAmbient,
+              bool normalizeM = true);
 
 // A light's position moved into eye space by the view matrix V, as glLightfv does with
 // the modelview matrix current when it is called.

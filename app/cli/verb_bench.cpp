@@ -1,0 +1,91 @@
+// app/cli/verb_bench.cpp: `rasterstep-cli bench SCENE.json [--frames N]`: megapixels per
+// second of core's fast path, of the recorder, and of glref under OSMesa (llvmpipe) with
+// LP_NUM_THREADS=1 and with its default threads, all on the same scene in this process;
+// medians of N frames, and their ratios. One JSON object.
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <thread>
+
+#include "app/cli/record_json.h"
+#include "app/cli/scene_options.h"
+#include "app/cli/verbs.h"
+#include "app/glref/osmesa_context.h"
+#include "core/pipeline/pipeline.h"
+
+namespace rs::cli {
+
+namespace {
+struct BenchOptions {
+    SceneOptions scene;
+    int frames = 20;  // frames timed per renderer (after 2 untimed warm-up frames)
+};
+
+// The median time of one frame, in seconds.
+double medianSeconds(int frames, const std::function<void()>& frame) {
+    frame();
+    frame();  // warm-up: llvmpipe compiles its shaders on the first draws
+    std::vector<double> times;
+    for (int i = 0; i < frames; ++i) {
+        auto start = std::chrono::steady_clock::now();
+        frame();
+        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(times.begin(), times.end());
+    return times[times.size() / 2];
+}
+
+// glref in a fresh OSMesa context, llvmpipe's threads set (or not) by LP_NUM_THREADS.
+double glrefSeconds(const Scene& scene, int frames, const char* threads) {
+    if (threads) setenv("LP_NUM_THREADS", threads, 1);
+    else unsetenv("LP_NUM_THREADS");
+    glref::OsmesaRenderer renderer;
+    return medianSeconds(frames, [&] { renderer.drawOnly(scene); });
+}
+}  // namespace
+
+Action addBenchVerb(CLI::App& app) {
+    auto options = std::make_shared<BenchOptions>();
+    CLI::App* verb = app.add_subcommand("bench", "Time core's fast path, the recorder and llvmpipe on one scene (JSON)");
+    addSceneOptions(verb, options->scene);
+    verb->add_option("--frames", options->frames, "Frames timed per renderer (median reported)")->check(CLI::Range(1, 10000));
+    return [options]() {
+        Scene scene = loadWithOptions(options->scene);
+        const char* userThreads = std::getenv("LP_NUM_THREADS");
+        std::string keep = userThreads ? userThreads : "";
+        double megapixels = double(scene.width) * scene.height / 1e6;
+        std::size_t pixelRecords = 0, checkpoints = 0;
+
+        double fast = medianSeconds(options->frames, [&] { render(scene); });
+        double recorded = medianSeconds(options->frames, [&] {
+            Timeline t = record(scene);
+            pixelRecords = t.pixels().size();
+            checkpoints = t.checkpointCount();
+        });
+        double glOne = glrefSeconds(scene, options->frames, "1");
+        double glDefault = glrefSeconds(scene, options->frames, userThreads ? keep.c_str() : nullptr);
+
+        auto mps = [&](double seconds) { return megapixels / seconds; };
+        Json j{{"scene", options->scene.scene},
+               {"size", Json::array({scene.width, scene.height})},
+               {"shading", shadingName(scene.shading)},
+               {"frames", options->frames},
+               {"hardwareThreads", std::thread::hardware_concurrency()},
+               {"megapixelsPerSecond", Json{{"core", mps(fast)}, {"recorder", mps(recorded)},
+                                            {"llvmpipe1", mps(glOne)}, {"llvmpipeDefault", mps(glDefault)}}},
+               {"medianMilliseconds", Json{{"core", fast * 1e3}, {"recorder", recorded * 1e3},
+                                           {"llvmpipe1", glOne * 1e3}, {"llvmpipeDefault", glDefault * 1e3}}},
+               {"ratios", Json{{"coreOverLlvmpipe1", glOne / fast},
+                               {"coreOverLlvmpipeDefault", glDefault / fast},
+                               {"recorderTimeOverCore", recorded / fast}}},
+               {"recorder", Json{{"pixelRecords", pixelRecords},
+                                 {"bytesPerPixelRecord", sizeof(PixelRecord)},
+                                 {"checkpoints", checkpoints}}}};
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    };
+}
+
+}  // namespace rs::cli

@@ -1,0 +1,77 @@
+// app/cli/verb_trace.cpp: `rasterstep-cli trace SCENE.json [--stage vertex|raster]
+// [--from K] [--count N]`: the timeline as JSON lines, one record a line
+// (docs/trace-format.md). Coordinates are window coordinates, y up.
+#include <iostream>
+
+#include "app/cli/record_json.h"
+#include "app/cli/scene_options.h"
+#include "app/cli/verbs.h"
+#include "core/pipeline/pipeline.h"
+
+namespace rs::cli {
+
+namespace {
+struct TraceOptions {
+    SceneOptions scene;
+    std::string stage;         // "vertex", "raster", or empty for both
+    std::int64_t from = 0;     // the first step printed (counting the chosen stage's steps)
+    std::int64_t count = -1;   // how many, or -1 for all
+};
+
+const char* kindName(StepKind k) {
+    switch (k) {
+        case StepKind::stage: return "stage";
+        case StepKind::vertex: return "vertex";
+        case StepKind::polygon: return "polygon";
+        case StepKind::scanline: return "scanline";
+        default: return "pixel";
+    }
+}
+
+Json stepJson(const Timeline& t, const StepInfo& info) {
+    Json j{{"step", info.step}, {"kind", kindName(info.kind)},
+           {"stage", info.stage == Stage::vertex ? "vertex" : "raster"}};
+    Json record;
+    switch (info.kind) {
+        case StepKind::stage: return j;
+        case StepKind::vertex: record = toJson(t.vertices()[info.vertex]); break;
+        case StepKind::polygon: record = toJson(t.polygons()[info.polygon]); j["polygon"] = info.polygon; break;
+        case StepKind::scanline:
+            record = toJson(t.scanlines()[info.scanline]);
+            j["polygon"] = info.polygon;
+            break;
+        case StepKind::pixel:
+            record = toJson(t.pixels()[info.pixel]);
+            j["polygon"] = info.polygon;
+            j["scanline"] = info.scanline;
+            break;
+    }
+    for (auto& item : record.items()) j[item.key()] = item.value();
+    return j;
+}
+}  // namespace
+
+Action addTraceVerb(CLI::App& app) {
+    auto options = std::make_shared<TraceOptions>();
+    CLI::App* verb = app.add_subcommand("trace", "Print the recorded timeline as JSON lines, one record a line");
+    addSceneOptions(verb, options->scene);
+    verb->add_option("--stage", options->stage, "Only this stage's records")->check(CLI::IsMember({"vertex", "raster"}));
+    verb->add_option("--from", options->from, "Skip the first K records (of the chosen stage)")->check(CLI::NonNegativeNumber);
+    verb->add_option("--count", options->count, "Print at most N records")->check(CLI::NonNegativeNumber);
+    return [options]() {
+        Scene scene = loadWithOptions(options->scene);
+        Timeline timeline = record(scene);
+        std::int64_t skipped = 0, printed = 0;
+        for (std::int64_t step = 0; step < timeline.stepCount(); ++step) {
+            if (options->count >= 0 && printed >= options->count) break;
+            StepInfo info = timeline.at(step);
+            if (!options->stage.empty() && (info.stage == Stage::vertex) != (options->stage == "vertex")) continue;
+            if (skipped++ < options->from) continue;
+            std::cout << stepJson(timeline, info).dump() << "\n";
+            ++printed;
+        }
+        return 0;
+    };
+}
+
+}  // namespace rs::cli

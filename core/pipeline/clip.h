@@ -1,0 +1,36 @@
+// core/pipeline/clip.h: cutting a convex polygon by planes in clip space (Sutherland-Hodgman).
+//
+// After the projection, a point (x, y, z, w) is in the view volume when -w <= x, y, z <= w.
+// A polygon that crosses the near plane must be cut there before the divide by w: a
+// corner behind the eye has w <= 0, and dividing by it would fold the polygon through
+// infinity. Like llvmpipe, the sides of the view volume are not cut at the image's edge
+// but at a guard band far outside it (the tiler skips pixels off the image), so the
+// edges keep the corners they were given.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace rs {
+
+// A corner on its way through the clipper: its clip-space position and the values that
+// are lerped with it when an edge is cut.
+struct ClipVertex {
+    glm::vec4 clip{0, 0, 0, 1};
+    glm::vec3 eye{0};
+    glm::vec3 normal{0};
+    glm::vec3 color{0};
+};
+
+// A plane as a . p >= 0 for the points kept.
+using ClipPlane = glm::vec4;
+
+// The near and far planes, and the guard band: |x| <= gx w, |y| <= gy w.
+std::vector<ClipPlane> viewVolumePlanes(float gx, float gy);
+
+// Cuts polygon (in place) by each plane in turn; true if any plane cut it. A polygon
+// wholly outside comes back empty. scratch is reused between calls.
+bool clipPolygon(std::vector<ClipVertex>& polygon, const std::vector<ClipPlane>& planes,
+                 std::vector<ClipVertex>& scratch);
+
+}  // namespace rs

@@ -1,0 +1,65 @@
+// core/pipeline/explain.h: why a pixel has its color (pbrt's --debugstart, for one pixel).
+//
+// The scene is run through the normal pipeline with a PixelProbe sink that keeps only
+// what happens at one pixel: every fragment that reached it (the polygon, its scan line
+// with xleft, xright and the left and right values, the fraction across the span, the
+// interpolated value, the depth test), and then the shading terms behind the winner's
+// color: per pixel for Phong shading, per corner for flat and Gouraud shading (whose
+// pixels only lerp the corners' colors).
+#pragma once
+
+#include <vector>
+
+#include "core/scene/scene.h"
+#include "core/shading/shading.h"
+#include "core/trace/sink.h"
+
+namespace rs {
+
+// One polygon's visit to the pixel.
+struct Fragment {
+    PolygonRecord polygon;
+    ScanlineRecord scanline;
+    PixelRecord pixel;
+    PixelDetail detail;
+};
+
+// The sink: remembers the current polygon and scan line, keeps fragments at (x, y).
+struct PixelProbe {
+    static constexpr bool records = true;
+    int x = 0, y = 0;  // window coordinates (y up)
+    std::vector<Fragment> fragments;
+    PolygonRecord polygonNow;
+    ScanlineRecord scanlineNow;
+    void stage(Stage) {}
+    void vertex(const VertexRecord&) {}
+    void polygon(const PolygonRecord& r) { polygonNow = r; }
+    void scanline(const ScanlineRecord& r) { scanlineNow = r; }
+    void pixel(const PixelRecord& r, const PixelDetail& d) {
+        if (r.x == x && r.y == y) fragments.push_back(Fragment{polygonNow, scanlineNow, r, d});
+    }
+};
+
+// The shading at one corner of the winning face (flat and Gouraud shading).
+struct CornerShading {
+    int vertex = 0;         // index into the mesh's vertices
+    glm::vec3 eye{0};       // the corner in eye space
+    glm::vec3 normal{0};    // its unit normal in eye space
+    Shading shading;
+};
+
+struct Explanation {
+    int x = 0, y = 0;        // the pixel, PNG coordinates (0, 0 the top-left)
+    int windowY = 0;         // the same row in window coordinates (y up)
+    std::vector<Fragment> fragments;  // in drawing order
+    int winner = -1;         // the last fragment written, or -1: no polygon covers the pixel
+    std::array<std::uint8_t, 3> color{};  // the pixel's final color
+    bool pixelShaded = false;             // Phong shading: `shading` is this pixel's
+    Shading shading;                      // Phong shading: the terms at the pixel
+    std::vector<CornerShading> corners;   // flat / Gouraud: the terms at each corner
+};
+
+// Explains pixel (x, y), y counted from the top. Throws std::out_of_range off the image.
+Explanation explain(const Scene& scene, int x, int y);
+
+}  // namespace rs

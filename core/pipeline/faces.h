@@ -1,0 +1,33 @@
+// core/pipeline/faces.h: from a mesh face to the polygons the tiler fills.
+//
+// The face's corners are taken from the vertex stage; its flat color is chosen (textbook:
+// the first corner's, "the color of one of the vertices"; opengl: the provoking vertex,
+// the last of a triangle or quad, the first of a larger polygon); in the opengl convention
+// it is split into OpenGL's triangles; each piece is clipped and divided by w.
+#pragma once
+
+#include <vector>
+
+#include "core/pipeline/clip.h"
+#include "core/raster/raster_polygon.h"
+#include "core/trace/records.h"
+
+namespace rs {
+
+struct FaceScratch {
+    std::vector<ClipVertex> polygon, scratch;
+    std::vector<ClipPlane> planes;
+};
+
+// The polygons of face `face` of object `object`, appended to out (which is cleared first).
+void facePolygons(const Scene& scene, int object, int face, const std::vector<VertexRecord>& vertices,
+                  FaceScratch& scratch, std::vector<RasterPolygon>& out);
+
+// The polygons of screen polygon `index` (given in window coordinates, so never divided
+// by w, and cut only if it reaches past the guard band), appended to out (cleared first).
+void screenPolygons(const Scene& scene, int index, FaceScratch& scratch, std::vector<RasterPolygon>& out);
+
+// The guard band, in pixels beyond each side of the image.
+inline constexpr float kGuardPixels = 1 << 20;
+
+}  // namespace rs

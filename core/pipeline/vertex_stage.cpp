@@ -1,0 +1,58 @@
+// core/pipeline/vertex_stage.cpp: model -> world -> eye -> clip -> screen, and lighting.
+#include "core/pipeline/vertex_stage.h"
+
+namespace rs {
+
+std::vector<Light> eyeSpaceLights(const Scene& scene) {
+    std::vector<Light> lights;
+    glm::mat4 V = scene.camera.viewMatrix();
+    for (const Light& light : scene.lights) lights.push_back(toEyeSpace(light, V));
+    return lights;
+}
+
+glm::vec3 toWindow(glm::vec4 clip, int width, int height) {
+    // Divide by w, then the viewport: x from -1..1 to 0..width, y to 0..height, z to 0..1.
+    float invW = 1.0f / clip.w;
+    glm::vec3 ndc = glm::vec3(clip) * invW;
+    float halfW = 0.5f * float(width), halfH = 0.5f * float(height);
+    return {ndc.x * halfW + halfW, ndc.y * halfH + halfH, ndc.z * 0.5f + 0.5f};
+}
+
+std::vector<VertexRecord> transformObject(const Scene& scene, int object,
+                                          const std::vector<Light>& eyeLights) {
+    const Object& o = scene.objects[object];
+    const Mesh& mesh = o.mesh;
+    // The matrices: modelview MV = V * model, MVP = P * MV, and the normal matrix.
+    glm::mat4 modelView = scene.camera.viewMatrix() * o.transform;
+    glm::mat4 mvp = scene.camera.projectionMatrix() * modelView;
+    glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
+    const Material& material = scene.materials[o.material];
+    bool lit = !scene.lights.empty();
+
+    std::vector<VertexRecord> out(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        VertexRecord& r = out[i];
+        glm::vec4 p(mesh.positions[i], 1.0f);
+        r.object = object;
+        r.vertex = int(i);
+        r.model = mesh.positions[i];
+        r.world = glm::vec3(o.transform * p);
+        r.eye = glm::vec3(modelView * p);
+        r.clip = mvp * p;
+        r.screen = r.clip.w > 0 ? toWindow(r.clip, scene.width, scene.height) : glm::vec3(0);
+        // The normal in eye space, unit length (a mesh without normals faces +z).
+        glm::vec3 n = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
+        glm::vec3 m = normalMatrix * n;
+        float length = glm::length(m);
+        r.normal = length > 0 ? m / length : glm::vec3(0);
+        // The color: lit in eye space, or the vertex's own color (white if none).
+        if (lit)
+            r.color = shade(scene.convention, r.eye, r.normal, material, eyeLights.data(),
+                            int(eyeLights.size()), scene.globalAmbient).color;
+        else
+            r.color = mesh.colors.empty() ? glm::vec3(1) : glm::clamp(mesh.colors[i], 0.0f, 1.0f);
+    }
+    return out;
+}
+
+}  // namespace rs

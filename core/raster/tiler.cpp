@@ -1,0 +1,23 @@
+// core/raster/tiler.cpp: the polygon record the tiler reports before its loops.
+#include "core/raster/tiler.h"
+
+namespace rs::tiler {
+
+PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges) {
+    PolygonRecord r;
+    r.object = polygon.object;
+    r.face = polygon.face;
+    r.part = polygon.part;
+    r.ybott = edges.ybott;
+    r.ytop = edges.ytop;
+    r.cornerCount = int(polygon.corners.size());
+    for (int i = 0; i < std::min(r.cornerCount, kMaxRecordedCorners); ++i) {
+        const RasterVertex& v = polygon.corners[i];
+        r.corners[i] = CornerRecord{v.screen, v.depth, v.color, v.normal};
+    }
+    r.flatColor = polygon.flatColor;
+    r.clipped = polygon.clipped;
+    return r;
+}
+
+}  // namespace rs::tiler

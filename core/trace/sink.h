@@ -1,0 +1,38 @@
+// core/trace/sink.h: where the pipeline's steps go (DESIGN.md, "The stepping model").
+//
+// Each algorithm is written once, as a function template over a Sink. The pipeline
+// calls the sink at each step: a stage begins, a vertex is done, a polygon begins, a scan
+// line begins, a pixel is decided. What the sink does with them is its own business:
+//   - NullSink does nothing. Its `records` is false, and the pipeline builds a record only
+//     `if constexpr (Sink::records)`, so with a NullSink that code is not even compiled:
+//     the fast path, for final images and speed.
+//   - Recorder (trace/timeline.h) appends every record to a Timeline.
+//   - PixelProbe (pipeline/explain.h) keeps only what happens at one pixel.
+// A sink's pixel() also gets a PixelDetail: the same values at full precision.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "core/trace/records.h"
+
+namespace rs {
+
+// The unrounded values behind a PixelRecord (for `explain`; not kept in timelines).
+struct PixelDetail {
+    double g = 0;          // the fraction across the span, (x + 0.5 - xl) / (xr - xl)
+    glm::vec3 value{0};    // the interpolated color, or the interpolated normal (Phong)
+    glm::vec3 color{0};    // the pixel's color before rounding
+    glm::vec3 eye{0};      // the interpolated eye-space position (Phong)
+    double depth = 0;      // window depth 0..1
+};
+
+struct NullSink {
+    static constexpr bool records = false;
+    void stage(Stage) {}
+    void vertex(const VertexRecord&) {}
+    void polygon(const PolygonRecord&) {}
+    void scanline(const ScanlineRecord&) {}
+    void pixel(const PixelRecord&, const PixelDetail&) {}
+};
+
+}  // namespace rs
