@@ -20,6 +20,9 @@ add_library(rs_core STATIC
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rs_core PUBLIC glm::glm PRIVATE rs_warnings)
 target_compile_options(rs_core PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
+# The tiler's chunk loops are written to be vectorized; -O3 lets GCC do it (results are
+# unchanged: no fast-math, every operation in the same order).
+set_source_files_properties(pipeline/pipeline.cpp PROPERTIES COMPILE_OPTIONS -O3)
 
 add_library(rs_core_io STATIC
   io/json_reader.cpp

@@ -1,13 +1,17 @@
 // app/cli/verb_bench.cpp: `rasterstep-cli bench SCENE.json [--frames N]`: megapixels per
 // second of core's fast path, of the recorder, and of glref under OSMesa (llvmpipe) with
-// LP_NUM_THREADS=1 and with its default threads, all on the same scene in this process;
+// LP_NUM_THREADS=1 and with its default threads, all on the same scene in one run;
 // medians of N frames, and their ratios. One JSON object.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <stdexcept>
 #include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "app/cli/record_json.h"
 #include "app/cli/scene_options.h"
@@ -37,12 +41,36 @@ double medianSeconds(int frames, const std::function<void()>& frame) {
     return times[times.size() / 2];
 }
 
-// glref in a fresh OSMesa context, llvmpipe's threads set (or not) by LP_NUM_THREADS.
+// glref under OSMesa with llvmpipe's threads set (or not) by LP_NUM_THREADS. Mesa reads
+// LP_NUM_THREADS once per process, when it makes its first context, so each setting
+// runs in a forked copy of this process (same scene, same memory) that reports back
+// through a pipe.
 double glrefSeconds(const Scene& scene, int frames, const char* threads) {
-    if (threads) setenv("LP_NUM_THREADS", threads, 1);
-    else unsetenv("LP_NUM_THREADS");
-    glref::OsmesaRenderer renderer;
-    return medianSeconds(frames, [&] { renderer.drawOnly(scene); });
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error("bench: cannot make a pipe");
+    pid_t child = fork();
+    if (child < 0) throw std::runtime_error("bench: cannot fork");
+    if (child == 0) {
+        close(fds[0]);
+        if (threads) setenv("LP_NUM_THREADS", threads, 1);
+        else unsetenv("LP_NUM_THREADS");
+        double seconds = -1;
+        try {
+            glref::OsmesaRenderer renderer;
+            seconds = medianSeconds(frames, [&] { renderer.drawOnly(scene); });
+        } catch (...) {
+        }
+        ssize_t written = write(fds[1], &seconds, sizeof seconds);
+        _exit(written == sizeof seconds ? 0 : 1);
+    }
+    close(fds[1]);
+    double seconds = -1;
+    ssize_t got = read(fds[0], &seconds, sizeof seconds);
+    close(fds[0]);
+    int status = 0;
+    waitpid(child, &status, 0);
+    if (got != sizeof seconds || seconds < 0) throw std::runtime_error("bench: the llvmpipe run failed");
+    return seconds;
 }
 }  // namespace
 

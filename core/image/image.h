@@ -23,10 +23,15 @@ struct Image {
     }
 };
 
-// A color channel in [0, 1] to 0..255, rounding to nearest as Mesa does.
+// A color channel in [0, 1] to 0..255, rounding to nearest as Mesa does: clamp to
+// [0, 1], then c * 255 + 0.5 truncated. Done as truncate-then-clamp, which gives the same
+// byte for any c with |c| < 2^23 and lets the compiler vectorize the tiler's loops
+// (NaN gives 0).
 inline std::uint8_t toByte(float c) {
-    c = c < 0 ? 0 : (c > 1 ? 1 : c);
-    return static_cast<std::uint8_t>(c * 255.0f + 0.5f);
+    int v = static_cast<int>(c * 255.0f + 0.5f);
+    v = v < 0 ? 0 : v;
+    v = v > 255 ? 255 : v;
+    return static_cast<std::uint8_t>(v);
 }
 
 }  // namespace rs

@@ -9,19 +9,20 @@ namespace {
 
 // The corners of each piece: opengl splits quads and polygons into triangles, each with
 // the face's provoking vertex last (quad: 0 1 3 and 1 2 3; polygon: a fan i, i+1, 0), as
-// glref hands them to OpenGL.
-std::vector<std::vector<int>> pieces(std::size_t n, Convention convention) {
-    std::vector<std::vector<int>> out;
+// glref hands them to OpenGL. (pieces keeps its capacity from face to face.)
+void splitFace(std::size_t n, Convention convention, std::vector<std::vector<int>>& pieces) {
     if (convention == Convention::textbook || n == 3) {
-        std::vector<int> all(n);
-        for (std::size_t i = 0; i < n; ++i) all[i] = int(i);
-        out.push_back(all);
+        pieces.resize(1);
+        pieces[0].resize(n);
+        for (std::size_t i = 0; i < n; ++i) pieces[0][i] = int(i);
     } else if (n == 4) {
-        out = {{0, 1, 3}, {1, 2, 3}};
+        pieces.resize(2);
+        pieces[0].assign({0, 1, 3});
+        pieces[1].assign({1, 2, 3});
     } else {
-        for (int i = 1; i + 1 < int(n); ++i) out.push_back({i, i + 1, 0});
+        pieces.resize(n - 2);
+        for (int i = 1; i + 1 < int(n); ++i) pieces[i - 1].assign({i, i + 1, 0});
     }
-    return out;
 }
 
 // Which corner gives flat shading its color.
@@ -31,13 +32,13 @@ std::size_t flatCorner(std::size_t n, Convention convention) {
 }
 
 // A clipped piece to the tiler's corners: divide by w and apply the viewport (3D), or
-// keep the window coordinates as given (screen polygons).
-void toRaster(const std::vector<ClipVertex>& clipped, const Scene& scene, bool divide, RasterPolygon& out) {
+// keep the window coordinates as given (screen polygons). False if a corner has w <= 0.
+bool toRaster(const std::vector<ClipVertex>& clipped, const Scene& scene, bool divide, RasterPolygon& out) {
     out.corners.clear();
     for (const ClipVertex& c : clipped) {
         RasterVertex v;
         if (divide) {
-            if (!(c.clip.w > 0)) { out.corners.clear(); return; }
+            if (!(c.clip.w > 0)) return false;
             glm::vec3 window = toWindow(c.clip, scene.width, scene.height);
             v.screen = glm::vec2(window);
             v.depth = window.z;
@@ -51,64 +52,73 @@ void toRaster(const std::vector<ClipVertex>& clipped, const Scene& scene, bool d
         v.eye = c.eye;
         out.corners.push_back(v);
     }
+    return !out.corners.empty();
 }
 
-// Split, clip and convert; `proto` carries the ids and the flat color.
-void assemble(const std::vector<ClipVertex>& corners, const Scene& scene, bool divide,
+// Split, clip and convert the face in scratch.corners; `proto` carries the ids and the
+// flat color. out's polygons are reused, so their corner lists keep their memory.
+void assemble(const Scene& scene, bool divide, const std::vector<ClipPlane>& planes,
               const RasterPolygon& proto, FaceScratch& scratch, std::vector<RasterPolygon>& out) {
-    std::vector<std::vector<int>> parts = pieces(corners.size(), scene.convention);
-    for (std::size_t p = 0; p < parts.size(); ++p) {
+    splitFace(scratch.corners.size(), scene.convention, scratch.pieces);
+    std::size_t count = 0;
+    for (std::size_t p = 0; p < scratch.pieces.size(); ++p) {
         scratch.polygon.clear();
-        for (int k : parts[p]) scratch.polygon.push_back(corners[k]);
-        RasterPolygon polygon = proto;
+        for (int k : scratch.pieces[p]) scratch.polygon.push_back(scratch.corners[k]);
+        bool clipped = clipPolygon(scratch.polygon, planes, scratch.scratch);
+        if (out.size() <= count) out.emplace_back();
+        RasterPolygon& polygon = out[count];
+        if (!toRaster(scratch.polygon, scene, divide, polygon)) continue;
+        polygon.flatColor = proto.flatColor;
+        polygon.object = proto.object;
+        polygon.face = proto.face;
+        polygon.material = proto.material;
         polygon.part = int(p);
-        polygon.clipped = clipPolygon(scratch.polygon, scratch.planes, scratch.scratch);
-        toRaster(scratch.polygon, scene, divide, polygon);
-        if (!polygon.corners.empty()) out.push_back(std::move(polygon));
+        polygon.clipped = clipped;
+        ++count;
     }
+    out.resize(count);
 }
 
 }  // namespace
 
 void facePolygons(const Scene& scene, int object, int face, const std::vector<VertexRecord>& vertices,
                   FaceScratch& scratch, std::vector<RasterPolygon>& out) {
-    out.clear();
-    const std::vector<int>& face_ = scene.objects[object].mesh.faces[face];
-    if (face_.size() < 3) return;
+    const std::vector<int>& indices = scene.objects[object].mesh.faces[face];
+    if (indices.size() < 3) { out.clear(); return; }
     // The view volume: near and far planes, and the guard band around the image.
-    float gx = 1 + 2 * kGuardPixels / scene.width, gy = 1 + 2 * kGuardPixels / scene.height;
-    scratch.planes = viewVolumePlanes(gx, gy);
-
-    std::vector<ClipVertex> corners;
-    for (int index : face_) {
+    if (scratch.volumePlanes.empty()) {
+        float gx = 1 + 2 * kGuardPixels / scene.width, gy = 1 + 2 * kGuardPixels / scene.height;
+        scratch.volumePlanes = viewVolumePlanes(gx, gy);
+    }
+    scratch.corners.clear();
+    for (int index : indices) {
         const VertexRecord& r = vertices[index];
-        corners.push_back(ClipVertex{r.clip, r.eye, r.normal, r.color});
+        scratch.corners.push_back(ClipVertex{r.clip, r.eye, r.normal, r.color});
     }
     RasterPolygon proto;
     proto.object = object;
     proto.face = face;
     proto.material = scene.objects[object].material;
-    proto.flatColor = corners[flatCorner(corners.size(), scene.convention)].color;
-    assemble(corners, scene, true, proto, scratch, out);
+    proto.flatColor = scratch.corners[flatCorner(indices.size(), scene.convention)].color;
+    assemble(scene, true, scratch.volumePlanes, proto, scratch, out);
 }
 
 void screenPolygons(const Scene& scene, int index, FaceScratch& scratch, std::vector<RasterPolygon>& out) {
-    out.clear();
     const ScreenPolygon& given = scene.screenPolygons[index];
-    if (given.vertices.size() < 3) return;
+    if (given.vertices.size() < 3) { out.clear(); return; }
     // Window coordinates as clip coordinates with w = 1; the guard band in pixels.
     float W = float(scene.width), H = float(scene.height);
-    scratch.planes = {{1, 0, 0, kGuardPixels}, {-1, 0, 0, W + kGuardPixels},
-                      {0, 1, 0, kGuardPixels}, {0, -1, 0, H + kGuardPixels}};
-    std::vector<ClipVertex> corners;
+    std::vector<ClipPlane> guard = {{1, 0, 0, kGuardPixels}, {-1, 0, 0, W + kGuardPixels},
+                                    {0, 1, 0, kGuardPixels}, {0, -1, 0, H + kGuardPixels}};
+    scratch.corners.clear();
     for (std::size_t i = 0; i < given.vertices.size(); ++i)
-        corners.push_back(ClipVertex{glm::vec4(given.vertices[i], 0, 1), glm::vec3(0),
-                                     glm::vec3(0, 0, 1), given.colors[i]});
+        scratch.corners.push_back(ClipVertex{glm::vec4(given.vertices[i], 0, 1), glm::vec3(0),
+                                             glm::vec3(0, 0, 1), given.colors[i]});
     RasterPolygon proto;
     proto.object = -1;
     proto.face = index;
-    proto.flatColor = corners[flatCorner(corners.size(), scene.convention)].color;
-    assemble(corners, scene, false, proto, scratch, out);
+    proto.flatColor = scratch.corners[flatCorner(given.vertices.size(), scene.convention)].color;
+    assemble(scene, false, guard, proto, scratch, out);
 }
 
 }  // namespace rs

@@ -14,9 +14,11 @@
 
 namespace rs {
 
+// Space reused from face to face (so that the fast path does not allocate per face).
 struct FaceScratch {
-    std::vector<ClipVertex> polygon, scratch;
-    std::vector<ClipPlane> planes;
+    std::vector<ClipVertex> corners, polygon, scratch;
+    std::vector<std::vector<int>> pieces;
+    std::vector<ClipPlane> volumePlanes;
 };
 
 // The polygons of face `face` of object `object`, appended to out (which is cleared first).

@@ -43,7 +43,7 @@ void runPipeline(const Scene& scene, Framebuffer& fb, Sink& sink) {
     // The raster stage: each face clipped, divided by w and tiled, then the screen polygons.
     sink.stage(Stage::raster);
     FaceScratch scratch;
-    PolygonEdges edges;
+    TilerScratch edges;
     std::vector<RasterPolygon> polygons;
     TilerSettings objectSettings = tilerSettings(scene, eyeLights, false);
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {

@@ -19,6 +19,17 @@ std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
 }
 std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return -floorDiv(-a, b); }
 
+// ceil(a / b) for b > 0, as fast as a double division, still exact: the double quotient
+// (|a| < 2^52), truncated, is at most one or two away, and integer tests correct it.
+std::int64_t ceilDivPositive(std::int64_t a, std::int64_t b) {
+    constexpr std::int64_t kExact = std::int64_t(1) << 52;
+    if (a >= kExact || a <= -kExact) return ceilDiv(a, b);  // huge polygons: the slow exact way
+    std::int64_t q = std::int64_t(double(a) / double(b));  // truncated: ceil, or one below
+    while (q * b < a) ++q;
+    while ((q - 1) * b >= a) --q;
+    return q;
+}
+
 // Twice the signed area: > 0 counter-clockwise (y up).
 template <class P>
 double twiceArea(const std::vector<P>& p) {
@@ -55,12 +66,12 @@ SpanEnds openglSpan(const PolygonEdges& e, int ys, int width) {
             if (dx != 0 && !(along > 0 || (along == 0 && dx > 0))) return SpanEnds{};
         } else if (dy < 0) {
             // Left edge: x >= ceil((|dy| (Xa - 1/2) - dx (Yc - Ya)) / (256 |dy|)).
-            std::int64_t x = ceilDiv(-dy * (e.X[i] - kHalf) - along, -dy * kSub);
+            std::int64_t x = ceilDivPositive(-dy * (e.X[i] - kHalf) - along, -dy * kSub);
             if (x > lo || span.leftEdge < 0) span.leftEdge = int(i);
             lo = std::max(lo, x);
         } else {
             // Right edge: 256 dy x < dx (Yc - Ya) + dy (Xa - 1/2), strictly.
-            std::int64_t x = ceilDiv(along + dy * (e.X[i] - kHalf), dy * kSub) - 1;
+            std::int64_t x = ceilDivPositive(along + dy * (e.X[i] - kHalf), dy * kSub) - 1;
             if (x < hi || span.rightEdge < 0) span.rightEdge = int(i);
             hi = std::min(hi, x);
         }
@@ -147,9 +158,27 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, i
     (void)width;
 }
 
+// The left (or right) edge whose own y range holds the line ys + 0.5: the edge the
+// notes lerp along. (The edge that bounds the pixels may be another edge's extension
+// when both give the same pixel, and lerping along that would extrapolate.)
+int spanningEdge(const PolygonEdges& e, int ys, bool left, int fallback) {
+    double yc = ys + 0.5;
+    std::size_t n = e.p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        glm::dvec2 a = e.p[i], b = e.p[(i + 1) % n];
+        bool down = b.y < a.y, up = b.y > a.y;
+        if ((left ? down : up) && yc >= std::min(a.y, b.y) && yc <= std::max(a.y, b.y)) return int(i);
+    }
+    return fallback;
+}
+
 SpanEnds findSpan(const PolygonEdges& edges, int ys, int width) {
-    return edges.ownership == Convention::opengl ? openglSpan(edges, ys, width)
-                                                 : textbookSpan(edges, ys, width);
+    SpanEnds span = edges.ownership == Convention::opengl ? openglSpan(edges, ys, width)
+                                                          : textbookSpan(edges, ys, width);
+    if (span.xleft > span.xright) return span;
+    span.leftEdge = spanningEdge(edges, ys, true, span.leftEdge);
+    span.rightEdge = spanningEdge(edges, ys, false, span.rightEdge);
+    return span;
 }
 
 EdgeCrossing crossEdge(const PolygonEdges& edges, int i, int ys) {

@@ -6,6 +6,7 @@
 // the far plane, and the depth test is GL_LESS.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -30,9 +31,11 @@ struct Framebuffer {
     Framebuffer() = default;
     Framebuffer(int width, int height, glm::vec3 background)
         : color(width, height), depth(std::size_t(width) * height, kDepthFar) {
+        // The clear color in the first row, then that row copied down the image.
         std::array<std::uint8_t, 3> c = {toByte(background.r), toByte(background.g), toByte(background.b)};
-        for (std::size_t i = 0; i < color.rgb.size(); i += 3)
-            for (int k = 0; k < 3; ++k) color.rgb[i + k] = c[k];
+        std::size_t row = std::size_t(width) * 3;
+        for (std::size_t i = 0; i < row; i += 3) std::copy_n(c.data(), 3, &color.rgb[i]);
+        for (int y = 1; y < height; ++y) std::copy_n(color.rgb.data(), row, &color.rgb[y * row]);
     }
 
     int width() const { return color.width; }

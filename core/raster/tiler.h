@@ -32,6 +32,12 @@
 
 namespace rs {
 
+// Space the tiler reuses from polygon to polygon.
+struct TilerScratch {
+    PolygonEdges edges;
+    std::vector<Varying> values;  // each corner's values, ready to lerp
+};
+
 namespace tiler {
 
 // Where one edge crosses the scan line, and the values there.
@@ -41,14 +47,13 @@ struct EdgePoint {
     Varying value;      // lerp(lower end, upper end, f)
 };
 
-inline EdgePoint edgePoint(const RasterPolygon& polygon, const PolygonEdges& edges, int edge,
-                           int ys, bool perspective) {
+inline EdgePoint edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys) {
     EdgePoint e;
-    e.crossing = crossEdge(edges, edge, ys);
-    const RasterVertex& lower = polygon.corners[e.crossing.lower];
-    const RasterVertex& upper = polygon.corners[e.crossing.upper];
-    e.x = lower.screen.x + (double(upper.screen.x) - lower.screen.x) * e.crossing.f;
-    e.value = lerp(varyingAt(lower, perspective), varyingAt(upper, perspective), e.crossing.f);
+    e.crossing = crossEdge(scratch.edges, edge, ys);
+    double xlower = polygon.corners[e.crossing.lower].screen.x;
+    double xupper = polygon.corners[e.crossing.upper].screen.x;
+    e.x = xlower + (xupper - xlower) * e.crossing.f;
+    e.value = lerp(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f);
     return e;
 }
 
@@ -57,57 +62,143 @@ inline std::int16_t toUnit16(float v) {
 }
 
 // The color of the pixel from the carried values: the heart of each shading mode.
-inline glm::vec3 shadePixel(const RasterPolygon& polygon, const TilerSettings& s,
-                            const Varying& v, glm::vec3& shown, glm::vec3& eye) {
-    if (s.shading == ShadingMode::flat) return shown = polygon.flatColor;
-    double w = 1.0 / v.q;
-    if (s.shading == ShadingMode::gouraud || !s.lit) return shown = glm::vec3(v.color * w);
-    // Phong shading: the lerped normal, renormalized (or not), shaded here.
-    glm::vec3 m = glm::vec3(v.normal * w);
-    if (s.renormalize) {
-        float length = glm::length(m);
-        if (length > 0) m /= length;
+// shown is what the pixel record keeps: the lerped color, or the normal for Phong.
+template <ShadingMode mode>
+glm::vec3 shadePixel(const RasterPolygon& polygon, const TilerSettings& s, const Varying& v,
+                     glm::vec3& shown, glm::vec3& eye) {
+    if constexpr (mode == ShadingMode::flat) {
+        return shown = polygon.flatColor;
+    } else if constexpr (mode == ShadingMode::gouraud) {
+        double w = 1.0 / v.q;
+        return shown = glm::vec3(v.color * w);
+    } else {
+        // Phong shading: the lerped normal, renormalized (or not), shaded here.
+        double w = 1.0 / v.q;
+        if (!s.lit) return shown = glm::vec3(v.color * w);
+        glm::vec3 m = glm::vec3(v.normal * w);
+        if (s.renormalize) {
+            float length = glm::length(m);
+            if (length > 0) m /= length;
+        }
+        shown = m;
+        eye = glm::vec3(v.eye * w);
+        const Material& material = (*s.materials)[polygon.material];
+        return shade(s.lighting, eye, m, material, s.lights, s.lightCount, s.globalAmbient,
+                     s.renormalize).color;
     }
-    shown = m;
-    eye = glm::vec3(v.eye * w);
-    const Material& material = (*s.materials)[polygon.material];
-    return shade(s.lighting, eye, m, material, s.lights, s.lightCount, s.globalAmbient,
-                 s.renormalize).color;
 }
 
-// The inner loop: x from xleft to xright, c += colorinc.
-template <class Sink>
+// v moved k steps along the span: v + k * inc.
+inline Varying advanced(const Varying& v, const Varying& inc, double k) {
+    Varying r;
+    r.z = v.z + k * inc.z;
+    r.q = v.q + k * inc.q;
+    r.color = v.color + k * inc.color;
+    r.normal = v.normal + k * inc.normal;
+    r.eye = v.eye + k * inc.eye;
+    return r;
+}
+
+// Pixels are worked out a chunk at a time: first the depth and color of every pixel of
+// the chunk (a loop without branches, which the compiler turns into SIMD instructions),
+// then each pixel's depth test and write, in order.
+constexpr int kChunk = 16;
+
+struct ChunkValues {
+    std::uint32_t depth[kChunk];                     // 24-bit depth
+    std::uint8_t r[kChunk], g[kChunk], b[kChunk];    // the color as bytes (flat, Gouraud)
+    float fr[kChunk], fg[kChunk], fb[kChunk];        // the same before rounding (recordings)
+};
+
+// The chunk's values: pixel k of the chunk has v + k * inc.
+template <ShadingMode mode, bool keepFloats>
+void chunkValues(const RasterPolygon& polygon, const Varying& v, const Varying& inc,
+                 double depthSteps, double depthInc, int n, ChunkValues& out) {
+    for (int k = 0; k < n; ++k) {
+        // Depth in 24-bit steps (+ 0.5 so that truncating rounds), clamped to 0..kDepthFar.
+        // (Within a polygon |d| stays far below 2^31: it is a window depth 0..1, times 2^24.)
+        std::int32_t d = std::int32_t(depthSteps + k * depthInc);
+        d = d < 0 ? 0 : d;
+        d = d > std::int32_t(kDepthFar) ? std::int32_t(kDepthFar) : d;
+        out.depth[k] = std::uint32_t(d);
+    }
+    for (int k = 0; k < n; ++k) {
+        float r = polygon.flatColor.r, g = polygon.flatColor.g, b = polygon.flatColor.b;
+        if constexpr (mode == ShadingMode::gouraud) {
+            // Gouraud: c = (c/w) / (1/w), perspective-correct (or q = 1: screen-linear).
+            double w = 1.0 / (v.q + k * inc.q);
+            r = float((v.color.r + k * inc.color.r) * w);
+            g = float((v.color.g + k * inc.color.g) * w);
+            b = float((v.color.b + k * inc.color.b) * w);
+        }
+        out.r[k] = toByte(r);
+        out.g[k] = toByte(g);
+        out.b[k] = toByte(b);
+        if constexpr (keepFloats) {
+            out.fr[k] = r;
+            out.fg[k] = g;
+            out.fb[k] = b;
+        }
+    }
+}
+
+// The inner loop: x from xleft to xright, c += colorinc, the depth test, the write.
+template <class Sink, ShadingMode mode>
 void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, const SpanEnds& span,
               Varying v, const Varying& inc, double g, double dg, Framebuffer& fb, Sink& sink) {
-    for (int x = span.xleft; x <= span.xright; ++x, v += inc, g += dg) {
-        // The depth test (GL_LESS), then the color.
-        std::uint32_t depth = toDepth24(v.z);
-        std::uint32_t& stored = fb.depthAt(x, ys);
-        std::uint32_t oldDepth = stored;
-        bool passed = !s.depthTest || depth < stored;
-        std::uint8_t* pixel = fb.pixel(x, ys);
-        PixelRecord record;
-        if constexpr (Sink::records)
-            record.oldColor = {pixel[0], pixel[1], pixel[2]};
-        glm::vec3 shown{0}, eye{0}, c{0};
-        if (passed || Sink::records) c = shadePixel(polygon, s, v, shown, eye);
-        if (passed) {
-            pixel[0] = toByte(c.r);
-            pixel[1] = toByte(c.g);
-            pixel[2] = toByte(c.b);
-            if (s.depthTest) stored = depth;
+    std::uint8_t* pixel = fb.pixel(span.xleft, ys);
+    std::uint32_t* stored = &fb.depthAt(span.xleft, ys);
+    double depthSteps = v.z * kDepthFar + 0.5, depthInc = inc.z * kDepthFar;
+    ChunkValues chunk;
+    for (int x0 = span.xleft; x0 <= span.xright; x0 += kChunk) {
+        int n = std::min(kChunk, span.xright - x0 + 1);
+        if constexpr (mode != ShadingMode::phong)
+            chunkValues<mode, Sink::records>(polygon, v, inc, depthSteps, depthInc, n, chunk);
+        for (int k = 0; k < n; ++k, pixel += 3, ++stored) {
+            // The depth test (GL_LESS), then the color.
+            std::uint32_t depth = chunk.depth[k];
+            glm::vec3 shown{0}, eye{0}, c{0};
+            Varying here;
+            if constexpr (mode == ShadingMode::phong) {
+                here = advanced(v, inc, double(k));
+                depth = std::uint32_t(std::clamp(depthSteps + k * depthInc, 0.0, double(kDepthFar)));
+            }
+            std::uint32_t oldDepth = *stored;
+            bool passed = !s.depthTest || depth < oldDepth;
+            PixelRecord record;
+            if constexpr (Sink::records) record.oldColor = {pixel[0], pixel[1], pixel[2]};
+            std::uint8_t r = chunk.r[k], gr = chunk.g[k], b = chunk.b[k];
+            if constexpr (mode == ShadingMode::phong) {
+                if (passed || Sink::records) c = shadePixel<mode>(polygon, s, here, shown, eye);
+                r = toByte(c.r);
+                gr = toByte(c.g);
+                b = toByte(c.b);
+            } else if constexpr (Sink::records) {
+                c = shown = glm::vec3(chunk.fr[k], chunk.fg[k], chunk.fb[k]);
+            }
+            if (passed) {
+                pixel[0] = r;
+                pixel[1] = gr;
+                pixel[2] = b;
+                if (s.depthTest) *stored = depth;
+            }
+            if constexpr (Sink::records) {
+                record.x = std::int16_t(x0 + k);
+                record.y = std::int16_t(ys);
+                record.newColor = {pixel[0], pixel[1], pixel[2]};
+                record.flags = std::uint8_t((passed ? kPixelWritten : 0) |
+                                            (passed && s.depthTest ? kDepthWritten : 0));
+                record.value = {toUnit16(shown.x), toUnit16(shown.y), toUnit16(shown.z)};
+                record.depth = depth;
+                record.oldDepth = oldDepth;
+                double z = (depthSteps + k * depthInc - 0.5) / kDepthFar;
+                sink.pixel(record, PixelDetail{g + k * dg, shown, c, eye, z});
+            }
         }
-        if constexpr (Sink::records) {
-            record.x = std::int16_t(x);
-            record.y = std::int16_t(ys);
-            record.newColor = {pixel[0], pixel[1], pixel[2]};
-            record.flags = std::uint8_t((passed ? kPixelWritten : 0) |
-                                        (passed && s.depthTest ? kDepthWritten : 0));
-            record.value = {toUnit16(shown.x), toUnit16(shown.y), toUnit16(shown.z)};
-            record.depth = depth;
-            record.oldDepth = oldDepth;
-            sink.pixel(record, PixelDetail{g, shown, c, eye, v.z});
-        }
+        // On to the next chunk: c += n * colorinc (and the rest).
+        v = advanced(v, inc, double(n));
+        depthSteps += n * depthInc;
+        g += n * dg;
     }
 }
 
@@ -138,13 +229,16 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
 
 }  // namespace tiler
 
-// Fill one convex polygon into fb. edges is scratch space, reused between polygons.
+// Fill one convex polygon into fb.
 template <class Sink>
 void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuffer& fb,
-                 PolygonEdges& edges, Sink& sink) {
+                 TilerScratch& scratch, Sink& sink) {
     using namespace tiler;
     // ybott and ytop (none for a polygon of zero area or wholly off the image).
+    PolygonEdges& edges = scratch.edges;
     setUpEdges(polygon, s.ownership, fb.width(), fb.height(), edges);
+    scratch.values.clear();
+    for (const RasterVertex& corner : polygon.corners) scratch.values.push_back(varyingAt(corner, s.perspective));
     if constexpr (Sink::records) sink.polygon(polygonRecord(polygon, edges));
     bool textbook = s.ownership == Convention::textbook;
 
@@ -152,8 +246,8 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         // Find xleft and xright, and the values where the edges cross the line.
         SpanEnds span = findSpan(edges, ys, fb.width());
         if (span.xleft > span.xright) continue;
-        EdgePoint left = edgePoint(polygon, edges, span.leftEdge, ys, s.perspective);
-        EdgePoint right = edgePoint(polygon, edges, span.rightEdge, ys, s.perspective);
+        EdgePoint left = edgePoint(polygon, scratch, span.leftEdge, ys);
+        EdgePoint right = edgePoint(polygon, scratch, span.rightEdge, ys);
         if constexpr (Sink::records) recordScanline(s, ys, span, left, right, sink);
 
         // Where c starts and how it steps: textbook, colorleft at xleft and colorinc per
@@ -169,7 +263,11 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         }
         Varying start = lerp(left.value, right.value, g);
         Varying inc = increment(left.value, right.value, dg);
-        fillSpan(polygon, s, ys, span, start, inc, g, dg, fb, sink);
+        switch (s.shading) {
+            case ShadingMode::flat: fillSpan<Sink, ShadingMode::flat>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;
+            case ShadingMode::gouraud: fillSpan<Sink, ShadingMode::gouraud>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;
+            case ShadingMode::phong: fillSpan<Sink, ShadingMode::phong>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;
+        }
     }
 }
 
