@@ -10,6 +10,7 @@ add_library(rs_core STATIC
   image/compare.cpp
   raster/edges.cpp
   raster/tiler.cpp
+  raster/span_kernel.cpp
   pipeline/clip.cpp
   pipeline/vertex_stage.cpp
   pipeline/faces.cpp
@@ -22,7 +23,7 @@ target_link_libraries(rs_core PUBLIC glm::glm PRIVATE rs_warnings)
 target_compile_options(rs_core PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
 # The tiler's chunk loops are written to be vectorized; -O3 lets GCC do it (results are
 # unchanged: no fast-math, every operation in the same order).
-set_source_files_properties(pipeline/pipeline.cpp PROPERTIES COMPILE_OPTIONS -O3)
+set_source_files_properties(pipeline/pipeline.cpp raster/span_kernel.cpp PROPERTIES COMPILE_OPTIONS -O3)
 
 add_library(rs_core_io STATIC
   io/json_reader.cpp

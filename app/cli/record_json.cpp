@@ -42,11 +42,10 @@ Json toJson(const ScanlineRecord& r) {
 
 Json toJson(const PixelRecord& r) {
     auto rgb = [](const std::array<std::uint8_t, 3>& c) { return Json::array({c[0], c[1], c[2]}); };
-    auto unit = [](std::int16_t v) { return v / 32767.0; };
     return Json{{"x", r.x},
                 {"y", r.y},
-                {"value", Json::array({unit(r.value[0]), unit(r.value[1]), unit(r.value[2])})},
-                {"depth", r.depth},
+                {"value", Json::array({r.valueAt(0), r.valueAt(1), r.valueAt(2)})},
+                {"depth", r.depth()},
                 {"passed", (r.flags & kPixelWritten) != 0},
                 {"oldColor", rgb(r.oldColor)},
                 {"newColor", rgb(r.newColor)}};

@@ -87,11 +87,11 @@ Action addBenchVerb(CLI::App& app) {
         std::size_t pixelRecords = 0, checkpoints = 0;
 
         double fast = medianSeconds(options->frames, [&] { render(scene); });
-        double recorded = medianSeconds(options->frames, [&] {
-            Timeline t = record(scene);
-            pixelRecords = t.pixels().size();
-            checkpoints = t.checkpointCount();
-        });
+        // The recorder as a viewer runs it: re-recording into the same timeline.
+        Timeline timeline;
+        double recorded = medianSeconds(options->frames, [&] { record(scene, timeline); });
+        pixelRecords = timeline.pixels().size();
+        checkpoints = timeline.checkpointCount();
         double glOne = glrefSeconds(scene, options->frames, "1");
         double glDefault = glrefSeconds(scene, options->frames, userThreads ? keep.c_str() : nullptr);
 

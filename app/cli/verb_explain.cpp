@@ -24,7 +24,7 @@ Json fragmentJson(const Fragment& f) {
                 {"unroundedColor", toJson(f.detail.color)},
                 {"eye", toJson(f.detail.eye)},
                 {"depth", f.detail.depth},
-                {"depth24", f.pixel.depth},
+                {"depth24", f.pixel.depth()},
                 {"passed", (f.pixel.flags & kPixelWritten) != 0},
                 {"oldColor", Json::array({f.pixel.oldColor[0], f.pixel.oldColor[1], f.pixel.oldColor[2]})},
                 {"newColor", Json::array({f.pixel.newColor[0], f.pixel.newColor[1], f.pixel.newColor[2]})}};

@@ -71,11 +71,16 @@ Image render(const Scene& scene) {
     return std::move(fb.color);
 }
 
-Timeline record(const Scene& scene) {
+void record(const Scene& scene, Timeline& into) {
     Framebuffer fb(scene.width, scene.height, scene.background);
-    Timeline timeline(fb);
-    Recorder recorder{timeline};
+    into.reset(fb);
+    Recorder recorder{into, fb};
     runPipeline(scene, fb, recorder);
+}
+
+Timeline record(const Scene& scene) {
+    Timeline timeline;
+    record(scene, timeline);
     return timeline;
 }
 

@@ -32,5 +32,7 @@ Image render(const Scene& scene);
 
 // The same run, recorded: every step of every stage, ready to step through.
 Timeline record(const Scene& scene);
+// The same, into an existing timeline, reusing its memory.
+void record(const Scene& scene, Timeline& into);
 
 }  // namespace rs

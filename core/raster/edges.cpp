@@ -19,25 +19,13 @@ std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
 }
 std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return -floorDiv(-a, b); }
 
-// ceil(a / b) for b > 0, as fast as a double division, still exact: the double quotient
-// (|a| < 2^52), truncated, is at most one or two away, and integer tests correct it.
-std::int64_t ceilDivPositive(std::int64_t a, std::int64_t b) {
-    constexpr std::int64_t kExact = std::int64_t(1) << 52;
-    if (a >= kExact || a <= -kExact) return ceilDiv(a, b);  // huge polygons: the slow exact way
-    std::int64_t q = std::int64_t(double(a) / double(b));  // truncated: ceil, or one below
-    while (q * b < a) ++q;
-    while ((q - 1) * b >= a) --q;
-    return q;
-}
-
 // Twice the signed area: > 0 counter-clockwise (y up).
-template <class P>
-double twiceArea(const std::vector<P>& p) {
+double twiceArea(const std::vector<glm::dvec2>& p) {
     double a = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const P& q = p[i];
-        const P& r = p[(i + 1) % p.size()];
-        a += double(q.x) * double(r.y) - double(r.x) * double(q.y);
+        const glm::dvec2& q = p[i];
+        const glm::dvec2& r = p[(i + 1) % p.size()];
+        a += q.x * r.y - r.x * q.y;
     }
     return a;
 }
@@ -51,31 +39,86 @@ std::int64_t twiceAreaSnapped(const std::vector<std::int64_t>& X, const std::vec
     return a;
 }
 
-// opengl: the span from the integer edge tests E(x, y) > 0, or E = 0 on a left or bottom edge.
-SpanEnds openglSpan(const PolygonEdges& e, int ys, int width) {
+// opengl: the integer edge test E(x, y) = dx (Yc - Ya) - dy (Xc - Xa) > 0 inside, or = 0
+// on a left or bottom edge, solved for x on the first scan line:
+//   left edge (dy < 0):  x >= ceil((|dy| (Xa - 1/2) - dx (Yc - Ya)) / (256 |dy|))
+//   right edge (dy > 0): x <  (dx (Yc - Ya) + dy (Xa - 1/2)) / (256 dy)
+// Each next line adds 256 to Yc, so the numerator N changes by a constant: kept as
+// quotient and remainder, the bound is exact with no division per line.
+void setUpSnappedEdge(Edge& e, std::int64_t Xa, std::int64_t Ya, std::int64_t Xb, std::int64_t Yb, int ybott) {
+    std::int64_t dx = Xb - Xa, dy = Yb - Ya;
+    std::int64_t Yc = ybott * kSub + kHalf;
+    e.dx = dx;
+    e.Ya = Ya;
+    if (dy == 0) {
+        e.kind = dx > 0 ? Edge::bottom : dx < 0 ? Edge::top : Edge::point;
+        return;
+    }
+    e.kind = dy < 0 ? Edge::left : Edge::right;
+    std::int64_t N, step;
+    if (dy < 0) {
+        N = -dy * (Xa - kHalf) - dx * (Yc - Ya);
+        step = -dx * kSub;
+        e.D = -dy * kSub;
+    } else {
+        N = dx * (Yc - Ya) + dy * (Xa - kHalf);
+        step = dx * kSub;
+        e.D = dy * kSub;
+    }
+    e.quotient = floorDiv(N, e.D);
+    e.remainder = N - e.quotient * e.D;
+    e.stepQuotient = floorDiv(step, e.D);
+    e.stepRemainder = step - e.stepQuotient * e.D;
+}
+
+// The notes' geometry of edge i: its lower and upper ends, for f and the lerps.
+void setUpEdgeEnds(Edge& e, const PolygonEdges& edges, int i) {
+    std::size_t n = edges.p.size();
+    int a = i, b = int((i + 1) % n);
+    glm::dvec2 pa = edges.p[a], pb = edges.p[b];
+    e.xa = pa.x;
+    e.ya = pa.y;
+    e.slope = pb.y != pa.y ? (pb.x - pa.x) / (pb.y - pa.y) : 0.0;
+    if (pa.y > pb.y) std::swap(a, b);
+    e.lower = edges.corner[a];
+    e.upper = edges.corner[b];
+    e.ylow = std::min(pa.y, pb.y);
+    e.yhigh = std::max(pa.y, pb.y);
+    e.invHeight = e.yhigh > e.ylow ? 1.0 / (e.yhigh - e.ylow) : 0.0;
+}
+
+// opengl: the span from the edges' exact bounds, then one line on.
+SpanEnds openglSpan(PolygonEdges& pe, int width) {
     SpanEnds span;
     std::int64_t lo = 0, hi = width - 1;
-    std::int64_t Yc = ys * kSub + kHalf;
-    std::size_t n = e.X.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        std::size_t j = (i + 1) % n;
-        std::int64_t dx = e.X[j] - e.X[i], dy = e.Y[j] - e.Y[i];
-        std::int64_t along = dx * (Yc - e.Y[i]);  // the part of E that does not depend on x
-        if (dy == 0) {
-            // A bottom edge (dx > 0) keeps the line on it; a top edge (dx < 0) does not.
-            if (dx != 0 && !(along > 0 || (along == 0 && dx > 0))) return SpanEnds{};
-        } else if (dy < 0) {
-            // Left edge: x >= ceil((|dy| (Xa - 1/2) - dx (Yc - Ya)) / (256 |dy|)).
-            std::int64_t x = ceilDivPositive(-dy * (e.X[i] - kHalf) - along, -dy * kSub);
-            if (x > lo || span.leftEdge < 0) span.leftEdge = int(i);
-            lo = std::max(lo, x);
-        } else {
-            // Right edge: 256 dy x < dx (Yc - Ya) + dy (Xa - 1/2), strictly.
-            std::int64_t x = ceilDivPositive(along + dy * (e.X[i] - kHalf), dy * kSub) - 1;
-            if (x < hi || span.rightEdge < 0) span.rightEdge = int(i);
-            hi = std::min(hi, x);
+    std::int64_t Yc = pe.row * kSub + kHalf;
+    bool empty = false;
+    for (std::size_t i = 0; i < pe.edges.size(); ++i) {
+        Edge& e = pe.edges[i];
+        switch (e.kind) {
+            case Edge::left: {
+                std::int64_t x = e.quotient + (e.remainder > 0);  // ceil(N / D)
+                if (x > lo || span.leftEdge < 0) span.leftEdge = int(i);
+                lo = std::max(lo, x);
+                break;
+            }
+            case Edge::right: {
+                std::int64_t x = e.quotient + (e.remainder > 0) - 1;  // ceil(N / D) - 1
+                if (x < hi || span.rightEdge < 0) span.rightEdge = int(i);
+                hi = std::min(hi, x);
+                break;
+            }
+            case Edge::bottom: empty = empty || Yc < e.Ya; break;   // on the edge: in
+            case Edge::top: empty = empty || Yc >= e.Ya; break;     // on the edge: out
+            case Edge::point: break;
         }
+        // One line on: N += step.
+        e.quotient += e.stepQuotient;
+        e.remainder += e.stepRemainder;
+        if (e.remainder >= e.D) { e.remainder -= e.D; ++e.quotient; }
     }
+    ++pe.row;
+    if (empty || span.leftEdge < 0 || span.rightEdge < 0) return SpanEnds{};
     span.xleft = int(lo);
     span.xright = int(hi);
     return span;
@@ -83,21 +126,21 @@ SpanEnds openglSpan(const PolygonEdges& e, int ys, int width) {
 
 // textbook: the crossings of the left and right edges with y = ys + 0.5, then every
 // pixel center between them, both ends included.
-SpanEnds textbookSpan(const PolygonEdges& e, int ys, int width) {
+SpanEnds textbookSpan(PolygonEdges& pe, int width) {
     SpanEnds span;
-    double yc = ys + 0.5;
+    double yc = pe.row + 0.5;
+    ++pe.row;
     double xl = -std::numeric_limits<double>::infinity(), xr = -xl;
-    std::size_t n = e.p.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        glm::dvec2 a = e.p[i], b = e.p[(i + 1) % n];
-        double dx = b.x - a.x, dy = b.y - a.y;
-        if (dy == 0) {
-            if ((dx > 0 && yc < a.y) || (dx < 0 && yc > a.y)) return SpanEnds{};
+    for (std::size_t i = 0; i < pe.edges.size(); ++i) {
+        const Edge& e = pe.edges[i];
+        if (e.kind == Edge::point) continue;
+        if (e.kind == Edge::bottom || e.kind == Edge::top) {
+            if ((e.kind == Edge::bottom && yc < e.ya) || (e.kind == Edge::top && yc > e.ya)) return SpanEnds{};
             continue;
         }
-        double x = a.x + (yc - a.y) * dx / dy;
-        if (dy < 0 && (x > xl || span.leftEdge < 0)) { xl = std::max(xl, x); span.leftEdge = int(i); }
-        if (dy > 0 && (x < xr || span.rightEdge < 0)) { xr = std::min(xr, x); span.rightEdge = int(i); }
+        double x = e.xa + (yc - e.ya) * e.slope;
+        if (e.kind == Edge::left && (x > xl || span.leftEdge < 0)) { xl = std::max(xl, x); span.leftEdge = int(i); }
+        if (e.kind == Edge::right && (x < xr || span.rightEdge < 0)) { xr = std::min(xr, x); span.rightEdge = int(i); }
     }
     if (span.leftEdge < 0 || span.rightEdge < 0) return SpanEnds{};
     double xleft = std::max(0.0, std::ceil(xl - 0.5));
@@ -108,23 +151,38 @@ SpanEnds textbookSpan(const PolygonEdges& e, int ys, int width) {
     return span;
 }
 
+// The left (or right) edge whose own y range holds the line ys + 0.5: the edge the
+// notes lerp along. (The edge that bounds the pixels may be another edge's extension
+// when both give the same pixel, and lerping along that would extrapolate.)
+int spanningEdge(const PolygonEdges& pe, int ys, Edge::Kind kind, int fallback) {
+    double yc = ys + 0.5;
+    for (std::size_t i = 0; i < pe.edges.size(); ++i) {
+        const Edge& e = pe.edges[i];
+        if (e.kind == kind && yc >= e.ylow && yc <= e.yhigh) return int(i);
+    }
+    return fallback;
+}
+
 }  // namespace
 
 void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, int height,
                 PolygonEdges& edges) {
+    (void)width;
     // The corners, counter-clockwise (reversed if the polygon was given clockwise).
     std::size_t n = polygon.corners.size();
     edges.ownership = ownership;
     edges.corner.resize(n);
     edges.p.resize(n);
+    edges.edges.clear();
     for (std::size_t i = 0; i < n; ++i) edges.p[i] = glm::dvec2(polygon.corners[i].screen);
     for (std::size_t i = 0; i < n; ++i) edges.corner[i] = int(i);
-    edges.ybott = 0;
+    edges.ybott = edges.row = 0;
     edges.ytop = -1;
     if (n < 3) return;
 
     double area = twiceArea(edges.p);
-    if (ownership == Convention::opengl) {
+    bool opengl = ownership == Convention::opengl;
+    if (opengl) {
         // Snap to the 1/256 grid; the snapped polygon's area decides (zero: nothing drawn).
         edges.X.resize(n);
         edges.Y.resize(n);
@@ -132,9 +190,7 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, i
             edges.X[i] = std::llround(edges.p[i].x * kSub);
             edges.Y[i] = std::llround(edges.p[i].y * kSub);
         }
-        std::int64_t snapped = twiceAreaSnapped(edges.X, edges.Y);
-        if (snapped == 0) return;
-        area = double(snapped);
+        area = double(twiceAreaSnapped(edges.X, edges.Y));
     }
     if (!(area != 0) || !std::isfinite(area)) return;
     if (area < 0) {
@@ -145,7 +201,7 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, i
     }
 
     // ybott and ytop: the first and last rows whose center y + 0.5 can be inside.
-    if (ownership == Convention::opengl) {
+    if (opengl) {
         auto [ymin, ymax] = std::minmax_element(edges.Y.begin(), edges.Y.end());
         edges.ybott = int(std::max<std::int64_t>(0, ceilDiv(*ymin - kHalf, kSub)));
         edges.ytop = int(std::min<std::int64_t>(height - 1, floorDiv(*ymax - kHalf, kSub)));
@@ -155,41 +211,39 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, i
         edges.ybott = int(std::max(0.0, std::ceil(ymin->y - 0.5)));
         edges.ytop = int(std::min(double(height - 1), std::floor(ymax->y - 0.5)));
     }
-    (void)width;
-}
+    edges.row = edges.ybott;
 
-// The left (or right) edge whose own y range holds the line ys + 0.5: the edge the
-// notes lerp along. (The edge that bounds the pixels may be another edge's extension
-// when both give the same pixel, and lerping along that would extrapolate.)
-int spanningEdge(const PolygonEdges& e, int ys, bool left, int fallback) {
-    double yc = ys + 0.5;
-    std::size_t n = e.p.size();
+    // Each edge, ready for the scan lines.
+    edges.edges.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        glm::dvec2 a = e.p[i], b = e.p[(i + 1) % n];
-        bool down = b.y < a.y, up = b.y > a.y;
-        if ((left ? down : up) && yc >= std::min(a.y, b.y) && yc <= std::max(a.y, b.y)) return int(i);
+        Edge& e = edges.edges[i];
+        e = Edge{};
+        std::size_t j = (i + 1) % n;
+        setUpEdgeEnds(e, edges, int(i));
+        if (opengl) {
+            setUpSnappedEdge(e, edges.X[i], edges.Y[i], edges.X[j], edges.Y[j], edges.ybott);
+        } else {
+            double dy = edges.p[j].y - edges.p[i].y, dx = edges.p[j].x - edges.p[i].x;
+            e.kind = dy < 0 ? Edge::left : dy > 0 ? Edge::right : dx > 0 ? Edge::bottom : dx < 0 ? Edge::top : Edge::point;
+        }
     }
-    return fallback;
 }
 
-SpanEnds findSpan(const PolygonEdges& edges, int ys, int width) {
-    SpanEnds span = edges.ownership == Convention::opengl ? openglSpan(edges, ys, width)
-                                                          : textbookSpan(edges, ys, width);
+SpanEnds findSpan(PolygonEdges& edges, int width) {
+    int ys = edges.row;
+    SpanEnds span = edges.ownership == Convention::opengl ? openglSpan(edges, width) : textbookSpan(edges, width);
     if (span.xleft > span.xright) return span;
-    span.leftEdge = spanningEdge(edges, ys, true, span.leftEdge);
-    span.rightEdge = spanningEdge(edges, ys, false, span.rightEdge);
+    span.leftEdge = spanningEdge(edges, ys, Edge::left, span.leftEdge);
+    span.rightEdge = spanningEdge(edges, ys, Edge::right, span.rightEdge);
     return span;
 }
 
 EdgeCrossing crossEdge(const PolygonEdges& edges, int i, int ys) {
-    std::size_t n = edges.p.size();
-    int a = i, b = int((i + 1) % n);
-    if (edges.p[a].y > edges.p[b].y) std::swap(a, b);
+    const Edge& e = edges.edges[i];
     EdgeCrossing c;
-    c.lower = edges.corner[a];
-    c.upper = edges.corner[b];
-    double height = edges.p[b].y - edges.p[a].y;
-    c.f = height > 0 ? std::clamp((ys + 0.5 - edges.p[a].y) / height, 0.0, 1.0) : 0.0;
+    c.lower = e.lower;
+    c.upper = e.upper;
+    c.f = std::clamp((ys + 0.5 - e.ylow) * e.invHeight, 0.0, 1.0);
     return c;
 }
 

@@ -22,13 +22,30 @@
 
 namespace rs {
 
+// One edge, from corner i to corner i + 1 (counter-clockwise order), set up once per
+// polygon so that each scan line costs a few additions (the notes' x += 1/slope, done
+// exactly for opengl).
+struct Edge {
+    enum Kind { left, right, bottom, top, point } kind = point;  // point: zero length
+    // opengl: this edge's bound on x at the current scan line is floor(N / D) + (carry > 0)
+    // with N = quotient * D + remainder; each line adds step (also as quotient, remainder).
+    std::int64_t quotient = 0, remainder = 0, D = 1, stepQuotient = 0, stepRemainder = 0;
+    std::int64_t dx = 0, Ya = 0;        // horizontal edges: their test dx (Yc - Ya) > 0
+    // Both conventions: the edge's lower and upper ends, for f and the lerps.
+    int lower = 0, upper = 0;           // indices into the polygon's corners
+    double ylow = 0, yhigh = 0, invHeight = 0;
+    double xa = 0, ya = 0, slope = 0;   // textbook: x = xa + (yc - ya) * slope
+};
+
 struct PolygonEdges {
     Convention ownership = Convention::opengl;
     std::vector<int> corner;              // counter-clockwise order -> index into corners
     std::vector<glm::dvec2> p;            // the corners in that order, in pixels
     std::vector<std::int64_t> X, Y;       // opengl: the same, snapped to 1/256 pixel
+    std::vector<Edge> edges;              // edge i: corner i -> corner i + 1
     int ybott = 0;                        // first and last scan line, inside the image
     int ytop = -1;
+    int row = 0;                          // the scan line findSpan works out next
 };
 
 // One scan line's run of pixels, and the two edges that bound it.
@@ -43,8 +60,9 @@ struct SpanEnds {
 void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, int height,
                 PolygonEdges& edges);
 
-// xleft and xright on scan line ys, clamped to 0..width - 1.
-SpanEnds findSpan(const PolygonEdges& edges, int ys, int width);
+// xleft and xright on scan line edges.row, clamped to 0..width - 1; then steps to the
+// next line. Call it for ybott, ybott + 1, ..., ytop in turn.
+SpanEnds findSpan(PolygonEdges& edges, int width);
 
 // Where edge i crosses the line y = ys + 0.5: f from its lower end to its upper end
 // (clamped to 0..1), and which corners those ends are (indices into the polygon).

@@ -30,9 +30,10 @@ struct Framebuffer {
 
     Framebuffer() = default;
     Framebuffer(int width, int height, glm::vec3 background)
+        : Framebuffer(width, height, std::array<std::uint8_t, 3>{toByte(background.r), toByte(background.g), toByte(background.b)}) {}
+    Framebuffer(int width, int height, std::array<std::uint8_t, 3> c)
         : color(width, height), depth(std::size_t(width) * height, kDepthFar) {
         // The clear color in the first row, then that row copied down the image.
-        std::array<std::uint8_t, 3> c = {toByte(background.r), toByte(background.g), toByte(background.b)};
         std::size_t row = std::size_t(width) * 3;
         for (std::size_t i = 0; i < row; i += 3) std::copy_n(c.data(), 3, &color.rgb[i]);
         for (int y = 1; y < height; ++y) std::copy_n(color.rgb.data(), row, &color.rgb[y * row]);

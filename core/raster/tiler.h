@@ -26,6 +26,7 @@
 
 #include "core/raster/edges.h"
 #include "core/raster/framebuffer.h"
+#include "core/raster/span_kernel.h"
 #include "core/raster/varying.h"
 #include "core/shading/shading.h"
 #include "core/trace/sink.h"
@@ -57,8 +58,10 @@ inline EdgePoint edgePoint(const RasterPolygon& polygon, const TilerScratch& scr
     return e;
 }
 
-inline std::int16_t toUnit16(float v) {
-    return std::int16_t(std::lround(std::clamp(v, -1.0f, 1.0f) * 32767.0f));
+// A value in -1..1 as an 8-bit integer (x 127, rounded to nearest).
+inline std::int8_t toUnit8(float v) {
+    v = std::clamp(v, -1.0f, 1.0f) * 127.0f;
+    return std::int8_t(v >= 0 ? v + 0.5f : v - 0.5f);
 }
 
 // The color of the pixel from the carried values: the heart of each shading mode.
@@ -99,47 +102,11 @@ inline Varying advanced(const Varying& v, const Varying& inc, double k) {
     return r;
 }
 
-// Pixels are worked out a chunk at a time: first the depth and color of every pixel of
-// the chunk (a loop without branches, which the compiler turns into SIMD instructions),
-// then each pixel's depth test and write, in order.
-constexpr int kChunk = 16;
-
-struct ChunkValues {
-    std::uint32_t depth[kChunk];                     // 24-bit depth
-    std::uint8_t r[kChunk], g[kChunk], b[kChunk];    // the color as bytes (flat, Gouraud)
-    float fr[kChunk], fg[kChunk], fb[kChunk];        // the same before rounding (recordings)
-};
-
-// The chunk's values: pixel k of the chunk has v + k * inc.
-template <ShadingMode mode, bool keepFloats>
-void chunkValues(const RasterPolygon& polygon, const Varying& v, const Varying& inc,
-                 double depthSteps, double depthInc, int n, ChunkValues& out) {
-    for (int k = 0; k < n; ++k) {
-        // Depth in 24-bit steps (+ 0.5 so that truncating rounds), clamped to 0..kDepthFar.
-        // (Within a polygon |d| stays far below 2^31: it is a window depth 0..1, times 2^24.)
-        std::int32_t d = std::int32_t(depthSteps + k * depthInc);
-        d = d < 0 ? 0 : d;
-        d = d > std::int32_t(kDepthFar) ? std::int32_t(kDepthFar) : d;
-        out.depth[k] = std::uint32_t(d);
-    }
-    for (int k = 0; k < n; ++k) {
-        float r = polygon.flatColor.r, g = polygon.flatColor.g, b = polygon.flatColor.b;
-        if constexpr (mode == ShadingMode::gouraud) {
-            // Gouraud: c = (c/w) / (1/w), perspective-correct (or q = 1: screen-linear).
-            double w = 1.0 / (v.q + k * inc.q);
-            r = float((v.color.r + k * inc.color.r) * w);
-            g = float((v.color.g + k * inc.color.g) * w);
-            b = float((v.color.b + k * inc.color.b) * w);
-        }
-        out.r[k] = toByte(r);
-        out.g[k] = toByte(g);
-        out.b[k] = toByte(b);
-        if constexpr (keepFloats) {
-            out.fr[k] = r;
-            out.fg[k] = g;
-            out.fb[k] = b;
-        }
-    }
+// Pixels are worked out a chunk at a time (span_kernel.h): first the depth and color of
+// up to kChunk pixels, then each pixel's depth test and write, in order.
+inline ChunkInput chunkInput(const Varying& v, const Varying& inc, double depthSteps, double depthInc) {
+    return ChunkInput{depthSteps, depthInc, v.q, inc.q, v.color.r, inc.color.r,
+                      v.color.g, inc.color.g, v.color.b, inc.color.b};
 }
 
 // The inner loop: x from xleft to xright, c += colorinc, the depth test, the write.
@@ -150,10 +117,12 @@ void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, cons
     std::uint32_t* stored = &fb.depthAt(span.xleft, ys);
     double depthSteps = v.z * kDepthFar + 0.5, depthInc = inc.z * kDepthFar;
     ChunkValues chunk;
+    const std::uint8_t flatBytes[3] = {toByte(polygon.flatColor.r), toByte(polygon.flatColor.g),
+                                       toByte(polygon.flatColor.b)};
     for (int x0 = span.xleft; x0 <= span.xright; x0 += kChunk) {
         int n = std::min(kChunk, span.xright - x0 + 1);
-        if constexpr (mode != ShadingMode::phong)
-            chunkValues<mode, Sink::records>(polygon, v, inc, depthSteps, depthInc, n, chunk);
+        if constexpr (mode == ShadingMode::gouraud) gouraudChunk(chunkInput(v, inc, depthSteps, depthInc), n, chunk);
+        else depthChunk(chunkInput(v, inc, depthSteps, depthInc), n, chunk);
         for (int k = 0; k < n; ++k, pixel += 3, ++stored) {
             // The depth test (GL_LESS), then the color.
             std::uint32_t depth = chunk.depth[k];
@@ -167,14 +136,19 @@ void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, cons
             bool passed = !s.depthTest || depth < oldDepth;
             PixelRecord record;
             if constexpr (Sink::records) record.oldColor = {pixel[0], pixel[1], pixel[2]};
-            std::uint8_t r = chunk.r[k], gr = chunk.g[k], b = chunk.b[k];
-            if constexpr (mode == ShadingMode::phong) {
+            std::uint8_t r = flatBytes[0], gr = flatBytes[1], b = flatBytes[2];
+            if constexpr (mode == ShadingMode::gouraud) {
+                r = std::uint8_t(chunk.r[k]);
+                gr = std::uint8_t(chunk.g[k]);
+                b = std::uint8_t(chunk.b[k]);
+                if constexpr (Sink::records) c = shown = glm::vec3(chunk.fr[k], chunk.fg[k], chunk.fb[k]);
+            } else if constexpr (mode == ShadingMode::phong) {
                 if (passed || Sink::records) c = shadePixel<mode>(polygon, s, here, shown, eye);
                 r = toByte(c.r);
                 gr = toByte(c.g);
                 b = toByte(c.b);
             } else if constexpr (Sink::records) {
-                c = shown = glm::vec3(chunk.fr[k], chunk.fg[k], chunk.fb[k]);
+                c = shown = polygon.flatColor;
             }
             if (passed) {
                 pixel[0] = r;
@@ -188,9 +162,9 @@ void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, cons
                 record.newColor = {pixel[0], pixel[1], pixel[2]};
                 record.flags = std::uint8_t((passed ? kPixelWritten : 0) |
                                             (passed && s.depthTest ? kDepthWritten : 0));
-                record.value = {toUnit16(shown.x), toUnit16(shown.y), toUnit16(shown.z)};
-                record.depth = depth;
-                record.oldDepth = oldDepth;
+                record.value = {toUnit8(shown.x), toUnit8(shown.y), toUnit8(shown.z)};
+                record.setDepth(depth);
+                record.setOldDepth(oldDepth);
                 double z = (depthSteps + k * depthInc - 0.5) / kDepthFar;
                 sink.pixel(record, PixelDetail{g + k * dg, shown, c, eye, z});
             }
@@ -244,7 +218,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
 
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
-        SpanEnds span = findSpan(edges, ys, fb.width());
+        SpanEnds span = findSpan(edges, fb.width());
         if (span.xleft > span.xright) continue;
         EdgePoint left = edgePoint(polygon, scratch, span.leftEdge, ys);
         EdgePoint right = edgePoint(polygon, scratch, span.rightEdge, ys);

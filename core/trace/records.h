@@ -73,17 +73,30 @@ struct ScanlineRecord {
 constexpr std::uint8_t kPixelWritten = 1;  // the depth test passed (or there was none)
 constexpr std::uint8_t kDepthWritten = 2;  // the depth buffer took the fragment's depth
 
-// A pixel is decided. 28 bytes, so a 640 x 480 recording stays small.
+// A pixel is decided. Packed into 20 bytes (a 1024 x 1024 recording writes a million of
+// them, and the recorder's speed is the speed of writing them).
 struct PixelRecord {
-    std::int16_t x = 0, y = 0;        // window coordinates (y up)
+    std::int16_t x = 0, y = 0;                // window coordinates (y up)
     std::array<std::uint8_t, 3> oldColor{};  // what the pixel held before
     std::array<std::uint8_t, 3> newColor{};  // what it holds after (== old if the test failed)
-    std::uint8_t flags = 0;           // kPixelWritten | kDepthWritten
-    std::uint8_t pad = 0;
-    std::array<std::int16_t, 3> value{};  // the interpolated color (x 32767) or unit normal (x 32767)
-    std::uint32_t depth = 0;          // the fragment's depth, 24-bit (0 near .. 2^24 - 1 far)
-    std::uint32_t oldDepth = 0;       // what the depth buffer held before
+    std::uint8_t flags = 0;                   // kPixelWritten | kDepthWritten
+    std::array<std::int8_t, 3> value{};      // the interpolated color or unit normal, x 127
+    std::array<std::uint8_t, 3> depth24{};   // the fragment's depth, 24 bits, low byte first
+    std::array<std::uint8_t, 3> oldDepth24{};  // what the depth buffer held before
+
+    std::uint32_t depth() const { return unpack(depth24); }
+    std::uint32_t oldDepth() const { return unpack(oldDepth24); }
+    void setDepth(std::uint32_t d) { depth24 = pack(d); }
+    void setOldDepth(std::uint32_t d) { oldDepth24 = pack(d); }
+    float valueAt(int i) const { return value[i] / 127.0f; }
+
+    static std::array<std::uint8_t, 3> pack(std::uint32_t d) {
+        return {std::uint8_t(d), std::uint8_t(d >> 8), std::uint8_t(d >> 16)};
+    }
+    static std::uint32_t unpack(const std::array<std::uint8_t, 3>& b) {
+        return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16;
+    }
 };
-static_assert(sizeof(PixelRecord) <= 32, "issue 3: at most 32 bytes per pixel record");
+static_assert(sizeof(PixelRecord) <= 32, "issue 3: at most 32 bytes per pixel record (this one is 20)");
 
 }  // namespace rs

@@ -5,11 +5,35 @@
 
 namespace rs {
 
-Timeline::Timeline(Framebuffer cleared) : building_(std::move(cleared)) {
-    // A checkpoint every quarter of the image's pixels (at least 4096 records), so that
-    // rebuilding a frame replays at most that many pixel records.
-    interval_ = std::max<std::size_t>(4096, std::size_t(building_.width()) * building_.height() / 4);
-    checkpoints_.push_back(building_);
+void Timeline::reset(const Framebuffer& cleared) {
+    // A checkpoint every image's worth of pixel records (at least 4096), so that
+    // rebuilding a frame replays at most that many records (about 1 ms at 640 x 480).
+    std::size_t pixels = std::size_t(cleared.width()) * cleared.height();
+    interval_ = std::max<std::size_t>(4096, pixels);
+    events_.clear();
+    vertices_.clear();
+    polygons_.clear();
+    scanlines_.clear();
+    pixelCount_ = 0;
+    if (pixels_.size() < pixels) pixels_.resize(pixels);  // about as many records as pixels
+    stepCount_ = 0;
+    stage_ = Stage::vertex;
+    // Checkpoint 0 is the cleared frame: kept as its size and clear color, not copied.
+    clearedWidth_ = cleared.width();
+    clearedHeight_ = cleared.height();
+    const std::uint8_t* c = cleared.color.rgb.empty() ? nullptr : cleared.color.rgb.data();
+    clearColor_ = c ? std::array<std::uint8_t, 3>{c[0], c[1], c[2]} : std::array<std::uint8_t, 3>{};
+    checkpointCount_ = 1;
+    nextCheckpoint_ = interval_;
+}
+
+void Timeline::takeCheckpoint(const Framebuffer& now) {
+    // Reuses an earlier recording's checkpoint memory where there is one.
+    // checkpoints_[k - 1] holds checkpoint k (checkpoint 0 is the cleared frame).
+    if (checkpointCount_ - 1 < checkpoints_.size()) checkpoints_[checkpointCount_ - 1] = now;
+    else checkpoints_.push_back(now);
+    ++checkpointCount_;
+    nextCheckpoint_ = checkpointCount_ * interval_;
 }
 
 std::int64_t Timeline::pushEvent(StepKind kind, int index) {
@@ -19,7 +43,7 @@ std::int64_t Timeline::pushEvent(StepKind kind, int index) {
     if (kind == StepKind::polygon) { polygon = index; scanline = -1; }
     if (kind == StepKind::scanline) scanline = index;
     events_.push_back(Event{kind, stage_, index, polygon, scanline, stepCount_,
-                            std::int64_t(pixels_.size())});
+                            std::int64_t(pixelCount_)});
     return stepCount_++;
 }
 
@@ -43,11 +67,11 @@ void Timeline::addScanline(const ScanlineRecord& r) {
     pushEvent(StepKind::scanline, int(scanlines_.size()) - 1);
 }
 
-void Timeline::addPixel(const PixelRecord& r) {
-    pixels_.push_back(r);
+void Timeline::addPixel(const PixelRecord& r, const Framebuffer& now) {
+    if (pixelCount_ == pixels_.size()) pixels_.resize(pixels_.size() * 2);
+    pixels_[pixelCount_++] = r;
     ++stepCount_;
-    apply(building_, std::int64_t(pixels_.size()) - 1, std::int64_t(pixels_.size()));
-    if (pixels_.size() % interval_ == 0) checkpoints_.push_back(building_);
+    if (pixelCount_ == nextCheckpoint_) takeCheckpoint(now);
 }
 
 int Timeline::eventAtOrBefore(std::int64_t step) const {
@@ -102,7 +126,7 @@ void Timeline::apply(Framebuffer& fb, std::int64_t from, std::int64_t to) const 
     for (std::int64_t i = from; i < to; ++i) {
         const PixelRecord& r = pixels_[i];
         if (r.flags & kPixelWritten) std::copy_n(r.newColor.data(), 3, fb.pixel(r.x, r.y));
-        if (r.flags & kDepthWritten) fb.depthAt(r.x, r.y) = r.depth;
+        if (r.flags & kDepthWritten) fb.depthAt(r.x, r.y) = r.depth();
     }
 }
 
@@ -110,15 +134,15 @@ void Timeline::undo(Framebuffer& fb, std::int64_t from, std::int64_t to) const {
     for (std::int64_t i = from - 1; i >= to; --i) {
         const PixelRecord& r = pixels_[i];
         if (r.flags & kPixelWritten) std::copy_n(r.oldColor.data(), 3, fb.pixel(r.x, r.y));
-        if (r.flags & kDepthWritten) fb.depthAt(r.x, r.y) = r.oldDepth;
+        if (r.flags & kDepthWritten) fb.depthAt(r.x, r.y) = r.oldDepth();
     }
 }
 
 Framebuffer Timeline::frameAt(std::int64_t step) const {
-    if (checkpoints_.empty()) return Framebuffer{};
+    if (checkpointCount_ == 0) return Framebuffer{};
     std::int64_t p = pixelsThrough(step);
-    std::size_t k = std::min(std::size_t(p) / interval_, checkpoints_.size() - 1);
-    Framebuffer fb = checkpoints_[k];
+    std::size_t k = std::min(std::size_t(p) / interval_, checkpointCount_ - 1);
+    Framebuffer fb = k == 0 ? Framebuffer(clearedWidth_, clearedHeight_, clearColor_) : checkpoints_[k - 1];
     apply(fb, std::int64_t(k * interval_), p);
     return fb;
 }

@@ -12,7 +12,9 @@
 // pixel's step needs no extra storage.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/raster/framebuffer.h"
@@ -37,14 +39,19 @@ struct StepInfo {
 class Timeline {
 public:
     Timeline() = default;
-    explicit Timeline(Framebuffer cleared);
+    explicit Timeline(const Framebuffer& cleared) { reset(cleared); }
+
+    // Starts over from the cleared frame, keeping the memory already taken (a viewer
+    // re-recording after every change, or a benchmark, then writes no new pages).
+    void reset(const Framebuffer& cleared);
 
     // Appending, in the pipeline's order (the Recorder does this).
     void beginStage(Stage stage);
     void addVertex(const VertexRecord& r);
     void addPolygon(const PolygonRecord& r);
     void addScanline(const ScanlineRecord& r);
-    void addPixel(const PixelRecord& r);
+    // now: the framebuffer just after this pixel (the tiler's own), for checkpoints.
+    void addPixel(const PixelRecord& r, const Framebuffer& now);
 
     std::int64_t stepCount() const { return stepCount_; }
     StepInfo at(std::int64_t step) const;
@@ -62,12 +69,12 @@ public:
     const std::vector<VertexRecord>& vertices() const { return vertices_; }
     const std::vector<PolygonRecord>& polygons() const { return polygons_; }
     const std::vector<ScanlineRecord>& scanlines() const { return scanlines_; }
-    const std::vector<PixelRecord>& pixels() const { return pixels_; }
+    std::span<const PixelRecord> pixels() const { return {pixels_.data(), pixelCount_}; }
 
     // How many pixel records have a step <= step.
     std::int64_t pixelsThrough(std::int64_t step) const;
     std::size_t checkpointInterval() const { return interval_; }
-    std::size_t checkpointCount() const { return checkpoints_.size(); }
+    std::size_t checkpointCount() const { return checkpointCount_; }
 
 private:
     struct Event {
@@ -79,6 +86,7 @@ private:
         std::int64_t firstPixel;  // pixels_.size() when it was added
     };
     std::int64_t pushEvent(StepKind kind, int index);
+    void takeCheckpoint(const Framebuffer& now);
     int eventAtOrBefore(std::int64_t step) const;  // -1 if none
     void apply(Framebuffer& fb, std::int64_t from, std::int64_t to) const;  // redo pixels [from, to)
     void undo(Framebuffer& fb, std::int64_t from, std::int64_t to) const;   // undo pixels [to, from)
@@ -87,23 +95,28 @@ private:
     std::vector<VertexRecord> vertices_;
     std::vector<PolygonRecord> polygons_;
     std::vector<ScanlineRecord> scanlines_;
-    std::vector<PixelRecord> pixels_;
-    std::vector<Framebuffer> checkpoints_;  // [k]: the frame after k * interval_ pixels
+    std::vector<PixelRecord> pixels_;  // the first pixelCount_ are this recording's
+    std::size_t pixelCount_ = 0;       // (written by index: much faster than push_back here)
+    std::vector<Framebuffer> checkpoints_;  // [k - 1]: the frame after k * interval_ pixels
+    int clearedWidth_ = 0, clearedHeight_ = 0;     // checkpoint 0, the cleared frame
+    std::array<std::uint8_t, 3> clearColor_{};
+    std::size_t checkpointCount_ = 0;       // how many of checkpoints_ are this recording's
+    std::size_t nextCheckpoint_ = 0;        // pixels_.size() at which to take the next one
     std::size_t interval_ = 1 << 16;
     std::int64_t stepCount_ = 0;
     Stage stage_ = Stage::vertex;
-    Framebuffer building_;  // the frame as recorded so far, for taking checkpoints
 };
 
-// The sink that fills a Timeline.
+// The sink that fills a Timeline; `live` is the framebuffer the pipeline draws into.
 struct Recorder {
     static constexpr bool records = true;
     Timeline& timeline;
+    const Framebuffer& live;
     void stage(Stage s) { timeline.beginStage(s); }
     void vertex(const VertexRecord& r) { timeline.addVertex(r); }
     void polygon(const PolygonRecord& r) { timeline.addPolygon(r); }
     void scanline(const ScanlineRecord& r) { timeline.addScanline(r); }
-    void pixel(const PixelRecord& r, const PixelDetail&) { timeline.addPixel(r); }
+    void pixel(const PixelRecord& r, const PixelDetail&) { timeline.addPixel(r, live); }
 };
 
 }  // namespace rs

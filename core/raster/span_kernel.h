@@ -1,0 +1,35 @@
+// core/raster/span_kernel.h: the depth and color of a run of pixels at once.
+//
+// The tiler's inner loop, split in two: this part works out the values of up to kChunk
+// pixels of a span (no branches, so the compiler makes SIMD code of it, and an AVX2
+// version where the processor has it, chosen at run time), and the tiler then does each
+// pixel's depth test and write in order. Every version does the same float and double
+// operations in the same order, so the pixels are the same on every machine.
+#pragma once
+
+#include <cstdint>
+
+namespace rs {
+
+constexpr int kChunk = 64;
+
+// The values at the chunk's first pixel and their change per pixel.
+struct ChunkInput {
+    double depth, depthInc;  // window depth in 24-bit steps, + 0.5 (so truncation rounds)
+    double q, qInc;          // 1 / w (1 when screen-linear)
+    double r, rInc, g, gInc, b, bInc;  // the color times q
+};
+
+struct ChunkValues {
+    std::int32_t depth[kChunk];                   // 24-bit depth, clamped to 0 .. 2^24 - 1
+    std::int32_t r[kChunk], g[kChunk], b[kChunk];  // the color as 0..255
+    float fr[kChunk], fg[kChunk], fb[kChunk];      // the color before rounding
+};
+
+// Depth and the Gouraud color c = (c q) / q of pixels 0..n-1 (n <= kChunk).
+void gouraudChunk(const ChunkInput& in, int n, ChunkValues& out);
+
+// Depth only (flat shading's color is the same in every pixel; Phong shades each pixel).
+void depthChunk(const ChunkInput& in, int n, ChunkValues& out);
+
+}  // namespace rs
