@@ -19,7 +19,8 @@ add_library(rs_core STATIC
   trace/timeline.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(rs_core PUBLIC glm::glm PRIVATE rs_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(rs_core PUBLIC glm::glm Threads::Threads PRIVATE rs_warnings)
 target_compile_options(rs_core PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
 # The tiler's chunk loops are written to be vectorized; -O3 lets GCC do it (results are
 # unchanged: no fast-math, every operation in the same order).

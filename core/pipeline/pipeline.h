@@ -27,8 +27,12 @@ TilerSettings tilerSettings(const Scene& scene, const std::vector<Light>& eyeLig
 template <class Sink>
 void runPipeline(const Scene& scene, Framebuffer& fb, Sink& sink);
 
-// The fast path: the scene's final image.
-Image render(const Scene& scene);
+// The fast path: the scene's final image. It fills the image a band of rows at a time,
+// on `threads` threads (0: one per processor, at most 8); the image is the same, bit for
+// bit, whatever the number of threads, and the same as runPipeline's.
+Image render(const Scene& scene, int threads = 0);
+// The same into fb, which must be the scene's size and already cleared.
+void renderInto(const Scene& scene, Framebuffer& fb, int threads = 0);
 
 // The same run, recorded: every step of every stage, ready to step through.
 Timeline record(const Scene& scene);

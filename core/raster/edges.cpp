@@ -92,20 +92,25 @@ SpanEnds openglSpan(PolygonEdges& pe, int width) {
     SpanEnds span;
     std::int64_t lo = 0, hi = width - 1;
     std::int64_t Yc = pe.row * kSub + kHalf;
+    double yc = pe.row + 0.5;
     bool empty = false;
+    int leftSpanning = -1, rightSpanning = -1;  // the edges whose y range holds the line
     for (std::size_t i = 0; i < pe.edges.size(); ++i) {
         Edge& e = pe.edges[i];
+        bool spans = yc >= e.ylow && yc <= e.yhigh;
         switch (e.kind) {
             case Edge::left: {
                 std::int64_t x = e.quotient + (e.remainder > 0);  // ceil(N / D)
                 if (x > lo || span.leftEdge < 0) span.leftEdge = int(i);
                 lo = std::max(lo, x);
+                if (spans && leftSpanning < 0) leftSpanning = int(i);
                 break;
             }
             case Edge::right: {
                 std::int64_t x = e.quotient + (e.remainder > 0) - 1;  // ceil(N / D) - 1
                 if (x < hi || span.rightEdge < 0) span.rightEdge = int(i);
                 hi = std::min(hi, x);
+                if (spans && rightSpanning < 0) rightSpanning = int(i);
                 break;
             }
             case Edge::bottom: empty = empty || Yc < e.Ya; break;   // on the edge: in
@@ -121,6 +126,9 @@ SpanEnds openglSpan(PolygonEdges& pe, int width) {
     if (empty || span.leftEdge < 0 || span.rightEdge < 0) return SpanEnds{};
     span.xleft = int(lo);
     span.xright = int(hi);
+    // The edges to lerp along are the ones that span the line (see spanningEdge).
+    if (leftSpanning >= 0) span.leftEdge = leftSpanning;
+    if (rightSpanning >= 0) span.rightEdge = rightSpanning;
     return span;
 }
 
@@ -165,9 +173,8 @@ int spanningEdge(const PolygonEdges& pe, int ys, Edge::Kind kind, int fallback) 
 
 }  // namespace
 
-void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, int height,
+void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, int rowMax,
                 PolygonEdges& edges) {
-    (void)width;
     // The corners, counter-clockwise (reversed if the polygon was given clockwise).
     std::size_t n = polygon.corners.size();
     edges.ownership = ownership;
@@ -203,13 +210,13 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, i
     // ybott and ytop: the first and last rows whose center y + 0.5 can be inside.
     if (opengl) {
         auto [ymin, ymax] = std::minmax_element(edges.Y.begin(), edges.Y.end());
-        edges.ybott = int(std::max<std::int64_t>(0, ceilDiv(*ymin - kHalf, kSub)));
-        edges.ytop = int(std::min<std::int64_t>(height - 1, floorDiv(*ymax - kHalf, kSub)));
+        edges.ybott = int(std::max<std::int64_t>(rowMin, ceilDiv(*ymin - kHalf, kSub)));
+        edges.ytop = int(std::min<std::int64_t>(rowMax, floorDiv(*ymax - kHalf, kSub)));
     } else {
         auto [ymin, ymax] = std::minmax_element(edges.p.begin(), edges.p.end(),
                                                 [](auto a, auto b) { return a.y < b.y; });
-        edges.ybott = int(std::max(0.0, std::ceil(ymin->y - 0.5)));
-        edges.ytop = int(std::min(double(height - 1), std::floor(ymax->y - 0.5)));
+        edges.ybott = int(std::max(double(rowMin), std::ceil(ymin->y - 0.5)));
+        edges.ytop = int(std::min(double(rowMax), std::floor(ymax->y - 0.5)));
     }
     edges.row = edges.ybott;
 
@@ -230,8 +237,9 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, i
 }
 
 SpanEnds findSpan(PolygonEdges& edges, int width) {
+    if (edges.ownership == Convention::opengl) return openglSpan(edges, width);
     int ys = edges.row;
-    SpanEnds span = edges.ownership == Convention::opengl ? openglSpan(edges, width) : textbookSpan(edges, width);
+    SpanEnds span = textbookSpan(edges, width);
     if (span.xleft > span.xright) return span;
     span.leftEdge = spanningEdge(edges, ys, Edge::left, span.leftEdge);
     span.rightEdge = spanningEdge(edges, ys, Edge::right, span.rightEdge);

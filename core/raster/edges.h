@@ -56,8 +56,9 @@ struct SpanEnds {
     int rightEdge = -1;
 };
 
-// Orients the polygon and finds ybott and ytop. A polygon of zero area gets no rows.
-void setUpEdges(const RasterPolygon& polygon, Convention ownership, int width, int height,
+// Orients the polygon and finds ybott and ytop, kept within rows rowMin..rowMax (the
+// image, or one band of it). A polygon of zero area gets no rows.
+void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, int rowMax,
                 PolygonEdges& edges);
 
 // xleft and xright on scan line edges.row, clamped to 0..width - 1; then steps to the

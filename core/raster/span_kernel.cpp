@@ -19,12 +19,33 @@ inline std::int32_t depthOf(double steps) {
     return d > 16777215 ? 16777215 : d;
 }
 
+// The depth test, GL_LESS, and the depth write where it passes.
+inline void testDepth(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out) {
+    if (!stored) {
+        for (int k = 0; k < n; ++k) {
+            out.depth[k] = depthOf(in.depth + k * in.depthInc);
+            out.oldDepth[k] = 0;
+            out.passed[k] = 1;
+        }
+        return;
+    }
+    for (int k = 0; k < n; ++k) {
+        std::int32_t d = depthOf(in.depth + k * in.depthInc);
+        std::int32_t old = std::int32_t(stored[k]);  // depths are below 2^24: signed compare is fine
+        bool pass = d < old;
+        out.depth[k] = d;
+        out.oldDepth[k] = old;
+        out.passed[k] = pass;
+        stored[k] = std::uint32_t(pass ? d : old);
+    }
+}
+
 }  // namespace
 
 __attribute__((target_clones("avx2", "default")))
-void gouraudChunk(const ChunkInput& in, int n, ChunkValues& out) {
+void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out) {
+    testDepth(in, n, stored, out);
     for (int k = 0; k < n; ++k) {
-        out.depth[k] = depthOf(in.depth + k * in.depthInc);
         // Perspective-correct: the lerped c q divided by the lerped q.
         float w = 1.0f / float(in.q + k * in.qInc);
         float r = float(in.r + k * in.rInc) * w;
@@ -40,8 +61,8 @@ void gouraudChunk(const ChunkInput& in, int n, ChunkValues& out) {
 }
 
 __attribute__((target_clones("avx2", "default")))
-void depthChunk(const ChunkInput& in, int n, ChunkValues& out) {
-    for (int k = 0; k < n; ++k) out.depth[k] = depthOf(in.depth + k * in.depthInc);
+void depthChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out) {
+    testDepth(in, n, stored, out);
 }
 
 }  // namespace rs

@@ -22,14 +22,19 @@ struct ChunkInput {
 
 struct ChunkValues {
     std::int32_t depth[kChunk];                   // 24-bit depth, clamped to 0 .. 2^24 - 1
+    std::int32_t oldDepth[kChunk];                // what the depth buffer held
+    std::uint8_t passed[kChunk];                  // 1: the depth test passed (or there is none)
     std::int32_t r[kChunk], g[kChunk], b[kChunk];  // the color as 0..255
     float fr[kChunk], fg[kChunk], fb[kChunk];      // the color before rounding
 };
 
-// Depth and the Gouraud color c = (c q) / q of pixels 0..n-1 (n <= kChunk).
-void gouraudChunk(const ChunkInput& in, int n, ChunkValues& out);
+// Depth, the depth test and the Gouraud color c = (c q) / q of pixels 0..n-1 (n <= kChunk).
+// stored is the depth buffer at the chunk's first pixel, or null for no depth test; it is
+// updated where the test passes (the pixels of one span are all different, so they can
+// be tested together).
+void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out);
 
-// Depth only (flat shading's color is the same in every pixel; Phong shades each pixel).
-void depthChunk(const ChunkInput& in, int n, ChunkValues& out);
+// Depth and the depth test only (flat shading's color is the same in every pixel).
+void depthChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out);
 
 }  // namespace rs

@@ -48,13 +48,14 @@ struct EdgePoint {
     Varying value;      // lerp(lower end, upper end, f)
 };
 
-inline EdgePoint edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys) {
+inline EdgePoint edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys,
+                           bool normals) {
     EdgePoint e;
     e.crossing = crossEdge(scratch.edges, edge, ys);
     double xlower = polygon.corners[e.crossing.lower].screen.x;
     double xupper = polygon.corners[e.crossing.upper].screen.x;
     e.x = xlower + (xupper - xlower) * e.crossing.f;
-    e.value = lerp(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f);
+    e.value = lerp(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f, normals);
     return e;
 }
 
@@ -109,62 +110,66 @@ inline ChunkInput chunkInput(const Varying& v, const Varying& inc, double depthS
                       v.color.g, inc.color.g, v.color.b, inc.color.b};
 }
 
+// Phong shading's depth test, one pixel at a time (each pixel is shaded anyway).
+inline void testDepthOne(double steps, std::uint32_t* stored, ChunkValues& chunk, int k) {
+    std::uint32_t d = std::uint32_t(std::clamp(steps, 0.0, double(kDepthFar)));
+    chunk.depth[k] = std::int32_t(d);
+    chunk.oldDepth[k] = stored ? std::int32_t(*stored) : 0;
+    chunk.passed[k] = !stored || d < *stored;
+    if (stored && chunk.passed[k]) *stored = d;
+}
+
 // The inner loop: x from xleft to xright, c += colorinc, the depth test, the write.
 template <class Sink, ShadingMode mode>
 void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, const SpanEnds& span,
               Varying v, const Varying& inc, double g, double dg, Framebuffer& fb, Sink& sink) {
     std::uint8_t* pixel = fb.pixel(span.xleft, ys);
-    std::uint32_t* stored = &fb.depthAt(span.xleft, ys);
+    std::uint32_t* stored = s.depthTest ? &fb.depthAt(span.xleft, ys) : nullptr;
     double depthSteps = v.z * kDepthFar + 0.5, depthInc = inc.z * kDepthFar;
     ChunkValues chunk;
-    const std::uint8_t flatBytes[3] = {toByte(polygon.flatColor.r), toByte(polygon.flatColor.g),
-                                       toByte(polygon.flatColor.b)};
+    const std::uint8_t flat[3] = {toByte(polygon.flatColor.r), toByte(polygon.flatColor.g),
+                                  toByte(polygon.flatColor.b)};
     for (int x0 = span.xleft; x0 <= span.xright; x0 += kChunk) {
+        // The chunk's depths, depth tests and (Gouraud) colors, all at once.
         int n = std::min(kChunk, span.xright - x0 + 1);
-        if constexpr (mode == ShadingMode::gouraud) gouraudChunk(chunkInput(v, inc, depthSteps, depthInc), n, chunk);
-        else depthChunk(chunkInput(v, inc, depthSteps, depthInc), n, chunk);
-        for (int k = 0; k < n; ++k, pixel += 3, ++stored) {
-            // The depth test (GL_LESS), then the color.
-            std::uint32_t depth = chunk.depth[k];
+        ChunkInput in = chunkInput(v, inc, depthSteps, depthInc);
+        if constexpr (mode == ShadingMode::gouraud) gouraudChunk(in, n, stored, chunk);
+        else if constexpr (mode == ShadingMode::flat) depthChunk(in, n, stored, chunk);
+        // Then each pixel in turn: its color, the write, the record.
+        for (int k = 0; k < n; ++k, pixel += 3) {
             glm::vec3 shown{0}, eye{0}, c{0};
-            Varying here;
-            if constexpr (mode == ShadingMode::phong) {
-                here = advanced(v, inc, double(k));
-                depth = std::uint32_t(std::clamp(depthSteps + k * depthInc, 0.0, double(kDepthFar)));
-            }
-            std::uint32_t oldDepth = *stored;
-            bool passed = !s.depthTest || depth < oldDepth;
-            PixelRecord record;
-            if constexpr (Sink::records) record.oldColor = {pixel[0], pixel[1], pixel[2]};
-            std::uint8_t r = flatBytes[0], gr = flatBytes[1], b = flatBytes[2];
+            std::uint8_t rgb[3] = {flat[0], flat[1], flat[2]};
             if constexpr (mode == ShadingMode::gouraud) {
-                r = std::uint8_t(chunk.r[k]);
-                gr = std::uint8_t(chunk.g[k]);
-                b = std::uint8_t(chunk.b[k]);
+                rgb[0] = std::uint8_t(chunk.r[k]);
+                rgb[1] = std::uint8_t(chunk.g[k]);
+                rgb[2] = std::uint8_t(chunk.b[k]);
                 if constexpr (Sink::records) c = shown = glm::vec3(chunk.fr[k], chunk.fg[k], chunk.fb[k]);
             } else if constexpr (mode == ShadingMode::phong) {
-                if (passed || Sink::records) c = shadePixel<mode>(polygon, s, here, shown, eye);
-                r = toByte(c.r);
-                gr = toByte(c.g);
-                b = toByte(c.b);
+                testDepthOne(depthSteps + k * depthInc, stored ? stored + k : nullptr, chunk, k);
+                if (chunk.passed[k] || Sink::records)
+                    c = shadePixel<mode>(polygon, s, advanced(v, inc, double(k)), shown, eye);
+                rgb[0] = toByte(c.r);
+                rgb[1] = toByte(c.g);
+                rgb[2] = toByte(c.b);
             } else if constexpr (Sink::records) {
                 c = shown = polygon.flatColor;
             }
-            if (passed) {
-                pixel[0] = r;
-                pixel[1] = gr;
-                pixel[2] = b;
-                if (s.depthTest) *stored = depth;
+            PixelRecord record;
+            if constexpr (Sink::records) record.oldColor = {pixel[0], pixel[1], pixel[2]};
+            if (chunk.passed[k]) {
+                pixel[0] = rgb[0];
+                pixel[1] = rgb[1];
+                pixel[2] = rgb[2];
             }
             if constexpr (Sink::records) {
+                bool passed = chunk.passed[k];
                 record.x = std::int16_t(x0 + k);
                 record.y = std::int16_t(ys);
                 record.newColor = {pixel[0], pixel[1], pixel[2]};
-                record.flags = std::uint8_t((passed ? kPixelWritten : 0) |
-                                            (passed && s.depthTest ? kDepthWritten : 0));
+                record.flags = std::uint8_t((passed ? kPixelWritten : 0) | (passed && stored ? kDepthWritten : 0));
                 record.value = {toUnit8(shown.x), toUnit8(shown.y), toUnit8(shown.z)};
-                record.setDepth(depth);
-                record.setOldDepth(oldDepth);
+                record.setDepth(std::uint32_t(chunk.depth[k]));
+                record.setOldDepth(std::uint32_t(stored ? chunk.oldDepth[k] : 0));
                 double z = (depthSteps + k * depthInc - 0.5) / kDepthFar;
                 sink.pixel(record, PixelDetail{g + k * dg, shown, c, eye, z});
             }
@@ -173,6 +178,7 @@ void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, cons
         v = advanced(v, inc, double(n));
         depthSteps += n * depthInc;
         g += n * dg;
+        if (stored) stored += n;
     }
 }
 
@@ -203,25 +209,27 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
 
 }  // namespace tiler
 
-// Fill one convex polygon into fb.
+// Fill one convex polygon into fb: its scan lines from ybott to ytop, or only those
+// within rows rowMin..rowMax (the fast path fills the image a band at a time).
 template <class Sink>
 void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuffer& fb,
-                 TilerScratch& scratch, Sink& sink) {
+                 TilerScratch& scratch, Sink& sink, int rowMin = 0, int rowMax = 1 << 30) {
     using namespace tiler;
     // ybott and ytop (none for a polygon of zero area or wholly off the image).
     PolygonEdges& edges = scratch.edges;
-    setUpEdges(polygon, s.ownership, fb.width(), fb.height(), edges);
+    setUpEdges(polygon, s.ownership, std::max(rowMin, 0), std::min(rowMax, fb.height() - 1), edges);
     scratch.values.clear();
     for (const RasterVertex& corner : polygon.corners) scratch.values.push_back(varyingAt(corner, s.perspective));
     if constexpr (Sink::records) sink.polygon(polygonRecord(polygon, edges));
     bool textbook = s.ownership == Convention::textbook;
+    bool normals = s.shading == ShadingMode::phong || Sink::records;  // carry m and P too
 
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
         SpanEnds span = findSpan(edges, fb.width());
         if (span.xleft > span.xright) continue;
-        EdgePoint left = edgePoint(polygon, scratch, span.leftEdge, ys);
-        EdgePoint right = edgePoint(polygon, scratch, span.rightEdge, ys);
+        EdgePoint left = edgePoint(polygon, scratch, span.leftEdge, ys, normals);
+        EdgePoint right = edgePoint(polygon, scratch, span.rightEdge, ys, normals);
         if constexpr (Sink::records) recordScanline(s, ys, span, left, right, sink);
 
         // Where c starts and how it steps: textbook, colorleft at xleft and colorinc per
@@ -235,8 +243,8 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             dg = width > 1e-12 ? 1.0 / width : 0.0;
             g = (span.xleft + 0.5 - left.x) * dg;
         }
-        Varying start = lerp(left.value, right.value, g);
-        Varying inc = increment(left.value, right.value, dg);
+        Varying start = lerp(left.value, right.value, g, normals);
+        Varying inc = increment(left.value, right.value, dg, normals);
         switch (s.shading) {
             case ShadingMode::flat: fillSpan<Sink, ShadingMode::flat>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;
             case ShadingMode::gouraud: fillSpan<Sink, ShadingMode::gouraud>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;

@@ -37,25 +37,30 @@ inline Varying varyingAt(const RasterVertex& v, bool perspective) {
     return a;
 }
 
-// lerp(a, b, f) = a + (b - a) f, for every value at once.
-inline Varying lerp(const Varying& a, const Varying& b, double f) {
+// lerp(a, b, f) = a + (b - a) f, for every value at once (the normal and the eye
+// position only when Phong shading needs them).
+inline Varying lerp(const Varying& a, const Varying& b, double f, bool normals) {
     Varying r;
     r.z = a.z + (b.z - a.z) * f;
     r.q = a.q + (b.q - a.q) * f;
     r.color = a.color + (b.color - a.color) * f;
-    r.normal = a.normal + (b.normal - a.normal) * f;
-    r.eye = a.eye + (b.eye - a.eye) * f;
+    if (normals) {
+        r.normal = a.normal + (b.normal - a.normal) * f;
+        r.eye = a.eye + (b.eye - a.eye) * f;
+    }
     return r;
 }
 
 // (b - a) * perStep: the increment that takes a to b in 1 / perStep steps.
-inline Varying increment(const Varying& a, const Varying& b, double perStep) {
+inline Varying increment(const Varying& a, const Varying& b, double perStep, bool normals) {
     Varying d;
     d.z = (b.z - a.z) * perStep;
     d.q = (b.q - a.q) * perStep;
     d.color = (b.color - a.color) * perStep;
-    d.normal = (b.normal - a.normal) * perStep;
-    d.eye = (b.eye - a.eye) * perStep;
+    if (normals) {
+        d.normal = (b.normal - a.normal) * perStep;
+        d.eye = (b.eye - a.eye) * perStep;
+    }
     return d;
 }
 
