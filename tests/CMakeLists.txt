@@ -15,10 +15,13 @@ endfunction()
 rs_test(core_tests camera_test.cpp shading_test.cpp mesh_test.cpp scene_test.cpp compare_test.cpp)
 target_link_libraries(core_tests PRIVATE rs_core)
 
+rs_test(pipeline_tests tiler_test.cpp stability_test.cpp timeline_test.cpp)
+target_link_libraries(pipeline_tests PRIVATE rs_core_io)
+
 rs_test(io_tests scene_json_test.cpp obj_test.cpp image_io_test.cpp)
 target_link_libraries(io_tests PRIVATE rs_core_io)
 
-rs_test(oracle_tests glref_oracle_test.cpp)
+rs_test(oracle_tests glref_oracle_test.cpp pipeline_oracle_test.cpp)
 target_link_libraries(oracle_tests PRIVATE rs_glref_osmesa rs_core_io)
 
 # rasterstep-cli as a user runs it: exit codes, one-line errors, nothing half-written.

@@ -1,5 +1,6 @@
 // app/cli/verb_bench.cpp: `rasterstep-cli bench SCENE.json [--frames N]`: megapixels per
-// second of core's fast path, of the recorder, and of glref under OSMesa (llvmpipe) with
+// second of core's fast path (on one thread, and on one per processor), of the
+// recorder, and of glref under OSMesa (llvmpipe) with
 // LP_NUM_THREADS=1 and with its default threads, all on the same scene in one run;
 // medians of N frames, and their ratios. One JSON object.
 #include <algorithm>
@@ -86,7 +87,9 @@ Action addBenchVerb(CLI::App& app) {
         double megapixels = double(scene.width) * scene.height / 1e6;
         std::size_t pixelRecords = 0, checkpoints = 0;
 
-        double fast = medianSeconds(options->frames, [&] { render(scene); });
+        double fast = medianSeconds(options->frames, [&] { render(scene, 1); });
+        int threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
+        double fastThreads = medianSeconds(options->frames, [&] { render(scene, threads); });
         // The recorder as a viewer runs it: re-recording into the same timeline.
         Timeline timeline;
         double recorded = medianSeconds(options->frames, [&] { record(scene, timeline); });
@@ -101,12 +104,17 @@ Action addBenchVerb(CLI::App& app) {
                {"shading", shadingName(scene.shading)},
                {"frames", options->frames},
                {"hardwareThreads", std::thread::hardware_concurrency()},
-               {"megapixelsPerSecond", Json{{"core", mps(fast)}, {"recorder", mps(recorded)},
-                                            {"llvmpipe1", mps(glOne)}, {"llvmpipeDefault", mps(glDefault)}}},
-               {"medianMilliseconds", Json{{"core", fast * 1e3}, {"recorder", recorded * 1e3},
-                                           {"llvmpipe1", glOne * 1e3}, {"llvmpipeDefault", glDefault * 1e3}}},
+               {"coreThreads", threads},
+               {"megapixelsPerSecond", Json{{"core", mps(fast)}, {"coreThreads", mps(fastThreads)},
+                                            {"recorder", mps(recorded)}, {"llvmpipe1", mps(glOne)},
+                                            {"llvmpipeDefault", mps(glDefault)}}},
+               {"medianMilliseconds", Json{{"core", fast * 1e3}, {"coreThreads", fastThreads * 1e3},
+                                           {"recorder", recorded * 1e3}, {"llvmpipe1", glOne * 1e3},
+                                           {"llvmpipeDefault", glDefault * 1e3}}},
+               // Speed-ups: above 1, core is the faster. core and llvmpipe1 use one thread each.
                {"ratios", Json{{"coreOverLlvmpipe1", glOne / fast},
-                               {"coreOverLlvmpipeDefault", glDefault / fast},
+                               {"coreThreadsOverLlvmpipe1", glOne / fastThreads},
+                               {"coreThreadsOverLlvmpipeDefault", glDefault / fastThreads},
                                {"recorderTimeOverCore", recorded / fast}}},
                {"recorder", Json{{"pixelRecords", pixelRecords},
                                  {"bytesPerPixelRecord", sizeof(PixelRecord)},

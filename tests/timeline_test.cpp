@@ -1,0 +1,89 @@
+// The steppable state: the last step of a recording is the fast path's image, bit for bit;
+// stepping back undoes exactly; steps by scan line, polygon and stage land on those records.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/io/scene_json.h"
+#include "core/pipeline/pipeline.h"
+
+namespace rs {
+namespace {
+
+const std::string kScenes = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
+const char* kExampleScenes[] = {"topic6-triangle", "tiler-quad", "lit-sphere", "cube-directional", "teapot"};
+
+bool sameFrame(const Framebuffer& a, const Framebuffer& b) {
+    return a.color.rgb == b.color.rgb && a.depth == b.depth;
+}
+
+class EveryExample : public ::testing::TestWithParam<std::tuple<const char*, ShadingMode, Convention>> {};
+
+TEST_P(EveryExample, LastStepIsTheFastPathImage) {
+    auto [name, shading, convention] = GetParam();
+    Scene scene = loadScene(kScenes + name + ".json");
+    scene.shading = shading;
+    scene.convention = convention;
+    Timeline t = record(scene);
+    Image last = t.frameAt(t.stepCount() - 1).color;
+    Image fast1 = render(scene, 1), fast2 = render(scene, 2), fast3 = render(scene, 3);
+    EXPECT_EQ(last.rgb, fast1.rgb);
+    EXPECT_EQ(fast1.rgb, fast2.rgb) << "two threads give the same image";
+    EXPECT_EQ(fast1.rgb, fast3.rgb) << "three threads give the same image";
+    // And something was drawn: the image is not just the background.
+    Framebuffer cleared(scene.width, scene.height, scene.background);
+    EXPECT_NE(last.rgb, cleared.color.rgb);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, EveryExample,
+    ::testing::Combine(::testing::ValuesIn(kExampleScenes),
+                       ::testing::Values(ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong),
+                       ::testing::Values(Convention::opengl, Convention::textbook)));
+
+TEST(Timeline, SteppingBackIsAnExactUndo) {
+    Scene scene = loadScene(kScenes + "teapot.json");
+    Timeline t = record(scene);
+    std::mt19937 random(7);
+    std::uniform_int_distribution<std::int64_t> anyStep(-1, t.stepCount() - 1);
+    std::int64_t at = t.stepCount() - 1;
+    Framebuffer fb = t.frameAt(at);
+    for (int i = 0; i < 40; ++i) {
+        std::int64_t to = i % 2 ? anyStep(random) : std::max<std::int64_t>(-1, at - 1 - i * 37);
+        t.moveFrame(fb, at, to);
+        at = to;
+        ASSERT_TRUE(sameFrame(fb, t.frameAt(to))) << "after moving to step " << to;
+    }
+    // Before the first step: the cleared image.
+    Framebuffer cleared(scene.width, scene.height, scene.background);
+    EXPECT_TRUE(sameFrame(t.frameAt(-1), cleared));
+}
+
+TEST(Timeline, StepsByKindLandOnThoseRecords) {
+    Scene scene = loadScene(kScenes + "tiler-quad.json");
+    Timeline t = record(scene);
+    // Steps: stage vertex, stage raster, then per triangle a polygon, its scan lines and pixels.
+    EXPECT_EQ(t.at(0).kind, StepKind::stage);
+    std::int64_t raster = t.next(0, StepKind::stage);
+    EXPECT_EQ(t.at(raster).stage, Stage::raster);
+    std::int64_t polygon = t.next(raster, StepKind::polygon);
+    EXPECT_EQ(t.at(polygon).kind, StepKind::polygon);
+    std::int64_t line = t.next(polygon, StepKind::scanline);
+    EXPECT_EQ(t.at(line).kind, StepKind::scanline);
+    EXPECT_EQ(t.at(line + 1).kind, StepKind::pixel);
+    EXPECT_EQ(t.previous(line + 1, StepKind::scanline), line);
+    // The first scan line filled is the polygon's ybott.
+    EXPECT_EQ(t.scanlines()[t.at(line).scanline].ys, t.polygons()[t.at(polygon).polygon].ybott);
+    // The quad is split into two triangles (opengl): two polygon records.
+    EXPECT_EQ(t.polygons().size(), 2u);
+    // Every step is counted once: events plus pixels.
+    std::int64_t events = 2 + std::int64_t(t.polygons().size() + t.scanlines().size() + t.vertices().size());
+    EXPECT_EQ(t.stepCount(), events + std::int64_t(t.pixels().size()));
+}
+
+TEST(Timeline, PixelRecordsAreSmall) {
+    EXPECT_LE(sizeof(PixelRecord), 32u);  // issue 3: at most 32 bytes per pixel record
+}
+
+}  // namespace
+}  // namespace rs
