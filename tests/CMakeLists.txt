@@ -36,3 +36,8 @@ target_link_libraries(core_boundary_probe PRIVATE rs_core)
 add_test(NAME CoreCannotIncludeOpenGL
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target core_boundary_probe)
 set_tests_properties(CoreCannotIncludeOpenGL PROPERTIES PASS_REGULAR_EXPRESSION "poisoned")
+
+# Benchmarks: built with the tests, run by hand (docs/performance.md), never timed in ctest.
+add_executable(rasterstep_bench bench/timeline_bench.cpp)
+target_link_libraries(rasterstep_bench PRIVATE rs_core_io benchmark::benchmark rs_warnings)
+target_compile_definitions(rasterstep_bench PRIVATE RASTERSTEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -97,5 +97,80 @@ if [ "$(id -u)" != 0 ]; then
     expect unwritable-empty test -z "$(ls "$work/ro")"
 fi
 
+# render: core's own pipeline; --shading all writes one image per mode, and the opengl
+# convention's Gouraud image is the one OpenGL draws.
+sphere=$src/assets/scenes/lit-sphere.json
+check help-render 0 "$cli" render --help && expect help-render-shading grep -q -- --shading "$work/out"
+check render-all 0 "$cli" render "$sphere" --shading all -o "$work/r/sphere.png"
+for mode in flat gouraud phong; do
+    expect "render-$mode-written" test -s "$work/r/sphere-$mode.png"
+    expect "render-$mode-says" grep -qF "wrote $work/r/sphere-$mode.png" "$work/out"
+done
+check render-modes-differ 0 "$cli" compare "$work/r/sphere-flat.png" "$work/r/sphere-phong.png"
+expect render-modes-differ-json bash -c "! grep -q '\"differing\":0,' '$work/out'"
+check glref-sphere 0 "$cli" glref "$sphere" -o "$work/r/gl.png"
+check render-matches-opengl 0 "$cli" compare "$work/r/sphere-gouraud.png" "$work/r/gl.png" --tolerance 1
+check render-textbook 0 "$cli" render "$sphere" --convention textbook --size 160x120 -o "$work/r/tb.png"
+expect render-textbook-size grep -qF "160 x 120" "$work/out"
+check render-bad-shading 2 "$cli" render "$sphere" --shading toon -o "$work/r/x.png"
+expect render-bad-shading-line one_line_error "--shading"
+check render-bad-scene 2 "$cli" render "$work/bad.json" -o "$work/r/bad.png"
+expect render-bad-scene-nothing test ! -e "$work/r/bad.png"
+
+# trace: JSON lines, one record a line, with the notes' field names; --stage, --from, --count.
+quad=$src/assets/scenes/tiler-quad.json
+check trace-raster 0 "$cli" trace "$quad" --stage raster --count 40
+expect trace-40-lines test "$(wc -l <"$work/out")" = 40
+expect trace-is-json python3 -c "import json,sys; [json.loads(l) for l in open(sys.argv[1])]" "$work/out"
+expect trace-has-polygon grep -q '"kind":"polygon".*"ybott"' "$work/out"
+expect trace-has-scanline grep -q '"kind":"scanline".*"xleft".*"colorinc"' "$work/out"
+expect trace-has-pixel grep -q '"kind":"pixel".*"newColor"' "$work/out"
+check trace-from 0 "$cli" trace "$quad" --stage raster --from 5 --count 1
+expect trace-from-step python3 -c "import json,sys; r=json.loads(open(sys.argv[1]).read()); assert r['stage']=='raster'" "$work/out"
+check trace-vertex 0 "$cli" trace "$src/assets/scenes/topic6-triangle.json" --stage vertex
+expect trace-vertex-three python3 -c "
+import json,sys
+rows=[json.loads(l) for l in open(sys.argv[1])]
+v=[r for r in rows if r['kind']=='vertex']
+assert len(v)==3, len(v)
+assert v[0]['model']==[-1.0,0.0,0.0] and len(v[0]['clip'])==4" "$work/out"
+check trace-bad-stage 2 "$cli" trace "$quad" --stage paint
+
+# explain: one JSON object for a pixel, (0,0) the top-left.
+check explain-inside 0 "$cli" explain "$quad" --pixel 30,27
+expect explain-inside-json python3 -c "
+import json,sys
+e=json.load(open(sys.argv[1]))
+assert e['covered'] and e['pixel']==[30,27] and e['window']==[30,20]
+f=e['fragments'][e['winner']]
+assert f['scanline']['ys']==20 and f['scanline']['xleft']<=30<=f['scanline']['xright']
+assert 0<=f['g']<=1" "$work/out"
+check explain-lit 0 "$cli" explain "$sphere" --pixel 160,120
+expect explain-lit-terms python3 -c "
+import json,sys
+e=json.load(open(sys.argv[1]))
+c=e['cornerShading'][0]['shading']['lights'][0]
+assert {'lambert','phong','phongf','s','m','v','r'} <= set(c)" "$work/out"
+check explain-phong 0 "$cli" explain "$sphere" --shading phong --pixel 160,120
+expect explain-phong-terms python3 -c "
+import json,sys
+e=json.load(open(sys.argv[1]))
+assert e['pixelShading']['lights'][0]['lambert'] > 0" "$work/out"
+check explain-background 0 "$cli" explain "$quad" --pixel 0,0
+expect explain-background-says grep -q "no polygon covers this pixel" "$work/out"
+check explain-outside 2 "$cli" explain "$quad" --pixel 64,10
+expect explain-outside-line one_line_error "outside the 64 x 48 image"
+check explain-bad-pixel 2 "$cli" explain "$quad" --pixel here
+expect explain-bad-pixel-line one_line_error "--pixel: expected X,Y"
+
+# bench: one JSON object with every renderer's speed and the ratios.
+check bench 0 "$cli" bench "$quad" --frames 2
+expect bench-json python3 -c "
+import json,sys
+b=json.load(open(sys.argv[1]))
+assert set(b['megapixelsPerSecond']) == {'core','coreThreads','recorder','llvmpipe1','llvmpipeDefault'}
+assert all(v > 0 for v in b['megapixelsPerSecond'].values())
+assert b['recorder']['bytesPerPixelRecord'] <= 32 and b['recorder']['pixelRecords'] > 0" "$work/out"
+
 echo "$((checks - failures)) passed, $failures failed"
 [ "$failures" = 0 ]
