@@ -186,6 +186,9 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     edges.ybott = edges.row = 0;
     edges.ytop = -1;
     if (n < 3) return;
+    // A corner at NaN or infinity (only a scene built in code can have one) fills nothing.
+    for (const glm::dvec2& q : edges.p)
+        if (!std::isfinite(q.x) || !std::isfinite(q.y)) return;
 
     double area = twiceArea(edges.p);
     bool opengl = ownership == Convention::opengl;

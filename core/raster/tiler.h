@@ -65,31 +65,21 @@ inline std::int8_t toUnit8(float v) {
     return std::int8_t(v >= 0 ? v + 0.5f : v - 0.5f);
 }
 
-// The color of the pixel from the carried values: the heart of each shading mode.
-// shown is what the pixel record keeps: the lerped color, or the normal for Phong.
-template <ShadingMode mode>
-glm::vec3 shadePixel(const RasterPolygon& polygon, const TilerSettings& s, const Varying& v,
-                     glm::vec3& shown, glm::vec3& eye) {
-    if constexpr (mode == ShadingMode::flat) {
-        return shown = polygon.flatColor;
-    } else if constexpr (mode == ShadingMode::gouraud) {
-        double w = 1.0 / v.q;
-        return shown = glm::vec3(v.color * w);
-    } else {
-        // Phong shading: the lerped normal, renormalized (or not), shaded here.
-        double w = 1.0 / v.q;
-        if (!s.lit) return shown = glm::vec3(v.color * w);
-        glm::vec3 m = glm::vec3(v.normal * w);
-        if (s.renormalize) {
-            float length = glm::length(m);
-            if (length > 0) m /= length;
-        }
-        shown = m;
-        eye = glm::vec3(v.eye * w);
-        const Material& material = (*s.materials)[polygon.material];
-        return shade(s.lighting, eye, m, material, s.lights, s.lightCount, s.globalAmbient,
-                     s.renormalize).color;
+// Phong shading's pixel: the lerped normal m (renormalized, or not) and the lerped eye
+// position P, shaded there. shown is what the pixel record keeps: m (or, unlit, the color).
+inline glm::vec3 phongPixel(const RasterPolygon& polygon, const TilerSettings& s, const Varying& v,
+                            glm::vec3& shown, glm::vec3& eye) {
+    double w = 1.0 / v.q;
+    if (!s.lit) return shown = glm::vec3(v.color * w);  // nothing to shade: lerp the colors
+    glm::vec3 m = glm::vec3(v.normal * w);
+    if (s.renormalize) {
+        float length = glm::length(m);
+        if (length > 0) m /= length;
     }
+    shown = m;
+    eye = glm::vec3(v.eye * w);
+    const Material& material = (*s.materials)[polygon.material];
+    return shade(s.lighting, eye, m, material, s.lights, s.lightCount, s.globalAmbient, s.renormalize).color;
 }
 
 // v moved k steps along the span: v + k * inc.
@@ -103,8 +93,7 @@ inline Varying advanced(const Varying& v, const Varying& inc, double k) {
     return r;
 }
 
-// Pixels are worked out a chunk at a time (span_kernel.h): first the depth and color of
-// up to kChunk pixels, then each pixel's depth test and write, in order.
+// The chunk's start and steps, for span_kernel.h.
 inline ChunkInput chunkInput(const Varying& v, const Varying& inc, double depthSteps, double depthInc) {
     return ChunkInput{depthSteps, depthInc, v.q, inc.q, v.color.r, inc.color.r,
                       v.color.g, inc.color.g, v.color.b, inc.color.b};
@@ -117,6 +106,23 @@ inline void testDepthOne(double steps, std::uint32_t* stored, ChunkValues& chunk
     chunk.oldDepth[k] = stored ? std::int32_t(*stored) : 0;
     chunk.passed[k] = !stored || d < *stored;
     if (stored && chunk.passed[k]) *stored = d;
+}
+
+// What the recorder keeps of a pixel: before and after, the depth test, the value.
+template <class Sink>
+void recordPixel(Sink& sink, int x, int ys, std::array<std::uint8_t, 3> before, const std::uint8_t* after,
+                 const ChunkValues& chunk, int k, bool depthTest, const PixelDetail& detail) {
+    PixelRecord record;
+    bool passed = chunk.passed[k];
+    record.x = std::int16_t(x);
+    record.y = std::int16_t(ys);
+    record.oldColor = before;
+    record.newColor = {after[0], after[1], after[2]};
+    record.flags = std::uint8_t((passed ? kPixelWritten : 0) | (passed && depthTest ? kDepthWritten : 0));
+    record.value = {toUnit8(detail.value.x), toUnit8(detail.value.y), toUnit8(detail.value.z)};
+    record.setDepth(std::uint32_t(chunk.depth[k]));
+    record.setOldDepth(std::uint32_t(depthTest ? chunk.oldDepth[k] : 0));
+    sink.pixel(record, detail);
 }
 
 // The inner loop: x from xleft to xright, c += colorinc, the depth test, the write.
@@ -147,32 +153,22 @@ void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, cons
             } else if constexpr (mode == ShadingMode::phong) {
                 testDepthOne(depthSteps + k * depthInc, stored ? stored + k : nullptr, chunk, k);
                 if (chunk.passed[k] || Sink::records)
-                    c = shadePixel<mode>(polygon, s, advanced(v, inc, double(k)), shown, eye);
+                    c = phongPixel(polygon, s, advanced(v, inc, double(k)), shown, eye);
                 rgb[0] = toByte(c.r);
                 rgb[1] = toByte(c.g);
                 rgb[2] = toByte(c.b);
             } else if constexpr (Sink::records) {
                 c = shown = polygon.flatColor;
             }
-            PixelRecord record;
-            if constexpr (Sink::records) record.oldColor = {pixel[0], pixel[1], pixel[2]};
+            std::array<std::uint8_t, 3> before = {pixel[0], pixel[1], pixel[2]};
             if (chunk.passed[k]) {
                 pixel[0] = rgb[0];
                 pixel[1] = rgb[1];
                 pixel[2] = rgb[2];
             }
-            if constexpr (Sink::records) {
-                bool passed = chunk.passed[k];
-                record.x = std::int16_t(x0 + k);
-                record.y = std::int16_t(ys);
-                record.newColor = {pixel[0], pixel[1], pixel[2]};
-                record.flags = std::uint8_t((passed ? kPixelWritten : 0) | (passed && stored ? kDepthWritten : 0));
-                record.value = {toUnit8(shown.x), toUnit8(shown.y), toUnit8(shown.z)};
-                record.setDepth(std::uint32_t(chunk.depth[k]));
-                record.setOldDepth(std::uint32_t(stored ? chunk.oldDepth[k] : 0));
-                double z = (depthSteps + k * depthInc - 0.5) / kDepthFar;
-                sink.pixel(record, PixelDetail{g + k * dg, shown, c, eye, z});
-            }
+            if constexpr (Sink::records)
+                recordPixel(sink, x0 + k, ys, before, pixel, chunk, k, stored != nullptr,
+                            PixelDetail{g + k * dg, shown, c, eye, (depthSteps + k * depthInc - 0.5) / kDepthFar});
         }
         // On to the next chunk: c += n * colorinc (and the rest).
         v = advanced(v, inc, double(n));

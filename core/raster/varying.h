@@ -3,8 +3,8 @@
 // For perspective-correct interpolation (OpenGL), a value a is carried as a/w together
 // with 1/w (q), both linear in screen space, and a = (a/w) / (1/w) at each pixel. For
 // screen-linear interpolation (the notes' lerp), q is 1 at every corner. Depth z is
-// always screen-linear, as OpenGL's window z is. Sums are in double, so a long span's
-// c += colorinc does not drift.
+// always screen-linear, as OpenGL's window z is. Values are in double and taken as
+// start + k * inc, so a long span's c += colorinc does not drift.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -19,11 +19,6 @@ struct Varying {
     glm::dvec3 color{0};     // color * q
     glm::dvec3 normal{0};    // eye-space normal * q
     glm::dvec3 eye{0};       // eye-space position * q
-
-    Varying& operator+=(const Varying& d) {
-        z += d.z; q += d.q; color += d.color; normal += d.normal; eye += d.eye;
-        return *this;
-    }
 };
 
 // A corner's values, ready to lerp.
