@@ -110,14 +110,15 @@ inline void testDepthOne(double steps, std::uint32_t* stored, ChunkValues& chunk
 
 // What the recorder keeps of a pixel: before and after, the depth test, the value.
 template <class Sink>
-void recordPixel(Sink& sink, int x, int ys, std::array<std::uint8_t, 3> before, const std::uint8_t* after,
-                 const ChunkValues& chunk, int k, bool depthTest, const PixelDetail& detail) {
+[[gnu::always_inline]] inline void recordPixel(Sink& sink, int x, int ys, std::array<std::uint8_t, 3> before,
+                                               const std::uint8_t* rgb, const ChunkValues& chunk, int k,
+                                               bool depthTest, const PixelDetail& detail) {
     PixelRecord record;
     bool passed = chunk.passed[k];
     record.x = std::int16_t(x);
     record.y = std::int16_t(ys);
     record.oldColor = before;
-    record.newColor = {after[0], after[1], after[2]};
+    record.newColor = passed ? std::array<std::uint8_t, 3>{rgb[0], rgb[1], rgb[2]} : before;
     record.flags = std::uint8_t((passed ? kPixelWritten : 0) | (passed && depthTest ? kDepthWritten : 0));
     record.value = {toUnit8(detail.value.x), toUnit8(detail.value.y), toUnit8(detail.value.z)};
     record.setDepth(std::uint32_t(chunk.depth[k]));
@@ -167,7 +168,7 @@ void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, cons
                 pixel[2] = rgb[2];
             }
             if constexpr (Sink::records)
-                recordPixel(sink, x0 + k, ys, before, pixel, chunk, k, stored != nullptr,
+                recordPixel(sink, x0 + k, ys, before, rgb, chunk, k, stored != nullptr,
                             PixelDetail{g + k * dg, shown, c, eye, (depthSteps + k * depthInc - 0.5) / kDepthFar});
         }
         // On to the next chunk: c += n * colorinc (and the rest).
