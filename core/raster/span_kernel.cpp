@@ -45,12 +45,17 @@ inline void testDepth(const ChunkInput& in, int n, std::uint32_t* stored, ChunkV
 __attribute__((target_clones("avx2", "default")))
 void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out) {
     testDepth(in, n, stored, out);
+    // The color in float (8 pixels to an AVX2 instruction), as llvmpipe computes it; the
+    // depth stays in double above, where float would round 24-bit depths.
+    float q = float(in.q), qInc = float(in.qInc);
+    float r0 = float(in.r), rInc = float(in.rInc), g0 = float(in.g), gInc = float(in.gInc);
+    float b0 = float(in.b), bInc = float(in.bInc);
     for (int k = 0; k < n; ++k) {
         // Perspective-correct: the lerped c q divided by the lerped q.
-        float w = 1.0f / float(in.q + k * in.qInc);
-        float r = float(in.r + k * in.rInc) * w;
-        float g = float(in.g + k * in.gInc) * w;
-        float b = float(in.b + k * in.bInc) * w;
+        float w = 1.0f / (q + float(k) * qInc);
+        float r = (r0 + float(k) * rInc) * w;
+        float g = (g0 + float(k) * gInc) * w;
+        float b = (b0 + float(k) * bInc) * w;
         out.fr[k] = r;
         out.fg[k] = g;
         out.fb[k] = b;
