@@ -133,6 +133,9 @@ TEST(SceneJson, NonFiniteOrNegativeValuesAreRefused) {
     expectError(R"({"lights": [{"diffuse": [1, -0.5, 1]}]})", "lights[0].diffuse[1]", ">= 0");
     expectError(R"({"objects": [{"shape": "screen", "vertices": [[0, 0], [1e8, 0], [0, 5]]}]})",
                 "objects[0].vertices[1]", "within +-1e7");
+    // 1e39 is a finite double but an infinite float: refused before it becomes one.
+    expectError(R"({"objects": [{"shape": "polygon", "vertices": [[0, 0, 0], [1e39, 0, 0], [0, 1, 0]]}]})",
+                "objects[0].vertices[1]", "within +-1e6");
 }
 
 TEST(SceneJson, CameraUpParallelToViewIsRefused) {

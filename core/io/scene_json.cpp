@@ -178,6 +178,10 @@ Mesh readInlinePolygon(FieldReader& r) {
     readArray(r.get("vertices"), r.place("vertices"), 3);
     mesh.positions = readRows(r, "vertices", 0, 3);
     std::size_t n = mesh.positions.size();
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k)
+            if (!(std::abs(mesh.positions[i][k]) <= 1e6f))
+                r.place("vertices").index(i).fail("expected model coordinates within +-1e6");
     mesh.normals = readRows(r, "normals", n, 3);
     mesh.colors = readRows(r, "colors", n, 3, true);
     mesh.texcoords = toVec2(readRows(r, "texcoords", n, 2));
