@@ -17,6 +17,7 @@ add_library(rs_core STATIC
   pipeline/pipeline.cpp
   pipeline/explain.cpp
   trace/timeline.cpp
+  trace/fill_counts.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -135,6 +135,11 @@ v=[r for r in rows if r['kind']=='vertex']
 assert len(v)==3, len(v)
 assert v[0]['model']==[-1.0,0.0,0.0] and len(v[0]['clip'])==4" "$work/out"
 check trace-bad-stage 2 "$cli" trace "$quad" --stage paint
+# The shared diagonal: the notes' <= loops fill its 24 centers twice, OpenGL's rule once.
+check trace-summary-opengl 0 "$cli" trace "$src/assets/scenes/shared-edge.json" --summary
+expect trace-summary-once grep -q '"pixelsWritten":576,"pixelsWrittenTwiceOrMore":0}' "$work/out"
+check trace-summary-textbook 0 "$cli" trace "$src/assets/scenes/shared-edge.json" --summary --convention textbook
+expect trace-summary-twice grep -q '"pixelsWritten":576,"pixelsWrittenTwiceOrMore":24}' "$work/out"
 
 # explain: one JSON object for a pixel, (0,0) the top-left.
 check explain-inside 0 "$cli" explain "$quad" --pixel 30,27

@@ -143,7 +143,7 @@ TEST_P(LitScene, MatchesOpenGL) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, LitScene,
-                         ::testing::Combine(::testing::Values("topic6-triangle", "tiler-quad", "lit-sphere",
+                         ::testing::Combine(::testing::Values("topic6-triangle", "tiler-quad", "shared-edge", "lit-sphere",
                                                               "cube-directional", "teapot"),
                                             ::testing::Values(ShadingMode::flat, ShadingMode::gouraud)));
 

@@ -1,5 +1,5 @@
 // app/cli/verb_trace.cpp: `rasterstep-cli trace SCENE.json [--stage vertex|raster]
-// [--from K] [--count N]`: the timeline as JSON lines, one record a line
+// [--from K] [--count N] [--summary]`: the timeline as JSON lines, one record a line
 // (docs/trace-format.md). Coordinates are window coordinates, y up.
 #include <iostream>
 
@@ -7,6 +7,7 @@
 #include "app/cli/scene_options.h"
 #include "app/cli/verbs.h"
 #include "core/pipeline/pipeline.h"
+#include "core/trace/fill_counts.h"
 
 namespace rs::cli {
 
@@ -16,6 +17,7 @@ struct TraceOptions {
     std::string stage;         // "vertex", "raster", or empty for both
     std::int64_t from = 0;     // the first step printed (counting the chosen stage's steps)
     std::int64_t count = -1;   // how many, or -1 for all
+    bool summary = false;      // one JSON object of counts instead of the records
 };
 
 const char* kindName(StepKind k) {
@@ -58,9 +60,23 @@ Action addTraceVerb(CLI::App& app) {
     verb->add_option("--stage", options->stage, "Only this stage's records")->check(CLI::IsMember({"vertex", "raster"}));
     verb->add_option("--from", options->from, "Skip the first K records (of the chosen stage)")->check(CLI::NonNegativeNumber);
     verb->add_option("--count", options->count, "Print at most N records")->check(CLI::NonNegativeNumber);
+    verb->add_flag("--summary", options->summary, "Print one JSON object of counts (steps, records, double fills)");
     return [options]() {
         Scene scene = loadWithOptions(options->scene);
         Timeline timeline = record(scene);
+        if (options->summary) {
+            FillCounts f = fillCounts(timeline, scene.width, scene.height);
+            Json j{{"steps", timeline.stepCount()},
+                   {"vertices", timeline.vertices().size()},
+                   {"polygons", timeline.polygons().size()},
+                   {"scanlines", timeline.scanlines().size()},
+                   {"pixelRecords", f.pixelRecords},
+                   {"depthFailures", f.depthFailures},
+                   {"pixelsWritten", f.pixelsWritten},
+                   {"pixelsWrittenTwiceOrMore", f.pixelsWrittenTwiceOrMore}};
+            std::cout << j.dump() << "\n";
+            return 0;
+        }
         std::int64_t skipped = 0, printed = 0;
         for (std::int64_t step = 0; step < timeline.stepCount(); ++step) {
             if (options->count >= 0 && printed >= options->count) break;

@@ -1,0 +1,24 @@
+// core/trace/fill_counts.h: how often each pixel was filled, from a recording.
+//
+// The notes' <= loops fill a pixel whose center lies on an edge shared by two polygons
+// twice (a double fill); OpenGL's rule fills it once. In a scene whose polygons only
+// meet at edges (no overlap, no depth), a pixel written more than once is exactly such
+// a double fill, so these counts show the difference between the conventions.
+#pragma once
+
+#include <cstdint>
+
+#include "core/trace/timeline.h"
+
+namespace rs {
+
+struct FillCounts {
+    std::int64_t pixelRecords = 0;   // every pixel decided
+    std::int64_t depthFailures = 0;  // decided but not written: the depth test failed
+    std::int64_t pixelsWritten = 0;  // distinct pixels written at least once
+    std::int64_t pixelsWrittenTwiceOrMore = 0;  // distinct pixels written by two or more records
+};
+
+FillCounts fillCounts(const Timeline& timeline, int width, int height);
+
+}  // namespace rs
