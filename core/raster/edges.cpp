@@ -87,49 +87,51 @@ void setUpEdgeEnds(Edge& e, const PolygonEdges& edges, int i) {
     e.invHeight = e.yhigh > e.ylow ? 1.0 / (e.yhigh - e.ylow) : 0.0;
 }
 
-// opengl: the span from the edges' exact bounds, then one line on.
+// One line on: N += step, kept as quotient and remainder (0 <= remainder < D).
+inline void stepEdge(Edge& e) {
+    e.quotient += e.stepQuotient;
+    e.remainder += e.stepRemainder;
+    bool carry = e.remainder >= e.D;
+    e.remainder -= carry ? e.D : 0;
+    e.quotient += carry;
+}
+
+// opengl: the span from the edges' exact bounds, then one line on. (Written without
+// branches that depend on the data: a row of a small triangle costs a few dozen
+// instructions.)
 SpanEnds openglSpan(PolygonEdges& pe, int width) {
-    SpanEnds span;
     std::int64_t lo = 0, hi = width - 1;
     std::int64_t Yc = pe.row * kSub + kHalf;
     double yc = pe.row + 0.5;
-    bool empty = false;
-    int leftSpanning = -1, rightSpanning = -1;  // the edges whose y range holds the line
-    for (std::size_t i = 0; i < pe.edges.size(); ++i) {
-        Edge& e = pe.edges[i];
-        bool spans = yc >= e.ylow && yc <= e.yhigh;
-        switch (e.kind) {
-            case Edge::left: {
-                std::int64_t x = e.quotient + (e.remainder > 0);  // ceil(N / D)
-                if (x > lo || span.leftEdge < 0) span.leftEdge = int(i);
-                lo = std::max(lo, x);
-                if (spans && leftSpanning < 0) leftSpanning = int(i);
-                break;
-            }
-            case Edge::right: {
-                std::int64_t x = e.quotient + (e.remainder > 0) - 1;  // ceil(N / D) - 1
-                if (x < hi || span.rightEdge < 0) span.rightEdge = int(i);
-                hi = std::min(hi, x);
-                if (spans && rightSpanning < 0) rightSpanning = int(i);
-                break;
-            }
-            case Edge::bottom: empty = empty || Yc < e.Ya; break;   // on the edge: in
-            case Edge::top: empty = empty || Yc >= e.Ya; break;     // on the edge: out
-            case Edge::point: break;
-        }
-        // One line on: N += step.
-        e.quotient += e.stepQuotient;
-        e.remainder += e.stepRemainder;
-        if (e.remainder >= e.D) { e.remainder -= e.D; ++e.quotient; }
-    }
     ++pe.row;
-    if (empty || span.leftEdge < 0 || span.rightEdge < 0) return SpanEnds{};
-    span.xleft = int(lo);
-    span.xright = int(hi);
-    // The edges to lerp along are the ones that span the line (see spanningEdge).
-    if (leftSpanning >= 0) span.leftEdge = leftSpanning;
-    if (rightSpanning >= 0) span.rightEdge = rightSpanning;
-    return span;
+    // The edges whose y range holds the line are the ones to lerp along (spanningEdge);
+    // failing that, the ones that bound the pixels.
+    int left = pe.lefts.empty() ? -1 : pe.lefts[0], right = pe.rights.empty() ? -1 : pe.rights[0];
+    int leftSpanning = -1, rightSpanning = -1;
+    for (int i : pe.lefts) {
+        Edge& e = pe.edges[i];
+        std::int64_t x = e.quotient + (e.remainder > 0);  // ceil(N / D)
+        left = x > lo ? i : left;
+        lo = x > lo ? x : lo;
+        leftSpanning = leftSpanning < 0 && yc >= e.ylow && yc <= e.yhigh ? i : leftSpanning;
+        stepEdge(e);
+    }
+    for (int i : pe.rights) {
+        Edge& e = pe.edges[i];
+        std::int64_t x = e.quotient + (e.remainder > 0) - 1;  // ceil(N / D) - 1
+        right = x < hi ? i : right;
+        hi = x < hi ? x : hi;
+        rightSpanning = rightSpanning < 0 && yc >= e.ylow && yc <= e.yhigh ? i : rightSpanning;
+        stepEdge(e);
+    }
+    bool empty = left < 0 || right < 0;
+    for (int i : pe.flats) {
+        const Edge& e = pe.edges[i];
+        empty = empty || (e.kind == Edge::bottom ? Yc < e.Ya : Yc >= e.Ya);  // on a bottom edge: in
+    }
+    if (empty) return SpanEnds{};
+    return SpanEnds{int(lo), int(hi), leftSpanning >= 0 ? leftSpanning : left,
+                    rightSpanning >= 0 ? rightSpanning : right};
 }
 
 // textbook: the crossings of the left and right edges with y = ys + 0.5, then every
@@ -181,6 +183,9 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     edges.corner.resize(n);
     edges.p.resize(n);
     edges.edges.clear();
+    edges.lefts.clear();
+    edges.rights.clear();
+    edges.flats.clear();
     for (std::size_t i = 0; i < n; ++i) edges.p[i] = glm::dvec2(polygon.corners[i].screen);
     for (std::size_t i = 0; i < n; ++i) edges.corner[i] = int(i);
     edges.ybott = edges.row = 0;
@@ -236,6 +241,9 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
             double dy = edges.p[j].y - edges.p[i].y, dx = edges.p[j].x - edges.p[i].x;
             e.kind = dy < 0 ? Edge::left : dy > 0 ? Edge::right : dx > 0 ? Edge::bottom : dx < 0 ? Edge::top : Edge::point;
         }
+        if (e.kind == Edge::left) edges.lefts.push_back(int(i));
+        if (e.kind == Edge::right) edges.rights.push_back(int(i));
+        if (e.kind == Edge::bottom || e.kind == Edge::top) edges.flats.push_back(int(i));
     }
 }
 

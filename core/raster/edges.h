@@ -43,6 +43,7 @@ struct PolygonEdges {
     std::vector<glm::dvec2> p;            // the corners in that order, in pixels
     std::vector<std::int64_t> X, Y;       // opengl: the same, snapped to 1/256 pixel
     std::vector<Edge> edges;              // edge i: corner i -> corner i + 1
+    std::vector<int> lefts, rights, flats;  // which edges are left, right, bottom or top
     int ybott = 0;                        // first and last scan line, inside the image
     int ytop = -1;
     int row = 0;                          // the scan line findSpan works out next
