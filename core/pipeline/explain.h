@@ -35,6 +35,8 @@ struct PixelProbe {
     void vertex(const VertexRecord&) {}
     void polygon(const PolygonRecord& r) { polygonNow = r; }
     void scanline(const ScanlineRecord& r) { scanlineNow = r; }
+    PixelRecord slot;
+    PixelRecord& pixelSlot() { return slot; }
     void pixel(const PixelRecord& r, const PixelDetail& d) {
         if (r.x == x && r.y == y) fragments.push_back(Fragment{polygonNow, scanlineNow, r, d});
     }

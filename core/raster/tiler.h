@@ -113,7 +113,7 @@ template <class Sink>
 [[gnu::always_inline]] inline void recordPixel(Sink& sink, int x, int ys, std::array<std::uint8_t, 3> before,
                                                const std::uint8_t* rgb, const ChunkValues& chunk, int k,
                                                bool depthTest, const PixelDetail& detail) {
-    PixelRecord record;
+    PixelRecord& record = sink.pixelSlot();  // written in place: no copy of the record
     bool passed = chunk.passed[k];
     record.x = std::int16_t(x);
     record.y = std::int16_t(ys);

@@ -8,7 +8,9 @@
 //     the fast path, for final images and speed.
 //   - Recorder (trace/timeline.h) appends every record to a Timeline.
 //   - PixelProbe (pipeline/explain.h) keeps only what happens at one pixel.
-// A sink's pixel() also gets a PixelDetail: the same values at full precision.
+// A pixel record is written straight into the slot the sink's pixelSlot() gives (the
+// recorder's next place in its timeline), then handed over with pixel(), which also
+// gets a PixelDetail: the same values at full precision.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -32,7 +34,9 @@ struct NullSink {
     void vertex(const VertexRecord&) {}
     void polygon(const PolygonRecord&) {}
     void scanline(const ScanlineRecord&) {}
+    PixelRecord& pixelSlot() { return slot; }
     void pixel(const PixelRecord&, const PixelDetail&) {}
+    PixelRecord slot;
 };
 
 }  // namespace rs

@@ -67,9 +67,8 @@ void Timeline::addScanline(const ScanlineRecord& r) {
     pushEvent(StepKind::scanline, int(scanlines_.size()) - 1);
 }
 
-void Timeline::addPixel(const PixelRecord& r, const Framebuffer& now) {
-    if (pixelCount_ == pixels_.size()) pixels_.resize(pixels_.size() * 2);
-    pixels_[pixelCount_++] = r;
+void Timeline::commitPixel(const Framebuffer& now) {
+    ++pixelCount_;
     ++stepCount_;
     if (pixelCount_ == nextCheckpoint_) takeCheckpoint(now);
 }

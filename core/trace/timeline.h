@@ -51,7 +51,16 @@ public:
     void addPolygon(const PolygonRecord& r);
     void addScanline(const ScanlineRecord& r);
     // now: the framebuffer just after this pixel (the tiler's own), for checkpoints.
-    void addPixel(const PixelRecord& r, const Framebuffer& now);
+    void addPixel(const PixelRecord& r, const Framebuffer& now) {
+        nextPixel() = r;
+        commitPixel(now);
+    }
+    // The same in two steps, for a record written in place: the slot, then its commit.
+    PixelRecord& nextPixel() {
+        if (pixelCount_ == pixels_.size()) pixels_.resize(pixels_.size() * 2 + 4096);
+        return pixels_[pixelCount_];
+    }
+    void commitPixel(const Framebuffer& now);
 
     std::int64_t stepCount() const { return stepCount_; }
     StepInfo at(std::int64_t step) const;
@@ -116,7 +125,8 @@ struct Recorder {
     void vertex(const VertexRecord& r) { timeline.addVertex(r); }
     void polygon(const PolygonRecord& r) { timeline.addPolygon(r); }
     void scanline(const ScanlineRecord& r) { timeline.addScanline(r); }
-    void pixel(const PixelRecord& r, const PixelDetail&) { timeline.addPixel(r, live); }
+    PixelRecord& pixelSlot() { return timeline.nextPixel(); }
+    void pixel(const PixelRecord&, const PixelDetail&) { timeline.commitPixel(live); }
 };
 
 }  // namespace rs
