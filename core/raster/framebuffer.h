@@ -32,11 +32,15 @@ struct Framebuffer {
     Framebuffer(int width, int height, glm::vec3 background)
         : Framebuffer(width, height, std::array<std::uint8_t, 3>{toByte(background.r), toByte(background.g), toByte(background.b)}) {}
     Framebuffer(int width, int height, std::array<std::uint8_t, 3> c)
-        : color(width, height), depth(std::size_t(width) * height, kDepthFar) {
-        // The clear color in the first row, then that row copied down the image.
-        std::size_t row = std::size_t(width) * 3;
-        for (std::size_t i = 0; i < row; i += 3) std::copy_n(c.data(), 3, &color.rgb[i]);
-        for (int y = 1; y < height; ++y) std::copy_n(color.rgb.data(), row, &color.rgb[y * row]);
+        : depth(std::size_t(width) * height, kDepthFar) {
+        // The clear color in one row, then that row appended down the image (written
+        // once, not zeroed first).
+        color.width = width;
+        color.height = height;
+        std::vector<std::uint8_t> row;
+        for (int x = 0; x < width; ++x) row.insert(row.end(), c.begin(), c.end());
+        color.rgb.reserve(row.size() * std::size_t(height));
+        for (int y = 0; y < height; ++y) color.rgb.insert(color.rgb.end(), row.begin(), row.end());
     }
 
     int width() const { return color.width; }
