@@ -35,6 +35,7 @@ std::size_t flatCorner(std::size_t n, Convention convention) {
 // keep the window coordinates as given (screen polygons). False if a corner has w <= 0.
 bool toRaster(const std::vector<ClipVertex>& clipped, const Scene& scene, bool divide, RasterPolygon& out) {
     out.corners.clear();
+    out.corners.reserve(clipped.size());
     for (const ClipVertex& c : clipped) {
         RasterVertex v;
         if (divide) {

@@ -182,7 +182,6 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     edges.ownership = ownership;
     edges.corner.resize(n);
     edges.p.resize(n);
-    edges.edges.clear();
     edges.lefts.clear();
     edges.rights.clear();
     edges.flats.clear();
