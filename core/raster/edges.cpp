@@ -256,13 +256,4 @@ SpanEnds findSpan(PolygonEdges& edges, int width) {
     return span;
 }
 
-EdgeCrossing crossEdge(const PolygonEdges& edges, int i, int ys) {
-    const Edge& e = edges.edges[i];
-    EdgeCrossing c;
-    c.lower = e.lower;
-    c.upper = e.upper;
-    c.f = std::clamp((ys + 0.5 - e.ylow) * e.invHeight, 0.0, 1.0);
-    return c;
-}
-
 }  // namespace rs

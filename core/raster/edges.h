@@ -73,6 +73,10 @@ struct EdgeCrossing {
     int lower = 0;
     int upper = 0;
 };
-EdgeCrossing crossEdge(const PolygonEdges& edges, int i, int ys);
+inline EdgeCrossing crossEdge(const PolygonEdges& edges, int i, int ys) {
+    const Edge& e = edges.edges[i];
+    double f = (ys + 0.5 - e.ylow) * e.invHeight;
+    return EdgeCrossing{f < 0 ? 0.0 : (f > 1 ? 1.0 : f), e.lower, e.upper};
+}
 
 }  // namespace rs

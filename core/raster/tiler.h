@@ -134,8 +134,9 @@ void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, cons
     std::uint32_t* stored = s.depthTest ? &fb.depthAt(span.xleft, ys) : nullptr;
     double depthSteps = v.z * kDepthFar + 0.5, depthInc = inc.z * kDepthFar;
     ChunkValues chunk;
-    const std::uint8_t flat[3] = {toByte(polygon.flatColor.r), toByte(polygon.flatColor.g),
-                                  toByte(polygon.flatColor.b)};
+    std::uint8_t flat[3] = {0, 0, 0};
+    if constexpr (mode == ShadingMode::flat)
+        flat[0] = toByte(polygon.flatColor.r), flat[1] = toByte(polygon.flatColor.g), flat[2] = toByte(polygon.flatColor.b);
     for (int x0 = span.xleft; x0 <= span.xright; x0 += kChunk) {
         // The chunk's depths, depth tests and (Gouraud) colors, all at once.
         int n = std::min(kChunk, span.xright - x0 + 1);
