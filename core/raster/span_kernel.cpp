@@ -19,7 +19,9 @@ inline std::int32_t depthOf(double steps) {
     return d > 16777215 ? 16777215 : d;
 }
 
-// The depth test, GL_LESS, and the depth write where it passes.
+// The depth test, GL_LESS, and the depth write where it passes (keep: also the depth
+// each pixel held, which only a recording needs).
+template <bool keep>
 inline void testDepth(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out) {
     if (!stored) {
         for (int k = 0; k < n; ++k) {
@@ -34,7 +36,7 @@ inline void testDepth(const ChunkInput& in, int n, std::uint32_t* stored, ChunkV
         std::int32_t old = std::int32_t(stored[k]);  // depths are below 2^24: signed compare is fine
         bool pass = d < old;
         out.depth[k] = d;
-        out.oldDepth[k] = old;
+        if constexpr (keep) out.oldDepth[k] = old;
         out.passed[k] = pass;
         stored[k] = std::uint32_t(pass ? d : old);
     }
@@ -42,11 +44,11 @@ inline void testDepth(const ChunkInput& in, int n, std::uint32_t* stored, ChunkV
 
 }  // namespace
 
-__attribute__((target_clones("avx2", "default")))
-void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out) {
-    testDepth(in, n, stored, out);
-    // The color in float (8 pixels to an AVX2 instruction), as llvmpipe computes it; the
-    // depth stays in double above, where float would round 24-bit depths.
+// The Gouraud color in float (8 pixels to an AVX2 instruction), as llvmpipe computes it;
+// the depth stays in double, where float would round 24-bit depths. keep: also the
+// unrounded color, which only a recording needs.
+template <bool keep>
+inline void gouraudColors(const ChunkInput& in, int n, ChunkValues& out) {
     float q = float(in.q), qInc = float(in.qInc);
     float r0 = float(in.r), rInc = float(in.rInc), g0 = float(in.g), gInc = float(in.gInc);
     float b0 = float(in.b), bInc = float(in.bInc);
@@ -56,9 +58,11 @@ void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValue
         float r = (r0 + float(k) * rInc) * w;
         float g = (g0 + float(k) * gInc) * w;
         float b = (b0 + float(k) * bInc) * w;
-        out.fr[k] = r;
-        out.fg[k] = g;
-        out.fb[k] = b;
+        if constexpr (keep) {
+            out.fr[k] = r;
+            out.fg[k] = g;
+            out.fb[k] = b;
+        }
         out.r[k] = byteOf(r);
         out.g[k] = byteOf(g);
         out.b[k] = byteOf(b);
@@ -66,8 +70,20 @@ void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValue
 }
 
 __attribute__((target_clones("avx2", "default")))
-void depthChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out) {
-    testDepth(in, n, stored, out);
+void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out, bool keep) {
+    if (keep) {
+        testDepth<true>(in, n, stored, out);
+        gouraudColors<true>(in, n, out);
+    } else {
+        testDepth<false>(in, n, stored, out);
+        gouraudColors<false>(in, n, out);
+    }
+}
+
+__attribute__((target_clones("avx2", "default")))
+void depthChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out, bool keep) {
+    if (keep) testDepth<true>(in, n, stored, out);
+    else testDepth<false>(in, n, stored, out);
 }
 
 }  // namespace rs

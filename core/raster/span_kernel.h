@@ -32,9 +32,10 @@ struct ChunkValues {
 // stored is the depth buffer at the chunk's first pixel, or null for no depth test; it is
 // updated where the test passes (the pixels of one span are all different, so they can
 // be tested together).
-void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out);
+// keep: also fill oldDepth, fr, fg, fb (a recording wants them; the fast path does not).
+void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out, bool keep);
 
 // Depth and the depth test only (flat shading's color is the same in every pixel).
-void depthChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out);
+void depthChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out, bool keep);
 
 }  // namespace rs

@@ -141,8 +141,8 @@ void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, cons
         // The chunk's depths, depth tests and (Gouraud) colors, all at once.
         int n = std::min(kChunk, span.xright - x0 + 1);
         ChunkInput in = chunkInput(v, inc, depthSteps, depthInc);
-        if constexpr (mode == ShadingMode::gouraud) gouraudChunk(in, n, stored, chunk);
-        else if constexpr (mode == ShadingMode::flat) depthChunk(in, n, stored, chunk);
+        if constexpr (mode == ShadingMode::gouraud) gouraudChunk(in, n, stored, chunk, Sink::records);
+        else if constexpr (mode == ShadingMode::flat) depthChunk(in, n, stored, chunk, Sink::records);
         // Then each pixel in turn: its color, the write, the record.
         for (int k = 0; k < n; ++k, pixel += 3) {
             glm::vec3 shown{0}, eye{0}, c{0};
