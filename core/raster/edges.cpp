@@ -19,6 +19,13 @@ std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
 }
 std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return -floorDiv(-a, b); }
 
+// x in pixels to the nearest 1/256 pixel, halves away from zero (std::llround, inline).
+// |x| stays within the guard band, far inside the int64 range.
+inline std::int64_t snap(double x) {
+    double s = x * kSub;
+    return std::int64_t(s >= 0 ? s + 0.5 : s - 0.5);
+}
+
 // Twice the signed area: > 0 counter-clockwise (y up).
 double twiceArea(const std::vector<glm::dvec2>& p) {
     double a = 0;
@@ -201,8 +208,8 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
         edges.X.resize(n);
         edges.Y.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
-            edges.X[i] = std::llround(edges.p[i].x * kSub);
-            edges.Y[i] = std::llround(edges.p[i].y * kSub);
+            edges.X[i] = snap(edges.p[i].x);
+            edges.Y[i] = snap(edges.p[i].y);
         }
         area = double(twiceAreaSnapped(edges.X, edges.Y));
     }
