@@ -13,8 +13,10 @@
 //
 // Where the conventions differ (CONVENTIONS.md):
 //   textbook: c starts at colorleft in pixel xleft and steps by colorinc per pixel.
-//   opengl: values are taken at pixel centers, x + 0.5, between the edge crossings xl
-//   and xr, perspective-correct unless the scene asks for screen-linear.
+//   opengl: values are taken at pixel centers, x + 0.5, perspective-correct unless the
+//   scene asks for screen-linear. OpenGL fills triangles, whose values are linear in
+//   screen space, so colorleft, colorright and colorinc come from planes set up once per
+//   triangle (the same numbers as the lerps along the edges, which a recording shows).
 //
 // fillPolygon is a template over the Sink (trace/sink.h): with a NullSink the record
 // building below compiles away and this is the fast path; with a Recorder the same loop
@@ -205,6 +207,23 @@ void recordScanline(const TilerSettings& s, int ys, const SpanEnds& span, const 
 
 PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges);
 
+// The planes through the polygon's widest triangle of corners (0, i, i + 1): a clipped
+// triangle can have corners nearly in line, and those would make the planes ill-conditioned.
+inline VaryingPlanes facePlanes(const RasterPolygon& polygon, const TilerScratch& scratch, bool normals) {
+    const PolygonEdges& e = scratch.edges;
+    std::size_t best = 1;
+    double widest = -1;
+    for (std::size_t i = 1; i + 1 < e.p.size(); ++i) {
+        glm::dvec2 e1 = e.p[i] - e.p[0], e2 = e.p[i + 1] - e.p[0];
+        double area = std::abs(e1.x * e2.y - e2.x * e1.y);
+        if (area > widest) { widest = area; best = i; }
+    }
+    (void)polygon;
+    int a = e.corner[0], b = e.corner[best], c = e.corner[best + 1];
+    return planesThrough(e.p[0], e.p[best], e.p[best + 1], scratch.values[a], scratch.values[b],
+                         scratch.values[c], normals);
+}
+
 }  // namespace tiler
 
 // Fill one convex polygon into fb: its scan lines from ybott to ytop, or only those
@@ -222,27 +241,41 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     bool textbook = s.ownership == Convention::textbook;
     bool normals = s.shading == ShadingMode::phong || Sink::records;  // carry m and P too
 
+    // opengl: the face is a triangle (or a triangle cut by the near or far plane), so its
+    // values are planes (varying.h), set up once; textbook lerps along the edges per line.
+    VaryingPlanes planes;
+    if (!textbook && polygon.corners.size() >= 3) planes = facePlanes(polygon, scratch, normals);
+
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
         SpanEnds span = findSpan(edges, fb.width());
         if (span.xleft > span.xright) continue;
-        EdgePoint left = edgePoint(polygon, scratch, span.leftEdge, ys, normals);
-        EdgePoint right = edgePoint(polygon, scratch, span.rightEdge, ys, normals);
-        if constexpr (Sink::records) recordScanline(s, ys, span, left, right, sink);
-
-        // Where c starts and how it steps: textbook, colorleft at xleft and colorinc per
-        // pixel; opengl, the values at the center of xleft and the change per pixel.
-        double g, dg;
-        if (textbook) {
-            g = 0;
-            dg = span.xright > span.xleft ? 1.0 / (span.xright - span.xleft) : 0.0;
+        Varying start, inc;
+        double g = 0, dg = 0;
+        if (planes.valid && !Sink::records) {
+            // The values at the center of xleft, and colorinc: the change per pixel.
+            start = planeAt(planes, span.xleft + 0.5, ys + 0.5, normals);
+            inc = planes.ddx;
         } else {
-            double width = right.x - left.x;
-            dg = width > 1e-12 ? 1.0 / width : 0.0;
-            g = (span.xleft + 0.5 - left.x) * dg;
+            EdgePoint left = edgePoint(polygon, scratch, span.leftEdge, ys, normals);
+            EdgePoint right = edgePoint(polygon, scratch, span.rightEdge, ys, normals);
+            if constexpr (Sink::records) recordScanline(s, ys, span, left, right, sink);
+            // Where c starts and how it steps: textbook, colorleft at xleft and colorinc
+            // per pixel; opengl, the values at the center of xleft and the change per pixel.
+            if (textbook) {
+                dg = span.xright > span.xleft ? 1.0 / (span.xright - span.xleft) : 0.0;
+            } else {
+                double width = right.x - left.x;
+                dg = width > 1e-12 ? 1.0 / width : 0.0;
+                g = (span.xleft + 0.5 - left.x) * dg;
+            }
+            start = lerp(left.value, right.value, g, normals);
+            inc = increment(left.value, right.value, dg, normals);
+            if (planes.valid) {  // a recording shows the lerps, and fills with the planes
+                start = planeAt(planes, span.xleft + 0.5, ys + 0.5, normals);
+                inc = planes.ddx;
+            }
         }
-        Varying start = lerp(left.value, right.value, g, normals);
-        Varying inc = increment(left.value, right.value, dg, normals);
         switch (s.shading) {
             case ShadingMode::flat: fillSpan<Sink, ShadingMode::flat>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;
             case ShadingMode::gouraud: fillSpan<Sink, ShadingMode::gouraud>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;

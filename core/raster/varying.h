@@ -59,4 +59,58 @@ inline Varying increment(const Varying& a, const Varying& b, double perStep, boo
     return d;
 }
 
+// a s + b t, for every value.
+inline Varying weighted(const Varying& a, double s, const Varying& b, double t, bool normals) {
+    Varying r;
+    r.z = a.z * s + b.z * t;
+    r.q = a.q * s + b.q * t;
+    r.color = a.color * s + b.color * t;
+    if (normals) {
+        r.normal = a.normal * s + b.normal * t;
+        r.eye = a.eye * s + b.eye * t;
+    }
+    return r;
+}
+
+// A polygon's values as planes in screen space: value(x, y) = at + ddx (x - x0) + ddy (y - y0).
+// A triangle's values are linear in window x and y (c/w and 1/w for perspective, z as it
+// is), so in the opengl convention colorinc is the same on every scan line: ddx.
+struct VaryingPlanes {
+    bool valid = false;   // false for corners on one line
+    double x0 = 0, y0 = 0;
+    Varying at, ddx, ddy;
+};
+
+// The planes through three corners: positions pa, pb, pc, values a, b, c.
+inline VaryingPlanes planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, const Varying& a,
+                                   const Varying& b, const Varying& c, bool normals) {
+    VaryingPlanes p;
+    glm::dvec2 e1 = pb - pa, e2 = pc - pa;
+    double det = e1.x * e2.y - e2.x * e1.y;
+    if (!(det != 0)) return p;
+    // d1 = ddx e1.x + ddy e1.y and d2 = ddx e2.x + ddy e2.y, solved by Cramer's rule.
+    Varying d1 = weighted(b, 1, a, -1, normals), d2 = weighted(c, 1, a, -1, normals);
+    p.valid = true;
+    p.x0 = pa.x;
+    p.y0 = pa.y;
+    p.at = a;
+    p.ddx = weighted(d1, e2.y / det, d2, -e1.y / det, normals);
+    p.ddy = weighted(d2, e1.x / det, d1, -e2.x / det, normals);
+    return p;
+}
+
+// The values at (x, y).
+inline Varying planeAt(const VaryingPlanes& p, double x, double y, bool normals) {
+    double dx = x - p.x0, dy = y - p.y0;
+    Varying r;
+    r.z = p.at.z + p.ddx.z * dx + p.ddy.z * dy;
+    r.q = p.at.q + p.ddx.q * dx + p.ddy.q * dy;
+    r.color = p.at.color + p.ddx.color * dx + p.ddy.color * dy;
+    if (normals) {
+        r.normal = p.at.normal + p.ddx.normal * dx + p.ddy.normal * dy;
+        r.eye = p.at.eye + p.ddx.eye * dx + p.ddy.eye * dy;
+    }
+    return r;
+}
+
 }  // namespace rs
