@@ -39,5 +39,12 @@ TEST(Obj, BadLinesAreNamedByNumber) {
     EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 x 3\n").rfind("m.obj: line 4: bad index \"x\"", 0), 0u);
 }
 
+TEST(Obj, NonFiniteCoordinatesAreRefused) {
+    // strtod reads "nan" and "inf", and 1e39 overflows a float: none may reach the tiler.
+    EXPECT_EQ(errorFor("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").rfind("m.obj: line 1: expected 3 finite numbers", 0), 0u);
+    EXPECT_EQ(errorFor("v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n").rfind("m.obj: line 2: expected 3 finite numbers", 0), 0u);
+    EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 0\nv 0 1e39 0\nf 1 2 3\n").rfind("m.obj: line 3: expected 3 finite numbers", 0), 0u);
+}
+
 }  // namespace
 }  // namespace rs
