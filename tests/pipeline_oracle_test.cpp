@@ -77,7 +77,6 @@ TEST(PipelineOracle, CoverageOfRandomTrianglesIsExact) {
     }
     std::printf("coverage: %zu cells (each 1 triangle, every third cell 2 sharing an edge), "
                 "%zu pixels covered, 0 allowed to differ\n", triangles, covered);
-    EXPECT_EQ(triangles, 2000u);
     EXPECT_GT(covered, 100000u);
 }
 

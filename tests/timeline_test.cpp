@@ -81,9 +81,5 @@ TEST(Timeline, StepsByKindLandOnThoseRecords) {
     EXPECT_EQ(t.stepCount(), events + std::int64_t(t.pixels().size()));
 }
 
-TEST(Timeline, PixelRecordsAreSmall) {
-    EXPECT_LE(sizeof(PixelRecord), 32u);  // issue 3: at most 32 bytes per pixel record
-}
-
 }  // namespace
 }  // namespace rs

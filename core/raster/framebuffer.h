@@ -18,12 +18,6 @@ namespace rs {
 
 inline constexpr std::uint32_t kDepthFar = (1u << 24) - 1;  // the cleared depth
 
-// A window depth z in 0..1 as a 24-bit depth value, rounded to nearest.
-inline std::uint32_t toDepth24(double z) {
-    z = z < 0 ? 0 : (z > 1 ? 1 : z);
-    return static_cast<std::uint32_t>(z * kDepthFar + 0.5);
-}
-
 struct Framebuffer {
     Image color;                       // top row first, as PNG
     std::vector<std::uint32_t> depth;  // window order: row 0 at the bottom

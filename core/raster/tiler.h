@@ -183,8 +183,7 @@ void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, cons
 }
 
 template <class Sink>
-void recordScanline(const TilerSettings& s, int ys, const SpanEnds& span, const EdgePoint& left,
-                    const EdgePoint& right, Sink& sink) {
+void recordScanline(int ys, const SpanEnds& span, const EdgePoint& left, const EdgePoint& right, Sink& sink) {
     ScanlineRecord r;
     r.ys = ys;
     r.xleft = span.xleft;
@@ -201,7 +200,6 @@ void recordScanline(const TilerSettings& s, int ys, const SpanEnds& span, const 
         r.colorinc = (r.colorright - r.colorleft) / float(span.xright - span.xleft);
     r.mleft = glm::vec3(left.value.normal / left.value.q);
     r.mright = glm::vec3(right.value.normal / right.value.q);
-    (void)s;
     sink.scanline(r);
 }
 
@@ -209,7 +207,7 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
 
 // The planes through the polygon's widest triangle of corners (0, i, i + 1): a clipped
 // triangle can have corners nearly in line, and those would make the planes ill-conditioned.
-inline VaryingPlanes facePlanes(const RasterPolygon& polygon, const TilerScratch& scratch, bool normals) {
+inline VaryingPlanes facePlanes(const TilerScratch& scratch, bool normals) {
     const PolygonEdges& e = scratch.edges;
     std::size_t best = 1;
     double widest = -1;
@@ -218,7 +216,6 @@ inline VaryingPlanes facePlanes(const RasterPolygon& polygon, const TilerScratch
         double area = std::abs(e1.x * e2.y - e2.x * e1.y);
         if (area > widest) { widest = area; best = i; }
     }
-    (void)polygon;
     int a = e.corner[0], b = e.corner[best], c = e.corner[best + 1];
     return planesThrough(e.p[0], e.p[best], e.p[best + 1], scratch.values[a], scratch.values[b],
                          scratch.values[c], normals);
@@ -244,22 +241,20 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     // opengl: the face is a triangle (or a triangle cut by the near or far plane), so its
     // values are planes (varying.h), set up once; textbook lerps along the edges per line.
     VaryingPlanes planes;
-    if (!textbook && polygon.corners.size() >= 3) planes = facePlanes(polygon, scratch, normals);
+    if (!textbook && polygon.corners.size() >= 3) planes = facePlanes(scratch, normals);
 
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
         SpanEnds span = findSpan(edges, fb.width());
         if (span.xleft > span.xright) continue;
+        // The lerps along the edges: what a recording shows, and the values themselves
+        // in the textbook convention (or for a polygon whose planes are degenerate).
         Varying start, inc;
         double g = 0, dg = 0;
-        if (planes.valid && !Sink::records) {
-            // The values at the center of xleft, and colorinc: the change per pixel.
-            start = planeAt(planes, span.xleft + 0.5, ys + 0.5, normals);
-            inc = planes.ddx;
-        } else {
+        if (!planes.valid || Sink::records) {
             EdgePoint left = edgePoint(polygon, scratch, span.leftEdge, ys, normals);
             EdgePoint right = edgePoint(polygon, scratch, span.rightEdge, ys, normals);
-            if constexpr (Sink::records) recordScanline(s, ys, span, left, right, sink);
+            if constexpr (Sink::records) recordScanline(ys, span, left, right, sink);
             // Where c starts and how it steps: textbook, colorleft at xleft and colorinc
             // per pixel; opengl, the values at the center of xleft and the change per pixel.
             if (textbook) {
@@ -269,12 +264,15 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
                 dg = width > 1e-12 ? 1.0 / width : 0.0;
                 g = (span.xleft + 0.5 - left.x) * dg;
             }
-            start = lerp(left.value, right.value, g, normals);
-            inc = increment(left.value, right.value, dg, normals);
-            if (planes.valid) {  // a recording shows the lerps, and fills with the planes
-                start = planeAt(planes, span.xleft + 0.5, ys + 0.5, normals);
-                inc = planes.ddx;
+            if (!planes.valid) {
+                start = lerp(left.value, right.value, g, normals);
+                inc = increment(left.value, right.value, dg, normals);
             }
+        }
+        if (planes.valid) {
+            // opengl: the values at the center of xleft, and colorinc, from the planes.
+            start = planeAt(planes, span.xleft + 0.5, ys + 0.5, normals);
+            inc = planes.ddx;
         }
         switch (s.shading) {
             case ShadingMode::flat: fillSpan<Sink, ShadingMode::flat>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;

@@ -50,12 +50,8 @@ public:
     void addVertex(const VertexRecord& r);
     void addPolygon(const PolygonRecord& r);
     void addScanline(const ScanlineRecord& r);
-    // now: the framebuffer just after this pixel (the tiler's own), for checkpoints.
-    void addPixel(const PixelRecord& r, const Framebuffer& now) {
-        nextPixel() = r;
-        commitPixel(now);
-    }
-    // The same in two steps, for a record written in place: the slot, then its commit.
+    // A pixel, written in place: the slot for its record, then the commit. now is the
+    // framebuffer just after this pixel (the tiler's own), for checkpoints.
     PixelRecord& nextPixel() {
         if (pixelCount_ == pixels_.size()) pixels_.resize(pixels_.size() * 2 + 4096);
         return pixels_[pixelCount_];
@@ -82,7 +78,6 @@ public:
 
     // How many pixel records have a step <= step.
     std::int64_t pixelsThrough(std::int64_t step) const;
-    std::size_t checkpointInterval() const { return interval_; }
     std::size_t checkpointCount() const { return checkpointCount_; }
 
 private:
