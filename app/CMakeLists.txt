@@ -1,2 +1,3 @@
 add_subdirectory(glref)
 add_subdirectory(cli)
+add_subdirectory(gui)

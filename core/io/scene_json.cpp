@@ -315,7 +315,8 @@ Scene parseScene(const std::string& text, const std::string& file) {
     Json document = parseJson(text, file);
     Scene scene;
     FieldReader r(document, JsonPlace{file, ""});
-    r.has("description");  // free text for the lesson; not used by the renderer
+    if (r.has("description"))  // free text for the lesson (the app shows it); not rendered
+        scene.description = readString(r.get("description"), r.place("description"));
     readImageSettings(r, scene);
     Context context{std::filesystem::path(file).parent_path(), {}, scene.convention};
     readLighting(r, scene, context);

@@ -40,6 +40,7 @@ struct Object {
 };
 
 struct Scene {
+    std::string description;           // what the scene shows (free text; the app displays it)
     int width = 640;                   // image size in pixels
     int height = 480;
     glm::vec3 background{1, 1, 1};     // the clear color (the notes' initGL: white)

@@ -1,0 +1,23 @@
+# rasterstep: the window app (GLFW + Dear ImGui 1.86 + OpenGL). It plays core's
+# timelines and draws what core returns; glref draws the same scene with OpenGL in the
+# app's own (compatibility) context.
+find_package(glfw3 CONFIG REQUIRED)
+find_package(OpenGL REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+# Dear ImGui's GLFW and OpenGL3 backends, compiled from Debian's libimgui-dev as shipped.
+set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+add_library(rs_imgui_backends STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp
+                                     ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+target_include_directories(rs_imgui_backends SYSTEM PUBLIC /usr/include/imgui/backends)
+target_link_libraries(rs_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
+
+# The app's model and its text (no GL, no ImGui): tested headless in tests/gui_model_test.
+add_library(rs_gui_model STATIC session.cpp playback.cpp formulas.cpp layout.cpp)
+target_link_libraries(rs_gui_model PUBLIC rs_core_io PRIVATE rs_warnings)
+
+add_executable(rasterstep main.cpp window.cpp gl_image.cpp
+               panel_stage.cpp panel_values.cpp panel_final.cpp panel_camera.cpp
+               panel_opengl.cpp panel_timeline.cpp panel_scene.cpp)
+target_compile_definitions(rasterstep PRIVATE GL_GLEXT_PROTOTYPES)
+target_link_libraries(rasterstep PRIVATE rs_gui_model rs_glref rs_imgui_backends CLI11::CLI11 rs_warnings)

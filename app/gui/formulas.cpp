@@ -1,0 +1,204 @@
+// app/gui/formulas.cpp: the notes' formulas with a record's numbers filled in.
+#include "app/gui/formulas.h"
+
+#include <cstdarg>
+#include <cstdio>
+
+#include "core/pipeline/vertex_stage.h"
+
+namespace rs::gui {
+
+namespace {
+
+std::string printf(const char* f, ...) __attribute__((format(printf, 1, 2)));
+std::string printf(const char* f, ...) {
+    char buffer[512];
+    va_list args;
+    va_start(args, f);
+    std::vsnprintf(buffer, sizeof buffer, f, args);
+    va_end(args);
+    return buffer;
+}
+
+std::string format4(glm::vec4 v) { return printf("(%.3f, %.3f, %.3f, %.3f)", v.x, v.y, v.z, v.w); }
+std::string bytes(const std::array<std::uint8_t, 3>& c) { return printf("(%d, %d, %d)", c[0], c[1], c[2]); }
+
+bool screenInterpolation(const Scene& scene) {
+    if (scene.interpolation == Interpolation::screen) return true;
+    if (scene.interpolation == Interpolation::perspective) return false;
+    return scene.convention == Convention::textbook;
+}
+
+// The lower and upper corner (1-based) of edge i, which runs from corner i to i + 1.
+struct EdgeEnds {
+    int lower = 0, upper = 0;  // 0-based indices into p.corners
+};
+EdgeEnds edgeEnds(const PolygonRecord& p, int edge) {
+    int n = std::min(p.cornerCount, kMaxRecordedCorners);
+    int a = edge % n, b = (edge + 1) % n;
+    if (p.corners[a].screen.y > p.corners[b].screen.y) std::swap(a, b);
+    return {a, b};
+}
+
+// "xl = lerp(x1, x4, f) = 10.25 with f = (ys + 0.5 - y1) / (y4 - y1) = (20.5 - 6.25) / (30.00 - 6.25) = 0.600"
+void edgeLines(Lines& out, const char* side, const PolygonRecord& p, const ScanlineRecord& s, int edge,
+               float f, float x, glm::vec3 color, glm::vec3 normal, ShadingMode mode) {
+    EdgeEnds e = edgeEnds(p, edge);
+    const CornerRecord &lo = p.corners[e.lower], &hi = p.corners[e.upper];
+    int a = e.lower + 1, b = e.upper + 1;
+    out.push_back(printf("%s edge: corner %d -> corner %d", side, a, b));
+    out.push_back(printf("  f%s = (ys + 0.5 - y%d) / (y%d - y%d) = (%.2f - %.2f) / (%.2f - %.2f) = %.3f", side, a, b,
+                         a, s.ys + 0.5f, lo.screen.y, hi.screen.y, lo.screen.y, f));
+    out.push_back(printf("  x%c = lerp(x%d, x%d, f) = lerp(%.2f, %.2f, %.3f) = %.2f", side[0], a, b, lo.screen.x,
+                         hi.screen.x, f, x));
+    if (mode == ShadingMode::gouraud)
+        out.push_back(printf("  color%s = lerp(color%d, color%d, f) = lerp(%s, %s, %.3f) = %s", side, a, b,
+                             format(lo.color).c_str(), format(hi.color).c_str(), f, format(color).c_str()));
+    if (mode == ShadingMode::phong)
+        out.push_back(printf("  m%s = lerp(m%d, m%d, f) = lerp(%s, %s, %.3f) = %s", side, a, b,
+                             format(lo.normal).c_str(), format(hi.normal).c_str(), f, format(normal).c_str()));
+}
+
+}  // namespace
+
+std::string format(glm::vec3 v, int decimals) {
+    return printf("(%.*f, %.*f, %.*f)", decimals, v.x, decimals, v.y, decimals, v.z);
+}
+
+Lines vertexFormulas(const Scene& scene, const VertexRecord& v) {
+    Lines out;
+    out.push_back(printf("vertex %d of object %d", v.vertex + 1, v.object));
+    out.push_back("model  " + format(v.model, 3));
+    out.push_back("world  = M * model      = " + format(v.world, 3));
+    out.push_back("eye    = V * world      = " + format(v.eye, 3));
+    out.push_back("clip   = P * eye        = " + format4(v.clip));
+    out.push_back(printf("screen = viewport(clip / w) = (%.2f, %.2f), depth %.4f", v.screen.x, v.screen.y,
+                         v.screen.z));
+    out.push_back("m (eye-space normal)    = " + format(v.normal, 3));
+    if (v.object < 0 || scene.lights.empty()) {
+        out.push_back("no lights: the vertex shows its own color " + format(v.color));
+        return out;
+    }
+    std::vector<Light> lights = eyeSpaceLights(scene);
+    const Material& material = scene.materials[scene.objects[v.object].material];
+    Shading s = shade(scene.convention, v.eye, v.normal, material, lights.data(), int(lights.size()),
+                      scene.globalAmbient);
+    for (std::string& line : shadingFormulas(scene.convention, s)) out.push_back(std::move(line));
+    return out;
+}
+
+Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
+    Lines out;
+    if (p.object < 0) out.push_back(printf("screen polygon %d", p.face));
+    else out.push_back(printf("object %d, face %d, triangle %d%s", p.object, p.face, p.part, p.clipped ? " (clipped)" : ""));
+    out.push_back(printf("for ys = ybott = %d to ytop = %d  (%d scan lines)", p.ybott, p.ytop, p.ytop - p.ybott + 1));
+    int n = std::min(p.cornerCount, kMaxRecordedCorners);
+    for (int i = 0; i < n; ++i) {
+        const CornerRecord& c = p.corners[i];
+        std::string line = printf("corner %d: (%.2f, %.2f) depth %.4f", i + 1, c.screen.x, c.screen.y, c.depth);
+        if (scene.shading == ShadingMode::phong) line += "  m " + format(c.normal);
+        else line += "  color " + format(c.color);
+        out.push_back(line);
+    }
+    if (p.cornerCount > n) out.push_back(printf("(and %d corners more)", p.cornerCount - n));
+    if (scene.shading == ShadingMode::flat)
+        out.push_back("flat shading: every pixel gets one color " + format(p.flatColor) +
+                      (scene.convention == Convention::textbook ? " (corner 1's)" : " (the provoking vertex's)"));
+    return out;
+}
+
+Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s) {
+    Lines out;
+    out.push_back(printf("scan line ys = %d, its center at y = %.1f", s.ys, s.ys + 0.5f));
+    edgeLines(out, "left", p, s, s.leftEdge, s.fleft, s.xl, s.colorleft, s.mleft, scene.shading);
+    edgeLines(out, "right", p, s, s.rightEdge, s.fright, s.xr, s.colorright, s.mright, scene.shading);
+    if (scene.convention == Convention::textbook)
+        out.push_back(printf("xleft = ceil(xl - 0.5) = %d, xright = floor(xr - 0.5) = %d  (centers in the closed polygon)",
+                             s.xleft, s.xright));
+    else
+        out.push_back(printf("xleft = %d, xright = %d  (centers on a left edge in, on a right edge out)", s.xleft,
+                             s.xright));
+    if (s.xright < s.xleft) out.push_back("no pixel center lies between the edges: nothing to fill");
+    if (scene.shading == ShadingMode::gouraud)
+        out.push_back(printf("colorinc = (colorright - colorleft) / (xright - xleft) = %s / %d = %s",
+                             format(s.colorright - s.colorleft).c_str(), std::max(s.xright - s.xleft, 0),
+                             format(s.colorinc, 4).c_str()));
+    return out;
+}
+
+Lines pixelFormulas(const Scene& scene, const ScanlineRecord& s, const PixelRecord& px) {
+    Lines out;
+    out.push_back(printf("pixel (x, ys) = (%d, %d)", px.x, px.y));
+    glm::vec3 value(px.valueAt(0), px.valueAt(1), px.valueAt(2));
+    float span = s.xr - s.xl;
+    float g = span != 0 ? (px.x + 0.5f - s.xl) / span : 0.0f;
+    if (scene.shading == ShadingMode::flat) {
+        out.push_back("flat: c = the polygon's one color");
+    } else if (scene.shading == ShadingMode::gouraud && screenInterpolation(scene)) {
+        glm::vec3 c = s.colorleft + float(px.x - s.xleft) * s.colorinc;
+        out.push_back(printf("c = colorleft + (x - xleft) * colorinc = %s + %d * %s", format(s.colorleft).c_str(),
+                             px.x - s.xleft, format(s.colorinc, 4).c_str()));
+        out.push_back("  = " + format(c, 3) + "  (recorded " + format(value) + ")");
+    } else if (scene.shading == ShadingMode::gouraud) {
+        out.push_back(printf("g = (x + 0.5 - xl) / (xr - xl) = %.3f across the span", g));
+        out.push_back("c = perspective-correct: lerp(color/w) / lerp(1/w) = " + format(value));
+    } else {
+        out.push_back(printf("g = (x + 0.5 - xl) / (xr - xl) = %.3f", g));
+        out.push_back("m = lerp(mleft, mright, g) = " + format(value) + ", shaded at this pixel");
+    }
+    bool passed = px.flags & kPixelWritten;
+    out.push_back(printf("depth test: %u < %u (stored)? %s", px.depth(), px.oldDepth(),
+                         passed ? "yes: the pixel takes the color" : "no: the pixel keeps its color"));
+    out.push_back("color " + bytes(px.oldColor) + " -> " + bytes(px.newColor));
+    return out;
+}
+
+Lines shadingFormulas(Convention convention, const Shading& shading) {
+    Lines out;
+    bool textbook = convention == Convention::textbook;
+    for (int i = 0; i < shading.lightCount; ++i) {
+        const LightTerms& t = shading.lights[i];
+        out.push_back(printf("light %d: s = %s  m = %s  v = %s", i, format(t.s).c_str(), format(t.m).c_str(),
+                             format(t.v).c_str()));
+        out.push_back(printf("  %s = %s  lambert = max(0, s.m) = %.3f  phong = %s = %.3f  phong^f = %.4f",
+                             textbook ? "r" : "h", format(t.r).c_str(), t.lambert,
+                             textbook ? "max(0, r.v)" : "max(0, m.h)", t.phong, t.phongf));
+        out.push_back(printf("  att = %.3f: Ia*rho_a = %s  Id*rho_d*lambert = %s  Isp*rho_s*phong^f = %s",
+                             t.attenuation, format(t.ambient, 3).c_str(), format(t.diffuse, 3).c_str(),
+                             format(t.specular, 3).c_str()));
+    }
+    if (!textbook)
+        out.push_back("emission " + format(shading.emission, 3) + " + global ambient * rho_a " +
+                      format(shading.globalAmbient, 3));
+    out.push_back("I = " + std::string(textbook ? "" : "emission + global + ") +
+                  "sum(Ia*rho_a + Id*rho_d*lambert + Isp*rho_s*phong^f) = " + format(shading.sum, 3));
+    out.push_back("clamped to [0, 1]: " + format(shading.color, 3));
+    return out;
+}
+
+Lines explanationFormulas(const Scene& scene, const Explanation& e) {
+    Lines out;
+    out.push_back(printf("pixel (%d, %d) in the image, window (%d, %d): color (%d, %d, %d)", e.x, e.y, e.x, e.windowY,
+                         e.color[0], e.color[1], e.color[2]));
+    if (e.fragments.empty()) out.push_back("no polygon covers this pixel: it shows the background");
+    else if (e.winner < 0) out.push_back("polygons reach this pixel but none passed the depth test");
+    for (std::size_t i = 0; i < e.fragments.size(); ++i) {
+        const Fragment& f = e.fragments[i];
+        out.push_back(printf("-- fragment %zu%s", i + 1, int(i) == e.winner ? " (the winner)" : ""));
+        for (std::string& line : polygonFormulas(scene, f.polygon)) out.push_back("  " + line);
+        for (std::string& line : scanlineFormulas(scene, f.polygon, f.scanline)) out.push_back("  " + line);
+        for (std::string& line : pixelFormulas(scene, f.scanline, f.pixel)) out.push_back("  " + line);
+    }
+    if (e.pixelShaded) {
+        out.push_back("-- Phong shading at this pixel, P = " + format(e.fragments[e.winner].detail.eye, 3));
+        for (std::string& line : shadingFormulas(scene.convention, e.shading)) out.push_back("  " + line);
+    }
+    for (const CornerShading& c : e.corners) {
+        out.push_back(printf("-- vertex %d: eye %s, m %s", c.vertex, format(c.eye, 3).c_str(),
+                             format(c.normal, 3).c_str()));
+        for (std::string& line : shadingFormulas(scene.convention, c.shading)) out.push_back("  " + line);
+    }
+    return out;
+}
+
+}  // namespace rs::gui

@@ -1,0 +1,48 @@
+// app/gui/formulas.h: a record's numbers, written in the notes' own formulas.
+//
+// The values panel and the pixel inspector show each step as the notes write it, with
+// the numbers filled in: "f = (ys + 0.5 - y1) / (y4 - y1) = 0.600", "colorleft =
+// lerp(color1, color4, f) = (1.00, 0.60, 0.00)", "I = Ia*rho_a + Id*rho_d*lambert +
+// Isp*rho_s*phong^f". Corners are numbered from 1, as the notes number them. The text
+// is ASCII (the app's font has no Greek letters). Nothing here computes a value the
+// pipeline did not: every number comes from a record or from core's shade().
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/pipeline/explain.h"
+#include "core/scene/scene.h"
+#include "core/shading/shading.h"
+#include "core/trace/records.h"
+
+namespace rs::gui {
+
+using Lines = std::vector<std::string>;
+
+std::string format(glm::vec3 v, int decimals = 2);  // "(0.42, 0.13, 0.80)"
+
+// A vertex through the vertex stage: model -> world -> eye -> clip -> screen, and its
+// lighting terms (by core's shade(), for the object's material and the scene's lights).
+Lines vertexFormulas(const Scene& scene, const VertexRecord& v);
+
+// A polygon begins: ybott, ytop, its corners and (flat shading) its one color.
+Lines polygonFormulas(const Scene& scene, const PolygonRecord& p);
+
+// A scan line begins: where its center ys + 0.5 crosses the left and right edges, the
+// fractions f, xleft and xright, and colorleft, colorright, colorinc (or mleft, mright).
+Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s);
+
+// A pixel is decided: its value (c = colorleft + (x - xleft) * colorinc, or the
+// perspective-correct value), the depth test, and the old and new color.
+Lines pixelFormulas(const Scene& scene, const ScanlineRecord& s, const PixelRecord& px);
+
+// The shading terms: per light s, m, v, r (or h), lambert, phong, phong^f, and the sum
+// I = emission + global ambient + sum over lights of (ambient + diffuse + specular).
+Lines shadingFormulas(Convention convention, const Shading& shading);
+
+// The same content as `rasterstep-cli explain`: every fragment at the pixel, the winner,
+// and the shading terms behind its color.
+Lines explanationFormulas(const Scene& scene, const Explanation& e);
+
+}  // namespace rs::gui

@@ -1,0 +1,51 @@
+// app/gui/gl_image.h: core Images as OpenGL textures, and glref drawn offscreen.
+//
+// GlTexture holds one texture with nearest filtering (a big pixel stays a crisp
+// square when the stage view zooms). GlrefTarget is a framebuffer object of the final
+// image's size, with a 24-bit depth buffer like core's: glref draws the scene into it
+// with OpenGL 1.x fixed function, in the app's own compatibility context, and the
+// pixels are read back for the OpenGL view and its difference heat map.
+#pragma once
+
+#include <GL/gl.h>
+
+#include "core/image/image.h"
+#include "core/scene/scene.h"
+
+namespace rs::gui {
+
+class GlTexture {
+public:
+    GlTexture() = default;
+    GlTexture(const GlTexture&) = delete;
+    GlTexture& operator=(const GlTexture&) = delete;
+    ~GlTexture();
+
+    void upload(const Image& image);  // any size (0 x 0 leaves the texture empty)
+    GLuint id() const { return id_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    GLuint id_ = 0;
+    int width_ = 0, height_ = 0;
+};
+
+class GlrefTarget {
+public:
+    GlrefTarget() = default;
+    GlrefTarget(const GlrefTarget&) = delete;
+    GlrefTarget& operator=(const GlrefTarget&) = delete;
+    ~GlrefTarget();
+
+    // glref's picture of the scene at the scene's size. Leaves the window's framebuffer
+    // bound again, with the state ImGui's renderer expects.
+    Image draw(const Scene& scene);
+
+private:
+    void resize(int width, int height);
+    GLuint framebuffer_ = 0, color_ = 0, depth_ = 0;
+    int width_ = 0, height_ = 0;
+};
+
+}  // namespace rs::gui

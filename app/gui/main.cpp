@@ -1,0 +1,202 @@
+// app/gui/main.cpp: `rasterstep`, the window app: the pipeline's stages animated next to
+// the final image, OpenGL's image and the camera's u-v-n axes.
+//
+//   rasterstep [--scene FILE]                          the app, on a scene
+//   rasterstep --scene FILE --screenshot OUT.png [--frames N] [--play-to STEP]
+//                                                      N frames, then the window to a PNG
+//   rasterstep --scene FILE --bench-frames N           frame times while playing
+//
+// The loop is Dear ImGui's example loop: poll input, update the session (re-record after
+// edits, advance playback), draw every panel, render, present; then wait, so that an idle
+// app sleeps and a playing one runs at 60 frames a second, not flat out (Xvfb ignores
+// swap intervals).
+#include <CLI/CLI.hpp>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+#include <regex>
+#include <thread>
+#include <vector>
+
+#include "app/gui/panels.h"
+#include "app/gui/window.h"
+#include "core/io/image_io.h"
+#include "core/io/scene_json.h"
+
+namespace rs::gui {
+
+namespace {
+
+struct Options {
+    std::string scene = assetsDirectory() + "/scenes/tiler-quad.json";  // Topic 2, the first lesson
+    std::string screenshot;      // write the window here after `frames` frames, then exit
+    int frames = 5;
+    long long playTo = -2;       // -2: play as usual; else stop at this step
+    int benchFrames = 0;         // > 0: measure this many frames, print the figures, exit
+    std::string windowSize = "1280x800", stageSize, finalSize;
+    double rate = 240;           // steps per second when playing
+};
+
+// "WxH" as a size, or a UsageError naming the option.
+glm::ivec2 parseSize(const std::string& text, const char* option) {
+    std::smatch m;
+    if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")) || std::stoi(m[1]) < 1 ||
+        std::stoi(m[2]) < 1)
+        throw CLI::ValidationError(std::string(option) + ": expected WxH such as 160x120, got \"" + text + "\"");
+    return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
+struct Views {
+    SceneForm form;
+    Comfort comfort;
+    Playback playback;
+    StageView stage;
+    ValuesView values;
+    FinalView final;
+    CameraView camera;
+    OpenGLView opengl;
+};
+
+// One frame's panels, laid out for the window's size.
+void drawPanels(Session& session, Views& v) {
+    timelineKeys(session, v.playback);
+    cameraKeys(session);
+    comfortKeys(session, v.comfort);
+    Layout l = layoutFor({ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y});
+    scenePanel(l.scene, session, v.form, v.comfort);
+    timelinePanel(l.timeline, session, v.playback);
+    stagePanel(l.stage, session, v.stage);
+    valuesPanel(l.values, session, v.values);
+    finalPanel(l.final, session, v.final);
+    openglPanel(l.opengl, session, v.opengl);
+    cameraPanel(l.camera, session, v.camera);
+    inspectorPanel(l.inspector, session);
+}
+
+double processSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + t.tv_nsec * 1e-9;
+}
+
+double percentile(std::vector<double> values, double p) {
+    std::sort(values.begin(), values.end());
+    std::size_t i = std::min(values.size() - 1, std::size_t(p * double(values.size() - 1) + 0.5));
+    return values[i];
+}
+
+int run(const Options& o) {
+    Session session;
+    if (!o.stageSize.empty()) session.stageSizeWanted = parseSize(o.stageSize, "--stage-size");
+    if (!o.finalSize.empty()) session.finalSizeWanted = parseSize(o.finalSize, "--final-size");
+    glm::ivec2 windowSize = parseSize(o.windowSize, "--window-size");
+    bool headless = !o.screenshot.empty() || o.benchFrames > 0;
+    if (!session.open(o.scene)) {
+        // Headless runs stop on bad input; the app shows the error over the default scene.
+        if (headless) throw std::runtime_error(session.error());
+        std::string why = session.error();
+        session.open(Options{}.scene);
+        session.setError(why);
+    }
+
+    Window window(windowSize.x, windowSize.y, "rasterstep");
+    Views views;
+    views.form.path = session.path();
+    views.playback.stepsPerSecond = o.rate;
+    if (o.playTo > -2) {
+        session.moveTo(o.playTo);
+        views.playback.playing = false;
+    }
+    if (o.benchFrames > 0) views.playback.loop = true;
+
+    std::vector<double> cpu, wall;
+    auto last = std::chrono::steady_clock::now();
+    for (int frame = 1; !window.shouldClose(); ++frame) {
+        auto start = std::chrono::steady_clock::now();
+        double cpuStart = processSeconds();
+        double dt = o.benchFrames > 0 ? 1.0 / 60 : std::chrono::duration<double>(start - last).count();
+        last = start;
+
+        // Update: re-record after edits, then play.
+        session.update();
+        views.playback.advance(session, std::min(dt, 0.1));
+        if (views.comfort.fullscreen != window.fullscreen()) window.setFullscreen(views.comfort.fullscreen);
+
+        // Draw.
+        window.beginFrame(views.comfort.fontScale);
+        drawPanels(session, views);
+        window.endFrame();
+        if (!o.screenshot.empty() && frame >= o.frames) {
+            writePng(o.screenshot, window.screenshot());
+            std::printf("rasterstep: wrote %s (%d x %d, step %lld of %lld)\n", o.screenshot.c_str(),
+                        window.framebufferWidth(), window.framebufferHeight(), (long long)session.step(),
+                        (long long)session.lastStep());
+            return 0;
+        }
+        window.present();
+
+        // Measure, or wait: 60 frames a second while playing, a sleep while idle.
+        auto end = std::chrono::steady_clock::now();
+        if (o.benchFrames > 0) {
+            cpu.push_back((processSeconds() - cpuStart) * 1e3);
+            wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+            if (int(cpu.size()) == o.benchFrames) break;
+            window.waitEvents(0);
+            continue;
+        }
+        if (headless || views.playback.playing) {
+            std::this_thread::sleep_until(start + std::chrono::microseconds(16667));
+            window.waitEvents(0);
+        } else {
+            window.waitEvents(0.25);
+        }
+    }
+    if (o.benchFrames > 0) {
+        std::printf("frames %d, window %d x %d, stage %d x %d, final %d x %d, %s\n", o.benchFrames,
+                    window.framebufferWidth(), window.framebufferHeight(), session.stageScene().width,
+                    session.stageScene().height, session.finalScene().width, session.finalScene().height,
+                    o.scene.c_str());
+        std::printf("frame CPU time (process, all threads): median %.2f ms, p95 %.2f ms\n", percentile(cpu, 0.5),
+                    percentile(cpu, 0.95));
+        std::printf("frame wall time:                       median %.2f ms, p95 %.2f ms\n", percentile(wall, 0.5),
+                    percentile(wall, 0.95));
+    }
+    return 0;
+}
+
+}  // namespace
+
+}  // namespace rs::gui
+
+int main(int argc, char** argv) {
+    rs::gui::Options o;
+    CLI::App app{"rasterstep: step through the rendering pipeline, stage by stage"};
+    app.add_option("--scene", o.scene, "scene file (JSON, docs/scene-format.md)");
+    app.add_option("--screenshot", o.screenshot, "after --frames frames, write the window to this PNG and exit");
+    app.add_option("--frames", o.frames, "frames to draw before the screenshot")->check(CLI::Range(1, 100000));
+    app.add_option("--play-to", o.playTo, "start paused at this step (-1: before the first)")->check(CLI::Range(-1LL, 1LL << 40));
+    app.add_option("--bench-frames", o.benchFrames, "play N frames as fast as possible; print median and p95 frame time")
+        ->check(CLI::Range(1, 1000000));
+    app.add_option("--window-size", o.windowSize, "window size WxH (default 1280x800)");
+    app.add_option("--stage-size", o.stageSize, "stage view resolution WxH (default: the scene's, at most 160x120)");
+    app.add_option("--final-size", o.finalSize, "final image resolution WxH (default: the scene's)");
+    app.add_option("--rate", o.rate, "playing rate, steps per second")->check(CLI::Range(rs::gui::kSlowestRate, rs::gui::kFastestRate));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        return rs::gui::run(o);
+    } catch (const CLI::ValidationError& e) {
+        std::cerr << "rasterstep: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "rasterstep: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,199 @@
+// app/gui/panel_camera.cpp: the scene seen by an outside observer, with the lesson's
+// camera in it: its eye, its u, v, n axes, the view volume setShape gives it, the lights
+// and the objects (as wire frames). The notes' keys move the lesson camera live (Topic 5,
+// myKeyboard): F and B slide along n, P and Q pitch, Y and Z yaw, R and S roll; the view
+// matrix V, the notes' m[16], is shown as it changes.
+//
+// The observer is only a way of looking (glm's lookAt and perspective, drag to orbit,
+// wheel to move in); the lesson camera is core's Camera, moved by its own slide, pitch,
+// yaw and roll.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "app/gui/formulas.h"
+#include "app/gui/panels.h"
+
+namespace rs::gui {
+
+namespace {
+
+// World points to the panel, through the observer's camera.
+struct Observer {
+    glm::mat4 viewProjection;
+    ImVec2 p0, size;
+    std::optional<ImVec2> at(glm::vec3 world) const {
+        glm::vec4 c = viewProjection * glm::vec4(world, 1);
+        if (c.w <= 1e-3f) return std::nullopt;  // behind the observer
+        glm::vec2 ndc(c.x / c.w, c.y / c.w);
+        return ImVec2(p0.x + (ndc.x * 0.5f + 0.5f) * size.x, p0.y + (0.5f - ndc.y * 0.5f) * size.y);
+    }
+    void line(ImDrawList* d, glm::vec3 a, glm::vec3 b, ImU32 color, float width = 1.0f) const {
+        auto pa = at(a), pb = at(b);
+        if (pa && pb) d->AddLine(*pa, *pb, color, width);
+    }
+    void text(ImDrawList* d, glm::vec3 p, ImU32 color, const char* s) const {
+        if (auto q = at(p)) d->AddText(ImVec2(q->x + 4, q->y - 14), color, s);
+    }
+};
+
+// The scene's middle and size: its objects and the lesson camera's eye.
+void sceneBounds(const Scene& s, glm::vec3& center, float& radius) {
+    glm::vec3 lo = s.camera.eye(), hi = s.camera.eye();
+    for (const Object& o : s.objects)
+        for (glm::vec3 p : o.mesh.positions) {
+            glm::vec3 w(o.transform * glm::vec4(p, 1));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+    center = (lo + hi) * 0.5f;
+    radius = std::max(glm::length(hi - lo) * 0.5f, 1.0f);
+}
+
+void objects(ImDrawList* d, const Observer& o, const Scene& s) {
+    for (const Object& object : s.objects) {
+        glm::vec3 c = s.materials[object.material].diffuse * 0.8f + 0.2f;
+        ImU32 color = ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 0.55f));
+        for (const auto& face : object.mesh.faces)
+            for (std::size_t i = 0; i < face.size(); ++i) {
+                glm::vec3 a(object.transform * glm::vec4(object.mesh.positions[face[i]], 1));
+                glm::vec3 b(object.transform * glm::vec4(object.mesh.positions[face[(i + 1) % face.size()]], 1));
+                o.line(d, a, b, color);
+            }
+    }
+}
+
+// The lesson camera: eye, u v n (red, green, blue) and the view volume out to `reach`.
+void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axis, float reach) {
+    glm::vec3 e = cam.eye();
+    float far = std::min(cam.farDist(), reach);
+    float t = std::tan(glm::radians(cam.viewAngle()) * 0.5f);
+    ImU32 volume = IM_COL32(255, 255, 255, 150);
+    auto corner = [&](float dist, float sx, float sy) {
+        return e - cam.n() * dist + cam.u() * (sx * dist * t * cam.aspect()) + cam.v() * (sy * dist * t);
+    };
+    for (float dist : {cam.nearDist(), far}) {
+        o.line(d, corner(dist, -1, -1), corner(dist, 1, -1), volume);
+        o.line(d, corner(dist, 1, -1), corner(dist, 1, 1), volume);
+        o.line(d, corner(dist, 1, 1), corner(dist, -1, 1), volume);
+        o.line(d, corner(dist, -1, 1), corner(dist, -1, -1), volume);
+    }
+    for (float sx : {-1.0f, 1.0f})
+        for (float sy : {-1.0f, 1.0f}) o.line(d, e, corner(far, sx, sy), IM_COL32(255, 255, 255, 90));
+    const struct { glm::vec3 dir; ImU32 color; const char* name; } axes[] = {
+        {cam.u(), IM_COL32(255, 80, 80, 255), "u"},
+        {cam.v(), IM_COL32(80, 255, 80, 255), "v"},
+        {cam.n(), IM_COL32(90, 140, 255, 255), "n"}};
+    for (const auto& a : axes) {
+        o.line(d, e, e + a.dir * axis, a.color, 3.0f);
+        o.text(d, e + a.dir * axis, a.color, a.name);
+    }
+    if (auto p = o.at(e)) d->AddCircleFilled(*p, 4, IM_COL32(255, 255, 255, 255));
+    o.text(d, e, IM_COL32(255, 255, 255, 255), "eye");
+}
+
+void lights(ImDrawList* d, const Observer& o, const Scene& s, glm::vec3 center, float radius) {
+    ImU32 yellow = IM_COL32(255, 230, 60, 255);
+    for (std::size_t i = 0; i < s.lights.size(); ++i) {
+        glm::vec4 p = s.lights[i].position;
+        char name[32];
+        std::snprintf(name, sizeof name, "light %zu", i);
+        if (p.w != 0) {
+            glm::vec3 at = glm::vec3(p) / p.w;
+            if (auto q = o.at(at)) d->AddCircleFilled(*q, 6, yellow);
+            o.text(d, at, yellow, name);
+        } else {  // a direction towards the light: an arrow coming from it
+            glm::vec3 from = center + glm::normalize(glm::vec3(p)) * radius * 1.2f;
+            o.line(d, from, center + glm::normalize(glm::vec3(p)) * radius * 0.6f, yellow, 2.0f);
+            o.text(d, from, yellow, name);
+        }
+    }
+}
+
+// The view matrix V, the notes' m[16] laid out as the matrix it is.
+void viewMatrix(const Camera& cam) {
+    std::array<float, 16> m = cam.modelViewArray();
+    ImGui::Text("eye %s  u %s  v %s  n %s", format(cam.eye()).c_str(), format(cam.u()).c_str(),
+                format(cam.v()).c_str(), format(cam.n()).c_str());
+    if (ImGui::BeginTable("V", 5, ImGuiTableFlags_SizingFixedFit)) {
+        for (int row = 0; row < 4; ++row) {
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(row == 1 ? "V =" : "");
+            for (int col = 0; col < 4; ++col) {
+                ImGui::TableNextColumn();
+                ImGui::Text("%7.3f", m[col * 4 + row]);
+            }
+        }
+        ImGui::EndTable();
+    }
+}
+
+}  // namespace
+
+void cameraPanel(const Rect& where, Session& session, CameraView& view) {
+    if (beginPanel("Camera view", where)) {
+        const Scene& s = session.scene();
+        viewMatrix(s.camera);
+        ImVec2 size = ImGui::GetContentRegionAvail();
+        if (size.x >= 8 && size.y >= 8) {
+            ImVec2 p0 = ImGui::GetCursorScreenPos();
+            ImGui::InvisibleButton("observer", size);
+            ImGuiIO& io = ImGui::GetIO();
+            if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+                view.yaw -= io.MouseDelta.x * 0.4f;
+                view.pitch = std::clamp(view.pitch + io.MouseDelta.y * 0.4f, -85.0f, 85.0f);
+            }
+            glm::vec3 center;
+            float radius;
+            sceneBounds(s, center, radius);
+            if (view.distance <= 0) view.distance = radius * 2.6f;
+            if (ImGui::IsItemHovered() && io.MouseWheel != 0)
+                view.distance = std::clamp(view.distance * std::pow(0.9f, io.MouseWheel), radius * 0.3f, radius * 20);
+            float yaw = glm::radians(view.yaw), pitch = glm::radians(view.pitch);
+            glm::vec3 from = center + view.distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                                                                std::cos(pitch) * std::cos(yaw));
+            Observer o{glm::perspective(glm::radians(45.0f), size.x / size.y, 0.05f, view.distance * 10) *
+                           glm::lookAt(from, center, glm::vec3(0, 1, 0)),
+                       p0, size};
+            ImDrawList* d = ImGui::GetWindowDrawList();
+            d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
+            d->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
+            objects(d, o, s);
+            lights(d, o, s, center, radius);
+            lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
+            if (s.objects.empty())
+                d->AddText(ImVec2(p0.x + 6, p0.y + 4), IM_COL32(200, 200, 200, 255),
+                           "this scene's polygons are in screen coordinates: the camera does not see them");
+            d->AddText(ImVec2(p0.x + 6, p0.y + size.y - 18), IM_COL32(160, 160, 160, 255),
+                       "drag: orbit  wheel: nearer  keys F B P Q Y Z R S move the lesson camera");
+            d->PopClipRect();
+        }
+    }
+    ImGui::End();
+}
+
+void cameraKeys(Session& session) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || io.KeyCtrl) return;
+    Camera& cam = session.scene().camera;
+    // The notes' myKeyboard, key for key.
+    const struct { int key; void (*move)(Camera&); } keys[] = {
+        {GLFW_KEY_F, [](Camera& c) { c.slide(0, 0, 0.2f); }}, {GLFW_KEY_B, [](Camera& c) { c.slide(0, 0, -0.2f); }},
+        {GLFW_KEY_P, [](Camera& c) { c.pitch(-1.0f); }},      {GLFW_KEY_Q, [](Camera& c) { c.pitch(1.0f); }},
+        {GLFW_KEY_Y, [](Camera& c) { c.yaw(1.0f); }},         {GLFW_KEY_Z, [](Camera& c) { c.yaw(-1.0f); }},
+        {GLFW_KEY_R, [](Camera& c) { c.roll(1.0f); }},        {GLFW_KEY_S, [](Camera& c) { c.roll(-1.0f); }}};
+    for (const auto& k : keys)
+        if (ImGui::IsKeyPressed(k.key)) {
+            k.move(cam);
+            session.changed();
+        }
+}
+
+}  // namespace rs::gui

@@ -1,0 +1,166 @@
+// app/gui/panel_scene.cpp: open a scene; shading, convention, lights and materials as
+// sliders; the error line of a scene that failed; the lecture-hall comfort settings.
+// Every edit marks the session changed, and the next frame re-records the timeline.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "app/gui/panels.h"
+#include "core/io/scene_json.h"
+
+namespace rs::gui {
+
+bool beginPanel(const char* title, const Rect& where) {
+    ImGui::SetNextWindowPos(ImVec2(where.position.x, where.position.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(where.size.x, where.size.y), ImGuiCond_Always);
+    return ImGui::Begin(title, nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                            ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+}
+
+namespace {
+
+// The error of the last scene that failed to load, in red, until dismissed.
+void errorBox(Session& session) {
+    if (session.error().empty()) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("Error: %s", session.error().c_str());
+    ImGui::PopStyleColor();
+    ImGui::TextDisabled("The scene that was open stays open.");
+    if (ImGui::SmallButton("Dismiss")) session.clearError();
+    ImGui::Separator();
+}
+
+// The path box and the example scenes of assets/scenes.
+void openControls(Session& session, SceneForm& form) {
+    ImGui::SetNextItemWidth(-60);
+    bool enter = ImGui::InputText("##path", &form.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if (ImGui::Button("Open") || enter) session.open(form.path);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::BeginCombo("##examples", "example scenes...")) {
+        std::filesystem::path folder = std::filesystem::path(assetsDirectory()) / "scenes";
+        std::vector<std::filesystem::path> examples;
+        std::error_code ec;
+        for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+            if (entry.path().extension() == ".json") examples.push_back(entry.path());
+        std::sort(examples.begin(), examples.end());
+        for (const auto& p : examples)
+            if (ImGui::Selectable(p.filename().string().c_str()) && session.open(p.string())) form.path = p.string();
+        ImGui::EndCombo();
+    }
+}
+
+template <class E>
+bool radio(const char* label, E& value, E choice) {
+    bool pressed = ImGui::RadioButton(label, value == choice);
+    if (pressed) value = choice;
+    return pressed;
+}
+
+// Shading, convention, interpolation, and the stage's resolution.
+bool methodControls(Session& session) {
+    Scene& s = session.scene();
+    bool changed = false;
+    ImGui::TextUnformatted("shading");
+    ImGui::SameLine();
+    changed |= radio("flat", s.shading, ShadingMode::flat);
+    ImGui::SameLine();
+    changed |= radio("Gouraud", s.shading, ShadingMode::gouraud);
+    ImGui::SameLine();
+    changed |= radio("Phong", s.shading, ShadingMode::phong);
+    ImGui::TextUnformatted("convention");
+    ImGui::SameLine();
+    changed |= radio("textbook", s.convention, Convention::textbook);
+    ImGui::SameLine();
+    changed |= radio("opengl", s.convention, Convention::opengl);
+    const char* interpolations[] = {"by convention", "screen (affine)", "perspective"};
+    int i = int(s.interpolation);
+    if (ImGui::Combo("interpolation", &i, interpolations, 3)) {
+        s.interpolation = Interpolation(i);
+        changed = true;
+    }
+    if (s.shading == ShadingMode::phong) changed |= ImGui::Checkbox("renormalize m at each pixel", &s.renormalize);
+
+    // The stage's resolution: the scene's (at most 160 x 120) or a teaching size.
+    const glm::ivec2 sizes[] = {{0, 0}, {32, 24}, {64, 48}, {80, 60}, {160, 120}};
+    const char* names[] = {"fit (at most 160 x 120)", "32 x 24", "64 x 48", "80 x 60", "160 x 120"};
+    int chosen = 0;
+    for (int k = 1; k < 5; ++k)
+        if (session.stageSizeWanted == sizes[k]) chosen = k;
+    if (ImGui::Combo("stage size", &chosen, names, 5)) {
+        session.stageSizeWanted = chosen == 0 ? std::nullopt : std::optional<glm::ivec2>(sizes[chosen]);
+        changed = true;
+    }
+    return changed;
+}
+
+// Each light's position and intensities, each material's reflection coefficients.
+bool lightingControls(Scene& s) {
+    bool changed = false;
+    for (std::size_t i = 0; i < s.lights.size(); ++i) {
+        Light& l = s.lights[i];
+        ImGui::PushID(int(i));
+        if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "light %zu (%s)", i,
+                              l.position.w == 0 ? "directional" : "point")) {
+            changed |= ImGui::DragFloat4("position", &l.position.x, 0.05f);
+            changed |= ImGui::ColorEdit3("Ia", &l.ambient.x, ImGuiColorEditFlags_Float);
+            changed |= ImGui::ColorEdit3("Id", &l.diffuse.x, ImGuiColorEditFlags_Float);
+            changed |= ImGui::ColorEdit3("Isp", &l.specular.x, ImGuiColorEditFlags_Float);
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    float maxShininess = s.convention == Convention::opengl ? 128.0f : 200.0f;
+    for (std::size_t i = 0; i < s.materials.size(); ++i) {
+        Material& m = s.materials[i];
+        ImGui::PushID(int(100 + i));
+        if (ImGui::TreeNodeEx("material", ImGuiTreeNodeFlags_DefaultOpen, "material %zu", i)) {
+            changed |= ImGui::ColorEdit3("rho_a", &m.ambient.x, ImGuiColorEditFlags_Float);
+            changed |= ImGui::ColorEdit3("rho_d", &m.diffuse.x, ImGuiColorEditFlags_Float);
+            changed |= ImGui::ColorEdit3("rho_s", &m.specular.x, ImGuiColorEditFlags_Float);
+            changed |= ImGui::SliderFloat("f", &m.shininess, 1.0f, maxShininess, "%.0f");
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    if (!s.lights.empty()) changed |= ImGui::ColorEdit3("global ambient", &s.globalAmbient.x, ImGuiColorEditFlags_Float);
+    return changed;
+}
+
+}  // namespace
+
+void scenePanel(const Rect& where, Session& session, SceneForm& form, Comfort& comfort) {
+    if (beginPanel("Scene", where)) {
+        errorBox(session);
+        openControls(session, form);
+        if (!session.description().empty()) ImGui::TextWrapped("%s", session.description().c_str());
+        ImGui::Separator();
+        if (methodControls(session)) session.changed();
+        if (lightingControls(session.scene())) session.changed();
+        ImGui::Separator();
+        ImGui::SliderFloat("font scale", &comfort.fontScale, 0.75f, 2.5f, "%.2f");
+        ImGui::Checkbox("full screen (F11)", &comfort.fullscreen);
+    }
+    ImGui::End();
+}
+
+void comfortKeys(Session& session, Comfort& comfort) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;
+    if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) comfort.fullscreen = !comfort.fullscreen;
+    if (io.KeyCtrl && (ImGui::IsKeyPressed(GLFW_KEY_EQUAL) || ImGui::IsKeyPressed(GLFW_KEY_KP_ADD)))
+        comfort.fontScale = std::min(comfort.fontScale + 0.25f, 2.5f);
+    if (io.KeyCtrl && (ImGui::IsKeyPressed(GLFW_KEY_MINUS) || ImGui::IsKeyPressed(GLFW_KEY_KP_SUBTRACT)))
+        comfort.fontScale = std::max(comfort.fontScale - 0.25f, 0.75f);
+    // The notes' Topic 6: a key that switches between flat and smooth shading.
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_M, false)) {
+        Scene& s = session.scene();
+        s.shading = s.shading == ShadingMode::flat ? ShadingMode::gouraud : ShadingMode::flat;
+        session.changed();
+    }
+}
+
+}  // namespace rs::gui

@@ -1,0 +1,95 @@
+// app/gui/panel_timeline.cpp: play, pause, the rate, stepping by pixel, scan line,
+// polygon and stage, a scrub slider, Home and End, and their keys.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "app/gui/panels.h"
+
+namespace rs::gui {
+
+namespace {
+
+const char* stageName(Stage s) { return s == Stage::vertex ? "vertex stage" : "raster stage (the tiler)"; }
+
+// "step 1234 of 5678: raster stage, polygon 3, scan line 20, pixel (30, 20)"
+void whereWeAre(const Session& session) {
+    const Timeline& t = session.timeline();
+    std::int64_t step = session.step();
+    ImGui::Text("step %lld of %lld", (long long)step, (long long)session.lastStep());
+    if (step < 0) {
+        ImGui::TextDisabled("before the first step: the cleared frame");
+        return;
+    }
+    StepInfo info = t.at(step);
+    ImGui::Text("%s", stageName(info.stage));
+    if (info.vertex >= 0) {
+        const VertexRecord& v = t.vertices()[info.vertex];
+        ImGui::Text("vertex %d of object %d", v.vertex + 1, v.object);
+    }
+    if (info.polygon >= 0) ImGui::Text("polygon %d of %zu", info.polygon + 1, t.polygons().size());
+    if (info.scanline >= 0) ImGui::Text("scan line ys = %d", t.scanlines()[info.scanline].ys);
+    if (info.pixel >= 0) {
+        const PixelRecord& p = t.pixels()[info.pixel];
+        ImGui::Text("pixel (%d, %d)", p.x, p.y);
+    }
+}
+
+// A row of back and forward buttons for one kind of step.
+void stepRow(Session& session, const char* name, StepKind kind) {
+    ImGui::PushID(name);
+    if (ImGui::Button("<")) stepBy(session, kind, -1);
+    ImGui::SameLine();
+    if (ImGui::Button(">")) stepBy(session, kind, +1);
+    ImGui::SameLine();
+    ImGui::TextUnformatted(name);
+    ImGui::PopID();
+}
+
+}  // namespace
+
+void timelinePanel(const Rect& where, Session& session, Playback& playback) {
+    if (beginPanel("Timeline", where)) {
+        whereWeAre(session);
+        ImGui::Separator();
+        if (ImGui::Button("|<")) session.moveTo(-1);
+        ImGui::SameLine();
+        if (ImGui::Button(playback.playing ? "pause" : "play", ImVec2(70, 0))) playback.playing = !playback.playing;
+        ImGui::SameLine();
+        if (ImGui::Button(">|")) session.moveTo(session.lastStep());
+        ImGui::SameLine();
+        ImGui::Checkbox("loop", &playback.loop);
+
+        float rate = float(playback.stepsPerSecond);
+        ImGui::SetNextItemWidth(-80);
+        if (ImGui::SliderFloat("steps/s", &rate, float(kSlowestRate), float(kFastestRate), "%.1f",
+                               ImGuiSliderFlags_Logarithmic))
+            playback.stepsPerSecond = rate;
+        long long step = session.step(), first = -1, last = session.lastStep();
+        ImGui::SetNextItemWidth(-80);
+        if (ImGui::SliderScalar("scrub", ImGuiDataType_S64, &step, &first, &last)) session.moveTo(step);
+
+        stepRow(session, "pixel (left, right)", StepKind::pixel);
+        stepRow(session, "scan line (shift + left, right)", StepKind::scanline);
+        stepRow(session, "polygon (up, down)", StepKind::polygon);
+        stepRow(session, "stage (shift + up, down)", StepKind::stage);
+        ImGui::TextDisabled("space play/pause, Home/End; camera: F B P Q Y Z R S; M flat/smooth");
+    }
+    ImGui::End();
+}
+
+void timelineKeys(Session& session, Playback& playback) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;
+    auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); };
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) playback.playing = !playback.playing;
+    if (pressed(ImGuiKey_Home)) session.moveTo(-1);
+    if (pressed(ImGuiKey_End)) session.moveTo(session.lastStep());
+    StepKind across = io.KeyShift ? StepKind::scanline : StepKind::pixel;
+    StepKind down = io.KeyShift ? StepKind::stage : StepKind::polygon;
+    if (pressed(ImGuiKey_RightArrow)) stepBy(session, across, +1);
+    if (pressed(ImGuiKey_LeftArrow)) stepBy(session, across, -1);
+    if (pressed(ImGuiKey_DownArrow)) stepBy(session, down, +1);
+    if (pressed(ImGuiKey_UpArrow)) stepBy(session, down, -1);
+}
+
+}  // namespace rs::gui

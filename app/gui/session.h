@@ -1,0 +1,90 @@
+// app/gui/session.h: what the app has open, and where in its timeline it stands.
+//
+// The session holds the scene as the user edits it (sliders, the camera keys), and two
+// renders derived from it: the stage scene, at a teaching resolution (a few thousand
+// big pixels), recorded into a Timeline that the stage view plays; and the final scene,
+// at full resolution, drawn by core's fast path. Every edit re-records the timeline and
+// keeps the current step where it still exists. Nothing here draws: the panels read it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "core/pipeline/explain.h"
+#include "core/scene/scene.h"
+#include "core/trace/timeline.h"
+
+namespace rs::gui {
+
+// The largest teaching resolution; a scene smaller than this is staged at its own size.
+constexpr glm::ivec2 kMaxStageSize{160, 120};
+
+// The stage size for a scene of size `scene`: the scene's own size if it fits in
+// kMaxStageSize, else the largest size with its aspect that fits (never below 1 x 1).
+glm::ivec2 fitStageSize(glm::ivec2 scene);
+
+class Session {
+public:
+    // Sizes the user asked for (command line or the scene panel); unset: the defaults.
+    std::optional<glm::ivec2> stageSizeWanted;  // default fitStageSize(scene size)
+    std::optional<glm::ivec2> finalSizeWanted;  // default the scene's own size
+
+    // Opens a scene file. On failure the scene that was open stays open, and error()
+    // holds the one-line reason; returns whether it loaded.
+    bool open(const std::string& path);
+    const std::string& error() const { return error_; }
+    void clearError() { error_.clear(); }
+    void setError(std::string e) { error_ = std::move(e); }
+    bool hasScene() const { return loaded_; }
+    const std::string& path() const { return path_; }
+    const std::string& description() const { return scene_.description; }
+
+    // The scene as edited. After changing it, call changed(); the next update() re-records.
+    Scene& scene() { return scene_; }
+    const Scene& scene() const { return scene_; }
+    void changed() { dirty_ = true; }
+    // Re-records and re-renders if anything changed; returns whether it did.
+    bool update();
+    // Bumped by every rebuild, so views that cache a texture know to refresh it.
+    int revision() const { return revision_; }
+
+    const Scene& stageScene() const { return stage_; }
+    const Scene& finalScene() const { return final_; }
+    const Timeline& timeline() const { return timeline_; }
+    const Image& finalImage() const { return finalImage_; }
+
+    // The current step: -1 before the first, timeline().stepCount() - 1 after the last.
+    std::int64_t step() const { return step_; }
+    std::int64_t lastStep() const { return timeline_.stepCount() - 1; }
+    void moveTo(std::int64_t step);
+    // The stage framebuffer just after the current step; frameRevision() changes with it.
+    const Framebuffer& stageFrame() const { return frame_; }
+    std::int64_t frameRevision() const { return frameRevision_; }
+
+    // The explanation of one final-image pixel (PNG coordinates), kept until the next
+    // rebuild or the next pick.
+    void pick(int x, int y);
+    const std::optional<Explanation>& picked() const { return picked_; }
+
+private:
+    void rebuild();
+
+    Scene scene_;
+    bool loaded_ = false;
+    std::string path_, error_;
+    bool dirty_ = false;
+    int revision_ = 0;
+    Scene stage_, final_;
+    Timeline timeline_;
+    Framebuffer frame_;
+    std::int64_t step_ = -1;
+    std::int64_t frameRevision_ = 0;
+    Image finalImage_;
+    std::optional<glm::ivec2> pickedPixel_;
+    std::optional<Explanation> picked_;
+};
+
+}  // namespace rs::gui

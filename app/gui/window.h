@@ -1,0 +1,43 @@
+// app/gui/window.h: the GLFW window, its OpenGL context and Dear ImGui on top of it.
+//
+// The context is OpenGL 3.0 compatibility: ImGui's OpenGL3 renderer needs 3.0, and glref
+// needs the fixed-function calls a core profile drops. Frames are begun and ended here;
+// the panels draw in between. A screenshot reads the finished frame's back buffer.
+#pragma once
+
+#include <string>
+
+#include "core/image/image.h"
+
+struct GLFWwindow;
+
+namespace rs::gui {
+
+class Window {
+public:
+    // Opens the window (throws std::runtime_error when there is no display or no GL).
+    Window(int width, int height, const std::string& title);
+    ~Window();
+    Window(const Window&) = delete;
+    Window& operator=(const Window&) = delete;
+
+    bool shouldClose() const;
+    // Waits for input: up to `seconds` (0: just polls). Idle frames wait; playing ones poll.
+    void waitEvents(double seconds);
+    void beginFrame(float fontScale);
+    void endFrame();        // renders ImGui into the back buffer
+    void present();         // swaps buffers
+    Image screenshot() const;  // the back buffer after endFrame(), top row first
+
+    void setFullscreen(bool on);
+    bool fullscreen() const { return fullscreen_; }
+    int framebufferWidth() const;
+    int framebufferHeight() const;
+
+private:
+    GLFWwindow* window_ = nullptr;
+    bool fullscreen_ = false;
+    int windowedX_ = 0, windowedY_ = 0, windowedW_ = 0, windowedH_ = 0;
+};
+
+}  // namespace rs::gui
