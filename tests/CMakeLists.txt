@@ -24,10 +24,19 @@ target_link_libraries(io_tests PRIVATE rs_core_io)
 rs_test(oracle_tests glref_oracle_test.cpp pipeline_oracle_test.cpp)
 target_link_libraries(oracle_tests PRIVATE rs_glref_osmesa rs_core_io)
 
+# The app's model (session, playback, layout, formulas), with no window.
+rs_test(gui_model_tests gui_model_test.cpp)
+target_link_libraries(gui_model_tests PRIVATE rs_gui_model)
+
 # rasterstep-cli as a user runs it: exit codes, one-line errors, nothing half-written.
 add_test(NAME CliBehavesAsDocumented
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:rasterstep-cli> ${CMAKE_SOURCE_DIR})
 set_tests_properties(CliBehavesAsDocumented PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}")
+
+# rasterstep, the window app, under Xvfb: screenshots checked by region.
+add_test(NAME AppUnderXvfb
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app_test.py $<TARGET_FILE:rasterstep> ${CMAKE_SOURCE_DIR})
+set_tests_properties(AppUnderXvfb PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}" TIMEOUT 600)
 
 # The core boundary: a core file that includes OpenGL must not compile.
 add_library(core_boundary_probe OBJECT EXCLUDE_FROM_ALL core_boundary_probe.cpp)

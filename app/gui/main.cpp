@@ -39,6 +39,7 @@ struct Options {
     int benchFrames = 0;         // > 0: measure this many frames, print the figures, exit
     std::string windowSize = "1280x800", stageSize, finalSize;
     double rate = 240;           // steps per second when playing
+    std::string openLater;       // after the first frame, open this as the Open box does
 };
 
 // "WxH" as a size, or a UsageError naming the option.
@@ -122,6 +123,8 @@ int run(const Options& o) {
         last = start;
 
         // Update: re-record after edits, then play.
+        if (frame == 2 && !o.openLater.empty() && !session.open(o.openLater))
+            std::cerr << "rasterstep: " << session.error() << "\n";
         session.update();
         views.playback.advance(session, std::min(dt, 0.1));
         if (views.comfort.fullscreen != window.fullscreen()) window.setFullscreen(views.comfort.fullscreen);
@@ -132,9 +135,9 @@ int run(const Options& o) {
         window.endFrame();
         if (!o.screenshot.empty() && frame >= o.frames) {
             writePng(o.screenshot, window.screenshot());
-            std::printf("rasterstep: wrote %s (%d x %d, step %lld of %lld)\n", o.screenshot.c_str(),
+            std::printf("rasterstep: wrote %s (%d x %d, step %lld of %lld, scene %s)\n", o.screenshot.c_str(),
                         window.framebufferWidth(), window.framebufferHeight(), (long long)session.step(),
-                        (long long)session.lastStep());
+                        (long long)session.lastStep(), session.path().c_str());
             return 0;
         }
         window.present();
@@ -181,6 +184,7 @@ int main(int argc, char** argv) {
     app.add_option("--play-to", o.playTo, "start paused at this step (-1: before the first)")->check(CLI::Range(-1LL, 1LL << 40));
     app.add_option("--bench-frames", o.benchFrames, "play N frames as fast as possible; print median and p95 frame time")
         ->check(CLI::Range(1, 1000000));
+    app.add_option("--open", o.openLater, "after the first frame, open this scene as the Open box does");
     app.add_option("--window-size", o.windowSize, "window size WxH (default 1280x800)");
     app.add_option("--stage-size", o.stageSize, "stage view resolution WxH (default: the scene's, at most 160x120)");
     app.add_option("--final-size", o.finalSize, "final image resolution WxH (default: the scene's)");

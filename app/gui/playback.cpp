@@ -26,7 +26,7 @@ void stepBy(Session& session, StepKind kind, int direction) {
     if (t.stepCount() == 0) return;
     std::int64_t now = session.step();
     if (direction > 0) {
-        session.moveTo(now < 0 ? 0 : t.next(now, kind));
+        session.moveTo(t.next(now, kind));
     } else if (kind == StepKind::pixel || now <= 0) {
         session.moveTo(now - 1);
     } else {

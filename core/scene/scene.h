@@ -54,7 +54,7 @@ struct Scene {
 
     std::vector<Light> lights;         // none: 3D objects show their vertex colors, unlit
     glm::vec3 globalAmbient{0.2f};     // OpenGL's GL_LIGHT_MODEL_AMBIENT; textbook default 0
-    std::vector<Material> materials{Material{}};  // [0] is the default material
+    std::vector<Material> materials = std::vector<Material>(1);  // [0] is the default material
 
     std::vector<Object> objects;              // 3D meshes, drawn with the depth test
     std::vector<ScreenPolygon> screenPolygons;  // drawn after them, in order, no depth test

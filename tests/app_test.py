@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""rasterstep, the window app, as a user runs it: under Xvfb, screenshots checked by region.
+
+Usage: app_test.py APP SOURCE_DIR
+
+The panels tile the window by app/gui/layout.cpp's proportions; at 1280 x 800 the stage
+view is the middle column's top (x 22%..64%, y 0..62%), the final image the right column's
+top-left (x 64%..82%, y 0..213 px), the scene panel the left column's top. Each check names
+what a user would see: the stage's big pixels filling in as the timeline advances, its grid,
+the final image, and a bad scene's error line.
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+app, src = sys.argv[1], sys.argv[2]
+work = tempfile.mkdtemp()
+failures = []
+checks = 0
+W, H = 1280, 800
+
+
+def expect(name, condition, detail=""):
+    global checks
+    checks += 1
+    if not condition:
+        failures.append(f"{name} {detail}")
+        print(f"FAIL {name} {detail}")
+
+
+def run(*args, expect_exit=0):
+    """Runs the app under its own Xvfb screen; returns (exit code, stdout, stderr)."""
+    cmd = ["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", app, *args]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def pixels(png):
+    """The PNG as (width, height, bytes RGB), by imagemagick."""
+    size = subprocess.run(["identify", "-format", "%w %h", png], capture_output=True, text=True).stdout.split()
+    raw = subprocess.run(["convert", png, "-depth", "8", "rgb:-"], capture_output=True).stdout
+    return int(size[0]), int(size[1]), raw
+
+
+def region(image, x0, y0, x1, y1):
+    """Fractions of the region's pixels that are saturated colors, neutral grays and red."""
+    w, h, raw = image
+    saturated = gray = red = total = 0
+    for y in range(int(y0), int(y1)):
+        row = raw[(y * w) * 3:(y * w + w) * 3]
+        for x in range(int(x0), int(x1)):
+            r, g, b = row[x * 3], row[x * 3 + 1], row[x * 3 + 2]
+            total += 1
+            if max(r, g, b) - min(r, g, b) > 150:
+                saturated += 1
+            if max(r, g, b) - min(r, g, b) < 10 and 25 < r < 150:
+                gray += 1
+            if r > 200 and g < 150 and b < 150:
+                red += 1
+    return {"saturated": saturated / total, "gray": gray / total, "red": red / total}
+
+
+STAGE = (0.24 * W, 0.10 * H, 0.62 * W, 0.58 * H)
+FINAL = (0.65 * W, 60, 0.81 * W, 200)
+SCENE_PANEL = (0, 0, 0.22 * W, 0.20 * H)
+quad = os.path.join(src, "assets/scenes/tiler-quad.json")
+
+# Before the first step: the stage is its cleared (black) frame under the grid; the final
+# image is whole.
+shot = os.path.join(work, "start.png")
+code, out, err = run("--scene", quad, "--screenshot", shot, "--frames", "3", "--play-to", "-1")
+expect("start-exit", code == 0, err)
+expect("start-says-step", "step -1 of" in out, out)
+last = int(out.split(" of ")[1].split(",")[0]) if " of " in out else 0
+expect("start-has-steps", last > 500, out)  # 64 x 48: a vertex stage, 2 triangles, ~900 pixels
+image = pixels(shot)
+expect("start-size", image[:2] == (W, H), str(image[:2]))
+stage, final = region(image, *STAGE), region(image, *FINAL)
+expect("start-stage-empty", stage["saturated"] < 0.002, str(stage))
+expect("start-stage-grid", 0.05 < stage["gray"] < 0.6, str(stage))  # the pixel grid over black
+expect("start-final-present", final["saturated"] > 0.2, str(final))
+
+# At the end of the timeline: the stage is filled like the final image.
+shot = os.path.join(work, "end.png")
+code, out, err = run("--scene", quad, "--screenshot", shot, "--frames", "3", "--play-to", str(last))
+expect("end-exit", code == 0, err)
+expect("end-says-step", f"step {last} of {last}" in out, out)
+stage_end = region(pixels(shot), *STAGE)
+expect("end-stage-filled", stage_end["saturated"] > 0.15, str(stage_end))
+
+# Half way: part of the quad, so fewer colored big pixels than at the end.
+shot = os.path.join(work, "middle.png")
+code, out, err = run("--scene", quad, "--screenshot", shot, "--frames", "3", "--play-to", str(last // 2))
+expect("middle-says-step", f"step {last // 2} of {last}" in out, out)
+stage_mid = region(pixels(shot), *STAGE)
+expect("middle-stage-partly-filled", 0.02 < stage_mid["saturated"] < stage_end["saturated"] - 0.02,
+       f"{stage_mid} vs end {stage_end}")
+
+# Playing without --play-to: after 30 frames at 60 steps a frame, the timeline has moved.
+shot = os.path.join(work, "play.png")
+code, out, err = run("--scene", quad, "--screenshot", shot, "--frames", "30", "--rate", "3600")
+step = int(out.split("step ")[1].split(" ")[0]) if "step " in out else -1
+expect("play-advances", step > 100, out)
+
+# A 3D scene: the camera view and the OpenGL view draw too (no crash, image not blank).
+shot = os.path.join(work, "teapot.png")
+code, out, err = run("--scene", os.path.join(src, "assets/scenes/teapot.json"), "--screenshot", shot,
+                     "--frames", "3", "--play-to", "5000")
+expect("teapot-exit", code == 0, err)
+teapot_final = region(pixels(shot), *FINAL)
+expect("teapot-final-present", teapot_final["gray"] + teapot_final["saturated"] < 0.99, str(teapot_final))
+
+# A bad scene on the command line: one line naming the file and the field; no PNG.
+bad = os.path.join(work, "bad.json")
+with open(bad, "w") as f:
+    f.write('{ "width": 64, "height": 48, "shadng": "flat" }')
+shot = os.path.join(work, "bad.png")
+code, out, err = run("--scene", bad, "--screenshot", shot)
+expect("bad-exit", code == 1, f"exit {code}")
+expect("bad-one-line", err.count("\n") == 1 and bad in err and "shadng" in err, repr(err))
+expect("bad-no-png", not os.path.exists(shot))
+
+# A bad scene opened in the app: the error shows in red, the open scene stays.
+shot = os.path.join(work, "bad-open.png")
+code, out, err = run("--scene", quad, "--open", bad, "--screenshot", shot, "--frames", "4", "--play-to", "-1")
+expect("bad-open-exit", code == 0, err)
+expect("bad-open-logged", bad in err and "shadng" in err, repr(err))
+expect("bad-open-keeps-scene", quad in out, out)
+panel = region(pixels(shot), *SCENE_PANEL)
+expect("bad-open-red-line", panel["red"] > 0.005, str(panel))
+
+# Tiny windows never crash.
+for size in ["1x1", "200x100"]:
+    code, out, err = run("--scene", quad, "--window-size", size, "--screenshot", os.path.join(work, "tiny.png"),
+                         "--frames", "3")
+    expect(f"tiny-{size}", code == 0, err)
+
+print(f"{checks - len(failures)} of {checks} checks passed")
+sys.exit(1 if failures else 0)

@@ -1,0 +1,241 @@
+// The app's model with no window: the session (open, edit, step), playback, the layout,
+// and the values panel's formulas, against answers worked out by hand.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "app/gui/formulas.h"
+#include "app/gui/layout.h"
+#include "app/gui/playback.h"
+#include "app/gui/session.h"
+#include "core/pipeline/pipeline.h"
+
+namespace rs::gui {
+namespace {
+
+std::string scenePath(const std::string& name) {
+    return std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/" + name;
+}
+
+bool contains(const Lines& lines, const std::string& text) {
+    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+}
+
+std::string joined(const Lines& lines) {
+    std::string all;
+    for (const std::string& l : lines) all += l + "\n";
+    return all;
+}
+
+TEST(StageSize, FitsTheTeachingResolutionKeepingTheShape) {
+    EXPECT_EQ(fitStageSize({320, 240}), glm::ivec2(160, 120));
+    EXPECT_EQ(fitStageSize({400, 300}), glm::ivec2(160, 120));
+    EXPECT_EQ(fitStageSize({64, 48}), glm::ivec2(64, 48));     // small scenes keep their own size
+    EXPECT_EQ(fitStageSize({640, 240}), glm::ivec2(160, 60));  // wide: the width decides
+    EXPECT_EQ(fitStageSize({1000, 1}), glm::ivec2(160, 1));    // never below one pixel
+}
+
+// The notes' quadrilateral (tiler_test.cpp works the numbers out): on scan line 20 the left
+// edge runs from corner 1 (12.5, 6.25) to corner 4 (8.75, 30), f = 14.25 / 23.75 = 0.6,
+// xl = 12.5 - 3.75 * 0.6 = 10.25, colorleft = lerp(red, yellow, 0.6) = (1, 0.6, 0);
+// xleft = 10, xright = 50, colorinc = ((0, 10/13, 3/13) - (1, 0.6, 0)) / 40.
+TEST(Formulas, ShowTheNotesQuadrilateralOnScanLine20) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));
+    session.scene().convention = Convention::textbook;
+    session.changed();
+    session.update();
+    const Timeline& t = session.timeline();
+    auto s = std::find_if(t.scanlines().begin(), t.scanlines().end(), [](const ScanlineRecord& r) { return r.ys == 20; });
+    ASSERT_NE(s, t.scanlines().end());
+    Lines lines = scanlineFormulas(session.stageScene(), t.polygons()[0], *s);
+    EXPECT_TRUE(contains(lines, "left edge: corner 1 -> corner 4")) << joined(lines);
+    EXPECT_TRUE(contains(lines, "(ys + 0.5 - y1) / (y4 - y1) = (20.50 - 6.25) / (30.00 - 6.25) = 0.600")) << joined(lines);
+    EXPECT_TRUE(contains(lines, "xl = lerp(x1, x4, f) = lerp(12.50, 8.75, 0.600) = 10.25")) << joined(lines);
+    EXPECT_TRUE(contains(lines, "colorleft = lerp(color1, color4, f) = lerp((1.00, 0.00, 0.00), (1.00, 1.00, 0.00), 0.600) = (1.00, 0.60, 0.00)"))
+        << joined(lines);
+    EXPECT_TRUE(contains(lines, "xleft = ceil(xl - 0.5) = 10, xright = floor(xr - 0.5) = 50")) << joined(lines);
+    EXPECT_TRUE(contains(lines, "colorinc = (colorright - colorleft) / (xright - xleft) = (-1.00, 0.17, 0.23) / 40 = (-0.0250, 0.0042, 0.0058)"))
+        << joined(lines);
+
+    // Pixel (30, 20): c = colorleft + 20 * colorinc = (0.5, 0.6 + 20 * 0.0042308, 20 * 0.0057692).
+    auto px = std::find_if(t.pixels().begin(), t.pixels().end(),
+                           [](const PixelRecord& p) { return p.x == 30 && p.y == 20; });
+    ASSERT_NE(px, t.pixels().end());
+    Lines pixel = pixelFormulas(session.stageScene(), *s, *px);
+    EXPECT_TRUE(contains(pixel, "= (0.500, 0.685, 0.115)")) << joined(pixel);
+    EXPECT_TRUE(contains(pixel, "-> (128, 175, 29)")) << joined(pixel);
+}
+
+// The notes' Topic 6 triangle: I = Ia rho_a + Id rho_d lambert + Isp rho_s phong^f per
+// light, summed; the clamped line must be the vertex's recorded color.
+TEST(Formulas, VertexShadingEndsInTheRecordedColor) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("topic6-triangle.json")));
+    const Timeline& t = session.timeline();
+    ASSERT_FALSE(t.vertices().empty());
+    for (const VertexRecord& v : t.vertices()) {
+        Lines lines = vertexFormulas(session.stageScene(), v);
+        EXPECT_TRUE(contains(lines, "clamped to [0, 1]: " + format(v.color, 3))) << joined(lines);
+        EXPECT_TRUE(contains(lines, "lambert = max(0, s.m)")) << joined(lines);
+    }
+}
+
+TEST(Session, ABadSceneKeepsTheOneThatWasOpen) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));
+    session.moveTo(300);
+    std::int64_t steps = session.timeline().stepCount();
+    std::string bad = (std::filesystem::temp_directory_path() / "rasterstep-bad-scene.json").string();
+    std::ofstream(bad) << R"({ "width": 64, "height": 48, "shadng": "flat" })";
+    EXPECT_FALSE(session.open(bad));
+    EXPECT_NE(session.error().find(bad), std::string::npos) << session.error();
+    EXPECT_NE(session.error().find("shadng"), std::string::npos) << session.error();
+    EXPECT_EQ(session.error().find('\n'), std::string::npos) << "one line: " << session.error();
+    EXPECT_EQ(session.path(), scenePath("tiler-quad.json"));
+    EXPECT_EQ(session.timeline().stepCount(), steps);
+    EXPECT_EQ(session.step(), 300);
+    EXPECT_FALSE(session.open("/no/such/scene.json"));
+    EXPECT_NE(session.error().find("/no/such/scene.json"), std::string::npos) << session.error();
+    std::remove(bad.c_str());
+}
+
+TEST(Session, AnEditKeepsTheStepWhereItStillExists) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("lit-sphere.json")));
+    session.moveTo(2000);
+    session.scene().shading = ShadingMode::flat;  // the same polygons and pixels, other colors
+    session.changed();
+    EXPECT_TRUE(session.update());
+    EXPECT_EQ(session.step(), 2000);
+    EXPECT_EQ(session.stageFrame().color.rgb, session.timeline().frameAt(2000).color.rgb);
+    // A smaller stage has fewer steps: the step becomes the last one.
+    std::int64_t before = session.lastStep();
+    session.moveTo(before);
+    session.stageSizeWanted = glm::ivec2(32, 24);
+    session.changed();
+    session.update();
+    EXPECT_LT(session.lastStep(), before);
+    EXPECT_EQ(session.step(), session.lastStep());
+    EXPECT_FALSE(session.update());  // nothing changed since
+}
+
+// Stepping back and forth by moveFrame's undo and redo gives the frame a direct rebuild gives.
+TEST(Session, SteppingAnywhereShowsTheTimelinesFrame) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("teapot.json")));
+    std::mt19937 random(7);
+    std::uniform_int_distribution<std::int64_t> anywhere(-1, session.lastStep());
+    for (int i = 0; i < 40; ++i) {
+        std::int64_t to = i % 2 ? anywhere(random) : session.step() + std::int64_t(random() % 200) - 100;
+        session.moveTo(to);
+        ASSERT_EQ(session.stageFrame().color.rgb, session.timeline().frameAt(session.step()).color.rgb)
+            << "after moving to " << session.step();
+    }
+    // The end of the recording is the fast path's image of the stage scene.
+    session.moveTo(session.lastStep());
+    EXPECT_EQ(session.stageFrame().color.rgb, render(session.stageScene()).rgb);
+}
+
+TEST(Session, PickExplainsAFinalImagePixel) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));
+    session.pick(30, 47 - 20);  // window row 20, counted from the top
+    ASSERT_TRUE(session.picked());
+    const Explanation& e = *session.picked();
+    ASSERT_GE(e.winner, 0);
+    Lines lines = explanationFormulas(session.finalScene(), e);
+    EXPECT_TRUE(contains(lines, "window (30, 20)")) << joined(lines);
+    EXPECT_TRUE(contains(lines, "scan line ys = 20")) << joined(lines);
+    session.pick(64, 0);  // off the image: ignored
+    EXPECT_EQ(session.picked()->x, 30);
+}
+
+TEST(Playback, AdvancesAtItsRateAndCarriesFractions) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));
+    Playback p;
+    p.stepsPerSecond = 240;
+    p.advance(session, 0.5);  // 120 steps from -1
+    EXPECT_EQ(session.step(), 119);
+    p.stepsPerSecond = 0.5;
+    p.advance(session, 1.0);  // half a step: nothing yet
+    EXPECT_EQ(session.step(), 119);
+    p.advance(session, 1.0);  // the other half
+    EXPECT_EQ(session.step(), 120);
+    p.playing = false;
+    p.advance(session, 10.0);
+    EXPECT_EQ(session.step(), 120);
+}
+
+TEST(Playback, StopsAtTheEndUnlessLooping) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));
+    Playback p;
+    p.stepsPerSecond = 1e5;
+    p.advance(session, 1.0);
+    EXPECT_EQ(session.step(), session.lastStep());
+    p.advance(session, 0.01);
+    EXPECT_FALSE(p.playing);
+    p.playing = p.loop = true;
+    p.advance(session, 0.0);  // wraps to the cleared frame
+    EXPECT_EQ(session.step(), -1);
+}
+
+TEST(Playback, StepsByScanLineAndPolygon) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("shared-edge.json")));
+    const Timeline& t = session.timeline();
+    stepBy(session, StepKind::polygon, +1);
+    EXPECT_EQ(t.at(session.step()).kind, StepKind::polygon);
+    int polygon = t.at(session.step()).polygon;
+    stepBy(session, StepKind::scanline, +1);
+    StepInfo line = t.at(session.step());
+    EXPECT_EQ(line.kind, StepKind::scanline);
+    EXPECT_EQ(line.polygon, polygon);
+    stepBy(session, StepKind::pixel, +1);
+    EXPECT_EQ(t.at(session.step()).kind, StepKind::pixel);
+    stepBy(session, StepKind::scanline, -1);  // back to the scan line's own step
+    EXPECT_EQ(session.step(), line.step);
+    stepBy(session, StepKind::polygon, +1);
+    EXPECT_EQ(t.at(session.step()).polygon, polygon + 1);
+}
+
+// The panels tile the window: inside it, not overlapping, covering it; and nothing
+// negative when the window is shrunk to nothing.
+TEST(Layout, TilesTheWindowAtLectureSizes) {
+    for (glm::vec2 size : {glm::vec2(1280, 800), glm::vec2(1920, 1080), glm::vec2(640, 400)}) {
+        Layout l = layoutFor(size);
+        const Rect all[] = {l.scene, l.timeline, l.stage, l.values, l.final, l.opengl, l.camera, l.inspector};
+        float area = 0;
+        for (const Rect& a : all) {
+            EXPECT_GE(a.position.x, 0);
+            EXPECT_GE(a.position.y, 0);
+            EXPECT_LE(a.position.x + a.size.x, size.x + 0.01f);
+            EXPECT_LE(a.position.y + a.size.y, size.y + 0.01f);
+            EXPECT_GT(a.size.x * a.size.y, 0);
+            area += a.size.x * a.size.y;
+            for (const Rect& b : all) {
+                if (&a == &b) continue;
+                glm::vec2 lo = glm::max(a.position, b.position);
+                glm::vec2 hi = glm::min(a.position + a.size, b.position + b.size);
+                EXPECT_TRUE(hi.x - lo.x <= 0.01f || hi.y - lo.y <= 0.01f) << "panels overlap";
+            }
+        }
+        EXPECT_NEAR(area, size.x * size.y, size.x * size.y * 1e-4f);
+    }
+    for (glm::vec2 size : {glm::vec2(0, 0), glm::vec2(-5, 3), glm::vec2(1, 0)}) {
+        Layout l = layoutFor(size);
+        for (const Rect& a : {l.scene, l.timeline, l.stage, l.values, l.final, l.opengl, l.camera, l.inspector}) {
+            EXPECT_GE(a.size.x, 0);
+            EXPECT_GE(a.size.y, 0);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace rs::gui
