@@ -38,6 +38,8 @@ def run(*args, expect_exit=0):
 
 def pixels(png):
     """The PNG as (width, height, bytes RGB), by imagemagick."""
+    if not os.path.exists(png):
+        return 1, 1, bytes(3)  # checks on it then fail by name, not with a traceback
     size = subprocess.run(["identify", "-format", "%w %h", png], capture_output=True, text=True).stdout.split()
     raw = subprocess.run(["convert", png, "-depth", "8", "rgb:-"], capture_output=True).stdout
     return int(size[0]), int(size[1]), raw
@@ -46,10 +48,11 @@ def pixels(png):
 def region(image, x0, y0, x1, y1):
     """Fractions of the region's pixels that are saturated colors, neutral grays and red."""
     w, h, raw = image
-    saturated = gray = red = total = 0
-    for y in range(int(y0), int(y1)):
+    saturated = gray = red = 0
+    total = 1e-9
+    for y in range(int(y0), min(int(y1), h)):
         row = raw[(y * w) * 3:(y * w + w) * 3]
-        for x in range(int(x0), int(x1)):
+        for x in range(int(x0), min(int(x1), w)):
             r, g, b = row[x * 3], row[x * 3 + 1], row[x * 3 + 2]
             total += 1
             if max(r, g, b) - min(r, g, b) > 150:

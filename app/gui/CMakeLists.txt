@@ -11,6 +11,11 @@ add_library(rs_imgui_backends STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp
                                      ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
 target_include_directories(rs_imgui_backends SYSTEM PUBLIC /usr/include/imgui/backends)
 target_link_libraries(rs_imgui_backends PUBLIC PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
+# Not ours to fix: 1.86's GL loader fills a 53-entry table from a longer name list (UBSan
+# reports it), so the backends are built without the sanitizers; our code keeps them.
+if(RASTERSTEP_SANITIZE)
+  target_compile_options(rs_imgui_backends PRIVATE -fno-sanitize=all)
+endif()
 
 # The app's model and its text (no GL, no ImGui): tested headless in tests/gui_model_test.
 add_library(rs_gui_model STATIC session.cpp playback.cpp formulas.cpp layout.cpp)

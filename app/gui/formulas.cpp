@@ -89,8 +89,10 @@ Lines vertexFormulas(const Scene& scene, const VertexRecord& v) {
 
 Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
     Lines out;
-    if (p.object < 0) out.push_back(printf("screen polygon %d", p.face));
-    else out.push_back(printf("object %d, face %d, triangle %d%s", p.object, p.face, p.part, p.clipped ? " (clipped)" : ""));
+    // In the opengl convention a face is split into triangles (part: which one).
+    std::string part = scene.convention == Convention::opengl ? printf(", triangle %d", p.part + 1) : "";
+    if (p.object < 0) out.push_back(printf("screen polygon %d%s", p.face, part.c_str()));
+    else out.push_back(printf("object %d, face %d%s%s", p.object, p.face, part.c_str(), p.clipped ? " (clipped)" : ""));
     out.push_back(printf("for ys = ybott = %d to ytop = %d  (%d scan lines)", p.ybott, p.ytop, p.ytop - p.ybott + 1));
     int n = std::min(p.cornerCount, kMaxRecordedCorners);
     for (int i = 0; i < n; ++i) {

@@ -31,6 +31,8 @@ namespace rs::gui {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 struct Options {
     std::string scene = assetsDirectory() + "/scenes/tiler-quad.json";  // Topic 2, the first lesson
     std::string screenshot;      // write the window here after `frames` frames, then exit
@@ -90,34 +92,56 @@ double percentile(std::vector<double> values, double p) {
     return values[i];
 }
 
-int run(const Options& o) {
-    Session session;
+// The scene of --scene; a bad one stops a headless run, and the app shows its error over
+// the first lesson instead.
+void openFirstScene(Session& session, const Options& o, bool headless) {
     if (!o.stageSize.empty()) session.stageSizeWanted = parseSize(o.stageSize, "--stage-size");
     if (!o.finalSize.empty()) session.finalSizeWanted = parseSize(o.finalSize, "--final-size");
-    glm::ivec2 windowSize = parseSize(o.windowSize, "--window-size");
-    bool headless = !o.screenshot.empty() || o.benchFrames > 0;
-    if (!session.open(o.scene)) {
-        // Headless runs stop on bad input; the app shows the error over the default scene.
-        if (headless) throw std::runtime_error(session.error());
-        std::string why = session.error();
-        session.open(Options{}.scene);
-        session.setError(why);
-    }
+    if (session.open(o.scene)) return;
+    if (headless) throw std::runtime_error(session.error());
+    std::string why = session.error();
+    session.open(Options{}.scene);
+    session.setError(why);
+}
 
+// After a frame: 60 frames a second while playing (fewer when the next step is further
+// off than a frame), a sleep while paused. Input wakes the app either way.
+void waitForNextFrame(Window& window, const Playback& playback, Clock::time_point start, bool headless) {
+    if (headless || playback.playing) std::this_thread::sleep_until(start + std::chrono::microseconds(16667));
+    double due = playback.playing ? playback.secondsToNextStep() - 1.0 / 60 : 0.25;
+    window.waitEvents(headless || due <= 0 ? 0 : std::min(due, 0.25));
+}
+
+void printBench(const Options& o, const Session& session, const Window& window, const std::vector<double>& cpu,
+                const std::vector<double>& wall) {
+    std::printf("frames %d, window %d x %d, stage %d x %d, final %d x %d, %s\n", o.benchFrames,
+                window.framebufferWidth(), window.framebufferHeight(), session.stageScene().width,
+                session.stageScene().height, session.finalScene().width, session.finalScene().height, o.scene.c_str());
+    std::printf("frame CPU time (process, all threads): median %.2f ms, p95 %.2f ms\n", percentile(cpu, 0.5),
+                percentile(cpu, 0.95));
+    std::printf("frame wall time:                       median %.2f ms, p95 %.2f ms\n", percentile(wall, 0.5),
+                percentile(wall, 0.95));
+}
+
+int run(const Options& o) {
+    bool headless = !o.screenshot.empty() || o.benchFrames > 0;
+    glm::ivec2 windowSize = parseSize(o.windowSize, "--window-size");
+    Session session;
+    openFirstScene(session, o, headless);
     Window window(windowSize.x, windowSize.y, "rasterstep");
     Views views;
     views.form.path = session.path();
     views.playback.stepsPerSecond = o.rate;
+    views.playback.loop = o.benchFrames > 0;
     if (o.playTo > -2) {
         session.moveTo(o.playTo);
         views.playback.playing = false;
     }
-    if (o.benchFrames > 0) views.playback.loop = true;
 
     std::vector<double> cpu, wall;
-    auto last = std::chrono::steady_clock::now();
+    Clock::time_point last = Clock::now();
     for (int frame = 1; !window.shouldClose(); ++frame) {
-        auto start = std::chrono::steady_clock::now();
+        Clock::time_point start = Clock::now();
         double cpuStart = processSeconds();
         double dt = o.benchFrames > 0 ? 1.0 / 60 : std::chrono::duration<double>(start - last).count();
         last = start;
@@ -142,32 +166,17 @@ int run(const Options& o) {
         }
         window.present();
 
-        // Measure, or wait: 60 frames a second while playing, a sleep while idle.
-        auto end = std::chrono::steady_clock::now();
+        // Measure, or wait.
         if (o.benchFrames > 0) {
             cpu.push_back((processSeconds() - cpuStart) * 1e3);
-            wall.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+            wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
             if (int(cpu.size()) == o.benchFrames) break;
             window.waitEvents(0);
-            continue;
-        }
-        if (headless || views.playback.playing) {
-            std::this_thread::sleep_until(start + std::chrono::microseconds(16667));
-            window.waitEvents(0);
         } else {
-            window.waitEvents(0.25);
+            waitForNextFrame(window, views.playback, start, headless);
         }
     }
-    if (o.benchFrames > 0) {
-        std::printf("frames %d, window %d x %d, stage %d x %d, final %d x %d, %s\n", o.benchFrames,
-                    window.framebufferWidth(), window.framebufferHeight(), session.stageScene().width,
-                    session.stageScene().height, session.finalScene().width, session.finalScene().height,
-                    o.scene.c_str());
-        std::printf("frame CPU time (process, all threads): median %.2f ms, p95 %.2f ms\n", percentile(cpu, 0.5),
-                    percentile(cpu, 0.95));
-        std::printf("frame wall time:                       median %.2f ms, p95 %.2f ms\n", percentile(wall, 0.5),
-                    percentile(wall, 0.95));
-    }
+    if (o.benchFrames > 0) printBench(o, session, window, cpu, wall);
     return 0;
 }
 

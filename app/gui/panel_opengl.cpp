@@ -22,7 +22,9 @@ void openglPanel(const Rect& where, const Session& session, OpenGLView& view) {
         ImGui::Checkbox("difference heat map", &view.heatMap);
         const Comparison& c = view.comparison;
         ImGui::Text("%lld of %lld pixels differ, max %d", (long long)c.differing, (long long)c.pixels, c.max);
-        if (session.finalScene().convention == Convention::textbook)
+        if (session.finalScene().shading == ShadingMode::phong)
+            ImGui::TextDisabled("(OpenGL has no Phong shading: it draws GL_SMOOTH)");
+        else if (session.finalScene().convention == Convention::textbook)
             ImGui::TextDisabled("(textbook scene: OpenGL draws it its own way)");
         ImVec2 avail = ImGui::GetContentRegionAvail();
         const GlTexture& shown = view.heatMap ? view.heat : view.texture;

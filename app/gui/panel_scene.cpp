@@ -16,8 +16,12 @@ namespace rs::gui {
 bool beginPanel(const char* title, const Rect& where) {
     ImGui::SetNextWindowPos(ImVec2(where.position.x, where.position.y), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(where.size.x, where.size.y), ImGuiCond_Always);
+    // The panels tile the window, so none needs a background of its own: the window's
+    // clear color shows through (under llvmpipe a blended background over every pixel
+    // costs more than all the panels' contents).
     return ImGui::Begin(title, nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                            ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+                                            ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                            ImGuiWindowFlags_NoBackground);
 }
 
 namespace {

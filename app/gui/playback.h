@@ -20,6 +20,8 @@ struct Playback {
 
     // Moves the session on by dt seconds of playing (nothing when paused).
     void advance(Session& session, double dt);
+    // How long until the next whole step is due (a slow rate needs no 60 frames a second).
+    double secondsToNextStep() const { return (1.0 - carry) / stepsPerSecond; }
 };
 
 // One step of `kind` forward (direction +1) or back (-1).

@@ -31,7 +31,9 @@ bool Session::open(const std::string& path) {
     loaded_ = true;
     error_.clear();
     step_ = -1;  // a new scene starts from its cleared frame
+    pickedPixel_.reset();
     rebuild();
+    pick(final_.width / 2, final_.height / 2);  // the inspector starts at the middle pixel
     return true;
 }
 

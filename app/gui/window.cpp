@@ -7,6 +7,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "app/glref/glref.h"
@@ -31,7 +32,8 @@ Window::Window(int width, int height, const std::string& title) {
     if (!window_) {
         std::string why = glfwError();
         glfwTerminate();
-        throw std::runtime_error("cannot open a window: " + why);
+        throw std::runtime_error("cannot open a window: " + why +
+                                 " (with no display, tools/run runs the app under Xvfb and saves a PNG)");
     }
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(1);  // ignored under Xvfb: the main loop caps the frame rate itself
@@ -42,6 +44,7 @@ Window::Window(int width, int height, const std::string& title) {
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 130");
+    ImGui_ImplOpenGL3_CreateDeviceObjects();  // now, so that buildFont's atlas is the one kept
 }
 
 Window::~Window() {
@@ -49,7 +52,9 @@ Window::~Window() {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     glfwDestroyWindow(window_);
-    glfwTerminate();
+    // No glfwTerminate(): the window goes only as the process ends, and terminating would
+    // close the X display and unload Mesa's GLX driver, whose still-referenced blocks
+    // LeakSanitizer then reports with no stack a suppression could name.
 }
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
@@ -60,17 +65,39 @@ void Window::waitEvents(double seconds) {
 }
 
 void Window::beginFrame(float fontScale) {
+    if (fontScale != fontScale_) buildFont(fontScale);
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
-    ImGui::GetIO().FontGlobalScale = fontScale;
     ImGui::NewFrame();
+}
+
+// The font atlas at the size the lecture hall asked for: ImGui's own font rasterized at
+// 13 pixels times the scale (crisp at any scale, unlike scaling the 13-pixel glyphs),
+// with nearest filtering. The window backgrounds sample the atlas's white texel too, and
+// under llvmpipe bilinear filtering there costs more than the rest of the frame.
+void Window::buildFont(float scale) {
+    ImGuiIO& io = ImGui::GetIO();
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    io.Fonts->Clear();
+    ImFontConfig config;
+    config.SizePixels = std::round(13.0f * scale);
+    io.Fonts->AddFontDefault(&config);
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    glBindTexture(GL_TEXTURE_2D, GLuint(intptr_t(io.Fonts->TexID)));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    ImGui::GetStyle() = ImGuiStyle();
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().ScaleAllSizes(scale);
+    fontScale_ = scale;
 }
 
 void Window::endFrame() {
     ImGui::Render();
     int w = framebufferWidth(), h = framebufferHeight();
     glViewport(0, 0, w, h);
-    glClearColor(0.08f, 0.08f, 0.1f, 1.0f);
+    ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];  // the panels' background
+    glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }

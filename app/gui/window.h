@@ -35,8 +35,10 @@ public:
     int framebufferHeight() const;
 
 private:
+    void buildFont(float scale);
     GLFWwindow* window_ = nullptr;
     bool fullscreen_ = false;
+    float fontScale_ = 0;  // the scale the font atlas was built for (0: not yet)
     int windowedX_ = 0, windowedY_ = 0, windowedW_ = 0, windowedH_ = 0;
 };
 
