@@ -104,6 +104,17 @@ TEST(Session, ABadSceneKeepsTheOneThatWasOpen) {
     std::remove(bad.c_str());
 }
 
+TEST(Session, AMissingMeshIsAnErrorToo) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("shared-edge.json")));
+    std::string bad = (std::filesystem::temp_directory_path() / "rasterstep-missing-mesh.json").string();
+    std::ofstream(bad) << R"({ "objects": [ { "shape": "obj", "file": "no-such-mesh.obj" } ] })";
+    EXPECT_FALSE(session.open(bad));
+    EXPECT_NE(session.error().find("no-such-mesh.obj"), std::string::npos) << session.error();
+    EXPECT_EQ(session.path(), scenePath("shared-edge.json"));
+    std::remove(bad.c_str());
+}
+
 TEST(Session, AnEditKeepsTheStepWhereItStillExists) {
     Session session;
     ASSERT_TRUE(session.open(scenePath("lit-sphere.json")));

@@ -42,6 +42,7 @@ struct Options {
     std::string windowSize = "1280x800", stageSize, finalSize;
     double rate = 240;           // steps per second when playing
     std::string openLater;       // after the first frame, open this as the Open box does
+    float fontScale = 1.0f;      // the lecture hall's font size
 };
 
 // "WxH" as a size, or a UsageError naming the option.
@@ -133,6 +134,7 @@ int run(const Options& o) {
     views.form.path = session.path();
     views.playback.stepsPerSecond = o.rate;
     views.playback.loop = o.benchFrames > 0;
+    views.comfort.fontScale = o.fontScale;
     if (o.playTo > -2) {
         session.moveTo(o.playTo);
         views.playback.playing = false;
@@ -194,6 +196,8 @@ int main(int argc, char** argv) {
     app.add_option("--bench-frames", o.benchFrames, "play N frames as fast as possible; print median and p95 frame time")
         ->check(CLI::Range(1, 1000000));
     app.add_option("--open", o.openLater, "after the first frame, open this scene as the Open box does");
+    app.add_option("--font-scale", o.fontScale, "font size, 1 the default (Ctrl + and Ctrl - in the app)")
+        ->check(CLI::Range(0.75f, 2.5f));
     app.add_option("--window-size", o.windowSize, "window size WxH (default 1280x800)");
     app.add_option("--stage-size", o.stageSize, "stage view resolution WxH (default: the scene's, at most 160x120)");
     app.add_option("--final-size", o.finalSize, "final image resolution WxH (default: the scene's)");
