@@ -106,6 +106,41 @@ code, out, err = run("--scene", quad, "--screenshot", shot, "--frames", "30", "-
 step = int(out.split("step ")[1].split(" ")[0]) if "step " in out else -1
 expect("play-advances", step > 100, out)
 
+# The app as a user runs it (no --screenshot): two screenshots of the X screen 1.5 s
+# apart (imagemagick's import) show the stage filling in between them.
+first, second = os.path.join(work, "live1.png"), os.path.join(work, "live2.png")
+script = (f'"{app}" --scene "{quad}" --rate 150 & pid=$!; sleep 2.5; import -window root "{first}"; '
+          f'sleep 1.5; import -window root "{second}"; kill $pid; wait $pid')
+subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", "bash", "-c", script], capture_output=True,
+               timeout=120)
+live1, live2 = region(pixels(first), *STAGE), region(pixels(second), *STAGE)
+expect("live-animates", live2["saturated"] > live1["saturated"] + 0.02 and live1["saturated"] > 0.01,
+       f"{live1} then {live2}")
+
+# Keys, as a user presses them (xdotool): End fills the stage, Home empties it again; the
+# notes' F key ten times moves the eye 2 units back, so the sphere in the final image
+# shrinks; M switches Gouraud to flat, so the final image changes.
+def keys_session(scene, steps):
+    """Runs the app paused at -1, then for each (keys, name) presses them and screenshots."""
+    script = f'"{app}" --scene "{scene}" --play-to -1 & pid=$!; sleep 2; xdotool mousemove 640 300; sleep 0.3; '
+    for keys, name in steps:
+        script += f'xdotool key {keys}; sleep 0.7; import -window root "{os.path.join(work, name)}"; '
+    script += "kill $pid; wait $pid"
+    subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", "bash", "-c", script], capture_output=True,
+                   timeout=120)
+    return [pixels(os.path.join(work, name)) for _, name in steps]
+
+
+end, home = keys_session(quad, [("End", "key-end.png"), ("Home", "key-home.png")])
+expect("key-end-fills-stage", region(end, *STAGE)["saturated"] > 0.15, str(region(end, *STAGE)))
+expect("key-home-empties-stage", region(home, *STAGE)["saturated"] < 0.002, str(region(home, *STAGE)))
+sphere = os.path.join(src, "assets/scenes/lit-sphere.json")
+before, after, flat = keys_session(sphere, [("Right", "key-0.png"), (" ".join(["F"] * 10), "key-f.png"),
+                                            ("m", "key-m.png")])
+red_before, red_after = region(before, *FINAL)["saturated"], region(after, *FINAL)["saturated"]
+expect("key-f-moves-camera-back", 0.3 * red_before < red_after < 0.8 * red_before, f"{red_before} -> {red_after}")
+expect("key-m-switches-shading", region(flat, *FINAL) != region(after, *FINAL), str(region(flat, *FINAL)))
+
 # A 3D scene: the camera view and the OpenGL view draw too (no crash, image not blank).
 shot = os.path.join(work, "teapot.png")
 code, out, err = run("--scene", os.path.join(src, "assets/scenes/teapot.json"), "--screenshot", shot,

@@ -66,10 +66,10 @@ struct Views {
 };
 
 // One frame's panels, laid out for the window's size.
-void drawPanels(Session& session, Views& v) {
-    timelineKeys(session, v.playback);
-    cameraKeys(session);
-    comfortKeys(session, v.comfort);
+void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
+    timelineKeys(keys, session, v.playback);
+    cameraKeys(keys, session);
+    comfortKeys(keys, session, v.comfort);
     Layout l = layoutFor({ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y});
     scenePanel(l.scene, session, v.form, v.comfort);
     timelinePanel(l.timeline, session, v.playback);
@@ -106,12 +106,29 @@ void openFirstScene(Session& session, const Options& o, bool headless) {
 }
 
 // After a frame: 60 frames a second while playing (fewer when the next step is further
-// off than a frame), a sleep while paused. Input wakes the app either way.
-void waitForNextFrame(Window& window, const Playback& playback, Clock::time_point start, bool headless) {
-    if (headless || playback.playing) std::this_thread::sleep_until(start + std::chrono::microseconds(16667));
-    double due = playback.playing ? playback.secondsToNextStep() - 1.0 / 60 : 0.25;
-    window.waitEvents(headless || due <= 0 ? 0 : std::min(due, 0.25));
-}
+// off than a frame); when paused, a few more frames after any input (ImGui settles hover
+// and layout over a frame or two), then a sleep until the next input.
+struct Pacer {
+    int settleFrames = 3;  // frames still to draw at 60 a second before sleeping
+
+    void wait(Window& window, const Playback& playback, Clock::time_point start, bool headless) {
+        if (headless || playback.playing || settleFrames > 0)
+            std::this_thread::sleep_until(start + std::chrono::microseconds(16667));
+        if (headless) return window.waitEvents(0);
+        if (playback.playing) {
+            settleFrames = 3;
+            double due = playback.secondsToNextStep() - 1.0 / 60;
+            return window.waitEvents(due > 0 ? std::min(due, 0.25) : 0);
+        }
+        if (settleFrames > 0) {
+            --settleFrames;
+            return window.waitEvents(0);
+        }
+        Clock::time_point before = Clock::now();
+        window.waitEvents(5.0);
+        if (Clock::now() - before < std::chrono::milliseconds(4900)) settleFrames = 3;  // input woke it
+    }
+};
 
 void printBench(const Options& o, const Session& session, const Window& window, const std::vector<double>& cpu,
                 const std::vector<double>& wall) {
@@ -141,6 +158,7 @@ int run(const Options& o) {
     }
 
     std::vector<double> cpu, wall;
+    Pacer pacer;
     Clock::time_point last = Clock::now();
     for (int frame = 1; !window.shouldClose(); ++frame) {
         Clock::time_point start = Clock::now();
@@ -157,7 +175,7 @@ int run(const Options& o) {
 
         // Draw.
         window.beginFrame(views.comfort.fontScale);
-        drawPanels(session, views);
+        drawPanels(window.takeKeyPresses(), session, views);
         window.endFrame();
         if (!o.screenshot.empty() && frame >= o.frames) {
             writePng(o.screenshot, window.screenshot());
@@ -175,7 +193,7 @@ int run(const Options& o) {
             if (int(cpu.size()) == o.benchFrames) break;
             window.waitEvents(0);
         } else {
-            waitForNextFrame(window, views.playback, start, headless);
+            pacer.wait(window, views.playback, start, headless);
         }
     }
     if (o.benchFrames > 0) printBench(o, session, window, cpu, wall);

@@ -179,19 +179,18 @@ void cameraPanel(const Rect& where, Session& session, CameraView& view) {
     ImGui::End();
 }
 
-void cameraKeys(Session& session) {
-    ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput || io.KeyCtrl) return;
+void cameraKeys(const KeyPresses& keys, Session& session) {
+    if (ImGui::GetIO().WantTextInput) return;
     Camera& cam = session.scene().camera;
     // The notes' myKeyboard, key for key.
-    const struct { int key; void (*move)(Camera&); } keys[] = {
+    const struct { int key; void (*move)(Camera&); } moves[] = {
         {GLFW_KEY_F, [](Camera& c) { c.slide(0, 0, 0.2f); }}, {GLFW_KEY_B, [](Camera& c) { c.slide(0, 0, -0.2f); }},
         {GLFW_KEY_P, [](Camera& c) { c.pitch(-1.0f); }},      {GLFW_KEY_Q, [](Camera& c) { c.pitch(1.0f); }},
         {GLFW_KEY_Y, [](Camera& c) { c.yaw(1.0f); }},         {GLFW_KEY_Z, [](Camera& c) { c.yaw(-1.0f); }},
         {GLFW_KEY_R, [](Camera& c) { c.roll(1.0f); }},        {GLFW_KEY_S, [](Camera& c) { c.roll(-1.0f); }}};
-    for (const auto& k : keys)
-        if (ImGui::IsKeyPressed(k.key)) {
-            k.move(cam);
+    for (const auto& m : moves)
+        for (int n = presses(keys, m.key); n > 0; --n) {
+            m.move(cam);
             session.changed();
         }
 }

@@ -151,16 +151,17 @@ void scenePanel(const Rect& where, Session& session, SceneForm& form, Comfort& c
     ImGui::End();
 }
 
-void comfortKeys(Session& session, Comfort& comfort) {
-    ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput) return;
-    if (ImGui::IsKeyPressed(GLFW_KEY_F11, false)) comfort.fullscreen = !comfort.fullscreen;
-    if (io.KeyCtrl && (ImGui::IsKeyPressed(GLFW_KEY_EQUAL) || ImGui::IsKeyPressed(GLFW_KEY_KP_ADD)))
-        comfort.fontScale = std::min(comfort.fontScale + 0.25f, 2.5f);
-    if (io.KeyCtrl && (ImGui::IsKeyPressed(GLFW_KEY_MINUS) || ImGui::IsKeyPressed(GLFW_KEY_KP_SUBTRACT)))
-        comfort.fontScale = std::max(comfort.fontScale - 0.25f, 0.75f);
+void comfortKeys(const KeyPresses& keys, Session& session, Comfort& comfort) {
+    if (ImGui::GetIO().WantTextInput) return;
+    if (presses(keys, GLFW_KEY_F11) % 2) comfort.fullscreen = !comfort.fullscreen;
+    for (const KeyPress& k : keys) {
+        if (!k.ctrl) continue;
+        if (k.key == GLFW_KEY_EQUAL || k.key == GLFW_KEY_KP_ADD) comfort.fontScale = std::min(comfort.fontScale + 0.25f, 2.5f);
+        if (k.key == GLFW_KEY_MINUS || k.key == GLFW_KEY_KP_SUBTRACT)
+            comfort.fontScale = std::max(comfort.fontScale - 0.25f, 0.75f);
+    }
     // The notes' Topic 6: a key that switches between flat and smooth shading.
-    if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_M, false)) {
+    if (presses(keys, GLFW_KEY_M) % 2) {
         Scene& s = session.scene();
         s.shading = s.shading == ShadingMode::flat ? ShadingMode::gouraud : ShadingMode::flat;
         session.changed();

@@ -77,19 +77,19 @@ void timelinePanel(const Rect& where, Session& session, Playback& playback) {
     ImGui::End();
 }
 
-void timelineKeys(Session& session, Playback& playback) {
-    ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput) return;
-    auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); };
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) playback.playing = !playback.playing;
-    if (pressed(ImGuiKey_Home)) session.moveTo(-1);
-    if (pressed(ImGuiKey_End)) session.moveTo(session.lastStep());
-    StepKind across = io.KeyShift ? StepKind::scanline : StepKind::pixel;
-    StepKind down = io.KeyShift ? StepKind::stage : StepKind::polygon;
-    if (pressed(ImGuiKey_RightArrow)) stepBy(session, across, +1);
-    if (pressed(ImGuiKey_LeftArrow)) stepBy(session, across, -1);
-    if (pressed(ImGuiKey_DownArrow)) stepBy(session, down, +1);
-    if (pressed(ImGuiKey_UpArrow)) stepBy(session, down, -1);
+void timelineKeys(const KeyPresses& keys, Session& session, Playback& playback) {
+    if (ImGui::GetIO().WantTextInput) return;
+    if (presses(keys, GLFW_KEY_SPACE) % 2) playback.playing = !playback.playing;
+    if (presses(keys, GLFW_KEY_HOME)) session.moveTo(-1);
+    if (presses(keys, GLFW_KEY_END)) session.moveTo(session.lastStep());
+    // Arrows: pixel and polygon; with Shift, scan line and stage. Each press is one step.
+    const struct { int key, shift, direction; StepKind kind; } arrows[] = {
+        {GLFW_KEY_RIGHT, 0, +1, StepKind::pixel},   {GLFW_KEY_LEFT, 0, -1, StepKind::pixel},
+        {GLFW_KEY_RIGHT, 1, +1, StepKind::scanline}, {GLFW_KEY_LEFT, 1, -1, StepKind::scanline},
+        {GLFW_KEY_DOWN, 0, +1, StepKind::polygon},  {GLFW_KEY_UP, 0, -1, StepKind::polygon},
+        {GLFW_KEY_DOWN, 1, +1, StepKind::stage},    {GLFW_KEY_UP, 1, -1, StepKind::stage}};
+    for (const auto& a : arrows)
+        for (int n = presses(keys, a.key, a.shift); n > 0; --n) stepBy(session, a.kind, a.direction);
 }
 
 }  // namespace rs::gui

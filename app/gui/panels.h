@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/gui/gl_image.h"
+#include "app/gui/keys.h"
 #include "app/gui/layout.h"
 #include "app/gui/playback.h"
 #include "app/gui/session.h"
@@ -75,8 +76,8 @@ void openglPanel(const Rect& where, const Session& session, OpenGLView& view);
 // Keyboard shortcuts, when no text box has the keyboard: the timeline's (space, arrows,
 // shift-arrows, Home, End), the notes' camera keys (F B P Q Y Z R S), M for flat and
 // smooth shading, Ctrl +/- for the font, F11 for full screen.
-void timelineKeys(Session& session, Playback& playback);
-void cameraKeys(Session& session);
-void comfortKeys(Session& session, Comfort& comfort);
+void timelineKeys(const KeyPresses& keys, Session& session, Playback& playback);
+void cameraKeys(const KeyPresses& keys, Session& session);
+void comfortKeys(const KeyPresses& keys, Session& session, Comfort& comfort);
 
 }  // namespace rs::gui

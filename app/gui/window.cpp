@@ -36,6 +36,13 @@ Window::Window(int width, int height, const std::string& title) {
                                  " (with no display, tools/run runs the app under Xvfb and saves a PNG)");
     }
     glfwMakeContextCurrent(window_);
+    // Every key press kept for the shortcuts; installed before ImGui's, which chains to it.
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+        if (action == GLFW_RELEASE) return;
+        auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
+        self->keys_.push_back(KeyPress{key, (mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_CONTROL) != 0});
+    });
     glfwSwapInterval(1);  // ignored under Xvfb: the main loop caps the frame rate itself
 
     IMGUI_CHECKVERSION();

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
+#include "app/gui/keys.h"
 #include "core/image/image.h"
 
 struct GLFWwindow;
@@ -29,6 +31,9 @@ public:
     void present();         // swaps buffers
     Image screenshot() const;  // the back buffer after endFrame(), top row first
 
+    // The key presses since the last call (taken once a frame).
+    KeyPresses takeKeyPresses() { return std::exchange(keys_, {}); }
+
     void setFullscreen(bool on);
     bool fullscreen() const { return fullscreen_; }
     int framebufferWidth() const;
@@ -38,6 +43,7 @@ private:
     void buildFont(float scale);
     GLFWwindow* window_ = nullptr;
     bool fullscreen_ = false;
+    KeyPresses keys_;      // filled by GLFW's key callback
     float fontScale_ = 0;  // the scale the font atlas was built for (0: not yet)
     int windowedX_ = 0, windowedY_ = 0, windowedW_ = 0, windowedH_ = 0;
 };
