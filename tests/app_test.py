@@ -64,6 +64,14 @@ def region(image, x0, y0, x1, y1):
     return {"saturated": saturated / total, "gray": gray / total, "red": red / total}
 
 
+def pixels_differ(a, b, box):
+    """Whether two screenshots differ anywhere inside box."""
+    w, _, ra = a
+    _, _, rb = b
+    x0, y0, x1, y1 = (int(v) for v in box)
+    return any(ra[(y * w + x0) * 3:(y * w + x1) * 3] != rb[(y * w + x0) * 3:(y * w + x1) * 3] for y in range(y0, y1))
+
+
 STAGE = (0.24 * W, 0.10 * H, 0.62 * W, 0.58 * H)
 FINAL = (0.65 * W, 60, 0.81 * W, 200)
 SCENE_PANEL = (0, 0, 0.22 * W, 0.20 * H)
@@ -121,25 +129,30 @@ expect("live-animates", live2["saturated"] > live1["saturated"] + 0.02 and live1
 # notes' F key ten times moves the eye 2 units back, so the sphere in the final image
 # shrinks; M switches Gouraud to flat, so the final image changes.
 def keys_session(scene, steps):
-    """Runs the app paused at -1, then for each (keys, name) presses them and screenshots."""
+    """Runs the app paused at -1, then for each (xdotool arguments, name) acts and screenshots."""
     script = f'"{app}" --scene "{scene}" --play-to -1 & pid=$!; sleep 2; xdotool mousemove 640 300; sleep 0.3; '
     for keys, name in steps:
-        script += f'xdotool key {keys}; sleep 0.7; import -window root "{os.path.join(work, name)}"; '
+        script += f'xdotool {keys}; sleep 0.7; import -window root "{os.path.join(work, name)}"; '
     script += "kill $pid; wait $pid"
     subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", "bash", "-c", script], capture_output=True,
                    timeout=120)
     return [pixels(os.path.join(work, name)) for _, name in steps]
 
 
-end, home = keys_session(quad, [("End", "key-end.png"), ("Home", "key-home.png")])
+end, home = keys_session(quad, [("key End", "key-end.png"), ("key Home", "key-home.png")])
 expect("key-end-fills-stage", region(end, *STAGE)["saturated"] > 0.15, str(region(end, *STAGE)))
 expect("key-home-empties-stage", region(home, *STAGE)["saturated"] < 0.002, str(region(home, *STAGE)))
 sphere = os.path.join(src, "assets/scenes/lit-sphere.json")
-before, after, flat = keys_session(sphere, [("Right", "key-0.png"), (" ".join(["F"] * 10), "key-f.png"),
-                                            ("m", "key-m.png")])
+before, after, flat, clicked = keys_session(sphere, [
+    ("key Right", "key-0.png"), ("key " + " ".join(["F"] * 10), "key-f.png"), ("key m", "key-m.png"),
+    (f"mousemove {int(0.66 * W)} 80 click 1", "click.png")])
 red_before, red_after = region(before, *FINAL)["saturated"], region(after, *FINAL)["saturated"]
 expect("key-f-moves-camera-back", 0.3 * red_before < red_after < 0.8 * red_before, f"{red_before} -> {red_after}")
 expect("key-m-switches-shading", region(flat, *FINAL) != region(after, *FINAL), str(region(flat, *FINAL)))
+
+# A click on the final image picks another pixel: the inspector's text changes.
+INSPECTOR = (0.65 * W, 0.72 * H, 0.99 * W, 0.99 * H)
+expect("click-picks-pixel", pixels_differ(clicked, flat, INSPECTOR), "the inspector did not change")
 
 # A 3D scene: the camera view and the OpenGL view draw too (no crash, image not blank).
 shot = os.path.join(work, "teapot.png")
