@@ -9,6 +9,7 @@ top-left (x 64%..82%, y 0..213 px), the scene panel the left column's top. Each 
 what a user would see: the stage's big pixels filling in as the timeline advances, its grid,
 the final image, and a bad scene's error line.
 """
+import json
 import os
 import subprocess
 import sys
@@ -48,7 +49,7 @@ def pixels(png):
 def region(image, x0, y0, x1, y1):
     """Fractions of the region's pixels that are saturated colors, neutral grays and red."""
     w, h, raw = image
-    saturated = gray = red = 0
+    saturated = gray = red = orange = 0
     total = 1e-9
     for y in range(int(y0), min(int(y1), h)):
         row = raw[(y * w) * 3:(y * w + w) * 3]
@@ -61,7 +62,9 @@ def region(image, x0, y0, x1, y1):
                 gray += 1
             if r > 200 and g < 150 and b < 150:
                 red += 1
-    return {"saturated": saturated / total, "gray": gray / total, "red": red / total}
+            if r > 235 and 130 < g < 170 and b < 30:
+                orange += 1
+    return {"saturated": saturated / total, "gray": gray / total, "red": red / total, "orange": orange / total}
 
 
 def pixels_differ(a, b, box):
@@ -153,6 +156,19 @@ expect("key-m-switches-shading", region(flat, *FINAL) != region(after, *FINAL), 
 # A click on the final image picks another pixel: the inspector's text changes.
 INSPECTOR = (0.65 * W, 0.72 * H, 0.99 * W, 0.99 * H)
 expect("click-picks-pixel", pixels_differ(clicked, flat, INSPECTOR), "the inspector did not change")
+
+# Topic 2's shared edge: in the textbook convention the 24 centers on the diagonal are
+# filled twice, and the stage marks them (orange); in OpenGL's, none is.
+marks = {}
+for convention in ["textbook", "opengl"]:
+    scene = json.load(open(os.path.join(src, "assets/scenes/shared-edge.json")))
+    scene["convention"] = convention
+    path = os.path.join(work, f"shared-{convention}.json")
+    json.dump(scene, open(path, "w"))
+    shot = os.path.join(work, f"shared-{convention}.png")
+    run("--scene", path, "--screenshot", shot, "--frames", "3", "--play-to", "100000")
+    marks[convention] = region(pixels(shot), *STAGE)["orange"]
+expect("double-fills-marked", marks["textbook"] > 0.001 and marks["opengl"] == 0, str(marks))
 
 # A 3D scene: the camera view and the OpenGL view draw too (no crash, image not blank).
 shot = os.path.join(work, "teapot.png")

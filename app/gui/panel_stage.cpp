@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "app/gui/panels.h"
 
@@ -148,12 +149,31 @@ void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, std::int64_
     }
 }
 
-void overlays(ImDrawList* d, const Canvas& c, const Session& session) {
+// Pixels the tiler has filled more than once so far, each with a small orange mark: on a
+// shared edge the notes' <= loops fill the centers on it twice (Topic 2's lesson), where
+// OpenGL's rule fills them once. (3D scenes overdraw by design: the depth test decides.)
+void doubleFills(ImDrawList* d, const Canvas& c, const Timeline& t, std::int64_t through) {
+    std::vector<std::uint8_t> count(std::size_t(c.size.x) * c.size.y, 0);
+    auto pixels = t.pixels();
+    for (std::int64_t i = 0; i < through; ++i) {
+        const PixelRecord& p = pixels[i];
+        std::uint8_t& n = count[std::size_t(p.y) * c.size.x + p.x];
+        if (n < 255) ++n;
+        if (n == 2) {
+            ImVec2 q = c.at(p.x + 0.5f, p.y + 0.5f);
+            float r = std::max(c.cell * 0.18f, 1.5f);
+            d->AddRectFilled(ImVec2(q.x - r, q.y - r), ImVec2(q.x + r, q.y + r), IM_COL32(255, 150, 0, 255));
+        }
+    }
+}
+
+void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubles) {
     const Timeline& t = session.timeline();
     std::int64_t step = session.step();
     if (step < 0) return;
     StepInfo info = t.at(step);
     ShadingMode mode = session.stageScene().shading;
+    if (doubles && session.stageScene().objects.empty()) doubleFills(d, c, t, t.pixelsThrough(step));
     if (info.stage == Stage::vertex) {
         if (info.vertex >= 0) vertexOverlay(d, c, t, info.vertex);
         return;
@@ -197,6 +217,10 @@ void stagePanel(const Rect& where, const Session& session, StageView& view) {
         }
         ImGui::SameLine();
         ImGui::Checkbox("grid", &view.grid);
+        if (stage.objects.empty()) {
+            ImGui::SameLine();
+            ImGui::Checkbox("mark double fills", &view.doubles);
+        }
 
         if (view.shown != session.frameRevision()) {
             view.texture.upload(session.stageFrame().color);
@@ -216,7 +240,7 @@ void stagePanel(const Rect& where, const Session& session, StageView& view) {
             d->AddImage((ImTextureID)(intptr_t)view.texture.id(), c.origin,
                         ImVec2(c.origin.x + stage.width * cell, c.origin.y + stage.height * cell));
             if (view.grid) gridLines(d, c);
-            overlays(d, c, session);
+            overlays(d, c, session, view.doubles);
             d->PopClipRect();
         }
     }

@@ -28,6 +28,7 @@ struct StageView {
     float zoom = 1.0f;         // 1: the whole stage fits the panel; more: magnified
     glm::vec2 pan{0};          // offset of the stage's top-left from centered, in screen pixels
     bool grid = true;          // pixel grid lines, once a pixel is big enough
+    bool doubles = true;       // mark pixels filled more than once so far (screen polygons)
     GlTexture texture;         // the stage frame at the current step
     std::int64_t shown = -1;   // the frame revision the texture holds
 };
