@@ -40,23 +40,31 @@ EdgeEnds edgeEnds(const PolygonRecord& p, int edge) {
     return {a, b};
 }
 
+// One side of a scan line: the edge it crosses and the values found there.
+struct Side {
+    const char* name;  // "left" or "right"
+    int edge;          // edge i runs from corner i to corner i + 1
+    float f, x;        // the fraction along the edge, and where the line crosses it
+    glm::vec3 color, normal;
+};
+
 // "xl = lerp(x1, x4, f) = 10.25 with f = (ys + 0.5 - y1) / (y4 - y1) = (20.5 - 6.25) / (30.00 - 6.25) = 0.600"
-void edgeLines(Lines& out, const char* side, const PolygonRecord& p, const ScanlineRecord& s, int edge,
-               float f, float x, glm::vec3 color, glm::vec3 normal, ShadingMode mode) {
-    EdgeEnds e = edgeEnds(p, edge);
+void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, const Side& side, ShadingMode mode) {
+    EdgeEnds e = edgeEnds(p, side.edge);
     const CornerRecord &lo = p.corners[e.lower], &hi = p.corners[e.upper];
     int a = e.lower + 1, b = e.upper + 1;
-    out.push_back(printf("%s edge: corner %d -> corner %d", side, a, b));
-    out.push_back(printf("  f%s = (ys + 0.5 - y%d) / (y%d - y%d) = (%.2f - %.2f) / (%.2f - %.2f) = %.3f", side, a, b,
-                         a, s.ys + 0.5f, lo.screen.y, hi.screen.y, lo.screen.y, f));
-    out.push_back(printf("  x%c = lerp(x%d, x%d, f) = lerp(%.2f, %.2f, %.3f) = %.2f", side[0], a, b, lo.screen.x,
-                         hi.screen.x, f, x));
+    const char* n = side.name;
+    out.push_back(printf("%s edge: corner %d -> corner %d", n, a, b));
+    out.push_back(printf("  f%s = (ys + 0.5 - y%d) / (y%d - y%d) = (%.2f - %.2f) / (%.2f - %.2f) = %.3f", n, a, b, a,
+                         s.ys + 0.5f, lo.screen.y, hi.screen.y, lo.screen.y, side.f));
+    out.push_back(printf("  x%c = lerp(x%d, x%d, f) = lerp(%.2f, %.2f, %.3f) = %.2f", n[0], a, b, lo.screen.x,
+                         hi.screen.x, side.f, side.x));
     if (mode == ShadingMode::gouraud)
-        out.push_back(printf("  color%s = lerp(color%d, color%d, f) = lerp(%s, %s, %.3f) = %s", side, a, b,
-                             format(lo.color).c_str(), format(hi.color).c_str(), f, format(color).c_str()));
+        out.push_back(printf("  color%s = lerp(color%d, color%d, f) = lerp(%s, %s, %.3f) = %s", n, a, b,
+                             format(lo.color).c_str(), format(hi.color).c_str(), side.f, format(side.color).c_str()));
     if (mode == ShadingMode::phong)
-        out.push_back(printf("  m%s = lerp(m%d, m%d, f) = lerp(%s, %s, %.3f) = %s", side, a, b,
-                             format(lo.normal).c_str(), format(hi.normal).c_str(), f, format(normal).c_str()));
+        out.push_back(printf("  m%s = lerp(m%d, m%d, f) = lerp(%s, %s, %.3f) = %s", n, a, b, format(lo.normal).c_str(),
+                             format(hi.normal).c_str(), side.f, format(side.normal).c_str()));
 }
 
 }  // namespace
@@ -112,8 +120,8 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
 Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s) {
     Lines out;
     out.push_back(printf("scan line ys = %d, its center at y = %.1f", s.ys, s.ys + 0.5f));
-    edgeLines(out, "left", p, s, s.leftEdge, s.fleft, s.xl, s.colorleft, s.mleft, scene.shading);
-    edgeLines(out, "right", p, s, s.rightEdge, s.fright, s.xr, s.colorright, s.mright, scene.shading);
+    edgeLines(out, p, s, Side{"left", s.leftEdge, s.fleft, s.xl, s.colorleft, s.mleft}, scene.shading);
+    edgeLines(out, p, s, Side{"right", s.rightEdge, s.fright, s.xr, s.colorright, s.mright}, scene.shading);
     if (scene.convention == Convention::textbook)
         out.push_back(printf("xleft = ceil(xl - 0.5) = %d, xright = floor(xr - 0.5) = %d  (centers in the closed polygon)",
                              s.xleft, s.xright));

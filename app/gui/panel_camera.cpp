@@ -135,6 +135,25 @@ void viewMatrix(const Camera& cam) {
     }
 }
 
+// The observer orbiting the scene's middle: dragging turns it, the wheel moves it in.
+// Call just after the canvas's InvisibleButton.
+Observer orbit(CameraView& view, glm::vec3 center, float radius, ImVec2 p0, ImVec2 size) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+        view.yaw -= io.MouseDelta.x * 0.4f;
+        view.pitch = std::clamp(view.pitch + io.MouseDelta.y * 0.4f, -85.0f, 85.0f);
+    }
+    if (view.distance <= 0) view.distance = radius * 2.6f;
+    if (ImGui::IsItemHovered() && io.MouseWheel != 0)
+        view.distance = std::clamp(view.distance * std::pow(0.9f, io.MouseWheel), radius * 0.3f, radius * 20);
+    float yaw = glm::radians(view.yaw), pitch = glm::radians(view.pitch);
+    glm::vec3 from = center + view.distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                                                        std::cos(pitch) * std::cos(yaw));
+    return Observer{glm::perspective(glm::radians(45.0f), size.x / size.y, 0.05f, view.distance * 10) *
+                        glm::lookAt(from, center, glm::vec3(0, 1, 0)),
+                    p0, size};
+}
+
 }  // namespace
 
 void cameraPanel(const Rect& where, Session& session, CameraView& view) {
@@ -145,23 +164,10 @@ void cameraPanel(const Rect& where, Session& session, CameraView& view) {
         if (size.x >= 8 && size.y >= 8) {
             ImVec2 p0 = ImGui::GetCursorScreenPos();
             ImGui::InvisibleButton("observer", size);
-            ImGuiIO& io = ImGui::GetIO();
-            if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-                view.yaw -= io.MouseDelta.x * 0.4f;
-                view.pitch = std::clamp(view.pitch + io.MouseDelta.y * 0.4f, -85.0f, 85.0f);
-            }
             glm::vec3 center;
             float radius;
             sceneBounds(s, center, radius);
-            if (view.distance <= 0) view.distance = radius * 2.6f;
-            if (ImGui::IsItemHovered() && io.MouseWheel != 0)
-                view.distance = std::clamp(view.distance * std::pow(0.9f, io.MouseWheel), radius * 0.3f, radius * 20);
-            float yaw = glm::radians(view.yaw), pitch = glm::radians(view.pitch);
-            glm::vec3 from = center + view.distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
-                                                                std::cos(pitch) * std::cos(yaw));
-            Observer o{glm::perspective(glm::radians(45.0f), size.x / size.y, 0.05f, view.distance * 10) *
-                           glm::lookAt(from, center, glm::vec3(0, 1, 0)),
-                       p0, size};
+            Observer o = orbit(view, center, radius, p0, size);
             ImDrawList* d = ImGui::GetWindowDrawList();
             d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
             d->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
