@@ -135,6 +135,18 @@ void viewMatrix(const Camera& cam) {
     }
 }
 
+// In the vertex stage, the vertex being transformed, where it is in the world, joined
+// to the eye it is seen from.
+void currentVertex(ImDrawList* d, const Observer& o, const Session& session) {
+    if (session.step() < 0) return;
+    StepInfo info = session.timeline().at(session.step());
+    if (info.vertex < 0) return;
+    const VertexRecord& v = session.timeline().vertices()[info.vertex];
+    if (v.object < 0) return;
+    o.line(d, session.stageScene().camera.eye(), v.world, IM_COL32(255, 255, 255, 120));
+    if (auto q = o.at(v.world)) d->AddCircle(*q, 6, IM_COL32(255, 255, 255, 255), 0, 2);
+}
+
 // The observer orbiting the scene's middle: dragging turns it, the wheel moves it in.
 // Call just after the canvas's InvisibleButton.
 Observer orbit(CameraView& view, glm::vec3 center, float radius, ImVec2 p0, ImVec2 size) {
@@ -174,6 +186,7 @@ void cameraPanel(const Rect& where, Session& session, CameraView& view) {
             objects(d, o, s);
             lights(d, o, s, center, radius);
             lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
+            currentVertex(d, o, session);
             if (s.objects.empty())
                 d->AddText(ImVec2(p0.x + 6, p0.y + 4), IM_COL32(200, 200, 200, 255),
                            "this scene's polygons are in screen coordinates: the camera does not see them");
