@@ -118,7 +118,7 @@ struct Pacer {
         if (playback.playing) {
             settleFrames = 3;
             double due = playback.secondsToNextStep() - 1.0 / 60;
-            return window.waitEvents(due > 0 ? std::min(due, 0.25) : 0);
+            return window.waitEvents(due > 0 ? due : 0);
         }
         if (settleFrames > 0) {
             --settleFrames;
