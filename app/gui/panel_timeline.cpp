@@ -27,7 +27,8 @@ void whereWeAre(const Session& session) {
         ImGui::Text("vertex %d of object %d", v.vertex + 1, v.object);
     }
     if (info.polygon >= 0) ImGui::Text("polygon %d of %zu", info.polygon + 1, t.polygons().size());
-    if (info.scanline >= 0) ImGui::Text("scan line ys = %d", t.scanlines()[info.scanline].ys);
+    if (info.scanline >= 0 && info.kind != StepKind::polygon)  // (a polygon's own step has none yet)
+        ImGui::Text("scan line ys = %d", t.scanlines()[info.scanline].ys);
     if (info.pixel >= 0) {
         const PixelRecord& p = t.pixels()[info.pixel];
         ImGui::Text("pixel (%d, %d)", p.x, p.y);
