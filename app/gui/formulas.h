@@ -4,8 +4,10 @@
 // the numbers filled in: "f = (ys + 0.5 - y1) / (y4 - y1) = 0.600", "colorleft =
 // lerp(color1, color4, f) = (1.00, 0.60, 0.00)", "I = Ia*rho_a + Id*rho_d*lambert +
 // Isp*rho_s*phong^f". Corners are numbered from 1, as the notes number them. The text
-// is ASCII (the app's font has no Greek letters). Nothing here computes a value the
-// pipeline did not: every number comes from a record or from core's shade().
+// is ASCII (the app's font has no Greek letters). Nothing here re-runs an algorithm:
+// the numbers come from records or from core's shade(), and the only arithmetic is the
+// line a formula shows, done on the record's own numbers (c = colorleft + (x - xleft) *
+// colorinc beside the recorded c, colorright - colorleft, g across the span).
 #pragma once
 
 #include <string>

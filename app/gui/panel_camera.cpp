@@ -5,8 +5,8 @@
 // matrix V, the notes' m[16], is shown as it changes.
 //
 // The observer is only a way of looking (glm's lookAt and perspective, drag to orbit,
-// wheel to move in); the lesson camera is core's Camera, moved by its own slide, pitch,
-// yaw and roll.
+// wheel to move in); the objects are where the vertex stage's records put them in the
+// world; the lesson camera is core's Camera, moved by its own slide, pitch, yaw and roll.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -44,29 +44,37 @@ struct Observer {
     }
 };
 
-// The scene's middle and size: its objects and the lesson camera's eye.
-void sceneBounds(const Scene& s, glm::vec3& center, float& radius) {
-    glm::vec3 lo = s.camera.eye(), hi = s.camera.eye();
-    for (const Object& o : s.objects)
-        for (glm::vec3 p : o.mesh.positions) {
-            glm::vec3 w(o.transform * glm::vec4(p, 1));
-            lo = glm::min(lo, w);
-            hi = glm::max(hi, w);
+// The scene's middle and size: its vertices, where the vertex stage put them in the
+// world, and the lesson camera's eye.
+void sceneBounds(const Timeline& t, const Camera& cam, glm::vec3& center, float& radius) {
+    glm::vec3 lo = cam.eye(), hi = cam.eye();
+    for (const VertexRecord& v : t.vertices())
+        if (v.object >= 0) {
+            lo = glm::min(lo, v.world);
+            hi = glm::max(hi, v.world);
         }
     center = (lo + hi) * 0.5f;
     radius = std::max(glm::length(hi - lo) * 0.5f, 1.0f);
 }
 
-void objects(ImDrawList* d, const Observer& o, const Scene& s) {
-    for (const Object& object : s.objects) {
+// The objects as wire frames: each face's edges between its corners' recorded world
+// positions (an object's records are its vertices in order, from its vertex 0 on).
+void objects(ImDrawList* d, const Observer& o, const Scene& s, const Timeline& t) {
+    const std::vector<VertexRecord>& records = t.vertices();
+    std::vector<int> first(s.objects.size(), -1);
+    for (int i = 0; i < int(records.size()); ++i)
+        if (records[i].object >= 0 && records[i].object < int(first.size()) && records[i].vertex == 0)
+            first[records[i].object] = i;
+    for (std::size_t k = 0; k < s.objects.size(); ++k) {
+        const Object& object = s.objects[k];
+        int n = int(object.mesh.positions.size());
+        if (first[k] < 0 || first[k] + n > int(records.size())) continue;
+        const VertexRecord* world = &records[first[k]];
         glm::vec3 c = s.materials[object.material].diffuse * 0.8f + 0.2f;
         ImU32 color = ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 0.55f));
         for (const auto& face : object.mesh.faces)
-            for (std::size_t i = 0; i < face.size(); ++i) {
-                glm::vec3 a(object.transform * glm::vec4(object.mesh.positions[face[i]], 1));
-                glm::vec3 b(object.transform * glm::vec4(object.mesh.positions[face[(i + 1) % face.size()]], 1));
-                o.line(d, a, b, color);
-            }
+            for (std::size_t i = 0; i < face.size(); ++i)
+                o.line(d, world[face[i]].world, world[face[(i + 1) % face.size()]].world, color);
     }
 }
 
@@ -178,12 +186,12 @@ void cameraPanel(const Rect& where, Session& session, CameraView& view) {
             ImGui::InvisibleButton("observer", size);
             glm::vec3 center;
             float radius;
-            sceneBounds(s, center, radius);
+            sceneBounds(session.timeline(), s.camera, center, radius);
             Observer o = orbit(view, center, radius, p0, size);
             ImDrawList* d = ImGui::GetWindowDrawList();
             d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
             d->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
-            objects(d, o, s);
+            objects(d, o, session.stageScene(), session.timeline());
             lights(d, o, s, center, radius);
             lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
             currentVertex(d, o, session);
