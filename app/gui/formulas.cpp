@@ -4,7 +4,6 @@
 #include <cstdarg>
 #include <cstdio>
 
-#include "core/pipeline/vertex_stage.h"
 
 namespace rs::gui {
 
@@ -87,10 +86,7 @@ Lines vertexFormulas(const Scene& scene, const VertexRecord& v) {
         out.push_back("no lights: the vertex shows its own color " + format(v.color));
         return out;
     }
-    std::vector<Light> lights = eyeSpaceLights(scene);
-    const Material& material = scene.materials[scene.objects[v.object].material];
-    Shading s = shade(scene.convention, v.eye, v.normal, material, lights.data(), int(lights.size()),
-                      scene.globalAmbient);
+    Shading s = vertexShading(scene, v);
     for (std::string& line : shadingFormulas(scene.convention, s)) out.push_back(std::move(line));
     return out;
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/gui/panels.h"
+#include "core/trace/fill_counts.h"
 
 namespace rs::gui {
 
@@ -153,18 +154,14 @@ void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, std::int64_
 // shared edge the notes' <= loops fill the centers on it twice (Topic 2's lesson), where
 // OpenGL's rule fills them once. (3D scenes overdraw by design: the depth test decides.)
 void doubleFills(ImDrawList* d, const Canvas& c, const Timeline& t, std::int64_t through) {
-    std::vector<std::uint8_t> count(std::size_t(c.size.x) * c.size.y, 0);
-    auto pixels = t.pixels();
-    for (std::int64_t i = 0; i < through; ++i) {
-        const PixelRecord& p = pixels[i];
-        std::uint8_t& n = count[std::size_t(p.y) * c.size.x + p.x];
-        if (n < 255) ++n;
-        if (n == 2) {
-            ImVec2 q = c.at(p.x + 0.5f, p.y + 0.5f);
-            float r = std::max(c.cell * 0.18f, 1.5f);
-            d->AddRectFilled(ImVec2(q.x - r, q.y - r), ImVec2(q.x + r, q.y + r), IM_COL32(255, 150, 0, 255));
-        }
-    }
+    std::vector<std::uint8_t> writes = writesPerPixel(t, c.size.x, c.size.y, t.pixelsThrough(through));
+    float r = std::max(c.cell * 0.18f, 1.5f);
+    for (int y = 0; y < c.size.y; ++y)
+        for (int x = 0; x < c.size.x; ++x)
+            if (writes[std::size_t(y) * c.size.x + x] == 2) {
+                ImVec2 q = c.at(x + 0.5f, y + 0.5f);
+                d->AddRectFilled(ImVec2(q.x - r, q.y - r), ImVec2(q.x + r, q.y + r), IM_COL32(255, 150, 0, 255));
+            }
 }
 
 void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubles) {
@@ -173,7 +170,7 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     if (step < 0) return;
     StepInfo info = t.at(step);
     ShadingMode mode = session.stageScene().shading;
-    if (doubles && session.stageScene().objects.empty()) doubleFills(d, c, t, t.pixelsThrough(step));
+    if (doubles && session.stageScene().objects.empty()) doubleFills(d, c, t, step);
     if (info.stage == Stage::vertex) {
         if (info.vertex >= 0) vertexOverlay(d, c, t, info.vertex);
         return;

@@ -6,7 +6,6 @@
 
 #include "app/gui/formulas.h"
 #include "app/gui/panels.h"
-#include "core/pipeline/vertex_stage.h"
 
 namespace rs::gui {
 
@@ -45,10 +44,7 @@ const Lines& phongTerms(const Session& session, const PolygonRecord& polygon, co
     for (const Fragment& f : e.fragments) {
         if (f.polygon.object != polygon.object || f.polygon.face != polygon.face || f.polygon.part != polygon.part)
             continue;
-        std::vector<Light> lights = eyeSpaceLights(scene);
-        const Material& material = scene.materials[scene.objects[polygon.object].material];
-        Shading s = shade(scene.convention, f.detail.eye, f.detail.value, material, lights.data(), int(lights.size()),
-                          scene.globalAmbient, scene.renormalize);
+        Shading s = fragmentShading(scene, f);
         view.phong.push_back("shaded at P = " + format(f.detail.eye, 3) + " with m = " + format(f.detail.value, 3));
         for (std::string& line : shadingFormulas(scene.convention, s)) view.phong.push_back(std::move(line));
         break;

@@ -28,7 +28,6 @@ bool Session::open(const std::string& path) {
     }
     scene_ = std::move(loaded);
     path_ = path;
-    loaded_ = true;
     error_.clear();
     step_ = -1;  // a new scene starts from its cleared frame
     pickedPixel_.reset();

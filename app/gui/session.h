@@ -38,7 +38,6 @@ public:
     const std::string& error() const { return error_; }
     void clearError() { error_.clear(); }
     void setError(std::string e) { error_ = std::move(e); }
-    bool hasScene() const { return loaded_; }
     const std::string& path() const { return path_; }
     const std::string& description() const { return scene_.description; }
 
@@ -73,7 +72,6 @@ private:
     void rebuild();
 
     Scene scene_;
-    bool loaded_ = false;
     std::string path_, error_;
     bool dirty_ = false;
     int revision_ = 0;

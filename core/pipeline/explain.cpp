@@ -12,23 +12,33 @@ namespace rs {
 namespace {
 
 // The terms at each corner of the face the winner came from.
-std::vector<CornerShading> cornerShading(const Scene& scene, const Fragment& winner,
-                                         const std::vector<Light>& eyeLights) {
+std::vector<CornerShading> cornerShading(const Scene& scene, const Fragment& winner) {
     std::vector<CornerShading> out;
     int object = winner.polygon.object;
     if (object < 0 || scene.lights.empty()) return out;
-    std::vector<VertexRecord> vertices = transformObject(scene, object, eyeLights);
-    const Material& material = scene.materials[scene.objects[object].material];
+    std::vector<VertexRecord> vertices = transformObject(scene, object, eyeSpaceLights(scene));
     for (int index : scene.objects[object].mesh.faces[winner.polygon.face]) {
         const VertexRecord& v = vertices[index];
-        out.push_back(CornerShading{index, v.eye, v.normal,
-                                    shade(scene.convention, v.eye, v.normal, material,
-                                          eyeLights.data(), int(eyeLights.size()), scene.globalAmbient)});
+        out.push_back(CornerShading{index, v.eye, v.normal, vertexShading(scene, v)});
     }
     return out;
 }
 
 }  // namespace
+
+Shading vertexShading(const Scene& scene, const VertexRecord& v) {
+    std::vector<Light> eyeLights = eyeSpaceLights(scene);
+    const Material& material = scene.materials[scene.objects[v.object].material];
+    return shade(scene.convention, v.eye, v.normal, material, eyeLights.data(), int(eyeLights.size()),
+                 scene.globalAmbient);
+}
+
+Shading fragmentShading(const Scene& scene, const Fragment& f) {
+    std::vector<Light> eyeLights = eyeSpaceLights(scene);
+    const Material& material = scene.materials[scene.objects[f.polygon.object].material];
+    return shade(scene.convention, f.detail.eye, f.detail.value, material, eyeLights.data(), int(eyeLights.size()),
+                 scene.globalAmbient, scene.renormalize);
+}
 
 Explanation explain(const Scene& scene, int x, int y) {
     if (x < 0 || y < 0 || x >= scene.width || y >= scene.height)
@@ -55,14 +65,11 @@ Explanation explain(const Scene& scene, int x, int y) {
 
     // The shading terms behind the winner's color.
     const Fragment& w = e.fragments[e.winner];
-    std::vector<Light> eyeLights = eyeSpaceLights(scene);
     if (scene.shading == ShadingMode::phong && w.polygon.object >= 0 && !scene.lights.empty()) {
-        const Material& material = scene.materials[scene.objects[w.polygon.object].material];
         e.pixelShaded = true;
-        e.shading = shade(scene.convention, w.detail.eye, w.detail.value, material, eyeLights.data(),
-                          int(eyeLights.size()), scene.globalAmbient, scene.renormalize);
+        e.shading = fragmentShading(scene, w);
     } else {
-        e.corners = cornerShading(scene, w, eyeLights);
+        e.corners = cornerShading(scene, w);
     }
     return e;
 }

@@ -61,6 +61,15 @@ struct Explanation {
     std::vector<CornerShading> corners;   // flat / Gouraud: the terms at each corner
 };
 
+// The terms at one vertex, as the vertex stage lit it: its eye position and normal with
+// its object's material and the scene's lights (the vertex must belong to an object).
+Shading vertexShading(const Scene& scene, const VertexRecord& v);
+
+// Phong shading's terms at one fragment: its interpolated eye position and normal shaded
+// with its object's material and the scene's lights (the fragment must come from an
+// object of a lit scene). explain() gives them for the winner; the app for any fragment.
+Shading fragmentShading(const Scene& scene, const Fragment& f);
+
 // Explains pixel (x, y), y counted from the top. Throws std::out_of_range off the image.
 Explanation explain(const Scene& scene, int x, int y);
 

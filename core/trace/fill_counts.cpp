@@ -1,23 +1,31 @@
 // core/trace/fill_counts.cpp: a count of writes per pixel.
 #include "core/trace/fill_counts.h"
 
-#include <vector>
+#include <algorithm>
 
 namespace rs {
 
+std::vector<std::uint8_t> writesPerPixel(const Timeline& timeline, int width, int height, std::int64_t records) {
+    std::vector<std::uint8_t> writes(std::size_t(width) * height, 0);
+    auto pixels = timeline.pixels();
+    records = std::clamp<std::int64_t>(records, 0, std::int64_t(pixels.size()));
+    for (std::int64_t i = 0; i < records; ++i) {
+        const PixelRecord& p = pixels[i];
+        if (!(p.flags & kPixelWritten)) continue;  // the depth test failed: nothing written
+        std::uint8_t& w = writes[std::size_t(p.y) * width + p.x];
+        if (w < 2) ++w;
+    }
+    return writes;
+}
+
 FillCounts fillCounts(const Timeline& timeline, int width, int height) {
     FillCounts c;
-    std::vector<std::uint8_t> writes(std::size_t(width) * height, 0);
-    for (const PixelRecord& p : timeline.pixels()) {
-        ++c.pixelRecords;
-        if (!(p.flags & kPixelWritten)) {
-            ++c.depthFailures;
-            continue;
-        }
-        std::uint8_t& w = writes[std::size_t(p.y) * width + p.x];
-        if (w == 0) ++c.pixelsWritten;
-        if (w == 1) ++c.pixelsWrittenTwiceOrMore;
-        if (w < 2) ++w;
+    c.pixelRecords = std::int64_t(timeline.pixels().size());
+    for (const PixelRecord& p : timeline.pixels())
+        if (!(p.flags & kPixelWritten)) ++c.depthFailures;
+    for (std::uint8_t w : writesPerPixel(timeline, width, height, c.pixelRecords)) {
+        if (w >= 1) ++c.pixelsWritten;
+        if (w == 2) ++c.pixelsWrittenTwiceOrMore;
     }
     return c;
 }

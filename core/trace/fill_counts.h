@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "core/trace/timeline.h"
 
@@ -20,5 +21,10 @@ struct FillCounts {
 };
 
 FillCounts fillCounts(const Timeline& timeline, int width, int height);
+
+// How many times each pixel was written by the first `records` pixel records, counting
+// no further than 2 ("twice or more"); indexed y * width + x, window order (row 0 at the
+// bottom). The app marks the 2s as the timeline plays.
+std::vector<std::uint8_t> writesPerPixel(const Timeline& timeline, int width, int height, std::int64_t records);
 
 }  // namespace rs
