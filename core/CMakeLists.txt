@@ -14,6 +14,7 @@ add_library(rs_core STATIC
   pipeline/clip.cpp
   pipeline/vertex_stage.cpp
   pipeline/faces.cpp
+  pipeline/pass.cpp
   pipeline/pipeline.cpp
   pipeline/explain.cpp
   trace/timeline.cpp
@@ -23,9 +24,12 @@ target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(rs_core PUBLIC glm::glm Threads::Threads PRIVATE rs_warnings)
 target_compile_options(rs_core PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
-# The tiler's chunk loops are written to be vectorized; -O3 lets GCC do it (results are
-# unchanged: no fast-math, every operation in the same order).
-set_source_files_properties(pipeline/pipeline.cpp raster/span_kernel.cpp PROPERTIES COMPILE_OPTIONS -O3)
+# The tiler's chunk loops are written to be vectorized; -O3 lets GCC do it, and
+# -fno-trapping-math lets it turn the clamps of toByte and depthAt (float and double
+# selects) into SIMD blends. Results are unchanged: no fast-math, every operation in the
+# same order, IEEE arithmetic throughout (the flag only drops the promise that a
+# floating-point exception trap would fire where the source compares).
+set_source_files_properties(pipeline/pipeline.cpp raster/span_kernel.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
 
 add_library(rs_core_io STATIC
   io/json_reader.cpp

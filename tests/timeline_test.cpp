@@ -65,7 +65,7 @@ TEST(Timeline, StepsByKindLandOnThoseRecords) {
     // Steps: stage vertex, stage raster, then per triangle a polygon, its scan lines and pixels.
     EXPECT_EQ(t.at(0).kind, StepKind::stage);
     std::int64_t raster = t.next(0, StepKind::stage);
-    EXPECT_EQ(t.at(raster).stage, Stage::raster);
+    EXPECT_EQ(t.stages()[t.at(raster).stage].kind, StageKind::raster);
     std::int64_t polygon = t.next(raster, StepKind::polygon);
     EXPECT_EQ(t.at(polygon).kind, StepKind::polygon);
     std::int64_t line = t.next(polygon, StepKind::scanline);

@@ -17,10 +17,13 @@ Json toJson(const PolygonRecord& r) {
     Json corners = Json::array();
     for (int i = 0; i < std::min(r.cornerCount, kMaxRecordedCorners); ++i)
         corners.push_back(Json{{"screen", toJson(r.corners[i].screen)}, {"depth", r.corners[i].depth},
-                               {"color", toJson(r.corners[i].color)}, {"normal", toJson(r.corners[i].normal)}});
-    return Json{{"object", r.object}, {"face", r.face},   {"part", r.part},
-                {"ybott", r.ybott},   {"ytop", r.ytop},   {"corners", corners},
-                {"flatColor", toJson(r.flatColor)}, {"clipped", r.clipped}};
+                               {"color", toJson(r.corners[i].color)}, {"normal", toJson(r.corners[i].normal)},
+                               {"invW", r.corners[i].invW}, {"faceCorner", r.corners[i].faceCorner}});
+    return Json{{"object", r.object},   {"face", r.face},     {"part", r.part},
+                {"ybott", r.ybott},     {"ytop", r.ytop},     {"corners", corners},
+                {"flatColor", toJson(r.flatColor)}, {"flatCorner", r.flatCorner},
+                {"clipped", r.clipped}, {"perspective", r.perspective}, {"depthTest", r.depthTest},
+                {"lit", r.lit}};
 }
 
 Json toJson(const ScanlineRecord& r) {
@@ -31,13 +34,21 @@ Json toJson(const ScanlineRecord& r) {
                 {"xr", r.xr},
                 {"leftEdge", r.leftEdge},
                 {"rightEdge", r.rightEdge},
+                {"leftCorners", Json::array({r.leftLower, r.leftUpper})},
+                {"rightCorners", Json::array({r.rightLower, r.rightUpper})},
                 {"fleft", r.fleft},
                 {"fright", r.fright},
                 {"colorleft", toJson(r.colorleft)},
                 {"colorright", toJson(r.colorright)},
                 {"colorinc", toJson(r.colorinc)},
                 {"mleft", toJson(r.mleft)},
-                {"mright", toJson(r.mright)}};
+                {"mright", toJson(r.mright)},
+                {"q0", r.q0},
+                {"qinc", r.qinc},
+                {"cq0", toJson(r.cq0)},
+                {"cqinc", toJson(r.cqinc)},
+                {"g0", r.g0},
+                {"ginc", r.ginc}};
 }
 
 Json toJson(const PixelRecord& r) {

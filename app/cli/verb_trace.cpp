@@ -31,11 +31,14 @@ const char* kindName(StepKind k) {
 }
 
 Json stepJson(const Timeline& t, const StepInfo& info) {
-    Json j{{"step", info.step}, {"kind", kindName(info.kind)},
-           {"stage", info.stage == Stage::vertex ? "vertex" : "raster"}};
+    const StageRecord& stage = t.stages()[info.stage];
+    Json j{{"step", info.step}, {"kind", kindName(info.kind)}, {"stage", stageName(stage.kind)}};
     Json record;
     switch (info.kind) {
-        case StepKind::stage: return j;
+        case StepKind::stage:
+            j["pass"] = stage.pass;
+            j["target"] = stage.target;
+            return j;
         case StepKind::vertex: record = toJson(t.vertices()[info.vertex]); break;
         case StepKind::polygon: record = toJson(t.polygons()[info.polygon]); j["polygon"] = info.polygon; break;
         case StepKind::scanline:
@@ -44,6 +47,10 @@ Json stepJson(const Timeline& t, const StepInfo& info) {
             break;
         case StepKind::pixel:
             record = toJson(t.pixels()[info.pixel]);
+            if (const PixelSide* side = t.side(info.pixel)) {
+                record["m"] = toJson(side->m);
+                record["P"] = toJson(side->P);
+            }
             j["polygon"] = info.polygon;
             j["scanline"] = info.scanline;
             break;
@@ -81,7 +88,7 @@ Action addTraceVerb(CLI::App& app) {
         for (std::int64_t step = 0; step < timeline.stepCount(); ++step) {
             if (options->count >= 0 && printed >= options->count) break;
             StepInfo info = timeline.at(step);
-            if (!options->stage.empty() && (info.stage == Stage::vertex) != (options->stage == "vertex")) continue;
+            if (!options->stage.empty() && stageName(timeline.stages()[info.stage].kind) != options->stage) continue;
             if (skipped++ < options->from) continue;
             std::cout << stepJson(timeline, info).dump() << "\n";
             ++printed;

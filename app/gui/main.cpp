@@ -59,7 +59,6 @@ struct Views {
     Comfort comfort;
     Playback playback;
     StageView stage;
-    ValuesView values;
     FinalView final;
     CameraView camera;
     OpenGLView opengl;
@@ -74,7 +73,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     scenePanel(l.scene, session, v.form, v.comfort);
     timelinePanel(l.timeline, session, v.playback);
     stagePanel(l.stage, session, v.stage);
-    valuesPanel(l.values, session, v.values);
+    valuesPanel(l.values, session);
     finalPanel(l.final, session, v.final);
     openglPanel(l.opengl, session, v.opengl);
     cameraPanel(l.camera, session, v.camera);

@@ -171,7 +171,7 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     StepInfo info = t.at(step);
     ShadingMode mode = session.stageScene().shading;
     if (doubles && session.stageScene().objects.empty()) doubleFills(d, c, t, step);
-    if (info.stage == Stage::vertex) {
+    if (info.stage >= 0 && t.stages()[info.stage].kind == StageKind::vertex) {
         if (info.vertex >= 0) vertexOverlay(d, c, t, info.vertex);
         return;
     }

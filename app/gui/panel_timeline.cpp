@@ -9,7 +9,7 @@ namespace rs::gui {
 
 namespace {
 
-const char* stageName(Stage s) { return s == Stage::vertex ? "vertex stage" : "raster stage (the tiler)"; }
+const char* stageTitle(StageKind s) { return s == StageKind::vertex ? "vertex stage" : "raster stage (the tiler)"; }
 
 // "step 1234 of 5678: raster stage, polygon 3, scan line 20, pixel (30, 20)"
 void whereWeAre(const Session& session) {
@@ -21,7 +21,7 @@ void whereWeAre(const Session& session) {
         return;
     }
     StepInfo info = t.at(step);
-    ImGui::Text("%s", stageName(info.stage));
+    if (info.stage >= 0) ImGui::Text("%s", stageTitle(t.stages()[info.stage].kind));
     if (info.vertex >= 0) {
         const VertexRecord& v = t.vertices()[info.vertex];
         ImGui::Text("vertex %d of object %d", v.vertex + 1, v.object);

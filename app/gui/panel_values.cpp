@@ -31,36 +31,26 @@ void show(const Lines& lines) {
     for (const std::string& line : lines) ImGui::TextWrapped("%s", line.c_str());
 }
 
-// Phong shading: the terms at the current fragment, by explain()'s run of the stage scene.
-const Lines& phongTerms(const Session& session, const PolygonRecord& polygon, const PixelRecord& px,
-                        ValuesView& view) {
-    if (view.revision == session.revision() && view.step == session.step()) return view.phong;
-    view.revision = session.revision();
-    view.step = session.step();
-    view.phong.clear();
-    const Scene& scene = session.stageScene();
-    if (polygon.object < 0 || scene.lights.empty()) return view.phong;
-    Explanation e = explain(scene, px.x, scene.height - 1 - px.y);
-    for (const Fragment& f : e.fragments) {
-        if (f.polygon.object != polygon.object || f.polygon.face != polygon.face || f.polygon.part != polygon.part)
-            continue;
-        Shading s = fragmentShading(scene, f);
-        view.phong.push_back("shaded at P = " + format(f.detail.eye, 3) + " with m = " + format(f.detail.value, 3));
-        for (std::string& line : shadingFormulas(scene.convention, s)) view.phong.push_back(std::move(line));
-        break;
-    }
-    return view.phong;
+// Phong shading: the terms at the current pixel, from the normal and the point its
+// record's side data keeps, by core's shade() (pixelShading), as the tiler shaded them.
+Lines phongTerms(const Scene& scene, const PolygonRecord& polygon, const PixelSide* side) {
+    Lines out;
+    if (!side || polygon.object < 0 || !polygon.lit) return out;
+    out.push_back("shaded at P = " + format(side->P, 3) + " with m = " + format(side->m, 3));
+    for (std::string& line : shadingFormulas(scene.convention, pixelShading(scene, polygon, *side)))
+        out.push_back(std::move(line));
+    return out;
 }
 
 }  // namespace
 
-void valuesPanel(const Rect& where, const Session& session, ValuesView& view) {
+void valuesPanel(const Rect& where, const Session& session) {
     if (beginPanel("Values", where)) {
         const Timeline& t = session.timeline();
         const Scene& scene = session.stageScene();
         std::int64_t step = session.step();
         StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
-        notesLoop(info.kind, step >= 0 && info.stage == Stage::vertex);
+        notesLoop(info.kind, step >= 0 && info.stage >= 0 && t.stages()[info.stage].kind == StageKind::vertex);
         if (step < 0) {
             ImGui::TextWrapped("Before the first step. Press space to play, or the right arrow to take one step.");
         } else if (info.vertex >= 0) {
@@ -77,7 +67,7 @@ void valuesPanel(const Rect& where, const Session& session, ValuesView& view) {
                 ImGui::Separator();
                 const PixelRecord& px = t.pixels()[info.pixel];
                 show(pixelFormulas(scene, t.scanlines()[info.scanline], px));
-                if (scene.shading == ShadingMode::phong) show(phongTerms(session, p, px, view));
+                show(phongTerms(scene, p, t.side(info.pixel)));
             }
         } else {
             ImGui::TextUnformatted("the stage begins");

@@ -33,12 +33,6 @@ struct StageView {
     std::int64_t shown = -1;   // the frame revision the texture holds
 };
 
-struct ValuesView {
-    int revision = -1;           // the session revision and step the Phong terms are for
-    std::int64_t step = -2;
-    std::vector<std::string> phong;  // Phong shading: the terms at the current pixel
-};
-
 struct FinalView {
     GlTexture texture;
     int shown = -1;  // the session revision the texture holds
@@ -68,7 +62,7 @@ bool beginPanel(const char* title, const Rect& where);
 void scenePanel(const Rect& where, Session& session, SceneForm& form, Comfort& comfort);
 void timelinePanel(const Rect& where, Session& session, Playback& playback);
 void stagePanel(const Rect& where, const Session& session, StageView& view);
-void valuesPanel(const Rect& where, const Session& session, ValuesView& view);
+void valuesPanel(const Rect& where, const Session& session);
 void finalPanel(const Rect& where, Session& session, FinalView& view);
 void inspectorPanel(const Rect& where, const Session& session);
 void cameraPanel(const Rect& where, Session& session, CameraView& view);

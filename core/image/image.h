@@ -24,14 +24,13 @@ struct Image {
 };
 
 // A color channel in [0, 1] to 0..255, rounding to nearest as Mesa does: clamp to
-// [0, 1], then c * 255 + 0.5 truncated. Done as truncate-then-clamp, which gives the same
-// byte for any c with |c| < 2^23 and lets the compiler vectorize the tiler's loops
-// (NaN gives 0).
+// [0, 1], then c * 255 + 0.5 truncated. Defined for every float: NaN and anything below
+// 0 give 0, anything above 1 (infinity too) gives 255. Written with selects, so the
+// compiler vectorizes the tiler's loops.
 inline std::uint8_t toByte(float c) {
-    int v = static_cast<int>(c * 255.0f + 0.5f);
-    v = v < 0 ? 0 : v;
-    v = v > 255 ? 255 : v;
-    return static_cast<std::uint8_t>(v);
+    c = c > 0.0f ? c : 0.0f;  // NaN > 0 is false: NaN becomes 0 here
+    c = c < 1.0f ? c : 1.0f;
+    return static_cast<std::uint8_t>(static_cast<int>(c * 255.0f + 0.5f));
 }
 
 }  // namespace rs

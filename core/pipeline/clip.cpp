@@ -16,17 +16,16 @@ std::vector<ClipPlane> viewVolumePlanes(float gx, float gy) {
 
 namespace {
 
-ClipVertex lerpVertex(const ClipVertex& a, const ClipVertex& b, float t) {
+ClipVertex lerpVertex(const ClipVertex& a, const ClipVertex& b, float t, const ValueLayout& layout) {
     ClipVertex r;
     r.clip = a.clip + (b.clip - a.clip) * t;
-    r.eye = a.eye + (b.eye - a.eye) * t;
-    r.normal = a.normal + (b.normal - a.normal) * t;
-    r.color = a.color + (b.color - a.color) * t;
+    r.values = lerp(a.values, b.values, t, layout);
     return r;
 }
 
 // One plane: walk the edges, keep the corners inside, add a corner where an edge crosses.
-bool clipByPlane(const std::vector<ClipVertex>& in, ClipPlane plane, std::vector<ClipVertex>& out) {
+bool clipByPlane(const std::vector<ClipVertex>& in, ClipPlane plane, const ValueLayout& layout,
+                 std::vector<ClipVertex>& out) {
     out.clear();
     bool cut = false;
     for (std::size_t i = 0; i < in.size(); ++i) {
@@ -37,7 +36,7 @@ bool clipByPlane(const std::vector<ClipVertex>& in, ClipPlane plane, std::vector
         if ((da >= 0) != (db >= 0)) {
             // The crossing, always computed from the inside corner, so that a shared
             // edge cut in two polygons gets the same new corner.
-            out.push_back(da >= 0 ? lerpVertex(a, b, da / (da - db)) : lerpVertex(b, a, db / (db - da)));
+            out.push_back(da >= 0 ? lerpVertex(a, b, da / (da - db), layout) : lerpVertex(b, a, db / (db - da), layout));
             cut = true;
         }
         if (da < 0) cut = true;
@@ -48,7 +47,7 @@ bool clipByPlane(const std::vector<ClipVertex>& in, ClipPlane plane, std::vector
 }  // namespace
 
 bool clipPolygon(std::vector<ClipVertex>& polygon, const std::vector<ClipPlane>& planes,
-                 std::vector<ClipVertex>& scratch) {
+                 const ValueLayout& layout, std::vector<ClipVertex>& scratch) {
     // Most polygons are wholly inside: nothing to cut.
     bool inside = true;
     for (const ClipPlane& plane : planes)
@@ -58,7 +57,7 @@ bool clipPolygon(std::vector<ClipVertex>& polygon, const std::vector<ClipPlane>&
     bool cut = false;
     for (const ClipPlane& plane : planes) {
         if (polygon.empty()) break;
-        cut |= clipByPlane(polygon, plane, scratch);
+        cut |= clipByPlane(polygon, plane, layout, scratch);
         polygon.swap(scratch);
     }
     if (polygon.size() < 3) polygon.clear();

@@ -11,15 +11,16 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "core/raster/values.h"
+
 namespace rs {
 
-// A corner on its way through the clipper: its clip-space position and the values that
-// are lerped with it when an edge is cut.
+// A corner on its way through the clipper: its clip-space position and the values it
+// carries (values.h), lerped with it when an edge is cut.
 struct ClipVertex {
     glm::vec4 clip{0, 0, 0, 1};
-    glm::vec3 eye{0};
-    glm::vec3 normal{0};
-    glm::vec3 color{0};
+    Values values;
+    int faceCorner = -1;  // which corner of the face (0-based); -1: made where an edge was cut
 };
 
 // A plane as a . p >= 0 for the points kept.
@@ -31,6 +32,6 @@ std::vector<ClipPlane> viewVolumePlanes(float gx, float gy);
 // Cuts polygon (in place) by each plane in turn; true if any plane cut it. A polygon
 // wholly outside comes back empty. scratch is reused between calls.
 bool clipPolygon(std::vector<ClipVertex>& polygon, const std::vector<ClipPlane>& planes,
-                 std::vector<ClipVertex>& scratch);
+                 const ValueLayout& layout, std::vector<ClipVertex>& scratch);
 
 }  // namespace rs

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/pipeline/pass.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/vertex_stage.h"
 
@@ -16,7 +17,8 @@ std::vector<CornerShading> cornerShading(const Scene& scene, const Fragment& win
     std::vector<CornerShading> out;
     int object = winner.polygon.object;
     if (object < 0 || scene.lights.empty()) return out;
-    std::vector<VertexRecord> vertices = transformObject(scene, object, eyeSpaceLights(scene));
+    View view = cameraView(scene);
+    std::vector<VertexRecord> vertices = transformObject(scene, view, object, eyeSpaceLights(scene, view));
     for (int index : scene.objects[object].mesh.faces[winner.polygon.face]) {
         const VertexRecord& v = vertices[index];
         out.push_back(CornerShading{index, v.eye, v.normal, vertexShading(scene, v)});
@@ -27,16 +29,16 @@ std::vector<CornerShading> cornerShading(const Scene& scene, const Fragment& win
 }  // namespace
 
 Shading vertexShading(const Scene& scene, const VertexRecord& v) {
-    std::vector<Light> eyeLights = eyeSpaceLights(scene);
+    std::vector<Light> eyeLights = eyeSpaceLights(scene, cameraView(scene));
     const Material& material = scene.materials[scene.objects[v.object].material];
     return shade(scene.convention, v.eye, v.normal, material, eyeLights.data(), int(eyeLights.size()),
                  scene.globalAmbient);
 }
 
-Shading fragmentShading(const Scene& scene, const Fragment& f) {
-    std::vector<Light> eyeLights = eyeSpaceLights(scene);
-    const Material& material = scene.materials[scene.objects[f.polygon.object].material];
-    return shade(scene.convention, f.detail.eye, f.detail.value, material, eyeLights.data(), int(eyeLights.size()),
+Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const PixelSide& side) {
+    std::vector<Light> eyeLights = eyeSpaceLights(scene, cameraView(scene));
+    const Material& material = scene.materials[scene.objects[polygon.object].material];
+    return shade(scene.convention, side.P, side.m, material, eyeLights.data(), int(eyeLights.size()),
                  scene.globalAmbient, scene.renormalize);
 }
 
@@ -46,11 +48,12 @@ Explanation explain(const Scene& scene, int x, int y) {
                                 " is outside the " + std::to_string(scene.width) + " x " +
                                 std::to_string(scene.height) + " image");
     // Run the scene, keeping only what reaches this pixel.
-    Framebuffer fb(scene.width, scene.height, scene.background);
+    std::vector<Framebuffer> targets = clearedTargets(scene);
     PixelProbe probe;
     probe.x = x;
     probe.y = scene.height - 1 - y;
-    runPipeline(scene, fb, probe);
+    runPipeline(scene, targets, probe);
+    const Framebuffer& fb = targets[0];
 
     Explanation e;
     e.x = x;
@@ -67,7 +70,7 @@ Explanation explain(const Scene& scene, int x, int y) {
     const Fragment& w = e.fragments[e.winner];
     if (scene.shading == ShadingMode::phong && w.polygon.object >= 0 && !scene.lights.empty()) {
         e.pixelShaded = true;
-        e.shading = fragmentShading(scene, w);
+        e.shading = pixelShading(scene, w.polygon, w.side);
     } else {
         e.corners = cornerShading(scene, w);
     }

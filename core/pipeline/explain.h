@@ -22,23 +22,27 @@ struct Fragment {
     ScanlineRecord scanline;
     PixelRecord pixel;
     PixelDetail detail;
+    PixelSide side;  // Phong: the normal and the point shaded there
 };
 
-// The sink: remembers the current polygon and scan line, keeps fragments at (x, y).
+// The sink: remembers the current polygon and scan line, keeps the fragments that reach
+// (x, y) of the image (target 0).
 struct PixelProbe {
     static constexpr bool records = true;
+    static constexpr bool wantsDetail = true;
     int x = 0, y = 0;  // window coordinates (y up)
     std::vector<Fragment> fragments;
+    int targetNow = 0;
     PolygonRecord polygonNow;
     ScanlineRecord scanlineNow;
-    void stage(Stage) {}
+    void stage(const StageRecord& s) { targetNow = s.target; }
     void vertex(const VertexRecord&) {}
     void polygon(const PolygonRecord& r) { polygonNow = r; }
     void scanline(const ScanlineRecord& r) { scanlineNow = r; }
     PixelRecord slot;
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord& r, const PixelDetail& d) {
-        if (r.x == x && r.y == y) fragments.push_back(Fragment{polygonNow, scanlineNow, r, d});
+    void pixel(const PixelRecord& r, const PixelDetail& d, const PixelSide& side) {
+        if (targetNow == 0 && r.x == x && r.y == y) fragments.push_back(Fragment{polygonNow, scanlineNow, r, d, side});
     }
 };
 
@@ -65,10 +69,11 @@ struct Explanation {
 // its object's material and the scene's lights (the vertex must belong to an object).
 Shading vertexShading(const Scene& scene, const VertexRecord& v);
 
-// Phong shading's terms at one fragment: its interpolated eye position and normal shaded
-// with its object's material and the scene's lights (the fragment must come from an
-// object of a lit scene). explain() gives them for the winner; the app for any fragment.
-Shading fragmentShading(const Scene& scene, const Fragment& f);
+// Phong shading's terms at one pixel: the normal m and the point P its record's side
+// data keeps, shaded with its object's material and the scene's lights, as the tiler's
+// fragment step shaded them (the polygon must be an object's, in a lit scene).
+// explain() gives them for the winner; the app for any pixel of a recording.
+Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const PixelSide& side);
 
 // Explains pixel (x, y), y counted from the top. Throws std::out_of_range off the image.
 Explanation explain(const Scene& scene, int x, int y);

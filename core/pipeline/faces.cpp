@@ -33,14 +33,14 @@ std::size_t flatCorner(std::size_t n, Convention convention) {
 
 // A clipped piece to the tiler's corners: divide by w and apply the viewport (3D), or
 // keep the window coordinates as given (screen polygons). False if a corner has w <= 0.
-bool toRaster(const std::vector<ClipVertex>& clipped, const Scene& scene, bool divide, RasterPolygon& out) {
+bool toRaster(const std::vector<ClipVertex>& clipped, glm::ivec2 size, bool divide, RasterPolygon& out) {
     out.corners.clear();
     out.corners.reserve(clipped.size());
     for (const ClipVertex& c : clipped) {
         RasterVertex v;
         if (divide) {
             if (!(c.clip.w > 0)) return false;
-            glm::vec3 window = toWindow(c.clip, scene.width, scene.height);
+            glm::vec3 window = toWindow(c.clip, size.x, size.y);
             v.screen = glm::vec2(window);
             v.depth = window.z;
             v.invW = 1.0f / c.clip.w;
@@ -48,9 +48,8 @@ bool toRaster(const std::vector<ClipVertex>& clipped, const Scene& scene, bool d
             v.screen = glm::vec2(c.clip);
             v.depth = 0.5f;  // glOrtho(..., -1, 1) puts z = 0 at window depth 0.5
         }
-        v.color = c.color;
-        v.normal = c.normal;
-        v.eye = c.eye;
+        v.values = c.values;
+        v.faceCorner = c.faceCorner;
         out.corners.push_back(v);
     }
     return !out.corners.empty();
@@ -58,18 +57,20 @@ bool toRaster(const std::vector<ClipVertex>& clipped, const Scene& scene, bool d
 
 // Split, clip and convert the face in scratch.corners; `proto` carries the ids and the
 // flat color. out's polygons are reused, so their corner lists keep their memory.
-void assemble(const Scene& scene, bool divide, const std::vector<ClipPlane>& planes,
-              const RasterPolygon& proto, FaceScratch& scratch, std::vector<RasterPolygon>& out) {
-    splitFace(scratch.corners.size(), scene.convention, scratch.pieces);
+void assemble(Convention convention, glm::ivec2 size, bool divide, const std::vector<ClipPlane>& planes,
+              const ValueLayout& layout, const RasterPolygon& proto, FaceScratch& scratch,
+              std::vector<RasterPolygon>& out) {
+    splitFace(scratch.corners.size(), convention, scratch.pieces);
     std::size_t count = 0;
     for (std::size_t p = 0; p < scratch.pieces.size(); ++p) {
         scratch.polygon.clear();
         for (int k : scratch.pieces[p]) scratch.polygon.push_back(scratch.corners[k]);
-        bool clipped = clipPolygon(scratch.polygon, planes, scratch.scratch);
+        bool clipped = clipPolygon(scratch.polygon, planes, layout, scratch.scratch);
         if (out.size() <= count) out.emplace_back();
         RasterPolygon& polygon = out[count];
-        if (!toRaster(scratch.polygon, scene, divide, polygon)) continue;
+        if (!toRaster(scratch.polygon, size, divide, polygon)) continue;
         polygon.flatColor = proto.flatColor;
+        polygon.flatCorner = proto.flatCorner;
         polygon.object = proto.object;
         polygon.face = proto.face;
         polygon.material = proto.material;
@@ -82,29 +83,41 @@ void assemble(const Scene& scene, bool divide, const std::vector<ClipPlane>& pla
 
 }  // namespace
 
-void facePolygons(const Scene& scene, int object, int face, const std::vector<VertexRecord>& vertices,
-                  FaceScratch& scratch, std::vector<RasterPolygon>& out) {
+Values cornerValues(const VertexRecord& v, const ValueLayout& layout) {
+    Values values;
+    values.set(layout, Slot::color, v.color);
+    values.set(layout, Slot::normal, v.normal);
+    values.set(layout, Slot::eye, v.eye);
+    return values;
+}
+
+void facePolygons(const Scene& scene, const View& view, const ValueLayout& layout, int object, int face,
+                  const std::vector<VertexRecord>& vertices, FaceScratch& scratch, std::vector<RasterPolygon>& out) {
     const std::vector<int>& indices = scene.objects[object].mesh.faces[face];
     if (indices.size() < 3) { out.clear(); return; }
-    // The view volume: near and far planes, and the guard band around the image.
-    if (scratch.volumePlanes.empty()) {
-        float gx = 1 + 2 * kGuardPixels / scene.width, gy = 1 + 2 * kGuardPixels / scene.height;
+    // The view volume: near and far planes, and the guard band around the view's picture.
+    glm::ivec2 size(view.width, view.height);
+    if (scratch.volumeSize != size) {
+        float gx = 1 + 2 * kGuardPixels / float(size.x), gy = 1 + 2 * kGuardPixels / float(size.y);
         scratch.volumePlanes = viewVolumePlanes(gx, gy);
+        scratch.volumeSize = size;
     }
     scratch.corners.clear();
-    for (int index : indices) {
-        const VertexRecord& r = vertices[index];
-        scratch.corners.push_back(ClipVertex{r.clip, r.eye, r.normal, r.color});
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+        const VertexRecord& r = vertices[indices[i]];
+        scratch.corners.push_back(ClipVertex{r.clip, cornerValues(r, layout), int(i)});
     }
     RasterPolygon proto;
     proto.object = object;
     proto.face = face;
     proto.material = scene.objects[object].material;
-    proto.flatColor = scratch.corners[flatCorner(indices.size(), scene.convention)].color;
-    assemble(scene, true, scratch.volumePlanes, proto, scratch, out);
+    proto.flatCorner = int(flatCorner(indices.size(), scene.convention));
+    proto.flatColor = vertices[indices[proto.flatCorner]].color;
+    assemble(scene.convention, size, true, scratch.volumePlanes, layout, proto, scratch, out);
 }
 
-void screenPolygons(const Scene& scene, int index, FaceScratch& scratch, std::vector<RasterPolygon>& out) {
+void screenPolygons(const Scene& scene, const ValueLayout& layout, int index, FaceScratch& scratch,
+                    std::vector<RasterPolygon>& out) {
     const ScreenPolygon& given = scene.screenPolygons[index];
     if (given.vertices.size() < 3) { out.clear(); return; }
     // Window coordinates as clip coordinates with w = 1; the guard band in pixels.
@@ -112,14 +125,18 @@ void screenPolygons(const Scene& scene, int index, FaceScratch& scratch, std::ve
     std::vector<ClipPlane> guard = {{1, 0, 0, kGuardPixels}, {-1, 0, 0, W + kGuardPixels},
                                     {0, 1, 0, kGuardPixels}, {0, -1, 0, H + kGuardPixels}};
     scratch.corners.clear();
-    for (std::size_t i = 0; i < given.vertices.size(); ++i)
-        scratch.corners.push_back(ClipVertex{glm::vec4(given.vertices[i], 0, 1), glm::vec3(0),
-                                             glm::vec3(0, 0, 1), given.colors[i]});
+    for (std::size_t i = 0; i < given.vertices.size(); ++i) {
+        VertexRecord v;
+        v.normal = glm::vec3(0, 0, 1);
+        v.color = given.colors[i];
+        scratch.corners.push_back(ClipVertex{glm::vec4(given.vertices[i], 0, 1), cornerValues(v, layout), int(i)});
+    }
     RasterPolygon proto;
     proto.object = -1;
     proto.face = index;
-    proto.flatColor = scratch.corners[flatCorner(given.vertices.size(), scene.convention)].color;
-    assemble(scene, false, guard, proto, scratch, out);
+    proto.flatCorner = int(flatCorner(given.vertices.size(), scene.convention));
+    proto.flatColor = given.colors[proto.flatCorner];
+    assemble(scene.convention, glm::ivec2(scene.width, scene.height), false, guard, layout, proto, scratch, out);
 }
 
 }  // namespace rs

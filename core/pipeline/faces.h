@@ -1,14 +1,16 @@
 // core/pipeline/faces.h: from a mesh face to the polygons the tiler fills.
 //
-// The face's corners are taken from the vertex stage; its flat color is chosen (textbook:
-// the first corner's, "the color of one of the vertices"; opengl: the provoking vertex,
-// the last of a triangle or quad, the first of a larger polygon); in the opengl convention
-// it is split into OpenGL's triangles; each piece is clipped and divided by w.
+// The face's corners are taken from the vertex stage, with the values the pass carries
+// (values.h); its flat color is chosen (textbook: the first corner's, "the color of one
+// of the vertices"; opengl: the provoking vertex, the last of a triangle or quad, the
+// first of a larger polygon); in the opengl convention it is split into OpenGL's
+// triangles; each piece is clipped and divided by w, for the pass's view.
 #pragma once
 
 #include <vector>
 
 #include "core/pipeline/clip.h"
+#include "core/pipeline/pass.h"
 #include "core/raster/raster_polygon.h"
 #include "core/trace/records.h"
 
@@ -18,16 +20,22 @@ namespace rs {
 struct FaceScratch {
     std::vector<ClipVertex> corners, polygon, scratch;
     std::vector<std::vector<int>> pieces;
-    std::vector<ClipPlane> volumePlanes;
+    std::vector<ClipPlane> volumePlanes;  // for a view of volumeSize
+    glm::ivec2 volumeSize{0, 0};
 };
 
-// The polygons of face `face` of object `object`, appended to out (which is cleared first).
-void facePolygons(const Scene& scene, int object, int face, const std::vector<VertexRecord>& vertices,
-                  FaceScratch& scratch, std::vector<RasterPolygon>& out);
+// A vertex's values, as the layout carries them.
+Values cornerValues(const VertexRecord& v, const ValueLayout& layout);
+
+// The polygons of face `face` of object `object` seen through `view`, appended to out
+// (which is cleared first).
+void facePolygons(const Scene& scene, const View& view, const ValueLayout& layout, int object, int face,
+                  const std::vector<VertexRecord>& vertices, FaceScratch& scratch, std::vector<RasterPolygon>& out);
 
 // The polygons of screen polygon `index` (given in window coordinates, so never divided
 // by w, and cut only if it reaches past the guard band), appended to out (cleared first).
-void screenPolygons(const Scene& scene, int index, FaceScratch& scratch, std::vector<RasterPolygon>& out);
+void screenPolygons(const Scene& scene, const ValueLayout& layout, int index, FaceScratch& scratch,
+                    std::vector<RasterPolygon>& out);
 
 // The guard band, in pixels beyond each side of the image.
 inline constexpr float kGuardPixels = 1 << 20;

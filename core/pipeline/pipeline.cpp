@@ -1,4 +1,4 @@
-// core/pipeline/pipeline.cpp: the vertex stage for every object, then the tiler for every face.
+// core/pipeline/pipeline.cpp: each pass's vertex stage, then the tiler for every face.
 #include "core/pipeline/pipeline.h"
 
 #include "core/pipeline/explain.h"
@@ -13,126 +13,55 @@
 
 namespace rs {
 
-TilerSettings tilerSettings(const Scene& scene, const std::vector<Light>& eyeLights,
-                            bool screenPolygons) {
-    TilerSettings s;
-    s.ownership = scene.convention;
-    s.perspective = scene.interpolation == Interpolation::byConvention
-                        ? scene.convention == Convention::opengl
-                        : scene.interpolation == Interpolation::perspective;
-    s.shading = scene.shading;
-    s.depthTest = !screenPolygons;
-    s.renormalize = scene.renormalize;
-    s.lit = !screenPolygons && !scene.lights.empty();
-    s.lighting = scene.convention;
-    s.materials = &scene.materials;
-    s.lights = eyeLights.data();
-    s.lightCount = int(eyeLights.size());
-    s.globalAmbient = scene.globalAmbient;
-    return s;
-}
-
-template <class Sink>
-void runPipeline(const Scene& scene, Framebuffer& fb, Sink& sink) {
-    // The vertex stage: every vertex of every object, through every space, lit.
-    std::vector<Light> eyeLights = eyeSpaceLights(scene);
-    std::vector<std::vector<VertexRecord>> vertices(scene.objects.size());
-    sink.stage(Stage::vertex);
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-        vertices[o] = transformObject(scene, int(o), eyeLights);
-        if constexpr (Sink::records)
-            for (const VertexRecord& r : vertices[o]) sink.vertex(r);
-    }
-
-    // The raster stage: each face clipped, divided by w and tiled, then the screen polygons.
-    sink.stage(Stage::raster);
-    FaceScratch scratch;
-    TilerScratch edges;
-    std::vector<RasterPolygon> polygons;
-    TilerSettings objectSettings = tilerSettings(scene, eyeLights, false);
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-        for (std::size_t f = 0; f < scene.objects[o].mesh.faces.size(); ++f) {
-            facePolygons(scene, int(o), int(f), vertices[o], scratch, polygons);
-            for (const RasterPolygon& polygon : polygons)
-                fillPolygon(polygon, objectSettings, fb, edges, sink);
-        }
-    }
-    TilerSettings screenSettings = tilerSettings(scene, eyeLights, true);
-    for (std::size_t i = 0; i < scene.screenPolygons.size(); ++i) {
-        screenPolygons(scene, int(i), scratch, polygons);
-        for (const RasterPolygon& polygon : polygons) fillPolygon(polygon, screenSettings, fb, edges, sink);
-    }
-}
-
-template void runPipeline<NullSink>(const Scene&, Framebuffer&, NullSink&);
-template void runPipeline<Recorder>(const Scene&, Framebuffer&, Recorder&);
-template void runPipeline<PixelProbe>(const Scene&, Framebuffer&, PixelProbe&);
-
 namespace {
 
+// Every polygon of a pass, in drawing order: each object's faces (clipped, divided by
+// w), then the screen polygons. Each is handed to fill(polygon, settings) as it is made:
+// the recorder fills it at once, the fast path keeps it for its bands. (Fill is whatever
+// function the caller passes; the order lives here, once.)
+template <class Fill>
+void eachPolygon(const Scene& scene, const Pass& pass, const std::vector<std::vector<VertexRecord>>& vertices,
+                 Fill&& fill) {
+    FaceScratch scratch;
+    std::vector<RasterPolygon> pieces;
+    if (pass.objects)
+        for (std::size_t o = 0; o < scene.objects.size(); ++o)
+            for (std::size_t f = 0; f < scene.objects[o].mesh.faces.size(); ++f) {
+                facePolygons(scene, pass.view, pass.objectSettings.layout, int(o), int(f), vertices[o], scratch, pieces);
+                for (RasterPolygon& polygon : pieces) fill(polygon, pass.objectSettings);
+            }
+    if (pass.screenPolygons)
+        for (std::size_t i = 0; i < scene.screenPolygons.size(); ++i) {
+            screenPolygons(scene, pass.screenSettings.layout, int(i), scratch, pieces);
+            for (RasterPolygon& polygon : pieces) fill(polygon, pass.screenSettings);
+        }
+}
+
 // A polygon ready to fill, with the settings it is filled with and the rows it can reach.
-struct FastPolygon {
+struct BandPolygon {
     RasterPolygon polygon;
     const TilerSettings* settings;
     int rowLo, rowHi;
 };
 
-// Every polygon of the scene, in drawing order, after the vertex stage and clipping.
-std::vector<FastPolygon> assembleAll(const Scene& scene, const TilerSettings& objects,
-                                     const TilerSettings& screen, const std::vector<Light>& eyeLights) {
-    std::vector<FastPolygon> all;
-    FaceScratch scratch;
-    std::vector<RasterPolygon> pieces;
-    auto add = [&](const TilerSettings& settings) {
-        for (RasterPolygon& p : pieces) {
-            float ymin = p.corners[0].screen.y, ymax = ymin;
-            for (const RasterVertex& v : p.corners) {
-                ymin = std::min(ymin, v.screen.y);
-                ymax = std::max(ymax, v.screen.y);
-            }
-            all.push_back(FastPolygon{std::move(p), &settings, int(std::floor(ymin)) - 1, int(std::ceil(ymax)) + 1});
-        }
-    };
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-        std::vector<VertexRecord> vertices = transformObject(scene, int(o), eyeLights);
-        for (std::size_t f = 0; f < scene.objects[o].mesh.faces.size(); ++f) {
-            facePolygons(scene, int(o), int(f), vertices, scratch, pieces);
-            add(objects);
-        }
-    }
-    for (std::size_t i = 0; i < scene.screenPolygons.size(); ++i) {
-        screenPolygons(scene, int(i), scratch, pieces);
-        add(screen);
-    }
-    return all;
-}
-
 constexpr int kBandRows = 32;  // rows per band: a band's color and depth stay in the cache
 
-}  // namespace
-
-void renderInto(const Scene& scene, Framebuffer& fb, int threads) {
-    // The vertex stage and clipping, once, for every polygon.
-    std::vector<Light> eyeLights = eyeSpaceLights(scene);
-    TilerSettings objects = tilerSettings(scene, eyeLights, false);
-    TilerSettings screen = tilerSettings(scene, eyeLights, true);
-    std::vector<FastPolygon> all = assembleAll(scene, objects, screen, eyeLights);
-
-    // The tiler, a band of rows at a time: every polygon that reaches the band, in the
-    // scene's order, fills its scan lines there. Each pixel sees the same polygons in the
-    // same order as in one pass over the image, so the image is the same; bands are
-    // shared out between threads (band b to thread b mod threads), which write only
-    // their own rows.
+// The fast path's tiler, a band of rows at a time: every polygon that reaches the band,
+// in the scene's order, fills its scan lines there. Each pixel sees the same polygons in
+// the same order as in one pass over the image, so the image is the same; bands are
+// shared out between threads (band b to thread b mod threads), which write only their
+// own rows.
+void fillInBands(const std::vector<BandPolygon>& all, Framebuffer& fb, int threads) {
     if (threads <= 0) threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
     int bandRows = threads == 1 ? fb.height() : kBandRows;  // one thread: one band, the image
     int bands = (fb.height() + bandRows - 1) / bandRows;
-    threads = std::min(threads, bands);
+    threads = std::max(1, std::min(threads, bands));
     auto work = [&](int first) {
         TilerScratch scratch;
         NullSink sink;
         for (int b = first; b < bands; b += threads) {
             int rowMin = b * bandRows, rowMax = rowMin + bandRows - 1;
-            for (const FastPolygon& p : all)
+            for (const BandPolygon& p : all)
                 if (p.rowHi >= rowMin && p.rowLo <= rowMax)
                     fillPolygon(p.polygon, *p.settings, fb, scratch, sink, rowMin, rowMax);
         }
@@ -143,17 +72,65 @@ void renderInto(const Scene& scene, Framebuffer& fb, int threads) {
     for (std::thread& h : helpers) h.join();
 }
 
+template <class Sink>
+void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Framebuffer>& targets, Sink& sink,
+             int threads) {
+    Framebuffer& target = targets[pass.target];
+    // The vertex stage: every vertex of every object, through every space, lit.
+    sink.stage(StageRecord{StageKind::vertex, passIndex, pass.target, false});
+    std::vector<Light> lights = eyeSpaceLights(scene, pass.view);
+    std::vector<std::vector<VertexRecord>> vertices(pass.objects ? scene.objects.size() : 0);
+    for (std::size_t o = 0; o < vertices.size(); ++o) {
+        vertices[o] = transformObject(scene, pass.view, int(o), lights);
+        if constexpr (Sink::records)
+            for (const VertexRecord& r : vertices[o]) sink.vertex(r);
+    }
+
+    // The raster stage: each face clipped, divided by w and tiled, then the screen polygons.
+    sink.stage(StageRecord{StageKind::raster, passIndex, pass.target, pass.pixelSides});
+    if constexpr (Sink::records) {
+        TilerScratch scratch;
+        eachPolygon(scene, pass, vertices, [&](const RasterPolygon& polygon, const TilerSettings& settings) {
+            fillPolygon(polygon, settings, target, scratch, sink);
+        });
+    } else {
+        std::vector<BandPolygon> all;
+        eachPolygon(scene, pass, vertices, [&](RasterPolygon& polygon, const TilerSettings& settings) {
+            float ymin = polygon.corners[0].screen.y, ymax = ymin;
+            for (const RasterVertex& v : polygon.corners) {
+                ymin = std::min(ymin, v.screen.y);
+                ymax = std::max(ymax, v.screen.y);
+            }
+            all.push_back(BandPolygon{std::move(polygon), &settings, int(std::floor(ymin)) - 1, int(std::ceil(ymax)) + 1});
+        });
+        fillInBands(all, target, threads);
+    }
+}
+
+}  // namespace
+
+template <class Sink>
+void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& sink, int threads) {
+    std::vector<Pass> list = passes(scene);
+    for (std::size_t p = 0; p < list.size(); ++p) runPass(scene, list[p], int(p), targets, sink, threads);
+}
+
+template void runPipeline<NullSink>(const Scene&, std::vector<Framebuffer>&, NullSink&, int);
+template void runPipeline<Recorder>(const Scene&, std::vector<Framebuffer>&, Recorder&, int);
+template void runPipeline<PixelProbe>(const Scene&, std::vector<Framebuffer>&, PixelProbe&, int);
+
 Image render(const Scene& scene, int threads) {
-    Framebuffer fb(scene.width, scene.height, scene.background);
-    renderInto(scene, fb, threads);
-    return std::move(fb.color);
+    std::vector<Framebuffer> targets = clearedTargets(scene);
+    NullSink sink;
+    runPipeline(scene, targets, sink, threads);
+    return std::move(targets[0].color);
 }
 
 void record(const Scene& scene, Timeline& into) {
-    Framebuffer fb(scene.width, scene.height, scene.background);
-    into.reset(fb);
-    Recorder recorder{into, fb};
-    runPipeline(scene, fb, recorder);
+    std::vector<Framebuffer> targets = clearedTargets(scene);
+    into.reset(targets);
+    Recorder recorder{into, targets};
+    runPipeline(scene, targets, recorder);
 }
 
 Timeline record(const Scene& scene) {

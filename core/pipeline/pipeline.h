@@ -1,38 +1,39 @@
-// core/pipeline/pipeline.h: a whole scene through the vertex stage and the tiler.
+// core/pipeline/pipeline.h: a whole scene through its passes (pass.h), each a vertex
+// stage and the tiler.
 //
-// The stages run in order and report to one sink (trace/sink.h):
+// Each pass runs two stages and reports them to one sink (trace/sink.h):
 //   vertex: every vertex of every object, model -> world -> eye -> clip -> screen, lit;
 //   raster: each face cut by the near and far planes, divided by w, and filled by the
-//           tiler; then the screen polygons, in order, with no depth test.
+//           tiler into the pass's target; then the screen polygons, in order, with no
+//           depth test.
 // In the opengl convention a face is first split into triangles, as OpenGL fills it (a
 // quad into 0 1 3 and 1 2 3, a larger polygon into a fan around corner 0; glref hands
 // OpenGL the same triangles), so that Gouraud colors are interpolated over the same
 // triangles llvmpipe fills; the textbook convention fills the whole face, as the notes'
 // tiler does.
+// The fast path (render) and the recorder (record) walk the same passes in the same
+// order with the same code: runPipeline, with a NullSink or a Recorder.
 #pragma once
 
+#include <vector>
+
+#include "core/pipeline/pass.h"
 #include "core/raster/framebuffer.h"
-#include "core/raster/raster_polygon.h"
 #include "core/scene/scene.h"
 #include "core/trace/timeline.h"
 
 namespace rs {
 
-// The tiler's settings for this scene's 3D objects (screenPolygons: for its screen polygons).
-TilerSettings tilerSettings(const Scene& scene, const std::vector<Light>& eyeLights,
-                            bool screenPolygons);
-
-// Runs the scene into fb (already cleared to the background) and reports to sink.
+// Runs the scene's passes into targets (clearedTargets(scene), or frames drawn since)
+// and reports to sink. With the NullSink the tiler fills the image a band of rows at a
+// time on `threads` threads (0: one per processor, at most 8); the image is the same,
+// bit for bit, whatever the number of threads, and the same as a recording's.
 // Instantiated for NullSink, Recorder and PixelProbe.
 template <class Sink>
-void runPipeline(const Scene& scene, Framebuffer& fb, Sink& sink);
+void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& sink, int threads = 1);
 
-// The fast path: the scene's final image. It fills the image a band of rows at a time,
-// on `threads` threads (0: one per processor, at most 8); the image is the same, bit for
-// bit, whatever the number of threads, and the same as runPipeline's.
+// The fast path: the scene's final image.
 Image render(const Scene& scene, int threads = 0);
-// The same into fb, which must be the scene's size and already cleared.
-void renderInto(const Scene& scene, Framebuffer& fb, int threads = 0);
 
 // The same run, recorded: every step of every stage, ready to step through.
 Timeline record(const Scene& scene);

@@ -3,13 +3,6 @@
 
 namespace rs {
 
-std::vector<Light> eyeSpaceLights(const Scene& scene) {
-    std::vector<Light> lights;
-    glm::mat4 V = scene.camera.viewMatrix();
-    for (const Light& light : scene.lights) lights.push_back(toEyeSpace(light, V));
-    return lights;
-}
-
 glm::vec3 toWindow(glm::vec4 clip, int width, int height) {
     // Divide by w, then the viewport: x from -1..1 to 0..width, y to 0..height, z to 0..1.
     float invW = 1.0f / clip.w;
@@ -18,13 +11,13 @@ glm::vec3 toWindow(glm::vec4 clip, int width, int height) {
     return {ndc.x * halfW + halfW, ndc.y * halfH + halfH, ndc.z * 0.5f + 0.5f};
 }
 
-std::vector<VertexRecord> transformObject(const Scene& scene, int object,
+std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, int object,
                                           const std::vector<Light>& eyeLights) {
     const Object& o = scene.objects[object];
     const Mesh& mesh = o.mesh;
     // The matrices: modelview MV = V * model, MVP = P * MV, and the normal matrix.
-    glm::mat4 modelView = scene.camera.viewMatrix() * o.transform;
-    glm::mat4 mvp = scene.camera.projectionMatrix() * modelView;
+    glm::mat4 modelView = view.V * o.transform;
+    glm::mat4 mvp = view.P * modelView;
     glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
     const Material& material = scene.materials[o.material];
     bool lit = !scene.lights.empty();
@@ -39,7 +32,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, int object,
         r.world = glm::vec3(o.transform * p);
         r.eye = glm::vec3(modelView * p);
         r.clip = mvp * p;
-        r.screen = r.clip.w > 0 ? toWindow(r.clip, scene.width, scene.height) : glm::vec3(0);
+        r.screen = r.clip.w > 0 ? toWindow(r.clip, view.width, view.height) : glm::vec3(0);
         // The normal in eye space, unit length (a mesh without normals faces +z).
         glm::vec3 n = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
         glm::vec3 m = normalMatrix * n;

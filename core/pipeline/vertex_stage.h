@@ -1,24 +1,24 @@
 // core/pipeline/vertex_stage.h: each vertex from model to screen, and its lit color.
 //
-// model -> world (the object's transform) -> eye (the camera's view matrix V, the notes'
+// model -> world (the object's transform) -> eye (the view matrix V, the notes'
 // setModelViewMatrix) -> clip (setShape's projection) -> screen (divide by w, then the
-// viewport). Normals go to eye space by the inverse transpose of the modelview matrix
-// and are made unit length (GL_NORMALIZE). Lighting happens per vertex, in eye space, for
+// viewport), for one view (pass.h: the eye's camera, or a light's). Normals go to eye
+// space by the inverse transpose of the modelview matrix and are made unit length
+// (GL_NORMALIZE). Lighting happens per vertex, in eye space, for
 // flat and Gouraud shading (Phong shading lights pixels instead, in the tiler).
 #pragma once
 
 #include <vector>
 
+#include "core/pipeline/pass.h"
 #include "core/scene/scene.h"
 #include "core/trace/records.h"
 
 namespace rs {
 
-// The lights of a scene, moved into eye space by its camera.
-std::vector<Light> eyeSpaceLights(const Scene& scene);
-
-// Every vertex of object `object`, through every space, lit (when the scene has lights).
-std::vector<VertexRecord> transformObject(const Scene& scene, int object,
+// Every vertex of object `object` as `view` sees it, through every space, lit (when the
+// scene has lights; eyeLights are the lights in the view's eye space).
+std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, int object,
                                           const std::vector<Light>& eyeLights);
 
 // The window position of a clip-space point, as OpenGL's viewport transform does it.

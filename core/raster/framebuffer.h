@@ -4,6 +4,8 @@
 // buffer is an Image, stored top row first, so put() flips y once, here.
 // Depth is kept as OpenGL keeps a 24-bit depth buffer: 0 at the near plane, 2^24 - 1 at
 // the far plane, and the depth test is GL_LESS.
+// A depth-only target (a pass that only loads depths, as a shadow buffer is loaded) has
+// no color: hasColor() is false and color is empty.
 #pragma once
 
 #include <algorithm>
@@ -19,14 +21,22 @@ namespace rs {
 inline constexpr std::uint32_t kDepthFar = (1u << 24) - 1;  // the cleared depth
 
 struct Framebuffer {
-    Image color;                       // top row first, as PNG
+    Image color;                       // top row first, as PNG (empty: a depth-only target)
     std::vector<std::uint32_t> depth;  // window order: row 0 at the bottom
 
     Framebuffer() = default;
+    // A depth-only target, every element cleared to the far plane.
+    static Framebuffer depthOnly(int width, int height) {
+        Framebuffer fb;
+        fb.w_ = width;
+        fb.h_ = height;
+        fb.depth.assign(std::size_t(width) * height, kDepthFar);
+        return fb;
+    }
     Framebuffer(int width, int height, glm::vec3 background)
         : Framebuffer(width, height, std::array<std::uint8_t, 3>{toByte(background.r), toByte(background.g), toByte(background.b)}) {}
     Framebuffer(int width, int height, std::array<std::uint8_t, 3> c)
-        : depth(std::size_t(width) * height, kDepthFar) {
+        : depth(std::size_t(width) * height, kDepthFar), w_(width), h_(height) {
         // The clear color in one row, then that row appended down the image (written
         // once, not zeroed first).
         color.width = width;
@@ -37,12 +47,17 @@ struct Framebuffer {
         for (int y = 0; y < height; ++y) color.rgb.insert(color.rgb.end(), row.begin(), row.end());
     }
 
-    int width() const { return color.width; }
-    int height() const { return color.height; }
+    int width() const { return w_; }
+    int height() const { return h_; }
+    bool hasColor() const { return !color.rgb.empty(); }
 
-    // The pixel at window (x, y), y up.
-    std::uint8_t* pixel(int x, int y) { return color.at(x, color.height - 1 - y); }
-    std::uint32_t& depthAt(int x, int y) { return depth[std::size_t(y) * color.width + x]; }
+    // The pixel at window (x, y), y up (a target with color only).
+    std::uint8_t* pixel(int x, int y) { return color.at(x, h_ - 1 - y); }
+    std::uint32_t& depthAt(int x, int y) { return depth[std::size_t(y) * w_ + x]; }
+    std::uint32_t depthAt(int x, int y) const { return depth[std::size_t(y) * w_ + x]; }
+
+private:
+    int w_ = 0, h_ = 0;
 };
 
 }  // namespace rs

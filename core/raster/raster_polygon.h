@@ -1,13 +1,15 @@
 // core/raster/raster_polygon.h: a polygon as the tiler receives it, after the vertex stage.
 //
 // Corners are in window coordinates (pixels, y up) with their depth, 1/w for
-// perspective-correct interpolation, and the values the shading modes interpolate:
-// the color (flat, Gouraud) or the eye-space normal and position (Phong shading).
+// perspective-correct interpolation, and the values the pass carries (values.h): the
+// color (flat, Gouraud) or the eye-space normal and position (Phong shading).
 #pragma once
 
+#include <array>
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "core/raster/values.h"
 #include "core/scene/scene.h"
 #include "core/shading/light.h"
 
@@ -17,14 +19,14 @@ struct RasterVertex {
     glm::vec2 screen{0};  // window x, y in pixels
     float depth = 0;      // window depth, 0 at the near plane .. 1 at the far plane
     float invW = 1;       // 1 / w_clip (1 for screen polygons)
-    glm::vec3 color{0};   // lit (or given) color, clamped to 0..1
-    glm::vec3 normal{0};  // unit normal in eye space
-    glm::vec3 eye{0};     // position in eye space
+    Values values;        // the carried slots (not yet divided by w); z and q unused here
+    int faceCorner = -1;  // which corner of the face this is (0-based), -1: made by clipping
 };
 
 struct RasterPolygon {
     std::vector<RasterVertex> corners;  // convex, either winding
     glm::vec3 flatColor{0};  // flat shading's one color, chosen before the loops
+    int flatCorner = 0;      // which corner of the face gave it (0-based)
     int object = -1;         // index into Scene::objects; -1 for a screen polygon
     int face = 0;            // face index in its mesh, or the screen polygon's index
     int part = 0;            // opengl: which triangle of the face this is
@@ -32,18 +34,20 @@ struct RasterPolygon {
     bool clipped = false;    // the near or far plane (or the guard band) cut it
 };
 
-// How the tiler fills: the choices of CONVENTIONS.md, resolved for one scene.
+// How the tiler fills: the choices of CONVENTIONS.md, resolved for one pass of a scene.
 struct TilerSettings {
     Convention ownership = Convention::opengl;  // opengl: pixel centers, OpenGL's rule;
                                                 // textbook: the notes' <= loops
     bool perspective = true;       // perspective-correct (true) or screen-linear values
     ShadingMode shading = ShadingMode::gouraud;
+    ValueLayout layout{Slot::color};  // the slots carried from the corners to the pixels
     bool depthTest = true;         // objects: GL_LESS; screen polygons: none
+    bool writeColor = true;        // false: a depth-only target (no fragment step)
     bool renormalize = true;       // Phong shading: make the lerped normal unit length again
     bool lit = false;              // Phong shading: shade each pixel (false: lerp colors)
     Convention lighting = Convention::opengl;  // Phong shading: which shading model
     const std::vector<Material>* materials = nullptr;
-    const Light* lights = nullptr;  // in eye space
+    std::array<Light, kMaxLights> lights{};  // in this pass's eye space
     int lightCount = 0;
     glm::vec3 globalAmbient{0};
 };

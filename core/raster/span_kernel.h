@@ -1,41 +1,58 @@
-// core/raster/span_kernel.h: the depth and color of a run of pixels at once.
+// core/raster/span_kernel.h: one pixel of a span, and the fast path's runs of pixels.
 //
-// The tiler's inner loop, split in two: this part works out the values of up to kChunk
-// pixels of a span (no branches, so the compiler makes SIMD code of it, and an AVX2
-// version where the processor has it, chosen at run time), and the tiler then does each
-// pixel's depth test and write in order. Every version does the same float and double
-// operations in the same order, so the pixels are the same on every machine.
+// A span's pixel k (x = xleft + k) gets its depth and (Gouraud) color from the span's
+// start and its change per pixel, as llvmpipe computes them: depth in double (24-bit
+// steps), the color in float, perspective-correct as c = (c/w at k) * 1 / (1/w at k).
+// depthAt, wAt and colorAt are that arithmetic, written once: the recorder's loop (the
+// notes' loop in tiler.h) calls them a pixel at a time, and the fast path's chunk
+// kernels below call them for up to kChunk pixels at once (no branches, so the compiler
+// makes SIMD code of it, and an AVX2 version where the processor has it, chosen at run
+// time). Every pixel's numbers depend only on k, never on how the span is cut into
+// chunks, so both give the same image (the bit-identity tests hold them to it).
 #pragma once
 
 #include <cstdint>
+
+#include "core/image/image.h"
 
 namespace rs {
 
 constexpr int kChunk = 64;
 
-// The values at the chunk's first pixel and their change per pixel.
-struct ChunkInput {
-    double depth, depthInc;  // window depth in 24-bit steps, + 0.5 (so truncation rounds)
-    double q, qInc;          // 1 / w (1 when screen-linear)
-    double r, rInc, g, gInc, b, bInc;  // the color times q
+// A span's values at its first pixel and their change per pixel.
+struct SpanInput {
+    double depth = 0, depthInc = 0;  // window depth in 24-bit steps (+ 0.5, so truncation rounds)
+    float q = 1, qInc = 0;           // 1/w (1 when screen-linear)
+    float c[3] = {0, 0, 0};          // the color times q (Gouraud)
+    float cInc[3] = {0, 0, 0};
 };
+
+// Pixel k's depth, 24 bits, clamped to 0 .. 2^24 - 1.
+inline std::int32_t depthAt(const SpanInput& in, int k) {
+    double steps = in.depth + k * in.depthInc;
+    steps = steps > 0 ? steps : 0;
+    steps = steps < 16777215.0 ? steps : 16777215.0;
+    return static_cast<std::int32_t>(steps);
+}
+
+// Pixel k's w = 1 / (1/w), and one channel of its color, (c q at k) * w.
+inline float wAt(const SpanInput& in, int k) { return 1.0f / (in.q + float(k) * in.qInc); }
+inline float colorAt(const SpanInput& in, int channel, int k, float w) {
+    return (in.c[channel] + float(k) * in.cInc[channel]) * w;
+}
 
 struct ChunkValues {
-    std::int32_t depth[kChunk];                   // 24-bit depth, clamped to 0 .. 2^24 - 1
-    std::int32_t oldDepth[kChunk];                // what the depth buffer held
+    std::int32_t depth[kChunk];                   // 24-bit depth
     std::uint8_t passed[kChunk];                  // 1: the depth test passed (or there is none)
-    std::int32_t r[kChunk], g[kChunk], b[kChunk];  // the color as 0..255
-    float fr[kChunk], fg[kChunk], fb[kChunk];      // the color before rounding
+    std::int32_t r[kChunk], g[kChunk], b[kChunk];  // the color as 0..255 (int32: 8 to an AVX2 register)
 };
 
-// Depth, the depth test and the Gouraud color c = (c q) / q of pixels 0..n-1 (n <= kChunk).
-// stored is the depth buffer at the chunk's first pixel, or null for no depth test; it is
-// updated where the test passes (the pixels of one span are all different, so they can
-// be tested together).
-// keep: also fill oldDepth, fr, fg, fb (a recording wants them; the fast path does not).
-void gouraudChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out, bool keep);
+// Depth, the depth test and the Gouraud color of pixels k0 .. k0 + n - 1 (n <= kChunk),
+// into out[0 .. n - 1]. stored is the depth buffer at pixel k0, or null for no depth
+// test; it is updated where the test passes (GL_LESS).
+void gouraudChunk(const SpanInput& in, int k0, int n, std::uint32_t* stored, ChunkValues& out);
 
 // Depth and the depth test only (flat shading's color is the same in every pixel).
-void depthChunk(const ChunkInput& in, int n, std::uint32_t* stored, ChunkValues& out, bool keep);
+void depthChunk(const SpanInput& in, int k0, int n, std::uint32_t* stored, ChunkValues& out);
 
 }  // namespace rs

@@ -3,7 +3,7 @@
 
 namespace rs::tiler {
 
-PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges) {
+PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges, const TilerSettings& s) {
     PolygonRecord r;
     r.object = polygon.object;
     r.face = polygon.face;
@@ -13,10 +13,15 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
     r.cornerCount = int(polygon.corners.size());
     for (int i = 0; i < std::min(r.cornerCount, kMaxRecordedCorners); ++i) {
         const RasterVertex& v = polygon.corners[i];
-        r.corners[i] = CornerRecord{v.screen, v.depth, v.color, v.normal};
+        r.corners[i] = CornerRecord{v.screen, v.depth, glm::vec3(v.values.vec3(s.layout, Slot::color)),
+                                    glm::vec3(v.values.vec3(s.layout, Slot::normal)), v.invW, v.faceCorner};
     }
     r.flatColor = polygon.flatColor;
+    r.flatCorner = polygon.flatCorner;
     r.clipped = polygon.clipped;
+    r.perspective = s.perspective;
+    r.depthTest = s.depthTest;
+    r.lit = s.lit;
     return r;
 }
 

@@ -7,9 +7,8 @@
 //       for (int x = xleft, c = colorleft; x <= xright; x++, c += colorinc)
 //           put c into the pixel at (x, y)
 //
-// Flat shading finds c once, before the loops; Gouraud shading lerps colors along the
-// edges and across the span; Phong shading lerps normals the same way and shades each
-// pixel. Which pixels a line covers is edges.h's business; the depth test is GL_LESS.
+// Which pixels a line covers is edges.h's business; what is carried along the edges and
+// across the span is values.h's (one value set); each pixel's color is fragment.h's.
 //
 // Where the conventions differ (CONVENTIONS.md):
 //   textbook: c starts at colorleft in pixel xleft and steps by colorinc per pixel.
@@ -18,19 +17,21 @@
 //   screen space, so colorleft, colorright and colorinc come from planes set up once per
 //   triangle (the same numbers as the lerps along the edges, which a recording shows).
 //
-// fillPolygon is a template over the Sink (trace/sink.h): with a NullSink the record
-// building below compiles away and this is the fast path; with a Recorder the same loop
-// fills a Timeline.
+// fillPolygon is a template over the Sink (trace/sink.h). With a sink that records (the
+// Recorder, explain's PixelProbe) each span runs the notes' inner loop as written,
+// fillSpanStepped, one pixel at a time, reporting each. With the NullSink (the fast path)
+// it runs fillSpanFast, the same arithmetic a chunk of up to 64 pixels at a time
+// (span_kernel.h), which gives the same image, bit for bit.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/raster/edges.h"
+#include "core/raster/fragment.h"
 #include "core/raster/framebuffer.h"
 #include "core/raster/span_kernel.h"
-#include "core/raster/varying.h"
-#include "core/shading/shading.h"
+#include "core/raster/values.h"
 #include "core/trace/sink.h"
 
 namespace rs {
@@ -38,176 +39,193 @@ namespace rs {
 // Space the tiler reuses from polygon to polygon.
 struct TilerScratch {
     PolygonEdges edges;
-    std::vector<Varying> values;  // each corner's values, ready to lerp
+    std::vector<Values> values;  // each corner's values, ready to lerp (times q)
 };
 
 namespace tiler {
 
 // Where one edge crosses the scan line, and the values there.
 struct EdgePoint {
-    double x = 0;       // the crossing, in pixels
+    double x = 0;  // the crossing, in pixels
     EdgeCrossing crossing;
-    Varying value;      // lerp(lower end, upper end, f)
+    Values value;  // lerp(lower end, upper end, f)
 };
 
 inline EdgePoint edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys,
-                           bool normals) {
+                           const ValueLayout& layout) {
     EdgePoint e;
     e.crossing = crossEdge(scratch.edges, edge, ys);
     double xlower = polygon.corners[e.crossing.lower].screen.x;
     double xupper = polygon.corners[e.crossing.upper].screen.x;
     e.x = xlower + (xupper - xlower) * e.crossing.f;
-    e.value = lerp(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f, normals);
+    e.value = lerp(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f, layout);
     return e;
 }
 
-// A value in -1..1 as an 8-bit integer (x 127, rounded to nearest).
+// One scan line's run of pixels and the values along it.
+struct Span {
+    SpanEnds ends;          // xleft, xright and the two edges
+    Values start, inc;      // at pixel xleft (its center, opengl) and the change per pixel, times q
+    SpanInput kernel;       // the same as the per-pixel arithmetic takes it (span_kernel.h)
+    double g = 0, dg = 0;   // the fraction across the span at xleft, and per pixel
+};
+
+// The span's start and step as span_kernel.h takes them: depth in 24-bit steps, and the
+// Gouraud color and 1/w in float.
+inline SpanInput kernelInput(const Values& start, const Values& inc, const ValueLayout& layout) {
+    SpanInput in;
+    in.depth = start.z * kDepthFar + 0.5;
+    in.depthInc = inc.z * kDepthFar;
+    in.q = float(start.q);
+    in.qInc = float(inc.q);
+    glm::dvec3 c = start.vec3(layout, Slot::color), dc = inc.vec3(layout, Slot::color);
+    for (int i = 0; i < 3; ++i) in.c[i] = float(c[i]), in.cInc[i] = float(dc[i]);
+    return in;
+}
+
+// Pixel k's values for the fragment step (k = x - xleft): the color as the kernel finds
+// it, and (Phong) the normal and eye position, start + k inc divided by q.
+inline FragmentIn fragmentInAt(const Span& span, const ValueLayout& layout, int k) {
+    FragmentIn in;
+    if (layout.has(Slot::color)) {
+        float w = wAt(span.kernel, k);
+        in.color = {colorAt(span.kernel, 0, k, w), colorAt(span.kernel, 1, k, w), colorAt(span.kernel, 2, k, w)};
+    }
+    if (layout.has(Slot::normal)) {
+        Values v = divided(advanced(span.start, span.inc, double(k), layout), layout);
+        in.m = glm::vec3(v.vec3(layout, Slot::normal));
+        in.P = glm::vec3(v.vec3(layout, Slot::eye));
+    }
+    in.depth = std::uint32_t(depthAt(span.kernel, k));
+    return in;
+}
+
+// A value in -1..1 as an 8-bit integer (x 127, rounded to nearest; NaN gives 0).
 inline std::int8_t toUnit8(float v) {
-    v = std::clamp(v, -1.0f, 1.0f) * 127.0f;
-    return std::int8_t(v >= 0 ? v + 0.5f : v - 0.5f);
+    v = v > -1.0f ? v : -1.0f;
+    v = v < 1.0f ? v : 1.0f;
+    v *= 127.0f;
+    return std::int8_t(v + (v >= 0 ? 0.5f : -0.5f));
 }
 
-// Phong shading's pixel: the lerped normal m (renormalized, or not) and the lerped eye
-// position P, shaded there. shown is what the pixel record keeps: m (or, unlit, the color).
-inline glm::vec3 phongPixel(const RasterPolygon& polygon, const TilerSettings& s, const Varying& v,
-                            glm::vec3& shown, glm::vec3& eye) {
-    double w = 1.0 / v.q;
-    if (!s.lit) return shown = glm::vec3(v.color * w);  // nothing to shade: lerp the colors
-    glm::vec3 m = glm::vec3(v.normal * w);
-    if (s.renormalize) {
-        float length = glm::length(m);
-        if (length > 0) m /= length;
-    }
-    shown = m;
-    eye = glm::vec3(v.eye * w);
-    const Material& material = (*s.materials)[polygon.material];
-    return shade(s.lighting, eye, m, material, s.lights, s.lightCount, s.globalAmbient, s.renormalize).color;
-}
-
-// v moved k steps along the span: v + k * inc.
-inline Varying advanced(const Varying& v, const Varying& inc, double k) {
-    Varying r;
-    r.z = v.z + k * inc.z;
-    r.q = v.q + k * inc.q;
-    r.color = v.color + k * inc.color;
-    r.normal = v.normal + k * inc.normal;
-    r.eye = v.eye + k * inc.eye;
-    return r;
-}
-
-// The chunk's start and steps, for span_kernel.h.
-inline ChunkInput chunkInput(const Varying& v, const Varying& inc, double depthSteps, double depthInc) {
-    return ChunkInput{depthSteps, depthInc, v.q, inc.q, v.color.r, inc.color.r,
-                      v.color.g, inc.color.g, v.color.b, inc.color.b};
-}
-
-// Phong shading's depth test, one pixel at a time (each pixel is shaded anyway).
-inline void testDepthOne(double steps, std::uint32_t* stored, ChunkValues& chunk, int k) {
-    std::uint32_t d = std::uint32_t(std::clamp(steps, 0.0, double(kDepthFar)));
-    chunk.depth[k] = std::int32_t(d);
-    chunk.oldDepth[k] = stored ? std::int32_t(*stored) : 0;
-    chunk.passed[k] = !stored || d < *stored;
-    if (stored && chunk.passed[k]) *stored = d;
-}
-
-// What the recorder keeps of a pixel: before and after, the depth test, the value.
+// The notes' inner loop, one pixel at a time, each reported to the sink:
+//   for (x = xleft; x <= xright; x++) { find c; put c into the pixel at (x, ys) }
 template <class Sink>
-[[gnu::always_inline]] inline void recordPixel(Sink& sink, int x, int ys, std::array<std::uint8_t, 3> before,
-                                               const std::uint8_t* rgb, const ChunkValues& chunk, int k,
-                                               bool depthTest, const PixelDetail& detail) {
-    PixelRecord& record = sink.pixelSlot();  // written in place: no copy of the record
-    bool passed = chunk.passed[k];
-    record.x = std::int16_t(x);
-    record.y = std::int16_t(ys);
-    record.oldColor = before;
-    record.newColor = passed ? std::array<std::uint8_t, 3>{rgb[0], rgb[1], rgb[2]} : before;
-    record.flags = std::uint8_t((passed ? kPixelWritten : 0) | (passed && depthTest ? kDepthWritten : 0));
-    record.value = {toUnit8(detail.value.x), toUnit8(detail.value.y), toUnit8(detail.value.z)};
-    record.setDepth(std::uint32_t(chunk.depth[k]));
-    record.setOldDepth(std::uint32_t(depthTest ? chunk.oldDepth[k] : 0));
-    sink.pixel(record, detail);
-}
-
-// The inner loop: x from xleft to xright, c += colorinc, the depth test, the write.
-template <class Sink, ShadingMode mode>
-void fillSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, const SpanEnds& span,
-              Varying v, const Varying& inc, double g, double dg, Framebuffer& fb, Sink& sink) {
-    std::uint8_t* pixel = fb.pixel(span.xleft, ys);
-    std::uint32_t* stored = s.depthTest ? &fb.depthAt(span.xleft, ys) : nullptr;
-    double depthSteps = v.z * kDepthFar + 0.5, depthInc = inc.z * kDepthFar;
-    ChunkValues chunk;
-    std::uint8_t flat[3] = {0, 0, 0};
-    if constexpr (mode == ShadingMode::flat)
-        flat[0] = toByte(polygon.flatColor.r), flat[1] = toByte(polygon.flatColor.g), flat[2] = toByte(polygon.flatColor.b);
-    for (int x0 = span.xleft; x0 <= span.xright; x0 += kChunk) {
-        // The chunk's depths, depth tests and (Gouraud) colors, all at once.
-        int n = std::min(kChunk, span.xright - x0 + 1);
-        ChunkInput in = chunkInput(v, inc, depthSteps, depthInc);
-        if constexpr (mode == ShadingMode::gouraud) gouraudChunk(in, n, stored, chunk, Sink::records);
-        else if constexpr (mode == ShadingMode::flat) depthChunk(in, n, stored, chunk, Sink::records);
-        // Then each pixel in turn: its color, the write, the record.
-        for (int k = 0; k < n; ++k, pixel += 3) {
-            glm::vec3 shown{0}, eye{0}, c{0};
-            std::uint8_t rgb[3] = {flat[0], flat[1], flat[2]};
-            if constexpr (mode == ShadingMode::gouraud) {
-                rgb[0] = std::uint8_t(chunk.r[k]);
-                rgb[1] = std::uint8_t(chunk.g[k]);
-                rgb[2] = std::uint8_t(chunk.b[k]);
-                if constexpr (Sink::records) c = shown = glm::vec3(chunk.fr[k], chunk.fg[k], chunk.fb[k]);
-            } else if constexpr (mode == ShadingMode::phong) {
-                testDepthOne(depthSteps + k * depthInc, stored ? stored + k : nullptr, chunk, k);
-                if (chunk.passed[k] || Sink::records)
-                    c = phongPixel(polygon, s, advanced(v, inc, double(k)), shown, eye);
-                rgb[0] = toByte(c.r);
-                rgb[1] = toByte(c.g);
-                rgb[2] = toByte(c.b);
-            } else if constexpr (Sink::records) {
-                c = shown = polygon.flatColor;
-            }
-            std::array<std::uint8_t, 3> before = {pixel[0], pixel[1], pixel[2]};
-            if (chunk.passed[k]) {
-                pixel[0] = rgb[0];
-                pixel[1] = rgb[1];
-                pixel[2] = rgb[2];
-            }
-            if constexpr (Sink::records)
-                recordPixel(sink, x0 + k, ys, before, rgb, chunk, k, stored != nullptr,
-                            PixelDetail{g + k * dg, shown, c, eye, (depthSteps + k * depthInc - 0.5) / kDepthFar});
+void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int ys, const Span& span,
+                     Framebuffer& fb, Sink& sink) {
+    // The scan line's pixels and depths, from pixel xleft on.
+    std::uint8_t* row = s.writeColor ? fb.pixel(span.ends.xleft, ys) : nullptr;
+    std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
+    const bool showNormal = s.shading == ShadingMode::phong && s.lit;
+    for (int x = span.ends.xleft; x <= span.ends.xright; ++x) {
+        // c = colorleft + (x - xleft) * colorinc (and so for every value), then the fragment step.
+        int k = x - span.ends.xleft;
+        FragmentIn in = fragmentInAt(span, s.layout, k);
+        in.stored = depths ? depths[k] : 0;
+        FragmentOut out = fragment(s, polygon, in);
+        // Put c into the pixel at (x, ys), and its depth into the depth buffer.
+        std::uint8_t* pixel = row ? row + 3 * k : nullptr;
+        std::array<std::uint8_t, 3> before{}, after{};
+        if (pixel) before = after = {pixel[0], pixel[1], pixel[2]};
+        if (out.written && pixel) {
+            after = {toByte(out.color.r), toByte(out.color.g), toByte(out.color.b)};
+            std::copy_n(after.data(), 3, pixel);
         }
-        // On to the next chunk: c += n * colorinc (and the rest).
-        v = advanced(v, inc, double(n));
-        depthSteps += n * depthInc;
-        g += n * dg;
-        if (stored) stored += n;
+        if (out.written && depths) depths[k] = in.depth;
+        // The record: written in place in the sink's slot (no copy of the record).
+        glm::vec3 shown = showNormal ? out.m : out.color;
+        PixelRecord& r = sink.pixelSlot();
+        r.x = std::int16_t(x);
+        r.y = std::int16_t(ys);
+        r.oldColor = before;
+        r.newColor = after;
+        r.flags = std::uint8_t((out.written ? kPixelWritten : 0) | (out.written && depths ? kDepthWritten : 0));
+        r.value = {toUnit8(shown.x), toUnit8(shown.y), toUnit8(shown.z)};
+        r.setDepth(in.depth);
+        r.setOldDepth(in.stored);
+        PixelDetail detail;
+        if constexpr (Sink::wantsDetail)
+            detail = PixelDetail{span.g + k * span.dg, shown, out.color, in.P,
+                                 (span.kernel.depth + k * span.kernel.depthInc - 0.5) / kDepthFar};
+        sink.pixel(r, detail, PixelSide{out.m, in.P});
+    }
+}
+
+// The same loop on the fast path: the depths, depth tests and (Gouraud) colors of up to
+// kChunk pixels at once, then each pixel's write in order (a loop per shading mode).
+inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, int ys, const Span& span,
+                         Framebuffer& fb) {
+    const int xleft = span.ends.xleft, count = span.ends.xright - xleft + 1;
+    std::uint8_t* pixel = s.writeColor ? fb.pixel(xleft, ys) : nullptr;
+    std::uint32_t* stored = s.depthTest ? &fb.depthAt(xleft, ys) : nullptr;
+    const std::uint8_t flat[3] = {toByte(polygon.flatColor.r), toByte(polygon.flatColor.g),
+                                  toByte(polygon.flatColor.b)};
+    ChunkValues chunk;
+    for (int k0 = 0; k0 < count; k0 += kChunk) {
+        int n = std::min(kChunk, count - k0);
+        std::uint32_t* storedHere = stored ? stored + k0 : nullptr;
+        std::uint8_t* p = pixel ? pixel + 3 * k0 : nullptr;
+        if (!p) {  // a depth-only target: the depth test is all
+            depthChunk(span.kernel, k0, n, storedHere, chunk);
+        } else if (s.shading == ShadingMode::gouraud) {
+            gouraudChunk(span.kernel, k0, n, storedHere, chunk);
+            for (int k = 0; k < n; ++k, p += 3)
+                if (chunk.passed[k])
+                    p[0] = std::uint8_t(chunk.r[k]), p[1] = std::uint8_t(chunk.g[k]), p[2] = std::uint8_t(chunk.b[k]);
+        } else if (s.shading == ShadingMode::flat) {
+            depthChunk(span.kernel, k0, n, storedHere, chunk);
+            for (int k = 0; k < n; ++k, p += 3)
+                if (chunk.passed[k]) p[0] = flat[0], p[1] = flat[1], p[2] = flat[2];
+        } else {
+            depthChunk(span.kernel, k0, n, storedHere, chunk);
+            for (int k = 0; k < n; ++k, p += 3) {
+                if (!chunk.passed[k]) continue;
+                glm::vec3 m;
+                glm::vec3 c = phongColor(s, polygon, fragmentInAt(span, s.layout, k0 + k), m);
+                p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
+            }
+        }
     }
 }
 
 template <class Sink>
-void recordScanline(int ys, const SpanEnds& span, const EdgePoint& left, const EdgePoint& right, Sink& sink) {
+void recordScanline(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right,
+                    const ValueLayout& layout, Sink& sink) {
     ScanlineRecord r;
     r.ys = ys;
-    r.xleft = span.xleft;
-    r.xright = span.xright;
+    r.xleft = span.ends.xleft;
+    r.xright = span.ends.xright;
     r.xl = float(left.x);
     r.xr = float(right.x);
-    r.leftEdge = span.leftEdge;
-    r.rightEdge = span.rightEdge;
+    r.leftEdge = span.ends.leftEdge;
+    r.rightEdge = span.ends.rightEdge;
+    r.leftLower = left.crossing.lower;
+    r.leftUpper = left.crossing.upper;
+    r.rightLower = right.crossing.lower;
+    r.rightUpper = right.crossing.upper;
     r.fleft = float(left.crossing.f);
     r.fright = float(right.crossing.f);
-    r.colorleft = glm::vec3(left.value.color / left.value.q);
-    r.colorright = glm::vec3(right.value.color / right.value.q);
-    if (span.xright > span.xleft)
-        r.colorinc = (r.colorright - r.colorleft) / float(span.xright - span.xleft);
-    r.mleft = glm::vec3(left.value.normal / left.value.q);
-    r.mright = glm::vec3(right.value.normal / right.value.q);
+    Values l = divided(left.value, layout), rr = divided(right.value, layout);
+    r.colorleft = glm::vec3(l.vec3(layout, Slot::color));
+    r.colorright = glm::vec3(rr.vec3(layout, Slot::color));
+    if (span.ends.xright > span.ends.xleft)
+        r.colorinc = (r.colorright - r.colorleft) / float(span.ends.xright - span.ends.xleft);
+    r.mleft = glm::vec3(l.vec3(layout, Slot::normal));
+    r.mright = glm::vec3(rr.vec3(layout, Slot::normal));
+    r.q0 = span.kernel.q;
+    r.qinc = span.kernel.qInc;
+    r.cq0 = {span.kernel.c[0], span.kernel.c[1], span.kernel.c[2]};
+    r.cqinc = {span.kernel.cInc[0], span.kernel.cInc[1], span.kernel.cInc[2]};
+    r.g0 = float(span.g);
+    r.ginc = float(span.dg);
     sink.scanline(r);
 }
 
-PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges);
+PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges, const TilerSettings& s);
 
 // The planes through the polygon's widest triangle of corners (0, i, i + 1): a clipped
 // triangle can have corners nearly in line, and those would make the planes ill-conditioned.
-inline VaryingPlanes facePlanes(const TilerScratch& scratch, bool normals) {
+inline ValuePlanes facePlanes(const TilerScratch& scratch, const ValueLayout& layout) {
     const PolygonEdges& e = scratch.edges;
     std::size_t best = 1;
     double widest = -1;
@@ -218,7 +236,7 @@ inline VaryingPlanes facePlanes(const TilerScratch& scratch, bool normals) {
     }
     int a = e.corner[0], b = e.corner[best], c = e.corner[best + 1];
     return planesThrough(e.p[0], e.p[best], e.p[best + 1], scratch.values[a], scratch.values[b],
-                         scratch.values[c], normals);
+                         scratch.values[c], layout);
 }
 
 }  // namespace tiler
@@ -229,56 +247,61 @@ template <class Sink>
 void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuffer& fb,
                  TilerScratch& scratch, Sink& sink, int rowMin = 0, int rowMax = 1 << 30) {
     using namespace tiler;
+    const ValueLayout& layout = s.layout;
     // ybott and ytop (none for a polygon of zero area or wholly off the image).
     PolygonEdges& edges = scratch.edges;
     setUpEdges(polygon, s.ownership, std::max(rowMin, 0), std::min(rowMax, fb.height() - 1), edges);
     scratch.values.clear();
-    for (const RasterVertex& corner : polygon.corners) scratch.values.push_back(varyingAt(corner, s.perspective));
-    if constexpr (Sink::records) sink.polygon(polygonRecord(polygon, edges));
+    for (const RasterVertex& corner : polygon.corners) {
+        Values v = premultiplied(corner.values, s.perspective ? double(corner.invW) : 1.0, layout);
+        v.z = corner.depth;
+        scratch.values.push_back(v);
+    }
+    if constexpr (Sink::records) sink.polygon(polygonRecord(polygon, edges, s));
     bool textbook = s.ownership == Convention::textbook;
-    bool normals = s.shading == ShadingMode::phong || Sink::records;  // carry m and P too
 
     // opengl: the face is a triangle (or a triangle cut by the near or far plane), so its
-    // values are planes (varying.h), set up once; textbook lerps along the edges per line.
-    VaryingPlanes planes;
-    if (!textbook && polygon.corners.size() >= 3) planes = facePlanes(scratch, normals);
+    // values are planes (values.h), set up once; textbook lerps along the edges per line.
+    ValuePlanes planes;
+    if (!textbook && polygon.corners.size() >= 3) planes = facePlanes(scratch, layout);
 
+    Span span;  // (one for all the lines: set afresh on each)
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
-        SpanEnds span = findSpan(edges, fb.width());
-        if (span.xleft > span.xright) continue;
+        span.ends = findSpan(edges, fb.width());
+        span.g = span.dg = 0;
+        if (span.ends.xleft > span.ends.xright) continue;
         // The lerps along the edges: what a recording shows, and the values themselves
         // in the textbook convention (or for a polygon whose planes are degenerate).
-        Varying start, inc;
-        double g = 0, dg = 0;
         if (!planes.valid || Sink::records) {
-            EdgePoint left = edgePoint(polygon, scratch, span.leftEdge, ys, normals);
-            EdgePoint right = edgePoint(polygon, scratch, span.rightEdge, ys, normals);
-            if constexpr (Sink::records) recordScanline(ys, span, left, right, sink);
+            EdgePoint left = edgePoint(polygon, scratch, span.ends.leftEdge, ys, layout);
+            EdgePoint right = edgePoint(polygon, scratch, span.ends.rightEdge, ys, layout);
             // Where c starts and how it steps: textbook, colorleft at xleft and colorinc
             // per pixel; opengl, the values at the center of xleft and the change per pixel.
             if (textbook) {
-                dg = span.xright > span.xleft ? 1.0 / (span.xright - span.xleft) : 0.0;
+                span.dg = span.ends.xright > span.ends.xleft ? 1.0 / (span.ends.xright - span.ends.xleft) : 0.0;
             } else {
                 double width = right.x - left.x;
-                dg = width > 1e-12 ? 1.0 / width : 0.0;
-                g = (span.xleft + 0.5 - left.x) * dg;
+                span.dg = width > 1e-12 ? 1.0 / width : 0.0;
+                span.g = (span.ends.xleft + 0.5 - left.x) * span.dg;
             }
             if (!planes.valid) {
-                start = lerp(left.value, right.value, g, normals);
-                inc = increment(left.value, right.value, dg, normals);
+                span.start = lerp(left.value, right.value, span.g, layout);
+                span.inc = increment(left.value, right.value, span.dg, layout);
+            } else {
+                span.start = planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout);
+                span.inc = planes.ddx;
             }
-        }
-        if (planes.valid) {
+            span.kernel = kernelInput(span.start, span.inc, layout);
+            if constexpr (Sink::records) recordScanline(ys, span, left, right, layout, sink);
+        } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
-            start = planeAt(planes, span.xleft + 0.5, ys + 0.5, normals);
-            inc = planes.ddx;
+            span.start = planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout);
+            span.inc = planes.ddx;
+            span.kernel = kernelInput(span.start, span.inc, layout);
         }
-        switch (s.shading) {
-            case ShadingMode::flat: fillSpan<Sink, ShadingMode::flat>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;
-            case ShadingMode::gouraud: fillSpan<Sink, ShadingMode::gouraud>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;
-            case ShadingMode::phong: fillSpan<Sink, ShadingMode::phong>(polygon, s, ys, span, start, inc, g, dg, fb, sink); break;
-        }
+        if constexpr (Sink::records) fillSpanStepped(polygon, s, ys, span, fb, sink);
+        else fillSpanFast(polygon, s, ys, span, fb);
     }
 }
 

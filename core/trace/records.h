@@ -2,10 +2,12 @@
 //
 // Each record is one step a viewer can show (DESIGN.md, "The stepping model"): a stage
 // begins, a vertex is transformed and lit, a polygon begins (ybott, ytop, its corners),
-// a scan line begins (ys, xleft, xright, the fractions f and the left and right values),
-// a pixel is decided (x, y, its value, depth test, old and new color).
-// Records hold ids and numbers, never pointers into the scene. Coordinates are OpenGL
-// window coordinates (y up), like the notes' ybott < ytop.
+// a scan line begins (ys, xleft, xright, the corners of both edges, the fractions f, the
+// left and right values and how the span steps), a pixel is decided (x, y, its value,
+// depth test, old and new color; some stages add side data, PixelSide).
+// Records carry every number a formula on screen prints, so the app and `explain` read
+// them and never re-derive geometry. They hold ids and numbers, never pointers into the
+// scene. Coordinates are OpenGL window coordinates (y up), like the notes' ybott < ytop.
 #pragma once
 
 #include <array>
@@ -14,8 +16,23 @@
 
 namespace rs {
 
-// The stages of the pipeline, in the order they run.
-enum class Stage : std::uint8_t { vertex, raster };
+// What a stage does. A run's stages are data (StageRecord): each pass of the pipeline
+// (pipeline/pass.h) has a vertex stage and a raster stage, into that pass's target.
+enum class StageKind : std::uint8_t {
+    vertex,  // every vertex through model -> world -> eye -> clip -> screen, lit
+    raster,  // every face clipped, divided by w and filled by the tiler
+};
+
+// The stage's name, as `trace` prints it.
+inline const char* stageName(StageKind k) { return k == StageKind::vertex ? "vertex" : "raster"; }
+
+// A stage begins.
+struct StageRecord {
+    StageKind kind = StageKind::vertex;
+    int pass = 0;          // which pass of the run (pipeline/pass.h)
+    int target = 0;        // which target its pixels go into (0: the image)
+    bool pixelSides = false;  // its pixel records carry side data (PixelSide), one each
+};
 
 // One vertex through model -> world -> eye -> clip -> screen, and its lit color.
 struct VertexRecord {
@@ -34,8 +51,10 @@ struct VertexRecord {
 struct CornerRecord {
     glm::vec2 screen{0};   // window x, y in pixels
     float depth = 0;       // window depth 0..1
-    glm::vec3 color{0};    // its color (flat and Gouraud)
-    glm::vec3 normal{0};   // its eye-space normal (Phong shading)
+    glm::vec3 color{0};    // its color (flat and Gouraud; 0 where the pass carries none)
+    glm::vec3 normal{0};   // its eye-space normal (Phong shading; 0 where none is carried)
+    float invW = 1;        // 1/w (1 for screen polygons)
+    int faceCorner = -1;   // which corner of the face this is (0-based), -1: made by clipping
 };
 
 constexpr int kMaxRecordedCorners = 8;  // polygons with more corners record the first 8
@@ -50,7 +69,11 @@ struct PolygonRecord {
     int cornerCount = 0;   // corners of this polygon (after clipping)
     std::array<CornerRecord, kMaxRecordedCorners> corners{};
     glm::vec3 flatColor{0};  // the one color of flat shading
+    int flatCorner = 0;      // the face's corner (0-based) that color came from
     bool clipped = false;    // the near or far plane cut this polygon
+    bool perspective = true; // values perspective-correct (false: linear in screen space)
+    bool depthTest = true;   // false: screen polygons, drawn with no depth test
+    bool lit = false;        // Phong shading shades each pixel (false: the colors are lerped)
 };
 
 // A scan line begins: find xleft and xright, then colorleft and colorright (or mleft, mright).
@@ -59,8 +82,11 @@ struct ScanlineRecord {
     int xleft = 0;           // first pixel filled
     int xright = -1;         // last pixel filled (xright < xleft: none)
     float xl = 0, xr = 0;    // where the left and right edges cross the line ys + 0.5
-    int leftEdge = 0;        // the edges crossed: edge i runs from corner i to corner i + 1
+    int leftEdge = 0;        // the edges crossed, in the tiler's counter-clockwise order
     int rightEdge = 0;
+    // The corners each edge joins (indices into the polygon record's corners), its lower
+    // end first, as the tiler ordered them: f runs from the lower end to the upper.
+    int leftLower = 0, leftUpper = 0, rightLower = 0, rightUpper = 0;
     float fleft = 0;         // f = (ys + 0.5 - y of the edge's lower end) / (its height)
     float fright = 0;
     glm::vec3 colorleft{0};  // the color on the left edge, lerp(lower, upper, fleft)
@@ -68,6 +94,13 @@ struct ScanlineRecord {
     glm::vec3 colorinc{0};   // (colorright - colorleft) / (xright - xleft); 0 when they are equal
     glm::vec3 mleft{0};      // Phong shading: the normals on the edges, lerped the same way
     glm::vec3 mright{0};
+    // How the span steps, exactly as the tiler takes it (spanColorAt() in trace/span_values.h
+    // gives any pixel's color from these): 1/w and the color times 1/w at pixel xleft
+    // (its center, opengl), and their change per pixel. Screen-linear: q0 = 1, qinc = 0,
+    // and cq0, cqinc are colorleft and colorinc.
+    float q0 = 1, qinc = 0;
+    glm::vec3 cq0{0}, cqinc{0};
+    float g0 = 0, ginc = 0;  // the fraction across the span at xleft, and per pixel
 };
 
 constexpr std::uint8_t kPixelWritten = 1;  // the depth test passed (or there was none)
@@ -98,5 +131,14 @@ struct PixelRecord {
     }
 };
 static_assert(sizeof(PixelRecord) <= 32, "issue 3: at most 32 bytes per pixel record (this one is 20)");
+
+// What some stages keep of a pixel beyond its 20 bytes, one per pixel record of a stage
+// whose StageRecord says pixelSides: lit Phong shading keeps the normal and the point it
+// shaded, at full precision (the values panel and `explain` shade them again with core's
+// shade(), and get the pixel's color).
+struct PixelSide {
+    glm::vec3 m{0};  // the interpolated normal, as shaded (renormalized unless the scene says not)
+    glm::vec3 P{0};  // the interpolated eye-space position
+};
 
 }  // namespace rs

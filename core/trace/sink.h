@@ -10,7 +10,8 @@
 //   - PixelProbe (pipeline/explain.h) keeps only what happens at one pixel.
 // A pixel record is written straight into the slot the sink's pixelSlot() gives (the
 // recorder's next place in its timeline), then handed over with pixel(), which also
-// gets a PixelDetail: the same values at full precision.
+// gets a PixelDetail (the same values at full precision, for `explain`) and the
+// PixelSide that stages with side data keep.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -30,12 +31,13 @@ struct PixelDetail {
 
 struct NullSink {
     static constexpr bool records = false;
-    void stage(Stage) {}
+    static constexpr bool wantsDetail = false;  // PixelDetail is worked out only for sinks that keep it
+    void stage(const StageRecord&) {}
     void vertex(const VertexRecord&) {}
     void polygon(const PolygonRecord&) {}
     void scanline(const ScanlineRecord&) {}
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord&, const PixelDetail&) {}
+    void pixel(const PixelRecord&, const PixelDetail&, const PixelSide&) {}
     PixelRecord slot;
 };
 

@@ -1,39 +1,47 @@
-// core/trace/timeline.cpp: steps, their records, and the framebuffer at any step.
+// core/trace/timeline.cpp: steps, their records, and the frame of any target at any step.
 #include "core/trace/timeline.h"
 
 #include <algorithm>
 
 namespace rs {
 
-void Timeline::reset(const Framebuffer& cleared) {
-    // A checkpoint every image's worth of pixel records (at least 4096), so that
-    // rebuilding a frame replays at most that many records (about 1 ms at 640 x 480).
-    std::size_t pixels = std::size_t(cleared.width()) * cleared.height();
-    interval_ = std::max<std::size_t>(4096, pixels);
+Framebuffer Timeline::Target::cleared() const {
+    return color ? Framebuffer(width, height, clearColor) : Framebuffer::depthOnly(width, height);
+}
+
+void Timeline::reset(const std::vector<Framebuffer>& cleared) {
     events_.clear();
+    stages_.clear();
+    stageStarts_.clear();
     vertices_.clear();
     polygons_.clear();
     scanlines_.clear();
     pixelCount_ = 0;
-    if (pixels_.size() < pixels) pixels_.resize(pixels);  // about as many records as pixels
+    sideCount_ = 0;
     stepCount_ = 0;
-    stage_ = Stage::vertex;
-    // Checkpoint 0 is the cleared frame: kept as its size and clear color, not copied.
-    clearedWidth_ = cleared.width();
-    clearedHeight_ = cleared.height();
-    const std::uint8_t* c = cleared.color.rgb.empty() ? nullptr : cleared.color.rgb.data();
-    clearColor_ = c ? std::array<std::uint8_t, 3>{c[0], c[1], c[2]} : std::array<std::uint8_t, 3>{};
-    checkpointCount_ = 1;
-    nextCheckpoint_ = interval_;
-}
-
-void Timeline::takeCheckpoint(const Framebuffer& now) {
-    // Reuses an earlier recording's checkpoint memory where there is one.
-    // checkpoints_[k - 1] holds checkpoint k (checkpoint 0 is the cleared frame).
-    if (checkpointCount_ - 1 < checkpoints_.size()) checkpoints_[checkpointCount_ - 1] = now;
-    else checkpoints_.push_back(now);
-    ++checkpointCount_;
-    nextCheckpoint_ = checkpointCount_ * interval_;
+    stageTarget_ = nullptr;
+    stageSides_ = false;
+    // Each target: checkpoint 0 is the cleared frame, kept as its size and clear color.
+    // A checkpoint every image's worth of the target's pixel records (at least 4096), so
+    // that rebuilding a frame replays at most that many (about 1 ms at 640 x 480).
+    targets_.resize(cleared.size());
+    std::size_t pixels = 0;
+    for (std::size_t t = 0; t < cleared.size(); ++t) {
+        const Framebuffer& fb = cleared[t];
+        Target& target = targets_[t];
+        target.width = fb.width();
+        target.height = fb.height();
+        target.color = fb.hasColor();
+        const std::uint8_t* c = target.color ? fb.color.rgb.data() : nullptr;
+        target.clearColor = c ? std::array<std::uint8_t, 3>{c[0], c[1], c[2]} : std::array<std::uint8_t, 3>{};
+        target.interval = std::max<std::size_t>(4096, std::size_t(fb.width()) * fb.height());
+        target.pixels = 0;
+        target.nextCheckpoint = std::int64_t(target.interval);
+        target.checkpointCount = 0;
+        target.checkpointAt.clear();
+        pixels += std::size_t(fb.width()) * fb.height();
+    }
+    if (pixels_.size() < pixels) pixels_.resize(pixels);  // about as many records as pixels
 }
 
 std::int64_t Timeline::pushEvent(StepKind kind, int index) {
@@ -42,14 +50,17 @@ std::int64_t Timeline::pushEvent(StepKind kind, int index) {
     if (kind == StepKind::stage || kind == StepKind::vertex) polygon = scanline = -1;
     if (kind == StepKind::polygon) { polygon = index; scanline = -1; }
     if (kind == StepKind::scanline) scanline = index;
-    events_.push_back(Event{kind, stage_, index, polygon, scanline, stepCount_,
+    events_.push_back(Event{kind, int(stages_.size()) - 1, index, polygon, scanline, stepCount_,
                             std::int64_t(pixelCount_)});
     return stepCount_++;
 }
 
-void Timeline::beginStage(Stage stage) {
-    stage_ = stage;
-    pushEvent(StepKind::stage, int(stage));
+void Timeline::beginStage(const StageRecord& stage) {
+    stages_.push_back(stage);
+    stageStarts_.push_back(StageStart{std::int64_t(pixelCount_), std::int64_t(sideCount_)});
+    stageTarget_ = &targets_[stage.target];
+    stageSides_ = stage.pixelSides;
+    pushEvent(StepKind::stage, int(stages_.size()) - 1);
 }
 
 void Timeline::addVertex(const VertexRecord& r) {
@@ -67,10 +78,16 @@ void Timeline::addScanline(const ScanlineRecord& r) {
     pushEvent(StepKind::scanline, int(scanlines_.size()) - 1);
 }
 
-void Timeline::commitPixel(const Framebuffer& now) {
-    ++pixelCount_;
-    ++stepCount_;
-    if (pixelCount_ == nextCheckpoint_) takeCheckpoint(now);
+void Timeline::takeCheckpoint(const std::vector<Framebuffer>& live) {
+    // A copy of the stage's target, reusing an earlier recording's checkpoint memory
+    // where there is one.
+    const StageRecord& stage = stages_.back();
+    Target& target = *stageTarget_;
+    target.nextCheckpoint += std::int64_t(target.interval);
+    if (target.checkpointCount < target.frames.size()) target.frames[target.checkpointCount] = live[stage.target];
+    else target.frames.push_back(live[stage.target]);
+    target.checkpointAt.push_back(std::int64_t(pixelCount_));
+    ++target.checkpointCount;
 }
 
 int Timeline::eventAtOrBefore(std::int64_t step) const {
@@ -121,36 +138,70 @@ std::int64_t Timeline::pixelsThrough(std::int64_t step) const {
     return events_[e].firstPixel + (step - events_[e].step);
 }
 
-void Timeline::apply(Framebuffer& fb, std::int64_t from, std::int64_t to) const {
-    for (std::int64_t i = from; i < to; ++i) {
-        const PixelRecord& r = pixels_[i];
-        if (r.flags & kPixelWritten) std::copy_n(r.newColor.data(), 3, fb.pixel(r.x, r.y));
-        if (r.flags & kDepthWritten) fb.depthAt(r.x, r.y) = r.depth();
+std::int64_t Timeline::stageEnd(int stage) const {
+    return stage + 1 < int(stages_.size()) ? stageStarts_[stage + 1].firstPixel : std::int64_t(pixelCount_);
+}
+
+int Timeline::stageOfPixel(std::int64_t pixel) const {
+    auto it = std::upper_bound(stageStarts_.begin(), stageStarts_.end(), pixel,
+                               [](std::int64_t p, const StageStart& s) { return p < s.firstPixel; });
+    return int(it - stageStarts_.begin()) - 1;
+}
+
+const PixelSide* Timeline::side(std::int64_t pixel) const {
+    int s = stageOfPixel(pixel);
+    if (s < 0 || !stages_[s].pixelSides) return nullptr;
+    return &sides_[std::size_t(stageStarts_[s].firstSide + (pixel - stageStarts_[s].firstPixel))];
+}
+
+std::size_t Timeline::checkpointCount() const {
+    std::size_t n = 0;
+    for (const Target& t : targets_) n += 1 + t.checkpointCount;
+    return n;
+}
+
+void Timeline::apply(Framebuffer& fb, int target, std::int64_t from, std::int64_t to) const {
+    for (int s = 0; s < int(stages_.size()); ++s) {
+        if (stages_[s].target != target) continue;
+        std::int64_t lo = std::max(from, stageStarts_[s].firstPixel), hi = std::min(to, stageEnd(s));
+        for (std::int64_t i = lo; i < hi; ++i) {
+            const PixelRecord& r = pixels_[i];
+            if ((r.flags & kPixelWritten) && fb.hasColor()) std::copy_n(r.newColor.data(), 3, fb.pixel(r.x, r.y));
+            if (r.flags & kDepthWritten) fb.depthAt(r.x, r.y) = r.depth();
+        }
     }
 }
 
-void Timeline::undo(Framebuffer& fb, std::int64_t from, std::int64_t to) const {
-    for (std::int64_t i = from - 1; i >= to; --i) {
-        const PixelRecord& r = pixels_[i];
-        if (r.flags & kPixelWritten) std::copy_n(r.oldColor.data(), 3, fb.pixel(r.x, r.y));
-        if (r.flags & kDepthWritten) fb.depthAt(r.x, r.y) = r.oldDepth();
+void Timeline::undo(Framebuffer& fb, int target, std::int64_t from, std::int64_t to) const {
+    for (int s = int(stages_.size()) - 1; s >= 0; --s) {
+        if (stages_[s].target != target) continue;
+        std::int64_t lo = std::max(to, stageStarts_[s].firstPixel), hi = std::min(from, stageEnd(s));
+        for (std::int64_t i = hi - 1; i >= lo; --i) {
+            const PixelRecord& r = pixels_[i];
+            if ((r.flags & kPixelWritten) && fb.hasColor()) std::copy_n(r.oldColor.data(), 3, fb.pixel(r.x, r.y));
+            if (r.flags & kDepthWritten) fb.depthAt(r.x, r.y) = r.oldDepth();
+        }
     }
 }
 
-Framebuffer Timeline::frameAt(std::int64_t step) const {
-    if (checkpointCount_ == 0) return Framebuffer{};
+Framebuffer Timeline::frameAt(std::int64_t step, int target) const {
+    if (target < 0 || target >= int(targets_.size())) return Framebuffer{};
+    const Target& t = targets_[target];
     std::int64_t p = pixelsThrough(step);
-    std::size_t k = std::min(std::size_t(p) / interval_, checkpointCount_ - 1);
-    Framebuffer fb = k == 0 ? Framebuffer(clearedWidth_, clearedHeight_, clearColor_) : checkpoints_[k - 1];
-    apply(fb, std::int64_t(k * interval_), p);
+    // The last checkpoint at or before p, then the pixels since.
+    auto it = std::upper_bound(t.checkpointAt.begin(), t.checkpointAt.begin() + std::ptrdiff_t(t.checkpointCount), p);
+    std::size_t k = std::size_t(it - t.checkpointAt.begin());
+    Framebuffer fb = k == 0 ? t.cleared() : t.frames[k - 1];
+    apply(fb, target, k == 0 ? 0 : t.checkpointAt[k - 1], p);
     return fb;
 }
 
-void Timeline::moveFrame(Framebuffer& fb, std::int64_t from, std::int64_t to) const {
+void Timeline::moveFrame(Framebuffer& fb, std::int64_t from, std::int64_t to, int target) const {
+    if (target < 0 || target >= int(targets_.size())) return;
     std::int64_t pf = pixelsThrough(from), pt = pixelsThrough(to);
-    if (std::abs(pt - pf) > std::int64_t(interval_)) fb = frameAt(to);
-    else if (pt > pf) apply(fb, pf, pt);
-    else undo(fb, pf, pt);
+    if (std::abs(pt - pf) > std::int64_t(targets_[target].interval)) fb = frameAt(to, target);
+    else if (pt > pf) apply(fb, target, pf, pt);
+    else undo(fb, target, pf, pt);
 }
 
 }  // namespace rs

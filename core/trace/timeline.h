@@ -7,9 +7,15 @@
 // record keeps what it overwrote, so a step back is an undo; checkpoints (a copy of the
 // framebuffer every so many pixel records) make a long jump quick.
 //
-// Storage: pixel records (28 bytes each) sit in one array; every other record is an
+// Stages are data: each begins with a StageRecord naming its kind, its pass and the
+// target its pixels go into (the image, or a depth-only buffer of another pass), so a
+// timeline can step through a pass into a second target and back; frameAt gives the
+// frame of any target at any step, each target with checkpoints of its own.
+//
+// Storage: pixel records (20 bytes each) sit in one array; every other record is an
 // Event carrying its own step number and the index of the first pixel after it, so a
-// pixel's step needs no extra storage.
+// pixel's step needs no extra storage. Stages whose StageRecord says pixelSides keep one
+// PixelSide per pixel record beside it.
 #pragma once
 
 #include <array>
@@ -29,7 +35,7 @@ enum class StepKind : std::uint8_t { stage, vertex, polygon, scanline, pixel };
 struct StepInfo {
     StepKind kind = StepKind::stage;
     std::int64_t step = 0;
-    Stage stage = Stage::vertex;  // the stage this step is in
+    int stage = -1;               // index into stages(): the stage this step is in
     int vertex = -1;              // index into vertices() (vertex steps)
     int polygon = -1;             // the polygon being filled (raster steps)
     int scanline = -1;            // the scan line being filled
@@ -41,22 +47,33 @@ public:
     Timeline() = default;
     explicit Timeline(const Framebuffer& cleared) { reset(cleared); }
 
-    // Starts over from the cleared frame, keeping the memory already taken (a viewer
-    // re-recording after every change, or a benchmark, then writes no new pages).
-    void reset(const Framebuffer& cleared);
+    // Starts over from the cleared targets (target 0 first: the image), keeping the
+    // memory already taken (a viewer re-recording after every change, or a benchmark,
+    // then writes no new pages).
+    void reset(const std::vector<Framebuffer>& cleared);
+    void reset(const Framebuffer& cleared) { reset(std::vector<Framebuffer>{cleared}); }
 
     // Appending, in the pipeline's order (the Recorder does this).
-    void beginStage(Stage stage);
+    void beginStage(const StageRecord& stage);
     void addVertex(const VertexRecord& r);
     void addPolygon(const PolygonRecord& r);
     void addScanline(const ScanlineRecord& r);
-    // A pixel, written in place: the slot for its record, then the commit. now is the
-    // framebuffer just after this pixel (the tiler's own), for checkpoints.
+    // A pixel, written in place: the slot for its record, then the commit with its side
+    // data (kept if the stage keeps side data). targets are the frames the pipeline draws
+    // into, just after this pixel (the tiler's own), for checkpoints.
     PixelRecord& nextPixel() {
         if (pixelCount_ == pixels_.size()) pixels_.resize(pixels_.size() * 2 + 4096);
         return pixels_[pixelCount_];
     }
-    void commitPixel(const Framebuffer& now);
+    void commitPixel(const std::vector<Framebuffer>& targets, const PixelSide& side) {
+        if (stageSides_) {
+            if (sideCount_ == sides_.size()) sides_.resize(sides_.size() * 2 + 4096);
+            sides_[sideCount_++] = side;
+        }
+        ++pixelCount_;
+        ++stepCount_;
+        if (++stageTarget_->pixels == stageTarget_->nextCheckpoint) takeCheckpoint(targets);
+    }
 
     std::int64_t stepCount() const { return stepCount_; }
     StepInfo at(std::int64_t step) const;
@@ -66,62 +83,90 @@ public:
     std::int64_t next(std::int64_t step, StepKind kind) const;
     std::int64_t previous(std::int64_t step, StepKind kind) const;
 
-    // The framebuffer just after `step` (-1: before the first step, the cleared image).
-    Framebuffer frameAt(std::int64_t step) const;
+    // The frame of `target` just after `step` (-1: before the first step, as cleared).
+    Framebuffer frameAt(std::int64_t step, int target = 0) const;
     // The same, moved from `fb` (which shows the frame after `from`) by undo or redo.
-    void moveFrame(Framebuffer& fb, std::int64_t from, std::int64_t to) const;
+    void moveFrame(Framebuffer& fb, std::int64_t from, std::int64_t to, int target = 0) const;
 
+    const std::vector<StageRecord>& stages() const { return stages_; }
+    int targetCount() const { return int(targets_.size()); }
     const std::vector<VertexRecord>& vertices() const { return vertices_; }
     const std::vector<PolygonRecord>& polygons() const { return polygons_; }
     const std::vector<ScanlineRecord>& scanlines() const { return scanlines_; }
     std::span<const PixelRecord> pixels() const { return {pixels_.data(), pixelCount_}; }
+    // The stage a pixel record belongs to, and its side data (null: its stage keeps none).
+    int stageOfPixel(std::int64_t pixel) const;
+    const PixelSide* side(std::int64_t pixel) const;
 
     // How many pixel records have a step <= step.
     std::int64_t pixelsThrough(std::int64_t step) const;
-    std::size_t checkpointCount() const { return checkpointCount_; }
+    // Checkpoints of all targets, the cleared frames included.
+    std::size_t checkpointCount() const;
 
 private:
     struct Event {
         StepKind kind;
-        Stage stage;
+        int stage;                // index into stages_
         int index;                // into the vector of its kind
         int polygon, scanline;    // the polygon and scan line current at this event
         std::int64_t step;        // its step number
-        std::int64_t firstPixel;  // pixels_.size() when it was added
+        std::int64_t firstPixel;  // pixelCount_ when it was added
+    };
+    // Where each stage's pixel records (and side data) start.
+    struct StageStart {
+        std::int64_t firstPixel = 0;
+        std::int64_t firstSide = 0;
+    };
+    // One target: its cleared frame (kept as its size and clear color, not copied) and
+    // its checkpoints, a copy of the frame every `interval` of its own pixel records.
+    struct Target {
+        int width = 0, height = 0;
+        bool color = true;
+        std::array<std::uint8_t, 3> clearColor{};
+        std::size_t interval = 4096;
+        std::int64_t pixels = 0;               // its pixel records so far
+        std::int64_t nextCheckpoint = 0;       // the count of them at which to take the next
+        std::vector<std::int64_t> checkpointAt;  // the pixel index each checkpoint was taken after
+        std::vector<Framebuffer> frames;       // the first checkpointCount are this recording's
+        std::size_t checkpointCount = 0;
+        Framebuffer cleared() const;
     };
     std::int64_t pushEvent(StepKind kind, int index);
-    void takeCheckpoint(const Framebuffer& now);
+    void takeCheckpoint(const std::vector<Framebuffer>& targets);
     int eventAtOrBefore(std::int64_t step) const;  // -1 if none
-    void apply(Framebuffer& fb, std::int64_t from, std::int64_t to) const;  // redo pixels [from, to)
-    void undo(Framebuffer& fb, std::int64_t from, std::int64_t to) const;   // undo pixels [to, from)
+    std::int64_t stageEnd(int stage) const;        // one past its last pixel record
+    // Redo pixels [from, to) or undo pixels [to, from) of one target.
+    void apply(Framebuffer& fb, int target, std::int64_t from, std::int64_t to) const;
+    void undo(Framebuffer& fb, int target, std::int64_t from, std::int64_t to) const;
 
     std::vector<Event> events_;
+    std::vector<StageRecord> stages_;
+    std::vector<StageStart> stageStarts_;
     std::vector<VertexRecord> vertices_;
     std::vector<PolygonRecord> polygons_;
     std::vector<ScanlineRecord> scanlines_;
     std::vector<PixelRecord> pixels_;  // the first pixelCount_ are this recording's
     std::size_t pixelCount_ = 0;       // (written by index: much faster than push_back here)
-    std::vector<Framebuffer> checkpoints_;  // [k - 1]: the frame after k * interval_ pixels
-    int clearedWidth_ = 0, clearedHeight_ = 0;     // checkpoint 0, the cleared frame
-    std::array<std::uint8_t, 3> clearColor_{};
-    std::size_t checkpointCount_ = 0;       // how many of checkpoints_ are this recording's
-    std::size_t nextCheckpoint_ = 0;        // pixels_.size() at which to take the next one
-    std::size_t interval_ = 1 << 16;
+    std::vector<PixelSide> sides_;     // the first sideCount_ are this recording's
+    std::size_t sideCount_ = 0;
+    std::vector<Target> targets_;
+    Target* stageTarget_ = nullptr;  // the current stage's target
+    bool stageSides_ = false;        // the current stage keeps side data
     std::int64_t stepCount_ = 0;
-    Stage stage_ = Stage::vertex;
 };
 
-// The sink that fills a Timeline; `live` is the framebuffer the pipeline draws into.
+// The sink that fills a Timeline.
 struct Recorder {
     static constexpr bool records = true;
+    static constexpr bool wantsDetail = false;
     Timeline& timeline;
-    const Framebuffer& live;
-    void stage(Stage s) { timeline.beginStage(s); }
+    const std::vector<Framebuffer>& live;  // the targets the pipeline draws into
+    void stage(const StageRecord& s) { timeline.beginStage(s); }
     void vertex(const VertexRecord& r) { timeline.addVertex(r); }
     void polygon(const PolygonRecord& r) { timeline.addPolygon(r); }
     void scanline(const ScanlineRecord& r) { timeline.addScanline(r); }
     PixelRecord& pixelSlot() { return timeline.nextPixel(); }
-    void pixel(const PixelRecord&, const PixelDetail&) { timeline.commitPixel(live); }
+    void pixel(const PixelRecord&, const PixelDetail&, const PixelSide& side) { timeline.commitPixel(live, side); }
 };
 
 }  // namespace rs

@@ -1,0 +1,69 @@
+// core/pipeline/pass.cpp: a scene's passes, and the tiler's settings for each.
+#include "core/pipeline/pass.h"
+
+#include <algorithm>
+
+namespace rs {
+
+namespace {
+
+// The slots a pass carries from the corners to the pixels (values.h): the color for
+// flat and Gouraud shading (and Phong with no lights), the normal and the eye position
+// for Phong shading that lights each pixel.
+ValueLayout slotsFor(ShadingMode shading, bool lit) {
+    if (shading == ShadingMode::phong && lit) return ValueLayout{Slot::normal, Slot::eye};
+    return ValueLayout{Slot::color};
+}
+
+// The tiler's settings for a scene's objects (screen: its screen polygons) in a view.
+TilerSettings tilerSettings(const Scene& scene, const std::vector<Light>& eyeLights, bool screen) {
+    TilerSettings s;
+    s.ownership = scene.convention;
+    s.perspective = scene.interpolation == Interpolation::byConvention
+                        ? scene.convention == Convention::opengl
+                        : scene.interpolation == Interpolation::perspective;
+    s.shading = scene.shading;
+    s.depthTest = !screen;
+    s.renormalize = scene.renormalize;
+    s.lit = !screen && !scene.lights.empty();
+    s.layout = slotsFor(scene.shading, s.lit);
+    s.lighting = scene.convention;
+    s.materials = &scene.materials;
+    s.lightCount = int(std::min<std::size_t>(eyeLights.size(), kMaxLights));
+    std::copy_n(eyeLights.begin(), s.lightCount, s.lights.begin());
+    s.globalAmbient = scene.globalAmbient;
+    return s;
+}
+
+}  // namespace
+
+View cameraView(const Scene& scene) {
+    return View{scene.camera.viewMatrix(), scene.camera.projectionMatrix(), scene.width, scene.height};
+}
+
+std::vector<Light> eyeSpaceLights(const Scene& scene, const View& view) {
+    std::vector<Light> lights;
+    for (const Light& light : scene.lights) lights.push_back(toEyeSpace(light, view.V));
+    return lights;
+}
+
+std::vector<Pass> passes(const Scene& scene) {
+    // The eye pass: the scene through its camera, into the image.
+    Pass eye;
+    eye.name = "eye";
+    eye.view = cameraView(scene);
+    eye.target = 0;
+    std::vector<Light> lights = eyeSpaceLights(scene, eye.view);
+    eye.objectSettings = tilerSettings(scene, lights, false);
+    eye.screenSettings = tilerSettings(scene, lights, true);
+    eye.pixelSides = eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit;
+    return {eye};
+}
+
+std::vector<Framebuffer> clearedTargets(const Scene& scene) {
+    std::vector<Framebuffer> targets;
+    targets.emplace_back(scene.width, scene.height, scene.background);
+    return targets;
+}
+
+}  // namespace rs

@@ -1,0 +1,51 @@
+// core/pipeline/pass.h: the pipeline as a list of passes, each a view into a target.
+//
+// A pass runs the vertex stage and the tiler over the scene as seen from one view (V, P
+// and a size: the eye's camera, or a camera at a light) into one target (the image with
+// its depth buffer, or a depth-only buffer such as a shadow buffer). The fast path and
+// the recorder walk the same list (pipeline.h), so a new pass is one more entry here.
+// Today's list has one pass, "eye": the scene through its camera into the image.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "core/raster/framebuffer.h"
+#include "core/raster/raster_polygon.h"
+#include "core/scene/scene.h"
+
+namespace rs {
+
+// Where a pass looks from and how big its picture is.
+struct View {
+    glm::mat4 V{1.0f};  // world -> eye (the notes' setModelViewMatrix)
+    glm::mat4 P{1.0f};  // eye -> clip (setShape)
+    int width = 0;      // the picture in pixels
+    int height = 0;
+};
+
+struct Pass {
+    const char* name = "eye";  // what it is, for records and the app
+    View view;
+    int target = 0;            // index into the run's targets (clearedTargets)
+    bool objects = true;       // draws the scene's 3D objects (vertex stage, then the tiler)
+    bool screenPolygons = true;  // then its screen polygons, with no depth test
+    TilerSettings objectSettings;  // how the tiler fills the objects' faces
+    TilerSettings screenSettings;  // and the screen polygons
+    bool pixelSides = false;   // its pixel records keep side data (lit Phong: m and P)
+};
+
+// The scene's camera as a view of the scene's own size.
+View cameraView(const Scene& scene);
+
+// The scene's lights in a view's eye space (glLightfv under the view's modelview matrix).
+std::vector<Light> eyeSpaceLights(const Scene& scene, const View& view);
+
+// The passes of a scene, in the order they run.
+std::vector<Pass> passes(const Scene& scene);
+
+// The targets those passes draw into, cleared: [0] is the image, the scene's size,
+// cleared to its background.
+std::vector<Framebuffer> clearedTargets(const Scene& scene);
+
+}  // namespace rs

@@ -1,0 +1,69 @@
+// core/raster/fragment.h: the fragment step, one pixel's color from its values.
+//
+// The tiler finds, at each pixel, the values its corners carried (values.h): the color
+// (Gouraud), or the normal m and the eye-space point P (Phong). The fragment step turns
+// them into the pixel's color, one small function per shading mode, as Topic 2 says:
+//   flat:    c = the polygon's one color, found before the loops
+//   Gouraud: c = the interpolated color
+//   Phong:   m = the interpolated normal, made unit length again; c = the shading model at P
+// and then decides whether the pixel is written: the depth test, GL_LESS (screen
+// polygons have none). A texture read (Topic 3) and a shadow test (Topic 4) are further
+// steps of this function.
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+
+#include "core/raster/raster_polygon.h"
+#include "core/shading/shading.h"
+
+namespace rs {
+
+// What the tiler hands the fragment step at one pixel.
+struct FragmentIn {
+    glm::vec3 color{0};       // the interpolated color (Gouraud; Phong with no lights)
+    glm::vec3 m{0};           // Phong: the interpolated normal, not yet renormalized
+    glm::vec3 P{0};           // Phong: the interpolated eye-space position
+    std::uint32_t depth = 0;  // the fragment's depth, 24 bits
+    std::uint32_t stored = 0; // what the depth buffer holds there
+};
+
+// What it gives back.
+struct FragmentOut {
+    glm::vec3 color{0};  // the pixel's color, before rounding to bytes
+    glm::vec3 m{0};      // Phong: the normal it was shaded with (renormalized, or not)
+    bool written = true; // the depth test passed (or there is none): the pixel takes the color
+};
+
+inline glm::vec3 flatColor(const RasterPolygon& polygon) { return polygon.flatColor; }
+
+inline glm::vec3 gouraudColor(const FragmentIn& in) { return in.color; }
+
+// Phong: shade P with the lerped normal (unless the scene has no lights: nothing to
+// shade per pixel, so the colors are lerped as Gouraud does).
+inline glm::vec3 phongColor(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
+                            glm::vec3& m) {
+    m = in.m;
+    if (!s.lit) return in.color;
+    if (s.renormalize) {
+        float length = glm::length(m);
+        if (length > 0) m /= length;
+    }
+    const Material& material = (*s.materials)[polygon.material];
+    return shade(s.lighting, in.P, m, material, s.lights.data(), s.lightCount, s.globalAmbient, s.renormalize).color;
+}
+
+inline FragmentOut fragment(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in) {
+    FragmentOut out;
+    // The color c for this pixel.
+    switch (s.shading) {
+        case ShadingMode::flat: out.color = flatColor(polygon); break;
+        case ShadingMode::gouraud: out.color = gouraudColor(in); break;
+        case ShadingMode::phong: out.color = phongColor(s, polygon, in, out.m); break;
+    }
+    // Whether it goes into the pixel: the depth test.
+    out.written = !s.depthTest || in.depth < in.stored;
+    return out;
+}
+
+}  // namespace rs

@@ -1,0 +1,167 @@
+// core/raster/values.h: the one set of values carried from a vertex to a pixel.
+//
+// Topic 2 lerps colors along edges and across spans (Gouraud), and the same lerps carry
+// normals (Phong); textures carry (s, t) and the shadow buffer a light-space position the
+// same way. All of them are slots of one structure, with one lerp, one increment and one
+// perspective divide, used alike by clipping, the tiler, its planes and the records.
+//
+// A Values holds the window depth z, q = 1/w, and the slots a scene uses, packed one
+// after the other (a ValueLayout says where each slot starts), so a scene pays only for
+// the slots it uses: a Gouraud scene carries z, q and a color, 5 numbers; a lit Phong
+// scene z, q, a normal and a position, 8.
+//
+// Perspective-correct interpolation (OpenGL) carries a value a as a/w beside 1/w, both
+// linear in screen space, and takes a = (a/w) / (1/w) at a pixel: premultiplied() and
+// divided(). Screen-linear interpolation (the notes' lerp) has q = 1 at every corner.
+// Depth z is always screen-linear, as OpenGL's window z is.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <initializer_list>
+
+namespace rs {
+
+// The slots, one row each: to carry a new value from vertex to pixel, add its row here
+// and to Slot (and fill it in the vertex stage, read it in the fragment step).
+struct SlotInfo {
+    const char* name;  // as the records and the docs name it
+    int size;          // how many numbers
+};
+inline constexpr SlotInfo kSlots[] = {
+    {"color", 3},   // the lit (or given) color, 0..1: flat and Gouraud shading
+    {"normal", 3},  // the eye-space normal m: Phong shading
+    {"eye", 3},     // the eye-space position P: Phong shading
+};
+enum class Slot : std::uint8_t { color, normal, eye };  // the rows of kSlots, in order
+
+inline constexpr int kSlotCount = int(sizeof kSlots / sizeof kSlots[0]);
+inline constexpr int kMaxSlotNumbers = [] {
+    int n = 0;
+    for (const SlotInfo& s : kSlots) n += s.size;
+    return n;
+}();
+
+// Which slots a pass carries, and where each starts in Values::a.
+struct ValueLayout {
+    std::array<std::int8_t, kSlotCount> offset{};  // -1: not carried
+    int count = 0;                                 // numbers in a, all slots together
+
+    ValueLayout() { offset.fill(-1); }
+    ValueLayout(std::initializer_list<Slot> slots) : ValueLayout() {
+        for (Slot s : slots) add(s);
+    }
+    void add(Slot s) {
+        if (has(s)) return;
+        offset[int(s)] = std::int8_t(count);
+        count += kSlots[int(s)].size;
+    }
+    bool has(Slot s) const { return offset[int(s)] >= 0; }
+};
+
+struct Values {
+    double z = 0;  // window depth, 0 at the near plane .. 1 at the far plane
+    double q = 1;  // 1/w (perspective-correct), or 1 (screen-linear)
+    std::array<double, kMaxSlotNumbers> a{};  // the slots, packed as the layout says
+
+    // A slot's numbers (zero for a slot the layout does not carry).
+    glm::dvec3 vec3(const ValueLayout& layout, Slot s) const {
+        int o = layout.offset[int(s)];
+        return o < 0 ? glm::dvec3(0) : glm::dvec3(a[o], a[o + 1], a[o + 2]);
+    }
+    void set(const ValueLayout& layout, Slot s, glm::dvec3 v) {
+        int o = layout.offset[int(s)];
+        if (o < 0) return;
+        a[o] = v.x, a[o + 1] = v.y, a[o + 2] = v.z;
+    }
+};
+
+// lerp(a, b, f) = a + (b - a) f, every value at once.
+inline Values lerp(const Values& a, const Values& b, double f, const ValueLayout& layout) {
+    Values r;
+    r.z = a.z + (b.z - a.z) * f;
+    r.q = a.q + (b.q - a.q) * f;
+    for (int i = 0; i < layout.count; ++i) r.a[i] = a.a[i] + (b.a[i] - a.a[i]) * f;
+    return r;
+}
+
+// (b - a) * perStep: the increment that takes a to b in 1 / perStep steps (the notes'
+// colorinc = (colorright - colorleft) / (xright - xleft)).
+inline Values increment(const Values& a, const Values& b, double perStep, const ValueLayout& layout) {
+    Values d;
+    d.z = (b.z - a.z) * perStep;
+    d.q = (b.q - a.q) * perStep;
+    for (int i = 0; i < layout.count; ++i) d.a[i] = (b.a[i] - a.a[i]) * perStep;
+    return d;
+}
+
+// a s + b t (the planes' set-up).
+inline Values weighted(const Values& a, double s, const Values& b, double t, const ValueLayout& layout) {
+    Values r;
+    r.z = a.z * s + b.z * t;
+    r.q = a.q * s + b.q * t;
+    for (int i = 0; i < layout.count; ++i) r.a[i] = a.a[i] * s + b.a[i] * t;
+    return r;
+}
+
+// v moved k steps: v + k * inc (the notes' c += colorinc, taken k times at once, so a
+// long span does not drift).
+inline Values advanced(const Values& v, const Values& inc, double k, const ValueLayout& layout) {
+    Values r;
+    r.z = v.z + k * inc.z;
+    r.q = v.q + k * inc.q;
+    for (int i = 0; i < layout.count; ++i) r.a[i] = v.a[i] + k * inc.a[i];
+    return r;
+}
+
+// A corner's values, ready to lerp: each slot times q = 1/w (q = 1: screen-linear).
+inline Values premultiplied(const Values& v, double q, const ValueLayout& layout) {
+    Values r = v;
+    r.q = q;
+    for (int i = 0; i < layout.count; ++i) r.a[i] = v.a[i] * q;
+    return r;
+}
+
+// The perspective divide: each slot's a/w divided by 1/w, giving the value itself.
+inline Values divided(const Values& v, const ValueLayout& layout) {
+    Values r = v;
+    double w = 1.0 / v.q;
+    for (int i = 0; i < layout.count; ++i) r.a[i] = v.a[i] * w;
+    return r;
+}
+
+// A triangle's values as planes in screen space: value(x, y) = at + ddx (x - x0) + ddy (y - y0).
+// A triangle's a/w, 1/w and z are linear in window x and y, so in the opengl convention
+// colorinc is the same on every scan line: ddx.
+struct ValuePlanes {
+    bool valid = false;  // false for corners on one line
+    double x0 = 0, y0 = 0;
+    Values at, ddx, ddy;
+};
+
+// The planes through three corners: positions pa, pb, pc, values a, b, c.
+inline ValuePlanes planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, const Values& a, const Values& b,
+                                 const Values& c, const ValueLayout& layout) {
+    ValuePlanes p;
+    glm::dvec2 e1 = pb - pa, e2 = pc - pa;
+    double det = e1.x * e2.y - e2.x * e1.y;
+    if (!(det != 0)) return p;
+    // d1 = ddx e1.x + ddy e1.y and d2 = ddx e2.x + ddy e2.y, solved by Cramer's rule.
+    Values d1 = weighted(b, 1, a, -1, layout), d2 = weighted(c, 1, a, -1, layout);
+    p.valid = true;
+    p.x0 = pa.x;
+    p.y0 = pa.y;
+    p.at = a;
+    p.ddx = weighted(d1, e2.y / det, d2, -e1.y / det, layout);
+    p.ddy = weighted(d2, e1.x / det, d1, -e2.x / det, layout);
+    return p;
+}
+
+// The values at (x, y).
+inline Values planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout) {
+    Values along = advanced(p.at, p.ddx, x - p.x0, layout);
+    return advanced(along, p.ddy, y - p.y0, layout);
+}
+
+}  // namespace rs

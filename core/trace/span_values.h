@@ -1,0 +1,39 @@
+// core/trace/span_values.h: a recorded pixel's values at full precision, from its scan line.
+//
+// A pixel record keeps its value as three 8-bit numbers (20 bytes a pixel). The scan-line
+// record keeps how the span steps, exactly as the tiler took it (q0, qinc, cq0, cqinc),
+// so any pixel's interpolated color follows from it with the tiler's own arithmetic
+// (span_kernel.h): the same number the fragment step got, to the last bit. The values
+// panel and `explain` print it; a test holds it equal to what the tiler computed.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "core/raster/span_kernel.h"
+#include "core/trace/records.h"
+
+namespace rs {
+
+// The scan line's step as the per-pixel arithmetic takes it.
+inline SpanInput spanInput(const ScanlineRecord& s) {
+    SpanInput in;
+    in.q = s.q0;
+    in.qInc = s.qinc;
+    for (int i = 0; i < 3; ++i) in.c[i] = s.cq0[i], in.cInc[i] = s.cqinc[i];
+    return in;
+}
+
+// The interpolated color at pixel x of scan line s (Gouraud; Phong with no lights):
+// c = (c/w at x) / (1/w at x), or with screen-linear values c = colorleft + (x - xleft) colorinc.
+inline glm::vec3 spanColorAt(const ScanlineRecord& s, int x) {
+    SpanInput in = spanInput(s);
+    int k = x - s.xleft;
+    float w = wAt(in, k);
+    return {colorAt(in, 0, k, w), colorAt(in, 1, k, w), colorAt(in, 2, k, w)};
+}
+
+// The fraction across the span at pixel x: textbook (x - xleft) / (xright - xleft),
+// opengl (x + 0.5 - xl) / (xr - xl).
+inline float spanFractionAt(const ScanlineRecord& s, int x) { return s.g0 + float(x - s.xleft) * s.ginc; }
+
+}  // namespace rs
