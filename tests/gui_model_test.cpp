@@ -66,9 +66,130 @@ TEST(Formulas, ShowTheNotesQuadrilateralOnScanLine20) {
     auto px = std::find_if(t.pixels().begin(), t.pixels().end(),
                            [](const PixelRecord& p) { return p.x == 30 && p.y == 20; });
     ASSERT_NE(px, t.pixels().end());
-    Lines pixel = pixelFormulas(session.stageScene(), *s, *px);
+    Lines pixel = pixelFormulas(session.stageScene(), t.polygons()[0], *s, *px, t.side(px - t.pixels().begin()));
     EXPECT_TRUE(contains(pixel, "= (0.500, 0.685, 0.115)")) << joined(pixel);
     EXPECT_TRUE(contains(pixel, "-> (128, 175, 29)")) << joined(pixel);
+}
+
+// Every scan line's printed edge lines must agree with themselves and with the record:
+// f from the printed y's of the two corners named, x from their printed x's and f, the
+// line's center within the edge's y range, and x equal to the recorded crossing. A formula
+// naming the wrong corners (as clockwise polygons once got) fails all of these.
+void expectEdgeFormulasAgree(const Scene& scene, const Timeline& t, int& linesChecked) {
+    for (std::int64_t step = 0; step < t.stepCount(); ++step) {
+        StepInfo info = t.at(step);
+        if (info.kind != StepKind::scanline) continue;
+        const PolygonRecord& p = t.polygons()[info.polygon];
+        const ScanlineRecord& s = t.scanlines()[info.scanline];
+        if (s.xright < s.xleft) continue;
+        Lines lines = scanlineFormulas(scene, p, s);
+        for (const char* side : {"left", "right"}) {
+            int a, b, a2, b2, a3;
+            float yc, ylo, yhi, ylo2, f, xlo, xhi, f2, x;
+            std::string fPattern = std::string("  f") + side + " = (ys + 0.5 - y%d) / (y%d - y%d) = (%f - %f) / (%f - %f) = %f";
+            std::string xPattern = std::string("  x") + side[0] + " = lerp(x%d, x%d, f) = lerp(%f, %f, %f) = %f";
+            bool fFound = false, xFound = false;
+            for (const std::string& line : lines) {
+                fFound = fFound || std::sscanf(line.c_str(), fPattern.c_str(), &a, &b, &a2, &yc, &ylo, &yhi, &ylo2, &f) == 8;
+                xFound = xFound || std::sscanf(line.c_str(), xPattern.c_str(), &a3, &b2, &xlo, &xhi, &f2, &x) == 6;
+            }
+            ASSERT_TRUE(fFound && xFound) << side << "\n" << joined(lines);
+            std::string where = std::string(side) + " edge at ys = " + std::to_string(s.ys) + "\n" + joined(lines);
+            EXPECT_EQ(a, a2) << where;
+            EXPECT_EQ(a, a3) << where;
+            EXPECT_EQ(b, b2) << where;
+            EXPECT_NEAR(yc, s.ys + 0.5f, 1e-4) << where;
+            EXPECT_LE(ylo, yc + 0.01f) << "the edge's lower end is below the line's center: " << where;
+            EXPECT_GE(yhi, yc - 0.01f) << "its upper end above: " << where;
+            if (yhi - ylo > 1) {
+                EXPECT_NEAR((yc - ylo) / (yhi - ylo), f, 0.002) << where;
+            }
+            EXPECT_NEAR(xlo + (xhi - xlo) * f2, x, 0.02) << where;
+            EXPECT_NEAR(x, side[0] == 'l' ? s.xl : s.xr, 0.006) << where;
+            ++linesChecked;
+        }
+    }
+}
+
+Scene recordedIn(Scene scene, Convention convention) {
+    scene.convention = convention;
+    return scene;
+}
+
+TEST(Formulas, EdgesOfClockwisePolygonsBackFacesAndClippedFacesNameTheirOwnCorners) {
+    // The notes' quadrilateral given clockwise (the tiler reverses it).
+    Scene clockwise;
+    clockwise.width = 64;
+    clockwise.height = 48;
+    clockwise.screenPolygons.push_back({{{8.75f, 30}, {40, 45}, {55, 10}, {12.5f, 6.25f}},
+                                        {{1, 1, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}}});
+    // A 3D triangle seen from behind (clockwise on the screen), and one cut by the near plane.
+    auto eyeScene = [](std::vector<glm::vec3> corners) {
+        Scene scene;
+        scene.width = 48;
+        scene.height = 36;
+        scene.camera.set({0, 0, 0}, {0, 0, -1}, {0, 1, 0});
+        scene.camera.setShape(60, 48.0f / 36.0f, 0.5f, 50);
+        Object o;
+        o.mesh.positions = corners;
+        o.mesh.colors = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        o.mesh.faces = {{0, 1, 2}};
+        scene.objects.push_back(o);
+        return scene;
+    };
+    Scene backFace = eyeScene({{-1, -1, -3}, {0, 1, -3}, {1, -1, -3}});
+    Scene clipped = eyeScene({{-1, -1, -3}, {1, -1, -3}, {0, -1, 3}});
+    for (Convention c : {Convention::textbook, Convention::opengl}) {
+        for (const Scene& given : {clockwise, backFace, clipped}) {
+            Scene scene = recordedIn(given, c);
+            Timeline t = record(scene);
+            int checked = 0;
+            expectEdgeFormulasAgree(scene, t, checked);
+            EXPECT_GT(checked, 10);
+        }
+        EXPECT_TRUE(record(recordedIn(clipped, c)).polygons()[0].clipped);
+    }
+}
+
+// The pixel lines' numbers are core's: the printed c is the tiler's own color, the one
+// its byte was rounded from.
+TEST(Formulas, PixelLinesCarryTheTilersNumbers) {
+    for (Convention c : {Convention::textbook, Convention::opengl}) {
+        Session session;
+        ASSERT_TRUE(session.open(scenePath("lit-sphere.json")));
+        session.scene().convention = c;
+        session.scene().shading = ShadingMode::gouraud;
+        session.changed();
+        session.update();
+        const Timeline& t = session.timeline();
+        int checked = 0;
+        for (std::int64_t step = 0; step < t.stepCount(); step += 7) {
+            StepInfo info = t.at(step);
+            if (info.kind != StepKind::pixel) continue;
+            const PixelRecord& px = t.pixels()[info.pixel];
+            if (!(px.flags & kPixelWritten)) continue;
+            const ScanlineRecord& s = t.scanlines()[info.scanline];
+            Lines lines = pixelFormulas(session.stageScene(), t.polygons()[info.polygon], s, px, t.side(info.pixel));
+            float r, g, b;
+            bool found = false;
+            for (const std::string& line : lines) {
+                std::size_t at = line.find("= (");
+                while (!found && at != std::string::npos) {
+                    found = std::sscanf(line.c_str() + at, "= (%f, %f, %f)", &r, &g, &b) == 3 &&
+                            line.find("perspective-correct") != std::string::npos;
+                    at = line.find("= (", at + 1);
+                }
+                if (c == Convention::textbook && line.rfind("  = (", 0) == 0) found = std::sscanf(line.c_str(), "  = (%f, %f, %f)", &r, &g, &b) == 3;
+            }
+            ASSERT_TRUE(found) << joined(lines);
+            // c * 255 lies within half a step of its byte; printed to 3 decimals, within 0.13 more.
+            EXPECT_NEAR(r * 255, px.newColor[0], 0.63) << joined(lines);
+            EXPECT_NEAR(g * 255, px.newColor[1], 0.63) << joined(lines);
+            EXPECT_NEAR(b * 255, px.newColor[2], 0.63) << joined(lines);
+            ++checked;
+        }
+        EXPECT_GT(checked, 100);
+    }
 }
 
 // The notes' Topic 6 triangle: I = Ia rho_a + Id rho_d lambert + Isp rho_s phong^f per

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/pipeline/explain.h"
 #include "core/pipeline/pipeline.h"
 #include "core/scene/mesh.h"
 
@@ -144,6 +145,10 @@ TEST(Clipping, GeometryBeyondTheFarPlaneIsCut) {
 }
 
 TEST(Phong, ZeroNormalsGiveNoNaN) {
+    // Every corner's normal is zero: the lerped m is zero, and renormalizing it divides by
+    // its length 0. The side data keeps m and P as the fragment step had them, and core
+    // shades them again exactly as the tiler did, so a NaN anywhere would show here (a
+    // NaN color would otherwise become byte 0 quietly).
     Scene scene = eyeScene({-1, -1, -3}, {1, -1, -3}, {0, 1, -3});
     scene.shading = ShadingMode::phong;
     scene.objects[0].mesh.normals = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
@@ -151,6 +156,24 @@ TEST(Phong, ZeroNormalsGiveNoNaN) {
     Timeline t = record(scene);
     expectSaneTimeline(scene, t);
     EXPECT_GT(writes(t), 0u);
+    for (std::size_t i = 0; i < t.pixels().size(); ++i) {
+        const PixelSide* side = t.side(std::int64_t(i));
+        ASSERT_NE(side, nullptr) << "lit Phong keeps m and P per pixel";
+        ASSERT_TRUE(finite(side->m) && finite(side->P)) << "pixel record " << i;
+        ASSERT_TRUE(finite(pixelShading(scene, t.polygons()[0], *side).color)) << "pixel record " << i;
+    }
+}
+
+TEST(Bytes, EveryFloatBecomesADefinedByte) {
+    // toByte clamps first, so NaN, infinities and huge values never reach an undefined
+    // float-to-int conversion: NaN and anything below 0 give 0, anything above 1 gives 255.
+    EXPECT_EQ(toByte(std::numeric_limits<float>::quiet_NaN()), 0);
+    EXPECT_EQ(toByte(-std::numeric_limits<float>::infinity()), 0);
+    EXPECT_EQ(toByte(std::numeric_limits<float>::infinity()), 255);
+    EXPECT_EQ(toByte(3e38f), 255);
+    EXPECT_EQ(toByte(-3e38f), 0);
+    EXPECT_EQ(toByte(0.5f), 128);  // 127.5 + 0.5 = 128, truncated
+    EXPECT_EQ(toByte(1.0f / 255.0f * 2.49f), 2);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "core/trace/span_values.h"
 
 namespace rs::gui {
 
@@ -22,36 +23,26 @@ std::string printf(const char* f, ...) {
 std::string format4(glm::vec4 v) { return printf("(%.3f, %.3f, %.3f, %.3f)", v.x, v.y, v.z, v.w); }
 std::string bytes(const std::array<std::uint8_t, 3>& c) { return printf("(%d, %d, %d)", c[0], c[1], c[2]); }
 
-bool screenInterpolation(const Scene& scene) {
-    if (scene.interpolation == Interpolation::screen) return true;
-    if (scene.interpolation == Interpolation::perspective) return false;
-    return scene.convention == Convention::textbook;
-}
-
-// The lower and upper corner (1-based) of edge i, which runs from corner i to i + 1.
-struct EdgeEnds {
-    int lower = 0, upper = 0;  // 0-based indices into p.corners
-};
-EdgeEnds edgeEnds(const PolygonRecord& p, int edge) {
-    int n = std::min(p.cornerCount, kMaxRecordedCorners);
-    int a = edge % n, b = (edge + 1) % n;
-    if (p.corners[a].screen.y > p.corners[b].screen.y) std::swap(a, b);
-    return {a, b};
-}
-
-// One side of a scan line: the edge it crosses and the values found there.
+// One side of a scan line: the corners of the edge it crosses, as the tiler recorded
+// them (lower end first), and the values found there.
 struct Side {
-    const char* name;  // "left" or "right"
-    int edge;          // edge i runs from corner i to corner i + 1
-    float f, x;        // the fraction along the edge, and where the line crosses it
+    const char* name;    // "left" or "right"
+    int lower, upper;    // indices into the polygon record's corners
+    float f, x;          // the fraction along the edge, and where the line crosses it
     glm::vec3 color, normal;
 };
 
+// A recorded corner, or a zero corner for an index the record could not keep (polygons
+// of more than kMaxRecordedCorners corners keep the first ones).
+const CornerRecord& cornerOf(const PolygonRecord& p, int i) {
+    static const CornerRecord none;
+    return i >= 0 && i < std::min(p.cornerCount, kMaxRecordedCorners) ? p.corners[i] : none;
+}
+
 // "xl = lerp(x1, x4, f) = 10.25 with f = (ys + 0.5 - y1) / (y4 - y1) = (20.5 - 6.25) / (30.00 - 6.25) = 0.600"
 void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, const Side& side, ShadingMode mode) {
-    EdgeEnds e = edgeEnds(p, side.edge);
-    const CornerRecord &lo = p.corners[e.lower], &hi = p.corners[e.upper];
-    int a = e.lower + 1, b = e.upper + 1;
+    const CornerRecord &lo = cornerOf(p, side.lower), &hi = cornerOf(p, side.upper);
+    int a = side.lower + 1, b = side.upper + 1;
     const char* n = side.name;
     out.push_back(printf("%s edge: corner %d -> corner %d", n, a, b));
     out.push_back(printf("  f%s = (ys + 0.5 - y%d) / (y%d - y%d) = (%.2f - %.2f) / (%.2f - %.2f) = %.3f", n, a, b, a,
@@ -116,8 +107,9 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
 Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s) {
     Lines out;
     out.push_back(printf("scan line ys = %d, its center at y = %.1f", s.ys, s.ys + 0.5f));
-    edgeLines(out, p, s, Side{"left", s.leftEdge, s.fleft, s.xl, s.colorleft, s.mleft}, scene.shading);
-    edgeLines(out, p, s, Side{"right", s.rightEdge, s.fright, s.xr, s.colorright, s.mright}, scene.shading);
+    edgeLines(out, p, s, Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.mleft}, scene.shading);
+    edgeLines(out, p, s, Side{"right", s.rightLower, s.rightUpper, s.fright, s.xr, s.colorright, s.mright},
+              scene.shading);
     if (scene.convention == Convention::textbook)
         out.push_back(printf("xleft = ceil(xl - 0.5) = %d, xright = floor(xr - 0.5) = %d  (centers in the closed polygon)",
                              s.xleft, s.xright));
@@ -132,29 +124,36 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
     return out;
 }
 
-Lines pixelFormulas(const Scene& scene, const ScanlineRecord& s, const PixelRecord& px) {
+Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
+                    const PixelSide* side) {
     Lines out;
     out.push_back(printf("pixel (x, ys) = (%d, %d)", px.x, px.y));
-    glm::vec3 value(px.valueAt(0), px.valueAt(1), px.valueAt(2));
-    float span = s.xr - s.xl;
-    float g = span != 0 ? (px.x + 0.5f - s.xl) / span : 0.0f;
+    float g = spanFractionAt(s, px.x);
+    bool lerped = scene.shading == ShadingMode::gouraud || (scene.shading == ShadingMode::phong && !p.lit);
     if (scene.shading == ShadingMode::flat) {
-        out.push_back("flat: c = the polygon's one color");
-    } else if (scene.shading == ShadingMode::gouraud && screenInterpolation(scene)) {
-        glm::vec3 c = s.colorleft + float(px.x - s.xleft) * s.colorinc;
+        out.push_back("flat: c = the polygon's one color " + format(p.flatColor, 3));
+    } else if (lerped && !p.perspective) {
+        glm::vec3 c = spanColorAt(s, px.x);  // the tiler's own number, from the record
         out.push_back(printf("c = colorleft + (x - xleft) * colorinc = %s + %d * %s", format(s.colorleft).c_str(),
                              px.x - s.xleft, format(s.colorinc, 4).c_str()));
-        out.push_back("  = " + format(c, 3) + "  (recorded " + format(value) + ")");
-    } else if (scene.shading == ShadingMode::gouraud) {
+        out.push_back("  = " + format(c, 3));
+    } else if (lerped) {
+        glm::vec3 c = spanColorAt(s, px.x);
+        int k = px.x - s.xleft;
         out.push_back(printf("g = (x + 0.5 - xl) / (xr - xl) = %.3f across the span", g));
-        out.push_back("c = perspective-correct: lerp(color/w) / lerp(1/w) = " + format(value));
+        out.push_back(printf("1/w = q0 + (x - xleft) * qinc = %.5f + %d * %.6f = %.5f", s.q0, k, s.qinc,
+                             s.q0 + float(k) * s.qinc));
+        out.push_back("c = lerp(color/w) / lerp(1/w) = " + format(c, 3) + "  (perspective-correct)");
     } else {
         out.push_back(printf("g = (x + 0.5 - xl) / (xr - xl) = %.3f", g));
-        out.push_back("m = lerp(mleft, mright, g) = " + format(value) + ", shaded at this pixel");
+        if (side)
+            out.push_back("m = lerp(mleft, mright, g) = " + format(side->m, 3) + ", P = " + format(side->P, 3) +
+                          ", shaded at this pixel");
     }
     bool passed = px.flags & kPixelWritten;
-    out.push_back(printf("depth test: %u < %u (stored)? %s", px.depth(), px.oldDepth(),
-                         passed ? "yes: the pixel takes the color" : "no: the pixel keeps its color"));
+    if (p.depthTest)
+        out.push_back(printf("depth test: %u < %u (stored)? %s", px.depth(), px.oldDepth(),
+                             passed ? "yes: the pixel takes the color" : "no: the pixel keeps its color"));
     out.push_back("color " + bytes(px.oldColor) + " -> " + bytes(px.newColor));
     return out;
 }
@@ -193,7 +192,7 @@ Lines explanationFormulas(const Scene& scene, const Explanation& e) {
         out.push_back(printf("-- fragment %zu%s", i + 1, int(i) == e.winner ? " (the winner)" : ""));
         for (std::string& line : polygonFormulas(scene, f.polygon)) out.push_back("  " + line);
         for (std::string& line : scanlineFormulas(scene, f.polygon, f.scanline)) out.push_back("  " + line);
-        for (std::string& line : pixelFormulas(scene, f.scanline, f.pixel)) out.push_back("  " + line);
+        for (std::string& line : pixelFormulas(scene, f.polygon, f.scanline, f.pixel, &f.side)) out.push_back("  " + line);
     }
     if (e.pixelShaded) {
         out.push_back("-- Phong shading at this pixel, P = " + format(e.fragments[e.winner].detail.eye, 3));

@@ -4,10 +4,11 @@
 // the numbers filled in: "f = (ys + 0.5 - y1) / (y4 - y1) = 0.600", "colorleft =
 // lerp(color1, color4, f) = (1.00, 0.60, 0.00)", "I = Ia*rho_a + Id*rho_d*lambert +
 // Isp*rho_s*phong^f". Corners are numbered from 1, as the notes number them. The text
-// is ASCII (the app's font has no Greek letters). Nothing here re-runs an algorithm:
-// the numbers come from records or from core's shade(), and the only arithmetic is the
-// line a formula shows, done on the record's own numbers (c = colorleft + (x - xleft) *
-// colorinc beside the recorded c, colorright - colorleft, g across the span).
+// is ASCII (the app's font has no Greek letters). Nothing here re-runs an algorithm or
+// re-derives geometry: the numbers come from records (which corners an edge joins, the
+// fractions, how a span steps), from core's functions of records (spanColorAt) or from
+// core's shade(); the only arithmetic is the line a formula shows, done on the record's
+// own numbers (colorright - colorleft, 1/w at a pixel).
 #pragma once
 
 #include <string>
@@ -36,8 +37,10 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p);
 Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s);
 
 // A pixel is decided: its value (c = colorleft + (x - xleft) * colorinc, or the
-// perspective-correct value), the depth test, and the old and new color.
-Lines pixelFormulas(const Scene& scene, const ScanlineRecord& s, const PixelRecord& px);
+// perspective-correct value, at full precision from the scan-line record; Phong: m and P
+// from the pixel's side data), the depth test (objects only), and the old and new color.
+Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
+                    const PixelSide* side);
 
 // The shading terms: per light s, m, v, r (or h), lambert, phong, phong^f, and the sum
 // I = emission + global ambient + sum over lights of (ambient + diffuse + specular).

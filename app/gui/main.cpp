@@ -18,7 +18,6 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
-#include <regex>
 #include <thread>
 #include <vector>
 
@@ -47,11 +46,11 @@ struct Options {
 
 // "WxH" as a size, or a UsageError naming the option.
 glm::ivec2 parseSize(const std::string& text, const char* option) {
-    std::smatch m;
-    if (!std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))")) || std::stoi(m[1]) < 1 ||
-        std::stoi(m[2]) < 1)
-        throw CLI::ValidationError(std::string(option) + ": expected WxH such as 160x120, got \"" + text + "\"");
-    return {std::stoi(m[1]), std::stoi(m[2])};
+    glm::ivec2 size;
+    if (!rs::parseSize(text, size))
+        throw CLI::ValidationError(std::string(option) + ": expected WxH such as 160x120, each side from 1 to " +
+                                   std::to_string(kMaxImageSide) + ", got \"" + text + "\"");
+    return size;
 }
 
 struct Views {

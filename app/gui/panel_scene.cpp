@@ -117,7 +117,7 @@ bool lightingControls(Scene& s) {
         }
         ImGui::PopID();
     }
-    float maxShininess = s.convention == Convention::opengl ? 128.0f : 200.0f;
+    float fmax = maxShininess(s.convention);
     for (std::size_t i = 0; i < s.materials.size(); ++i) {
         Material& m = s.materials[i];
         ImGui::PushID(int(100 + i));
@@ -125,7 +125,7 @@ bool lightingControls(Scene& s) {
             changed |= ImGui::ColorEdit3("rho_a", &m.ambient.x, ImGuiColorEditFlags_Float);
             changed |= ImGui::ColorEdit3("rho_d", &m.diffuse.x, ImGuiColorEditFlags_Float);
             changed |= ImGui::ColorEdit3("rho_s", &m.specular.x, ImGuiColorEditFlags_Float);
-            changed |= ImGui::SliderFloat("f", &m.shininess, 1.0f, maxShininess, "%.0f");
+            changed |= ImGui::SliderFloat("f", &m.shininess, 1.0f, fmax, "%.0f");
             ImGui::TreePop();
         }
         ImGui::PopID();

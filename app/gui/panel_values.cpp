@@ -66,7 +66,7 @@ void valuesPanel(const Rect& where, const Session& session) {
             if (onLine && info.pixel >= 0) {
                 ImGui::Separator();
                 const PixelRecord& px = t.pixels()[info.pixel];
-                show(pixelFormulas(scene, t.scanlines()[info.scanline], px));
+                show(pixelFormulas(scene, p, t.scanlines()[info.scanline], px, t.side(info.pixel)));
                 show(phongTerms(scene, p, t.side(info.pixel)));
             }
         } else {

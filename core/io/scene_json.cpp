@@ -16,7 +16,6 @@ namespace rs {
 
 namespace {
 
-constexpr int kMaxImageSide = 8192;
 
 // Everything the object readers need to know about the rest of the file.
 struct Context {
@@ -40,7 +39,7 @@ Material readMaterial(const Json& value, const JsonPlace& place, Convention conv
     m.specular = r.color("specular", m.specular);
     m.emission = r.color("emission", m.emission);
     // f: the notes allow 1..200; OpenGL's GL_SHININESS stops at 128. f <= 0 is refused.
-    double fmax = convention == Convention::opengl ? 128 : 200;
+    double fmax = maxShininess(convention);
     if (r.has("shininess")) {
         double f = readNumber(r.get("shininess"), r.place("shininess"), -HUGE_VAL, HUGE_VAL);
         if (!(f > 0 && f <= fmax))

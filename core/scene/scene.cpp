@@ -21,4 +21,18 @@ void resize(Scene& scene, int width, int height) {
     scene.height = height;
 }
 
+bool parseSize(const std::string& text, glm::ivec2& size) {
+    // Digits, an x, digits: at most five digits a side, so the numbers cannot overflow.
+    std::size_t x = text.find('x');
+    auto side = [](const std::string& digits, int& out) {
+        if (digits.empty() || digits.size() > 5) return false;
+        for (char c : digits)
+            if (c < '0' || c > '9') return false;
+        out = std::stoi(digits);
+        return out >= 1 && out <= kMaxImageSide;
+    };
+    if (x == std::string::npos) return false;
+    return side(text.substr(0, x), size.x) && side(text.substr(x + 1), size.y);
+}
+
 }  // namespace rs

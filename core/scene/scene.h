@@ -60,6 +60,12 @@ struct Scene {
     std::vector<ScreenPolygon> screenPolygons;  // drawn after them, in order, no depth test
 };
 
+// The largest image side a scene, `--size` or the app accepts, in pixels.
+inline constexpr int kMaxImageSide = 8192;
+
+// "WxH" (such as 640x480, each side 1..kMaxImageSide) as a size; false if it is not one.
+bool parseSize(const std::string& text, glm::ivec2& size);
+
 // The notes' camera: cam.set((4,4,4), (0,0,0), (0,1,0)); cam.setShape(30, aspect, 0.5, 50).
 Camera defaultCamera(float aspect);
 

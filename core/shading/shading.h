@@ -51,6 +51,10 @@ struct Shading {
     glm::vec3 color{0};  // sum clamped to [0, 1] per channel
 };
 
+// The largest specular exponent f a convention allows: the notes' 200 ("usually lies
+// between 1 and 200"), OpenGL's 128 (GL_SHININESS's limit).
+inline float maxShininess(Convention convention) { return convention == Convention::opengl ? 128.0f : 200.0f; }
+
 // One channel of the notes' formula (achromatic light is exactly this, once):
 // I = Ia rho_a + Id rho_d * lambert + Isp rho_s * phong^f.
 float shadeChannel(float Ia, float rhoA, float Id, float rhoD, float Isp, float rhoS,

@@ -1,0 +1,176 @@
+// The one value set (values.h), the pass list (pass.h), timelines of several targets with
+// side data, and the fragment step, against answers worked out by hand.
+#include <gtest/gtest.h>
+
+#include "core/pipeline/pass.h"
+#include "core/pipeline/pipeline.h"
+#include "core/raster/fragment.h"
+#include "core/raster/values.h"
+#include "core/trace/span_values.h"
+
+namespace rs {
+namespace {
+
+TEST(Values, ALayoutPacksOnlyTheSlotsItCarries) {
+    ValueLayout gouraud{Slot::color};
+    EXPECT_EQ(gouraud.count, 3);
+    EXPECT_EQ(gouraud.offset[int(Slot::color)], 0);
+    EXPECT_FALSE(gouraud.has(Slot::normal));
+    ValueLayout phong{Slot::normal, Slot::eye};
+    EXPECT_EQ(phong.count, 6);
+    EXPECT_EQ(phong.offset[int(Slot::normal)], 0);
+    EXPECT_EQ(phong.offset[int(Slot::eye)], 3);
+    EXPECT_FALSE(phong.has(Slot::color));
+    // A slot the layout does not carry reads as zero and ignores writes.
+    Values v;
+    v.set(gouraud, Slot::normal, {1, 2, 3});
+    EXPECT_EQ(v.vec3(gouraud, Slot::normal), glm::dvec3(0));
+}
+
+TEST(Values, PerspectiveDivideByHand) {
+    // Corner a: value 0 at w = 1; corner b: value 1 at w = 3. Half way across the screen:
+    // 1/w = (1 + 1/3) / 2 = 2/3 and value/w = (0 + 1/3) / 2 = 1/6, so value = (1/6) / (2/3)
+    // = 1/4 (not the screen-linear 1/2: the far corner's value counts for less).
+    ValueLayout layout{Slot::color};
+    Values a, b;
+    a.set(layout, Slot::color, {0, 0, 0});
+    b.set(layout, Slot::color, {1, 1, 1});
+    Values mid = divided(lerp(premultiplied(a, 1.0, layout), premultiplied(b, 1.0 / 3.0, layout), 0.5, layout), layout);
+    EXPECT_NEAR(mid.q, 2.0 / 3.0, 1e-15);
+    EXPECT_NEAR(mid.vec3(layout, Slot::color).x, 0.25, 1e-15);
+    // increment and advanced: 4 steps of (b - a) / 4 from a reach b.
+    Values inc = increment(a, b, 0.25, layout);
+    EXPECT_NEAR(advanced(a, inc, 4, layout).vec3(layout, Slot::color).y, 1.0, 1e-15);
+}
+
+TEST(Values, PlanesThroughThreeCornersGiveTheirValuesBack) {
+    // value = 2x + 3y + 1 sampled at three corners; the plane gives ddx = 2, ddy = 3.
+    ValueLayout layout{Slot::color};
+    auto at = [&](double x, double y) {
+        Values v;
+        v.set(layout, Slot::color, glm::dvec3(2 * x + 3 * y + 1));
+        return v;
+    };
+    ValuePlanes p = planesThrough({0, 0}, {4, 0}, {0, 2}, at(0, 0), at(4, 0), at(0, 2), layout);
+    ASSERT_TRUE(p.valid);
+    EXPECT_NEAR(p.ddx.vec3(layout, Slot::color).x, 2.0, 1e-12);
+    EXPECT_NEAR(p.ddy.vec3(layout, Slot::color).x, 3.0, 1e-12);
+    EXPECT_NEAR(planeAt(p, 1.5, 0.5, layout).vec3(layout, Slot::color).x, 2 * 1.5 + 3 * 0.5 + 1, 1e-12);
+    // Corners on one line: no plane.
+    EXPECT_FALSE(planesThrough({0, 0}, {1, 1}, {2, 2}, at(0, 0), at(1, 1), at(2, 2), layout).valid);
+}
+
+TEST(FragmentStep, EachModeAndTheDepthTest) {
+    TilerSettings s;
+    RasterPolygon polygon;
+    polygon.flatColor = {0.25f, 0.5f, 0.75f};
+    FragmentIn in;
+    in.color = {1, 0, 0};
+    in.depth = 100;
+    in.stored = 200;
+    s.shading = ShadingMode::flat;
+    EXPECT_EQ(fragment(s, polygon, in).color, polygon.flatColor);
+    s.shading = ShadingMode::gouraud;
+    EXPECT_EQ(fragment(s, polygon, in).color, in.color);
+    EXPECT_TRUE(fragment(s, polygon, in).written) << "100 < 200: GL_LESS passes";
+    in.stored = 100;
+    EXPECT_FALSE(fragment(s, polygon, in).written) << "100 < 100 fails: the nearer fragment stays";
+    s.depthTest = false;
+    EXPECT_TRUE(fragment(s, polygon, in).written) << "screen polygons have no depth test";
+}
+
+TEST(Passes, OneEyePassIntoTheImage) {
+    Scene scene;
+    scene.width = 64;
+    scene.height = 48;
+    std::vector<Pass> list = passes(scene);
+    ASSERT_EQ(list.size(), 1u);
+    EXPECT_EQ(list[0].target, 0);
+    EXPECT_EQ(list[0].view.width, 64);
+    EXPECT_EQ(list[0].view.V, scene.camera.viewMatrix());
+    EXPECT_EQ(list[0].objectSettings.layout.count, 3) << "Gouraud carries a color and nothing more";
+    scene.shading = ShadingMode::phong;
+    scene.lights.push_back(Light{});
+    list = passes(scene);
+    EXPECT_EQ(list[0].objectSettings.layout.count, 6) << "lit Phong carries m and P, not the color";
+    EXPECT_TRUE(list[0].pixelSides);
+    EXPECT_EQ(list[0].screenSettings.layout.count, 3) << "screen polygons are never lit";
+}
+
+// A timeline through two targets: a depth-only buffer (as a shadow buffer loads) and the
+// image, each rebuilt at any step from its own checkpoints, untouched by the other's pixels.
+TEST(Timeline, StepsThroughASecondTargetAndBack) {
+    const int W = 80, H = 60;  // 4,800 pixels: checkpoints every 4,800 records of a target
+    std::vector<Framebuffer> live = {Framebuffer(W, H, glm::vec3(1)), Framebuffer::depthOnly(W, H)};
+    Timeline t;
+    t.reset(live);
+    auto put = [&](int target, int x, int y, std::uint32_t depth, std::array<std::uint8_t, 3> c) {
+        PixelRecord& r = t.nextPixel();
+        r.x = std::int16_t(x);
+        r.y = std::int16_t(y);
+        Framebuffer& fb = live[target];
+        r.oldColor = fb.hasColor() ? std::array<std::uint8_t, 3>{fb.pixel(x, y)[0], fb.pixel(x, y)[1], fb.pixel(x, y)[2]}
+                                   : std::array<std::uint8_t, 3>{};
+        r.newColor = c;
+        r.flags = kPixelWritten | kDepthWritten;
+        r.setDepth(depth);
+        r.setOldDepth(fb.depthAt(x, y));
+        if (fb.hasColor()) std::copy_n(c.data(), 3, fb.pixel(x, y));
+        fb.depthAt(x, y) = depth;
+        t.commitPixel(live, PixelSide{});
+    };
+    // Stage 0 loads the depth-only target twice over (9,600 records: two checkpoints),
+    // every element ending at depth 7; stage 1 paints the image's bottom row.
+    t.beginStage(StageRecord{StageKind::raster, 1, 1, false});
+    for (int pass = 0; pass < 2; ++pass)
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) put(1, x, y, pass == 0 ? 9u : 7u, {0, 0, 0});
+    std::int64_t loaded = t.stepCount() - 1;
+    t.beginStage(StageRecord{StageKind::raster, 0, 0, false});
+    for (int x = 0; x < W; ++x) put(0, x, 0, 5, {255, 0, 0});
+    EXPECT_GE(t.checkpointCount(), 4u) << "two targets' cleared frames and the depth buffer's checkpoints";
+
+    // The depth buffer half way through its loading, and after it.
+    Framebuffer half = t.frameAt(1 + W * H + 10, 1);  // the stage step, a full pass, 11 more
+    EXPECT_FALSE(half.hasColor());
+    EXPECT_EQ(half.depthAt(10, 0), 7u);
+    EXPECT_EQ(half.depthAt(11, 0), 9u);
+    EXPECT_EQ(t.frameAt(loaded, 1).depthAt(W - 1, H - 1), 7u);
+    // The image is untouched while the other target loads, then takes its row.
+    EXPECT_EQ(t.frameAt(loaded, 0).pixel(3, 0)[1], 255);
+    Framebuffer end = t.frameAt(t.stepCount() - 1, 0);
+    EXPECT_EQ(end.pixel(3, 0)[1], 0);
+    EXPECT_EQ(end.depthAt(3, 0), 5u);
+    // Moving back and forth by undo and redo gives the same frames as rebuilding them.
+    Framebuffer moving = t.frameAt(t.stepCount() - 1, 1);
+    t.moveFrame(moving, t.stepCount() - 1, 1 + W * H + 10, 1);
+    EXPECT_EQ(moving.depth, half.depth);
+    EXPECT_EQ(t.stageOfPixel(0), 0);
+    EXPECT_EQ(t.stageOfPixel(2 * W * H), 1);
+}
+
+// The scan-line record keeps how the span steps, so spanColorAt gives each pixel's color
+// exactly as the tiler found it: its bytes are the pixel's, for every written pixel.
+TEST(Records, ASpanGivesBackEachPixelsColor) {
+    for (Convention convention : {Convention::textbook, Convention::opengl}) {
+        Scene scene;
+        scene.width = 40;
+        scene.height = 30;
+        scene.convention = convention;
+        scene.screenPolygons.push_back({{{3, 2}, {37, 5}, {30, 27}, {6, 22}}, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}}});
+        Timeline t = record(scene);
+        ASSERT_GT(t.pixels().size(), 500u);
+        // Walk the steps: each pixel with the scan line current at its step.
+        for (std::int64_t step = 0; step < t.stepCount(); ++step) {
+            StepInfo info = t.at(step);
+            if (info.kind != StepKind::pixel) continue;
+            const PixelRecord& px = t.pixels()[info.pixel];
+            glm::vec3 c = spanColorAt(t.scanlines()[info.scanline], px.x);
+            std::array<std::uint8_t, 3> bytes = {toByte(c.r), toByte(c.g), toByte(c.b)};
+            ASSERT_EQ(bytes, px.newColor) << "pixel (" << px.x << ", " << px.y << ")";
+        }
+    }
+}
+
+}  // namespace
+}  // namespace rs
