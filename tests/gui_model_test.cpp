@@ -121,7 +121,7 @@ TEST(Formulas, EdgesOfClockwisePolygonsBackFacesAndClippedFacesNameTheirOwnCorne
     Scene clockwise;
     clockwise.width = 64;
     clockwise.height = 48;
-    clockwise.screenPolygons.push_back({{{8.75f, 30}, {40, 45}, {55, 10}, {12.5f, 6.25f}},
+    clockwise.screenPolygons.push_back({{{8.75f, 30}, {44.25f, 40.5f}, {52.75f, 14.5f}, {12.5f, 6.25f}},
                                         {{1, 1, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}}});
     // A 3D triangle seen from behind (clockwise on the screen), and one cut by the near plane.
     auto eyeScene = [](std::vector<glm::vec3> corners) {

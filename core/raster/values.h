@@ -70,10 +70,19 @@ struct Values {
         int o = layout.offset[int(s)];
         return o < 0 ? glm::dvec3(0) : glm::dvec3(a[o], a[o + 1], a[o + 2]);
     }
+    glm::dvec2 vec2(const ValueLayout& layout, Slot s) const {
+        int o = layout.offset[int(s)];
+        return o < 0 ? glm::dvec2(0) : glm::dvec2(a[o], a[o + 1]);
+    }
     void set(const ValueLayout& layout, Slot s, glm::dvec3 v) {
         int o = layout.offset[int(s)];
         if (o < 0) return;
         a[o] = v.x, a[o + 1] = v.y, a[o + 2] = v.z;
+    }
+    void set2(const ValueLayout& layout, Slot s, glm::dvec2 v) {
+        int o = layout.offset[int(s)];
+        if (o < 0) return;
+        a[o] = v.x, a[o + 1] = v.y;
     }
 };
 
