@@ -9,6 +9,7 @@ add_library(rs_core STATIC
   scene/scene.cpp
   image/compare.cpp
   raster/edges.cpp
+  raster/framebuffer.cpp
   raster/tiler.cpp
   raster/span_kernel.cpp
   pipeline/clip.cpp
@@ -29,7 +30,10 @@ target_compile_options(rs_core PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boun
 # selects) into SIMD blends. Results are unchanged: no fast-math, every operation in the
 # same order, IEEE arithmetic throughout (the flag only drops the promise that a
 # floating-point exception trap would fire where the source compares).
-set_source_files_properties(pipeline/pipeline.cpp raster/span_kernel.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
+# framebuffer.cpp clears the targets (a million depths at 1024 x 1024), a loop that -O2
+# leaves scalar.
+set_source_files_properties(pipeline/pipeline.cpp raster/framebuffer.cpp raster/span_kernel.cpp
+                            PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
 
 add_library(rs_core_io STATIC
   io/json_reader.cpp

@@ -55,7 +55,6 @@ Json toJson(const PixelRecord& r) {
     auto rgb = [](const std::array<std::uint8_t, 3>& c) { return Json::array({c[0], c[1], c[2]}); };
     return Json{{"x", r.x},
                 {"y", r.y},
-                {"value", Json::array({r.valueAt(0), r.valueAt(1), r.valueAt(2)})},
                 {"depth", r.depth()},
                 {"passed", (r.flags & kPixelWritten) != 0},
                 {"oldColor", rgb(r.oldColor)},

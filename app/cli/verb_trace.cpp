@@ -8,6 +8,7 @@
 #include "app/cli/verbs.h"
 #include "core/pipeline/pipeline.h"
 #include "core/trace/fill_counts.h"
+#include "core/trace/span_values.h"
 
 namespace rs::cli {
 
@@ -30,7 +31,7 @@ const char* kindName(StepKind k) {
     }
 }
 
-Json stepJson(const Timeline& t, const StepInfo& info) {
+Json stepJson(const Timeline& t, const StepInfo& info, bool flat) {
     const StageRecord& stage = t.stages()[info.stage];
     Json j{{"step", info.step}, {"kind", kindName(info.kind)}, {"stage", stageName(stage.kind)}};
     Json record;
@@ -47,6 +48,8 @@ Json stepJson(const Timeline& t, const StepInfo& info) {
             break;
         case StepKind::pixel:
             record = toJson(t.pixels()[info.pixel]);
+            record["value"] = toJson(pixelValue(flat, t.polygons()[info.polygon], t.scanlines()[info.scanline],
+                                                t.pixels()[info.pixel], t.side(info.pixel)));
             if (const PixelSide* side = t.side(info.pixel)) {
                 record["m"] = toJson(side->m);
                 record["P"] = toJson(side->P);
@@ -90,7 +93,7 @@ Action addTraceVerb(CLI::App& app) {
             StepInfo info = timeline.at(step);
             if (!options->stage.empty() && stageName(timeline.stages()[info.stage].kind) != options->stage) continue;
             if (skipped++ < options->from) continue;
-            std::cout << stepJson(timeline, info).dump() << "\n";
+            std::cout << stepJson(timeline, info, scene.shading == ShadingMode::flat).dump() << "\n";
             ++printed;
         }
         return 0;

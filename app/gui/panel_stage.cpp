@@ -16,6 +16,7 @@
 
 #include "app/gui/panels.h"
 #include "core/trace/fill_counts.h"
+#include "core/trace/span_values.h"
 
 namespace rs::gui {
 
@@ -125,17 +126,20 @@ void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, Sh
     }
 }
 
-// The pixels of this scan line so far: Phong's interpolated normals as arrows, and the
-// current pixel outlined, with the running c beside it (Gouraud).
-void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, std::int64_t from, std::int64_t to,
-                  ShadingMode mode) {
+// The pixels of this scan line so far: Phong's interpolated normals as arrows (from the
+// pixels' side data), and the current pixel outlined, with the running c beside it
+// (Gouraud: the tiler's own number, from the scan line's record).
+void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, const ScanlineRecord& s, std::int64_t from,
+                  std::int64_t to, ShadingMode mode) {
     auto pixels = t.pixels();
     if (mode == ShadingMode::phong && c.cell >= 8) {
         for (std::int64_t i = from; i < to; ++i) {
             const PixelRecord& p = pixels[i];
+            const PixelSide* side = t.side(i);
+            if (!side) continue;
             ImVec2 q = c.at(p.x + 0.5f, p.y + 0.5f);
             float len = c.cell * 0.45f;
-            d->AddLine(q, ImVec2(q.x + p.valueAt(0) * len, q.y - p.valueAt(1) * len), kEdge, 1.5f);
+            d->AddLine(q, ImVec2(q.x + side->m.x * len, q.y - side->m.y * len), kEdge, 1.5f);
             d->AddCircleFilled(q, 1.5f, kEdge);
         }
     }
@@ -145,7 +149,7 @@ void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, std::int64_
     if (mode == ShadingMode::gouraud) {
         ImVec2 q = c.at(p.x + 0.5f, float(p.y + 1));
         float half = std::clamp(c.cell * 0.35f, 4.0f, 10.0f);
-        swatch(d, ImVec2(q.x, q.y - half - 4), half, glm::vec3(p.valueAt(0), p.valueAt(1), p.valueAt(2)));
+        swatch(d, ImVec2(q.x, q.y - half - 4), half, spanColorAt(s, p.x));
         label(d, ImVec2(q.x + half + 2, q.y - 2 * half - 4), kWhite, "c");
     }
 }
@@ -181,7 +185,8 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     std::int64_t scanStep = t.previous(step + 1, StepKind::scanline);
     if (info.scanline < 0 || scanStep < polygonStep || info.kind == StepKind::polygon) return;
     scanlineOverlay(d, c, t.scanlines()[info.scanline], mode);
-    pixelOverlay(d, c, t, t.pixelsThrough(scanStep), info.kind == StepKind::pixel ? t.pixelsThrough(step) : 0, mode);
+    pixelOverlay(d, c, t, t.scanlines()[info.scanline], t.pixelsThrough(scanStep),
+                 info.kind == StepKind::pixel ? t.pixelsThrough(step) : 0, mode);
 }
 
 // Mouse wheel zooms about the pointer; dragging pans.

@@ -27,10 +27,11 @@ struct Image {
 // [0, 1], then c * 255 + 0.5 truncated. Defined for every float: NaN and anything below
 // 0 give 0, anything above 1 (infinity too) gives 255. Written with selects, so the
 // compiler vectorizes the tiler's loops.
-inline std::uint8_t toByte(float c) {
+inline int byteValue(float c) {
     c = c > 0.0f ? c : 0.0f;  // NaN > 0 is false: NaN becomes 0 here
     c = c < 1.0f ? c : 1.0f;
-    return static_cast<std::uint8_t>(static_cast<int>(c * 255.0f + 0.5f));
+    return static_cast<int>(c * 255.0f + 0.5f);  // 0..255
 }
+inline std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(byteValue(c)); }
 
 }  // namespace rs

@@ -26,26 +26,11 @@ struct Framebuffer {
 
     Framebuffer() = default;
     // A depth-only target, every element cleared to the far plane.
-    static Framebuffer depthOnly(int width, int height) {
-        Framebuffer fb;
-        fb.w_ = width;
-        fb.h_ = height;
-        fb.depth.assign(std::size_t(width) * height, kDepthFar);
-        return fb;
-    }
+    static Framebuffer depthOnly(int width, int height);
+    // The image and its depth buffer, cleared to a color and to the far plane.
     Framebuffer(int width, int height, glm::vec3 background)
         : Framebuffer(width, height, std::array<std::uint8_t, 3>{toByte(background.r), toByte(background.g), toByte(background.b)}) {}
-    Framebuffer(int width, int height, std::array<std::uint8_t, 3> c)
-        : depth(std::size_t(width) * height, kDepthFar), w_(width), h_(height) {
-        // The clear color in one row, then that row appended down the image (written
-        // once, not zeroed first).
-        color.width = width;
-        color.height = height;
-        std::vector<std::uint8_t> row;
-        for (int x = 0; x < width; ++x) row.insert(row.end(), c.begin(), c.end());
-        color.rgb.reserve(row.size() * std::size_t(height));
-        for (int y = 0; y < height; ++y) color.rgb.insert(color.rgb.end(), row.begin(), row.end());
-    }
+    Framebuffer(int width, int height, std::array<std::uint8_t, 3> c);
 
     int width() const { return w_; }
     int height() const { return h_; }

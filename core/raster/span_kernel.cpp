@@ -34,9 +34,9 @@ void gouraudChunk(const SpanInput& input, int k0, int n, std::uint32_t* stored, 
     // The color in float (8 pixels to an AVX2 instruction), as llvmpipe computes it.
     for (int k = 0; k < n; ++k) {
         float w = wAt(in, k0 + k);
-        out.r[k] = toByte(colorAt(in, 0, k0 + k, w));
-        out.g[k] = toByte(colorAt(in, 1, k0 + k, w));
-        out.b[k] = toByte(colorAt(in, 2, k0 + k, w));
+        out.r[k] = byteValue(colorAt(in, 0, k0 + k, w));  // toByte's value, kept as int32
+        out.g[k] = byteValue(colorAt(in, 1, k0 + k, w));
+        out.b[k] = byteValue(colorAt(in, 2, k0 + k, w));
     }
 }
 

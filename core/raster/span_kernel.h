@@ -27,12 +27,15 @@ struct SpanInput {
     float cInc[3] = {0, 0, 0};
 };
 
-// Pixel k's depth, 24 bits, clamped to 0 .. 2^24 - 1.
+// Pixel k's depth, 24 bits, clamped to 0 .. 2^24 - 1. The near and far planes have cut
+// every polygon and every corner is finite (edges.cpp fills nothing otherwise), so a
+// pixel's depth lies within its corners' depths, give or take rounding: far inside the
+// int32 range, and the conversion before the clamp is exact (eight pixels to an AVX2
+// instruction in the integer clamps).
 inline std::int32_t depthAt(const SpanInput& in, int k) {
-    double steps = in.depth + k * in.depthInc;
-    steps = steps > 0 ? steps : 0;
-    steps = steps < 16777215.0 ? steps : 16777215.0;
-    return static_cast<std::int32_t>(steps);
+    std::int32_t d = static_cast<std::int32_t>(in.depth + k * in.depthInc);
+    d = d < 0 ? 0 : d;
+    return d > 16777215 ? 16777215 : d;
 }
 
 // Pixel k's w = 1 / (1/w), and one channel of its color, (c q at k) * w.

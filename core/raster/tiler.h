@@ -100,14 +100,6 @@ inline FragmentIn fragmentInAt(const Span& span, const ValueLayout& layout, int 
     return in;
 }
 
-// A value in -1..1 as an 8-bit integer (x 127, rounded to nearest; NaN gives 0).
-inline std::int8_t toUnit8(float v) {
-    v = v > -1.0f ? v : -1.0f;
-    v = v < 1.0f ? v : 1.0f;
-    v *= 127.0f;
-    return std::int8_t(v + (v >= 0 ? 0.5f : -0.5f));
-}
-
 // The notes' inner loop, one pixel at a time, each reported to the sink:
 //   for (x = xleft; x <= xright; x++) { find c; put c into the pixel at (x, ys) }
 template <class Sink>
@@ -133,19 +125,17 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
         }
         if (out.written && depths) depths[k] = in.depth;
         // The record: written in place in the sink's slot (no copy of the record).
-        glm::vec3 shown = showNormal ? out.m : out.color;
         PixelRecord& r = sink.pixelSlot();
         r.x = std::int16_t(x);
         r.y = std::int16_t(ys);
         r.oldColor = before;
         r.newColor = after;
         r.flags = std::uint8_t((out.written ? kPixelWritten : 0) | (out.written && depths ? kDepthWritten : 0));
-        r.value = {toUnit8(shown.x), toUnit8(shown.y), toUnit8(shown.z)};
         r.setDepth(in.depth);
         r.setOldDepth(in.stored);
         PixelDetail detail;
         if constexpr (Sink::wantsDetail)
-            detail = PixelDetail{span.g + k * span.dg, shown, out.color, in.P,
+            detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.P,
                                  (span.kernel.depth + k * span.kernel.depthInc - 0.5) / kDepthFar};
         sink.pixel(r, detail, PixelSide{out.m, in.P});
     }

@@ -169,8 +169,12 @@ inline ValuePlanes planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, co
 
 // The values at (x, y).
 inline Values planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout) {
-    Values along = advanced(p.at, p.ddx, x - p.x0, layout);
-    return advanced(along, p.ddy, y - p.y0, layout);
+    double dx = x - p.x0, dy = y - p.y0;
+    Values r;
+    r.z = p.at.z + p.ddx.z * dx + p.ddy.z * dy;
+    r.q = p.at.q + p.ddx.q * dx + p.ddy.q * dy;
+    for (int i = 0; i < layout.count; ++i) r.a[i] = p.at.a[i] + p.ddx.a[i] * dx + p.ddy.a[i] * dy;
+    return r;
 }
 
 }  // namespace rs

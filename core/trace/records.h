@@ -106,14 +106,15 @@ struct ScanlineRecord {
 constexpr std::uint8_t kPixelWritten = 1;  // the depth test passed (or there was none)
 constexpr std::uint8_t kDepthWritten = 2;  // the depth buffer took the fragment's depth
 
-// A pixel is decided. Packed into 20 bytes (a 1024 x 1024 recording writes a million of
-// them, and the recorder's speed is the speed of writing them).
+// A pixel is decided. Packed into 18 bytes (a 1024 x 1024 recording writes a million of
+// them, and the recorder's speed is the speed of writing them). Its interpolated value is
+// not kept here: it follows from its scan line's record at full precision (spanColorAt,
+// trace/span_values.h), or, where it does not (lit Phong), from the stage's side data.
 struct PixelRecord {
     std::int16_t x = 0, y = 0;                // window coordinates (y up)
     std::array<std::uint8_t, 3> oldColor{};  // what the pixel held before
     std::array<std::uint8_t, 3> newColor{};  // what it holds after (== old if the test failed)
     std::uint8_t flags = 0;                   // kPixelWritten | kDepthWritten
-    std::array<std::int8_t, 3> value{};      // the interpolated color or unit normal, x 127
     std::array<std::uint8_t, 3> depth24{};   // the fragment's depth, 24 bits, low byte first
     std::array<std::uint8_t, 3> oldDepth24{};  // what the depth buffer held before
 
@@ -121,7 +122,6 @@ struct PixelRecord {
     std::uint32_t oldDepth() const { return unpack(oldDepth24); }
     void setDepth(std::uint32_t d) { depth24 = pack(d); }
     void setOldDepth(std::uint32_t d) { oldDepth24 = pack(d); }
-    float valueAt(int i) const { return value[i] / 127.0f; }
 
     static std::array<std::uint8_t, 3> pack(std::uint32_t d) {
         return {std::uint8_t(d), std::uint8_t(d >> 8), std::uint8_t(d >> 16)};
@@ -130,7 +130,7 @@ struct PixelRecord {
         return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16;
     }
 };
-static_assert(sizeof(PixelRecord) <= 32, "issue 3: at most 32 bytes per pixel record (this one is 20)");
+static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (this one is 18)");
 
 // What some stages keep of a pixel beyond its 20 bytes, one per pixel record of a stage
 // whose StageRecord says pixelSides: lit Phong shading keeps the normal and the point it

@@ -32,6 +32,16 @@ inline glm::vec3 spanColorAt(const ScanlineRecord& s, int x) {
     return {colorAt(in, 0, k, w), colorAt(in, 1, k, w), colorAt(in, 2, k, w)};
 }
 
+// The value a pixel was given, as the stage view draws it and `trace` prints it: lit
+// Phong, the normal m it was shaded with (the side data); flat, the polygon's one color;
+// otherwise the interpolated color.
+inline glm::vec3 pixelValue(bool flat, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
+                            const PixelSide* side) {
+    if (side && p.lit) return side->m;
+    if (flat) return p.flatColor;
+    return spanColorAt(s, px.x);
+}
+
 // The fraction across the span at pixel x: textbook (x - xleft) / (xright - xleft),
 // opengl (x + 0.5 - xl) / (xr - xl).
 inline float spanFractionAt(const ScanlineRecord& s, int x) { return s.g0 + float(x - s.xleft) * s.ginc; }
