@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/image/compare.h"
 #include "core/io/files.h"
@@ -36,6 +37,61 @@ TEST(ImageIo, NotesBmpReadsAsTheSameMandrill) {
 
 TEST(ImageIo, MissingImageIsAnError) {
     EXPECT_THROW(readImage(kAssets + "nothing-here.png"), LoadError);
+}
+
+std::string readError(const std::string& path) {
+    try {
+        readImage(path);
+    } catch (const LoadError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string writeBytes(const std::string& name, const std::string& bytes) {
+    std::string path = (std::filesystem::temp_directory_path() / name).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+}
+
+// A PNG whose compressed pixel data is damaged once crashed `compare` (stb gave no reason,
+// and a null string was appended): now one line in words, naming the file.
+TEST(ImageIo, ADamagedPngIsOneLineInWords) {
+    std::string png = readTextFile(kAssets + "mandrill.png", "image");
+    std::size_t idat = png.find("IDAT");
+    ASSERT_NE(idat, std::string::npos);
+    for (std::size_t i = idat + 8; i < idat + 200 && i < png.size(); ++i) png[i] = char(png[i] ^ 0x5a);
+    std::string path = writeBytes("rasterstep_damaged.png", png);
+    std::string e = readError(path);
+    EXPECT_EQ(e.rfind(path + ": cannot read the PNG image: ", 0), 0u) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    // Cut short: the file ends inside its image data.
+    path = writeBytes("rasterstep_truncated.png", png.substr(0, idat + 40));
+    e = readError(path);
+    EXPECT_EQ(e.rfind(path + ": cannot read the PNG image: ", 0), 0u) << e;
+    std::filesystem::remove(path);
+}
+
+// A BMP 0 pixels wide once crashed `compare -o` in the PNG writer. Its declared size is
+// refused before anything is decoded or allocated, and so is an absurd one.
+TEST(ImageIo, EmptyAndAbsurdSizesAreRefusedBeforeDecoding) {
+    std::string bmp = readTextFile(kAssets + "mandrill.bmp", "image");
+    auto withWidth = [&](std::int32_t w, std::int32_t h) {
+        std::string b = bmp;
+        for (int i = 0; i < 4; ++i) b[18 + i] = char((w >> (8 * i)) & 0xff), b[22 + i] = char((h >> (8 * i)) & 0xff);
+        return b;
+    };
+    std::string path = writeBytes("rasterstep_zero.bmp", withWidth(0, 128));
+    std::string e = readError(path);
+    EXPECT_EQ(e.rfind(path + ": cannot read the BMP image: ", 0), 0u) << e;
+    path = writeBytes("rasterstep_huge.bmp", withWidth(100000, 100000));
+    e = readError(path);
+    EXPECT_EQ(e.rfind(path + ": cannot read the BMP image: ", 0), 0u) << e;
+    EXPECT_NE(e.find("declares 100000 x 100000 pixels; an image must be 1 to 8192 pixels a side"), std::string::npos) << e;
+    std::filesystem::remove(path);
+    // A folder is said to be a folder.
+    e = readError(kAssets);
+    EXPECT_NE(e.find("is a folder"), std::string::npos) << e;
 }
 
 TEST(ImageIo, FailedWriteLeavesNothingBehind) {

@@ -39,6 +39,45 @@ TEST(Obj, BadLinesAreNamedByNumber) {
     EXPECT_EQ(errorFor("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 x 3\n").rfind("m.obj: line 4: bad index \"x\"", 0), 0u);
 }
 
+// Every corner form the OBJ format has, with negative indices too.
+TEST(Obj, ReadsEveryCornerForm) {
+    std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n";
+    Mesh plain = parseObj(head + "f 1 2 3\n", "m.obj");
+    EXPECT_EQ(plain.positions.size(), 3u);
+    Mesh withVt = parseObj(head + "f 1/1 2/2 3/3\n", "m.obj");
+    EXPECT_EQ(withVt.texcoords[1], glm::vec2(1, 0));
+    EXPECT_TRUE(withVt.normals.empty());
+    Mesh withVn = parseObj(head + "f 1//1 2//1 3//1\n", "m.obj");
+    EXPECT_EQ(withVn.normals[2], glm::vec3(0, 0, 1));
+    EXPECT_TRUE(withVn.texcoords.empty());
+    Mesh all = parseObj(head + "f -3/-3/-1 -2/-2/-1 -1/-1/-1\n", "m.obj");
+    EXPECT_EQ(all.positions[0], glm::vec3(0, 0, 0));
+    EXPECT_EQ(all.texcoords[2], glm::vec2(0, 1));
+}
+
+// Empty index fields once read out of bounds (a segfault, or a null reference in
+// computeNormals under UBSan), and a face mixing forms came out silently wrong.
+TEST(Obj, EmptyAndMixedIndexFieldsAreRefusedWithTheirLine) {
+    std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n";
+    EXPECT_EQ(errorFor(head + "f 1/ 2/ 3/\n").rfind("m.obj: line 5: corner \"1/\": expected v, v/vt, v//vn or v/vt/vn", 0), 0u)
+        << errorFor(head + "f 1/ 2/ 3/\n");
+    EXPECT_EQ(errorFor(head + "f 1/1 2 3\n").rfind("m.obj: line 5: corner \"2\" has another form", 0), 0u)
+        << errorFor(head + "f 1/1 2 3\n");
+    EXPECT_EQ(errorFor(head + "f 1/1/ 2/1/ 3/1/\n").rfind("m.obj: line 5: corner \"1/1/\"", 0), 0u);
+    EXPECT_EQ(errorFor(head + "f /1 2 3\n").rfind("m.obj: line 5: corner \"/1\"", 0), 0u);
+    EXPECT_EQ(errorFor(head + "f 1///1 2 3\n").rfind("m.obj: line 5: corner \"1///1\"", 0), 0u);
+    EXPECT_EQ(errorFor(head + "f 1 2 3\nf 1/1 2/1 3/1\n").rfind("m.obj: line 6: mixes plain", 0), 0u);
+}
+
+TEST(Obj, AFolderIsSaidToBeAFolder) {
+    try {
+        loadObj(std::string(RASTERSTEP_SOURCE_DIR) + "/assets");
+        FAIL() << "a folder loaded as a mesh";
+    } catch (const LoadError& e) {
+        EXPECT_NE(std::string(e.what()).find("is a folder, not a mesh file"), std::string::npos) << e.what();
+    }
+}
+
 TEST(Obj, NonFiniteCoordinatesAreRefused) {
     // strtod reads "nan" and "inf", and 1e39 overflows a float: none may reach the tiler.
     EXPECT_EQ(errorFor("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").rfind("m.obj: line 1: expected 3 finite numbers", 0), 0u);

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -15,6 +16,8 @@
 namespace rs {
 
 std::string readTextFile(const std::string& path, const std::string& what) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw LoadError(path + ": is a folder, not a " + what + " file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw LoadError(path + ": cannot open the " + what + " file");
     std::ostringstream text;

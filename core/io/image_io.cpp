@@ -1,20 +1,88 @@
 // core/io/image_io.cpp: stb's image reader and PNG writer.
+//
+// Before decoding, the file's declared size is read (stbi_info) and checked: an image
+// must be 1 to kMaxImageSide pixels a side (core/scene/scene.h: 8192), so an empty or
+// absurd image is refused before any memory is taken for it. stb's reasons for a
+// failure are short codes ("outofdata", "zlib corrupt", or the bytes of an unknown PNG
+// chunk); they are said here in words, with the file's name.
 #include "core/io/image_io.h"
 
 #include <stb_image.h>
 #include <stb_image_write.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <utility>
 
 #include "core/io/files.h"
 #include "core/io/load_error.h"
+#include "core/scene/scene.h"
 
 namespace rs {
 
+namespace {
+
+// What kind of file its first bytes say it is.
+std::string kindOf(const std::string& path) {
+    char head[8] = {};
+    std::ifstream in(path, std::ios::binary);
+    in.read(head, sizeof head);
+    if (std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0) return "PNG";
+    if (head[0] == 'B' && head[1] == 'M') return "BMP";
+    return "";
+}
+
+// stb's reason in words.
+std::string inWords(const char* reason) {
+    static const std::pair<const char*, const char*> words[] = {
+        {"can't fopen", "cannot open the file"},
+        {"unknown image type", "it is not a PNG or BMP image (nor any other kind stb reads)"},
+        {"outofmem", "there is not enough memory to decode it"},
+        {"outofdata", "the file ends before its image data does (is it cut short?)"},
+        {"zlib corrupt", "its compressed image data is damaged"},
+        {"bad zlib header", "its compressed image data is damaged"},
+        {"bad huffman code", "its compressed image data is damaged"},
+        {"bad codelengths", "its compressed image data is damaged"},
+        {"bad dist", "its compressed image data is damaged"},
+        {"read past buffer", "its compressed image data is damaged"},
+        {"not enough pixels", "it holds fewer pixels than its size says (damaged)"},
+        {"bad png sig", "it does not begin as a PNG file does"},
+        {"first not IHDR", "its PNG header is missing or out of place (damaged)"},
+        {"bad IHDR len", "its PNG header is damaged"},
+        {"no IDAT", "it has no image data"},
+        {"0-pixel image", "the image is 0 pixels wide or high"},
+        {"too large", "its declared size is too large"},
+        {"not BMP", "it does not begin as a BMP file does"},
+        {"bad BMP", "its BMP header is damaged"},
+        {"unknown BMP", "it is a kind of BMP that cannot be read (only the usual header sizes are)"},
+        {"BMP RLE", "it is a run-length compressed BMP, which cannot be read"},
+        {"bad offset", "its BMP pixel data offset is damaged"},
+    };
+    std::string code = reason ? reason : "";
+    for (const auto& [key, text] : words)
+        if (code == key) return text;
+    if (code.find("PNG chunk not known") != std::string::npos) return "it has a PNG chunk of an unknown kind (damaged?)";
+    return "it is damaged, or in a form that cannot be read";
+}
+
+LoadError imageError(const std::string& path, const std::string& why) {
+    std::string kind = kindOf(path);
+    return LoadError(path + ": cannot read the " + (kind.empty() ? "image" : kind + " image") + ": " + why);
+}
+
+}  // namespace
+
 Image readImage(const std::string& path) {
+    if (std::filesystem::is_directory(path)) throw LoadError(path + ": is a folder, not an image file");
     int width = 0, height = 0, channels = 0;
+    // The declared size first: refuse an empty or absurd image before decoding it.
+    if (!stbi_info(path.c_str(), &width, &height, &channels)) throw imageError(path, inWords(stbi_failure_reason()));
+    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+        throw imageError(path, "it declares " + std::to_string(width) + " x " + std::to_string(height) +
+                                   " pixels; an image must be 1 to " + std::to_string(kMaxImageSide) + " pixels a side");
     unsigned char* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
-    if (!pixels) throw LoadError(path + ": cannot read the image (" + stbi_failure_reason() + ")");
+    if (!pixels) throw imageError(path, inWords(stbi_failure_reason()));
     Image image(width, height);
     std::memcpy(image.rgb.data(), pixels, image.rgb.size());
     stbi_image_free(pixels);

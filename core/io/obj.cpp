@@ -39,27 +39,62 @@ std::vector<float> readFloats(std::istringstream& line, int n, const std::string
     return out;
 }
 
-void readFace(std::istringstream& line, const ObjData& data, Mesh& mesh, const std::string& where) {
-    std::vector<int> face;
-    std::string corner;
-    while (line >> corner) {
-        // Split v/vt/vn.
-        std::string parts[3];
-        int part = 0;
-        for (char ch : corner) {
-            if (ch == '/') { if (++part > 2) throw LoadError(where + ": bad corner \"" + corner + "\""); }
-            else parts[part] += ch;
+// The four forms a face corner may take in an OBJ file.
+enum class CornerForm { v, vVt, vVn, vVtVn };
+const char* kCornerForms = "v, v/vt, v//vn or v/vt/vn";
+
+struct Corner {
+    CornerForm form = CornerForm::v;
+    std::string v, vt, vn;  // the index fields (empty where the form has none)
+};
+
+// One corner such as "7", "7/3", "7//2" or "7/3/2"; anything else ("7/", "7/3/",
+// "/3", "7///2") is refused.
+Corner splitCorner(const std::string& text, const std::string& where) {
+    std::string fields[3];
+    int slashes = 0;
+    for (char ch : text) {
+        if (ch == '/') {
+            if (++slashes > 2) break;
+        } else {
+            fields[slashes] += ch;
         }
-        int v = resolveIndex(parts[0], data.v.size(), where);
-        if (parts[1].empty() && parts[2].empty()) { face.push_back(v); continue; }
-        // A corner with its own vt or vn becomes a vertex of its own.
+    }
+    Corner c{CornerForm::v, fields[0], fields[1], fields[2]};
+    bool ok = !c.v.empty();
+    if (slashes == 1) c.form = CornerForm::vVt, ok = ok && !c.vt.empty();
+    if (slashes == 2) {
+        c.form = c.vt.empty() ? CornerForm::vVn : CornerForm::vVtVn;
+        ok = ok && !c.vn.empty();
+    }
+    if (slashes > 2 || !ok)
+        throw LoadError(where + ": corner \"" + text + "\": expected " + kCornerForms + " with no empty index");
+    return c;
+}
+
+// A face: its corners, all of one form. Plain corners (v) index the shared vertex list;
+// corners with vt or vn become vertices of their own, with their texture coordinates
+// and normals.
+CornerForm readFace(std::istringstream& line, const ObjData& data, Mesh& mesh, const std::string& where) {
+    std::vector<int> face;
+    std::string text;
+    CornerForm form = CornerForm::v;
+    while (line >> text) {
+        Corner c = splitCorner(text, where);
+        if (face.empty()) form = c.form;
+        else if (c.form != form)
+            throw LoadError(where + ": corner \"" + text + "\" has another form than the face's first corner (" +
+                            kCornerForms + ", one form for every corner of a face)");
+        int v = resolveIndex(c.v, data.v.size(), where);
+        if (form == CornerForm::v) { face.push_back(v); continue; }
         mesh.positions.push_back(data.v[v]);
-        if (!parts[1].empty()) mesh.texcoords.push_back(data.vt[resolveIndex(parts[1], data.vt.size(), where)]);
-        if (!parts[2].empty()) mesh.normals.push_back(data.vn[resolveIndex(parts[2], data.vn.size(), where)]);
+        if (!c.vt.empty()) mesh.texcoords.push_back(data.vt[resolveIndex(c.vt, data.vt.size(), where)]);
+        if (!c.vn.empty()) mesh.normals.push_back(data.vn[resolveIndex(c.vn, data.vn.size(), where)]);
         face.push_back(int(mesh.positions.size()) - 1);
     }
     if (face.size() < 3) throw LoadError(where + ": a face needs at least 3 corners");
     mesh.faces.push_back(face);
+    return form;
 }
 
 }  // namespace
@@ -87,10 +122,9 @@ Mesh parseObj(const std::string& text, const std::string& file) {
             data.vt.push_back({p[0], p[1]});
         } else if (keyword == "f") {
             // Plain "f 1 2 3" faces share the v list; v/vt/vn corners get their own vertices.
-            (raw.find('/') == std::string::npos ? sharedVertices : ownVertices) = true;
+            (readFace(line, data, mesh, where) == CornerForm::v ? sharedVertices : ownVertices) = true;
             if (sharedVertices && ownVertices)
                 throw LoadError(where + ": mixes plain \"f 1 2 3\" faces with v/vt/vn faces");
-            readFace(line, data, mesh, where);
         }
     }
     if (sharedVertices) mesh.positions = data.v;
