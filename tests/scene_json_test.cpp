@@ -130,12 +130,48 @@ TEST(SceneJson, NonFiniteOrNegativeValuesAreRefused) {
     // JSON has no NaN or infinity; a number too large for a double is refused as it is read.
     expectError(R"({"camera": {"eye": [1e999, 0, 0]}})", "malformed JSON", "1e999");
     expectError(R"({"camera": {"eye": [NaN, 0, 0]}})", "malformed JSON", "line 1, column 21");
-    expectError(R"({"lights": [{"diffuse": [1, -0.5, 1]}]})", "lights[0].diffuse[1]", ">= 0");
+    expectError(R"({"lights": [{"diffuse": [1, -0.5, 1]}]})", "lights[0].diffuse[1]", "from 0 to 1000");
     expectError(R"({"objects": [{"shape": "screen", "vertices": [[0, 0], [1e8, 0], [0, 5]]}]})",
-                "objects[0].vertices[1]", "within +-1e7");
+                "objects[0].vertices[1][0]", "expected a number from -1e+07 to 1e+07, got 1e+08");
     // 1e39 is a finite double but an infinite float: refused before it becomes one.
     expectError(R"({"objects": [{"shape": "polygon", "vertices": [[0, 0, 0], [1e39, 0, 0], [0, 1, 0]]}]})",
-                "objects[0].vertices[1]", "within +-1e6");
+                "objects[0].vertices[1][0]", "expected a number from -1e+06 to 1e+06, got 1e+39");
+}
+
+// Finite doubles that overflow a float, and values a float keeps but its arithmetic
+// cannot use, are refused with their field path before they become floats.
+TEST(SceneJson, NumbersAreCheckedAtTheFloatRangeTheyAreUsedIn) {
+    expectError(R"({"background": [1e39, 0, 0]})", "background[0]", "from 0 to 1000, got 1e+39");
+    expectError(R"({"objects": [{"shape": "polygon", "vertices": [[0,0,0],[1,0,0],[0,1,0]], "colors": [[1,0,0],[0,1e39,0],[0,0,1]]}]})",
+                "objects[0].colors[1][1]", "from 0 to 1000");
+    expectError(R"({"lights": [{"specular": [1, 1, 1e39]}]})", "lights[0].specular[2]", "from 0 to 1000");
+    expectError(R"({"lights": [{"position": [1e39, 0, 0, 1]}]})", "lights[0].position[0]", "from -1e+07 to 1e+07");
+    expectError(R"({"objects": [{"shape": "polygon", "vertices": [[0,0,0],[1,0,0],[0,1,0]], "normals": [[0,0,1],[0,0,1e39],[0,0,1]]}]})",
+                "objects[0].normals[1][2]", "from -1e+07 to 1e+07");
+    expectError(R"({"objects": [{"shape": "cube", "translate": [0, 1e39, 0]}]})", "objects[0].translate[1]", "from -1e+07 to 1e+07");
+    expectError(R"({"objects": [{"shape": "cube", "scale": [1, 1, 1e39]}]})", "objects[0].scale[2]", "from -1e+07 to 1e+07");
+    expectError(R"({"objects": [{"shape": "cube", "rotate": [1e39, 0, 1, 0]}]})", "objects[0].rotate[0]", "from -1e+07 to 1e+07");
+    // 1e-320 is not 0 as a double, but it is as a float: 1 / (kc + kl d + kq d^2) would divide by 0.
+    expectError(R"({"lights": [{"attenuation": [1e-320, 0, 0]}]})", "lights[0].attenuation[0]", "expected 0 or a value from 1e-06");
+    // An eye 1e20 away is too far for a float, and said so (not "up is parallel").
+    expectError(R"({"camera": {"eye": [1e20, 0, 0]}})", "camera.eye[0]", "from -1e+07 to 1e+07, got 1e+20");
+}
+
+TEST(SceneJson, MessagesSayWhatWasGiven) {
+    // A width of 2^64 - 1 is not "-1", nor 2^63 a negative number.
+    expectError(R"({"width": 18446744073709551615})", "width", "got 18446744073709551615");
+    expectError(R"({"width": 9223372036854775808})", "width", "got 9223372036854775808");
+    expectError(R"({"width": -9223372036854775808})", "width", "got -9223372036854775808");
+    // Strings with NUL or a thousand characters are quoted and cut, never echoed raw.
+    std::string nul = R"({"shading": "flat\u0000x"})";  // JSON's escape for a NUL inside a string
+    std::string e = errorFor(nul);
+    EXPECT_NE(e.find(R"(got "flat\x00x")"), std::string::npos) << e;
+    e = errorFor(R"({"shading": ")" + std::string(1000, 'g') + R"("})");
+    EXPECT_NE(e.find("... (1000 characters)"), std::string::npos) << e;
+    EXPECT_LT(e.size(), 300u) << e;
+    e = errorFor(R"({")" + std::string(1000, 'k') + R"(": 1})");
+    EXPECT_NE(e.find("... (1000 characters)"), std::string::npos) << e;
+    EXPECT_LT(e.size(), 600u) << e;
 }
 
 TEST(SceneJson, CameraUpParallelToViewIsRefused) {

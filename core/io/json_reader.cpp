@@ -1,13 +1,37 @@
 // core/io/json_reader.cpp: typed, range-checked reads with field paths.
 #include "core/io/json_reader.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace rs {
 
+std::string quoted(const std::string& text) {
+    constexpr std::size_t kShown = 40;
+    std::string out = "\"";
+    for (std::size_t i = 0; i < text.size() && i < kShown; ++i) {
+        unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c == '"' || c == '\\') out += '\\', out += char(c);
+        else if (c >= 32 && c < 127) out += char(c);
+        else {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02x", c);
+            out += hex;
+        }
+    }
+    out += "\"";
+    if (text.size() > kShown) out += "... (" + std::to_string(text.size()) + " characters)";
+    return out;
+}
+
 JsonPlace JsonPlace::field(const std::string& name) const {
-    return {file, path.empty() ? name : path + "." + name};
+    // A name made of plain letters, digits and _ as it is; any other quoted.
+    bool plain = !name.empty() && name.size() <= 40;
+    for (char c : name) plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+    std::string shown = plain ? name : quoted(name);
+    return {file, path.empty() ? shown : path + "." + shown};
 }
 
 JsonPlace JsonPlace::index(std::size_t i) const {
@@ -22,7 +46,7 @@ std::string describe(const Json& value) {
     switch (value.type()) {
         case Json::value_t::null: return "null";
         case Json::value_t::boolean: return value.get<bool>() ? "true" : "false";
-        case Json::value_t::string: return "the string " + value.dump();
+        case Json::value_t::string: return "the string " + quoted(value.get<std::string>());
         case Json::value_t::array: return "an array of " + std::to_string(value.size());
         case Json::value_t::object: return "an object";
         default: return "the number " + value.dump();
@@ -50,10 +74,16 @@ double readNumber(const Json& value, const JsonPlace& place, double lo, double h
 int readInteger(const Json& value, const JsonPlace& place, int lo, int hi) {
     if (!value.is_number_integer())
         place.fail("expected a whole number, got " + describe(value));
-    long long x = value.get<long long>();
-    if (x < lo || x > hi)
-        place.fail("expected a whole number from " + std::to_string(lo) + " to " +
-                   std::to_string(hi) + ", got " + std::to_string(x));
+    // Said as it was written (an unsigned 2^64 - 1 is not "-1"), then checked as what it is.
+    std::string range = "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                        ", got " + value.dump();
+    if (value.is_number_unsigned()) {
+        std::uint64_t x = value.get<std::uint64_t>();
+        if (x > std::uint64_t(hi) || std::int64_t(x) < lo) place.fail(range);
+        return int(value.get<std::uint64_t>());
+    }
+    std::int64_t x = value.get<std::int64_t>();
+    if (x < lo || x > hi) place.fail(range);
     return int(x);
 }
 
@@ -71,20 +101,22 @@ const Json& readArray(const Json& value, const JsonPlace& place, std::size_t min
 }
 
 std::vector<double> readNumbers(const Json& value, const JsonPlace& place, std::size_t n,
-                                std::size_t alsoAccepted) {
+                                std::size_t alsoAccepted, double lo, double hi) {
     std::string sizes = std::to_string(n) + (alsoAccepted ? " or " + std::to_string(alsoAccepted) : "");
     if (!value.is_array() || (value.size() != n && (!alsoAccepted || value.size() != alsoAccepted)))
         place.fail("expected an array of " + sizes + " numbers, got " + describe(value));
     std::vector<double> out;
     for (std::size_t i = 0; i < value.size(); ++i)
-        out.push_back(readNumber(value[i], place.index(i), -HUGE_VAL, HUGE_VAL));
+        out.push_back(readNumber(value[i], place.index(i), lo, hi));
     return out;
 }
 
 glm::vec3 readColor(const Json& value, const JsonPlace& place) {
-    std::vector<double> c = readNumbers(value, place, 3, 4);
+    std::vector<double> c = readNumbers(value, place, 3, 4, -HUGE_VAL, HUGE_VAL);
     for (std::size_t i = 0; i < c.size(); ++i)
-        if (c[i] < 0) place.index(i).fail("expected a color component >= 0, got " + formatNumber(c[i]));
+        if (c[i] < 0 || c[i] > kMaxColor)
+            place.index(i).fail("expected a color component from 0 to " + formatNumber(kMaxColor) + ", got " +
+                                formatNumber(c[i]));
     return glm::vec3(c[0], c[1], c[2]);  // an alpha, if given, is read and not used
 }
 
@@ -129,7 +161,7 @@ std::string FieldReader::choice(const std::string& name, const std::string& fall
         if (a == value) return value;
         list += (list.empty() ? "" : ", ") + a;
     }
-    place(name).fail("expected one of " + list + ", got \"" + value + "\"");
+    place(name).fail("expected one of " + list + ", got " + rs::quoted(value));
 }
 
 void FieldReader::finish() const {

@@ -26,14 +26,27 @@ struct JsonPlace {
     [[noreturn]] void fail(const std::string& what) const;
 };
 
+// The ranges numbers are checked at, chosen for the float they become (CONVENTIONS.md):
+// a coordinate (positions, the camera, translations, light positions, rotation axes)
+// within 1e7, where a float still keeps whole units and products of a few of them stay
+// finite; a color or light intensity from 0 to 1000.
+inline constexpr double kMaxCoordinate = 1e7;
+inline constexpr double kMaxColor = 1e3;
+
+// A piece of JSON text shown in a message: quoted, with anything unprintable as \xNN,
+// cut to 40 characters ("... (1000 characters)").
+std::string quoted(const std::string& text);
+
 // Plain readers for a value at a place.
 double readNumber(const Json& value, const JsonPlace& place, double lo, double hi);
 int readInteger(const Json& value, const JsonPlace& place, int lo, int hi);
 std::string readString(const Json& value, const JsonPlace& place);
-// n finite numbers; also accepts sizes listed in alsoAccepted (e.g. 4 for RGBA colors).
+// n numbers within a coordinate's range (or lo..hi); also accepts sizes listed in
+// alsoAccepted (e.g. 4 for RGBA colors).
 std::vector<double> readNumbers(const Json& value, const JsonPlace& place, std::size_t n,
-                                std::size_t alsoAccepted = 0);
-glm::vec3 readColor(const Json& value, const JsonPlace& place);  // 3 or 4 numbers >= 0
+                                std::size_t alsoAccepted = 0, double lo = -kMaxCoordinate,
+                                double hi = kMaxCoordinate);
+glm::vec3 readColor(const Json& value, const JsonPlace& place);  // 3 or 4 numbers, 0..kMaxColor
 const Json& readArray(const Json& value, const JsonPlace& place, std::size_t minSize = 0);
 std::string describe(const Json& value);  // "a string", "the number 3", ...
 

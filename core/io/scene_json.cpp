@@ -68,8 +68,13 @@ Light readLight(const Json& value, const JsonPlace& place) {
     light.diffuse = r.color("diffuse", light.diffuse);
     light.specular = r.color("specular", light.specular);
     if (r.has("attenuation")) {
-        std::vector<double> k = readNumbers(r.get("attenuation"), r.place("attenuation"), 3);
-        if (k[0] < 0 || k[1] < 0 || k[2] < 0 || k[0] + k[1] + k[2] <= 0)
+        // Each 0, or from 1e-6 to 1e6 (a float's 1 / (kc + kl d + kq d^2) then stays
+        // finite), and not all 0.
+        std::vector<double> k = readNumbers(r.get("attenuation"), r.place("attenuation"), 3, 0, 0, 1e6);
+        for (int i = 0; i < 3; ++i)
+            if (k[i] != 0 && k[i] < 1e-6)
+                r.place("attenuation").index(i).fail("expected 0 or a value from 1e-06 to 1e+06, got " + r.get("attenuation")[i].dump());
+        if (k[0] + k[1] + k[2] <= 0)
             r.place("attenuation").fail("expected [constant, linear, quadratic], each >= 0, not all 0");
         light.constantAttenuation = float(k[0]);
         light.linearAttenuation = float(k[1]);
@@ -113,7 +118,7 @@ glm::mat4 readTransform(FieldReader& r) {
         std::size_t count = many ? rotate.size() : 1;
         for (std::size_t i = 0; i < count; ++i) {
             JsonPlace at = many ? place.index(i) : place;
-            std::vector<double> a = readNumbers(many ? rotate[i] : rotate, at, 4);
+            std::vector<double> a = readNumbers(many ? rotate[i] : rotate, at, 4);  // angle in degrees, axis
             glm::vec3 axis(a[1], a[2], a[3]);
             if (glm::length(axis) == 0) at.fail("expected [angle, x, y, z] with a nonzero axis");
             M = glm::rotate(M, glm::radians(float(a[0])), axis);
@@ -132,8 +137,9 @@ glm::mat4 readTransform(FieldReader& r) {
 
 // One row of numbers (or one color) per vertex of an inline polygon; empty if absent.
 // count = 0 takes any number of rows; width is 2 or 3 (colors: 3, or 4 with alpha).
+// Each number lies within +-limit, checked as a double, before it becomes a float.
 std::vector<glm::vec3> readRows(FieldReader& r, const std::string& name, std::size_t count,
-                                std::size_t width, bool isColor = false) {
+                                std::size_t width, double limit, bool isColor = false) {
     std::vector<glm::vec3> out;
     if (!r.has(name)) return out;
     const Json& list = readArray(r.get(name), r.place(name));
@@ -146,7 +152,7 @@ std::vector<glm::vec3> readRows(FieldReader& r, const std::string& name, std::si
             out.push_back(readColor(list[i], at));
             continue;
         }
-        std::vector<double> x = readNumbers(list[i], at, width);
+        std::vector<double> x = readNumbers(list[i], at, width, 0, -limit, limit);
         out.push_back(glm::vec3(x[0], x[1], width == 3 ? x[2] : 0.0));
     }
     return out;
@@ -161,29 +167,21 @@ std::vector<glm::vec2> toVec2(const std::vector<glm::vec3>& rows) {
 ScreenPolygon readScreenPolygon(FieldReader& r) {
     ScreenPolygon polygon;
     readArray(r.get("vertices"), r.place("vertices"), 3);
-    polygon.vertices = toVec2(readRows(r, "vertices", 0, 2));
+    polygon.vertices = toVec2(readRows(r, "vertices", 0, 2, 1e7));  // pixels
     std::size_t n = polygon.vertices.size();
-    polygon.colors = readRows(r, "colors", n, 3, true);
+    polygon.colors = readRows(r, "colors", n, 3, 0, true);
     if (polygon.colors.empty()) polygon.colors.assign(n, glm::vec3(1));
-    for (std::size_t i = 0; i < n; ++i)
-        for (int k = 0; k < 2; ++k)
-            if (std::abs(polygon.vertices[i][k]) > 1e7)
-                r.place("vertices").index(i).fail("expected screen coordinates within +-1e7 pixels");
     return polygon;
 }
 
 Mesh readInlinePolygon(FieldReader& r) {
     Mesh mesh;
     readArray(r.get("vertices"), r.place("vertices"), 3);
-    mesh.positions = readRows(r, "vertices", 0, 3);
+    mesh.positions = readRows(r, "vertices", 0, 3, 1e6);  // model coordinates
     std::size_t n = mesh.positions.size();
-    for (std::size_t i = 0; i < n; ++i)
-        for (int k = 0; k < 3; ++k)
-            if (!(std::abs(mesh.positions[i][k]) <= 1e6f))
-                r.place("vertices").index(i).fail("expected model coordinates within +-1e6");
-    mesh.normals = readRows(r, "normals", n, 3);
-    mesh.colors = readRows(r, "colors", n, 3, true);
-    mesh.texcoords = toVec2(readRows(r, "texcoords", n, 2));
+    mesh.normals = readRows(r, "normals", n, 3, kMaxCoordinate);
+    mesh.colors = readRows(r, "colors", n, 3, 0, true);
+    mesh.texcoords = toVec2(readRows(r, "texcoords", n, 2, 1e6));
     std::vector<int> face;
     for (std::size_t i = 0; i < n; ++i) face.push_back(int(i));
     mesh.faces.push_back(face);
