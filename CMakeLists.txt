@@ -14,8 +14,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(RASTERSTEP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(RASTERSTEP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # GCC's -fsanitize=undefined leaves out float-cast-overflow (a float or double too large
+  # for the integer it is converted to) and float-divide-by-zero: both are asked for.
+  set(RS_SANITIZERS address,undefined,float-cast-overflow,float-divide-by-zero)
+  add_compile_options(-fsanitize=${RS_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RS_SANITIZERS})
 endif()
 
 # Warnings for our own targets only (third-party headers are system headers).

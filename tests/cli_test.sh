@@ -137,9 +137,34 @@ assert v[0]['model']==[-1.0,0.0,0.0] and len(v[0]['clip'])==4" "$work/out"
 check trace-bad-stage 2 "$cli" trace "$quad" --stage paint
 # The shared diagonal: the notes' <= loops fill its 24 centers twice, OpenGL's rule once.
 check trace-summary-opengl 0 "$cli" trace "$src/assets/scenes/shared-edge.json" --summary
-expect trace-summary-once grep -q '"pixelsWritten":576,"pixelsWrittenTwiceOrMore":0}' "$work/out"
+expect trace-summary-once grep -q '"pixelsWritten":576,"pixelsWrittenTwiceOrMore":0,' "$work/out"
 check trace-summary-textbook 0 "$cli" trace "$src/assets/scenes/shared-edge.json" --summary --convention textbook
-expect trace-summary-twice grep -q '"pixelsWritten":576,"pixelsWrittenTwiceOrMore":24}' "$work/out"
+expect trace-summary-twice grep -q '"pixelsWritten":576,"pixelsWrittenTwiceOrMore":24,' "$work/out"
+
+# trace costs what it prints: 1,000 full-screen quads at 512 x 512 would record about a
+# billion pixel steps (some 20 GB), but --count 5 streams five lines and stops, --from
+# skips without keeping, and --summary only counts (the image's bytes and one byte a pixel).
+python3 - "$work/quads.json" <<'PY'
+import json, sys
+quads = [{"shape": "screen", "vertices": [[-1, -1], [513, -1], [513, 513], [-1, 513]],
+          "colors": [[i / 1000, 0, 0]] * 4} for i in range(1000)]
+json.dump({"width": 512, "height": 512, "objects": quads}, open(sys.argv[1], "w"))
+PY
+peak_rss() {  # peak_rss COMMAND...: runs it (output to $work/out), prints its peak RSS in MB
+    python3 -c "
+import resource, subprocess, sys
+with open(sys.argv[1], 'w') as out:
+    code = subprocess.run(sys.argv[2:], stdout=out, stderr=subprocess.DEVNULL).returncode
+print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024 if code == 0 else -1)" "$work/out" "$@"
+}
+rss=$(peak_rss "$cli" trace "$work/quads.json" --count 5)
+expect trace-count-streams [ "$(wc -l <"$work/out")" = 5 -a "$rss" -ge 0 -a "$rss" -lt 400 ]
+rss=$(peak_rss "$cli" trace "$work/quads.json" --stage raster --from 300000 --count 2)
+expect trace-from-skips-without-keeping [ "$(wc -l <"$work/out")" = 2 -a "$rss" -ge 0 -a "$rss" -lt 400 ]
+expect trace-from-counts-from-the-stage python3 -c "
+import json,sys
+lines=[json.loads(l) for l in open(sys.argv[1])]
+assert lines[0]['stage']=='raster' and lines[0]['step']==300001, lines[0]" "$work/out"
 
 # explain: one JSON object for a pixel, (0,0) the top-left.
 check explain-inside 0 "$cli" explain "$quad" --pixel 30,27

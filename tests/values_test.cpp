@@ -2,10 +2,12 @@
 // side data, and the fragment step, against answers worked out by hand.
 #include <gtest/gtest.h>
 
+#include "core/io/scene_json.h"
 #include "core/pipeline/pass.h"
 #include "core/pipeline/pipeline.h"
 #include "core/raster/fragment.h"
 #include "core/raster/values.h"
+#include "core/trace/fill_counts.h"
 #include "core/trace/span_values.h"
 
 namespace rs {
@@ -170,6 +172,75 @@ TEST(Records, ASpanGivesBackEachPixelsColor) {
             ASSERT_EQ(bytes, px.newColor) << "pixel (" << px.x << ", " << px.y << ")";
         }
     }
+}
+
+Scene overlappingQuads(int count, int size) {
+    Scene scene;
+    scene.width = scene.height = size;
+    float s = float(size);
+    for (int i = 0; i < count; ++i)
+        scene.screenPolygons.push_back({{{-1, -1}, {s + 1, -1}, {s + 1, s + 1}, {-1, s + 1}},
+                                        {glm::vec3(i / float(count)), glm::vec3(0), glm::vec3(1), glm::vec3(0.5f)}});
+    return scene;
+}
+
+// stream() numbers its steps as a Timeline does, with the same polygon and scan line,
+// and stops when asked; countRun() counts what record() keeps.
+TEST(Stream, StepsAreTheTimelinesAndTheRunStopsWhenAsked) {
+    for (const char* name : {"tiler-quad", "lit-sphere"}) {
+        Scene scene = loadScene(std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/" + name + ".json");
+        Timeline t = record(scene);
+        std::int64_t seen = 0;
+        stream(scene, [&](const StreamStep& s) {
+            StepInfo info = t.at(s.step);
+            EXPECT_EQ(s.step, seen++);
+            EXPECT_EQ(s.kind, info.kind);
+            EXPECT_EQ(s.polygon, info.polygon) << "step " << s.step;
+            if (s.kind == StepKind::pixel) {
+                EXPECT_EQ(s.scanline, info.scanline) << "step " << s.step;
+                EXPECT_EQ(s.pixel->x, t.pixels()[info.pixel].x);
+                EXPECT_EQ(s.pixel->newColor, t.pixels()[info.pixel].newColor);
+            }
+            return true;
+        });
+        EXPECT_EQ(seen, t.stepCount());
+        RunCounts c = countRun(scene);
+        EXPECT_EQ(c.steps, t.stepCount());
+        EXPECT_EQ(c.fills.pixelRecords, std::int64_t(t.pixels().size()));
+        EXPECT_EQ(c.scanlines, std::int64_t(t.scanlines().size()));
+        FillCounts f = fillCounts(t, scene.width, scene.height);
+        EXPECT_EQ(c.fills.pixelsWritten, f.pixelsWritten);
+        EXPECT_EQ(c.fills.pixelsWrittenTwiceOrMore, f.pixelsWrittenTwiceOrMore);
+    }
+    // Asked for five steps, the run ends at the fifth.
+    std::int64_t calls = 0;
+    stream(overlappingQuads(1000, 256), [&](const StreamStep&) { return ++calls < 5; });
+    EXPECT_EQ(calls, 5);
+}
+
+// A recording that would pass its budget stops at it and keeps the steps before; the
+// frame at its last step is what those steps drew.
+TEST(Timeline, ARecordingStopsAtItsBudget) {
+    Scene scene = overlappingQuads(40, 128);  // 40 * 16,384 pixel records, about 12 MB
+    RunCounts whole = countRun(scene);
+    Timeline t;
+    t.budget = 4 << 20;
+    record(scene, t);
+    EXPECT_TRUE(t.truncated());
+    EXPECT_LE(t.bytes(), t.budget);
+    EXPECT_GT(t.stepCount(), 1000);
+    EXPECT_LT(t.stepCount(), whole.steps);
+    EXPECT_GT(whole.bytes, t.budget);
+    Framebuffer last = t.frameAt(t.stepCount() - 1);
+    EXPECT_EQ(last.width(), 128);
+    std::string note = budgetMessage(scene, t);
+    EXPECT_NE(note.find("of " + std::to_string(whole.steps) + " steps"), std::string::npos) << note;
+    EXPECT_NE(note.find("budget of 4 MB"), std::string::npos) << note;
+    // With room enough, the same timeline records it all.
+    t.budget = kDefaultRecordingBudget;
+    record(scene, t);
+    EXPECT_FALSE(t.truncated());
+    EXPECT_EQ(t.stepCount(), whole.steps);
 }
 
 }  // namespace

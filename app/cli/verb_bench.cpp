@@ -26,6 +26,7 @@ namespace {
 struct BenchOptions {
     SceneOptions scene;
     int frames = 20;  // frames timed per renderer (after 2 untimed warm-up frames)
+    int budgetMB = int(kDefaultRecordingBudget >> 20);  // the recorder's memory budget
 };
 
 // The median time of one frame, in seconds.
@@ -80,6 +81,8 @@ Action addBenchVerb(CLI::App& app) {
     CLI::App* verb = app.add_subcommand("bench", "Time core's fast path, the recorder and llvmpipe on one scene (JSON)");
     addSceneOptions(verb, options->scene);
     verb->add_option("--frames", options->frames, "Frames timed per renderer (median reported)")->check(CLI::Range(1, 10000));
+    verb->add_option("--budget", options->budgetMB, "Memory the recorder may take, in MB (default 2048)")
+        ->check(CLI::Range(1, 1 << 20));
     return [options]() {
         Scene scene = loadWithOptions(options->scene);
         const char* userThreads = std::getenv("LP_NUM_THREADS");
@@ -90,8 +93,14 @@ Action addBenchVerb(CLI::App& app) {
         double fast = medianSeconds(options->frames, [&] { render(scene, 1); });
         int threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
         double fastThreads = medianSeconds(options->frames, [&] { render(scene, threads); });
-        // The recorder as a viewer runs it: re-recording into the same timeline.
+        // The recorder as a viewer runs it: re-recording into the same timeline, within its budget.
         Timeline timeline;
+        timeline.budget = std::int64_t(options->budgetMB) << 20;
+        record(scene, timeline);
+        if (timeline.truncated())
+            throw std::runtime_error(options->scene.scene + ": " + budgetMessage(scene, timeline) +
+                                     "; lower --size, raise --budget, or trace it with --count, --from or --summary, "
+                                     "which keep no recording");
         double recorded = medianSeconds(options->frames, [&] { record(scene, timeline); });
         pixelRecords = timeline.pixels().size();
         checkpoints = timeline.checkpointCount();

@@ -31,31 +31,30 @@ const char* kindName(StepKind k) {
     }
 }
 
-Json stepJson(const Timeline& t, const StepInfo& info, bool flat) {
-    const StageRecord& stage = t.stages()[info.stage];
-    Json j{{"step", info.step}, {"kind", kindName(info.kind)}, {"stage", stageName(stage.kind)}};
+// One step as a JSON line: its number, kind and stage, then its record's fields.
+Json stepJson(const StreamStep& step, bool flat) {
+    Json j{{"step", step.step}, {"kind", kindName(step.kind)}, {"stage", stageName(step.stage->kind)}};
     Json record;
-    switch (info.kind) {
+    switch (step.kind) {
         case StepKind::stage:
-            j["pass"] = stage.pass;
-            j["target"] = stage.target;
+            j["pass"] = step.stage->pass;
+            j["target"] = step.stage->target;
             return j;
-        case StepKind::vertex: record = toJson(t.vertices()[info.vertex]); break;
-        case StepKind::polygon: record = toJson(t.polygons()[info.polygon]); j["polygon"] = info.polygon; break;
+        case StepKind::vertex: record = toJson(*step.vertex); break;
+        case StepKind::polygon: record = toJson(*step.polygonRecord); j["polygon"] = step.polygon; break;
         case StepKind::scanline:
-            record = toJson(t.scanlines()[info.scanline]);
-            j["polygon"] = info.polygon;
+            record = toJson(*step.scanlineRecord);
+            j["polygon"] = step.polygon;
             break;
         case StepKind::pixel:
-            record = toJson(t.pixels()[info.pixel]);
-            record["value"] = toJson(pixelValue(flat, t.polygons()[info.polygon], t.scanlines()[info.scanline],
-                                                t.pixels()[info.pixel], t.side(info.pixel)));
-            if (const PixelSide* side = t.side(info.pixel)) {
-                record["m"] = toJson(side->m);
-                record["P"] = toJson(side->P);
+            record = toJson(*step.pixel);
+            record["value"] = toJson(pixelValue(flat, *step.polygonRecord, *step.scanlineRecord, *step.pixel, step.side));
+            if (step.side) {
+                record["m"] = toJson(step.side->m);
+                record["P"] = toJson(step.side->P);
             }
-            j["polygon"] = info.polygon;
-            j["scanline"] = info.scanline;
+            j["polygon"] = step.polygon;
+            j["scanline"] = step.scanline;
             break;
     }
     for (auto& item : record.items()) j[item.key()] = item.value();
@@ -73,29 +72,35 @@ Action addTraceVerb(CLI::App& app) {
     verb->add_flag("--summary", options->summary, "Print one JSON object of counts (steps, records, double fills)");
     return [options]() {
         Scene scene = loadWithOptions(options->scene);
-        Timeline timeline = record(scene);
         if (options->summary) {
-            FillCounts f = fillCounts(timeline, scene.width, scene.height);
-            Json j{{"steps", timeline.stepCount()},
-                   {"vertices", timeline.vertices().size()},
-                   {"polygons", timeline.polygons().size()},
-                   {"scanlines", timeline.scanlines().size()},
-                   {"pixelRecords", f.pixelRecords},
-                   {"depthFailures", f.depthFailures},
-                   {"pixelsWritten", f.pixelsWritten},
-                   {"pixelsWrittenTwiceOrMore", f.pixelsWrittenTwiceOrMore}};
+            // Counted as the run goes: nothing kept but one byte per image pixel.
+            RunCounts c = countRun(scene);
+            Json j{{"steps", c.steps},
+                   {"vertices", c.vertices},
+                   {"polygons", c.polygons},
+                   {"scanlines", c.scanlines},
+                   {"pixelRecords", c.fills.pixelRecords},
+                   {"depthFailures", c.fills.depthFailures},
+                   {"pixelsWritten", c.fills.pixelsWritten},
+                   {"pixelsWrittenTwiceOrMore", c.fills.pixelsWrittenTwiceOrMore},
+                   {"recordingBytes", c.bytes}};
             std::cout << j.dump() << "\n";
             return 0;
         }
+        // Streamed: each step printed as it happens, and the run stopped once --count are out.
+        bool flat = scene.shading == ShadingMode::flat;
         std::int64_t skipped = 0, printed = 0;
-        for (std::int64_t step = 0; step < timeline.stepCount(); ++step) {
-            if (options->count >= 0 && printed >= options->count) break;
-            StepInfo info = timeline.at(step);
-            if (!options->stage.empty() && stageName(timeline.stages()[info.stage].kind) != options->stage) continue;
-            if (skipped++ < options->from) continue;
-            std::cout << stepJson(timeline, info, scene.shading == ShadingMode::flat).dump() << "\n";
+        stream(scene, [&](const StreamStep& step) {
+            if (options->count >= 0 && printed >= options->count) return false;
+            if (!options->stage.empty() && stageName(step.stage->kind) != options->stage) return true;
+            if (skipped < options->from) {
+                ++skipped;
+                return true;
+            }
+            std::cout << stepJson(step, flat).dump() << "\n";
             ++printed;
-        }
+            return options->count < 0 || printed < options->count;
+        });
         return 0;
     };
 }

@@ -39,6 +39,7 @@ struct Options {
     long long playTo = -2;       // -2: play as usual; else stop at this step
     int benchFrames = 0;         // > 0: measure this many frames, print the figures, exit
     std::string windowSize = "1280x800", stageSize, finalSize;
+    int recordBudgetMB = int(kDefaultRecordingBudget >> 20);  // the stage recording's memory budget
     double rate = 240;           // steps per second when playing
     std::string openLater;       // after the first frame, open this as the Open box does
     float fontScale = 1.0f;      // the lecture hall's font size
@@ -94,6 +95,7 @@ double percentile(std::vector<double> values, double p) {
 // The scene of --scene; a bad one stops a headless run, and the app shows its error over
 // the first lesson instead.
 void openFirstScene(Session& session, const Options& o, bool headless) {
+    session.setRecordingBudget(std::int64_t(o.recordBudgetMB) << 20);
     if (!o.stageSize.empty()) session.stageSizeWanted = parseSize(o.stageSize, "--stage-size");
     if (!o.finalSize.empty()) session.finalSizeWanted = parseSize(o.finalSize, "--final-size");
     if (session.open(o.scene)) return;
@@ -216,6 +218,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.75f, 2.5f));
     app.add_option("--window-size", o.windowSize, "window size WxH (default 1280x800)");
     app.add_option("--stage-size", o.stageSize, "stage view resolution WxH (default: the scene's, at most 160x120)");
+    app.add_option("--record-budget", o.recordBudgetMB, "memory the stage recording may take, in MB (default 2048)")
+        ->check(CLI::Range(1, 1 << 20));
     app.add_option("--final-size", o.finalSize, "final image resolution WxH (default: the scene's)");
     app.add_option("--rate", o.rate, "playing rate, steps per second")->check(CLI::Range(rs::gui::kSlowestRate, rs::gui::kFastestRate));
     try {

@@ -16,6 +16,11 @@ void whereWeAre(const Session& session) {
     const Timeline& t = session.timeline();
     std::int64_t step = session.step();
     ImGui::Text("step %lld of %lld", (long long)step, (long long)session.lastStep());
+    if (!session.recordingNote().empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
+        ImGui::TextWrapped("%s", session.recordingNote().c_str());
+        ImGui::PopStyleColor();
+    }
     if (step < 0) {
         ImGui::TextDisabled("before the first step: the cleared frame");
         return;

@@ -52,6 +52,10 @@ void Session::rebuild() {
     stage_ = scene_;
     resize(stage_, stageSize.x, stageSize.y);
     record(stage_, timeline_);
+    recordingNote_ = timeline_.truncated()
+                         ? "Only part of this scene is recorded: " + budgetMessage(stage_, timeline_) +
+                               ". A smaller stage size records it all."
+                         : "";
 
     // The final image, by the fast path.
     glm::ivec2 finalSize = finalSizeWanted.value_or(own);

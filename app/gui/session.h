@@ -50,6 +50,11 @@ public:
     // Bumped by every rebuild, so views that cache a texture know to refresh it.
     int revision() const { return revision_; }
 
+    // The memory the stage recording may take (Timeline::budget). A scene that would take
+    // more is recorded up to it, and recordingNote() says so.
+    void setRecordingBudget(std::int64_t bytes) { timeline_.budget = bytes; }
+    const std::string& recordingNote() const { return recordingNote_; }
+
     const Scene& stageScene() const { return stage_; }
     const Scene& finalScene() const { return final_; }
     const Timeline& timeline() const { return timeline_; }
@@ -72,7 +77,7 @@ private:
     void rebuild();
 
     Scene scene_;
-    std::string path_, error_;
+    std::string path_, error_, recordingNote_;
     bool dirty_ = false;
     int revision_ = 0;
     Scene stage_, final_;

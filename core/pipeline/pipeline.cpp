@@ -118,6 +118,8 @@ void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& si
 template void runPipeline<NullSink>(const Scene&, std::vector<Framebuffer>&, NullSink&, int);
 template void runPipeline<Recorder>(const Scene&, std::vector<Framebuffer>&, Recorder&, int);
 template void runPipeline<PixelProbe>(const Scene&, std::vector<Framebuffer>&, PixelProbe&, int);
+template void runPipeline<StreamSink>(const Scene&, std::vector<Framebuffer>&, StreamSink&, int);
+template void runPipeline<CountSink>(const Scene&, std::vector<Framebuffer>&, CountSink&, int);
 
 Image render(const Scene& scene, int threads) {
     std::vector<Framebuffer> targets = clearedTargets(scene);
@@ -130,7 +132,46 @@ void record(const Scene& scene, Timeline& into) {
     std::vector<Framebuffer> targets = clearedTargets(scene);
     into.reset(targets);
     Recorder recorder{into, targets};
-    runPipeline(scene, targets, recorder);
+    try {
+        runPipeline(scene, targets, recorder);
+    } catch (const RecordingOverBudget&) {
+        // The timeline keeps every step committed before the budget ran out.
+    }
+}
+
+void stream(const Scene& scene, const std::function<bool(const StreamStep&)>& see) {
+    std::vector<Framebuffer> targets = clearedTargets(scene);
+    StreamSink sink;
+    sink.see = see;
+    try {
+        runPipeline(scene, targets, sink);
+    } catch (const StreamEnd&) {
+        // `see` had seen enough.
+    }
+}
+
+std::string budgetMessage(const Scene& scene, const Timeline& timeline) {
+    RunCounts whole = countRun(scene);
+    auto mb = [](std::int64_t bytes) { return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MB"; };
+    return "the recording stopped after " + std::to_string(timeline.stepCount()) + " of " +
+           std::to_string(whole.steps) + " steps: the whole would take " + mb(whole.bytes) + ", over its budget of " +
+           mb(timeline.budget);
+}
+
+RunCounts countRun(const Scene& scene) {
+    std::vector<Framebuffer> targets = clearedTargets(scene);
+    CountSink sink;
+    sink.width = scene.width;
+    sink.writes.assign(std::size_t(scene.width) * scene.height, 0);
+    runPipeline(scene, targets, sink);
+    RunCounts c = sink.counts;
+    for (std::uint8_t w : sink.writes) {
+        c.fills.pixelsWritten += w >= 1;
+        c.fills.pixelsWrittenTwiceOrMore += w == 2;
+    }
+    std::int64_t events = c.steps - c.fills.pixelRecords;
+    c.bytes = Timeline::bytesFor(events, c.vertices, c.polygons, c.scanlines, c.fills.pixelRecords, c.sides, targets);
+    return c;
 }
 
 Timeline record(const Scene& scene) {

@@ -15,11 +15,13 @@
 // order with the same code: runPipeline, with a NullSink or a Recorder.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/pipeline/pass.h"
 #include "core/raster/framebuffer.h"
 #include "core/scene/scene.h"
+#include "core/trace/stream.h"
 #include "core/trace/timeline.h"
 
 namespace rs {
@@ -35,9 +37,24 @@ void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& si
 // The fast path: the scene's final image.
 Image render(const Scene& scene, int threads = 0);
 
-// The same run, recorded: every step of every stage, ready to step through.
+// The same run, recorded: every step of every stage, ready to step through. A recording
+// stops at the timeline's memory budget (Timeline::budget): then the timeline holds the
+// steps that fitted, and says truncated().
 Timeline record(const Scene& scene);
-// The same, into an existing timeline, reusing its memory.
+// The same, into an existing timeline, reusing its memory (and keeping its budget).
 void record(const Scene& scene, Timeline& into);
+
+// The same run, one step at a time, handed to `see` as it happens and kept nowhere; the
+// run stops as soon as `see` returns false (stream.h).
+void stream(const Scene& scene, const std::function<bool(const StreamStep&)>& see);
+
+// For a truncated recording: one line saying where it stopped and what the whole would
+// take, e.g. "the recording stopped after 67371268 of 263169002 steps: the whole would
+// take 6439 MB, over its budget of 2048 MB".
+std::string budgetMessage(const Scene& scene, const Timeline& timeline);
+
+// The same run, counted: how many records of each kind it makes, the image's fill counts,
+// and how many bytes a Timeline of it would take. Memory: one byte per image pixel.
+RunCounts countRun(const Scene& scene);
 
 }  // namespace rs

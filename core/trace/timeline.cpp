@@ -19,13 +19,13 @@ void Timeline::reset(const std::vector<Framebuffer>& cleared) {
     pixelCount_ = 0;
     sideCount_ = 0;
     stepCount_ = 0;
+    truncated_ = false;
     stageTarget_ = nullptr;
     stageSides_ = false;
     // Each target: checkpoint 0 is the cleared frame, kept as its size and clear color.
     // A checkpoint every image's worth of the target's pixel records (at least 4096), so
     // that rebuilding a frame replays at most that many (about 1 ms at 640 x 480).
     targets_.resize(cleared.size());
-    std::size_t pixels = 0;
     for (std::size_t t = 0; t < cleared.size(); ++t) {
         const Framebuffer& fb = cleared[t];
         Target& target = targets_[t];
@@ -39,9 +39,51 @@ void Timeline::reset(const std::vector<Framebuffer>& cleared) {
         target.nextCheckpoint = std::int64_t(target.interval);
         target.checkpointCount = 0;
         target.checkpointAt.clear();
-        pixels += std::size_t(fb.width()) * fb.height();
     }
-    if (pixels_.size() < pixels) pixels_.resize(pixels);  // about as many records as pixels
+    // Room for records is taken as they arrive (doubling), not for the whole image at once.
+}
+
+void Timeline::ensureRoom(std::int64_t more) {
+    if (bytes() + more <= budget) return;
+    truncated_ = true;
+    throw RecordingOverBudget("the recording reached its memory budget");
+}
+
+void Timeline::growPixels() {
+    std::size_t more = std::max<std::size_t>(pixels_.size(), 1 << 16);
+    ensureRoom(std::int64_t(more * sizeof(PixelRecord)));
+    pixels_.resize(pixels_.size() + more);
+}
+
+void Timeline::growSides() {
+    std::size_t more = std::max<std::size_t>(sides_.size(), 1 << 16);
+    ensureRoom(std::int64_t(more * sizeof(PixelSide)));
+    sides_.resize(sides_.size() + more);
+}
+
+std::int64_t Timeline::bytes() const {
+    std::int64_t b = std::int64_t(pixels_.size() * sizeof(PixelRecord) + sides_.size() * sizeof(PixelSide) +
+                                  events_.capacity() * sizeof(Event) + vertices_.capacity() * sizeof(VertexRecord) +
+                                  polygons_.capacity() * sizeof(PolygonRecord) +
+                                  scanlines_.capacity() * sizeof(ScanlineRecord));
+    for (const Target& t : targets_)
+        for (const Framebuffer& f : t.frames) b += std::int64_t(f.color.rgb.capacity() + f.depth.capacity() * 4);
+    return b;
+}
+
+std::int64_t Timeline::bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t polygons,
+                                std::int64_t scanlines, std::int64_t pixels, std::int64_t sides,
+                                const std::vector<Framebuffer>& targets) {
+    std::int64_t b = events * std::int64_t(sizeof(Event)) + vertices * std::int64_t(sizeof(VertexRecord)) +
+                     polygons * std::int64_t(sizeof(PolygonRecord)) + scanlines * std::int64_t(sizeof(ScanlineRecord)) +
+                     pixels * std::int64_t(sizeof(PixelRecord)) + sides * std::int64_t(sizeof(PixelSide));
+    // A checkpoint per image's worth of pixel records (at most: assuming they all hit one target).
+    for (const Framebuffer& f : targets) {
+        std::int64_t frame = std::int64_t(f.color.rgb.size() + f.depth.size() * 4);
+        std::int64_t interval = std::max<std::int64_t>(4096, std::int64_t(f.width()) * f.height());
+        b += pixels / interval * frame;
+    }
+    return b;
 }
 
 std::int64_t Timeline::pushEvent(StepKind kind, int index) {
@@ -50,12 +92,13 @@ std::int64_t Timeline::pushEvent(StepKind kind, int index) {
     if (kind == StepKind::stage || kind == StepKind::vertex) polygon = scanline = -1;
     if (kind == StepKind::polygon) { polygon = index; scanline = -1; }
     if (kind == StepKind::scanline) scanline = index;
-    events_.push_back(Event{kind, int(stages_.size()) - 1, index, polygon, scanline, stepCount_,
-                            std::int64_t(pixelCount_)});
+    append(events_, Event{kind, int(stages_.size()) - 1, index, polygon, scanline, stepCount_,
+                          std::int64_t(pixelCount_)});
     return stepCount_++;
 }
 
 void Timeline::beginStage(const StageRecord& stage) {
+    if (events_.size() == events_.capacity()) ensureRoom(std::int64_t(sizeof(Event)) * std::int64_t(events_.size() + 16));
     stages_.push_back(stage);
     stageStarts_.push_back(StageStart{std::int64_t(pixelCount_), std::int64_t(sideCount_)});
     stageTarget_ = &targets_[stage.target];
@@ -64,17 +107,20 @@ void Timeline::beginStage(const StageRecord& stage) {
 }
 
 void Timeline::addVertex(const VertexRecord& r) {
-    vertices_.push_back(r);
+    if (events_.size() == events_.capacity()) ensureRoom(std::int64_t(sizeof(Event)) * std::int64_t(events_.size() + 16));
+    append(vertices_, r);
     pushEvent(StepKind::vertex, int(vertices_.size()) - 1);
 }
 
 void Timeline::addPolygon(const PolygonRecord& r) {
-    polygons_.push_back(r);
+    if (events_.size() == events_.capacity()) ensureRoom(std::int64_t(sizeof(Event)) * std::int64_t(events_.size() + 16));
+    append(polygons_, r);
     pushEvent(StepKind::polygon, int(polygons_.size()) - 1);
 }
 
 void Timeline::addScanline(const ScanlineRecord& r) {
-    scanlines_.push_back(r);
+    if (events_.size() == events_.capacity()) ensureRoom(std::int64_t(sizeof(Event)) * std::int64_t(events_.size() + 16));
+    append(scanlines_, r);
     pushEvent(StepKind::scanline, int(scanlines_.size()) - 1);
 }
 
@@ -84,6 +130,8 @@ void Timeline::takeCheckpoint(const std::vector<Framebuffer>& live) {
     const StageRecord& stage = stages_.back();
     Target& target = *stageTarget_;
     target.nextCheckpoint += std::int64_t(target.interval);
+    if (target.checkpointCount >= target.frames.size())
+        ensureRoom(std::int64_t(live[stage.target].color.rgb.size() + live[stage.target].depth.size() * 4));
     if (target.checkpointCount < target.frames.size()) target.frames[target.checkpointCount] = live[stage.target];
     else target.frames.push_back(live[stage.target]);
     target.checkpointAt.push_back(std::int64_t(pixelCount_));

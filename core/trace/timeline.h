@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "core/raster/framebuffer.h"
@@ -30,6 +31,15 @@
 namespace rs {
 
 enum class StepKind : std::uint8_t { stage, vertex, polygon, scanline, pixel };
+
+// The memory a recording may take unless told otherwise: 2 GiB (docs/trace-format.md).
+inline constexpr std::int64_t kDefaultRecordingBudget = std::int64_t(2) << 30;
+
+// Thrown while recording when the next record would take the timeline past its budget;
+// record() catches it, and the timeline keeps the steps before it.
+struct RecordingOverBudget : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 // A step and the records it belongs to (-1 where there is none yet).
 struct StepInfo {
@@ -62,12 +72,12 @@ public:
     // data (kept if the stage keeps side data). targets are the frames the pipeline draws
     // into, just after this pixel (the tiler's own), for checkpoints.
     PixelRecord& nextPixel() {
-        if (pixelCount_ == pixels_.size()) pixels_.resize(pixels_.size() * 2 + 4096);
+        if (pixelCount_ == pixels_.size()) growPixels();
         return pixels_[pixelCount_];
     }
     void commitPixel(const std::vector<Framebuffer>& targets, const PixelSide& side) {
         if (stageSides_) {
-            if (sideCount_ == sides_.size()) sides_.resize(sides_.size() * 2 + 4096);
+            if (sideCount_ == sides_.size()) growSides();
             sides_[sideCount_++] = side;
         }
         ++pixelCount_;
@@ -103,6 +113,17 @@ public:
     // Checkpoints of all targets, the cleared frames included.
     std::size_t checkpointCount() const;
 
+    // The memory budget, in bytes (kept across reset()), the memory taken now, and whether
+    // the last recording stopped at the budget (then it holds only the steps before).
+    std::int64_t budget = kDefaultRecordingBudget;
+    std::int64_t bytes() const;
+    bool truncated() const { return truncated_; }
+    // The bytes a timeline of a run with these counts takes (for a message that says how
+    // much a recording would need).
+    static std::int64_t bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t polygons,
+                                 std::int64_t scanlines, std::int64_t pixels, std::int64_t sides,
+                                 const std::vector<Framebuffer>& targets);
+
 private:
     struct Event {
         StepKind kind;
@@ -133,6 +154,16 @@ private:
     };
     std::int64_t pushEvent(StepKind kind, int index);
     void takeCheckpoint(const std::vector<Framebuffer>& targets);
+    void growPixels();
+    void growSides();
+    // Throws RecordingOverBudget (and marks the timeline truncated) if `more` bytes on top
+    // of what it takes now would pass the budget.
+    void ensureRoom(std::int64_t more);
+    template <class T>
+    void append(std::vector<T>& records, const T& r) {
+        if (records.size() == records.capacity()) ensureRoom(std::int64_t(sizeof(T)) * std::int64_t(records.size() + 16));
+        records.push_back(r);
+    }
     int eventAtOrBefore(std::int64_t step) const;  // -1 if none
     std::int64_t stageEnd(int stage) const;        // one past its last pixel record
     // Redo pixels [from, to) or undo pixels [to, from) of one target.
@@ -150,6 +181,7 @@ private:
     std::vector<PixelSide> sides_;     // the first sideCount_ are this recording's
     std::size_t sideCount_ = 0;
     std::vector<Target> targets_;
+    bool truncated_ = false;
     Target* stageTarget_ = nullptr;  // the current stage's target
     bool stageSides_ = false;        // the current stage keeps side data
     std::int64_t stepCount_ = 0;

@@ -1,0 +1,147 @@
+// core/trace/stream.h: a run of the pipeline seen one step at a time, keeping nothing.
+//
+// A Timeline keeps every record, so that a viewer can step back; a scene of a thousand
+// full-screen quads makes billions of them. `trace --from K --count N` needs only N, and
+// `trace --summary` only counts. Two sinks serve them:
+//   - StreamSink hands each step to a function as it happens, numbered exactly as a
+//     Timeline numbers its steps, with the polygon and scan line it belongs to; the
+//     function says when it has seen enough, and the run stops there. Memory: one
+//     polygon record and one scan line record, whatever the scene.
+//   - counting (countRun): the numbers of each kind of record and the fill counts, with
+//     one byte per image pixel.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/trace/fill_counts.h"
+#include "core/trace/records.h"
+#include "core/trace/sink.h"
+#include "core/trace/timeline.h"
+
+namespace rs {
+
+// One step as it happens. Pointers are valid during the call only; those that do not
+// apply to the step's kind are null.
+struct StreamStep {
+    StepKind kind = StepKind::stage;
+    std::int64_t step = 0;               // its number in the whole run (as Timeline::at)
+    const StageRecord* stage = nullptr;  // the stage it is in
+    int polygon = -1, scanline = -1;     // the indices a Timeline would give its records
+    const VertexRecord* vertex = nullptr;
+    const PolygonRecord* polygonRecord = nullptr;    // the current polygon (polygon, scan line, pixel steps)
+    const ScanlineRecord* scanlineRecord = nullptr;  // the current scan line (scan line, pixel steps)
+    const PixelRecord* pixel = nullptr;
+    const PixelSide* side = nullptr;     // a pixel's side data, where its stage keeps it
+};
+
+// Thrown by StreamSink to end the run early (caught by stream()).
+struct StreamEnd {};
+
+struct StreamSink {
+    static constexpr bool records = true;
+    static constexpr bool wantsDetail = false;
+    std::function<bool(const StreamStep&)> see;  // false: enough, stop the run
+
+    void stage(const StageRecord& s) {
+        stageNow = s;
+        polygonIndex = scanlineIndex = -1;
+        emit(StepKind::stage);
+    }
+    void vertex(const VertexRecord& r) {
+        StreamStep s = step(StepKind::vertex);
+        s.vertex = &r;
+        send(s);
+    }
+    void polygon(const PolygonRecord& r) {
+        polygonNow = r;
+        ++polygons;
+        polygonIndex = int(polygons - 1);
+        scanlineIndex = -1;
+        emit(StepKind::polygon);
+    }
+    void scanline(const ScanlineRecord& r) {
+        scanlineNow = r;
+        ++scanlines;
+        scanlineIndex = int(scanlines - 1);
+        emit(StepKind::scanline);
+    }
+    PixelRecord& pixelSlot() { return slot; }
+    void pixel(const PixelRecord& r, const PixelDetail&, const PixelSide& side) {
+        StreamStep s = step(StepKind::pixel);
+        s.pixel = &r;
+        s.side = stageNow.pixelSides ? &side : nullptr;
+        send(s);
+    }
+
+    std::int64_t steps = 0, polygons = 0, scanlines = 0;
+    int polygonIndex = -1, scanlineIndex = -1;
+    StageRecord stageNow;
+    PolygonRecord polygonNow;
+    ScanlineRecord scanlineNow;
+    PixelRecord slot;
+
+private:
+    StreamStep step(StepKind kind) {
+        StreamStep s;
+        s.kind = kind;
+        s.step = steps++;
+        s.stage = &stageNow;
+        s.polygon = kind == StepKind::stage || kind == StepKind::vertex ? -1 : polygonIndex;
+        s.scanline = kind == StepKind::scanline || kind == StepKind::pixel ? scanlineIndex : -1;
+        if (s.polygon >= 0) s.polygonRecord = &polygonNow;
+        if (s.scanline >= 0) s.scanlineRecord = &scanlineNow;
+        return s;
+    }
+    void emit(StepKind kind) { send(step(kind)); }
+    void send(const StreamStep& s) {
+        if (!see(s)) throw StreamEnd{};
+    }
+};
+
+// What a whole run would record, counted and not kept.
+struct RunCounts {
+    std::int64_t steps = 0, vertices = 0, polygons = 0, scanlines = 0, sides = 0;
+    FillCounts fills;  // of the image (target 0)
+    // The memory a Timeline of this run takes, in bytes, as timelineBytes() counts it.
+    std::int64_t bytes = 0;
+};
+
+}  // namespace rs
+
+namespace rs {
+
+// The sink that counts: every record, and the writes to each pixel of the image (one byte
+// a pixel, counting no further than 2).
+struct CountSink {
+    static constexpr bool records = true;
+    static constexpr bool wantsDetail = false;
+    RunCounts counts;
+    int width = 0;
+    std::vector<std::uint8_t> writes;  // window order, width * height
+    int targetNow = 0;
+    bool sidesNow = false;
+
+    void stage(const StageRecord& s) {
+        ++counts.steps;
+        targetNow = s.target;
+        sidesNow = s.pixelSides;
+    }
+    void vertex(const VertexRecord&) { ++counts.steps, ++counts.vertices; }
+    void polygon(const PolygonRecord&) { ++counts.steps, ++counts.polygons; }
+    void scanline(const ScanlineRecord&) { ++counts.steps, ++counts.scanlines; }
+    PixelRecord& pixelSlot() { return slot; }
+    void pixel(const PixelRecord& r, const PixelDetail&, const PixelSide&) {
+        ++counts.steps;
+        ++counts.fills.pixelRecords;
+        counts.sides += sidesNow;
+        if (targetNow != 0) return;
+        if (!(r.flags & kPixelWritten)) { ++counts.fills.depthFailures; return; }
+        std::uint8_t& w = writes[std::size_t(r.y) * width + r.x];
+        if (w < 2) ++w;
+    }
+    PixelRecord slot;
+};
+
+}  // namespace rs
