@@ -13,6 +13,13 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(RASTERSTEP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(RASTERSTEP_FUZZ)
+  # The fuzz targets and everything they link: AddressSanitizer, UndefinedBehaviorSanitizer
+  # (with the float checks), and the coverage libFuzzer steers by.
+  set(RS_FUZZ_SANITIZERS address,undefined,float-cast-overflow,float-divide-by-zero)
+  add_compile_options(-fsanitize=${RS_FUZZ_SANITIZERS},fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RS_FUZZ_SANITIZERS})
+endif()
 if(RASTERSTEP_SANITIZE)
   # GCC's -fsanitize=undefined leaves out float-cast-overflow (a float or double too large
   # for the integer it is converted to) and float-divide-by-zero: both are asked for.
@@ -41,3 +48,9 @@ add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)
+
+# libFuzzer targets (tools/fuzz builds them with clang into build-fuzz/).
+option(RASTERSTEP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(RASTERSTEP_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

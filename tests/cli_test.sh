@@ -85,7 +85,7 @@ check missing-output 2 "$cli" glref "$scene"
 expect missing-output-line one_line_error "--output"
 check unknown-verb 2 "$cli" paint "$scene"
 check missing-image 2 "$cli" compare "$work/none.png" "$work/b.png"
-expect missing-image-line one_line_error "none.png: cannot read the image"
+expect missing-image-line one_line_error "none.png: cannot open the image file"
 expect no-temporaries bash -c "! ls '$work' | grep -q tmp-"
 
 # An output that cannot be written is a failure (exit 1), with one line.

@@ -69,6 +69,17 @@ TEST(Obj, EmptyAndMixedIndexFieldsAreRefusedWithTheirLine) {
     EXPECT_EQ(errorFor(head + "f 1 2 3\nf 1/1 2/1 3/1\n").rfind("m.obj: line 6: mixes plain", 0), 0u);
 }
 
+// A scene may name any path as its mesh: a device such as /dev/zero never ends, and is
+// refused before it is read.
+TEST(Obj, ADeviceIsNotAMeshFile) {
+    try {
+        loadObj("/dev/zero");
+        FAIL() << "/dev/zero loaded as a mesh";
+    } catch (const LoadError& e) {
+        EXPECT_NE(std::string(e.what()).find("is not a regular file"), std::string::npos) << e.what();
+    }
+}
+
 TEST(Obj, AFolderIsSaidToBeAFolder) {
     try {
         loadObj(std::string(RASTERSTEP_SOURCE_DIR) + "/assets");

@@ -16,14 +16,24 @@
 namespace rs {
 
 std::string readTextFile(const std::string& path, const std::string& what) {
+    namespace fs = std::filesystem;
     std::error_code error;
-    if (std::filesystem::is_directory(path, error)) throw LoadError(path + ": is a folder, not a " + what + " file");
+    fs::file_status status = fs::status(path, error);
+    if (fs::is_directory(status)) throw LoadError(path + ": is a folder, not a " + what + " file");
+    if (fs::exists(status) && !fs::is_regular_file(status))
+        throw LoadError(path + ": is not a regular file (a device or a pipe), not a " + what + " file");
+    std::uintmax_t size = fs::exists(status) ? fs::file_size(path, error) : 0;
+    if (!error && size > std::uintmax_t(kMaxFileBytes))
+        throw LoadError(path + ": the " + what + " file is " + std::to_string(size >> 20) + " MB, more than the " +
+                        std::to_string(kMaxFileBytes >> 20) + " MB a file may be");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw LoadError(path + ": cannot open the " + what + " file");
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
 }
+
+std::string readBinaryFile(const std::string& path, const std::string& what) { return readTextFile(path, what); }
 
 void writeAtomically(const std::string& path, const std::function<bool(const std::string&)>& write) {
     // A temporary name beside the target, unique to this process.

@@ -9,8 +9,13 @@
 
 namespace rs {
 
-// The whole file as text; throws LoadError "PATH: cannot open the WHAT file".
+// The largest file a loader reads: 256 MB (the teapot is 100 KB; a 8192 x 8192 BMP 192 MB).
+inline constexpr long long kMaxFileBytes = 256ll << 20;
+
+// The whole file; throws LoadError "PATH: cannot open the WHAT file", or says that it is
+// a folder, not a regular file (a device such as /dev/zero never ends), or too large.
 std::string readTextFile(const std::string& path, const std::string& what);
+std::string readBinaryFile(const std::string& path, const std::string& what);
 
 // Calls write(temporaryPath), which returns whether it succeeded, then renames the
 // temporary file to path. Throws std::runtime_error naming path on failure, and

@@ -10,9 +10,9 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <climits>
+#include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <utility>
 
 #include "core/io/files.h"
@@ -24,12 +24,9 @@ namespace rs {
 namespace {
 
 // What kind of file its first bytes say it is.
-std::string kindOf(const std::string& path) {
-    char head[8] = {};
-    std::ifstream in(path, std::ios::binary);
-    in.read(head, sizeof head);
-    if (std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0) return "PNG";
-    if (head[0] == 'B' && head[1] == 'M') return "BMP";
+std::string kindOf(const std::string& bytes) {
+    if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) == 0) return "PNG";
+    if (bytes.compare(0, 2, "BM") == 0) return "BMP";
     return "";
 }
 
@@ -66,23 +63,28 @@ std::string inWords(const char* reason) {
     return "it is damaged, or in a form that cannot be read";
 }
 
-LoadError imageError(const std::string& path, const std::string& why) {
-    std::string kind = kindOf(path);
-    return LoadError(path + ": cannot read the " + (kind.empty() ? "image" : kind + " image") + ": " + why);
+LoadError imageError(const std::string& bytes, const std::string& name, const std::string& why) {
+    std::string kind = kindOf(bytes);
+    return LoadError(name + ": cannot read the " + (kind.empty() ? "image" : kind + " image") + ": " + why);
 }
 
 }  // namespace
 
-Image readImage(const std::string& path) {
-    if (std::filesystem::is_directory(path)) throw LoadError(path + ": is a folder, not an image file");
-    int width = 0, height = 0, channels = 0;
+Image readImage(const std::string& path) { return decodeImage(readBinaryFile(path, "image"), path); }
+
+Image decodeImage(const std::string& bytes, const std::string& name) {
+    if (bytes.size() > std::size_t(INT32_MAX)) throw LoadError(name + ": the image file is too large");
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+    int length = int(bytes.size()), width = 0, height = 0, channels = 0;
     // The declared size first: refuse an empty or absurd image before decoding it.
-    if (!stbi_info(path.c_str(), &width, &height, &channels)) throw imageError(path, inWords(stbi_failure_reason()));
+    if (!stbi_info_from_memory(data, length, &width, &height, &channels))
+        throw imageError(bytes, name, inWords(stbi_failure_reason()));
     if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
-        throw imageError(path, "it declares " + std::to_string(width) + " x " + std::to_string(height) +
-                                   " pixels; an image must be 1 to " + std::to_string(kMaxImageSide) + " pixels a side");
-    unsigned char* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
-    if (!pixels) throw imageError(path, inWords(stbi_failure_reason()));
+        throw imageError(bytes, name, "it declares " + std::to_string(width) + " x " + std::to_string(height) +
+                                          " pixels; an image must be 1 to " + std::to_string(kMaxImageSide) +
+                                          " pixels a side");
+    unsigned char* pixels = stbi_load_from_memory(data, length, &width, &height, &channels, 3);
+    if (!pixels) throw imageError(bytes, name, inWords(stbi_failure_reason()));
     Image image(width, height);
     std::memcpy(image.rgb.data(), pixels, image.rgb.size());
     stbi_image_free(pixels);
