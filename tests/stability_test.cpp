@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "core/pipeline/explain.h"
 #include "core/pipeline/pipeline.h"
@@ -174,6 +175,116 @@ TEST(Bytes, EveryFloatBecomesADefinedByte) {
     EXPECT_EQ(toByte(-3e38f), 0);
     EXPECT_EQ(toByte(0.5f), 128);  // 127.5 + 0.5 = 128, truncated
     EXPECT_EQ(toByte(1.0f / 255.0f * 2.49f), 2);
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+// The battery: 10,000 degenerate and extreme polygons, the cases where the tiler's
+// methods fail, through render, record, stream, countRun and explain. Nothing crashes
+// or writes outside a buffer (the sanitizer build checks every access and every float
+// conversion), no record holds a NaN, and the recording stays within its memory.
+struct Battery {
+    Scene screen;  // 2D: collinear, zero area, coincident corners, slivers, bow-ties, +-1e7
+    Scene solid;   // 3D: through the eye, across the near plane, behind it, edge-on
+};
+
+Battery degenerateBattery(int count) {
+    Battery b;
+    b.screen.width = b.solid.width = 64;
+    b.screen.height = b.solid.height = 48;
+    b.solid.camera.set({0, 0, 0}, {0, 0, -1}, {0, 1, 0});
+    b.solid.camera.setShape(60, 64.0f / 48.0f, 0.5f, 50);
+    std::mt19937 random(2026);
+    std::uniform_real_distribution<float> u(-8, 72), tiny(-1e-4f, 1e-4f), depth(-10, 10);
+    Object triangles;
+    auto color = [&] { return glm::vec3(u(random) / 80, 0.5f, 1); };
+    for (int i = 0; i < count; ++i) {
+        glm::vec2 a(u(random), u(random)), b2(u(random), u(random));
+        std::vector<glm::vec2> v;
+        switch (i % 8) {
+            case 0: v = {a, b2, a + 0.5f * (b2 - a)}; break;                           // collinear
+            case 1: v = {a, a, a}; break;                                              // a point
+            case 2: v = {a, a, b2, b2}; break;                                         // coincident corners
+            case 3: v = {a, a + glm::vec2(tiny(random), 0), a + glm::vec2(0, 40)}; break;  // a sliver
+            case 4: v = {a, b2, glm::vec2(a.x, b2.y), glm::vec2(b2.x, a.y)}; break;    // a bow-tie
+            case 5:
+                if (i % 400 == 5) v = {{-1e7f, -1e7f}, {1e7f, -1e7f}, {0, 1e7f}};       // +-1e7: the whole image
+                else v = {a, a + glm::vec2(1e-3f, 0), a + glm::vec2(0, 1e-3f)};         // smaller than a pixel
+                break;
+            default: {
+                // 3D: a triangle through the eye, across the near plane, behind it, or edge-on.
+                glm::vec3 p(depth(random), depth(random), depth(random));
+                int base = int(triangles.mesh.positions.size());
+                triangles.mesh.positions.push_back(p);
+                triangles.mesh.positions.push_back(i % 8 == 6 ? glm::vec3(0) : -p);  // through the eye / mirrored
+                triangles.mesh.positions.push_back(glm::vec3(p.x, p.y, 0.5f));       // at the near plane's depth
+                triangles.mesh.faces.push_back({base, base + 1, base + 2});
+                continue;
+            }
+        }
+        std::vector<glm::vec3> colors(v.size());
+        for (glm::vec3& c : colors) c = color();
+        b.screen.screenPolygons.push_back({v, colors});
+    }
+    triangles.mesh.colors.assign(triangles.mesh.positions.size(), glm::vec3(0.2f, 0.8f, 0.4f));
+    b.solid.objects.push_back(triangles);
+    return b;
+}
+
+bool finiteRecord(const ScanlineRecord& s) {
+    return finite(s.colorleft) && finite(s.colorright) && finite(s.colorinc) && finite(s.mleft) && finite(s.mright) &&
+           std::isfinite(s.xl) && std::isfinite(s.xr) && std::isfinite(s.fleft) && std::isfinite(s.fright) &&
+           std::isfinite(s.q0) && std::isfinite(s.qinc) && finite(s.cq0) && finite(s.cqinc) && std::isfinite(s.g0) &&
+           std::isfinite(s.ginc);
+}
+
+TEST(Battery, TenThousandDegeneratePolygonsCrashNothingAndLeaveNoNaN) {
+    Battery battery = degenerateBattery(10000);
+    int polygons = 0;
+    for (Scene* scene : {&battery.screen, &battery.solid}) {
+        for (Convention convention : {Convention::opengl, Convention::textbook}) {
+            for (ShadingMode shading : {ShadingMode::gouraud, ShadingMode::phong}) {
+                scene->convention = convention;
+                scene->shading = shading;
+                if (scene == &battery.solid) scene->lights = shading == ShadingMode::phong ? std::vector<Light>{Light{}}
+                                                                                            : std::vector<Light>{};
+                Image image = render(*scene);
+                Timeline t;
+                t.budget = 256 << 20;
+                record(*scene, t);
+                ASSERT_FALSE(t.truncated()) << "within 256 MB";
+                // The memory is what the records need: the counted estimate, give or take growth.
+                RunCounts counts = countRun(*scene);
+                EXPECT_EQ(counts.steps, t.stepCount());
+                EXPECT_LE(t.bytes(), 3 * counts.bytes + (8 << 20));
+                EXPECT_EQ(image.rgb, t.frameAt(t.stepCount() - 1).color.rgb) << "recording = fast path";
+                expectSaneTimeline(*scene, t);
+                for (const ScanlineRecord& s : t.scanlines()) ASSERT_TRUE(finiteRecord(s));
+                for (const PolygonRecord& p : t.polygons())
+                    for (int i = 0; i < std::min(p.cornerCount, kMaxRecordedCorners); ++i)
+                        ASSERT_TRUE(std::isfinite(p.corners[i].screen.x) && std::isfinite(p.corners[i].screen.y) &&
+                                    std::isfinite(p.corners[i].depth) && finite(p.corners[i].color));
+                for (std::size_t i = 0; i < t.pixels().size(); ++i) {
+                    const PixelSide* side = t.side(std::int64_t(i));
+                    ASSERT_TRUE(!side || (finite(side->m) && finite(side->P)));
+                }
+                polygons += int(t.polygons().size());
+                // A stream of a window and the explanation of a few pixels.
+                std::int64_t seen = 0;
+                stream(*scene, [&](const StreamStep&) { return ++seen < 1000; });
+                EXPECT_EQ(seen, std::min<std::int64_t>(1000, t.stepCount()));
+                for (glm::ivec2 p : {glm::ivec2(0, 0), glm::ivec2(31, 23), glm::ivec2(63, 47)}) {
+                    Explanation e = explain(*scene, p.x, p.y);
+                    for (const Fragment& f : e.fragments) ASSERT_TRUE(finite(f.detail.color) && std::isfinite(f.detail.g));
+                }
+            }
+        }
+    }
+    EXPECT_GT(polygons, 1000) << "the battery reached the tiler";
 }
 
 }  // namespace

@@ -18,10 +18,12 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <optional>
 #include <thread>
 #include <vector>
 
 #include "app/gui/panels.h"
+#include "app/gui/soak.h"
 #include "app/gui/window.h"
 #include "core/io/image_io.h"
 #include "core/io/scene_json.h"
@@ -38,6 +40,7 @@ struct Options {
     int frames = 5;
     long long playTo = -2;       // -2: play as usual; else stop at this step
     int benchFrames = 0;         // > 0: measure this many frames, print the figures, exit
+    double soakSeconds = 0;      // > 0: play, reopen and resize this long, report memory (soak.h)
     std::string windowSize = "1280x800", stageSize, finalSize;
     int recordBudgetMB = int(kDefaultRecordingBudget >> 20);  // the stage recording's memory budget
     double rate = 240;           // steps per second when playing
@@ -142,7 +145,7 @@ void printBench(const Options& o, const Session& session, const Window& window, 
 }
 
 int run(const Options& o) {
-    bool headless = !o.screenshot.empty() || o.benchFrames > 0;
+    bool headless = !o.screenshot.empty() || o.benchFrames > 0 || o.soakSeconds > 0;
     glm::ivec2 windowSize = parseSize(o.windowSize, "--window-size");
     Session session;
     openFirstScene(session, o, headless);
@@ -150,7 +153,14 @@ int run(const Options& o) {
     Views views;
     views.form.path = session.path();
     views.playback.stepsPerSecond = o.rate;
-    views.playback.loop = o.benchFrames > 0;
+    views.playback.loop = o.benchFrames > 0 || o.soakSeconds > 0;
+    std::optional<Soak> soak;
+    if (o.soakSeconds > 0) {
+        std::string scenes = assetsDirectory() + "/scenes/";
+        soak.emplace(o.soakSeconds, std::vector<std::string>{scenes + "lit-sphere.json", scenes + "teapot.json",
+                                                             scenes + "tiler-quad.json", scenes + "shared-edge.json",
+                                                             scenes + "cube-directional.json"});
+    }
     views.comfort.fontScale = o.fontScale;
     if (o.playTo > -2) {
         session.moveTo(o.playTo);
@@ -185,6 +195,7 @@ int run(const Options& o) {
             return 0;
         }
         window.present();
+        if (soak && !soak->step(session, window)) return soak->report() ? 0 : 1;
 
         // Measure, or wait.
         if (o.benchFrames > 0) {
@@ -211,6 +222,9 @@ int main(int argc, char** argv) {
     app.add_option("--screenshot", o.screenshot, "after --frames frames, write the window to this PNG and exit");
     app.add_option("--frames", o.frames, "frames to draw before the screenshot")->check(CLI::Range(1, 100000));
     app.add_option("--play-to", o.playTo, "start paused at this step (-1: before the first)")->check(CLI::Range(-1LL, 1LL << 40));
+    app.add_option("--soak", o.soakSeconds, "play the example scenes this many seconds, reopening one and resizing "
+                   "the window every 3 s; print resident memory (exit 1 if it grew by more than 64 MB)")
+        ->check(CLI::Range(1.0, 86400.0));
     app.add_option("--bench-frames", o.benchFrames, "play N frames as fast as possible; print median and p95 frame time")
         ->check(CLI::Range(1, 1000000));
     app.add_option("--open", o.openLater, "after the first frame, open this scene as the Open box does");

@@ -116,6 +116,8 @@ Image Window::screenshot() const {
     return glref::readPixels(framebufferWidth(), framebufferHeight());
 }
 
+void Window::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
+
 void Window::setFullscreen(bool on) {
     if (on == fullscreen_) return;
     GLFWmonitor* monitor = glfwGetPrimaryMonitor();

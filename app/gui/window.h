@@ -35,6 +35,7 @@ public:
     KeyPresses takeKeyPresses() { return std::exchange(keys_, {}); }
 
     void setFullscreen(bool on);
+    void setSize(int width, int height);  // the window's size, in screen coordinates
     bool fullscreen() const { return fullscreen_; }
     int framebufferWidth() const;
     int framebufferHeight() const;
