@@ -86,6 +86,25 @@ expect missing-output-line one_line_error "--output"
 check unknown-verb 2 "$cli" paint "$scene"
 check missing-image 2 "$cli" compare "$work/none.png" "$work/b.png"
 expect missing-image-line one_line_error "none.png: cannot open the image file"
+
+# Images that once crashed compare: a PNG with damaged compressed data (stb gave a null
+# reason), and a BMP 0 pixels wide (the PNG writer crashed, leaving the -o folder behind).
+python3 - "$src/assets" "$work" <<'PY'
+import sys
+assets, work = sys.argv[1], sys.argv[2]
+png = bytearray(open(assets + "/mandrill.png", "rb").read())
+i = png.find(b"IDAT")
+for k in range(i + 8, i + 200): png[k] ^= 0x5A
+open(work + "/damaged.png", "wb").write(png)
+bmp = bytearray(open(assets + "/mandrill.bmp", "rb").read())
+bmp[18:22] = (0).to_bytes(4, "little")
+open(work + "/zero.bmp", "wb").write(bmp)
+PY
+check damaged-png 2 "$cli" compare "$work/damaged.png" "$src/assets/mandrill.png" -o "$work/heat-dir/h.png"
+expect damaged-png-line one_line_error "damaged.png: cannot read the PNG image: "
+check zero-bmp 2 "$cli" compare "$work/zero.bmp" "$src/assets/mandrill.png" -o "$work/heat-dir/h.png"
+expect zero-bmp-line one_line_error "zero.bmp: cannot read the BMP image: it declares 0 x 128 pixels"
+expect zero-bmp-no-folder [ ! -e "$work/heat-dir" ]
 expect no-temporaries bash -c "! ls '$work' | grep -q tmp-"
 
 # An output that cannot be written is a failure (exit 1), with one line.
