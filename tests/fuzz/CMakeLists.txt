@@ -6,3 +6,6 @@ foreach(target scene obj image)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The image decoder itself instrumented (see stb_image_instrumented.cpp).
+target_sources(fuzz_image PRIVATE stb_image_instrumented.cpp)
+target_link_libraries(fuzz_image PRIVATE PkgConfig::STB)
