@@ -94,6 +94,30 @@ TEST(ImageIo, EmptyAndAbsurdSizesAreRefusedBeforeDecoding) {
     EXPECT_NE(e.find("is a folder"), std::string::npos) << e;
 }
 
+// Only PNG and BMP reach stb: the fuzzer found signed overflow in stb's PNM reader, on a
+// "P5" header with a 70-digit width.
+TEST(ImageIo, OnlyPngAndBmpAreDecoded) {
+    std::string path = writeBytes("rasterstep_pnm.pgm", "P5\n 5\n" + std::string(70, '9') + "\n255\n");
+    std::string e = readError(path);
+    EXPECT_EQ(e, path + ": cannot read the image: it is neither a PNG nor a BMP file (its first bytes say which)");
+    std::filesystem::remove(path);
+}
+
+// The fuzzer's find: a 4 x 4 PNG of 330 bytes whose chunk claims 1.4 GB made stb grow its
+// buffer to 2 GB before noticing. The file's own structure is checked first.
+TEST(ImageIo, AChunkLongerThanTheFileIsRefusedBeforeDecoding) {
+    std::string path = std::string(RASTERSTEP_SOURCE_DIR) + "/tests/fuzz/corpus/image/png-huge-chunk";
+    std::string e = readError(path);
+    EXPECT_NE(e.find("cannot read the PNG image: a chunk claims 1392508944 bytes, more than the file has left"),
+              std::string::npos) << e;
+    // A BMP cut short inside its pixels is refused the same way.
+    std::string bmp = readTextFile(kAssets + "mandrill.bmp", "image");
+    path = writeBytes("rasterstep_cut.bmp", bmp.substr(0, bmp.size() / 2));
+    e = readError(path);
+    EXPECT_NE(e.find("cannot read the BMP image: it holds fewer pixels than its size says"), std::string::npos) << e;
+    std::filesystem::remove(path);
+}
+
 TEST(ImageIo, FailedWriteLeavesNothingBehind) {
     std::string folder = (std::filesystem::temp_directory_path() / "rasterstep_no_such_dir").string();
     std::filesystem::remove_all(folder);

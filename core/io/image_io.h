@@ -7,7 +7,7 @@
 
 namespace rs {
 
-// Reads a PNG, BMP (the notes' 24-bit BMP) or other stb-readable image as 8-bit RGB.
+// Reads a PNG or BMP (the notes' 24-bit BMP) image as 8-bit RGB.
 Image readImage(const std::string& path);  // throws LoadError
 
 // The same from the file's bytes; name stands for the file in messages.
