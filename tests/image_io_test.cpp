@@ -110,7 +110,10 @@ TEST(ImageIo, AChunkLongerThanTheFileIsRefusedBeforeDecoding) {
     std::string e = readError(path);
     EXPECT_NE(e.find("cannot read the PNG image: a chunk claims 1392508944 bytes, more than the file has left"),
               std::string::npos) << e;
-    // A BMP cut short inside its pixels is refused the same way.
+    // A BMP cut short inside its header (the fuzzer's find: the check itself read past the
+    // end of a 31-byte file), and one cut short inside its pixels, are refused the same way.
+    e = readError(std::string(RASTERSTEP_SOURCE_DIR) + "/tests/fuzz/corpus/image/bmp-short-header");
+    EXPECT_NE(e.find("cannot read the BMP image: the file ends inside its BMP header"), std::string::npos) << e;
     std::string bmp = readTextFile(kAssets + "mandrill.bmp", "image");
     path = writeBytes("rasterstep_cut.bmp", bmp.substr(0, bmp.size() / 2));
     e = readError(path);

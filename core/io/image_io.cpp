@@ -89,9 +89,12 @@ std::string structureProblem(const std::string& bytes, const std::string& kind) 
         }
         return "";
     }
-    if (bytes.size() < 30) return "the file ends inside its BMP header (is it cut short?)";
+    // The file header (14 bytes) and the info header's size, then (40 bytes or more) the
+    // fields used below: width, height, bits per pixel, compression.
+    if (bytes.size() < 18) return "the file ends inside its BMP header (is it cut short?)";
     std::uint64_t offset = littleEndian(bytes, 10, 4), header = littleEndian(bytes, 14, 4);
     if (header < 40) return "";  // the old 12-byte header: stb checks it
+    if (bytes.size() < 14 + 40) return "the file ends inside its BMP header (is it cut short?)";
     std::uint64_t width = littleEndian(bytes, 18, 4), bits = littleEndian(bytes, 28, 2);
     std::int64_t height = std::int32_t(littleEndian(bytes, 22, 4));
     std::uint64_t compression = littleEndian(bytes, 30, 4);
