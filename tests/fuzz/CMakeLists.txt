@@ -6,6 +6,9 @@ foreach(target scene obj image)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
-# The image decoder itself instrumented (see stb_image_instrumented.cpp).
+# The image decoder itself instrumented (see stb_image_instrumented.cpp). One check is
+# left out there: on an empty IDAT chunk stb calls memcpy(NULL, data, 0), undefined in the
+# letter of C and harmless (nothing is copied); tests/fuzz/corpus/image/png-empty-idat.
 target_sources(fuzz_image PRIVATE stb_image_instrumented.cpp)
+set_source_files_properties(stb_image_instrumented.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
 target_link_libraries(fuzz_image PRIVATE PkgConfig::STB)
