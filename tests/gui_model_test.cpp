@@ -13,6 +13,7 @@
 #include "app/gui/playback.h"
 #include "app/gui/session.h"
 #include "core/pipeline/pipeline.h"
+#include "core/trace/span_values.h"
 
 namespace rs::gui {
 namespace {
@@ -190,6 +191,43 @@ TEST(Formulas, PixelLinesCarryTheTilersNumbers) {
         }
         EXPECT_GT(checked, 100);
     }
+}
+
+// A polygon with no row on the image, and one with no area: the formulas say which, and
+// never count a negative number of scan lines.
+TEST(Formulas, APolygonOffTheImageOrWithNoAreaSaysSo) {
+    Scene scene;
+    scene.width = 64;
+    scene.height = 48;
+    scene.screenPolygons.push_back({{{10, 100}, {40, 100}, {20, 140}}, {glm::vec3(1), glm::vec3(1), glm::vec3(1)}});
+    scene.screenPolygons.push_back({{{10, 10}, {20, 20}, {30, 30}}, {glm::vec3(1), glm::vec3(1), glm::vec3(1)}});
+    Timeline t = record(scene);
+    ASSERT_EQ(t.polygons().size(), 2u);
+    Lines off = polygonFormulas(scene, t.polygons()[0]);
+    EXPECT_TRUE(contains(off, "every row of the polygon is below the image or above it")) << joined(off);
+    Lines flat = polygonFormulas(scene, t.polygons()[1]);
+    EXPECT_TRUE(contains(flat, "the polygon has no area")) << joined(flat);
+    for (const Lines* lines : {&off, &flat}) EXPECT_FALSE(contains(*lines, "scan lines)")) << joined(*lines);
+}
+
+// Phong shading with no lights lerps the colors, and the pixel's lines say why (they
+// once labelled the lerped color as the normal m).
+TEST(Formulas, PhongWithNoLightsSaysItLerpsColors) {
+    Session session;
+    ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));
+    session.scene().shading = ShadingMode::phong;
+    session.changed();
+    session.update();
+    const Timeline& t = session.timeline();
+    std::int64_t step = t.next(t.next(0, StepKind::scanline), StepKind::pixel);
+    StepInfo info = t.at(step);
+    ASSERT_EQ(info.kind, StepKind::pixel);
+    const PixelRecord& px = t.pixels()[info.pixel];
+    Lines lines = pixelFormulas(session.stageScene(), t.polygons()[info.polygon], t.scanlines()[info.scanline], px,
+                                t.side(info.pixel));
+    EXPECT_TRUE(contains(lines, "no lights: nothing to shade at this pixel")) << joined(lines);
+    EXPECT_FALSE(contains(lines, "m = lerp")) << joined(lines);
+    EXPECT_TRUE(contains(lines, "c = " + format(spanColorAt(t.scanlines()[info.scanline], px.x), 3))) << joined(lines);
 }
 
 // The notes' Topic 6 triangle: I = Ia rho_a + Id rho_d lambert + Isp rho_s phong^f per

@@ -23,7 +23,7 @@ Json toJson(const PolygonRecord& r) {
                 {"ybott", r.ybott},     {"ytop", r.ytop},     {"corners", corners},
                 {"flatColor", toJson(r.flatColor)}, {"flatCorner", r.flatCorner},
                 {"clipped", r.clipped}, {"perspective", r.perspective}, {"depthTest", r.depthTest},
-                {"lit", r.lit}};
+                {"lit", r.lit}, {"noArea", r.noArea}};
 }
 
 Json toJson(const ScanlineRecord& r) {

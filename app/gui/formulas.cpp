@@ -88,7 +88,13 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
     std::string part = scene.convention == Convention::opengl ? printf(", triangle %d", p.part + 1) : "";
     if (p.object < 0) out.push_back(printf("screen polygon %d%s", p.face, part.c_str()));
     else out.push_back(printf("object %d, face %d%s%s", p.object, p.face, part.c_str(), p.clipped ? " (clipped)" : ""));
-    out.push_back(printf("for ys = ybott = %d to ytop = %d  (%d scan lines)", p.ybott, p.ytop, p.ytop - p.ybott + 1));
+    if (p.ytop >= p.ybott)
+        out.push_back(printf("for ys = ybott = %d to ytop = %d  (%d scan lines)", p.ybott, p.ytop, p.ytop - p.ybott + 1));
+    else if (p.noArea)
+        out.push_back("no scan line to fill: the polygon has no area (its corners are on one line, or repeated)");
+    else
+        out.push_back("no scan line to fill: every row of the polygon is below the image or above it "
+                      "(the viewport clips it)");
     int n = std::min(p.cornerCount, kMaxRecordedCorners);
     for (int i = 0; i < n; ++i) {
         const CornerRecord& c = p.corners[i];
@@ -132,6 +138,12 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
     bool lerped = scene.shading == ShadingMode::gouraud || (scene.shading == ShadingMode::phong && !p.lit);
     if (scene.shading == ShadingMode::flat) {
         out.push_back("flat: c = the polygon's one color " + format(p.flatColor, 3));
+    } else if (lerped && scene.shading == ShadingMode::phong) {
+        // Phong with no lights: nothing to shade at a pixel, so the colors are lerped as
+        // Gouraud does, and the picture is Gouraud's.
+        glm::vec3 c = spanColorAt(s, px.x);
+        out.push_back("no lights: nothing to shade at this pixel, so Phong shading lerps the colors as Gouraud does");
+        out.push_back("c = " + format(c, 3));
     } else if (lerped && !p.perspective) {
         glm::vec3 c = spanColorAt(s, px.x);  // the tiler's own number, from the record
         out.push_back(printf("c = colorleft + (x - xleft) * colorinc = %s + %d * %s", format(s.colorleft).c_str(),

@@ -196,6 +196,7 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     for (std::size_t i = 0; i < n; ++i) edges.corner[i] = int(i);
     edges.ybott = edges.row = 0;
     edges.ytop = -1;
+    edges.noArea = true;  // until the area says otherwise
     if (n < 3) return;
     // A corner at NaN or infinity (only a scene built in code can have one) fills nothing.
     for (const glm::dvec2& q : edges.p)
@@ -214,6 +215,7 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
         area = double(twiceAreaSnapped(edges.X, edges.Y));
     }
     if (!(area != 0) || !std::isfinite(area)) return;
+    edges.noArea = false;
     if (area < 0) {
         std::reverse(edges.corner.begin(), edges.corner.end());
         std::reverse(edges.p.begin(), edges.p.end());

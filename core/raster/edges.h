@@ -46,6 +46,7 @@ struct PolygonEdges {
     std::vector<int> lefts, rights, flats;  // which edges are left, right, bottom or top
     int ybott = 0;                        // first and last scan line, inside the image
     int ytop = -1;
+    bool noArea = false;                  // fewer than 3 corners, a corner not finite, or zero area
     int row = 0;                          // the scan line findSpan works out next
 };
 

@@ -22,6 +22,7 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
     r.perspective = s.perspective;
     r.depthTest = s.depthTest;
     r.lit = s.lit;
+    r.noArea = edges.noArea;
     return r;
 }
 

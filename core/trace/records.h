@@ -74,6 +74,7 @@ struct PolygonRecord {
     bool perspective = true; // values perspective-correct (false: linear in screen space)
     bool depthTest = true;   // false: screen polygons, drawn with no depth test
     bool lit = false;        // Phong shading shades each pixel (false: the colors are lerped)
+    bool noArea = false;     // it has no area (corners on one line, repeated, or not finite)
 };
 
 // A scan line begins: find xleft and xright, then colorleft and colorright (or mleft, mright).
