@@ -205,6 +205,9 @@ expect explain-phong-terms python3 -c "
 import json,sys
 e=json.load(open(sys.argv[1]))
 assert e['pixelShading']['lights'][0]['lambert'] > 0" "$work/out"
+expect explain-one-line [ "$(wc -l <"$work/out")" = 1 ]
+check explain-pretty 0 "$cli" explain "$sphere" --shading phong --pixel 160,120 --pretty
+expect explain-pretty-indented [ "$(wc -l <"$work/out")" -gt 50 ]
 check explain-background 0 "$cli" explain "$quad" --pixel 0,0
 expect explain-background-says grep -q "no polygon covers this pixel" "$work/out"
 check explain-outside 2 "$cli" explain "$quad" --pixel 64,10

@@ -13,7 +13,8 @@ namespace rs::cli {
 namespace {
 struct ExplainOptions {
     SceneOptions scene;
-    std::string pixel;  // "X,Y"
+    std::string pixel;    // "X,Y"
+    bool pretty = false;  // indented, one number a line (default: one line)
 };
 
 Json fragmentJson(const Fragment& f) {
@@ -63,6 +64,7 @@ Action addExplainVerb(CLI::App& app) {
     CLI::App* verb = app.add_subcommand("explain", "Explain one pixel: polygon, scan line, lerps, shading terms (JSON)");
     addSceneOptions(verb, options->scene);
     verb->add_option("--pixel", options->pixel, "X,Y in PNG coordinates, (0,0) the top-left")->required();
+    verb->add_flag("--pretty", options->pretty, "Indent the JSON (default: one line)");
     return [options]() {
         std::smatch m;
         if (!std::regex_match(options->pixel, m, std::regex(R"((\d{1,5}),(\d{1,5}))")))
@@ -72,7 +74,7 @@ Action addExplainVerb(CLI::App& app) {
         if (x >= scene.width || y >= scene.height)
             throw UsageError("--pixel: " + options->pixel + " is outside the " + std::to_string(scene.width) +
                              " x " + std::to_string(scene.height) + " image");
-        std::cout << explanationJson(scene, explain(scene, x, y)).dump(2) << "\n";
+        std::cout << explanationJson(scene, explain(scene, x, y)).dump(options->pretty ? 2 : -1) << "\n";
         return 0;
     };
 }

@@ -37,6 +37,24 @@ void errorBox(Session& session) {
     ImGui::Separator();
 }
 
+// The example scenes of assets/scenes, sorted, each labelled with its file and the first
+// words of its description ("tiler-quad: Topic 2's convex quadrilateral ...").
+std::vector<std::pair<std::string, std::string>> exampleScenes() {
+    std::filesystem::path folder = std::filesystem::path(assetsDirectory()) / "scenes";
+    std::vector<std::filesystem::path> files;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+        if (entry.path().extension() == ".json") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& p : files) {
+        std::string about = sceneDescription(p.string());
+        if (about.size() > 48) about = about.substr(0, about.rfind(' ', 48)) + " ...";
+        out.emplace_back(p.string(), p.stem().string() + (about.empty() ? "" : ": " + about));
+    }
+    return out;
+}
+
 // The path box and the example scenes of assets/scenes.
 void openControls(Session& session, SceneForm& form) {
     ImGui::SetNextItemWidth(-60);
@@ -45,14 +63,11 @@ void openControls(Session& session, SceneForm& form) {
     if (ImGui::Button("Open") || enter) session.open(form.path);
     ImGui::SetNextItemWidth(-1);
     if (ImGui::BeginCombo("##examples", "example scenes...")) {
-        std::filesystem::path folder = std::filesystem::path(assetsDirectory()) / "scenes";
-        std::vector<std::filesystem::path> examples;
-        std::error_code ec;
-        for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
-            if (entry.path().extension() == ".json") examples.push_back(entry.path());
-        std::sort(examples.begin(), examples.end());
-        for (const auto& p : examples)
-            if (ImGui::Selectable(p.filename().string().c_str()) && session.open(p.string())) form.path = p.string();
+        if (form.examples.empty()) form.examples = exampleScenes();
+        for (const auto& [path, label] : form.examples) {
+            if (ImGui::Selectable(label.c_str()) && session.open(path)) form.path = path;
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
+        }
         ImGui::EndCombo();
     }
 }

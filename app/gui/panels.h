@@ -54,6 +54,9 @@ struct OpenGLView {
 
 struct SceneForm {
     std::string path;  // the path being typed in the open box
+    // The example scenes (assets/scenes), each with its file and its description's first
+    // words (its topic), read once when the list is first opened.
+    std::vector<std::pair<std::string, std::string>> examples;
 };
 
 // Begins a panel window at its layout place; returns false when it is collapsed away.

@@ -308,6 +308,17 @@ void readLighting(FieldReader& r, Scene& scene, Context& context) {
 
 }  // namespace
 
+std::string sceneDescription(const std::string& path) {
+    try {
+        Json document = parseJson(readTextFile(path, "scene"), path);
+        if (document.is_object() && document.contains("description") && document["description"].is_string())
+            return document["description"].get<std::string>();
+    } catch (const std::exception&) {
+        // Not a scene we can read: no description.
+    }
+    return "";
+}
+
 Scene parseScene(const std::string& text, const std::string& file) {
     Json document = parseJson(text, file);
     Scene scene;

@@ -17,6 +17,10 @@ Scene loadScene(const std::string& path);
 // The same for JSON text; file names the source in messages and anchors mesh paths.
 Scene parseScene(const std::string& text, const std::string& file);
 
+// A scene file's "description", read without loading the scene (its meshes): for lists
+// of example scenes. Empty if the file cannot be read or has none.
+std::string sceneDescription(const std::string& path);
+
 // Where the shipped assets live (assets/ of the source tree, or $RASTERSTEP_ASSETS).
 std::string assetsDirectory();
 
