@@ -20,6 +20,7 @@ void openglPanel(const Rect& where, const Session& session, OpenGLView& view) {
             view.shown = session.revision();
         }
         ImGui::Checkbox("difference heat map", &view.heatMap);
+        tip("Show where core's image and OpenGL's differ, brighter where they differ more");
         const Comparison& c = view.comparison;
         ImGui::Text("%lld of %lld pixels differ, max %d", (long long)c.differing, (long long)c.pixels, c.max);
         if (session.finalScene().shading == ShadingMode::phong)

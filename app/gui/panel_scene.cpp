@@ -13,6 +13,15 @@
 
 namespace rs::gui {
 
+void tip(const char* text) {
+    if (!ImGui::IsItemHovered()) return;
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);  // about 50 characters a line
+    ImGui::TextUnformatted(text);
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
 bool beginPanel(const char* title, const Rect& where) {
     ImGui::SetNextWindowPos(ImVec2(where.position.x, where.position.y), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(where.size.x, where.size.y), ImGuiCond_Always);
@@ -61,6 +70,7 @@ void openControls(Session& session, SceneForm& form) {
     bool enter = ImGui::InputText("##path", &form.path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if (ImGui::Button("Open") || enter) session.open(form.path);
+    tip("Open the scene file typed in the box (JSON, docs/scene-format.md); a bad one shows its error and the open scene stays");
     ImGui::SetNextItemWidth(-1);
     if (ImGui::BeginCombo("##examples", "example scenes...")) {
         if (form.examples.empty()) form.examples = exampleScenes();
@@ -86,22 +96,32 @@ bool methodControls(Session& session) {
     ImGui::TextUnformatted("shading");
     ImGui::SameLine();
     changed |= radio("flat", s.shading, ShadingMode::flat);
+    tip("Flat shading: one color for the whole face, found before the loops (the color of one of the vertices)");
     ImGui::SameLine();
     changed |= radio("Gouraud", s.shading, ShadingMode::gouraud);
+    tip("Gouraud shading: colorleft and colorright lerped along the edges, c += colorinc across each scan line");
     ImGui::SameLine();
     changed |= radio("Phong", s.shading, ShadingMode::phong);
+    tip("Phong shading: the normals m lerped like the colors, and the shading model applied at every pixel");
     ImGui::TextUnformatted("convention");
     ImGui::SameLine();
     changed |= radio("textbook", s.convention, Convention::textbook);
+    tip("The notes' rules: Phong's r.v specular, screen-linear lerps, <= loops that fill a shared edge twice");
     ImGui::SameLine();
     changed |= radio("opengl", s.convention, Convention::opengl);
+    tip("OpenGL's rules, as Mesa draws them: Blinn's h, perspective-correct values, each shared edge filled once");
     const char* interpolations[] = {"by convention", "screen (affine)", "perspective"};
     int i = int(s.interpolation);
-    if (ImGui::Combo("interpolation", &i, interpolations, 3)) {
+    bool interpolationChanged = ImGui::Combo("interpolation", &i, interpolations, 3);
+    tip("How values are lerped across a face: as the convention says, linear in screen space (the notes), or perspective-correct (OpenGL)");
+    if (interpolationChanged) {
         s.interpolation = Interpolation(i);
         changed = true;
     }
-    if (s.shading == ShadingMode::phong) changed |= ImGui::Checkbox("renormalize m at each pixel", &s.renormalize);
+    if (s.shading == ShadingMode::phong) {
+        changed |= ImGui::Checkbox("renormalize m at each pixel", &s.renormalize);
+        tip("Make the lerped normal unit length again at each pixel, as the notes say it must be before shading");
+    }
 
     // The stage's resolution: the scene's (at most 160 x 120) or a teaching size.
     const glm::ivec2 sizes[] = {{0, 0}, {32, 24}, {64, 48}, {80, 60}, {160, 120}};
@@ -109,7 +129,9 @@ bool methodControls(Session& session) {
     int chosen = 0;
     for (int k = 1; k < 5; ++k)
         if (session.stageSizeWanted == sizes[k]) chosen = k;
-    if (ImGui::Combo("stage size", &chosen, names, 5)) {
+    bool sizeChanged = ImGui::Combo("stage size", &chosen, names, 5);
+    tip("How many big pixels the stage view has: the tiler is recorded at this size");
+    if (sizeChanged) {
         session.stageSizeWanted = chosen == 0 ? std::nullopt : std::optional<glm::ivec2>(sizes[chosen]);
         changed = true;
     }
@@ -125,9 +147,13 @@ bool lightingControls(Scene& s) {
         if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "light %zu (%s)", i,
                               l.position.w == 0 ? "directional" : "point")) {
             changed |= ImGui::DragFloat4("position", &l.position.x, 0.05f);
+            tip("The light's position: (x, y, z, 1) a local source, (x, y, z, 0) a remote one in that direction (GL_POSITION)");
             changed |= ImGui::ColorEdit3("Ia", &l.ambient.x, ImGuiColorEditFlags_Float);
+            tip("Ia: the ambient light this source adds (GL_AMBIENT)");
             changed |= ImGui::ColorEdit3("Id", &l.diffuse.x, ImGuiColorEditFlags_Float);
+            tip("Id: the diffuse light, times rho_d and lambert (GL_DIFFUSE)");
             changed |= ImGui::ColorEdit3("Isp", &l.specular.x, ImGuiColorEditFlags_Float);
+            tip("Isp: the specular light, times rho_s and phong^f (GL_SPECULAR)");
             ImGui::TreePop();
         }
         ImGui::PopID();
@@ -138,14 +164,21 @@ bool lightingControls(Scene& s) {
         ImGui::PushID(int(100 + i));
         if (ImGui::TreeNodeEx("material", ImGuiTreeNodeFlags_DefaultOpen, "material %zu", i)) {
             changed |= ImGui::ColorEdit3("rho_a", &m.ambient.x, ImGuiColorEditFlags_Float);
+            tip("rho_a: the ambient reflection coefficients, one per channel");
             changed |= ImGui::ColorEdit3("rho_d", &m.diffuse.x, ImGuiColorEditFlags_Float);
+            tip("rho_d: the diffuse reflection coefficients, one per channel");
             changed |= ImGui::ColorEdit3("rho_s", &m.specular.x, ImGuiColorEditFlags_Float);
+            tip("rho_s: the specular reflection coefficients, one per channel");
             changed |= ImGui::SliderFloat("f", &m.shininess, 1.0f, fmax, "%.0f");
+            tip("f: the Phong exponent of phong^f; the notes: usually between 1 and 200 (OpenGL stops at 128)");
             ImGui::TreePop();
         }
         ImGui::PopID();
     }
-    if (!s.lights.empty()) changed |= ImGui::ColorEdit3("global ambient", &s.globalAmbient.x, ImGuiColorEditFlags_Float);
+    if (!s.lights.empty()) {
+        changed |= ImGui::ColorEdit3("global ambient", &s.globalAmbient.x, ImGuiColorEditFlags_Float);
+        tip("OpenGL's GL_LIGHT_MODEL_AMBIENT, times each material's rho_a (0.2 by default; the notes have none)");
+    }
     return changed;
 }
 
@@ -161,7 +194,9 @@ void scenePanel(const Rect& where, Session& session, SceneForm& form, Comfort& c
         if (lightingControls(session.scene())) session.changed();
         ImGui::Separator();
         ImGui::SliderFloat("font scale", &comfort.fontScale, 0.75f, 2.5f, "%.2f");
+        tip("The size of every text in the app, for a projector (Ctrl + and Ctrl -)");
         ImGui::Checkbox("full screen (F11)", &comfort.fullscreen);
+        tip("Fill the screen with the app (F11)");
     }
     ImGui::End();
 }

@@ -212,6 +212,7 @@ void stagePanel(const Rect& where, const Session& session, StageView& view) {
         ImGui::SameLine();
         ImGui::SetNextItemWidth(120);
         ImGui::SliderFloat("zoom", &view.zoom, 1.0f, 32.0f, "%.1fx", ImGuiSliderFlags_Logarithmic);
+        tip("Enlarge the stage view (or turn the mouse wheel over it; drag to move it)");
         ImGui::SameLine();
         if (ImGui::SmallButton("fit")) {
             view.zoom = 1.0f;
@@ -219,9 +220,11 @@ void stagePanel(const Rect& where, const Session& session, StageView& view) {
         }
         ImGui::SameLine();
         ImGui::Checkbox("grid", &view.grid);
+        tip("Draw the pixel grid: each square is one pixel the tiler fills");
         if (stage.objects.empty()) {
             ImGui::SameLine();
             ImGui::Checkbox("mark double fills", &view.doubles);
+            tip("Mark pixels filled twice: the notes' <= loops fill a center on a shared edge from both faces");
         }
 
         if (view.shown != session.frameRevision()) {

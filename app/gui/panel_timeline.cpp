@@ -58,12 +58,16 @@ void timelinePanel(const Rect& where, Session& session, Playback& playback) {
         whereWeAre(session);
         ImGui::Separator();
         if (ImGui::Button("|<")) session.moveTo(-1);
+        tip("Go back to before the first step: the cleared frame (Home)");
         ImGui::SameLine();
         if (ImGui::Button(playback.playing ? "pause" : "play", ImVec2(70, 0))) playback.playing = !playback.playing;
+        tip("Play or pause the recording, step after step (space)");
         ImGui::SameLine();
         if (ImGui::Button(">|")) session.moveTo(session.lastStep());
+        tip("Go to the last step: the finished image (End)");
         ImGui::SameLine();
         ImGui::Checkbox("loop", &playback.loop);
+        tip("Start again from the first step after the last");
 
         float rate = float(playback.stepsPerSecond);
         ImGui::SetNextItemWidth(-80);

@@ -59,6 +59,9 @@ struct SceneForm {
     std::vector<std::pair<std::string, std::string>> examples;
 };
 
+// A tooltip on the control just drawn: what it changes, in the notes' words.
+void tip(const char* text);
+
 // Begins a panel window at its layout place; returns false when it is collapsed away.
 bool beginPanel(const char* title, const Rect& where);
 
