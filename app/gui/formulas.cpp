@@ -154,7 +154,7 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
         int k = px.x - s.xleft;
         out.push_back(printf("g = (x + 0.5 - xl) / (xr - xl) = %.3f across the span", g));
         out.push_back(printf("1/w = q0 + (x - xleft) * qinc = %.5f + %d * %.6f = %.5f", s.q0, k, s.qinc,
-                             s.q0 + float(k) * s.qinc));
+                             spanInverseWAt(s, px.x)));
         out.push_back("c = lerp(color/w) / lerp(1/w) = " + format(c, 3) + "  (perspective-correct)");
     } else {
         out.push_back(printf("g = (x + 0.5 - xl) / (xr - xl) = %.3f", g));

@@ -50,12 +50,11 @@ std::vector<Light> eyeSpaceLights(const Scene& scene, const View& view) {
 std::vector<Pass> passes(const Scene& scene) {
     // The eye pass: the scene through its camera, into the image.
     Pass eye;
-    eye.name = "eye";
     eye.view = cameraView(scene);
     eye.target = 0;
-    std::vector<Light> lights = eyeSpaceLights(scene, eye.view);
-    eye.objectSettings = tilerSettings(scene, lights, false);
-    eye.screenSettings = tilerSettings(scene, lights, true);
+    eye.eyeLights = eyeSpaceLights(scene, eye.view);
+    eye.objectSettings = tilerSettings(scene, eye.eyeLights, false);
+    eye.screenSettings = tilerSettings(scene, eye.eyeLights, true);
     eye.pixelSides = eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit;
     return {eye};
 }

@@ -25,13 +25,13 @@ struct View {
 };
 
 struct Pass {
-    const char* name = "eye";  // what it is, for records and the app
     View view;
     int target = 0;            // index into the run's targets (clearedTargets)
     bool objects = true;       // draws the scene's 3D objects (vertex stage, then the tiler)
     bool screenPolygons = true;  // then its screen polygons, with no depth test
     TilerSettings objectSettings;  // how the tiler fills the objects' faces
     TilerSettings screenSettings;  // and the screen polygons
+    std::vector<Light> eyeLights;  // the scene's lights in the view's eye space (the vertex stage lights with them)
     bool pixelSides = false;   // its pixel records keep side data (lit Phong: m and P)
 };
 

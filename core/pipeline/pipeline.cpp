@@ -78,10 +78,9 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
     Framebuffer& target = targets[pass.target];
     // The vertex stage: every vertex of every object, through every space, lit.
     sink.stage(StageRecord{StageKind::vertex, passIndex, pass.target, false});
-    std::vector<Light> lights = eyeSpaceLights(scene, pass.view);
     std::vector<std::vector<VertexRecord>> vertices(pass.objects ? scene.objects.size() : 0);
     for (std::size_t o = 0; o < vertices.size(); ++o) {
-        vertices[o] = transformObject(scene, pass.view, int(o), lights);
+        vertices[o] = transformObject(scene, pass.view, int(o), pass.eyeLights);
         if constexpr (Sink::records)
             for (const VertexRecord& r : vertices[o]) sink.vertex(r);
     }
@@ -165,10 +164,7 @@ RunCounts countRun(const Scene& scene) {
     sink.writes.assign(std::size_t(scene.width) * scene.height, 0);
     runPipeline(scene, targets, sink);
     RunCounts c = sink.counts;
-    for (std::uint8_t w : sink.writes) {
-        c.fills.pixelsWritten += w >= 1;
-        c.fills.pixelsWrittenTwiceOrMore += w == 2;
-    }
+    addPixelsWritten(sink.writes, c.fills);
     std::int64_t events = c.steps - c.fills.pixelRecords;
     c.bytes = Timeline::bytesFor(events, c.vertices, c.polygons, c.scanlines, c.fills.pixelRecords, c.sides, targets);
     return c;

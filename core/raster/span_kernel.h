@@ -38,8 +38,9 @@ inline std::int32_t depthAt(const SpanInput& in, int k) {
     return d > 16777215 ? 16777215 : d;
 }
 
-// Pixel k's w = 1 / (1/w), and one channel of its color, (c q at k) * w.
-inline float wAt(const SpanInput& in, int k) { return 1.0f / (in.q + float(k) * in.qInc); }
+// Pixel k's 1/w, its w, and one channel of its color, (c q at k) * w.
+inline float inverseWAt(const SpanInput& in, int k) { return in.q + float(k) * in.qInc; }
+inline float wAt(const SpanInput& in, int k) { return 1.0f / inverseWAt(in, k); }
 inline float colorAt(const SpanInput& in, int channel, int k, float w) {
     return (in.c[channel] + float(k) * in.cInc[channel]) * w;
 }

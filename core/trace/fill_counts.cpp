@@ -12,8 +12,7 @@ std::vector<std::uint8_t> writesPerPixel(const Timeline& timeline, int width, in
     for (std::int64_t i = 0; i < records; ++i) {
         const PixelRecord& p = pixels[i];
         if (!(p.flags & kPixelWritten)) continue;  // the depth test failed: nothing written
-        std::uint8_t& w = writes[std::size_t(p.y) * width + p.x];
-        if (w < 2) ++w;
+        countWrite(writes[std::size_t(p.y) * width + p.x]);
     }
     return writes;
 }
@@ -23,11 +22,15 @@ FillCounts fillCounts(const Timeline& timeline, int width, int height) {
     c.pixelRecords = std::int64_t(timeline.pixels().size());
     for (const PixelRecord& p : timeline.pixels())
         if (!(p.flags & kPixelWritten)) ++c.depthFailures;
-    for (std::uint8_t w : writesPerPixel(timeline, width, height, c.pixelRecords)) {
-        if (w >= 1) ++c.pixelsWritten;
-        if (w == 2) ++c.pixelsWrittenTwiceOrMore;
-    }
+    addPixelsWritten(writesPerPixel(timeline, width, height, c.pixelRecords), c);
     return c;
+}
+
+void addPixelsWritten(const std::vector<std::uint8_t>& writesPerPixel, FillCounts& c) {
+    for (std::uint8_t w : writesPerPixel) {
+        c.pixelsWritten += w >= 1;
+        c.pixelsWrittenTwiceOrMore += w == 2;
+    }
 }
 
 }  // namespace rs

@@ -22,6 +22,11 @@ struct FillCounts {
 
 FillCounts fillCounts(const Timeline& timeline, int width, int height);
 
+// One more write to a pixel's count (counting no further than 2, "twice or more"), and
+// the distinct pixels written once and twice or more, added to c.
+inline void countWrite(std::uint8_t& writes) { writes = writes < 2 ? std::uint8_t(writes + 1) : writes; }
+void addPixelsWritten(const std::vector<std::uint8_t>& writesPerPixel, FillCounts& c);
+
 // How many times each pixel was written by the first `records` pixel records, counting
 // no further than 2 ("twice or more"); indexed y * width + x, window order (row 0 at the
 // bottom). The app marks the 2s as the timeline plays.

@@ -42,6 +42,10 @@ inline glm::vec3 pixelValue(bool flat, const PolygonRecord& p, const ScanlineRec
     return spanColorAt(s, px.x);
 }
 
+// 1/w at pixel x of scan line s, as the tiler steps it: q0 + (x - xleft) qinc (1 when
+// screen-linear).
+inline float spanInverseWAt(const ScanlineRecord& s, int x) { return inverseWAt(spanInput(s), x - s.xleft); }
+
 // The fraction across the span at pixel x: textbook (x - xleft) / (xright - xleft),
 // opengl (x + 0.5 - xl) / (xr - xl).
 inline float spanFractionAt(const ScanlineRecord& s, int x) { return s.g0 + float(x - s.xleft) * s.ginc; }

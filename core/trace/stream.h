@@ -138,8 +138,7 @@ struct CountSink {
         counts.sides += sidesNow;
         if (targetNow != 0) return;
         if (!(r.flags & kPixelWritten)) { ++counts.fills.depthFailures; return; }
-        std::uint8_t& w = writes[std::size_t(r.y) * width + r.x];
-        if (w < 2) ++w;
+        countWrite(writes[std::size_t(r.y) * width + r.x]);
     }
     PixelRecord slot;
 };

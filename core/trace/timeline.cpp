@@ -49,6 +49,12 @@ void Timeline::ensureRoom(std::int64_t more) {
     throw RecordingOverBudget("the recording reached its memory budget");
 }
 
+void Timeline::roomForEvent() {
+    // Checked before a record is appended, so that a stop at the budget never leaves a
+    // record without its event.
+    if (events_.size() == events_.capacity()) ensureRoom(std::int64_t(sizeof(Event)) * std::int64_t(events_.size() + 16));
+}
+
 void Timeline::growPixels() {
     std::size_t more = std::max<std::size_t>(pixels_.size(), 1 << 16);
     ensureRoom(std::int64_t(more * sizeof(PixelRecord)));
@@ -98,7 +104,7 @@ std::int64_t Timeline::pushEvent(StepKind kind, int index) {
 }
 
 void Timeline::beginStage(const StageRecord& stage) {
-    if (events_.size() == events_.capacity()) ensureRoom(std::int64_t(sizeof(Event)) * std::int64_t(events_.size() + 16));
+    roomForEvent();
     stages_.push_back(stage);
     stageStarts_.push_back(StageStart{std::int64_t(pixelCount_), std::int64_t(sideCount_)});
     stageTarget_ = &targets_[stage.target];
@@ -107,19 +113,19 @@ void Timeline::beginStage(const StageRecord& stage) {
 }
 
 void Timeline::addVertex(const VertexRecord& r) {
-    if (events_.size() == events_.capacity()) ensureRoom(std::int64_t(sizeof(Event)) * std::int64_t(events_.size() + 16));
+    roomForEvent();
     append(vertices_, r);
     pushEvent(StepKind::vertex, int(vertices_.size()) - 1);
 }
 
 void Timeline::addPolygon(const PolygonRecord& r) {
-    if (events_.size() == events_.capacity()) ensureRoom(std::int64_t(sizeof(Event)) * std::int64_t(events_.size() + 16));
+    roomForEvent();
     append(polygons_, r);
     pushEvent(StepKind::polygon, int(polygons_.size()) - 1);
 }
 
 void Timeline::addScanline(const ScanlineRecord& r) {
-    if (events_.size() == events_.capacity()) ensureRoom(std::int64_t(sizeof(Event)) * std::int64_t(events_.size() + 16));
+    roomForEvent();
     append(scanlines_, r);
     pushEvent(StepKind::scanline, int(scanlines_.size()) - 1);
 }

@@ -159,6 +159,7 @@ private:
     // Throws RecordingOverBudget (and marks the timeline truncated) if `more` bytes on top
     // of what it takes now would pass the budget.
     void ensureRoom(std::int64_t more);
+    void roomForEvent();
     template <class T>
     void append(std::vector<T>& records, const T& r) {
         if (records.size() == records.capacity()) ensureRoom(std::int64_t(sizeof(T)) * std::int64_t(records.size() + 16));
