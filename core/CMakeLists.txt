@@ -9,6 +9,7 @@ add_library(rs_core STATIC
   scene/scene.cpp
   image/compare.cpp
   raster/edges.cpp
+  raster/polygon_shape.cpp
   raster/framebuffer.cpp
   raster/tiler.cpp
   raster/span_kernel.cpp

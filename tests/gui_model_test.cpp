@@ -375,35 +375,120 @@ TEST(Playback, StepsByScanLineAndPolygon) {
     EXPECT_EQ(t.at(session.step()).polygon, polygon + 1);
 }
 
-// The panels tile the window: inside it, not overlapping, covering it; and nothing
-// negative when the window is shrunk to nothing.
-TEST(Layout, TilesTheWindowAtLectureSizes) {
-    for (glm::vec2 size : {glm::vec2(1280, 800), glm::vec2(1920, 1080), glm::vec2(640, 400)}) {
-        Layout l = layoutFor(size);
-        const Rect all[] = {l.scene, l.timeline, l.stage, l.values, l.final, l.opengl, l.camera, l.inspector};
-        float area = 0;
-        for (const Rect& a : all) {
-            EXPECT_GE(a.position.x, 0);
-            EXPECT_GE(a.position.y, 0);
-            EXPECT_LE(a.position.x + a.size.x, size.x + 0.01f);
-            EXPECT_LE(a.position.y + a.size.y, size.y + 0.01f);
-            EXPECT_GT(a.size.x * a.size.y, 0);
-            area += a.size.x * a.size.y;
-            for (const Rect& b : all) {
-                if (&a == &b) continue;
-                glm::vec2 lo = glm::max(a.position, b.position);
-                glm::vec2 hi = glm::min(a.position + a.size, b.position + b.size);
-                EXPECT_TRUE(hi.x - lo.x <= 0.01f || hi.y - lo.y <= 0.01f) << "panels overlap";
-            }
+// The groups tile the window: inside it, not overlapping, covering it; every panel is in
+// exactly one group (none in presentation mode but the stage and the values).
+void expectTiles(const Layout& l, glm::vec2 size) {
+    float area = 0;
+    for (const Group& a : l.groups) {
+        EXPECT_GE(a.rect.position.x, 0);
+        EXPECT_GE(a.rect.position.y, 0);
+        EXPECT_LE(a.rect.position.x + a.rect.size.x, size.x + 0.01f);
+        EXPECT_LE(a.rect.position.y + a.rect.size.y, size.y + 0.01f);
+        EXPECT_GT(a.rect.size.x * a.rect.size.y, 0) << a.id;
+        area += a.rect.size.x * a.rect.size.y;
+        for (const Group& b : l.groups) {
+            if (&a == &b) continue;
+            glm::vec2 lo = glm::max(a.rect.position, b.rect.position);
+            glm::vec2 hi = glm::min(a.rect.position + a.rect.size, b.rect.position + b.rect.size);
+            EXPECT_TRUE(hi.x - lo.x <= 0.01f || hi.y - lo.y <= 0.01f) << a.id << " overlaps " << b.id;
         }
-        EXPECT_NEAR(area, size.x * size.y, size.x * size.y * 1e-4f);
     }
-    for (glm::vec2 size : {glm::vec2(0, 0), glm::vec2(-5, 3), glm::vec2(1, 0)}) {
-        Layout l = layoutFor(size);
-        for (const Rect& a : {l.scene, l.timeline, l.stage, l.values, l.final, l.opengl, l.camera, l.inspector}) {
-            EXPECT_GE(a.size.x, 0);
-            EXPECT_GE(a.size.y, 0);
+    EXPECT_NEAR(area, size.x * size.y, size.x * size.y * 1e-4f);
+}
+
+TEST(Layout, FollowsTheFontAndTilesTheWindowAtLectureSizes) {
+    struct Case { glm::vec2 size; float font; LayoutMode mode; };
+    // ImGui's default font is 13 px: font scale 1, 1.5 and 2 are 13, 19.5 and 26 px.
+    for (Case c : {Case{{1280, 800}, 13, LayoutMode::wide}, Case{{1920, 1080}, 19.5f, LayoutMode::wide},
+                   Case{{1280, 800}, 26, LayoutMode::narrow}, Case{{1280, 800}, 19.5f, LayoutMode::narrow},
+                   Case{{640, 400}, 13, LayoutMode::narrow}}) {
+        Layout l = layoutFor(c.size, c.font);
+        EXPECT_EQ(l.mode, c.mode) << c.size.x << " at font " << c.font;
+        expectTiles(l, c.size);
+        for (int p = 0; p < kPanelCount; ++p) {
+            int holders = 0;
+            for (const Group& g : l.groups) holders += int(std::count(g.panels.begin(), g.panels.end(), Panel(p)));
+            EXPECT_EQ(holders, 1) << panelTitle(Panel(p));
         }
+        // In three columns, each is at least as wide as its lines need at this font.
+        if (l.mode == LayoutMode::wide) {
+            EXPECT_GE(l.find(Panel::scene)->rect.size.x, kLeftColumnChars * charWidth(c.font) - 0.01f);
+            EXPECT_GE(l.find(Panel::values)->rect.size.x, kLessonColumnChars * charWidth(c.font) - 0.01f);
+            EXPECT_GE(l.find(Panel::camera)->rect.size.x, kRightColumnChars * charWidth(c.font) - 0.01f);
+        }
+    }
+    LayoutState presenting;
+    presenting.presentation = true;
+    Layout p = layoutFor({1280, 800}, 26, presenting);
+    EXPECT_EQ(p.mode, LayoutMode::presentation);
+    expectTiles(p, {1280, 800});
+    ASSERT_EQ(p.groups.size(), 2u);
+    EXPECT_TRUE(p.find(Panel::stage) && p.find(Panel::values));
+    EXPECT_FALSE(p.find(Panel::timeline));
+    for (glm::vec2 size : {glm::vec2(0, 0), glm::vec2(-5, 3), glm::vec2(1, 0)})
+        for (const Group& g : layoutFor(size, 13).groups) {
+            EXPECT_GE(g.rect.size.x, 0);
+            EXPECT_GE(g.rect.size.y, 0);
+        }
+}
+
+// A collapsed group keeps its title bar and its neighbour takes the room; a splitter
+// dragged moves the boundary by as many pixels, and never past the minimum.
+TEST(Layout, CollapsedGroupsGiveTheirRoomAndSplittersMoveBoundaries) {
+    glm::vec2 size(1280, 800);
+    LayoutState state;
+    Layout before = layoutFor(size, 13, state);
+    float stageHeight = before.find(Panel::stage)->rect.size.y;
+    state.collapsed[before.find(Panel::values)->id] = true;
+    Layout after = layoutFor(size, 13, state);
+    EXPECT_TRUE(after.find(Panel::values)->collapsed);
+    EXPECT_NEAR(after.find(Panel::values)->rect.size.y, 13 + 8, 0.01f);
+    EXPECT_NEAR(after.find(Panel::stage)->rect.size.y, 800 - 21, 0.01f);
+    EXPECT_GT(after.find(Panel::stage)->rect.size.y, stageHeight);
+    expectTiles(after, size);
+
+    state = {};
+    const Splitter* between = nullptr;  // the bar under the stage view
+    for (const Splitter& s : before.splitters)
+        if (s.shares == "wide.middle") between = &s;
+    ASSERT_TRUE(between);
+    dragSplitter(state, before, *between, 40, 52);
+    Layout dragged = layoutFor(size, 13, state);
+    EXPECT_NEAR(dragged.find(Panel::stage)->rect.size.y, stageHeight + 40, 0.05f);
+    expectTiles(dragged, size);
+    dragSplitter(state, dragged, *between, 5000, 52);
+    Layout far = layoutFor(size, 13, state);
+    EXPECT_NEAR(far.find(Panel::values)->rect.size.y, 52, 0.05f);
+    const Splitter* column = nullptr;
+    for (const Splitter& s : before.splitters)
+        if (s.shares == "wide.columns" && s.index == 0) column = &s;
+    ASSERT_TRUE(column);
+    float left = before.find(Panel::scene)->rect.size.x;
+    dragSplitter(state, far, *column, -30, 52);
+    EXPECT_NEAR(layoutFor(size, 13, state).find(Panel::scene)->rect.size.x, left - 30, 0.05f);
+}
+
+// Formula lines wrap at spaces outside parentheses only: a value is never split, every
+// line fits unless one value alone is wider, and the words are all kept, in order.
+TEST(Formulas, WrapNeverSplitsAValue) {
+    auto chars = [](const std::string& s) { return float(s.size()); };
+    std::string line = "  colorleft = lerp(color1, color4, f) = lerp((1.00, 0.00, 0.00), (0.00, 1.00, 0.00), 0.600) = (0.40, 0.60, 0.00)";
+    for (float width : {20.0f, 33.0f, 50.0f, 80.0f, 200.0f}) {
+        Lines wrapped = wrapFormula(line, width, chars);
+        std::string joined;
+        for (const std::string& w : wrapped) {
+            int depth = 0;
+            for (char c : w) depth += c == '(' ? 1 : c == ')' ? -1 : 0;
+            EXPECT_EQ(depth, 0) << "a value split at width " << width << ": " << w;
+            std::size_t start = w.find_first_not_of(' ');
+            bool oneValue = w.find(' ', start) == std::string::npos;
+            EXPECT_TRUE(w.size() <= width || oneValue) << w;
+            joined += (joined.empty() ? "" : " ") + w.substr(start);
+        }
+        EXPECT_EQ("  " + joined, line) << "at width " << width;
+        if (width >= 200) EXPECT_EQ(wrapped.size(), 1u);
+        else EXPECT_GT(wrapped.size(), 1u);
+        for (std::size_t i = 1; i < wrapped.size(); ++i) EXPECT_EQ(wrapped[i].rfind("      ", 0), 0u);
     }
 }
 

@@ -210,5 +210,27 @@ TEST(SceneJson, TeapotComesFromTheAssets) {
     EXPECT_EQ(scene.objects[0].mesh.faces.size(), 992u);
 }
 
+// The polygon editor's save: a scene of screen polygons written and read back is the
+// same scene, to the bit (9 digits a float); a description with quotes survives; a scene
+// with objects is refused.
+TEST(SceneJson, ScreenScenesWriteAndReadBackTheSame) {
+    Scene s = parseScene(R"({ "width": 40, "height": 30, "shading": "flat", "convention": "textbook",
+        "objects": [ { "shape": "screen", "vertices": [[1, 2], [30.123457, 3], [20, 25.5], [2, 20]],
+                       "colors": [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0.333333343, 1, 0]] } ] })", "in.json");
+    s.description = "edited: \"a dent\" \\ here";
+    s.screenPolygons[0].vertices[1] = {31.0000019f, 3.25f};
+    Scene back = parseScene(screenSceneJson(s), "out.json");
+    EXPECT_EQ(back.width, 40);
+    EXPECT_EQ(back.height, 30);
+    EXPECT_EQ(back.shading, ShadingMode::flat);
+    EXPECT_EQ(back.convention, Convention::textbook);
+    EXPECT_EQ(back.description, s.description);
+    ASSERT_EQ(back.screenPolygons.size(), 1u);
+    EXPECT_EQ(back.screenPolygons[0].vertices, s.screenPolygons[0].vertices);
+    EXPECT_EQ(back.screenPolygons[0].colors, s.screenPolygons[0].colors);
+    Scene withObject = loadScene(std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/lit-sphere.json");
+    EXPECT_THROW(screenSceneJson(withObject), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rs

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/pipeline/pipeline.h"
+#include "core/raster/polygon_shape.h"
 #include "core/scene/mesh.h"
 
 namespace rs {
@@ -178,6 +179,34 @@ TEST(Tiler, PhongWithoutRenormalizingDarkensBetweenCorners) {
     // lambert 0.662 instead of 1.
     EXPECT_EQ(renormalized.at(32, 32)[0], toByte(0.25f));
     EXPECT_EQ(shortNormals.at(32, 32)[0], toByte(0.25f / std::sqrt(1 + 2 * 0.64f)));
+}
+
+// The shapes worked out by hand: a square, either way round; an L-shaped dent; a star
+// (turns one way, but twice around); a bow-tie; three corners on a line; two corners.
+TEST(PolygonShape, ConvexDentedAndDegenerateByHand) {
+    using V = std::vector<glm::vec2>;
+    EXPECT_EQ(shapeOf(V{{0, 0}, {4, 0}, {4, 4}, {0, 4}}), PolygonShape::convex);
+    EXPECT_EQ(shapeOf(V{{0, 4}, {4, 4}, {4, 0}, {0, 0}}), PolygonShape::convex);
+    EXPECT_EQ(shapeOf(V{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}}), PolygonShape::notConvex);
+    V star;
+    for (int i = 0; i < 5; ++i) {
+        double a = i * 4 * M_PI / 5;
+        star.push_back(glm::vec2(float(std::cos(a)), float(std::sin(a))) * 10.0f);
+    }
+    EXPECT_EQ(shapeOf(star), PolygonShape::notConvex);
+    EXPECT_EQ(shapeOf(V{{0, 0}, {4, 4}, {4, 0}, {0, 4}}), PolygonShape::notConvex);
+    EXPECT_EQ(shapeOf(V{{0, 0}, {1, 1}, {2, 2}}), PolygonShape::degenerate);
+    EXPECT_EQ(shapeOf(V{{0, 0}, {1, 1}}), PolygonShape::degenerate);
+    EXPECT_EQ(shapeOf(V{{0, 0}, {4, 0}, {4, 0}, {0, 4}}), PolygonShape::convex);  // a repeated corner
+    // Rows of the L: through its foot 2 crossings; through its upright, also 2; the
+    // square's rows 2; below it 0.
+    V l{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}};
+    EXPECT_EQ(crossings(l, 1), 2);
+    EXPECT_EQ(crossings(l, 3), 2);
+    EXPECT_EQ(crossings(l, 7), 0);
+    V u{{0, 0}, {6, 0}, {6, 4}, {4, 4}, {4, 2}, {2, 2}, {2, 4}, {0, 4}};  // a U: two spans at its top
+    EXPECT_EQ(crossings(u, 3), 4);
+    EXPECT_EQ(crossings(u, 1), 2);
 }
 
 }  // namespace

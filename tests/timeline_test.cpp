@@ -81,5 +81,23 @@ TEST(Timeline, StepsByKindLandOnThoseRecords) {
     EXPECT_EQ(t.stepCount(), events + std::int64_t(t.pixels().size()));
 }
 
+// "Go to the step that wrote it": every pixel record's step is a pixel step showing that
+// very record, and the steps rise with the records.
+TEST(Timeline, EveryPixelRecordKnowsItsStep) {
+    Scene scene = loadScene(kScenes + "shared-edge.json");
+    Timeline t = record(scene);
+    std::int64_t last = -1;
+    for (std::int64_t i = 0; i < std::int64_t(t.pixels().size()); ++i) {
+        std::int64_t step = t.stepOfPixel(i);
+        ASSERT_GT(step, last);
+        StepInfo info = t.at(step);
+        ASSERT_EQ(info.kind, StepKind::pixel);
+        ASSERT_EQ(info.pixel, i);
+        last = step;
+    }
+    EXPECT_EQ(t.stepOfPixel(-1), -1);
+    EXPECT_EQ(t.stepOfPixel(std::int64_t(t.pixels().size())), -1);
+}
+
 }  // namespace
 }  // namespace rs

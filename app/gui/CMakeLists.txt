@@ -21,7 +21,7 @@ endif()
 add_library(rs_gui_model STATIC session.cpp playback.cpp formulas.cpp layout.cpp)
 target_link_libraries(rs_gui_model PUBLIC rs_core_io PRIVATE rs_warnings)
 
-add_executable(rasterstep main.cpp window.cpp gl_image.cpp soak.cpp
+add_executable(rasterstep main.cpp window.cpp gl_image.cpp soak.cpp groups.cpp
                panel_stage.cpp panel_values.cpp panel_final.cpp panel_camera.cpp
                panel_opengl.cpp panel_timeline.cpp panel_scene.cpp)
 target_compile_definitions(rasterstep PRIVATE GL_GLEXT_PROTOTYPES)

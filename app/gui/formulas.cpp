@@ -42,25 +42,71 @@ const CornerRecord& cornerOf(const PolygonRecord& p, int i) {
 // "xl = lerp(x1, x4, f) = 10.25 with f = (ys + 0.5 - y1) / (y4 - y1) = (20.5 - 6.25) / (30.00 - 6.25) = 0.600"
 void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, const Side& side, ShadingMode mode) {
     const CornerRecord &lo = cornerOf(p, side.lower), &hi = cornerOf(p, side.upper);
-    int a = side.lower + 1, b = side.upper + 1;
+    std::string as = cornerLabel(p, side.lower), bs = cornerLabel(p, side.upper);
+    const char *a = as.c_str(), *b = bs.c_str();
     const char* n = side.name;
-    out.push_back(printf("%s edge: corner %d -> corner %d", n, a, b));
-    out.push_back(printf("  f%s = (ys + 0.5 - y%d) / (y%d - y%d) = (%.2f - %.2f) / (%.2f - %.2f) = %.3f", n, a, b, a,
+    out.push_back(printf("%s edge: corner %s -> corner %s", n, a, b));
+    out.push_back(printf("  f%s = (ys + 0.5 - y%s) / (y%s - y%s) = (%.2f - %.2f) / (%.2f - %.2f) = %.3f", n, a, b, a,
                          s.ys + 0.5f, lo.screen.y, hi.screen.y, lo.screen.y, side.f));
-    out.push_back(printf("  x%c = lerp(x%d, x%d, f) = lerp(%.2f, %.2f, %.3f) = %.2f", n[0], a, b, lo.screen.x,
+    out.push_back(printf("  x%c = lerp(x%s, x%s, f) = lerp(%.2f, %.2f, %.3f) = %.2f", n[0], a, b, lo.screen.x,
                          hi.screen.x, side.f, side.x));
     if (mode == ShadingMode::gouraud)
-        out.push_back(printf("  color%s = lerp(color%d, color%d, f) = lerp(%s, %s, %.3f) = %s", n, a, b,
+        out.push_back(printf("  color%s = lerp(color%s, color%s, f) = lerp(%s, %s, %.3f) = %s", n, a, b,
                              format(lo.color).c_str(), format(hi.color).c_str(), side.f, format(side.color).c_str()));
     if (mode == ShadingMode::phong)
-        out.push_back(printf("  m%s = lerp(m%d, m%d, f) = lerp(%s, %s, %.3f) = %s", n, a, b, format(lo.normal).c_str(),
+        out.push_back(printf("  m%s = lerp(m%s, m%s, f) = lerp(%s, %s, %.3f) = %s", n, a, b, format(lo.normal).c_str(),
                              format(hi.normal).c_str(), side.f, format(side.normal).c_str()));
 }
 
 }  // namespace
 
+std::string cornerLabel(const PolygonRecord& p, int i) {
+    int n = std::min(p.cornerCount, kMaxRecordedCorners);
+    if (i < 0 || i >= n) return "?";
+    if (p.corners[i].faceCorner >= 0) return std::to_string(p.corners[i].faceCorner + 1);
+    int cut = 0;  // the corners clipping made, lettered in the order the record keeps them
+    for (int k = 0; k < i; ++k) cut += p.corners[k].faceCorner < 0;
+    return std::string(1, char('a' + cut % 26));
+}
+
 std::string format(glm::vec3 v, int decimals) {
     return printf("(%.*f, %.*f, %.*f)", decimals, v.x, decimals, v.y, decimals, v.z);
+}
+
+Lines wrapFormula(const std::string& line, float width, const std::function<float(const std::string&)>& measure) {
+    std::size_t indent = line.find_first_not_of(' ');
+    if (indent == std::string::npos) return {line};
+    // Words: runs between spaces at depth 0 (outside every parenthesis).
+    std::vector<std::string> words;
+    std::string word;
+    int depth = 0;
+    for (std::size_t i = indent; i < line.size(); ++i) {
+        char c = line[i];
+        if (c == '(' || c == '[') ++depth;
+        if ((c == ')' || c == ']') && depth > 0) --depth;
+        if (c == ' ' && depth == 0) {
+            if (!word.empty()) words.push_back(std::move(word));
+            word.clear();
+        } else {
+            word += c;
+        }
+    }
+    if (!word.empty()) words.push_back(std::move(word));
+    Lines out;
+    std::string lead(indent, ' '), current = lead;
+    bool empty = true;
+    for (const std::string& w : words) {
+        std::string longer = empty ? current + w : current + " " + w;
+        if (!empty && measure(longer) > width) {
+            out.push_back(current);
+            current = std::string(indent + 4, ' ') + w;
+        } else {
+            current = longer;
+        }
+        empty = false;
+    }
+    out.push_back(current);
+    return out;
 }
 
 Lines vertexFormulas(const Scene& scene, const VertexRecord& v) {
@@ -98,7 +144,8 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
     int n = std::min(p.cornerCount, kMaxRecordedCorners);
     for (int i = 0; i < n; ++i) {
         const CornerRecord& c = p.corners[i];
-        std::string line = printf("corner %d: (%.2f, %.2f) depth %.4f", i + 1, c.screen.x, c.screen.y, c.depth);
+        std::string line = printf("corner %s%s: (%.2f, %.2f) depth %.4f", cornerLabel(p, i).c_str(),
+                                  c.faceCorner < 0 ? " (cut by clipping)" : "", c.screen.x, c.screen.y, c.depth);
         if (scene.shading == ShadingMode::phong) line += "  m " + format(c.normal);
         else line += "  color " + format(c.color);
         out.push_back(line);
@@ -106,7 +153,8 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
     if (p.cornerCount > n) out.push_back(printf("(and %d corners more)", p.cornerCount - n));
     if (scene.shading == ShadingMode::flat)
         out.push_back("flat shading: every pixel gets one color " + format(p.flatColor) +
-                      (scene.convention == Convention::textbook ? " (corner 1's)" : " (the provoking vertex's)"));
+                      printf(scene.convention == Convention::textbook ? " (corner %d's)" : " (corner %d's, the provoking vertex)",
+                             p.flatCorner + 1));
     return out;
 }
 

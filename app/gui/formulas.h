@@ -3,7 +3,7 @@
 // The values panel and the pixel inspector show each step as the notes write it, with
 // the numbers filled in: "f = (ys + 0.5 - y1) / (y4 - y1) = 0.600", "colorleft =
 // lerp(color1, color4, f) = (1.00, 0.60, 0.00)", "I = Ia*rho_a + Id*rho_d*lambert +
-// Isp*rho_s*phong^f". Corners are numbered from 1, as the notes number them. The text
+// Isp*rho_s*phong^f". Corners are named as the face numbers them, from 1 (cornerLabel). The text
 // is ASCII (the app's font has no Greek letters). Nothing here re-runs an algorithm or
 // re-derives geometry: the numbers come from records (which corners an edge joins, the
 // fractions, how a span steps), from core's functions of records (spanColorAt) or from
@@ -11,6 +11,7 @@
 // own numbers (colorright - colorleft, 1/w at a pixel).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,17 @@ namespace rs::gui {
 using Lines = std::vector<std::string>;
 
 std::string format(glm::vec3 v, int decimals = 2);  // "(0.42, 0.13, 0.80)"
+
+// The name of a polygon record's corner i, as the notes number the face's corners: its
+// number in the face ("1".."n", so the second triangle of a quad split for OpenGL has
+// corners 1, 3, 4), or a letter ("a", "b", ...) for a corner that clipping made.
+std::string cornerLabel(const PolygonRecord& p, int i);
+
+// A formula line broken into lines no wider than `width` (as `measure` says), only at
+// spaces outside parentheses, so a value such as (0.42, 0.13, 0.80) is never split
+// across lines; a continuation is indented four spaces past the line's own indent. A
+// single value wider than the width stays whole on its own line.
+Lines wrapFormula(const std::string& line, float width, const std::function<float(const std::string&)>& measure);
 
 // A vertex through the vertex stage: model -> world -> eye -> clip -> screen, and its
 // lighting terms (by core's shade(), for the object's material and the scene's lights).

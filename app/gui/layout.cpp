@@ -1,31 +1,156 @@
-// app/gui/layout.cpp: three columns of panels, in proportion to the window.
+// app/gui/layout.cpp: columns of groups, in shares of the window, with the font deciding
+// how many columns fit.
 #include "app/gui/layout.h"
+
+#include <algorithm>
+#include <numeric>
 
 namespace rs::gui {
 
 namespace {
+
+using Row = std::vector<std::vector<Panel>>;  // the groups side by side in one row
+
 Rect rect(float x, float y, float w, float h) {
-    return Rect{{x, y}, glm::max(glm::vec2(w, h), glm::vec2(0))};
+    return Rect{{std::max(x, 0.0f), std::max(y, 0.0f)}, glm::max(glm::vec2(w, h), glm::vec2(0))};
 }
+
+// The shares of set `name`: the user's if they moved it (and the count still matches),
+// else the defaults; never negative, summing to 1.
+std::vector<float> sharesFor(const LayoutState& state, const std::string& name, std::vector<float> defaults) {
+    auto it = state.shares.find(name);
+    std::vector<float> s = it != state.shares.end() && it->second.size() == defaults.size() ? it->second : defaults;
+    float sum = 0;
+    for (float& v : s) sum += (v = std::max(v, 0.0f));
+    for (float& v : s) v = sum > 0 ? v / sum : 1.0f / float(s.size());
+    return s;
+}
+
+struct Builder {
+    Layout& l;
+    const LayoutState& state;
+    float titleHeight;
+
+    // A column from x to x + w, the window's height h: its rows stacked by the shares of
+    // set `name`; a collapsed group keeps its title bar and its row's height goes to the
+    // others.
+    void column(const std::string& name, float x, float w, float h, const std::vector<Row>& rows,
+                std::vector<float> defaults) {
+        std::vector<float> s = sharesFor(state, name, defaults);
+        l.shares[name] = s;
+        std::vector<bool> collapsed(rows.size());
+        float fixed = 0, open = 0;
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            // A row collapses when each of its groups is collapsed.
+            bool all = true;
+            for (std::size_t g = 0; g < rows[i].size(); ++g) all = all && isCollapsed(id(name, i, g));
+            collapsed[i] = all;
+            if (all) fixed += titleHeight;
+            else open += s[i];
+        }
+        float room = std::max(h - fixed, 0.0f);
+        float y = 0;
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            float rowHeight = collapsed[i] ? std::min(titleHeight, h) : (open > 0 ? room * s[i] / open : 0);
+            float gw = w / float(rows[i].size());
+            for (std::size_t g = 0; g < rows[i].size(); ++g) {
+                std::string gid = id(name, i, g);
+                bool c = isCollapsed(gid);
+                l.groups.push_back(Group{gid, rect(x + gw * float(g), y, gw, c ? std::min(titleHeight, rowHeight) : rowHeight),
+                                         rows[i][g], c});
+            }
+            y += rowHeight;
+            // A splitter under this row, when it and the next are both open.
+            if (i + 1 < rows.size() && !collapsed[i] && !collapsed[i + 1] && open > 0)
+                l.splitters.push_back(Splitter{name, int(i), false, rect(x, y - 3, w, 6), room / open});
+        }
+    }
+
+    bool isCollapsed(const std::string& gid) const {
+        auto it = state.collapsed.find(gid);
+        return it != state.collapsed.end() && it->second;
+    }
+    static std::string id(const std::string& column, std::size_t row, std::size_t group) {
+        return column + "." + std::to_string(row) + (group ? "." + std::to_string(group) : "");
+    }
+
+    // Column boundaries: a vertical splitter at each inner one.
+    std::vector<float> columns(const std::string& name, float w, float h, std::vector<float> defaults) {
+        std::vector<float> s = sharesFor(state, name, defaults);
+        l.shares[name] = s;
+        std::vector<float> widths;
+        float x = 0;
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            widths.push_back(w * s[i]);
+            x += w * s[i];
+            if (i + 1 < s.size()) l.splitters.push_back(Splitter{name, int(i), true, rect(x - 3, 0, 6, h), w});
+        }
+        return widths;
+    }
+};
+
 }  // namespace
 
-Layout layoutFor(glm::vec2 size) {
+const char* panelTitle(Panel p) {
+    static const char* titles[kPanelCount] = {"Scene", "Timeline", "Stage view", "Values",
+                                              "Final image", "OpenGL view", "Camera view", "Pixel inspector"};
+    return titles[int(p)];
+}
+
+const Group* Layout::find(Panel p) const {
+    for (const Group& g : groups)
+        if (std::find(g.panels.begin(), g.panels.end(), p) != g.panels.end()) return &g;
+    return nullptr;
+}
+
+Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state) {
     glm::vec2 s = glm::max(size, glm::vec2(0));
-    // Column widths: the left column holds controls, the middle one the lesson.
-    float left = s.x * 0.22f, middle = s.x * 0.42f, right = s.x - left - middle;
-    float x1 = left, x2 = left + middle;
+    float cw = charWidth(std::max(fontSize, 1.0f));
     Layout l;
-    l.scene = rect(0, 0, left, s.y * 0.56f);
-    l.timeline = rect(0, s.y * 0.56f, left, s.y * 0.44f);
-    l.stage = rect(x1, 0, middle, s.y * 0.62f);
-    l.values = rect(x1, s.y * 0.62f, middle, s.y * 0.38f);
-    // The two images share a row; its height follows their 4:3 shape.
-    float imageRow = glm::min(s.y * 0.36f, right * 0.5f * 0.75f + 40.0f);
-    l.final = rect(x2, 0, right * 0.5f, imageRow);
-    l.opengl = rect(x2 + right * 0.5f, 0, right - right * 0.5f, imageRow);
-    l.camera = rect(x2, imageRow, right, (s.y - imageRow) * 0.55f);
-    l.inspector = rect(x2, imageRow + (s.y - imageRow) * 0.55f, right, (s.y - imageRow) * 0.45f);
+    Builder b{l, state, std::max(fontSize, 1.0f) + 8.0f};  // ImGui's title bar: the font plus its padding
+    if (state.presentation) {
+        l.mode = LayoutMode::presentation;
+        std::vector<float> w = b.columns("presentation.columns", s.x, s.y, {0.56f, 0.44f});
+        b.column("presentation.stage", 0, w[0], s.y, {{{Panel::stage}}}, {1});
+        b.column("presentation.values", w[0], w[1], s.y, {{{Panel::values}}}, {1});
+        return l;
+    }
+    if (s.x >= (kLeftColumnChars + kLessonColumnChars + kRightColumnChars) * cw) {
+        l.mode = LayoutMode::wide;
+        float left = std::max(s.x * 0.22f, kLeftColumnChars * cw), right = std::max(s.x * 0.36f, kRightColumnChars * cw);
+        float middle = std::max(s.x - left - right, 0.0f);
+        float total = std::max(s.x, 1.0f);
+        std::vector<float> w = b.columns("wide.columns", s.x, s.y, {left / total, middle / total, right / total});
+        b.column("wide.left", 0, w[0], s.y, {{{Panel::scene}}, {{Panel::timeline}}}, {0.56f, 0.44f});
+        b.column("wide.middle", w[0], w[1], s.y, {{{Panel::stage}}, {{Panel::values}}}, {0.62f, 0.38f});
+        // The two images share a row; its height follows their 4:3 shape and a caption.
+        float imageRow = std::min(s.y * 0.36f, w[2] * 0.5f * 0.75f + 3 * fontSize + 4);
+        float image = s.y > 0 ? imageRow / s.y : 0.36f;
+        b.column("wide.right", w[0] + w[1], w[2], s.y,
+                 {{{Panel::final}, {Panel::opengl}}, {{Panel::camera}}, {{Panel::inspector}}},
+                 {image, (1 - image) * 0.55f, (1 - image) * 0.45f});
+        return l;
+    }
+    l.mode = LayoutMode::narrow;
+    std::vector<float> w = b.columns("narrow.columns", s.x, s.y, {0.38f, 0.62f});
+    b.column("narrow.left", 0, w[0], s.y,
+             {{{Panel::timeline, Panel::scene, Panel::camera}}, {{Panel::final, Panel::opengl, Panel::inspector}}},
+             {0.5f, 0.5f});
+    b.column("narrow.lesson", w[0], w[1], s.y, {{{Panel::stage}}, {{Panel::values}}}, {0.56f, 0.44f});
     return l;
+}
+
+void dragSplitter(LayoutState& state, const Layout& l, const Splitter& s, float delta, float minimum) {
+    auto used = l.shares.find(s.shares);
+    if (used == l.shares.end() || s.extent <= 0 || s.index + 1 >= int(used->second.size())) return;
+    std::vector<float> shares = used->second;
+    float& a = shares[std::size_t(s.index)];
+    float& b = shares[std::size_t(s.index) + 1];
+    float least = std::min(minimum / s.extent, (a + b) * 0.5f);
+    float moved = std::clamp(delta / s.extent, least - a, b - least);
+    a += moved;
+    b -= moved;
+    state.shares[s.shares] = shares;
 }
 
 }  // namespace rs::gui

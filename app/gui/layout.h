@@ -1,11 +1,26 @@
-// app/gui/layout.h: where each panel sits in the window.
+// app/gui/layout.h: where each panel sits in the window, for the window's size and the
+// font's.
 //
-// The panels tile the window, recomputed every frame from its size, so a projector's
-// 1280 x 800 and a lecture hall's 1920 x 1080 both get a full layout and a resize never
-// leaves a panel off screen. Three columns: the scene and the timeline on the left; the
-// stage view over the values panel in the middle (the lesson); the final image and the
-// OpenGL view side by side over the camera view and the pixel inspector on the right.
+// The panels tile the window, recomputed every frame, so a resize never leaves a panel
+// off screen. How they tile follows the font, so that a projector's large text never
+// cuts a line:
+//   - wide (three columns fit at the font's size): the scene and the timeline on the
+//     left; the stage view over the values panel in the middle (the lesson); the final
+//     image and the OpenGL view side by side over the camera view and the pixel
+//     inspector on the right;
+//   - narrow (1280 x 800 at font scale 2, say): two columns; the controls as tabs of
+//     one window (timeline, scene, camera) over the images as tabs of another (final,
+//     OpenGL, inspector) on the left, and the lesson on the right;
+//   - presentation (one key, F5): the stage view and the values panel only, side by side.
+// A group is one window: one panel, or several as tabs. The user moves the splitters
+// between groups and collapses groups to their title bar; LayoutState keeps what they
+// chose, as shares of the space, so a resize or a font change keeps it.
 #pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -16,14 +31,57 @@ struct Rect {
     glm::vec2 size{0};      // never negative
 };
 
-struct Layout {
-    Rect scene, timeline;      // left column
-    Rect stage, values;        // middle column
-    Rect final, opengl;        // right column, top row
-    Rect camera, inspector;    // right column, below
+enum class Panel { scene, timeline, stage, values, final, opengl, camera, inspector };
+constexpr int kPanelCount = 8;
+const char* panelTitle(Panel p);  // "Stage view", ...
+
+// One window: the panels it holds as tabs (the first is the one shown at first).
+struct Group {
+    std::string id;  // stable across frames: the layout's name for this place
+    Rect rect;
+    std::vector<Panel> panels;
+    bool collapsed = false;  // shown as its title bar only
 };
 
-// The layout for a window of `size` pixels (zero or negative sizes give empty rects).
-Layout layoutFor(glm::vec2 size);
+// A bar between two neighbouring groups (or columns) that the user drags.
+struct Splitter {
+    std::string shares;  // the LayoutState::shares entry it moves
+    int index = 0;       // it moves the boundary between shares[index] and shares[index + 1]
+    bool vertical = true;  // a vertical bar moves a column boundary left or right
+    Rect rect;           // where it can be grabbed
+    float extent = 0;    // pixels that the shares divide (to turn a drag into a share)
+};
+
+enum class LayoutMode { wide, narrow, presentation };
+
+struct LayoutState {
+    bool presentation = false;
+    // Shares of a column's height or of the window's width, by name ("wide.columns",
+    // "wide.left", ...); a missing entry takes the default for the font.
+    std::map<std::string, std::vector<float>> shares;
+    std::map<std::string, bool> collapsed;  // by Group::id
+};
+
+struct Layout {
+    LayoutMode mode = LayoutMode::wide;
+    std::vector<Group> groups;
+    std::vector<Splitter> splitters;
+    std::map<std::string, std::vector<float>> shares;  // the shares each set had here
+    const Group* find(Panel p) const;  // the group holding p, or null (hidden in presentation)
+};
+
+// The layout for a window of `size` pixels with text `fontSize` pixels high (ImGui's
+// GetFontSize); zero or negative sizes give empty rects, never negative ones.
+Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state = {});
+
+// The narrowest each column may be, in characters of the font: below this its lines
+// would be cut, so the layout changes mode instead.
+constexpr float kLeftColumnChars = 36, kLessonColumnChars = 60, kRightColumnChars = 44;
+// Width of one character of ImGui's default font (ProggyClean, 7 px at 13 px high).
+inline float charWidth(float fontSize) { return fontSize * 7.0f / 13.0f; }
+
+// Moves splitter `s` of layout `l` by `delta` pixels (a drag), keeping both groups it
+// divides at least `minimum` pixels; the state's shares start from the layout's.
+void dragSplitter(LayoutState& state, const Layout& l, const Splitter& s, float delta, float minimum);
 
 }  // namespace rs::gui

@@ -1,7 +1,7 @@
 // app/gui/main.cpp: `rasterstep`, the window app: the pipeline's stages animated next to
 // the final image, OpenGL's image and the camera's u-v-n axes.
 //
-//   rasterstep [--scene FILE]                          the app, on a scene
+//   rasterstep [--scene FILE] [--play]                 the app, on a scene (paused at step 0)
 //   rasterstep --scene FILE --screenshot OUT.png [--frames N] [--play-to STEP]
 //                                                      N frames, then the window to a PNG
 //   rasterstep --scene FILE --bench-frames N           frame times while playing
@@ -38,7 +38,8 @@ struct Options {
     std::string scene = assetsDirectory() + "/scenes/tiler-quad.json";  // Topic 2, the first lesson
     std::string screenshot;      // write the window here after `frames` frames, then exit
     int frames = 5;
-    long long playTo = -2;       // -2: play as usual; else stop at this step
+    long long playTo = 0;        // start paused at this step (-1: before the first)
+    bool play = false;           // start playing instead
     int benchFrames = 0;         // > 0: measure this many frames, print the figures, exit
     double soakSeconds = 0;      // > 0: play, reopen and resize this long, report memory (soak.h)
     std::string windowSize = "1280x800", stageSize, finalSize;
@@ -65,22 +66,35 @@ struct Views {
     FinalView final;
     CameraView camera;
     OpenGLView opengl;
+    std::optional<Panel> reveal;  // a panel to bring into view next frame
+    int pickShown = -1;           // the session's pick revision last seen
 };
 
-// One frame's panels, laid out for the window's size.
+// One frame's panels, laid out for the window's size and the font's.
 void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     timelineKeys(keys, session, v.playback);
     cameraKeys(keys, session);
     comfortKeys(keys, session, v.comfort);
-    Layout l = layoutFor({ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y});
-    scenePanel(l.scene, session, v.form, v.comfort);
-    timelinePanel(l.timeline, session, v.playback);
-    stagePanel(l.stage, session, v.stage);
-    valuesPanel(l.values, session);
-    finalPanel(l.final, session, v.final);
-    openglPanel(l.opengl, session, v.opengl);
-    cameraPanel(l.camera, session, v.camera);
-    inspectorPanel(l.inspector, session);
+    // A new pick shows the inspector (in the narrow layout it is a tab).
+    if (session.pickRevision() != v.pickShown) {
+        if (v.pickShown >= 0) v.reveal = Panel::inspector;
+        v.pickShown = session.pickRevision();
+    }
+    ImGuiIO& io = ImGui::GetIO();
+    Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout);
+    drawGroups(l, v.comfort.layout, [&](Panel p) {
+        switch (p) {
+            case Panel::scene: return scenePanel(session, v.form, v.comfort);
+            case Panel::timeline: return timelinePanel(session, v.playback);
+            case Panel::stage: return stagePanel(session, v.stage);
+            case Panel::values: return valuesPanel(session);
+            case Panel::final: return finalPanel(session, v.final);
+            case Panel::opengl: return openglPanel(session, v.opengl);
+            case Panel::camera: return cameraPanel(session, v.camera);
+            case Panel::inspector: return inspectorPanel(session);
+        }
+    }, v.reveal);
+    drawSplitters(l, v.comfort.layout);
 }
 
 double processSeconds() {
@@ -162,10 +176,9 @@ int run(const Options& o) {
                                                              scenes + "cube-directional.json"});
     }
     views.comfort.fontScale = o.fontScale;
-    if (o.playTo > -2) {
-        session.moveTo(o.playTo);
-        views.playback.playing = false;
-    }
+    // A lecturer's first frame is step 0, paused, unless asked to play.
+    session.moveTo(o.playTo);
+    views.playback.playing = o.play || o.benchFrames > 0 || o.soakSeconds > 0;
 
     std::vector<double> cpu, wall;
     Pacer pacer;
@@ -221,7 +234,9 @@ int main(int argc, char** argv) {
     app.add_option("--scene", o.scene, "scene file (JSON, docs/scene-format.md)");
     app.add_option("--screenshot", o.screenshot, "after --frames frames, write the window to this PNG and exit");
     app.add_option("--frames", o.frames, "frames to draw before the screenshot")->check(CLI::Range(1, 100000));
-    app.add_option("--play-to", o.playTo, "start paused at this step (-1: before the first)")->check(CLI::Range(-1LL, 1LL << 40));
+    app.add_option("--play-to", o.playTo, "start paused at this step (default 0, the first; -1: before it)")
+        ->check(CLI::Range(-1LL, 1LL << 40));
+    app.add_flag("--play", o.play, "start playing (from the --play-to step) instead of paused");
     app.add_option("--soak", o.soakSeconds, "play the example scenes this many seconds, reopening one and resizing "
                    "the window every 3 s; print resident memory (exit 1 if it grew by more than 64 MB)")
         ->check(CLI::Range(1.0, 86400.0));

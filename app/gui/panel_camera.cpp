@@ -176,34 +176,31 @@ Observer orbit(CameraView& view, glm::vec3 center, float radius, ImVec2 p0, ImVe
 
 }  // namespace
 
-void cameraPanel(const Rect& where, Session& session, CameraView& view) {
-    if (beginPanel("Camera view", where)) {
-        const Scene& s = session.scene();
-        viewMatrix(s.camera);
-        ImVec2 size = ImGui::GetContentRegionAvail();
-        if (size.x >= 8 && size.y >= 8) {
-            ImVec2 p0 = ImGui::GetCursorScreenPos();
-            ImGui::InvisibleButton("observer", size);
-            glm::vec3 center;
-            float radius;
-            sceneBounds(session.timeline(), s.camera, center, radius);
-            Observer o = orbit(view, center, radius, p0, size);
-            ImDrawList* d = ImGui::GetWindowDrawList();
-            d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
-            d->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
-            objects(d, o, session.stageScene(), session.timeline());
-            lights(d, o, s, center, radius);
-            lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
-            currentVertex(d, o, session);
-            if (s.objects.empty())
-                d->AddText(ImVec2(p0.x + 6, p0.y + 4), IM_COL32(200, 200, 200, 255),
-                           "this scene's polygons are in screen coordinates: the camera does not see them");
-            d->AddText(ImVec2(p0.x + 6, p0.y + size.y - 18), IM_COL32(160, 160, 160, 255),
-                       "drag: orbit  wheel: nearer  keys F B P Q Y Z R S move the lesson camera");
-            d->PopClipRect();
-        }
+void cameraPanel(Session& session, CameraView& view) {
+    const Scene& s = session.scene();
+    viewMatrix(s.camera);
+    ImVec2 size = ImGui::GetContentRegionAvail();
+    if (size.x >= 8 && size.y >= 8) {
+        ImVec2 p0 = ImGui::GetCursorScreenPos();
+        ImGui::InvisibleButton("observer", size);
+        glm::vec3 center;
+        float radius;
+        sceneBounds(session.timeline(), s.camera, center, radius);
+        Observer o = orbit(view, center, radius, p0, size);
+        ImDrawList* d = ImGui::GetWindowDrawList();
+        d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
+        d->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
+        objects(d, o, session.stageScene(), session.timeline());
+        lights(d, o, s, center, radius);
+        lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
+        currentVertex(d, o, session);
+        if (s.objects.empty())
+            d->AddText(ImVec2(p0.x + 6, p0.y + 4), IM_COL32(200, 200, 200, 255),
+                       "this scene's polygons are in screen coordinates: the camera does not see them");
+        d->AddText(ImVec2(p0.x + 6, p0.y + size.y - 18), IM_COL32(160, 160, 160, 255),
+                   "drag: orbit  wheel: nearer  keys F B P Q Y Z R S move the lesson camera");
+        d->PopClipRect();
     }
-    ImGui::End();
 }
 
 void cameraKeys(const KeyPresses& keys, Session& session) {

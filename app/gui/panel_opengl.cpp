@@ -9,31 +9,28 @@
 
 namespace rs::gui {
 
-void openglPanel(const Rect& where, const Session& session, OpenGLView& view) {
-    if (beginPanel("OpenGL view", where)) {
-        // Draw once per revision: glref into the framebuffer object, then compare.
-        if (view.shown != session.revision()) {
-            Image gl = view.target.draw(session.finalScene());
-            view.comparison = compare(session.finalImage(), gl);
-            view.texture.upload(gl);
-            view.heat.upload(heatMap(session.finalImage(), gl));
-            view.shown = session.revision();
-        }
-        ImGui::Checkbox("difference heat map", &view.heatMap);
-        tip("Show where core's image and OpenGL's differ, brighter where they differ more");
-        const Comparison& c = view.comparison;
-        ImGui::Text("%lld of %lld pixels differ, max %d", (long long)c.differing, (long long)c.pixels, c.max);
-        if (session.finalScene().shading == ShadingMode::phong)
-            ImGui::TextDisabled("(OpenGL has no Phong shading: it draws GL_SMOOTH)");
-        else if (session.finalScene().convention == Convention::textbook)
-            ImGui::TextDisabled("(textbook scene: OpenGL draws it its own way)");
-        ImVec2 avail = ImGui::GetContentRegionAvail();
-        const GlTexture& shown = view.heatMap ? view.heat : view.texture;
-        float scale = std::min(avail.x / std::max(shown.width(), 1), avail.y / std::max(shown.height(), 1));
-        if (scale > 0 && shown.width() > 0)
-            ImGui::Image((ImTextureID)(intptr_t)shown.id(), ImVec2(shown.width() * scale, shown.height() * scale));
+void openglPanel(const Session& session, OpenGLView& view) {
+    // Draw once per revision: glref into the framebuffer object, then compare.
+    if (view.shown != session.revision()) {
+        Image gl = view.target.draw(session.finalScene());
+        view.comparison = compare(session.finalImage(), gl);
+        view.texture.upload(gl);
+        view.heat.upload(heatMap(session.finalImage(), gl));
+        view.shown = session.revision();
     }
-    ImGui::End();
+    ImGui::Checkbox("difference heat map", &view.heatMap);
+    tip("Show where core's image and OpenGL's differ, brighter where they differ more");
+    const Comparison& c = view.comparison;
+    ImGui::Text("%lld of %lld pixels differ, max %d", (long long)c.differing, (long long)c.pixels, c.max);
+    if (session.finalScene().shading == ShadingMode::phong)
+        ImGui::TextDisabled("(OpenGL has no Phong shading: it draws GL_SMOOTH)");
+    else if (session.finalScene().convention == Convention::textbook)
+        ImGui::TextDisabled("(textbook scene: OpenGL draws it its own way)");
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    const GlTexture& shown = view.heatMap ? view.heat : view.texture;
+    float scale = std::min(avail.x / std::max(shown.width(), 1), avail.y / std::max(shown.height(), 1));
+    if (scale > 0 && shown.width() > 0)
+        ImGui::Image((ImTextureID)(intptr_t)shown.id(), ImVec2(shown.width() * scale, shown.height() * scale));
 }
 
 }  // namespace rs::gui

@@ -22,17 +22,6 @@ void tip(const char* text) {
     ImGui::EndTooltip();
 }
 
-bool beginPanel(const char* title, const Rect& where) {
-    ImGui::SetNextWindowPos(ImVec2(where.position.x, where.position.y), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(where.size.x, where.size.y), ImGuiCond_Always);
-    // The panels tile the window, so none needs a background of its own: the window's
-    // clear color shows through (under llvmpipe a blended background over every pixel
-    // costs more than all the panels' contents).
-    return ImGui::Begin(title, nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                            ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                            ImGuiWindowFlags_NoBackground);
-}
-
 namespace {
 
 // The error of the last scene that failed to load, in red, until dismissed.
@@ -66,7 +55,7 @@ std::vector<std::pair<std::string, std::string>> exampleScenes() {
 
 // The path box and the example scenes of assets/scenes.
 void openControls(Session& session, SceneForm& form) {
-    ImGui::SetNextItemWidth(-60);
+    ImGui::SetNextItemWidth(-(buttonWidth("Open") + ImGui::GetStyle().ItemSpacing.x));
     bool enter = ImGui::InputText("##path", &form.path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if (ImGui::Button("Open") || enter) session.open(form.path);
@@ -94,24 +83,25 @@ bool methodControls(Session& session) {
     Scene& s = session.scene();
     bool changed = false;
     ImGui::TextUnformatted("shading");
-    ImGui::SameLine();
+    sameLineIfFits(radioWidth("flat"));
     changed |= radio("flat", s.shading, ShadingMode::flat);
     tip("Flat shading: one color for the whole face, found before the loops (the color of one of the vertices)");
-    ImGui::SameLine();
+    sameLineIfFits(radioWidth("Gouraud"));
     changed |= radio("Gouraud", s.shading, ShadingMode::gouraud);
     tip("Gouraud shading: colorleft and colorright lerped along the edges, c += colorinc across each scan line");
-    ImGui::SameLine();
+    sameLineIfFits(radioWidth("Phong"));
     changed |= radio("Phong", s.shading, ShadingMode::phong);
     tip("Phong shading: the normals m lerped like the colors, and the shading model applied at every pixel");
     ImGui::TextUnformatted("convention");
-    ImGui::SameLine();
+    sameLineIfFits(radioWidth("textbook"));
     changed |= radio("textbook", s.convention, Convention::textbook);
     tip("The notes' rules: Phong's r.v specular, screen-linear lerps, <= loops that fill a shared edge twice");
-    ImGui::SameLine();
+    sameLineIfFits(radioWidth("opengl"));
     changed |= radio("opengl", s.convention, Convention::opengl);
     tip("OpenGL's rules, as Mesa draws them: Blinn's h, perspective-correct values, each shared edge filled once");
     const char* interpolations[] = {"by convention", "screen (affine)", "perspective"};
     int i = int(s.interpolation);
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("interpolation"));
     bool interpolationChanged = ImGui::Combo("interpolation", &i, interpolations, 3);
     tip("How values are lerped across a face: as the convention says, linear in screen space (the notes), or perspective-correct (OpenGL)");
     if (interpolationChanged) {
@@ -129,6 +119,7 @@ bool methodControls(Session& session) {
     int chosen = 0;
     for (int k = 1; k < 5; ++k)
         if (session.stageSizeWanted == sizes[k]) chosen = k;
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("interpolation"));
     bool sizeChanged = ImGui::Combo("stage size", &chosen, names, 5);
     tip("How many big pixels the stage view has: the tiler is recorded at this size");
     if (sizeChanged) {
@@ -184,26 +175,29 @@ bool lightingControls(Scene& s) {
 
 }  // namespace
 
-void scenePanel(const Rect& where, Session& session, SceneForm& form, Comfort& comfort) {
-    if (beginPanel("Scene", where)) {
-        errorBox(session);
-        openControls(session, form);
-        if (!session.description().empty()) ImGui::TextWrapped("%s", session.description().c_str());
-        ImGui::Separator();
-        if (methodControls(session)) session.changed();
-        if (lightingControls(session.scene())) session.changed();
-        ImGui::Separator();
-        ImGui::SliderFloat("font scale", &comfort.fontScale, 0.75f, 2.5f, "%.2f");
-        tip("The size of every text in the app, for a projector (Ctrl + and Ctrl -)");
-        ImGui::Checkbox("full screen (F11)", &comfort.fullscreen);
-        tip("Fill the screen with the app (F11)");
-    }
-    ImGui::End();
+void scenePanel(Session& session, SceneForm& form, Comfort& comfort) {
+    errorBox(session);
+    openControls(session, form);
+    if (!session.description().empty()) ImGui::TextWrapped("%s", session.description().c_str());
+    ImGui::Separator();
+    // Every control leaves room for the longest label to its right.
+    ImGui::PushItemWidth(widthLeavingRoomFor("global ambient"));
+    if (methodControls(session)) session.changed();
+    if (lightingControls(session.scene())) session.changed();
+    ImGui::Separator();
+    ImGui::SliderFloat("font scale", &comfort.fontScale, 0.75f, 2.5f, "%.2f");
+    tip("The size of every text in the app, for a projector (Ctrl + and Ctrl -)");
+    ImGui::Checkbox("full screen (F11)", &comfort.fullscreen);
+    tip("Fill the screen with the app (F11)");
+    ImGui::Checkbox("presentation (F5)", &comfort.layout.presentation);
+    tip("Show only the stage view and the values panel, large, for a lecture (F5 again brings the rest back)");
+    ImGui::PopItemWidth();
 }
 
 void comfortKeys(const KeyPresses& keys, Session& session, Comfort& comfort) {
     if (ImGui::GetIO().WantTextInput) return;
     if (presses(keys, GLFW_KEY_F11) % 2) comfort.fullscreen = !comfort.fullscreen;
+    if (presses(keys, GLFW_KEY_F5) % 2) comfort.layout.presentation = !comfort.layout.presentation;
     for (const KeyPress& k : keys) {
         if (!k.ctrl) continue;
         if (k.key == GLFW_KEY_EQUAL || k.key == GLFW_KEY_KP_ADD) comfort.fontScale = std::min(comfort.fontScale + 0.25f, 2.5f);

@@ -6,8 +6,14 @@
 // edges and numbered corners, the scan line being filled, where it crosses the edges (xl,
 // xr), the pixels xleft and xright, the current pixel, and the values being lerped: the
 // colors at the edge ends and the running c (Gouraud), the interpolated normals as small
-// arrows (Phong). Everything drawn is read from the timeline's records.
+// arrows (Phong). Everything drawn is read from the timeline's records. The labels are
+// placed so that none sits on another or on a corner; one with no free place is left out
+// and named in the view's tooltip. The inspector's pixel is outlined in magenta. Scenes of
+// screen polygons can be edited here: drag a corner, click a "+" to add one, right-click
+// a corner to remove it; the tiler re-records at once, and a polygon that is not convex
+// is said to be so, with the rows where one span is not enough marked.
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +21,7 @@
 #include <vector>
 
 #include "app/gui/panels.h"
+#include "core/raster/polygon_shape.h"
 #include "core/trace/fill_counts.h"
 #include "core/trace/span_values.h"
 
@@ -43,11 +50,54 @@ struct Canvas {
 };
 
 // A label with a dark outline, legible over any pixel color.
-void label(ImDrawList* d, ImVec2 p, ImU32 color, const char* text) {
+void outlined(ImDrawList* d, ImVec2 p, ImU32 color, const char* text) {
     for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy) d->AddText(ImVec2(p.x + dx, p.y + dy), kShadow, text);
     d->AddText(p, color, text);
 }
+
+// The overlay's labels, placed once all are known: each at the first of a few places
+// around its anchor that overlaps no label placed before it and no marker (corners, the
+// current pixel); in the order asked, so the most important come first. One with no free
+// place is dropped, and its text kept for the tooltip.
+struct Labels {
+    struct Box { ImVec2 min, max; };
+    struct Wanted { ImVec2 anchor; ImU32 color; std::string text; };
+    std::vector<Box> taken;
+    std::vector<Wanted> wanted;
+    std::vector<std::string> dropped;
+
+    void marker(ImVec2 center, float radius) {
+        taken.push_back({ImVec2(center.x - radius, center.y - radius), ImVec2(center.x + radius, center.y + radius)});
+    }
+    void add(ImVec2 anchor, ImU32 color, std::string text) { wanted.push_back({anchor, color, std::move(text)}); }
+
+    static bool overlaps(const Box& a, const Box& b) {
+        return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
+    }
+    void draw(ImDrawList* d, ImVec2 clipMin, ImVec2 clipMax) {
+        for (const Wanted& w : wanted) {
+            ImVec2 size = ImGui::CalcTextSize(w.text.c_str());
+            float g = 7;  // the gap from the anchor
+            const ImVec2 places[] = {{g, 2},           {g, -size.y - 2},          {-size.x - g, 2},
+                                     {-size.x - g, -size.y - 2}, {-size.x / 2, g + 2}, {-size.x / 2, -size.y - g - 2},
+                                     {g, -size.y / 2}, {-size.x - g, -size.y / 2}};
+            bool placed = false;
+            for (ImVec2 o : places) {
+                Box b{ImVec2(w.anchor.x + o.x, w.anchor.y + o.y), ImVec2(w.anchor.x + o.x + size.x, w.anchor.y + o.y + size.y)};
+                if (b.min.x < clipMin.x || b.min.y < clipMin.y || b.max.x > clipMax.x || b.max.y > clipMax.y) continue;
+                bool free = true;
+                for (const Box& t : taken) free = free && !overlaps(b, t);
+                if (!free) continue;
+                taken.push_back(b);
+                outlined(d, b.min, w.color, w.text.c_str());
+                placed = true;
+                break;
+            }
+            if (!placed) dropped.push_back(w.text);
+        }
+    }
+};
 
 void swatch(ImDrawList* d, ImVec2 center, float half, glm::vec3 color) {
     d->AddRectFilled(ImVec2(center.x - half, center.y - half), ImVec2(center.x + half, center.y + half), rgb(color));
@@ -62,7 +112,7 @@ void gridLines(ImDrawList* d, const Canvas& c) {
 }
 
 // The vertex stage: every vertex so far at its window position, the current one labelled.
-void vertexOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, int current) {
+void vertexOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, int current, Labels& labels) {
     int first = std::max(0, current - 4000);
     for (int i = first; i <= current; ++i) {
         const VertexRecord& v = t.vertices()[i];
@@ -71,13 +121,15 @@ void vertexOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, int curren
     const VertexRecord& v = t.vertices()[current];
     ImVec2 p = c.at(v.screen.x, v.screen.y);
     d->AddCircle(p, 7, kWhite, 0, 2);
+    labels.marker(p, 7);
     char text[64];
     std::snprintf(text, sizeof text, "V%d (%.1f, %.1f)", v.vertex + 1, v.screen.x, v.screen.y);
-    label(d, ImVec2(p.x + 9, p.y - 9), kWhite, text);
+    labels.add(p, kWhite, text);
 }
 
-// The polygon: its edges and its corners numbered from 1, with their colors or normals.
-void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, ShadingMode mode) {
+// The polygon: its edges and its corners, named as the face numbers them, with their
+// colors or normals.
+void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, ShadingMode mode, Labels& labels) {
     int n = std::min(p.cornerCount, kMaxRecordedCorners);
     for (int i = 0; i < n; ++i) {
         const CornerRecord &a = p.corners[i], &b = p.corners[(i + 1) % n];
@@ -88,20 +140,27 @@ void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, Shad
         ImVec2 q = c.at(k.screen.x, k.screen.y);
         d->AddCircleFilled(q, 6, mode == ShadingMode::phong ? kEdge : rgb(k.color));
         d->AddCircle(q, 6, kWhite);
+        labels.marker(q, 7);
         if (mode == ShadingMode::phong)
             d->AddLine(q, ImVec2(q.x + k.normal.x * 24, q.y - k.normal.y * 24), kEdge, 2.0f);
-        char text[16];
-        std::snprintf(text, sizeof text, "%d", i + 1);
-        label(d, ImVec2(q.x + 7, q.y + 2), kEdge, text);
     }
-    char text[48];
-    std::snprintf(text, sizeof text, "ybott %d, ytop %d", p.ybott, p.ytop);
-    label(d, c.at(0.2f, float(p.ytop) + 1.0f), kEdge, text);
+    for (int i = 0; i < n; ++i) {
+        const CornerRecord& k = p.corners[i];
+        labels.add(c.at(k.screen.x, k.screen.y), kEdge, cornerLabel(p, i));
+    }
+}
+
+// ybott and ytop, at the polygon's lowest and highest rows (asked after the scan line's
+// labels, which matter more).
+void rowLabels(const Canvas& c, const PolygonRecord& p, Labels& labels) {
+    if (p.ytop < p.ybott) return;
+    labels.add(c.at(0.2f, float(p.ybott) + 0.5f), kEdge, "ybott " + std::to_string(p.ybott));
+    labels.add(c.at(0.2f, float(p.ytop) + 0.5f), kEdge, "ytop " + std::to_string(p.ytop));
 }
 
 // The scan line: its row, the edge crossings xl and xr, the pixels xleft and xright,
 // and (Gouraud) colorleft and colorright at the crossings.
-void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, ShadingMode mode) {
+void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, ShadingMode mode, Labels& labels) {
     d->AddRectFilled(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys)), IM_COL32(255, 255, 255, 40));
     d->AddRect(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys)), IM_COL32(255, 255, 255, 160));
     float yc = s.ys + 0.5f;
@@ -109,13 +168,6 @@ void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, Sh
         d->AddRect(c.pixelMin(s.xleft, s.ys), c.pixelMax(s.xleft, s.ys), kMark, 0, 0, 2.0f);
         d->AddRect(c.pixelMin(s.xright, s.ys), c.pixelMax(s.xright, s.ys), kMark, 0, 0, 2.0f);
     }
-    char text[48];
-    std::snprintf(text, sizeof text, "xleft %d", s.xleft);
-    label(d, ImVec2(c.at(float(s.xleft), yc).x, c.at(0, float(s.ys)).y + 2), kMark, text);
-    std::snprintf(text, sizeof text, "xright %d", s.xright);
-    label(d, ImVec2(c.at(float(s.xright), yc).x, c.at(0, float(s.ys + 1)).y - 16), kMark, text);
-    std::snprintf(text, sizeof text, "ys %d", s.ys);
-    label(d, c.at(float(c.size.x) + 0.3f, float(s.ys + 1)), kWhite, text);
     float half = std::clamp(c.cell * 0.35f, 3.0f, 10.0f);
     if (mode == ShadingMode::gouraud) {
         swatch(d, c.at(s.xl, yc), half, s.colorleft);
@@ -124,13 +176,18 @@ void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, Sh
         d->AddCircleFilled(c.at(s.xl, yc), 3.5f, kMark);
         d->AddCircleFilled(c.at(s.xr, yc), 3.5f, kMark);
     }
+    labels.marker(c.at(s.xl, yc), half);
+    labels.marker(c.at(s.xr, yc), half);
+    labels.add(c.at(float(s.xleft) + 0.5f, yc), kMark, "xleft " + std::to_string(s.xleft));
+    labels.add(c.at(float(s.xright) + 0.5f, yc), kMark, "xright " + std::to_string(s.xright));
+    labels.add(c.at(float(c.size.x), yc), kWhite, "ys " + std::to_string(s.ys));
 }
 
 // The pixels of this scan line so far: Phong's interpolated normals as arrows (from the
 // pixels' side data), and the current pixel outlined, with the running c beside it
 // (Gouraud: the tiler's own number, from the scan line's record).
 void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, const ScanlineRecord& s, std::int64_t from,
-                  std::int64_t to, ShadingMode mode) {
+                  std::int64_t to, ShadingMode mode, Labels& labels) {
     auto pixels = t.pixels();
     if (mode == ShadingMode::phong && c.cell >= 8) {
         for (std::int64_t i = from; i < to; ++i) {
@@ -146,11 +203,14 @@ void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, const Scanl
     if (to <= 0) return;
     const PixelRecord& p = pixels[to - 1];
     d->AddRect(c.pixelMin(p.x, p.y), c.pixelMax(p.x, p.y), IM_COL32(255, 60, 60, 255), 0, 0, 3.0f);
+    labels.marker(c.at(p.x + 0.5f, p.y + 0.5f), c.cell * 0.5f + 2);
     if (mode == ShadingMode::gouraud) {
         ImVec2 q = c.at(p.x + 0.5f, float(p.y + 1));
         float half = std::clamp(c.cell * 0.35f, 4.0f, 10.0f);
-        swatch(d, ImVec2(q.x, q.y - half - 4), half, spanColorAt(s, p.x));
-        label(d, ImVec2(q.x + half + 2, q.y - 2 * half - 4), kWhite, "c");
+        ImVec2 at(q.x, q.y - half - 4);
+        swatch(d, at, half, spanColorAt(s, p.x));
+        labels.marker(at, half + 1);
+        labels.add(ImVec2(at.x + half, at.y - half), kWhite, "c");
     }
 }
 
@@ -168,7 +228,7 @@ void doubleFills(ImDrawList* d, const Canvas& c, const Timeline& t, std::int64_t
             }
 }
 
-void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubles) {
+void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubles, Labels& labels) {
     const Timeline& t = session.timeline();
     std::int64_t step = session.step();
     if (step < 0) return;
@@ -176,21 +236,136 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     ShadingMode mode = session.stageScene().shading;
     if (doubles && session.stageScene().objects.empty()) doubleFills(d, c, t, step);
     if (info.stage >= 0 && t.stages()[info.stage].kind == StageKind::vertex) {
-        if (info.vertex >= 0) vertexOverlay(d, c, t, info.vertex);
+        if (info.vertex >= 0) vertexOverlay(d, c, t, info.vertex, labels);
         return;
     }
     if (info.polygon < 0) return;
-    polygonOverlay(d, c, t.polygons()[info.polygon], mode);
+    const PolygonRecord& polygon = t.polygons()[info.polygon];
+    polygonOverlay(d, c, polygon, mode, labels);
     std::int64_t polygonStep = t.previous(step + 1, StepKind::polygon);
     std::int64_t scanStep = t.previous(step + 1, StepKind::scanline);
-    if (info.scanline < 0 || scanStep < polygonStep || info.kind == StepKind::polygon) return;
-    scanlineOverlay(d, c, t.scanlines()[info.scanline], mode);
-    pixelOverlay(d, c, t, t.scanlines()[info.scanline], t.pixelsThrough(scanStep),
-                 info.kind == StepKind::pixel ? t.pixelsThrough(step) : 0, mode);
+    if (info.scanline >= 0 && scanStep >= polygonStep && info.kind != StepKind::polygon) {
+        pixelOverlay(d, c, t, t.scanlines()[info.scanline], t.pixelsThrough(scanStep),
+                     info.kind == StepKind::pixel ? t.pixelsThrough(step) : 0, mode, labels);
+        scanlineOverlay(d, c, t.scanlines()[info.scanline], mode, labels);
+    }
+    rowLabels(c, polygon, labels);
 }
 
-// Mouse wheel zooms about the pointer; dragging pans.
-void zoomAndPan(StageView& view, ImVec2 canvasCenter) {
+// The inspector's pixel, outlined in magenta where the stage holds it.
+void pickedPixel(ImDrawList* d, const Canvas& c, const Session& session, Labels& labels) {
+    std::optional<glm::ivec2> p = session.pickedStagePixel();
+    if (!p) return;
+    ImVec2 a = c.pixelMin(p->x, p->y), b = c.pixelMax(p->x, p->y);
+    d->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(b.x + 2, b.y + 2), IM_COL32(255, 80, 255, 255), 0, 0, 2.0f);
+    labels.marker(c.at(p->x + 0.5f, p->y + 0.5f), c.cell * 0.5f + 3);
+    labels.add(c.at(p->x + 1.0f, p->y + 0.5f), IM_COL32(255, 80, 255, 255), "inspected");
+}
+
+// The polygon editor's handles: every corner of every screen polygon (from the scene,
+// scaled to the stage), and a "+" half way along each edge.
+struct Handle {
+    int polygon, corner;  // corner: the corner, or for a "+" the edge's first corner
+    bool add;
+    ImVec2 at;
+};
+
+std::vector<Handle> handles(const Canvas& c, const Session& session) {
+    std::vector<Handle> out;
+    glm::vec2 scale = session.sceneToStage();
+    const auto& polygons = session.scene().screenPolygons;
+    for (int k = 0; k < int(polygons.size()); ++k) {
+        const auto& v = polygons[k].vertices;
+        for (int i = 0; i < int(v.size()); ++i) {
+            glm::vec2 p = v[i] * scale, q = v[(i + 1) % v.size()] * scale, m = (p + q) * 0.5f;
+            out.push_back(Handle{k, i, false, c.at(p.x, p.y)});
+            out.push_back(Handle{k, i, true, c.at(m.x, m.y)});
+        }
+    }
+    return out;
+}
+
+// Whether each polygon is one the notes' tiler fills (convex), and the rows of one that
+// is not where a single span from xleft to xright cannot be right.
+std::vector<std::string> shapeNotes(ImDrawList* d, const Canvas& c, const Session& session) {
+    std::vector<std::string> notes;
+    glm::vec2 scale = session.sceneToStage();
+    const auto& polygons = session.scene().screenPolygons;
+    for (std::size_t k = 0; k < polygons.size(); ++k) {
+        std::vector<glm::vec2> v;
+        for (glm::vec2 p : polygons[k].vertices) v.push_back(p * scale);
+        PolygonShape shape = shapeOf(v);
+        if (shape == PolygonShape::convex) continue;
+        // The polygon as drawn, so a student sees what the fill leaves out.
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            glm::vec2 a = v[i], b = v[(i + 1) % v.size()];
+            d->AddLine(c.at(a.x, a.y), c.at(b.x, b.y), IM_COL32(255, 80, 80, 255), 2.0f);
+        }
+        if (shape == PolygonShape::degenerate) {
+            notes.push_back("polygon " + std::to_string(k) + " has no area: nothing to fill");
+            continue;
+        }
+        int rows = 0;
+        for (int y = 0; y < c.size.y; ++y)
+            if (crossings(v, y) > 2) {
+                ++rows;
+                d->AddRectFilled(c.at(-0.6f, float(y + 1)), c.at(-0.1f, float(y)), IM_COL32(255, 80, 80, 255));
+            }
+        notes.push_back("polygon " + std::to_string(k) + " is not convex: the notes' tiler takes one left and one "
+                        "right edge per scan line, so it fills only the pixels inside every edge; " +
+                        std::to_string(rows) + " rows (marked red at the left) cross more than two edges");
+    }
+    return notes;
+}
+
+// Dragging a corner moves it; a click on a "+" adds a corner there; a right click on a
+// corner removes it. Returns whether the pointer is on a handle (so the drag is not a pan).
+bool editCorners(ImDrawList* d, const Canvas& c, Session& session, StageView& view) {
+    ImGuiIO& io = ImGui::GetIO();
+    std::vector<Handle> hs = handles(c, session);
+    const Handle* hot = nullptr;
+    float best = 10;
+    for (const Handle& h : hs) {
+        float dist = std::hypot(io.MousePos.x - h.at.x, io.MousePos.y - h.at.y);
+        if (dist < best) best = dist, hot = &h;
+    }
+    for (const Handle& h : hs) {
+        bool lit = hot == &h;
+        if (h.add) {
+            d->AddCircleFilled(h.at, 6, lit ? IM_COL32(80, 220, 255, 255) : IM_COL32(40, 40, 40, 200));
+            d->AddLine(ImVec2(h.at.x - 4, h.at.y), ImVec2(h.at.x + 4, h.at.y), kWhite, 1.5f);
+            d->AddLine(ImVec2(h.at.x, h.at.y - 4), ImVec2(h.at.x, h.at.y + 4), kWhite, 1.5f);
+        } else {
+            d->AddRect(ImVec2(h.at.x - 7, h.at.y - 7), ImVec2(h.at.x + 7, h.at.y + 7),
+                       lit ? IM_COL32(80, 220, 255, 255) : kWhite, 0, 0, 2.0f);
+        }
+    }
+    bool hovered = ImGui::IsItemHovered();
+    if (hovered && hot && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        if (hot->add) {
+            session.insertCorner(hot->polygon, hot->corner);
+        } else {
+            view.dragPolygon = hot->polygon;
+            view.dragCorner = hot->corner;
+        }
+    }
+    if (hovered && hot && !hot->add && ImGui::IsMouseClicked(ImGuiMouseButton_Right))
+        session.removeCorner(hot->polygon, hot->corner);
+    if (view.dragPolygon >= 0) {
+        if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            glm::vec2 stage((io.MousePos.x - c.origin.x) / c.cell, c.size.y - (io.MousePos.y - c.origin.y) / c.cell);
+            session.moveCorner(view.dragPolygon, view.dragCorner, stage);
+        } else {
+            view.dragPolygon = view.dragCorner = -1;
+        }
+    }
+    if (hovered && hot)
+        ImGui::SetTooltip("%s", hot->add ? "click: add a corner here" : "drag: move this corner; right click: remove it");
+    return hot != nullptr || view.dragPolygon >= 0;
+}
+
+// Mouse wheel zooms about the pointer; dragging pans (unless it drags a corner).
+void zoomAndPan(StageView& view, ImVec2 canvasCenter, bool onHandle) {
     ImGuiIO& io = ImGui::GetIO();
     if (ImGui::IsItemHovered() && io.MouseWheel != 0) {
         float old = view.zoom;
@@ -198,58 +373,121 @@ void zoomAndPan(StageView& view, ImVec2 canvasCenter) {
         glm::vec2 mouse(io.MousePos.x - canvasCenter.x, io.MousePos.y - canvasCenter.y);
         view.pan = mouse - (mouse - view.pan) * (view.zoom / old);
     }
-    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left))
+    if (!onHandle && ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left))
         view.pan += glm::vec2(io.MouseDelta.x, io.MouseDelta.y);
+}
+
+
+// The row of controls over the stage, flowing onto more lines at a large font.
+void stageControls(Session& session, StageView& view) {
+    const Scene& stage = session.stageScene();
+    ImGui::Text("%d x %d big pixels, %s", stage.width, stage.height,
+                stage.convention == Convention::textbook ? "textbook" : "opengl");
+    tip("Window coordinates, as the notes' loops use them: x to the right, y (ys) up from 0 at the bottom row");
+    float slider = ImGui::GetFontSize() * 6;
+    sameLineIfFits(slider + ImGui::CalcTextSize("zoom").x + ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::SetNextItemWidth(slider);
+    ImGui::SliderFloat("zoom", &view.zoom, 1.0f, 32.0f, "%.1fx", ImGuiSliderFlags_Logarithmic);
+    tip("Enlarge the stage view (or turn the mouse wheel over it; drag to move it)");
+    sameLineIfFits(buttonWidth("fit"));
+    if (ImGui::SmallButton("fit")) {
+        view.zoom = 1.0f;
+        view.pan = glm::vec2(0);
+    }
+    tip("Show the whole stage again");
+    sameLineIfFits(radioWidth("grid"));
+    ImGui::Checkbox("grid", &view.grid);
+    tip("Draw the pixel grid: each square is one pixel the tiler fills");
+    if (stage.objects.empty()) {
+        sameLineIfFits(radioWidth("mark double fills"));
+        ImGui::Checkbox("mark double fills", &view.doubles);
+        tip("Mark pixels filled twice: the notes' <= loops fill a center on a shared edge from both faces");
+    }
+    if (!session.stageAtFinalSize()) {
+        sameLineIfFits(buttonWidth("stage at final size"));
+        if (ImGui::SmallButton("stage at final size")) {
+            session.stageSizeWanted = glm::ivec2(session.finalScene().width, session.finalScene().height);
+            session.changed();
+        }
+        tip("Record the tiler at the final image's own size, so each stage pixel is one pixel of the final image "
+            "(a large image takes longer and more memory)");
+    }
+    if (session.editable()) {
+        sameLineIfFits(radioWidth("edit corners"));
+        ImGui::Checkbox("edit corners", &view.edit);
+        tip("Drag a corner of a polygon, click a + to add a corner, right-click a corner to remove it; "
+            "the tiler re-records at once");
+    }
+    if (view.edit && session.editable()) {
+        if (view.savePath.empty()) view.savePath = "edited-scene.json";
+        ImGui::SetNextItemWidth(-(buttonWidth("save as") + ImGui::GetStyle().ItemSpacing.x));
+        ImGui::InputText("##save", &view.savePath);
+        ImGui::SameLine();
+        if (ImGui::SmallButton("save as"))
+            view.saved = session.save(view.savePath) ? "saved " + view.savePath : session.error();
+        tip("Write the edited polygons as a scene file (JSON), to open again or to give to rasterstep-cli");
+        if (!view.saved.empty()) ImGui::TextWrapped("%s", view.saved.c_str());
+    }
 }
 
 }  // namespace
 
-void stagePanel(const Rect& where, const Session& session, StageView& view) {
-    if (beginPanel("Stage view", where)) {
-        const Scene& stage = session.stageScene();
-        ImGui::Text("%d x %d big pixels, %s", stage.width, stage.height,
-                    stage.convention == Convention::textbook ? "textbook" : "opengl");
-        ImGui::SameLine();
-        ImGui::SetNextItemWidth(120);
-        ImGui::SliderFloat("zoom", &view.zoom, 1.0f, 32.0f, "%.1fx", ImGuiSliderFlags_Logarithmic);
-        tip("Enlarge the stage view (or turn the mouse wheel over it; drag to move it)");
-        ImGui::SameLine();
-        if (ImGui::SmallButton("fit")) {
-            view.zoom = 1.0f;
-            view.pan = glm::vec2(0);
-        }
-        ImGui::SameLine();
-        ImGui::Checkbox("grid", &view.grid);
-        tip("Draw the pixel grid: each square is one pixel the tiler fills");
-        if (stage.objects.empty()) {
-            ImGui::SameLine();
-            ImGui::Checkbox("mark double fills", &view.doubles);
-            tip("Mark pixels filled twice: the notes' <= loops fill a center on a shared edge from both faces");
-        }
+void stagePanel(Session& session, StageView& view) {
+    const Scene& stage = session.stageScene();
+    stageControls(session, view);
+    if (view.edit && !session.editable()) view.edit = false;
 
-        if (view.shown != session.frameRevision()) {
-            view.texture.upload(session.stageFrame().color);
-            view.shown = session.frameRevision();
-        }
-        ImVec2 size = ImGui::GetContentRegionAvail();
-        if (size.x >= 8 && size.y >= 8 && stage.width > 0 && stage.height > 0) {
-            ImVec2 p0 = ImGui::GetCursorScreenPos();
-            ImGui::InvisibleButton("stage", size);
-            ImVec2 center(p0.x + size.x / 2, p0.y + size.y / 2);
-            zoomAndPan(view, center);
-            float cell = std::min(size.x / stage.width, size.y / stage.height) * view.zoom;
-            Canvas c{ImVec2(center.x - stage.width * cell / 2 + view.pan.x, center.y - stage.height * cell / 2 + view.pan.y),
-                     cell, {stage.width, stage.height}};
-            ImDrawList* d = ImGui::GetWindowDrawList();
-            d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
-            d->AddImage((ImTextureID)(intptr_t)view.texture.id(), c.origin,
-                        ImVec2(c.origin.x + stage.width * cell, c.origin.y + stage.height * cell));
-            if (view.grid) gridLines(d, c);
-            overlays(d, c, session, view.doubles);
-            d->PopClipRect();
+    if (view.shown != session.frameRevision()) {
+        view.texture.upload(session.stageFrame().color);
+        view.shown = session.frameRevision();
+    }
+    ImVec2 size = ImGui::GetContentRegionAvail();
+    if (size.x < 8 || size.y < 8 || stage.width <= 0 || stage.height <= 0) return;
+    ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("stage", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    ImVec2 center(p0.x + size.x / 2, p0.y + size.y / 2);
+    // The stage leaves a margin for the row labels at its left and right.
+    float margin = ImGui::CalcTextSize("ybott 000").x + 8;
+    float cell = std::min((size.x - 2 * margin) / stage.width, size.y / stage.height);
+    cell = std::max(cell, 1e-3f) * view.zoom;
+    Canvas c{ImVec2(center.x - stage.width * cell / 2 + view.pan.x, center.y - stage.height * cell / 2 + view.pan.y),
+             cell, {stage.width, stage.height}};
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    ImVec2 p1(p0.x + size.x, p0.y + size.y);
+    d->PushClipRect(p0, p1, true);
+    d->AddImage((ImTextureID)(intptr_t)view.texture.id(), c.origin,
+                ImVec2(c.origin.x + stage.width * cell, c.origin.y + stage.height * cell));
+    if (view.grid) gridLines(d, c);
+    Labels labels;
+    bool onHandle = false;
+    std::vector<std::string> notes;
+    if (view.edit) {
+        notes = shapeNotes(d, c, session);
+        onHandle = editCorners(d, c, session, view);
+    }
+    overlays(d, c, session, view.doubles, labels);
+    pickedPixel(d, c, session, labels);
+    labels.draw(d, p0, p1);
+    for (std::size_t i = 0; i < notes.size(); ++i)
+        d->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(p0.x + 4, p0.y + 4 + i * 3 * ImGui::GetFontSize()),
+                   IM_COL32(255, 120, 120, 255), notes[i].c_str(), nullptr, size.x - 8);
+    d->PopClipRect();
+    zoomAndPan(view, center, onHandle);
+    view.hiddenLabels = labels.dropped;
+    // Hovering names the pixel under the pointer, and any label left out.
+    ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsItemHovered() && !onHandle) {
+        int x = int(std::floor((io.MousePos.x - c.origin.x) / c.cell));
+        int y = int(std::floor(c.size.y - (io.MousePos.y - c.origin.y) / c.cell));
+        if (x >= 0 && y >= 0 && x < c.size.x && y < c.size.y) {
+            std::string text = "pixel (x, ys) = (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+            if (!labels.dropped.empty()) {
+                text += "\nlabels left out where they would cover another:";
+                for (const std::string& l : labels.dropped) text += " " + l + ";";
+            }
+            ImGui::SetTooltip("%s", text.c_str());
         }
     }
-    ImGui::End();
 }
 
 }  // namespace rs::gui

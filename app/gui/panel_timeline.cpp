@@ -53,38 +53,40 @@ void stepRow(Session& session, const char* name, StepKind kind) {
 
 }  // namespace
 
-void timelinePanel(const Rect& where, Session& session, Playback& playback) {
-    if (beginPanel("Timeline", where)) {
-        whereWeAre(session);
-        ImGui::Separator();
-        if (ImGui::Button("|<")) session.moveTo(-1);
-        tip("Go back to before the first step: the cleared frame (Home)");
-        ImGui::SameLine();
-        if (ImGui::Button(playback.playing ? "pause" : "play", ImVec2(70, 0))) playback.playing = !playback.playing;
-        tip("Play or pause the recording, step after step (space)");
-        ImGui::SameLine();
-        if (ImGui::Button(">|")) session.moveTo(session.lastStep());
-        tip("Go to the last step: the finished image (End)");
-        ImGui::SameLine();
-        ImGui::Checkbox("loop", &playback.loop);
-        tip("Start again from the first step after the last");
+void timelinePanel(Session& session, Playback& playback) {
+    ImGui::PushStyleColor(ImGuiCol_Text, playback.playing ? ImVec4(0.5f, 1, 0.5f, 1) : ImVec4(1, 0.86f, 0.24f, 1));
+    ImGui::TextWrapped(playback.playing ? "playing: space pauses" : "paused: space plays, right arrow steps");
+    ImGui::PopStyleColor();
+    whereWeAre(session);
+    ImGui::Separator();
+    if (ImGui::Button("|<")) session.moveTo(-1);
+    tip("Go back to before the first step: the cleared frame (Home)");
+    ImGui::SameLine();
+    if (ImGui::Button(playback.playing ? "pause" : "play", ImVec2(buttonWidth("pause"), 0))) playback.playing = !playback.playing;
+    tip("Play or pause the recording, step after step (space)");
+    ImGui::SameLine();
+    if (ImGui::Button(">|")) session.moveTo(session.lastStep());
+    tip("Go to the last step: the finished image (End)");
+    sameLineIfFits(radioWidth("loop"));
+    ImGui::Checkbox("loop", &playback.loop);
+    tip("Start again from the first step after the last");
 
-        float rate = float(playback.stepsPerSecond);
-        ImGui::SetNextItemWidth(-80);
-        if (ImGui::SliderFloat("steps/s", &rate, float(kSlowestRate), float(kFastestRate), "%.1f",
-                               ImGuiSliderFlags_Logarithmic))
-            playback.stepsPerSecond = rate;
-        long long step = session.step(), first = -1, last = session.lastStep();
-        ImGui::SetNextItemWidth(-80);
-        if (ImGui::SliderScalar("scrub", ImGuiDataType_S64, &step, &first, &last)) session.moveTo(step);
+    float rate = float(playback.stepsPerSecond);
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("steps/s"));
+    if (ImGui::SliderFloat("steps/s", &rate, float(kSlowestRate), float(kFastestRate), "%.1f",
+                           ImGuiSliderFlags_Logarithmic))
+        playback.stepsPerSecond = rate;
+    long long step = session.step(), first = -1, last = session.lastStep();
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("steps/s"));
+    if (ImGui::SliderScalar("scrub", ImGuiDataType_S64, &step, &first, &last)) session.moveTo(step);
 
-        stepRow(session, "pixel (left, right)", StepKind::pixel);
-        stepRow(session, "scan line (shift + left, right)", StepKind::scanline);
-        stepRow(session, "polygon (up, down)", StepKind::polygon);
-        stepRow(session, "stage (shift + up, down)", StepKind::stage);
-        ImGui::TextDisabled("space play/pause, Home/End; camera: F B P Q Y Z R S; M flat/smooth");
-    }
-    ImGui::End();
+    stepRow(session, "pixel (left, right)", StepKind::pixel);
+    stepRow(session, "scan line (shift + left, right)", StepKind::scanline);
+    stepRow(session, "polygon (up, down)", StepKind::polygon);
+    stepRow(session, "stage (shift + up, down)", StepKind::stage);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("space play/pause, Home/End; camera: F B P Q Y Z R S; M flat/smooth; F5 presentation");
+    ImGui::PopStyleColor();
 }
 
 void timelineKeys(const KeyPresses& keys, Session& session, Playback& playback) {

@@ -4,6 +4,8 @@
 // student sees where in the algorithm the numbers come from.
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "app/gui/formulas.h"
 #include "app/gui/panels.h"
 
@@ -20,16 +22,23 @@ void notesLoop(StepKind kind, bool vertexStage) {
         "    for (x = xleft; x <= xright; x++) { find c; put c into pixel (x, ys) } }",
     };
     int marked = vertexStage ? 0 : kind == StepKind::polygon ? 1 : kind == StepKind::scanline ? 2 : 3;
+    // The whole loop when each line fits on one; else only the line this step is on, so
+    // that the numbers below stay in view.
+    bool fits = true;
+    for (const char* line : lines)
+        fits = fits && ImGui::CalcTextSize((std::string("> ") + line).c_str()).x <= ImGui::GetContentRegionAvail().x;
     for (int i = 0; i < 4; ++i) {
-        if (i == marked) ImGui::TextColored(ImVec4(1, 0.86f, 0.24f, 1), "> %s", lines[i]);
-        else ImGui::TextDisabled("  %s", lines[i]);
+        if (!fits && i != marked) continue;
+        if (i == marked) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.86f, 0.24f, 1));
+        else ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        formulaText({std::string(i == marked ? "> " : "  ") + lines[i]});
+        ImGui::PopStyleColor();
     }
     ImGui::Separator();
 }
 
-void show(const Lines& lines) {
-    for (const std::string& line : lines) ImGui::TextWrapped("%s", line.c_str());
-}
+// A section's heading: what record the lines under it come from.
+void heading(const std::string& text) { ImGui::TextColored(ImVec4(0.55f, 0.85f, 1.0f, 1), "%s", text.c_str()); }
 
 // Phong shading: the terms at the current pixel, from the normal and the point its
 // record's side data keeps, by core's shade() (pixelShading), as the tiler shaded them.
@@ -44,36 +53,50 @@ Lines phongTerms(const Scene& scene, const PolygonRecord& polygon, const PixelSi
 
 }  // namespace
 
-void valuesPanel(const Rect& where, const Session& session) {
-    if (beginPanel("Values", where)) {
-        const Timeline& t = session.timeline();
-        const Scene& scene = session.stageScene();
-        std::int64_t step = session.step();
-        StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
-        notesLoop(info.kind, step >= 0 && info.stage >= 0 && t.stages()[info.stage].kind == StageKind::vertex);
-        if (step < 0) {
-            ImGui::TextWrapped("Before the first step. Press space to play, or the right arrow to take one step.");
-        } else if (info.vertex >= 0) {
-            show(vertexFormulas(scene, t.vertices()[info.vertex]));
-        } else if (info.polygon >= 0) {
-            const PolygonRecord& p = t.polygons()[info.polygon];
-            show(polygonFormulas(scene, p));
-            bool onLine = info.kind != StepKind::polygon && info.scanline >= 0;
-            if (onLine) {
-                ImGui::Separator();
-                show(scanlineFormulas(scene, p, t.scanlines()[info.scanline]));
-            }
-            if (onLine && info.pixel >= 0) {
-                ImGui::Separator();
-                const PixelRecord& px = t.pixels()[info.pixel];
-                show(pixelFormulas(scene, p, t.scanlines()[info.scanline], px, t.side(info.pixel)));
-                show(phongTerms(scene, p, t.side(info.pixel)));
-            }
-        } else {
-            ImGui::TextUnformatted("the stage begins");
-        }
+void formulaText(const Lines& lines) {
+    float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
+    auto measure = [](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; };
+    for (const std::string& line : lines)
+        for (const std::string& part : wrapFormula(line, width, measure)) ImGui::TextUnformatted(part.c_str());
+}
+
+// The current step's record first, then the records it belongs to (its scan line, its
+// polygon), so the formula of the step just taken is always at the top, in view.
+void valuesPanel(const Session& session) {
+    const Timeline& t = session.timeline();
+    const Scene& scene = session.stageScene();
+    std::int64_t step = session.step();
+    StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
+    notesLoop(info.kind, step >= 0 && info.stage >= 0 && t.stages()[info.stage].kind == StageKind::vertex);
+    if (step < 0) {
+        formulaText({"Before the first step. Press space to play, or the right arrow to take one step."});
+        return;
     }
-    ImGui::End();
+    if (info.vertex >= 0) {
+        heading("this step: a vertex through the vertex stage");
+        formulaText(vertexFormulas(scene, t.vertices()[info.vertex]));
+        return;
+    }
+    if (info.polygon < 0) {
+        formulaText({"the stage begins"});
+        return;
+    }
+    const PolygonRecord& p = t.polygons()[info.polygon];
+    bool onLine = info.kind != StepKind::polygon && info.scanline >= 0;
+    if (onLine && info.pixel >= 0 && info.kind == StepKind::pixel) {
+        const PixelRecord& px = t.pixels()[info.pixel];
+        heading("this step: a pixel is filled");
+        formulaText(pixelFormulas(scene, p, t.scanlines()[info.scanline], px, t.side(info.pixel)));
+        formulaText(phongTerms(scene, p, t.side(info.pixel)));
+        ImGui::Separator();
+    }
+    if (onLine) {
+        heading(info.kind == StepKind::scanline ? "this step: a scan line begins" : "on the scan line");
+        formulaText(scanlineFormulas(scene, p, t.scanlines()[info.scanline]));
+        ImGui::Separator();
+    }
+    heading(info.kind == StepKind::polygon ? "this step: a polygon begins" : "of the polygon");
+    formulaText(polygonFormulas(scene, p));
 }
 
 }  // namespace rs::gui

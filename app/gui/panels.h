@@ -6,9 +6,12 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "app/gui/formulas.h"
 #include "app/gui/gl_image.h"
 #include "app/gui/keys.h"
 #include "app/gui/layout.h"
@@ -22,6 +25,7 @@ namespace rs::gui {
 struct Comfort {
     float fontScale = 1.0f;   // ImGui's global font scale (Ctrl + and Ctrl -)
     bool fullscreen = false;  // F11
+    LayoutState layout;       // splitters moved, groups collapsed, presentation mode (F5)
 };
 
 struct StageView {
@@ -31,6 +35,11 @@ struct StageView {
     bool doubles = true;       // mark pixels filled more than once so far (screen polygons)
     GlTexture texture;         // the stage frame at the current step
     std::int64_t shown = -1;   // the frame revision the texture holds
+    bool edit = false;         // the polygon editor (scenes of screen polygons)
+    int dragPolygon = -1, dragCorner = -1;  // the corner being dragged
+    std::string savePath;      // where "save as" writes the edited scene
+    std::string saved;         // the last save's one-line result
+    std::vector<std::string> hiddenLabels;  // labels dropped where they would overlap, last frame
 };
 
 struct FinalView {
@@ -59,24 +68,41 @@ struct SceneForm {
     std::vector<std::pair<std::string, std::string>> examples;
 };
 
+// Formula lines, wrapped to the panel's width without splitting a value (wrapFormula).
+void formulaText(const Lines& lines);
+
+// Flowing controls: the next one goes on the same line as the last if `width` more
+// pixels fit in the window, else on a line of its own (so nothing is cut at a large font).
+void sameLineIfFits(float width);
+float radioWidth(const char* label);   // a radio button or checkbox with its label
+float buttonWidth(const char* label);  // a button sized to its label
+// The width to give a control so that its label, `label`, fits to its right.
+float widthLeavingRoomFor(const char* label);
+
 // A tooltip on the control just drawn: what it changes, in the notes' words.
 void tip(const char* text);
 
-// Begins a panel window at its layout place; returns false when it is collapsed away.
-bool beginPanel(const char* title, const Rect& where);
+// Each panel draws its contents into the current window; drawGroups (groups.cpp) makes
+// the windows, one per layout group, with a tab for each panel a group holds.
+void scenePanel(Session& session, SceneForm& form, Comfort& comfort);
+void timelinePanel(Session& session, Playback& playback);
+void stagePanel(Session& session, StageView& view);
+void valuesPanel(const Session& session);
+void finalPanel(Session& session, FinalView& view);
+void inspectorPanel(const Session& session);
+void cameraPanel(Session& session, CameraView& view);
+void openglPanel(const Session& session, OpenGLView& view);
 
-void scenePanel(const Rect& where, Session& session, SceneForm& form, Comfort& comfort);
-void timelinePanel(const Rect& where, Session& session, Playback& playback);
-void stagePanel(const Rect& where, const Session& session, StageView& view);
-void valuesPanel(const Rect& where, const Session& session);
-void finalPanel(const Rect& where, Session& session, FinalView& view);
-void inspectorPanel(const Rect& where, const Session& session);
-void cameraPanel(const Rect& where, Session& session, CameraView& view);
-void openglPanel(const Rect& where, const Session& session, OpenGLView& view);
+// The layout's groups as windows; `draw` fills a panel's contents. A panel in `reveal`
+// has its tab selected (and its group opened) this frame, then reveal is cleared.
+void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Panel)>& draw,
+                std::optional<Panel>& reveal);
+// The bars between groups, which the user drags to share the room differently.
+void drawSplitters(const Layout& l, LayoutState& state);
 
 // Keyboard shortcuts, when no text box has the keyboard: the timeline's (space, arrows,
 // shift-arrows, Home, End), the notes' camera keys (F B P Q Y Z R S), M for flat and
-// smooth shading, Ctrl +/- for the font, F11 for full screen.
+// smooth shading, Ctrl +/- for the font, F11 for full screen, F5 for presentation mode.
 void timelineKeys(const KeyPresses& keys, Session& session, Playback& playback);
 void cameraKeys(const KeyPresses& keys, Session& session);
 void comfortKeys(const KeyPresses& keys, Session& session, Comfort& comfort);

@@ -13,7 +13,7 @@
 namespace rs::gui {
 
 struct Playback {
-    bool playing = true;          // the first lesson animates as soon as it opens
+    bool playing = false;         // a lesson opens paused at step 0 (space plays; --play starts playing)
     double stepsPerSecond = 240;  // the playing rate
     bool loop = false;            // start over after the last step (else pause there)
     double carry = 0;             // the fraction of a step left over from the last frame

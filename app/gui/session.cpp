@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 
+#include "core/io/files.h"
 #include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
 
@@ -32,7 +33,7 @@ bool Session::open(const std::string& path) {
     step_ = -1;  // a new scene starts from its cleared frame
     pickedPixel_.reset();
     rebuild();
-    pick(final_.width / 2, final_.height / 2);  // the inspector starts at the middle pixel
+    explainAt(final_.width / 2, final_.height / 2);  // the inspector starts at the middle pixel
     return true;
 }
 
@@ -68,8 +69,10 @@ void Session::rebuild() {
     frame_ = timeline_.frameAt(step_);
     ++frameRevision_;
     picked_.reset();
+    pickedStage_.reset();
+    pickedSteps_.clear();
     if (pickedPixel_ && pickedPixel_->x < final_.width && pickedPixel_->y < final_.height)
-        pick(pickedPixel_->x, pickedPixel_->y);
+        explainAt(pickedPixel_->x, pickedPixel_->y);
 }
 
 void Session::moveTo(std::int64_t step) {
@@ -82,8 +85,83 @@ void Session::moveTo(std::int64_t step) {
 
 void Session::pick(int x, int y) {
     if (x < 0 || y < 0 || x >= final_.width || y >= final_.height) return;
+    ++pickRevision_;
+    explainAt(x, y);
+}
+
+std::optional<glm::ivec2> Session::pickedWindowPixel() const {
+    if (!pickedPixel_) return std::nullopt;
+    return glm::ivec2(pickedPixel_->x, final_.height - 1 - pickedPixel_->y);
+}
+
+// The stage pixel whose area holds the picked pixel's center, and the pixel records
+// written there (a scan of the records, once a pick or a rebuild).
+void Session::findPickedSteps() {
+    pickedStage_.reset();
+    pickedSteps_.clear();
+    std::optional<glm::ivec2> w = pickedWindowPixel();
+    if (!w || final_.width <= 0 || final_.height <= 0) return;
+    glm::ivec2 s(int((w->x + 0.5) * stage_.width / final_.width), int((w->y + 0.5) * stage_.height / final_.height));
+    s = glm::clamp(s, glm::ivec2(0), glm::ivec2(stage_.width - 1, stage_.height - 1));
+    pickedStage_ = s;
+    auto pixels = timeline_.pixels();
+    for (std::int64_t i = 0; i < std::int64_t(pixels.size()); ++i)
+        if (pixels[i].x == s.x && pixels[i].y == s.y && timeline_.stages()[timeline_.stageOfPixel(i)].target == 0)
+            pickedSteps_.push_back(timeline_.stepOfPixel(i));
+}
+
+glm::vec2 Session::sceneToStage() const {
+    return glm::vec2(float(stage_.width) / std::max(scene_.width, 1), float(stage_.height) / std::max(scene_.height, 1));
+}
+
+void Session::moveCorner(int polygon, int corner, glm::vec2 stage) {
+    if (polygon < 0 || polygon >= int(scene_.screenPolygons.size())) return;
+    auto& v = scene_.screenPolygons[polygon].vertices;
+    if (corner < 0 || corner >= int(v.size())) return;
+    // Within the image (a corner dragged off it is held at the edge), in scene pixels.
+    glm::vec2 p = glm::clamp(stage, glm::vec2(0), glm::vec2(stage_.width, stage_.height)) / sceneToStage();
+    if (p == v[corner]) return;
+    v[corner] = p;
+    changed();
+}
+
+void Session::insertCorner(int polygon, int after) {
+    if (polygon < 0 || polygon >= int(scene_.screenPolygons.size())) return;
+    ScreenPolygon& p = scene_.screenPolygons[polygon];
+    int n = int(p.vertices.size());
+    if (after < 0 || after >= n) return;
+    int next = (after + 1) % n;
+    p.vertices.insert(p.vertices.begin() + after + 1, (p.vertices[after] + p.vertices[next]) * 0.5f);
+    p.colors.insert(p.colors.begin() + after + 1, (p.colors[after] + p.colors[next]) * 0.5f);
+    changed();
+}
+
+bool Session::removeCorner(int polygon, int corner) {
+    if (polygon < 0 || polygon >= int(scene_.screenPolygons.size())) return false;
+    ScreenPolygon& p = scene_.screenPolygons[polygon];
+    if (p.vertices.size() <= 3 || corner < 0 || corner >= int(p.vertices.size())) return false;
+    p.vertices.erase(p.vertices.begin() + corner);
+    p.colors.erase(p.colors.begin() + corner);
+    changed();
+    return true;
+}
+
+bool Session::save(const std::string& path) {
+    try {
+        writeTextFile(path, screenSceneJson(scene_));
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        return false;
+    }
+    path_ = path;
+    return true;
+}
+
+void Session::explainAt(int x, int y) {
+    if (x < 0 || y < 0 || x >= final_.width || y >= final_.height) return;
     pickedPixel_ = glm::ivec2(x, y);
     picked_ = explain(final_, x, y);
+    findPickedSteps();
 }
 
 }  // namespace rs::gui

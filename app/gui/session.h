@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -72,9 +73,33 @@ public:
     // rebuild or the next pick.
     void pick(int x, int y);
     const std::optional<Explanation>& picked() const { return picked_; }
+    // The picked pixel in window coordinates (y up, as the stage's ys), the stage pixel
+    // that covers it (the same pixel when the stage runs at the final size), and the
+    // steps of the stage's pixel records at that stage pixel, oldest first: every
+    // fragment the tiler wrote there, for "go to the step that wrote it".
+    std::optional<glm::ivec2> pickedWindowPixel() const;
+    std::optional<glm::ivec2> pickedStagePixel() const { return pickedStage_; }
+    const std::vector<std::int64_t>& pickedSteps() const { return pickedSteps_; }
+    bool stageAtFinalSize() const { return stage_.width == final_.width && stage_.height == final_.height; }
+    // Bumped by every pick the user makes (not by a rebuild re-explaining the same pixel).
+    int pickRevision() const { return pickRevision_; }
+
+    // The polygon editor, for scenes of screen polygons only: corners in stage pixels
+    // (window coordinates), moved, added and removed in the scene, which is then
+    // re-recorded at the next update(); the step stays where it still exists.
+    bool editable() const { return scene_.objects.empty() && !scene_.screenPolygons.empty(); }
+    glm::vec2 sceneToStage() const;  // stage pixels per scene pixel, each axis
+    void moveCorner(int polygon, int corner, glm::vec2 stage);
+    void insertCorner(int polygon, int after);  // a corner half way along edge after -> after + 1
+    bool removeCorner(int polygon, int corner); // false: a polygon keeps at least 3 corners
+    // Writes the scene as edited to a scene file (nothing half-written); false and
+    // error() on failure.
+    bool save(const std::string& path);
 
 private:
     void rebuild();
+    void findPickedSteps();
+    void explainAt(int x, int y);
 
     Scene scene_;
     std::string path_, error_, recordingNote_;
@@ -88,6 +113,9 @@ private:
     Image finalImage_;
     std::optional<glm::ivec2> pickedPixel_;
     std::optional<Explanation> picked_;
+    int pickRevision_ = 0;
+    std::optional<glm::ivec2> pickedStage_;
+    std::vector<std::int64_t> pickedSteps_;
 };
 
 }  // namespace rs::gui

@@ -192,6 +192,17 @@ std::int64_t Timeline::pixelsThrough(std::int64_t step) const {
     return events_[e].firstPixel + (step - events_[e].step);
 }
 
+std::int64_t Timeline::stepOfPixel(std::int64_t pixel) const {
+    if (pixel < 0 || pixel >= std::int64_t(pixelCount_)) return -1;
+    std::int64_t lo = 0, hi = stepCount_ - 1;  // pixelsThrough(hi) > pixel
+    while (lo < hi) {
+        std::int64_t mid = lo + (hi - lo) / 2;
+        if (pixelsThrough(mid) > pixel) hi = mid;
+        else lo = mid + 1;
+    }
+    return lo;
+}
+
 std::int64_t Timeline::stageEnd(int stage) const {
     return stage + 1 < int(stages_.size()) ? stageStarts_[stage + 1].firstPixel : std::int64_t(pixelCount_);
 }

@@ -110,6 +110,9 @@ public:
 
     // How many pixel records have a step <= step.
     std::int64_t pixelsThrough(std::int64_t step) const;
+    // The step of pixel record `pixel` (-1 if there is no such record): the first step
+    // whose pixelsThrough passes it.
+    std::int64_t stepOfPixel(std::int64_t pixel) const;
     // Checkpoints of all targets, the cleared frames included.
     std::size_t checkpointCount() const;
 
