@@ -6,12 +6,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
+#include <regex>
 
 #include "app/gui/formulas.h"
 #include "app/gui/layout.h"
 #include "app/gui/playback.h"
 #include "app/gui/session.h"
+#include "core/image/image.h"
+#include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
 #include "core/trace/span_values.h"
 
@@ -85,10 +89,11 @@ void expectEdgeFormulasAgree(const Scene& scene, const Timeline& t, int& linesCh
         if (s.xright < s.xleft) continue;
         Lines lines = scanlineFormulas(scene, p, s);
         for (const char* side : {"left", "right"}) {
-            int a, b, a2, b2, a3;
+            char a[8], b[8], a2[8], b2[8], a3[8];
             float yc, ylo, yhi, ylo2, f, xlo, xhi, f2, x;
-            std::string fPattern = std::string("  f") + side + " = (ys + 0.5 - y%d) / (y%d - y%d) = (%f - %f) / (%f - %f) = %f";
-            std::string xPattern = std::string("  x") + side[0] + " = lerp(x%d, x%d, f) = lerp(%f, %f, %f) = %f";
+            std::string fPattern = std::string("  f") + side +
+                                   " = (ys + 0.5 - y%7[a-z0-9]) / (y%7[a-z0-9] - y%7[a-z0-9]) = (%f - %f) / (%f - %f) = %f";
+            std::string xPattern = std::string("  x") + side[0] + " = lerp(x%7[a-z0-9], x%7[a-z0-9], f) = lerp(%f, %f, %f) = %f";
             bool fFound = false, xFound = false;
             for (const std::string& line : lines) {
                 fFound = fFound || std::sscanf(line.c_str(), fPattern.c_str(), &a, &b, &a2, &yc, &ylo, &yhi, &ylo2, &f) == 8;
@@ -96,16 +101,17 @@ void expectEdgeFormulasAgree(const Scene& scene, const Timeline& t, int& linesCh
             }
             ASSERT_TRUE(fFound && xFound) << side << "\n" << joined(lines);
             std::string where = std::string(side) + " edge at ys = " + std::to_string(s.ys) + "\n" + joined(lines);
-            EXPECT_EQ(a, a2) << where;
-            EXPECT_EQ(a, a3) << where;
-            EXPECT_EQ(b, b2) << where;
+            EXPECT_STREQ(a, a2) << where;
+            EXPECT_STREQ(a, a3) << where;
+            EXPECT_STREQ(b, b2) << where;
             EXPECT_NEAR(yc, s.ys + 0.5f, 1e-4) << where;
             EXPECT_LE(ylo, yc + 0.01f) << "the edge's lower end is below the line's center: " << where;
             EXPECT_GE(yhi, yc - 0.01f) << "its upper end above: " << where;
-            if (yhi - ylo > 1) {
-                EXPECT_NEAR((yc - ylo) / (yhi - ylo), f, 0.002) << where;
+            if (yhi - ylo > 1) {  // the printed y's are rounded to 0.005: so may f be, divided by the height
+                EXPECT_NEAR((yc - ylo) / (yhi - ylo), f, 0.0102 / (yhi - ylo) + 0.0006) << where;
             }
-            EXPECT_NEAR(xlo + (xhi - xlo) * f2, x, 0.02) << where;
+            // (x's printed to 0.005 and f to 0.0005, which the edge's width multiplies)
+            EXPECT_NEAR(xlo + (xhi - xlo) * f2, x, 0.0102 + 0.00051 * std::abs(xhi - xlo)) << where;
             EXPECT_NEAR(x, side[0] == 'l' ? s.xl : s.xr, 0.006) << where;
             ++linesChecked;
         }
@@ -319,7 +325,17 @@ TEST(Session, PickExplainsAFinalImagePixel) {
     const Explanation& e = *session.picked();
     ASSERT_GE(e.winner, 0);
     Lines lines = explanationFormulas(session.finalScene(), e);
-    EXPECT_TRUE(contains(lines, "window (30, 20)")) << joined(lines);
+    EXPECT_TRUE(contains(lines, "pixel (x, ys) = (30, 20) in window coordinates (y up)")) << joined(lines);
+    EXPECT_TRUE(contains(lines, "(row 27 from the top in the PNG file)")) << joined(lines);
+    // The stage runs at the final size here, so the stage pixel is the same one, and the
+    // steps that wrote it are pixel steps at (30, 20).
+    EXPECT_EQ(session.pickedStagePixel(), glm::ivec2(30, 20));
+    ASSERT_FALSE(session.pickedSteps().empty());
+    for (std::int64_t step : session.pickedSteps()) {
+        const PixelRecord& px = session.timeline().pixels()[session.timeline().at(step).pixel];
+        EXPECT_EQ(px.x, 30);
+        EXPECT_EQ(px.y, 20);
+    }
     EXPECT_TRUE(contains(lines, "scan line ys = 20")) << joined(lines);
     session.pick(64, 0);  // off the image: ignored
     EXPECT_EQ(session.picked()->x, 30);
@@ -329,6 +345,8 @@ TEST(Playback, AdvancesAtItsRateAndCarriesFractions) {
     Session session;
     ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));
     Playback p;
+    EXPECT_FALSE(p.playing) << "a lesson opens paused";
+    p.playing = true;
     p.stepsPerSecond = 240;
     p.advance(session, 0.5);  // 120 steps from -1
     EXPECT_EQ(session.step(), 119);
@@ -346,6 +364,7 @@ TEST(Playback, StopsAtTheEndUnlessLooping) {
     Session session;
     ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));
     Playback p;
+    p.playing = true;
     p.stepsPerSecond = 1e5;
     p.advance(session, 1.0);
     EXPECT_EQ(session.step(), session.lastStep());
@@ -481,7 +500,12 @@ TEST(Formulas, WrapNeverSplitsAValue) {
             for (char c : w) depth += c == '(' ? 1 : c == ')' ? -1 : 0;
             EXPECT_EQ(depth, 0) << "a value split at width " << width << ": " << w;
             std::size_t start = w.find_first_not_of(' ');
-            bool oneValue = w.find(' ', start) == std::string::npos;
+            bool oneValue = true;  // no space outside parentheses: one word
+            int d = 0;
+            for (std::size_t i = start; i < w.size(); ++i) {
+                d += w[i] == '(' ? 1 : w[i] == ')' ? -1 : 0;
+                oneValue = oneValue && !(w[i] == ' ' && d == 0);
+            }
             EXPECT_TRUE(w.size() <= width || oneValue) << w;
             joined += (joined.empty() ? "" : " ") + w.substr(start);
         }
@@ -490,6 +514,370 @@ TEST(Formulas, WrapNeverSplitsAValue) {
         else EXPECT_GT(wrapped.size(), 1u);
         for (std::size_t i = 1; i < wrapped.size(); ++i) EXPECT_EQ(wrapped[i].rfind("      ", 0), 0u);
     }
+}
+
+// ---- Every line of every record kind, checked against core's numbers ----------------
+//
+// The walk: each example scene kind (screen polygons, lit and unlit 3D objects, a
+// clockwise polygon half off the image, a face cut by the near plane), in every shading
+// and convention, recorded; then every vertex record, every polygon, every scan line and
+// (a sample of) every pixel record is printed by the values panel's functions, and each
+// printed number is compared with the record's own field, the formula's arithmetic is
+// redone on the printed numbers, and the pixel's recorded byte is checked against the
+// full-precision number printed. A line of a known kind whose numbers disagree fails; a
+// line of no known kind fails too, so a new line cannot go unchecked.
+
+std::vector<double> numbersIn(const std::string& text) {
+    static const std::regex number(R"(-?\d+(\.\d+)?(e[-+]?\d+)?)");
+    std::vector<double> out;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), number); it != std::sregex_iterator(); ++it)
+        out.push_back(std::stod(it->str()));
+    return out;
+}
+
+// The text after the last "= ", and the numbers in a "(a, b, c)" at the start of it.
+glm::vec3 vec3After(const std::string& text, std::size_t from = 0) {
+    std::vector<double> n = numbersIn(text.substr(from));
+    return n.size() >= 3 ? glm::vec3(float(n[0]), float(n[1]), float(n[2])) : glm::vec3(NAN);
+}
+
+bool near3(glm::vec3 a, glm::vec3 b, float tolerance) { return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(tolerance))); }
+
+struct Walk {
+    const Scene& scene;
+    const Timeline& t;
+    std::string where;
+    int checked = 0;
+
+    void fail(const std::string& line, const std::string& why) {
+        ADD_FAILURE() << why << "\n  line: " << line << "\n  at: " << where;
+    }
+    void expect3(const std::string& line, glm::vec3 printed, glm::vec3 actual, float tolerance, const char* what) {
+        ++checked;
+        if (!near3(printed, actual, tolerance))
+            fail(line, std::string(what) + ": printed " + format(printed, 4) + ", core " + format(actual, 4));
+    }
+    void expect1(const std::string& line, double printed, double actual, double tolerance, const char* what) {
+        ++checked;
+        if (!(std::abs(printed - actual) <= tolerance))
+            fail(line, std::string(what) + ": printed " + std::to_string(printed) + ", core " + std::to_string(actual));
+    }
+    void unknown(const std::string& line) { fail(line, "a line this walk does not know how to check"); }
+
+    void shading(const std::string& line, glm::vec3& sum, glm::vec3& clamped) {
+        if (line.rfind("clamped to [0, 1]: ", 0) == 0) clamped = vec3After(line, 18);
+        else if (line.rfind("I = ", 0) == 0) sum = vec3After(line, line.rfind("= "));
+    }
+    static bool shadingLine(const std::string& l) {
+        return l.rfind("light ", 0) == 0 || l.rfind("  r = ", 0) == 0 || l.rfind("  h = ", 0) == 0 ||
+               l.rfind("  att = ", 0) == 0 || l.rfind("emission ", 0) == 0 || l.rfind("I = ", 0) == 0 ||
+               l.rfind("clamped to", 0) == 0;
+    }
+
+    void vertex(const VertexRecord& v) {
+        where = "vertex " + std::to_string(v.vertex) + " of object " + std::to_string(v.object);
+        glm::vec3 sum(NAN), clamped(NAN);
+        for (const std::string& l : vertexFormulas(scene, v)) {
+            std::size_t eq = l.rfind("= ");
+            if (l.rfind("vertex ", 0) == 0) {
+                std::vector<double> n = numbersIn(l);
+                expect1(l, n[0], v.vertex + 1, 0, "vertex number");
+            } else if (l.rfind("model ", 0) == 0) expect3(l, vec3After(l), v.model, 0.00051f, "model");
+            else if (l.rfind("world ", 0) == 0) expect3(l, vec3After(l, eq), v.world, 0.00051f, "world");
+            else if (l.rfind("eye ", 0) == 0) expect3(l, vec3After(l, eq), v.eye, 0.00051f, "eye");
+            else if (l.rfind("clip ", 0) == 0) {
+                std::vector<double> n = numbersIn(l.substr(eq));
+                expect3(l, glm::vec3(n[0], n[1], n[2]), glm::vec3(v.clip), 0.00051f, "clip");
+                expect1(l, n[3], v.clip.w, 0.00051, "clip w");
+            } else if (l.rfind("screen ", 0) == 0) {
+                std::vector<double> n = numbersIn(l.substr(eq));
+                expect3(l, glm::vec3(n[0], n[1], n[2]), v.screen, 0.0051f, "screen");
+                if (v.clip.w > 0) {  // the viewport's arithmetic, on the record's clip
+                    expect1(l, n[0], (v.clip.x / v.clip.w * 0.5 + 0.5) * scene.width, 0.01, "viewport x");
+                    expect1(l, n[1], (v.clip.y / v.clip.w * 0.5 + 0.5) * scene.height, 0.01, "viewport y");
+                }
+            } else if (l.rfind("m (eye-space normal)", 0) == 0) expect3(l, vec3After(l, eq), v.normal, 0.00051f, "m");
+            else if (l.rfind("no lights: the vertex shows its own color", 0) == 0)
+                expect3(l, vec3After(l), v.color, 0.0051f, "own color");
+            else if (shadingLine(l)) shading(l, sum, clamped);
+            else unknown(l);
+        }
+        if (!std::isnan(clamped.x)) {
+            expect3("clamped", clamped, glm::clamp(sum, glm::vec3(0), glm::vec3(1)), 0.0006f, "clamp of I");
+            expect3("clamped", clamped, v.color, 0.0006f, "the vertex's recorded color");
+        }
+    }
+
+    void polygon(const PolygonRecord& p) {
+        where = "polygon of face " + std::to_string(p.face) + " part " + std::to_string(p.part);
+        std::regex corner(R"(^corner (\w+)( \(cut by clipping\))?: \((\S+), (\S+)\) depth (\S+)  (color|m) (.*)$)");
+        int corners = 0;
+        for (const std::string& l : polygonFormulas(scene, p)) {
+            std::smatch m;
+            if (l.rfind("screen polygon ", 0) == 0 || l.rfind("object ", 0) == 0) {
+                std::vector<double> n = numbersIn(l);
+                expect1(l, n[l[0] == 's' ? 0 : 1], p.face, 0, "face");
+            } else if (l.rfind("for ys = ybott = ", 0) == 0) {
+                std::vector<double> n = numbersIn(l);
+                expect1(l, n[0], p.ybott, 0, "ybott");
+                expect1(l, n[1], p.ytop, 0, "ytop");
+                expect1(l, n[2], p.ytop - p.ybott + 1, 0, "scan line count");
+                if (n[2] <= 0) fail(l, "a count of scan lines that is not positive");
+            } else if (l.rfind("no scan line to fill", 0) == 0) {
+                if (p.ytop >= p.ybott) fail(l, "says no scan line, but the record has rows");
+                if ((l.find("no area") != std::string::npos) != p.noArea) fail(l, "no area, or not, against the record");
+            } else if (std::regex_match(l, m, corner)) {
+                int i = corners++;
+                const CornerRecord& c = p.corners[i];
+                if (m[1].str() != cornerLabel(p, i)) fail(l, "corner named " + m[1].str() + ", not " + cornerLabel(p, i));
+                if (c.faceCorner >= 0 && m[1].str() != std::to_string(c.faceCorner + 1)) fail(l, "not the face's number");
+                expect1(l, std::stod(m[3].str()), c.screen.x, 0.0051, "corner x");
+                expect1(l, std::stod(m[4].str()), c.screen.y, 0.0051, "corner y");
+                expect1(l, std::stod(m[5].str()), c.depth, 0.000051, "corner depth");
+                expect3(l, vec3After(m[7].str()), m[6].str() == "m" ? c.normal : c.color, 0.0051f, "corner value");
+            } else if (l.rfind("(and ", 0) == 0) {
+            } else if (l.rfind("flat shading: every pixel gets one color ", 0) == 0) {
+                expect3(l, vec3After(l, 40), p.flatColor, 0.0051f, "flat color");
+                std::vector<double> n = numbersIn(l.substr(l.find("corner")));
+                expect1(l, n[0], p.flatCorner + 1, 0, "the corner it comes from");
+            } else unknown(l);
+        }
+    }
+
+    void scanline(const PolygonRecord& p, const ScanlineRecord& s) {
+        where = "scan line ys = " + std::to_string(s.ys);
+        std::regex edge(R"(^(left|right) edge: corner (\w+) -> corner (\w+)$)");
+        std::regex screenLerp(R"(^  (color|m)(left|right) = lerp\(\w+, \w+, f\) = lerp\((.*)\) = (\(.*\))$)");
+        std::regex perspectiveLerp(R"(^  (color|m)(left|right) = lerp\(\S+, \S+, f\) / \(1/w\) = lerp\((.*)\) / (\S+) = (\(.*\))$)");
+        for (const std::string& l : scanlineFormulas(scene, p, s)) {
+            std::smatch m;
+            bool left = l.find("left") != std::string::npos && l.find("right") == std::string::npos;
+            if (l.rfind("scan line ys = ", 0) == 0) {
+                std::vector<double> n = numbersIn(l);
+                expect1(l, n[0], s.ys, 0, "ys");
+                expect1(l, n[1], s.ys + 0.5, 0.05, "its center");
+            } else if (std::regex_match(l, m, edge)) {
+                bool l2 = m[1] == "left";
+                if (m[2].str() != cornerLabel(p, l2 ? s.leftLower : s.rightLower) ||
+                    m[3].str() != cornerLabel(p, l2 ? s.leftUpper : s.rightUpper))
+                    fail(l, "not the corners the tiler's record names");
+                ++checked;
+            } else if (l.rfind("  fleft", 0) == 0 || l.rfind("  fright", 0) == 0 || l.rfind("  xl ", 0) == 0 ||
+                       l.rfind("  xr ", 0) == 0) {
+                // (checked by expectEdgeFormulasAgree, against the record and its arithmetic)
+            } else if (l.rfind("  1/w = lerp(", 0) == 0) {
+                std::vector<double> n = numbersIn(l.substr(l.find("= lerp(", 10)));
+                expect1(l, n[0] + (n[1] - n[0]) * n[2], n[3], 0.00002 + 0.00051 * std::abs(n[1] - n[0]), "1/w = lerp");
+            } else if (std::regex_match(l, m, screenLerp)) {
+                std::vector<double> n = numbersIn(m[3].str());
+                glm::vec3 a(n[0], n[1], n[2]), b(n[3], n[4], n[5]);
+                glm::vec3 printed = vec3After(m[4].str());
+                bool isLeft = m[2] == "left";
+                float f = isLeft ? s.fleft : s.fright;
+                expect1(l, n[6], f, 0.00051, "f");
+                const CornerRecord& lo = p.corners[isLeft ? s.leftLower : s.rightLower];
+                const CornerRecord& hi = p.corners[isLeft ? s.leftUpper : s.rightUpper];
+                bool color = m[1] == "color";
+                expect3(l, a, color ? lo.color : lo.normal, 0.0051f, "lower corner's value");
+                expect3(l, b, color ? hi.color : hi.normal, 0.0051f, "upper corner's value");
+                expect3(l, printed, color ? (isLeft ? s.colorleft : s.colorright) : (isLeft ? s.mleft : s.mright), 0.0051f,
+                        "the record's value at the edge");
+                expect3(l, a + (b - a) * float(n[6]), printed, 0.012f, "the lerp's arithmetic");
+            } else if (std::regex_match(l, m, perspectiveLerp)) {
+                std::vector<double> n = numbersIn(m[3].str());  // (a) * qa, (b) * qb, f
+                glm::vec3 a(n[0], n[1], n[2]), b(n[4], n[5], n[6]);
+                double qa = n[3], qb = n[7], f = n[8], q = std::stod(m[4].str());
+                bool isLeft = m[2] == "left";
+                const CornerRecord& lo = p.corners[isLeft ? s.leftLower : s.rightLower];
+                const CornerRecord& hi = p.corners[isLeft ? s.leftUpper : s.rightUpper];
+                expect1(l, qa, lo.invW, 0.00001 + lo.invW * 1e-5, "1/w at the lower corner");
+                expect1(l, qb, hi.invW, 0.00001 + hi.invW * 1e-5, "1/w at the upper corner");
+                expect1(l, q, qa + (qb - qa) * f, 0.00002 + 0.00051 * std::abs(qb - qa), "1/w on the edge");
+                glm::vec3 printed = vec3After(m[5].str());
+                bool color = m[1] == "color";
+                expect3(l, printed, color ? (isLeft ? s.colorleft : s.colorright) : (isLeft ? s.mleft : s.mright), 0.0051f,
+                        "the record's value at the edge");
+                if (q > 1e-3) expect3(l, (a * float(qa) + (b * float(qb) - a * float(qa)) * float(f)) / float(q), printed,
+                                      0.015f, "the perspective lerp's arithmetic");
+            } else if (l.rfind("xleft = ceil(xl - 0.5) = ", 0) == 0) {
+                std::vector<double> n = numbersIn(l);  // 0.5, xleft, 0.5, xright
+                expect1(l, n[1], s.xleft, 0, "xleft");
+                expect1(l, n[3], s.xright, 0, "xright");
+                expect1(l, n[1], std::max(0.0, std::ceil(double(s.xl) - 0.5)), 0, "ceil(xl - 0.5)");
+                expect1(l, n[3], std::min(scene.width - 1.0, std::floor(double(s.xr) - 0.5)), 0, "floor(xr - 0.5)");
+            } else if (l.rfind("xleft = ", 0) == 0) {
+                std::vector<double> n = numbersIn(l);
+                expect1(l, n[0], s.xleft, 0, "xleft");
+                expect1(l, n[1], s.xright, 0, "xright");
+            } else if (l.rfind("xleft is held at column 0", 0) == 0) {
+                if (s.xleft != 0 || s.xl >= 0.5f) fail(l, "says xleft is held, but it is not");
+            } else if (l.rfind("xright is held at the image's last column", 0) == 0) {
+                expect1(l, numbersIn(l)[0], scene.width - 1, 0, "the last column");
+                if (s.xright != scene.width - 1 || s.xr - 0.5f <= float(scene.width - 1)) fail(l, "says xright is held");
+            } else if (l.rfind("no pixel center lies between the edges", 0) == 0) {
+                if (s.xright >= s.xleft) fail(l, "says no pixel, but the span has some");
+            } else if (l.rfind("colorinc = ", 0) == 0) {
+                std::size_t eq = l.find("= (", l.find("(xright - xleft)"));
+                std::vector<double> n = numbersIn(l.substr(eq));  // d (3), k, inc (3)
+                glm::vec3 d(n[0], n[1], n[2]), inc(n[4], n[5], n[6]);
+                expect1(l, n[3], s.xright - s.xleft, 0, "xright - xleft");
+                expect3(l, d, s.colorright - s.colorleft, 0.006f, "colorright - colorleft");
+                expect3(l, inc, s.colorinc, 0.00006f, "colorinc");
+                expect3(l, d / float(n[3]), inc, 0.006f / float(n[3]) + 0.0001f, "the division");
+            } else if (l.rfind("one pixel: c = colorleft", 0) == 0) {
+                if (s.xright != s.xleft) fail(l, "says one pixel");
+            } else if (l.rfind("across the span, from xleft: ", 0) == 0) {
+                std::vector<double> n = numbersIn(l.substr(l.find("1/w = ") + 6));
+                expect1(l, n[0], s.q0, 0.000006, "q0");
+                expect1(l, n[1], s.qinc, 0.0000006, "qinc");
+                expect3(l, glm::vec3(n[2], n[3], n[4]), s.cq0, 0.00006f, "color/w at xleft");
+                expect3(l, glm::vec3(n[5], n[6], n[7]), s.cqinc, 0.000006f, "its step");
+            } else {
+                (void)left;
+                unknown(l);
+            }
+        }
+    }
+
+    void pixel(const PolygonRecord& p, const ScanlineRecord& s, std::int64_t index) {
+        const PixelRecord& px = t.pixels()[index];
+        const PixelSide* side = t.side(index);
+        where = "pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + ")";
+        bool written = px.flags & kPixelWritten;
+        std::optional<glm::vec3> c;  // the full-precision color the lines print
+        Lines lines = pixelFormulas(scene, p, s, px, side);
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            const std::string& l = lines[i];
+            if (l.rfind("pixel (x, ys) = ", 0) == 0) {
+                std::vector<double> n = numbersIn(l);
+                expect1(l, n[0], px.x, 0, "x");
+                expect1(l, n[1], px.y, 0, "ys");
+            } else if (l.rfind("flat: c = the polygon's one color ", 0) == 0) {
+                c = vec3After(l, 33);
+                expect3(l, *c, p.flatColor, 0.00051f, "flat color");
+            } else if (l.rfind("no lights: nothing to shade", 0) == 0) {
+                if (p.lit) fail(l, "says no lights on a lit polygon");
+            } else if (l.rfind("c = colorleft + (x - xleft) * colorinc = ", 0) == 0) {
+                std::vector<double> n = numbersIn(l.substr(40));  // (A), k, (B)
+                glm::vec3 a(n[0], n[1], n[2]), b(n[4], n[5], n[6]);
+                expect3(l, a, s.colorleft, 0.0051f, "colorleft");
+                expect1(l, n[3], px.x - s.xleft, 0, "x - xleft");
+                expect3(l, b, s.colorinc, 0.000051f, "colorinc");
+                if (i + 1 < lines.size() && lines[i + 1].rfind("  = ", 0) == 0) {
+                    c = vec3After(lines[i + 1]);
+                    expect3(lines[i + 1], *c, a + b * float(n[3]), 0.006f + 0.000051f * float(n[3]), "the sum");
+                    ++i;
+                }
+            } else if (l.rfind("c = ", 0) == 0) {
+                c = vec3After(l, l.rfind("= "));
+            } else if (l.rfind("g = (x + 0.5 - xl) / (xr - xl) = ", 0) == 0) {
+                expect1(l, numbersIn(l.substr(l.rfind("= ")))[0], spanFractionAt(s, px.x), 0.00051, "g");
+            } else if (l.rfind("1/w = q0 + (x - xleft) * qinc = ", 0) == 0) {
+                std::vector<double> n = numbersIn(l.substr(l.find("qinc = ") + 7));  // q0, k, qinc, value
+                expect1(l, n[0], s.q0, 0.000006, "q0");
+                expect1(l, n[1], px.x - s.xleft, 0, "x - xleft");
+                expect1(l, n[2], s.qinc, 0.0000006, "qinc");
+                expect1(l, n[3], spanInverseWAt(s, px.x), 0.000006, "1/w");
+                expect1(l, n[0] + n[1] * n[2], n[3], 0.00002 + std::abs(n[1]) * 0.0000006, "the sum");
+            } else if (l.rfind("m = lerp(mleft, mright, g) = ", 0) == 0) {
+                if (!side) fail(l, "prints m without the pixel's side data");
+                else {
+                    expect3(l, vec3After(l, 29), side->m, 0.00051f, "m");
+                    expect3(l, vec3After(l, l.find("P = ")), side->P, 0.00051f, "P");
+                }
+            } else if (l.rfind("depth test: ", 0) == 0) {
+                if (!p.depthTest) fail(l, "a depth test on a polygon that has none");
+                std::vector<double> n = numbersIn(l);
+                expect1(l, n[0], px.depth(), 0, "depth");
+                expect1(l, n[1], px.oldDepth(), 0, "stored depth");
+                bool yes = l.find("? yes") != std::string::npos;
+                if (yes != written) fail(l, "the answer is not the record's");
+                if (yes != (n[0] < n[1])) fail(l, "the answer is not what the comparison printed says");
+            } else if (l.rfind("color (", 0) == 0) {
+                std::vector<double> n = numbersIn(l);
+                for (int k = 0; k < 3; ++k) {
+                    expect1(l, n[k], px.oldColor[k], 0, "old color");
+                    expect1(l, n[3 + k], px.newColor[k], 0, "new color");
+                }
+                // The record's byte is the full-precision number printed, rounded.
+                if (c && written)
+                    for (int k = 0; k < 3; ++k) expect1(l, px.newColor[k], byteValue((*c)[k]), 1, "the byte of c");
+                if (!written && px.newColor != px.oldColor) fail(l, "a pixel that failed its test changed color");
+            } else unknown(l);
+        }
+        if (!p.depthTest && written != true) ADD_FAILURE() << "no depth test, yet not written: " << where;
+        // Phong's terms at the pixel end in the color it took.
+        if (side && p.lit && p.object >= 0) {
+            Shading shaded = pixelShading(scene, p, *side);
+            glm::vec3 sum(NAN), clamped(NAN);
+            for (const std::string& l : shadingFormulas(scene.convention, shaded)) shading(l, sum, clamped);
+            expect3("clamped", clamped, glm::clamp(sum, glm::vec3(0), glm::vec3(1)), 0.0006f, "clamp of I");
+            if (written)
+                for (int k = 0; k < 3; ++k) expect1("I", px.newColor[k], byteValue(clamped[k]), 1, "Phong's byte");
+        }
+    }
+};
+
+// The scenes of the walk: every kind the app can open.
+std::vector<std::pair<std::string, Scene>> walkScenes() {
+    std::vector<std::pair<std::string, Scene>> out;
+    for (const char* name : {"tiler-quad", "shared-edge", "topic6-triangle", "lit-sphere", "cube-directional"}) {
+        Scene s = loadScene(scenePath(std::string(name) + ".json"));
+        resize(s, std::min(s.width, 48), std::min(s.height, 36));
+        out.emplace_back(name, s);
+    }
+    Scene offImage;  // clockwise, and half off the image (the viewport cuts it)
+    offImage.width = 40;
+    offImage.height = 30;
+    offImage.screenPolygons.push_back({{{-10, 25}, {30, 28}, {35, -8}, {5, 2}}, {{1, 1, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}}});
+    out.emplace_back("clockwise, half off the image", offImage);
+    Scene nearCut = loadScene(scenePath("cube-directional.json"));  // the eye inside the cube: faces cut by the near plane
+    resize(nearCut, 40, 30);
+    nearCut.camera.set({0.2f, 0.1f, 0.3f}, {0, 0, -1}, {0, 1, 0});
+    out.emplace_back("faces cut by the near plane", nearCut);
+    return out;
+}
+
+TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
+    int scenes = 0, clippedSeen = 0, perspectiveSeen = 0, noDepthSeen = 0, failedDepthSeen = 0;
+    for (auto& [name, given] : walkScenes())
+        for (ShadingMode shading : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
+            for (Convention convention : {Convention::textbook, Convention::opengl}) {
+                Scene scene = given;
+                scene.shading = shading;
+                scene.convention = convention;
+                Timeline t = record(scene);
+                SCOPED_TRACE(name + std::string(", ") + (convention == Convention::textbook ? "textbook" : "opengl") +
+                             ", shading " + std::to_string(int(shading)));
+                Walk walk{scene, t, "", 0};
+                for (const VertexRecord& v : t.vertices()) walk.vertex(v);
+                int edgeLines = 0;
+                expectEdgeFormulasAgree(scene, t, edgeLines);
+                for (std::int64_t step = 0; step < t.stepCount(); ++step) {
+                    StepInfo info = t.at(step);
+                    if (info.kind == StepKind::polygon) {
+                        const PolygonRecord& p = t.polygons()[info.polygon];
+                        walk.polygon(p);
+                        clippedSeen += p.clipped;
+                        perspectiveSeen += p.perspective;
+                        noDepthSeen += !p.depthTest;
+                    } else if (info.kind == StepKind::scanline) {
+                        walk.scanline(t.polygons()[info.polygon], t.scanlines()[info.scanline]);
+                    } else if (info.kind == StepKind::pixel && (info.pixel % 7 == 0 || info.pixel < 50)) {
+                        walk.pixel(t.polygons()[info.polygon], t.scanlines()[info.scanline], info.pixel);
+                        failedDepthSeen += !(t.pixels()[info.pixel].flags & kPixelWritten);
+                    }
+                    if (::testing::Test::HasFailure()) return;  // the first disagreement says enough
+                }
+                EXPECT_GT(walk.checked, 100);
+                ++scenes;
+            }
+    EXPECT_EQ(scenes, 7 * 3 * 2);
+    // The walk saw the hard cases, not only the easy ones.
+    EXPECT_GT(clippedSeen, 0);
+    EXPECT_GT(perspectiveSeen, 0);
+    EXPECT_GT(noDepthSeen, 0);
+    EXPECT_GT(failedDepthSeen, 0);
 }
 
 }  // namespace

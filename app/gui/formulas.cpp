@@ -40,7 +40,8 @@ const CornerRecord& cornerOf(const PolygonRecord& p, int i) {
 }
 
 // "xl = lerp(x1, x4, f) = 10.25 with f = (ys + 0.5 - y1) / (y4 - y1) = (20.5 - 6.25) / (30.00 - 6.25) = 0.600"
-void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, const Side& side, ShadingMode mode) {
+void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, const Side& side, ShadingMode mode,
+               bool perspective) {
     const CornerRecord &lo = cornerOf(p, side.lower), &hi = cornerOf(p, side.upper);
     std::string as = cornerLabel(p, side.lower), bs = cornerLabel(p, side.upper);
     const char *a = as.c_str(), *b = bs.c_str();
@@ -50,12 +51,23 @@ void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, cons
                          s.ys + 0.5f, lo.screen.y, hi.screen.y, lo.screen.y, side.f));
     out.push_back(printf("  x%c = lerp(x%s, x%s, f) = lerp(%.2f, %.2f, %.3f) = %.2f", n[0], a, b, lo.screen.x,
                          hi.screen.x, side.f, side.x));
-    if (mode == ShadingMode::gouraud)
-        out.push_back(printf("  color%s = lerp(color%s, color%s, f) = lerp(%s, %s, %.3f) = %s", n, a, b,
-                             format(lo.color).c_str(), format(hi.color).c_str(), side.f, format(side.color).c_str()));
-    if (mode == ShadingMode::phong)
-        out.push_back(printf("  m%s = lerp(m%s, m%s, f) = lerp(%s, %s, %.3f) = %s", n, a, b, format(lo.normal).c_str(),
-                             format(hi.normal).c_str(), side.f, format(side.normal).c_str()));
+    // Perspective-correct: the values over w are lerped along the edge, then divided by
+    // the lerped 1/w.
+    float q = lo.invW + (hi.invW - lo.invW) * side.f;
+    auto value = [&](const char* name, glm::vec3 low, glm::vec3 high, glm::vec3 result) {
+        if (!perspective)
+            out.push_back(printf("  %s%s = lerp(%s%s, %s%s, f) = lerp(%s, %s, %.3f) = %s", name, n, name, a, name, b,
+                                 format(low).c_str(), format(high).c_str(), side.f, format(result).c_str()));
+        else
+            out.push_back(printf("  %s%s = lerp(%s%s/w%s, %s%s/w%s, f) / (1/w) = lerp(%s * %.5f, %s * %.5f, %.3f) / %.5f = %s",
+                                 name, n, name, a, a, name, b, b, format(low).c_str(), lo.invW, format(high).c_str(),
+                                 hi.invW, side.f, q, format(result).c_str()));
+    };
+    if (perspective)
+        out.push_back(printf("  1/w = lerp(1/w%s, 1/w%s, f) = lerp(%.5f, %.5f, %.3f) = %.5f", a, b, lo.invW, hi.invW,
+                             side.f, q));
+    if (mode == ShadingMode::gouraud) value("color", lo.color, hi.color, side.color);
+    if (mode == ShadingMode::phong) value("m", lo.normal, hi.normal, side.normal);
 }
 
 }  // namespace
@@ -161,20 +173,31 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
 Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s) {
     Lines out;
     out.push_back(printf("scan line ys = %d, its center at y = %.1f", s.ys, s.ys + 0.5f));
-    edgeLines(out, p, s, Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.mleft}, scene.shading);
-    edgeLines(out, p, s, Side{"right", s.rightLower, s.rightUpper, s.fright, s.xr, s.colorright, s.mright},
-              scene.shading);
+    ShadingMode lerped = scene.shading == ShadingMode::phong && !p.lit ? ShadingMode::gouraud : scene.shading;
+    edgeLines(out, p, s, Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.mleft}, lerped,
+              p.perspective);
+    edgeLines(out, p, s, Side{"right", s.rightLower, s.rightUpper, s.fright, s.xr, s.colorright, s.mright}, lerped,
+              p.perspective);
     if (scene.convention == Convention::textbook)
         out.push_back(printf("xleft = ceil(xl - 0.5) = %d, xright = floor(xr - 0.5) = %d  (centers in the closed polygon)",
                              s.xleft, s.xright));
     else
         out.push_back(printf("xleft = %d, xright = %d  (centers on a left edge in, on a right edge out)", s.xleft,
                              s.xright));
+    if (s.xleft == 0 && s.xl < 0.5f) out.push_back("xleft is held at column 0: the polygon goes on past the image's left side");
+    if (s.xright == scene.width - 1 && s.xr - 0.5f > float(scene.width - 1))
+        out.push_back(printf("xright is held at the image's last column, %d: the polygon goes on past its right side",
+                             scene.width - 1));
     if (s.xright < s.xleft) out.push_back("no pixel center lies between the edges: nothing to fill");
-    if (scene.shading == ShadingMode::gouraud)
+    if (lerped == ShadingMode::gouraud && !p.perspective && s.xright > s.xleft)
         out.push_back(printf("colorinc = (colorright - colorleft) / (xright - xleft) = %s / %d = %s",
-                             format(s.colorright - s.colorleft).c_str(), std::max(s.xright - s.xleft, 0),
+                             format(s.colorright - s.colorleft).c_str(), s.xright - s.xleft,
                              format(s.colorinc, 4).c_str()));
+    if (lerped == ShadingMode::gouraud && !p.perspective && s.xright == s.xleft)
+        out.push_back("one pixel: c = colorleft, no colorinc");
+    if (lerped == ShadingMode::gouraud && p.perspective && s.xright >= s.xleft)
+        out.push_back(printf("across the span, from xleft: 1/w = %.5f + k * %.6f, color/w = %s + k * %s", s.q0, s.qinc,
+                             format(s.cq0, 4).c_str(), format(s.cqinc, 5).c_str()));
     return out;
 }
 
@@ -243,8 +266,9 @@ Lines shadingFormulas(Convention convention, const Shading& shading) {
 
 Lines explanationFormulas(const Scene& scene, const Explanation& e) {
     Lines out;
-    out.push_back(printf("pixel (%d, %d) in the image, window (%d, %d): color (%d, %d, %d)", e.x, e.y, e.x, e.windowY,
+    out.push_back(printf("pixel (x, ys) = (%d, %d) in window coordinates (y up): color (%d, %d, %d)", e.x, e.windowY,
                          e.color[0], e.color[1], e.color[2]));
+    out.push_back(printf("(row %d from the top in the PNG file)", e.y));
     if (e.fragments.empty()) out.push_back("no polygon covers this pixel: it shows the background");
     else if (e.winner < 0) out.push_back("polygons reach this pixel but none passed the depth test");
     for (std::size_t i = 0; i < e.fragments.size(); ++i) {

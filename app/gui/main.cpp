@@ -73,7 +73,7 @@ struct Views {
 // One frame's panels, laid out for the window's size and the font's.
 void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     timelineKeys(keys, session, v.playback);
-    cameraKeys(keys, session);
+    cameraKeys(keys, session, v.camera);
     comfortKeys(keys, session, v.comfort);
     // A new pick shows the inspector (in the narrow layout it is a tab).
     if (session.pickRevision() != v.pickShown) {

@@ -125,11 +125,28 @@ void lights(ImDrawList* d, const Observer& o, const Scene& s, glm::vec3 center, 
     }
 }
 
-// The view matrix V, the notes' m[16] laid out as the matrix it is.
+// The notes' myKeyboard, case for case: the key, its code line, and the move.
+struct KeyMove {
+    int key;
+    const char* code;
+    void (*move)(Camera&);
+};
+const KeyMove kKeyMoves[] = {
+    {GLFW_KEY_F, "case 'F': cam.slide(0, 0, 0.2);", [](Camera& c) { c.slide(0, 0, 0.2f); }},
+    {GLFW_KEY_B, "case 'B': cam.slide(0, 0, -0.2);", [](Camera& c) { c.slide(0, 0, -0.2f); }},
+    {GLFW_KEY_P, "case 'P': cam.pitch(-1.0);", [](Camera& c) { c.pitch(-1.0f); }},
+    {GLFW_KEY_Q, "case 'Q': cam.pitch(1.0);", [](Camera& c) { c.pitch(1.0f); }},
+    {GLFW_KEY_Y, "case 'Y': cam.yaw(1.0);", [](Camera& c) { c.yaw(1.0f); }},
+    {GLFW_KEY_Z, "case 'Z': cam.yaw(-1.0);", [](Camera& c) { c.yaw(-1.0f); }},
+    {GLFW_KEY_R, "case 'R': cam.roll(1.0);", [](Camera& c) { c.roll(1.0f); }},
+    {GLFW_KEY_S, "case 'S': cam.roll(-1.0);", [](Camera& c) { c.roll(-1.0f); }}};
+
+// The camera's eye and axes, one a line, and the view matrix V, the notes' m[16] laid
+// out as the matrix it is.
 void viewMatrix(const Camera& cam) {
     std::array<float, 16> m = cam.modelViewArray();
-    ImGui::Text("eye %s  u %s  v %s  n %s", format(cam.eye()).c_str(), format(cam.u()).c_str(),
-                format(cam.v()).c_str(), format(cam.n()).c_str());
+    formulaText({"eye " + format(cam.eye()) + "  u " + format(cam.u()) + "  v " + format(cam.v()) + "  n " +
+                 format(cam.n())});
     if (ImGui::BeginTable("V", 5, ImGuiTableFlags_SizingFixedFit)) {
         for (int row = 0; row < 4; ++row) {
             ImGui::TableNextColumn();
@@ -141,6 +158,19 @@ void viewMatrix(const Camera& cam) {
         }
         ImGui::EndTable();
     }
+}
+
+// The code line of the last key pressed, lit for two seconds, so a student sees what F did.
+void keyLine(const CameraView& view) {
+    if (view.keyLine.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("keys F B P Q Y Z R S move the lesson camera, as the notes' myKeyboard does");
+        ImGui::PopStyleColor();
+        return;
+    }
+    bool lit = ImGui::GetTime() < view.keyLineUntil;
+    ImGui::TextColored(lit ? ImVec4(1, 0.86f, 0.24f, 1) : ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled), "%s",
+                       view.keyLine.c_str());
 }
 
 // In the vertex stage, the vertex being transformed, where it is in the world, joined
@@ -178,44 +208,53 @@ Observer orbit(CameraView& view, glm::vec3 center, float radius, ImVec2 p0, ImVe
 
 void cameraPanel(Session& session, CameraView& view) {
     const Scene& s = session.scene();
-    viewMatrix(s.camera);
-    ImVec2 size = ImGui::GetContentRegionAvail();
-    if (size.x >= 8 && size.y >= 8) {
-        ImVec2 p0 = ImGui::GetCursorScreenPos();
-        ImGui::InvisibleButton("observer", size);
-        glm::vec3 center;
-        float radius;
-        sceneBounds(session.timeline(), s.camera, center, radius);
-        Observer o = orbit(view, center, radius, p0, size);
-        ImDrawList* d = ImGui::GetWindowDrawList();
-        d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
-        d->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
-        objects(d, o, session.stageScene(), session.timeline());
-        lights(d, o, s, center, radius);
-        lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
-        currentVertex(d, o, session);
-        if (s.objects.empty())
-            d->AddText(ImVec2(p0.x + 6, p0.y + 4), IM_COL32(200, 200, 200, 255),
-                       "this scene's polygons are in screen coordinates: the camera does not see them");
-        d->AddText(ImVec2(p0.x + 6, p0.y + size.y - 18), IM_COL32(160, 160, 160, 255),
-                   "drag: orbit  wheel: nearer  keys F B P Q Y Z R S move the lesson camera");
-        d->PopClipRect();
+    // A new scene is framed anew: the observer back at its first orbit and distance.
+    if (view.framed != session.path()) {
+        view.yaw = CameraView{}.yaw;
+        view.pitch = CameraView{}.pitch;
+        view.distance = 0;
+        view.framed = session.path();
     }
+    viewMatrix(s.camera);
+    keyLine(view);
+    if (ImGui::SmallButton("reset view")) {
+        view.yaw = CameraView{}.yaw;
+        view.pitch = CameraView{}.pitch;
+        view.distance = 0;
+    }
+    tip("Look at the whole scene and the lesson camera again, from where the view started");
+    ImVec2 size = ImGui::GetContentRegionAvail();
+    if (size.x < 8 || size.y < 8) return;
+    ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("observer", size);
+    glm::vec3 center;
+    float radius;
+    sceneBounds(session.timeline(), s.camera, center, radius);
+    Observer o = orbit(view, center, radius, p0, size);
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
+    d->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
+    objects(d, o, session.stageScene(), session.timeline());
+    lights(d, o, s, center, radius);
+    lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
+    currentVertex(d, o, session);
+    float wrap = size.x - 12;
+    if (s.objects.empty())
+        d->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(p0.x + 6, p0.y + 4), IM_COL32(200, 200, 200, 255),
+                   "this scene's polygons are in screen coordinates: the camera does not see them", nullptr, wrap);
+    d->PopClipRect();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag: orbit the scene; mouse wheel: come nearer");
 }
 
-void cameraKeys(const KeyPresses& keys, Session& session) {
+void cameraKeys(const KeyPresses& keys, Session& session, CameraView& view) {
     if (ImGui::GetIO().WantTextInput) return;
     Camera& cam = session.scene().camera;
-    // The notes' myKeyboard, key for key.
-    const struct { int key; void (*move)(Camera&); } moves[] = {
-        {GLFW_KEY_F, [](Camera& c) { c.slide(0, 0, 0.2f); }}, {GLFW_KEY_B, [](Camera& c) { c.slide(0, 0, -0.2f); }},
-        {GLFW_KEY_P, [](Camera& c) { c.pitch(-1.0f); }},      {GLFW_KEY_Q, [](Camera& c) { c.pitch(1.0f); }},
-        {GLFW_KEY_Y, [](Camera& c) { c.yaw(1.0f); }},         {GLFW_KEY_Z, [](Camera& c) { c.yaw(-1.0f); }},
-        {GLFW_KEY_R, [](Camera& c) { c.roll(1.0f); }},        {GLFW_KEY_S, [](Camera& c) { c.roll(-1.0f); }}};
-    for (const auto& m : moves)
+    for (const KeyMove& m : kKeyMoves)
         for (int n = presses(keys, m.key); n > 0; --n) {
             m.move(cam);
             session.changed();
+            view.keyLine = m.code;
+            view.keyLineUntil = ImGui::GetTime() + 2.0;
         }
 }
 

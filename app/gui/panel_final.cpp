@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "app/gui/formulas.h"
 #include "app/gui/panels.h"
@@ -29,12 +30,19 @@ void finalPanel(Session& session, FinalView& view) {
         view.texture.upload(image);
         view.shown = session.revision();
     }
-    ImGui::Text("core, %d x %d (click a pixel)", image.width, image.height);
+    ImGui::TextWrapped("core, %d x %d: click a pixel to inspect it", image.width, image.height);
     ImVec2 size = fitted(image.width, image.height);
     if (size.x >= 1 && size.y >= 1) {
         ImVec2 p0 = ImGui::GetCursorScreenPos();
         ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), size);
         // A click picks the pixel under the pointer, in PNG coordinates.
+        if (ImGui::IsItemHovered()) {
+            ImVec2 m = ImGui::GetIO().MousePos;
+            int x = std::clamp(int((m.x - p0.x) / size.x * image.width), 0, image.width - 1);
+            int y = std::clamp(int((m.y - p0.y) / size.y * image.height), 0, image.height - 1);
+            ImGui::SetTooltip("pixel (x, ys) = (%d, %d) in window coordinates (y up); click to inspect it", x,
+                              image.height - 1 - y);
+        }
         if (ImGui::IsItemClicked()) {
             ImVec2 m = ImGui::GetIO().MousePos;
             int x = int((m.x - p0.x) / size.x * image.width), y = int((m.y - p0.y) / size.y * image.height);
@@ -44,12 +52,42 @@ void finalPanel(Session& session, FinalView& view) {
             float sx = size.x / image.width, sy = size.y / image.height;
             ImVec2 a(p0.x + e->x * sx, p0.y + e->y * sy);
             ImGui::GetWindowDrawList()->AddRect(ImVec2(a.x - 3, a.y - 3), ImVec2(a.x + sx + 3, a.y + sy + 3),
-                                                IM_COL32(255, 60, 60, 255), 0, 0, 2.0f);
+                                                IM_COL32(255, 80, 255, 255), 0, 0, 2.0f);
         }
     }
 }
 
-void inspectorPanel(const Session& session) {
+// "Go to the step that wrote it": the stage's pixel records at the inspected pixel, each
+// a button that moves the timeline there.
+void stageLinks(Session& session) {
+    std::optional<glm::ivec2> s = session.pickedStagePixel();
+    if (!s) return;
+    const Timeline& t = session.timeline();
+    if (session.stageAtFinalSize())
+        ImGui::TextWrapped("In the stage view (outlined in magenta), this pixel was written %zu time(s):",
+                           session.pickedSteps().size());
+    else
+        ImGui::TextWrapped("The stage is %d x %d, the image %d x %d: stage pixel (%d, %d) covers this pixel (outlined "
+                           "in magenta), written %zu time(s). \"stage at final size\" over the stage view makes them one.",
+                           session.stageScene().width, session.stageScene().height, session.finalScene().width,
+                           session.finalScene().height, s->x, s->y, session.pickedSteps().size());
+    const std::vector<std::int64_t>& steps = session.pickedSteps();
+    for (std::size_t i = 0; i < steps.size() && i < 32; ++i) {
+        StepInfo info = t.at(steps[i]);
+        const PixelRecord& px = t.pixels()[info.pixel];
+        char label[96];
+        std::snprintf(label, sizeof label, "step %lld: polygon %d, %s##%zu", (long long)steps[i], info.polygon + 1,
+                      px.flags & kPixelWritten ? "written" : "failed the depth test", i);
+        if (i) sameLineIfFits(buttonWidth(label));
+        if (ImGui::SmallButton(label)) session.moveTo(steps[i]);
+        tip("Move the timeline to this fragment: the stage view and the values panel show how the tiler found it");
+    }
+    if (steps.size() > 32) ImGui::TextDisabled("(and %zu more)", steps.size() - 32);
+    ImGui::Separator();
+}
+
+void inspectorPanel(Session& session) {
+    stageLinks(session);
     if (const auto& e = session.picked()) {
         formulaText(explanationFormulas(session.finalScene(), *e));
     } else {

@@ -21,11 +21,22 @@ void openglPanel(const Session& session, OpenGLView& view) {
     ImGui::Checkbox("difference heat map", &view.heatMap);
     tip("Show where core's image and OpenGL's differ, brighter where they differ more");
     const Comparison& c = view.comparison;
-    ImGui::Text("%lld of %lld pixels differ, max %d", (long long)c.differing, (long long)c.pixels, c.max);
-    if (session.finalScene().shading == ShadingMode::phong)
-        ImGui::TextDisabled("(OpenGL has no Phong shading: it draws GL_SMOOTH)");
-    else if (session.finalScene().convention == Convention::textbook)
-        ImGui::TextDisabled("(textbook scene: OpenGL draws it its own way)");
+    ImGui::TextWrapped("%lld of %lld pixels differ, max %d", (long long)c.differing, (long long)c.pixels, c.max);
+    const Scene& scene = session.finalScene();
+    const char* why = nullptr;
+    if (scene.shading == ShadingMode::phong)
+        why = "OpenGL has no Phong shading: it draws GL_SMOOTH (Gouraud), so a highlight can differ.";
+    else if (scene.convention == Convention::textbook && scene.shading == ShadingMode::flat)
+        why = "Textbook flat shading fills a face with corner 1's color; OpenGL with the provoking vertex's (the "
+              "last corner of each triangle), so faces whose corners differ in color differ.";
+    else if (scene.convention == Convention::textbook)
+        why = "A textbook scene: the notes' rules (r.v specular, screen-linear lerps, <= loops that fill a shared "
+              "edge twice), where OpenGL draws by its own.";
+    if (why) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%s", why);
+        ImGui::PopStyleColor();
+    }
     ImVec2 avail = ImGui::GetContentRegionAvail();
     const GlTexture& shown = view.heatMap ? view.heat : view.texture;
     float scale = std::min(avail.x / std::max(shown.width(), 1), avail.y / std::max(shown.height(), 1));

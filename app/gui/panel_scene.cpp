@@ -129,6 +129,15 @@ bool methodControls(Session& session) {
     return changed;
 }
 
+// A control with its label on its left, in a column as wide as the longest label, so
+// the control's numbers get the rest of the panel's width.
+void labelLeft(const char* label) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(label);
+    ImGui::SameLine(ImGui::CalcTextSize("position  ").x + ImGui::GetStyle().IndentSpacing);
+    ImGui::SetNextItemWidth(-1);
+}
+
 // Each light's position and intensities, each material's reflection coefficients.
 bool lightingControls(Scene& s) {
     bool changed = false;
@@ -137,13 +146,17 @@ bool lightingControls(Scene& s) {
         ImGui::PushID(int(i));
         if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "light %zu (%s)", i,
                               l.position.w == 0 ? "directional" : "point")) {
-            changed |= ImGui::DragFloat4("position", &l.position.x, 0.05f);
+            labelLeft("position");
+            changed |= ImGui::DragFloat4("##position", &l.position.x, 0.05f);
             tip("The light's position: (x, y, z, 1) a local source, (x, y, z, 0) a remote one in that direction (GL_POSITION)");
-            changed |= ImGui::ColorEdit3("Ia", &l.ambient.x, ImGuiColorEditFlags_Float);
+            labelLeft("Ia");
+            changed |= ImGui::ColorEdit3("##Ia", &l.ambient.x, ImGuiColorEditFlags_Float);
             tip("Ia: the ambient light this source adds (GL_AMBIENT)");
-            changed |= ImGui::ColorEdit3("Id", &l.diffuse.x, ImGuiColorEditFlags_Float);
+            labelLeft("Id");
+            changed |= ImGui::ColorEdit3("##Id", &l.diffuse.x, ImGuiColorEditFlags_Float);
             tip("Id: the diffuse light, times rho_d and lambert (GL_DIFFUSE)");
-            changed |= ImGui::ColorEdit3("Isp", &l.specular.x, ImGuiColorEditFlags_Float);
+            labelLeft("Isp");
+            changed |= ImGui::ColorEdit3("##Isp", &l.specular.x, ImGuiColorEditFlags_Float);
             tip("Isp: the specular light, times rho_s and phong^f (GL_SPECULAR)");
             ImGui::TreePop();
         }
@@ -154,13 +167,17 @@ bool lightingControls(Scene& s) {
         Material& m = s.materials[i];
         ImGui::PushID(int(100 + i));
         if (ImGui::TreeNodeEx("material", ImGuiTreeNodeFlags_DefaultOpen, "material %zu", i)) {
-            changed |= ImGui::ColorEdit3("rho_a", &m.ambient.x, ImGuiColorEditFlags_Float);
+            labelLeft("rho_a");
+            changed |= ImGui::ColorEdit3("##rho_a", &m.ambient.x, ImGuiColorEditFlags_Float);
             tip("rho_a: the ambient reflection coefficients, one per channel");
-            changed |= ImGui::ColorEdit3("rho_d", &m.diffuse.x, ImGuiColorEditFlags_Float);
+            labelLeft("rho_d");
+            changed |= ImGui::ColorEdit3("##rho_d", &m.diffuse.x, ImGuiColorEditFlags_Float);
             tip("rho_d: the diffuse reflection coefficients, one per channel");
-            changed |= ImGui::ColorEdit3("rho_s", &m.specular.x, ImGuiColorEditFlags_Float);
+            labelLeft("rho_s");
+            changed |= ImGui::ColorEdit3("##rho_s", &m.specular.x, ImGuiColorEditFlags_Float);
             tip("rho_s: the specular reflection coefficients, one per channel");
-            changed |= ImGui::SliderFloat("f", &m.shininess, 1.0f, fmax, "%.0f");
+            labelLeft("f");
+            changed |= ImGui::SliderFloat("##f", &m.shininess, 1.0f, fmax, "%.0f");
             tip("f: the Phong exponent of phong^f; the notes: usually between 1 and 200 (OpenGL stops at 128)");
             ImGui::TreePop();
         }

@@ -47,7 +47,7 @@ void stepRow(Session& session, const char* name, StepKind kind) {
     ImGui::SameLine();
     if (ImGui::Button(">")) stepBy(session, kind, +1);
     ImGui::SameLine();
-    ImGui::TextUnformatted(name);
+    ImGui::TextWrapped("%s", name);
     ImGui::PopID();
 }
 

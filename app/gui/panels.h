@@ -51,6 +51,10 @@ struct CameraView {
     float yaw = 35;       // the observer's orbit around the scene, degrees
     float pitch = 25;
     float distance = 0;   // 0: far enough to see the objects and the lesson camera
+    std::string framed;   // the scene the view was last framed for (a new one is framed anew)
+    // The notes' myKeyboard: the code line of the last camera key pressed, lit for a while.
+    std::string keyLine;
+    double keyLineUntil = 0;  // ImGui::GetTime() when it stops being lit
 };
 
 struct OpenGLView {
@@ -89,7 +93,7 @@ void timelinePanel(Session& session, Playback& playback);
 void stagePanel(Session& session, StageView& view);
 void valuesPanel(const Session& session);
 void finalPanel(Session& session, FinalView& view);
-void inspectorPanel(const Session& session);
+void inspectorPanel(Session& session);
 void cameraPanel(Session& session, CameraView& view);
 void openglPanel(const Session& session, OpenGLView& view);
 
@@ -104,7 +108,7 @@ void drawSplitters(const Layout& l, LayoutState& state);
 // shift-arrows, Home, End), the notes' camera keys (F B P Q Y Z R S), M for flat and
 // smooth shading, Ctrl +/- for the font, F11 for full screen, F5 for presentation mode.
 void timelineKeys(const KeyPresses& keys, Session& session, Playback& playback);
-void cameraKeys(const KeyPresses& keys, Session& session);
+void cameraKeys(const KeyPresses& keys, Session& session, CameraView& view);
 void comfortKeys(const KeyPresses& keys, Session& session, Comfort& comfort);
 
 }  // namespace rs::gui
