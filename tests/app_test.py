@@ -111,16 +111,21 @@ stage_mid = region(pixels(shot), *STAGE)
 expect("middle-stage-partly-filled", 0.02 < stage_mid["saturated"] < stage_end["saturated"] - 0.02,
        f"{stage_mid} vs end {stage_end}")
 
-# Playing without --play-to: after 30 frames at 60 steps a frame, the timeline has moved.
+# A lesson opens paused at step 0 (a lecturer's first frame), and says so.
+shot = os.path.join(work, "opens.png")
+code, out, err = run("--scene", quad, "--screenshot", shot, "--frames", "20")
+expect("opens-paused-at-step-0", "step 0 of" in out, out)
+
+# With --play: after 30 frames at 60 steps a frame, the timeline has moved.
 shot = os.path.join(work, "play.png")
-code, out, err = run("--scene", quad, "--screenshot", shot, "--frames", "30", "--rate", "3600")
+code, out, err = run("--scene", quad, "--screenshot", shot, "--frames", "30", "--rate", "3600", "--play")
 step = int(out.split("step ")[1].split(" ")[0]) if "step " in out else -1
 expect("play-advances", step > 100, out)
 
 # The app as a user runs it (no --screenshot): two screenshots of the X screen 1.5 s
 # apart (imagemagick's import) show the stage filling in between them.
 first, second = os.path.join(work, "live1.png"), os.path.join(work, "live2.png")
-script = (f'"{app}" --scene "{quad}" --rate 150 & pid=$!; sleep 2.5; import -window root "{first}"; '
+script = (f'"{app}" --scene "{quad}" --rate 150 --play & pid=$!; sleep 2.5; import -window root "{first}"; '
           f'sleep 1.5; import -window root "{second}"; kill $pid; wait $pid')
 subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", "bash", "-c", script], capture_output=True,
                timeout=120)

@@ -341,6 +341,53 @@ TEST(Session, PickExplainsAFinalImagePixel) {
     EXPECT_EQ(session.picked()->x, 30);
 }
 
+// The polygon editor: a corner dragged moves the scene's corner (in scene pixels, held
+// inside the image) and the tiler re-records, keeping the step; a corner added half way
+// along an edge takes the lerped color; a triangle keeps its three corners; the edited
+// scene saved and opened again is the edited one.
+TEST(Session, EditedPolygonsReRecordAndSave) {
+    Session session;
+    session.stageSizeWanted = glm::ivec2(32, 24);  // the stage at half the scene's size
+    ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));
+    ASSERT_TRUE(session.editable());
+    EXPECT_EQ(session.sceneToStage(), glm::vec2(0.5f));
+    session.moveTo(150);
+    ASSERT_EQ(session.step(), 150);
+    std::int64_t before = session.timeline().stepCount();
+    session.moveCorner(0, 2, {30, 23});  // stage (30, 23) is scene (60, 46)
+    EXPECT_EQ(session.scene().screenPolygons[0].vertices[2], glm::vec2(60, 46));
+    ASSERT_TRUE(session.update());
+    EXPECT_NE(session.timeline().stepCount(), before) << "a bigger quad has more pixels to fill";
+    EXPECT_EQ(session.step(), 150);
+    session.moveCorner(0, 0, {-5, 99});  // off the stage: held at its edge
+    EXPECT_EQ(session.scene().screenPolygons[0].vertices[0], glm::vec2(0, 48));
+    session.insertCorner(0, 1);  // between corner 2 (green) and corner 3
+    const ScreenPolygon& p = session.scene().screenPolygons[0];
+    ASSERT_EQ(p.vertices.size(), 5u);
+    EXPECT_EQ(p.vertices[2], (p.vertices[1] + p.vertices[3]) * 0.5f);
+    EXPECT_EQ(p.colors[2], (p.colors[1] + p.colors[3]) * 0.5f);
+    EXPECT_TRUE(session.removeCorner(0, 2));
+    EXPECT_TRUE(session.removeCorner(0, 0));
+    EXPECT_FALSE(session.removeCorner(0, 0)) << "a triangle keeps its corners";
+    session.update();
+    std::string saved = (std::filesystem::temp_directory_path() / "rasterstep-edited.json").string();
+    ASSERT_TRUE(session.save(saved)) << session.error();
+    Session again;
+    again.stageSizeWanted = session.stageSizeWanted;
+    ASSERT_TRUE(again.open(saved));
+    EXPECT_EQ(again.scene().screenPolygons[0].vertices, session.scene().screenPolygons[0].vertices);
+    EXPECT_EQ(again.timeline().stepCount(), session.timeline().stepCount());
+    std::filesystem::remove(saved);
+    // A save that cannot be written says so and leaves nothing behind.
+    EXPECT_FALSE(session.save("/nonexistent-folder/x.json"));
+    EXPECT_NE(session.error().find("/nonexistent-folder/x.json"), std::string::npos) << session.error();
+    EXPECT_FALSE(std::filesystem::exists("/nonexistent-folder/x.json"));
+    // A 3D scene has no polygon editor.
+    Session sphere;
+    ASSERT_TRUE(sphere.open(scenePath("lit-sphere.json")));
+    EXPECT_FALSE(sphere.editable());
+}
+
 TEST(Playback, AdvancesAtItsRateAndCarriesFractions) {
     Session session;
     ASSERT_TRUE(session.open(scenePath("tiler-quad.json")));

@@ -105,7 +105,7 @@ void swatch(ImDrawList* d, ImVec2 center, float half, glm::vec3 color) {
 }
 
 void gridLines(ImDrawList* d, const Canvas& c) {
-    if (c.cell < 6) return;  // too dense to help
+    if (c.cell < 5) return;  // too dense to help
     ImU32 line = IM_COL32(128, 128, 128, 90);
     for (int x = 0; x <= c.size.x; ++x) d->AddLine(c.at(float(x), 0), c.at(float(x), float(c.size.y)), line);
     for (int y = 0; y <= c.size.y; ++y) d->AddLine(c.at(0, float(y)), c.at(float(c.size.x), float(y)), line);
@@ -447,7 +447,7 @@ void stagePanel(Session& session, StageView& view) {
     ImGui::InvisibleButton("stage", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     ImVec2 center(p0.x + size.x / 2, p0.y + size.y / 2);
     // The stage leaves a margin for the row labels at its left and right.
-    float margin = ImGui::CalcTextSize("ybott 000").x + 8;
+    float margin = ImGui::CalcTextSize("ys 00").x + 4;
     float cell = std::min((size.x - 2 * margin) / stage.width, size.y / stage.height);
     cell = std::max(cell, 1e-3f) * view.zoom;
     Canvas c{ImVec2(center.x - stage.width * cell / 2 + view.pan.x, center.y - stage.height * cell / 2 + view.pan.y),
