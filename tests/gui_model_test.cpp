@@ -213,7 +213,7 @@ TEST(Formulas, APolygonOffTheImageOrWithNoAreaSaysSo) {
     EXPECT_TRUE(contains(off, "every row of the polygon is below the image or above it")) << joined(off);
     Lines flat = polygonFormulas(scene, t.polygons()[1]);
     EXPECT_TRUE(contains(flat, "the polygon has no area")) << joined(flat);
-    for (const Lines* lines : {&off, &flat}) EXPECT_FALSE(contains(*lines, "scan lines)")) << joined(*lines);
+    for (const Lines* lines : {&off, &flat}) EXPECT_FALSE(contains(*lines, "scan lines;")) << joined(*lines);
 }
 
 // Phong shading with no lights lerps the colors, and the pixel's lines say why (they

@@ -147,7 +147,8 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
     if (p.object < 0) out.push_back(printf("screen polygon %d%s", p.face, part.c_str()));
     else out.push_back(printf("object %d, face %d%s%s", p.object, p.face, part.c_str(), p.clipped ? " (clipped)" : ""));
     if (p.ytop >= p.ybott)
-        out.push_back(printf("for ys = ybott = %d to ytop = %d  (%d scan lines)", p.ybott, p.ytop, p.ytop - p.ybott + 1));
+        out.push_back(printf("for ys = ybott = %d to ytop = %d  (%d scan lines; one with no pixel center between its "
+                             "edges is passed over, with no step of its own)", p.ybott, p.ytop, p.ytop - p.ybott + 1));
     else if (p.noArea)
         out.push_back("no scan line to fill: the polygon has no area (its corners are on one line, or repeated)");
     else

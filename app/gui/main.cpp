@@ -40,6 +40,8 @@ struct Options {
     int frames = 5;
     long long playTo = 0;        // start paused at this step (-1: before the first)
     bool play = false;           // start playing instead
+    bool edit = false;           // start with the stage view's polygon editor on
+    bool present = false;        // start in presentation mode
     int benchFrames = 0;         // > 0: measure this many frames, print the figures, exit
     double soakSeconds = 0;      // > 0: play, reopen and resize this long, report memory (soak.h)
     std::string windowSize = "1280x800", stageSize, finalSize;
@@ -167,6 +169,7 @@ int run(const Options& o) {
     Views views;
     views.form.path = session.path();
     views.playback.stepsPerSecond = o.rate;
+    views.stage.edit = o.edit;
     views.playback.loop = o.benchFrames > 0 || o.soakSeconds > 0;
     std::optional<Soak> soak;
     if (o.soakSeconds > 0) {
@@ -176,6 +179,7 @@ int run(const Options& o) {
                                                              scenes + "cube-directional.json"});
     }
     views.comfort.fontScale = o.fontScale;
+    views.comfort.layout.presentation = o.present;
     // A lecturer's first frame is step 0, paused, unless asked to play.
     session.moveTo(o.playTo);
     views.playback.playing = o.play || o.benchFrames > 0 || o.soakSeconds > 0;
@@ -237,6 +241,8 @@ int main(int argc, char** argv) {
     app.add_option("--play-to", o.playTo, "start paused at this step (default 0, the first; -1: before it)")
         ->check(CLI::Range(-1LL, 1LL << 40));
     app.add_flag("--play", o.play, "start playing (from the --play-to step) instead of paused");
+    app.add_flag("--edit", o.edit, "start with the polygon editor on (scenes of screen polygons)");
+    app.add_flag("--present", o.present, "start in presentation mode (the stage view and the values only; F5)");
     app.add_option("--soak", o.soakSeconds, "play the example scenes this many seconds, reopening one and resizing "
                    "the window every 3 s; print resident memory (exit 1 if it grew by more than 64 MB)")
         ->check(CLI::Range(1.0, 86400.0));

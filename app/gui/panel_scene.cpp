@@ -115,13 +115,14 @@ bool methodControls(Session& session) {
 
     // The stage's resolution: the scene's (at most 160 x 120) or a teaching size.
     const glm::ivec2 sizes[] = {{0, 0}, {32, 24}, {64, 48}, {80, 60}, {160, 120}};
-    const char* names[] = {"fit (at most 160 x 120)", "32 x 24", "64 x 48", "80 x 60", "160 x 120"};
+    const char* names[] = {"fit", "32 x 24", "64 x 48", "80 x 60", "160 x 120"};
     int chosen = 0;
     for (int k = 1; k < 5; ++k)
         if (session.stageSizeWanted == sizes[k]) chosen = k;
     ImGui::SetNextItemWidth(widthLeavingRoomFor("interpolation"));
     bool sizeChanged = ImGui::Combo("stage size", &chosen, names, 5);
-    tip("How many big pixels the stage view has: the tiler is recorded at this size");
+    tip("How many big pixels the stage view has: the tiler is recorded at this size (fit: the scene's own size, "
+        "or the largest of its shape within 160 x 120)");
     if (sizeChanged) {
         session.stageSizeWanted = chosen == 0 ? std::nullopt : std::optional<glm::ivec2>(sizes[chosen]);
         changed = true;

@@ -311,9 +311,15 @@ std::vector<std::string> shapeNotes(ImDrawList* d, const Canvas& c, const Sessio
                 ++rows;
                 d->AddRectFilled(c.at(-0.6f, float(y + 1)), c.at(-0.1f, float(y)), IM_COL32(255, 80, 80, 255));
             }
-        notes.push_back("polygon " + std::to_string(k) + " is not convex: the notes' tiler takes one left and one "
-                        "right edge per scan line, so it fills only the pixels inside every edge; " +
-                        std::to_string(rows) + " rows (marked red at the left) cross more than two edges");
+        std::string rowsText = std::to_string(rows) + " rows (marked red at the left) cross more than two edges";
+        if (session.stageScene().convention == Convention::textbook)
+            notes.push_back("polygon " + std::to_string(k) + " is not convex: the notes' tiler takes one left and one "
+                            "right edge per scan line, so it fills only the pixels inside every edge and leaves out "
+                            "what lies past the dent; " + rowsText);
+        else
+            notes.push_back("polygon " + std::to_string(k) + " is not convex: OpenGL cuts a polygon into a fan of "
+                            "triangles from its corner 1, as if it were convex, so the triangles overlap and cover "
+                            "the dent (orange: filled twice); " + rowsText);
     }
     return notes;
 }
@@ -332,9 +338,10 @@ bool editCorners(ImDrawList* d, const Canvas& c, Session& session, StageView& vi
     for (const Handle& h : hs) {
         bool lit = hot == &h;
         if (h.add) {
-            d->AddCircleFilled(h.at, 6, lit ? IM_COL32(80, 220, 255, 255) : IM_COL32(40, 40, 40, 200));
-            d->AddLine(ImVec2(h.at.x - 4, h.at.y), ImVec2(h.at.x + 4, h.at.y), kWhite, 1.5f);
-            d->AddLine(ImVec2(h.at.x, h.at.y - 4), ImVec2(h.at.x, h.at.y + 4), kWhite, 1.5f);
+            d->AddCircleFilled(h.at, 7, lit ? IM_COL32(80, 220, 255, 255) : IM_COL32(30, 30, 30, 230));
+            d->AddCircle(h.at, 7, kWhite, 0, 1.5f);
+            d->AddLine(ImVec2(h.at.x - 4, h.at.y), ImVec2(h.at.x + 4, h.at.y), kWhite, 2.0f);
+            d->AddLine(ImVec2(h.at.x, h.at.y - 4), ImVec2(h.at.x, h.at.y + 4), kWhite, 2.0f);
         } else {
             d->AddRect(ImVec2(h.at.x - 7, h.at.y - 7), ImVec2(h.at.x + 7, h.at.y + 7),
                        lit ? IM_COL32(80, 220, 255, 255) : kWhite, 0, 0, 2.0f);
@@ -419,14 +426,20 @@ void stageControls(Session& session, StageView& view) {
             "the tiler re-records at once");
     }
     if (view.edit && session.editable()) {
-        if (view.savePath.empty()) view.savePath = "edited-scene.json";
-        ImGui::SetNextItemWidth(-(buttonWidth("save as") + ImGui::GetStyle().ItemSpacing.x));
-        ImGui::InputText("##save", &view.savePath);
-        ImGui::SameLine();
-        if (ImGui::SmallButton("save as"))
-            view.saved = session.save(view.savePath) ? "saved " + view.savePath : session.error();
+        sameLineIfFits(buttonWidth("save as..."));
+        if (ImGui::SmallButton("save as...")) ImGui::OpenPopup("save");
         tip("Write the edited polygons as a scene file (JSON), to open again or to give to rasterstep-cli");
-        if (!view.saved.empty()) ImGui::TextWrapped("%s", view.saved.c_str());
+        if (ImGui::BeginPopup("save")) {
+            if (view.savePath.empty()) view.savePath = "edited-scene.json";
+            ImGui::TextUnformatted("scene file to write:");
+            ImGui::SetNextItemWidth(ImGui::GetFontSize() * 20);
+            bool enter = ImGui::InputText("##save", &view.savePath, ImGuiInputTextFlags_EnterReturnsTrue);
+            ImGui::SameLine();
+            if (ImGui::Button("save") || enter)
+                view.saved = session.save(view.savePath) ? "saved " + view.savePath : session.error();
+            if (!view.saved.empty()) ImGui::TextUnformatted(view.saved.c_str());
+            ImGui::EndPopup();
+        }
     }
 }
 
