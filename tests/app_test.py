@@ -183,6 +183,28 @@ expect("teapot-exit", code == 0, err)
 teapot_final = region(pixels(shot), *FINAL)
 expect("teapot-final-present", teapot_final["gray"] + teapot_final["saturated"] < 0.99, str(teapot_final))
 
+# A lecture hall's font: at font scale 2 the layout changes to two columns (the lesson on
+# the right, layout.cpp), and the stage there is filled at the end.
+STAGE_NARROW = (0.55 * W, 0.2 * H, 0.83 * W, 0.52 * H)
+STAGE_PRESENTING = (0.1 * W, 0.3 * H, 0.45 * W, 0.7 * H)
+shot = os.path.join(work, "font2.png")
+code, out, err = run("--scene", quad, "--font-scale", "2", "--screenshot", shot, "--frames", "4", "--play-to", "100000")
+image = pixels(shot)
+expect("font2-lesson-on-the-right", region(image, *STAGE_NARROW)["saturated"] > 0.15, str(region(image, *STAGE_NARROW)))
+expect("font2-not-three-columns", region(image, *STAGE_PRESENTING)["saturated"] < 0.02, str(region(image, *STAGE_PRESENTING)))
+# Presentation mode (F5, or --present): the stage view fills the left half.
+shot = os.path.join(work, "present.png")
+code, out, err = run("--scene", quad, "--font-scale", "2", "--present", "--screenshot", shot, "--frames", "4",
+                     "--play-to", "100000")
+image = pixels(shot)
+expect("present-stage-large", region(image, *STAGE_PRESENTING)["saturated"] > 0.15, str(region(image, *STAGE_PRESENTING)))
+# And the key itself, pressed as a user does: F5 in, F5 out.
+presenting, back = keys_session(quad, [("key End key F5", "key-f5.png"), ("key F5", "key-f5-back.png")])
+LEFT_COLUMN = (0.1 * W, 0.3 * H, 0.2 * W, 0.5 * H)  # the scene panel's text in three columns; the stage when presenting
+expect("key-f5-presents", region(presenting, *LEFT_COLUMN)["saturated"] > 0.1, str(region(presenting, *LEFT_COLUMN)))
+expect("key-f5-again-restores", region(back, *STAGE)["saturated"] > 0.1 and
+       region(back, *LEFT_COLUMN)["saturated"] < 0.05, f"{region(back, *STAGE)} {region(back, *LEFT_COLUMN)}")
+
 # A bad scene on the command line: one line naming the file and the field; no PNG.
 bad = os.path.join(work, "bad.json")
 with open(bad, "w") as f:

@@ -840,8 +840,8 @@ struct Walk {
                 bool yes = l.find("? yes") != std::string::npos;
                 if (yes != written) fail(l, "the answer is not the record's");
                 if (yes != (n[0] < n[1])) fail(l, "the answer is not what the comparison printed says");
-            } else if (l.rfind("color (", 0) == 0) {
-                std::vector<double> n = numbersIn(l);
+            } else if (l.rfind("pixel bytes (c * 255, rounded): ", 0) == 0) {
+                std::vector<double> n = numbersIn(l.substr(31));
                 for (int k = 0; k < 3; ++k) {
                     expect1(l, n[k], px.oldColor[k], 0, "old color");
                     expect1(l, n[3 + k], px.newColor[k], 0, "new color");

@@ -238,7 +238,8 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
     if (p.depthTest)
         out.push_back(printf("depth test: %u < %u (stored)? %s", px.depth(), px.oldDepth(),
                              passed ? "yes: the pixel takes the color" : "no: the pixel keeps its color"));
-    out.push_back("color " + bytes(px.oldColor) + " -> " + bytes(px.newColor));
+    // The framebuffer keeps bytes; every number above is the tiler's full-precision float.
+    out.push_back("pixel bytes (c * 255, rounded): " + bytes(px.oldColor) + " -> " + bytes(px.newColor));
     return out;
 }
 

@@ -61,7 +61,9 @@ void openControls(Session& session, SceneForm& form) {
     if (ImGui::Button("Open") || enter) session.open(form.path);
     tip("Open the scene file typed in the box (JSON, docs/scene-format.md); a bad one shows its error and the open scene stays");
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::BeginCombo("##examples", "example scenes...")) {
+    bool listOpen = ImGui::BeginCombo("##examples", "example scenes...");
+    tip("The scenes that come with rasterstep, one for each topic of the unit (assets/scenes)");
+    if (listOpen) {
         if (form.examples.empty()) form.examples = exampleScenes();
         for (const auto& [path, label] : form.examples) {
             if (ImGui::Selectable(label.c_str()) && session.open(path)) form.path = path;

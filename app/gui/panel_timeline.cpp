@@ -44,8 +44,10 @@ void whereWeAre(const Session& session) {
 void stepRow(Session& session, const char* name, StepKind kind) {
     ImGui::PushID(name);
     if (ImGui::Button("<")) stepBy(session, kind, -1);
+    tip("Back to the previous step of this kind");
     ImGui::SameLine();
     if (ImGui::Button(">")) stepBy(session, kind, +1);
+    tip("On to the next step of this kind: the notes' loop runs until it gets there");
     ImGui::SameLine();
     ImGui::TextWrapped("%s", name);
     ImGui::PopID();
@@ -76,9 +78,12 @@ void timelinePanel(Session& session, Playback& playback) {
     if (ImGui::SliderFloat("steps/s", &rate, float(kSlowestRate), float(kFastestRate), "%.1f",
                            ImGuiSliderFlags_Logarithmic))
         playback.stepsPerSecond = rate;
+    tip("How many steps a second playing takes: slow it to one pixel a second to follow c += colorinc, or run a "
+        "whole polygon in a blink");
     long long step = session.step(), first = -1, last = session.lastStep();
     ImGui::SetNextItemWidth(widthLeavingRoomFor("steps/s"));
     if (ImGui::SliderScalar("scrub", ImGuiDataType_S64, &step, &first, &last)) session.moveTo(step);
+    tip("Drag to any step of the recording: the stage view shows the frame just after it, the values panel its numbers");
 
     stepRow(session, "pixel (left, right)", StepKind::pixel);
     stepRow(session, "scan line (shift + left, right)", StepKind::scanline);
