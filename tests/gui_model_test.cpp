@@ -538,28 +538,32 @@ TEST(Layout, CollapsedGroupsGiveTheirRoomAndSplittersMoveBoundaries) {
 // line fits unless one value alone is wider, and the words are all kept, in order.
 TEST(Formulas, WrapNeverSplitsAValue) {
     auto chars = [](const std::string& s) { return float(s.size()); };
-    std::string line = "  colorleft = lerp(color1, color4, f) = lerp((1.00, 0.00, 0.00), (0.00, 1.00, 0.00), 0.600) = (0.40, 0.60, 0.00)";
-    for (float width : {20.0f, 33.0f, 50.0f, 80.0f, 200.0f}) {
+    std::string line = "  colorleft = lerp(color1, color4, f) = lerp((1.00, 0.00, 0.00), (0.00, 1.00, -0.50), 0.600) = "
+                       "(0.40, 0.60, 0.00) (27 scan lines; one with no pixel center is passed over)";
+    const std::vector<std::string> values = {"(1.00, 0.00, 0.00)", "(0.00, 1.00, -0.50)", "(0.40, 0.60, 0.00)"};
+    for (float width : {20.0f, 33.0f, 50.0f, 80.0f, 400.0f}) {
         Lines wrapped = wrapFormula(line, width, chars);
         std::string joined;
         for (const std::string& w : wrapped) {
-            int depth = 0;
-            for (char c : w) depth += c == '(' ? 1 : c == ')' ? -1 : 0;
-            EXPECT_EQ(depth, 0) << "a value split at width " << width << ": " << w;
             std::size_t start = w.find_first_not_of(' ');
-            bool oneValue = true;  // no space outside parentheses: one word
-            int d = 0;
-            for (std::size_t i = start; i < w.size(); ++i) {
-                d += w[i] == '(' ? 1 : w[i] == ')' ? -1 : 0;
-                oneValue = oneValue && !(w[i] == ' ' && d == 0);
-            }
-            EXPECT_TRUE(w.size() <= width || oneValue) << w;
+            // Each line fits, unless it is one word that alone is wider.
+            EXPECT_TRUE(w.size() <= width || w.find(' ', start) == std::string::npos ||
+                        std::any_of(values.begin(), values.end(), [&](const std::string& v) { return w.find(v) != std::string::npos; }))
+                << w;
             joined += (joined.empty() ? "" : " ") + w.substr(start);
         }
         EXPECT_EQ("  " + joined, line) << "at width " << width;
-        if (width >= 200) EXPECT_EQ(wrapped.size(), 1u);
+        // Every value is whole on one line.
+        for (const std::string& v : values)
+            EXPECT_TRUE(std::any_of(wrapped.begin(), wrapped.end(), [&](const std::string& w) { return w.find(v) != std::string::npos; }))
+                << v << " split at width " << width;
+        if (width >= 400) EXPECT_EQ(wrapped.size(), 1u);
         else EXPECT_GT(wrapped.size(), 1u);
         for (std::size_t i = 1; i < wrapped.size(); ++i) EXPECT_EQ(wrapped[i].rfind("      ", 0), 0u);
+        // Prose in parentheses breaks like prose: no line is longer than it must be.
+        if (width == 50.0f) {
+            for (const std::string& w : wrapped) EXPECT_LE(w.size(), 50u) << w;
+        }
     }
 }
 

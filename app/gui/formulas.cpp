@@ -88,24 +88,31 @@ std::string format(glm::vec3 v, int decimals) {
 Lines wrapFormula(const std::string& line, float width, const std::function<float(const std::string&)>& measure) {
     std::size_t indent = line.find_first_not_of(' ');
     if (indent == std::string::npos) return {line};
-    // Words: runs between spaces at depth 0 (outside every parenthesis).
+    // A value is a group in parentheses of numbers only, such as (0.42, 0.13, 0.80): no
+    // line break inside it. Any other space may break the line.
+    std::vector<bool> inValue(line.size(), false);
+    for (std::size_t open = line.find('('); open != std::string::npos; open = line.find('(', open + 1)) {
+        std::size_t close = line.find(')', open);
+        if (close == std::string::npos) break;
+        std::string inside = line.substr(open + 1, close - open - 1);
+        bool numbers = !inside.empty() && inside.find_first_not_of("0123456789.,+- einaf") == std::string::npos &&
+                       inside.find('(') == std::string::npos;
+        if (numbers)
+            for (std::size_t i = open; i <= close; ++i) inValue[i] = true;
+    }
     std::vector<std::string> words;
     std::string word;
-    int depth = 0;
     for (std::size_t i = indent; i < line.size(); ++i) {
-        char c = line[i];
-        if (c == '(' || c == '[') ++depth;
-        if ((c == ')' || c == ']') && depth > 0) --depth;
-        if (c == ' ' && depth == 0) {
+        if (line[i] == ' ' && !inValue[i]) {
             if (!word.empty()) words.push_back(std::move(word));
             word.clear();
         } else {
-            word += c;
+            word += line[i];
         }
     }
     if (!word.empty()) words.push_back(std::move(word));
     Lines out;
-    std::string lead(indent, ' '), current = lead;
+    std::string current(indent, ' ');
     bool empty = true;
     for (const std::string& w : words) {
         std::string longer = empty ? current + w : current + " " + w;

@@ -31,10 +31,10 @@ std::string format(glm::vec3 v, int decimals = 2);  // "(0.42, 0.13, 0.80)"
 // corners 1, 3, 4), or a letter ("a", "b", ...) for a corner that clipping made.
 std::string cornerLabel(const PolygonRecord& p, int i);
 
-// A formula line broken into lines no wider than `width` (as `measure` says), only at
-// spaces outside parentheses, so a value such as (0.42, 0.13, 0.80) is never split
-// across lines; a continuation is indented four spaces past the line's own indent. A
-// single value wider than the width stays whole on its own line.
+// A formula line broken into lines no wider than `width` (as `measure` says), at spaces,
+// but never inside a value (a group of numbers in parentheses such as (0.42, 0.13,
+// 0.80)) or a number; a continuation is indented four spaces past the line's own indent.
+// A word or value wider than the width stays whole on its own line.
 Lines wrapFormula(const std::string& line, float width, const std::function<float(const std::string&)>& measure);
 
 // A vertex through the vertex stage: model -> world -> eye -> clip -> screen, and its

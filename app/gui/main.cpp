@@ -167,7 +167,7 @@ int run(const Options& o) {
     openFirstScene(session, o, headless);
     Window window(windowSize.x, windowSize.y, "rasterstep");
     Views views;
-    views.form.path = session.path();
+    views.form.path = shownPath(session.path());
     views.playback.stepsPerSecond = o.rate;
     views.stage.edit = o.edit;
     views.playback.loop = o.benchFrames > 0 || o.soakSeconds > 0;
@@ -201,7 +201,8 @@ int run(const Options& o) {
         if (views.comfort.fullscreen != window.fullscreen()) window.setFullscreen(views.comfort.fullscreen);
 
         // Draw.
-        window.beginFrame(views.comfort.fontScale);
+        // (A screenshot shows no tooltip of wherever Xvfb's pointer happens to be.)
+        window.beginFrame(views.comfort.fontScale, o.screenshot.empty());
         drawPanels(window.takeKeyPresses(), session, views);
         window.endFrame();
         if (!o.screenshot.empty() && frame >= o.frames) {

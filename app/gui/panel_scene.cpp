@@ -22,6 +22,12 @@ void tip(const char* text) {
     ImGui::EndTooltip();
 }
 
+std::string shownPath(const std::string& path) {
+    std::error_code ec;
+    std::string r = std::filesystem::proximate(path, ec).string();
+    return ec || r.empty() || r.rfind("..", 0) == 0 ? path : r;
+}
+
 namespace {
 
 // The error of the last scene that failed to load, in red, until dismissed.
@@ -55,18 +61,19 @@ std::vector<std::pair<std::string, std::string>> exampleScenes() {
 
 // The path box and the example scenes of assets/scenes.
 void openControls(Session& session, SceneForm& form) {
-    ImGui::SetNextItemWidth(-(buttonWidth("Open") + ImGui::GetStyle().ItemSpacing.x));
+    ImGui::SetNextItemWidth(-1);
     bool enter = ImGui::InputText("##path", &form.path, ImGuiInputTextFlags_EnterReturnsTrue);
-    ImGui::SameLine();
+    tip("The scene file to open (JSON, docs/scene-format.md); Enter or Open opens it");
     if (ImGui::Button("Open") || enter) session.open(form.path);
-    tip("Open the scene file typed in the box (JSON, docs/scene-format.md); a bad one shows its error and the open scene stays");
+    tip("Open the scene file typed in the box; a bad one shows its error and the open scene stays");
+    ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
     bool listOpen = ImGui::BeginCombo("##examples", "example scenes...");
     tip("The scenes that come with rasterstep, one for each topic of the unit (assets/scenes)");
     if (listOpen) {
         if (form.examples.empty()) form.examples = exampleScenes();
         for (const auto& [path, label] : form.examples) {
-            if (ImGui::Selectable(label.c_str()) && session.open(path)) form.path = path;
+            if (ImGui::Selectable(label.c_str()) && session.open(path)) form.path = shownPath(path);
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
         }
         ImGui::EndCombo();

@@ -285,43 +285,57 @@ std::vector<Handle> handles(const Canvas& c, const Session& session) {
     return out;
 }
 
-// Whether each polygon is one the notes' tiler fills (convex), and the rows of one that
-// is not where a single span from xleft to xright cannot be right.
-std::vector<std::string> shapeNotes(ImDrawList* d, const Canvas& c, const Session& session) {
-    std::vector<std::string> notes;
+// The polygons the notes' tiler cannot fill as drawn (not convex, or no area), each with
+// its corners in stage pixels and what goes wrong, in words.
+struct ShapeNote {
+    std::vector<glm::vec2> corners;
+    bool degenerate;
+    std::string text;
+};
+
+std::vector<ShapeNote> shapeNotes(const Session& session) {
+    std::vector<ShapeNote> notes;
     glm::vec2 scale = session.sceneToStage();
     const auto& polygons = session.scene().screenPolygons;
+    int height = session.stageScene().height;
     for (std::size_t k = 0; k < polygons.size(); ++k) {
         std::vector<glm::vec2> v;
         for (glm::vec2 p : polygons[k].vertices) v.push_back(p * scale);
         PolygonShape shape = shapeOf(v);
         if (shape == PolygonShape::convex) continue;
-        // The polygon as drawn, so a student sees what the fill leaves out.
+        std::string name = "polygon " + std::to_string(k);
+        if (shape == PolygonShape::degenerate) {
+            notes.push_back({v, true, name + " has no area (its corners are on one line): nothing to fill"});
+            continue;
+        }
+        int rows = 0;
+        for (int y = 0; y < height; ++y) rows += crossings(v, y) > 2;
+        std::string rowsText = std::to_string(rows) + " rows (marked red at the left) cross more than two edges";
+        if (session.stageScene().convention == Convention::textbook)
+            notes.push_back({v, false, name + " is not convex: the notes' tiler takes one left and one right edge per "
+                                       "scan line, so it fills only the pixels inside every edge and leaves out what "
+                                       "lies past the dent; " + rowsText});
+        else
+            notes.push_back({v, false, name + " is not convex: OpenGL cuts a polygon into a fan of triangles from its "
+                                       "corner 1, as if it were convex, so the triangles overlap and cover the dent "
+                                       "(orange: filled twice); " + rowsText});
+    }
+    return notes;
+}
+
+// Over the stage: such a polygon as it was drawn (red), and its rows that need more than one span.
+void shapeMarks(ImDrawList* d, const Canvas& c, const std::vector<ShapeNote>& notes) {
+    for (const ShapeNote& n : notes) {
+        const auto& v = n.corners;
         for (std::size_t i = 0; i < v.size(); ++i) {
             glm::vec2 a = v[i], b = v[(i + 1) % v.size()];
             d->AddLine(c.at(a.x, a.y), c.at(b.x, b.y), IM_COL32(255, 80, 80, 255), 2.0f);
         }
-        if (shape == PolygonShape::degenerate) {
-            notes.push_back("polygon " + std::to_string(k) + " has no area: nothing to fill");
-            continue;
-        }
-        int rows = 0;
+        if (n.degenerate) continue;
         for (int y = 0; y < c.size.y; ++y)
-            if (crossings(v, y) > 2) {
-                ++rows;
+            if (crossings(v, y) > 2)
                 d->AddRectFilled(c.at(-0.6f, float(y + 1)), c.at(-0.1f, float(y)), IM_COL32(255, 80, 80, 255));
-            }
-        std::string rowsText = std::to_string(rows) + " rows (marked red at the left) cross more than two edges";
-        if (session.stageScene().convention == Convention::textbook)
-            notes.push_back("polygon " + std::to_string(k) + " is not convex: the notes' tiler takes one left and one "
-                            "right edge per scan line, so it fills only the pixels inside every edge and leaves out "
-                            "what lies past the dent; " + rowsText);
-        else
-            notes.push_back("polygon " + std::to_string(k) + " is not convex: OpenGL cuts a polygon into a fan of "
-                            "triangles from its corner 1, as if it were convex, so the triangles overlap and cover "
-                            "the dent (orange: filled twice); " + rowsText);
     }
-    return notes;
 }
 
 // Dragging a corner moves it; a click on a "+" adds a corner there; a right click on a
@@ -449,6 +463,11 @@ void stagePanel(Session& session, StageView& view) {
     const Scene& stage = session.stageScene();
     stageControls(session, view);
     if (view.edit && !session.editable()) view.edit = false;
+    std::vector<ShapeNote> notes;
+    if (view.edit) notes = shapeNotes(session);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.47f, 0.47f, 1));
+    for (const ShapeNote& n : notes) ImGui::TextWrapped("%s", n.text.c_str());
+    ImGui::PopStyleColor();
 
     if (view.shown != session.frameRevision()) {
         view.texture.upload(session.stageFrame().color);
@@ -473,17 +492,13 @@ void stagePanel(Session& session, StageView& view) {
     if (view.grid) gridLines(d, c);
     Labels labels;
     bool onHandle = false;
-    std::vector<std::string> notes;
     if (view.edit) {
-        notes = shapeNotes(d, c, session);
+        shapeMarks(d, c, notes);
         onHandle = editCorners(d, c, session, view);
     }
     overlays(d, c, session, view.doubles, labels);
     pickedPixel(d, c, session, labels);
     labels.draw(d, p0, p1);
-    for (std::size_t i = 0; i < notes.size(); ++i)
-        d->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(p0.x + 4, p0.y + 4 + i * 3 * ImGui::GetFontSize()),
-                   IM_COL32(255, 120, 120, 255), notes[i].c_str(), nullptr, size.x - 8);
     d->PopClipRect();
     zoomAndPan(view, center, onHandle);
     view.hiddenLabels = labels.dropped;

@@ -83,6 +83,9 @@ float buttonWidth(const char* label);  // a button sized to its label
 // The width to give a control so that its label, `label`, fits to its right.
 float widthLeavingRoomFor(const char* label);
 
+// A path as the open box shows it: relative to the working folder when inside it.
+std::string shownPath(const std::string& path);
+
 // A tooltip on the control just drawn: what it changes, in the notes' words.
 void tip(const char* text);
 

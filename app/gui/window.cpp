@@ -7,6 +7,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <cfloat>
 #include <cmath>
 #include <stdexcept>
 
@@ -71,10 +72,11 @@ void Window::waitEvents(double seconds) {
     else glfwPollEvents();
 }
 
-void Window::beginFrame(float fontScale) {
+void Window::beginFrame(float fontScale, bool pointer) {
     if (fontScale != fontScale_) buildFont(fontScale);
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    if (!pointer) ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     ImGui::NewFrame();
 }
 

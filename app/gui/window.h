@@ -26,7 +26,7 @@ public:
     bool shouldClose() const;
     // Waits for input: up to `seconds` (0: just polls). Idle frames wait; playing ones poll.
     void waitEvents(double seconds);
-    void beginFrame(float fontScale);
+    void beginFrame(float fontScale, bool pointer = true);  // pointer false: as if the mouse were away (screenshots)
     void endFrame();        // renders ImGui into the back buffer
     void present();         // swaps buffers
     Image screenshot() const;  // the back buffer after endFrame(), top row first
