@@ -791,8 +791,9 @@ struct Walk {
     }
 
     void pixel(const PolygonRecord& p, const ScanlineRecord& s, std::int64_t index) {
-        const PixelRecord& px = t.pixels()[index];
-        const PixelSide* side = t.side(index);
+        pixel(p, s, t.pixels()[index], t.side(index));
+    }
+    void pixel(const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px, const PixelSide* side) {
         where = "pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + ")";
         bool written = px.flags & kPixelWritten;
         std::optional<glm::vec3> c;  // the full-precision color the lines print
@@ -858,7 +859,7 @@ struct Walk {
         }
         if (!p.depthTest && written != true) ADD_FAILURE() << "no depth test, yet not written: " << where;
         // Phong's terms at the pixel end in the color it took.
-        if (side && p.lit && p.object >= 0) {
+        if (side && p.lit && p.object >= 0 && scene.shading == ShadingMode::phong) {
             Shading shaded = pixelShading(scene, p, *side);
             glm::vec3 sum(NAN), clamped(NAN);
             for (const std::string& l : shadingFormulas(scene.convention, shaded)) shading(l, sum, clamped);
@@ -868,6 +869,58 @@ struct Walk {
         }
     }
 };
+
+// The pixel inspector: its own lines (the pixel, in window coordinates and as a PNG row;
+// each corner's or the pixel's shading) against explain's numbers, and each fragment's
+// lines the formulas checked above, printed on the fragment's own records.
+void walkExplanation(Walk& walk, const Scene& scene, const Explanation& e, const Image& image) {
+    walk.where = "inspector at (" + std::to_string(e.x) + ", " + std::to_string(e.y) + ")";
+    Lines lines = explanationFormulas(scene, e);
+    std::vector<double> n = numbersIn(lines.at(0));
+    walk.expect1(lines[0], n[0], e.x, 0, "x");
+    walk.expect1(lines[0], n[1], e.windowY, 0, "ys");
+    walk.expect1(lines[0], n[1], scene.height - 1 - e.y, 0, "ys from the PNG row");
+    for (int k = 0; k < 3; ++k) {
+        walk.expect1(lines[0], n[2 + k], e.color[k], 0, "color");
+        walk.expect1(lines[0], n[2 + k], image.rgb[(std::size_t(e.y) * image.width + e.x) * 3 + k], 0,
+                     "the final image's pixel");
+    }
+    walk.expect1(lines.at(1), numbersIn(lines[1])[0], e.y, 0, "the PNG row");
+    std::size_t corner = 0;
+    glm::vec3 sum(NAN), clamped(NAN);
+    bool inShading = false;
+    for (std::size_t i = 2; i < lines.size(); ++i) {
+        const std::string& l = lines[i];
+        if (l.rfind("-- vertex ", 0) == 0) {
+            if (inShading && !std::isnan(clamped.x)) walk.expect3("clamped", clamped, e.corners[corner - 1].shading.color, 0.00051f, "the corner's color");
+            ASSERT_LT(corner, e.corners.size());
+            const CornerShading& c = e.corners[corner++];
+            std::vector<double> v = numbersIn(l);
+            walk.expect1(l, v[0], c.vertex, 0, "vertex");
+            walk.expect3(l, glm::vec3(v[1], v[2], v[3]), c.eye, 0.00051f, "eye");
+            walk.expect3(l, glm::vec3(v[4], v[5], v[6]), c.normal, 0.00051f, "m");
+            inShading = true;
+            sum = clamped = glm::vec3(NAN);
+        } else if (l.rfind("-- Phong shading at this pixel, P = ", 0) == 0) {
+            walk.expect3(l, vec3After(l, 34), e.fragments[e.winner].detail.eye, 0.00051f, "P");
+            inShading = true;
+        } else if (inShading && l.rfind("  ", 0) == 0) {
+            walk.shading(l.substr(2), sum, clamped);
+        }
+    }
+    if (inShading && corner > 0 && !std::isnan(clamped.x))
+        walk.expect3("clamped", clamped, e.corners[corner - 1].shading.color, 0.00051f, "the corner's color");
+    if (e.pixelShaded && !std::isnan(clamped.x)) walk.expect3("clamped", clamped, e.shading.color, 0.00051f, "the pixel's color");
+    EXPECT_EQ(corner, e.corners.size());
+    // Each fragment: the same lines the values panel prints, so the walk above covers them.
+    for (const Fragment& f : e.fragments) {
+        walk.polygon(f.polygon);
+        walk.scanline(f.polygon, f.scanline);
+        walk.pixel(f.polygon, f.scanline, f.pixel, &f.side);
+        for (const std::string& l : scanlineFormulas(scene, f.polygon, f.scanline))
+            EXPECT_TRUE(contains(lines, "  " + l)) << "the inspector leaves out: " << l;
+    }
+}
 
 // The scenes of the walk: every kind the app can open.
 std::vector<std::pair<std::string, Scene>> walkScenes() {
@@ -920,6 +973,13 @@ TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
                     }
                     if (::testing::Test::HasFailure()) return;  // the first disagreement says enough
                 }
+                // The inspector on a grid of pixels (and its middle, where it starts).
+                Image image = render(scene);
+                for (int y = 0; y < scene.height; y += 5)
+                    for (int x = 0; x < scene.width; x += 7) {
+                        walkExplanation(walk, scene, explain(scene, x, y), image);
+                        if (::testing::Test::HasFailure()) return;
+                    }
                 EXPECT_GT(walk.checked, 100);
                 ++scenes;
             }
