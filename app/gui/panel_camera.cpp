@@ -145,15 +145,30 @@ const KeyMove kKeyMoves[] = {
 // out as the matrix it is.
 void viewMatrix(const Camera& cam) {
     std::array<float, 16> m = cam.modelViewArray();
-    formulaText({"eye " + format(cam.eye()) + "  u " + format(cam.u()) + "  v " + format(cam.v()) + "  n " +
-                 format(cam.n())});
+    // One line when it fits, else a line for each (a name stays with its value).
+    std::string line = "eye " + format(cam.eye()) + "  u " + format(cam.u()) + "  v " + format(cam.v()) + "  n " +
+                       format(cam.n());
+    if (ImGui::CalcTextSize(line.c_str()).x <= ImGui::GetContentRegionAvail().x)
+        ImGui::TextUnformatted(line.c_str());
+    else
+        formulaText({"eye " + format(cam.eye()), "u   " + format(cam.u()), "v   " + format(cam.v()),
+                     "n   " + format(cam.n())});
+    // As many decimals as the panel has room for (3, else 2, else 1).
+    const ImGuiStyle& style = ImGui::GetStyle();
+    int decimals = 3;
+    auto width = [&](int d) {
+        char cell[16];
+        std::snprintf(cell, sizeof cell, "%*.*f", d + 4, d, -0.0);
+        return ImGui::CalcTextSize("V =").x + 4 * ImGui::CalcTextSize(cell).x + 5 * style.CellPadding.x * 2 + 8;
+    };
+    while (decimals > 1 && width(decimals) > ImGui::GetContentRegionAvail().x) --decimals;
     if (ImGui::BeginTable("V", 5, ImGuiTableFlags_SizingFixedFit)) {
         for (int row = 0; row < 4; ++row) {
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(row == 1 ? "V =" : "");
             for (int col = 0; col < 4; ++col) {
                 ImGui::TableNextColumn();
-                ImGui::Text("%7.3f", m[col * 4 + row]);
+                ImGui::Text("%*.*f", decimals + 4, decimals, m[col * 4 + row]);
             }
         }
         ImGui::EndTable();

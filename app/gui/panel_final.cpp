@@ -75,12 +75,13 @@ void stageLinks(Session& session) {
     for (std::size_t i = 0; i < steps.size() && i < 32; ++i) {
         StepInfo info = t.at(steps[i]);
         const PixelRecord& px = t.pixels()[info.pixel];
-        char label[96];
-        std::snprintf(label, sizeof label, "step %lld: polygon %d, %s##%zu", (long long)steps[i], info.polygon + 1,
-                      px.flags & kPixelWritten ? "written" : "failed the depth test", i);
-        if (i) sameLineIfFits(buttonWidth(label));
+        char label[48];
+        std::snprintf(label, sizeof label, "step %lld##%zu", (long long)steps[i], i);
         if (ImGui::SmallButton(label)) session.moveTo(steps[i]);
         tip("Move the timeline to this fragment: the stage view and the values panel show how the tiler found it");
+        ImGui::SameLine();
+        ImGui::TextWrapped("polygon %d, %s", info.polygon + 1,
+                           px.flags & kPixelWritten ? "written" : "failed the depth test");
     }
     if (steps.size() > 32) ImGui::TextDisabled("(and %zu more)", steps.size() - 32);
     ImGui::Separator();
