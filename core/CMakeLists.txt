@@ -21,6 +21,8 @@ add_library(rs_core STATIC
   pipeline/explain.cpp
   trace/timeline.cpp
   trace/fill_counts.cpp
+  texture/texture.cpp
+  texture/procedural.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -12,7 +12,7 @@ function(rs_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}")
 endfunction()
 
-rs_test(core_tests camera_test.cpp shading_test.cpp mesh_test.cpp scene_test.cpp compare_test.cpp)
+rs_test(core_tests camera_test.cpp shading_test.cpp mesh_test.cpp scene_test.cpp compare_test.cpp texture_test.cpp)
 target_link_libraries(core_tests PRIVATE rs_core)
 
 rs_test(pipeline_tests tiler_test.cpp stability_test.cpp timeline_test.cpp values_test.cpp)

@@ -1,0 +1,66 @@
+// core/texture/texture.cpp: reading txtr[c][r] at (s, t), nearest and bilinear.
+#include "core/texture/texture.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rs {
+
+namespace {
+
+glm::vec3 color(glm::u8vec3 t) { return glm::vec3(t) / 255.0f; }
+
+// One axis: the index i of n that coordinate u (in texels) falls in, wrapped.
+int wrapIndex(double i, int n, TextureWrap wrap) {
+    if (wrap == TextureWrap::clamp) return int(std::clamp(i, 0.0, double(n - 1)));
+    double m = std::fmod(i, double(n));
+    return int(m < 0 ? m + n : m);
+}
+
+// Where coordinate s falls along one axis, in texels: s times n (clamped to the bitmap
+// for clamp), in double, so that a fraction just below 1 never rounds up to n. Repeat
+// wraps the texel index afterwards (floor(s n) mod n), as OpenGL does; that is the
+// notes' fractional part times n, without rounding the fraction first.
+double texelCoordinate(float s, int n, TextureWrap wrap) {
+    if (!std::isfinite(s)) return 0;
+    double f = wrap == TextureWrap::repeat ? double(s) : std::clamp(double(s), 0.0, 1.0);
+    return f * n;
+}
+
+}  // namespace
+
+glm::ivec2 notesTexel(float s, float t, int columns, int rows) {
+    return glm::ivec2(int(s * float(columns)), int(t * float(rows)));  // (int)(s * C), (int)(t * R)
+}
+
+float repeatFraction(float s) {
+    if (!std::isfinite(s)) return 0;
+    float f = s - std::floor(s);
+    return f < 1.0f ? f : 0.0f;  // (a tiny negative s gives 1 - tiny, which rounds to 1)
+}
+
+glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap) {
+    int C = texture.columns, R = texture.rows;
+    double c = std::floor(texelCoordinate(st.x, C, wrap)), r = std::floor(texelCoordinate(st.y, R, wrap));
+    return glm::ivec2(wrapIndex(c, C, wrap), wrapIndex(r, R, wrap));
+}
+
+glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filter, TextureWrap wrap) {
+    if (texture.columns <= 0 || texture.rows <= 0) return glm::vec3(1);
+    if (filter == TextureFilter::nearest) {
+        glm::ivec2 i = nearestTexel(texture, st, wrap);
+        return color(texture.texel(i.x, i.y));
+    }
+    // Bilinear: the four texel centers around the point, each weighted by how near.
+    int C = texture.columns, R = texture.rows;
+    double u = texelCoordinate(st.x, C, wrap) - 0.5, v = texelCoordinate(st.y, R, wrap) - 0.5;
+    double u0 = std::floor(u), v0 = std::floor(v);
+    float a = float(u - u0), b = float(v - v0);  // how far past the lower texel center
+    int c0 = wrapIndex(u0, C, wrap), c1 = wrapIndex(u0 + 1, C, wrap);
+    int r0 = wrapIndex(v0, R, wrap), r1 = wrapIndex(v0 + 1, R, wrap);
+    glm::vec3 low = color(texture.texel(c0, r0)) * (1 - a) + color(texture.texel(c1, r0)) * a;
+    glm::vec3 high = color(texture.texel(c0, r1)) * (1 - a) + color(texture.texel(c1, r1)) * a;
+    return low * (1 - b) + high * b;
+}
+
+}  // namespace rs

@@ -1,0 +1,59 @@
+// core/texture/texture.h: texture(s, t), Topic 3's texture function.
+//
+// A bitmap texture is the notes' array txtr[c][r] of colors, C columns and R rows, and
+// the notes read it as
+//     Color3 texture(float s, float t) { return txtr[(int)(s * C)][(int)(t * R)]; }
+// so texture(0.261, 0.783) on a 600 x 400 bitmap is txtr[156][313]. Row r = 0 is the
+// bottom of the picture (t = 0), as a 24-bit BMP stores it and glTexImage2D reads it.
+//
+// Where the formula as printed fails, and what this file does instead:
+//   - s = 1.0 exactly gives c = C, one past the last column (notesTexel shows it);
+//     repeat reads the fraction 0 (column 0, as OpenGL's GL_REPEAT does), clamp reads
+//     column C - 1.
+//   - repeating (the notes: "it ignores the integral part and uses only the fractional
+//     part", s = 2.67 reads 0.67, and so -0.25 reads 0.75) is s - floor(s)
+//     (repeatFraction). The texel read is floor(s C) mod C, in double, as OpenGL wraps:
+//     the same texel, without rounding the fraction first. Either way a float s carries
+//     24 bits in all: at |s| = 2^k only 24 - k of them are left for the fraction (at 1e6,
+//     steps of 1/16), and from 2^23 on none. Large coordinates read a few texels, or one.
+// Filtering: nearest (GL_NEAREST, the notes' setTexture: the texel whose area holds
+// (s C, t R)) or bilinear (GL_LINEAR: the four texels around (s C - 0.5, t R - 0.5),
+// weighted by nearness). Wrap: repeat (GL_REPEAT) or clamp (GL_CLAMP_TO_EDGE).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace rs {
+
+enum class TextureFilter { nearest, linear };
+enum class TextureWrap { repeat, clamp };
+
+struct Texture {
+    std::string name;
+    int columns = 0;                 // C
+    int rows = 0;                    // R
+    std::vector<glm::u8vec3> texels; // txtr[c][r] at texels[r * C + c], r = 0 the bottom row
+
+    glm::u8vec3 texel(int c, int r) const { return texels[std::size_t(r) * std::size_t(columns) + std::size_t(c)]; }
+};
+
+// The texel the notes' formula names, as printed: ((int)(s * C), (int)(t * R)), with no
+// wrap and no check (s = 1 gives C; s < 0 gives a negative index).
+glm::ivec2 notesTexel(float s, float t, int columns, int rows);
+
+// The fractional part the notes repeat with: s - floor(s), in [0, 1) for every finite s
+// (and 0 for infinities and NaN).
+float repeatFraction(float s);
+
+// The texel (c, r) that nearest filtering reads at (s, t), wrapped; always inside the
+// bitmap.
+glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap);
+
+// texture(s, t): the color read at (s, t), 0..1 per channel.
+glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filter, TextureWrap wrap);
+
+}  // namespace rs
