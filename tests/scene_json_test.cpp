@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
+#include "core/io/image_io.h"
 #include "core/io/load_error.h"
 #include "core/io/scene_json.h"
 
@@ -10,6 +12,11 @@ namespace rs {
 namespace {
 
 const std::string kScenes = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
+
+std::string readFileBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
 
 // The message parseScene gives for text, or "" if it loads.
 std::string errorFor(const std::string& text) {
@@ -230,6 +237,76 @@ TEST(SceneJson, ScreenScenesWriteAndReadBackTheSame) {
     EXPECT_EQ(back.screenPolygons[0].colors, s.screenPolygons[0].colors);
     Scene withObject = loadScene(std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/lit-sphere.json");
     EXPECT_THROW(screenSceneJson(withObject), std::invalid_argument);
+}
+
+// Textures: named, procedural or from a file (PNG or the notes' 24-bit BMP), and an
+// object's use of one; every mistake is one line naming the field.
+TEST(SceneJson, TexturesAreNamedCheckedAndRead) {
+    Scene s = parseScene(R"({ "textures": {
+            "checker": { "procedural": "checkerboard", "size": 16, "check": 4, "colors": [[1, 0, 0], [0, 0, 1]] },
+            "sphere": { "procedural": "fakesphere", "size": [32, 16] },
+            "mandrill": { "file": "mandrill.bmp" } },
+        "objects": [ { "shape": "quad", "texture": "checker" },
+                     { "shape": "cube", "texture": { "name": "mandrill", "mode": "decal", "filter": "linear", "wrap": "clamp" } } ] })",
+                         kScenes + "in.json");
+    ASSERT_EQ(s.textures.size(), 3u);
+    auto named = [&](const std::string& name) -> const Texture& {
+        for (const Texture& t : s.textures)
+            if (t.name == name) return t;
+        throw std::runtime_error("no texture " + name);
+    };
+    EXPECT_EQ(s.objects[0].texture.texture, 0);
+    EXPECT_EQ(s.objects[0].texture.mode, TextureMode::modulate);
+    EXPECT_EQ(s.objects[0].texture.filter, TextureFilter::nearest);
+    const Texture& mandrill = s.textures[std::size_t(s.objects[1].texture.texture)];
+    EXPECT_EQ(mandrill.columns, 128);
+    EXPECT_EQ(mandrill.rows, 128);
+    EXPECT_EQ(s.objects[1].texture.mode, TextureMode::decal);
+    EXPECT_EQ(s.objects[1].texture.filter, TextureFilter::linear);
+    EXPECT_EQ(s.objects[1].texture.wrap, TextureWrap::clamp);
+    const Texture& sphere = named("sphere");
+    EXPECT_EQ(sphere.columns, 32);
+    EXPECT_EQ(sphere.rows, 16);
+    EXPECT_EQ(named("checker").texel(4, 0), glm::u8vec3(0, 0, 255));
+    EXPECT_EQ(s.textures[std::size_t(s.objects[0].texture.texture)].name, "checker");
+    // The BMP and the PNG of the mandrill are one picture: row 0 is its bottom either way.
+    Scene png = parseScene(R"({ "textures": { "m": { "file": "mandrill.png" } } })", kScenes + "in.json");
+    EXPECT_EQ(png.textures[0].texels, mandrill.texels);
+
+    expectError(R"({ "objects": [ { "shape": "quad", "texture": "nowhere" } ] })", "objects[0].texture",
+                "no texture named \"nowhere\"");
+    expectError(R"({ "textures": { "t": { "file": "no-such.png" } } })", "textures.t.file", "no-such.png");
+    expectError(R"({ "textures": { "t": { } } })", "textures.t", "either \"file\" or \"procedural\"");
+    expectError(R"({ "textures": { "t": { "procedural": "marble" } } })", "textures.t.procedural", "expected one of");
+    expectError(R"({ "textures": { "t": { "procedural": "checkerboard", "size": 5000 } } })", "textures.t.size", "4096");
+    expectError(R"({ "textures": { "t": { "procedural": "fakesphere", "size": [2.5, 3] } } })", "textures.t.size", "whole");
+    expectError(R"({ "textures": { "t": { "procedural": "checkerboard", "colors": [[1, 0, 0]] } } })",
+                "textures.t.colors", "at least 2");
+    expectError(R"({ "textures": { "t": { "procedural": "fakesphere" } },
+                    "objects": [ { "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "texture": "t" } ] })",
+                "objects[0].texture", "no texture coordinates");
+    expectError(R"({ "textures": { "t": { "procedural": "fakesphere" } },
+                    "objects": [ { "shape": "quad", "texture": { "name": "t", "mode": "blend" } } ] })",
+                "objects[0].texture.mode", "expected one of");
+}
+
+// A truncated image file is one line naming the file; a 4097-texel image is refused.
+TEST(SceneJson, BrokenOrOversizedTextureFilesAreNamed) {
+    std::string dir = std::filesystem::temp_directory_path().string();
+    std::string truncated = dir + "/rasterstep-truncated.bmp";
+    {
+        std::string bytes = readFileBytes(kScenes + "../mandrill.bmp");
+        std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 3);
+    }
+    std::string message = errorFor(R"({ "textures": { "t": { "file": ")" + truncated + R"(" } } })");
+    EXPECT_NE(message.find(truncated), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    std::filesystem::remove(truncated);
+    std::string wide = dir + "/rasterstep-wide.png";
+    writePng(wide, Image(4097, 1));
+    message = errorFor(R"({ "textures": { "t": { "file": ")" + wide + R"(" } } })");
+    EXPECT_NE(message.find("4097 x 1 texels; a texture has at most 4096 a side"), std::string::npos) << message;
+    std::filesystem::remove(wide);
 }
 
 }  // namespace

@@ -87,6 +87,40 @@ void drawMesh(const Mesh& mesh, bool lit) {
     glEnd();
 }
 
+// The scene's textures as OpenGL textures (the notes' setTexture: glTexImage2D, GL_RGB
+// bytes, row 0 the bottom), one name each.
+std::vector<GLuint> loadTextures(const Scene& scene) {
+    std::vector<GLuint> names(scene.textures.size());
+    if (names.empty()) return names;
+    glGenTextures(GLsizei(names.size()), names.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const Texture& t = scene.textures[i];
+        glBindTexture(GL_TEXTURE_2D, names[i]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, t.columns, t.rows, 0, GL_RGB, GL_UNSIGNED_BYTE, t.texels.data());
+    }
+    // Hyperbolic interpolation of (s, t), as the notes ask of OpenGL.
+    glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
+    return names;
+}
+
+// An object's texture: bound, filtered, wrapped and combined as it says (or none).
+void bindTexture(const TextureUse& use, const std::vector<GLuint>& names) {
+    if (use.texture < 0 || use.texture >= int(names.size())) {
+        glDisable(GL_TEXTURE_2D);
+        return;
+    }
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, names[std::size_t(use.texture)]);
+    GLint filter = use.filter == TextureFilter::linear ? GL_LINEAR : GL_NEAREST;
+    GLint wrap = use.wrap == TextureWrap::clamp ? GL_CLAMP_TO_EDGE : GL_REPEAT;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, use.mode == TextureMode::decal ? GL_DECAL : GL_MODULATE);
+}
+
 void drawObjects(const Scene& scene) {
     bool lit = !scene.lights.empty();
     glMatrixMode(GL_PROJECTION);
@@ -102,11 +136,15 @@ void drawObjects(const Scene& scene) {
     }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
+    std::vector<GLuint> names = loadTextures(scene);
     for (const auto& object : scene.objects) {
         glLoadMatrixf(glm::value_ptr(V * object.transform));
         if (lit) setMaterial(scene.materials[object.material]);
+        bindTexture(object.texture, names);
         drawMesh(object.mesh, lit);
     }
+    glDisable(GL_TEXTURE_2D);
+    if (!names.empty()) glDeleteTextures(GLsizei(names.size()), names.data());
 }
 
 // Screen polygons: window coordinates straight through an orthographic projection.

@@ -13,6 +13,7 @@
 #include "core/io/files.h"
 #include "core/io/json_reader.h"
 #include "core/io/obj.h"
+#include "core/io/scene_textures.h"
 
 namespace rs {
 
@@ -23,6 +24,7 @@ namespace {
 struct Context {
     std::filesystem::path folder;               // where relative mesh paths start
     std::map<std::string, int> materialByName;  // name -> index in Scene::materials
+    std::map<std::string, int> textureByName;   // name -> index in Scene::textures
     Convention convention = Convention::opengl;
 };
 
@@ -238,6 +240,11 @@ void readObject(const Json& value, const JsonPlace& place, Scene& scene, const C
         if (object.mesh.colors.empty()) object.mesh.colors.assign(n, glm::vec3(1));
         object.material = readObjectMaterial(r, scene, context);
         object.transform = readTransform(r);
+        if (r.has("texture")) {
+            object.texture = readTextureUse(r.get("texture"), r.place("texture"), context.textureByName);
+            if (object.mesh.texcoords.empty())
+                r.place("texture").fail("this " + shape + " has no texture coordinates (give \"texcoords\")");
+        }
         scene.objects.push_back(std::move(object));
     }
     r.finish();
@@ -328,8 +335,9 @@ Scene parseScene(const std::string& text, const std::string& file) {
     if (r.has("description"))  // free text for the lesson (the app shows it); not rendered
         scene.description = readString(r.get("description"), r.place("description"));
     readImageSettings(r, scene);
-    Context context{std::filesystem::path(file).parent_path(), {}, scene.convention};
+    Context context{std::filesystem::path(file).parent_path(), {}, {}, scene.convention};
     readLighting(r, scene, context);
+    if (r.has("textures")) context.textureByName = readTextures(r.get("textures"), r.place("textures"), context.folder, scene);
 
     // The objects, in order.
     if (r.has("objects")) {

@@ -74,6 +74,7 @@ void assemble(Convention convention, glm::ivec2 size, bool divide, const std::ve
         polygon.object = proto.object;
         polygon.face = proto.face;
         polygon.material = proto.material;
+        polygon.texture = proto.texture;
         polygon.part = int(p);
         polygon.clipped = clipped;
         ++count;
@@ -88,6 +89,7 @@ Values cornerValues(const VertexRecord& v, const ValueLayout& layout) {
     values.set(layout, Slot::color, v.color);
     values.set(layout, Slot::normal, v.normal);
     values.set(layout, Slot::eye, v.eye);
+    values.set2(layout, Slot::texcoord, v.texcoord);  // the vertex's glTexCoord2f
     return values;
 }
 
@@ -111,6 +113,7 @@ void facePolygons(const Scene& scene, const View& view, const ValueLayout& layou
     proto.object = object;
     proto.face = face;
     proto.material = scene.objects[object].material;
+    proto.texture = scene.objects[object].texture;
     proto.flatCorner = int(flatCorner(indices.size(), scene.convention));
     proto.flatColor = vertices[indices[proto.flatCorner]].color;
     assemble(scene.convention, size, true, scratch.volumePlanes, layout, proto, scratch, out);

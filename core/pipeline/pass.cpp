@@ -10,9 +10,18 @@ namespace {
 // The slots a pass carries from the corners to the pixels (values.h): the color for
 // flat and Gouraud shading (and Phong with no lights), the normal and the eye position
 // for Phong shading that lights each pixel.
-ValueLayout slotsFor(ShadingMode shading, bool lit) {
-    if (shading == ShadingMode::phong && lit) return ValueLayout{Slot::normal, Slot::eye};
-    return ValueLayout{Slot::color};
+ValueLayout slotsFor(ShadingMode shading, bool lit, bool textured) {
+    ValueLayout layout = shading == ShadingMode::phong && lit ? ValueLayout{Slot::normal, Slot::eye}
+                                                              : ValueLayout{Slot::color};
+    if (textured) layout.add(Slot::texcoord);
+    return layout;
+}
+
+// Whether any object of the scene wears a texture (then the pass carries (s, t)).
+bool anyTextured(const Scene& scene) {
+    for (const Object& o : scene.objects)
+        if (o.texture.texture >= 0) return true;
+    return false;
 }
 
 // The tiler's settings for a scene's objects (screen: its screen polygons) in a view.
@@ -26,7 +35,8 @@ TilerSettings tilerSettings(const Scene& scene, const std::vector<Light>& eyeLig
     s.depthTest = !screen;
     s.renormalize = scene.renormalize;
     s.lit = !screen && !scene.lights.empty();
-    s.layout = slotsFor(scene.shading, s.lit);
+    s.layout = slotsFor(scene.shading, s.lit, !screen && anyTextured(scene));
+    s.textures = &scene.textures;
     s.lighting = scene.convention;
     s.materials = &scene.materials;
     s.lightCount = int(std::min<std::size_t>(eyeLights.size(), kMaxLights));
@@ -55,7 +65,8 @@ std::vector<Pass> passes(const Scene& scene) {
     eye.eyeLights = eyeSpaceLights(scene, eye.view);
     eye.objectSettings = tilerSettings(scene, eye.eyeLights, false);
     eye.screenSettings = tilerSettings(scene, eye.eyeLights, true);
-    eye.pixelSides = eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit;
+    eye.pixelSides = (eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit) ||
+                     eye.objectSettings.layout.has(Slot::texcoord);
     return {eye};
 }
 

@@ -38,6 +38,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
         glm::vec3 m = normalMatrix * n;
         float length = glm::length(m);
         r.normal = length > 0 ? m / length : glm::vec3(0);
+        r.texcoord = mesh.texcoords.empty() ? glm::vec2(0) : mesh.texcoords[i];
         // The color: lit in eye space, or the vertex's own color (white if none).
         if (lit)
             r.color = shade(scene.convention, r.eye, r.normal, material, eyeLights.data(),

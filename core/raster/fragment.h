@@ -6,13 +6,16 @@
 //   flat:    c = the polygon's one color, found before the loops
 //   Gouraud: c = the interpolated color
 //   Phong:   m = the interpolated normal, made unit length again; c = the shading model at P
-// and then decides whether the pixel is written: the depth test, GL_LESS (screen
-// polygons have none). A texture read (Topic 3) and a shadow test (Topic 4) are further
-// steps of this function.
+// then, on a textured face, reads texture(s, t) and combines it (Topic 7: decal,
+// I = texture(s, t); modulate, I = texture(s, t) * I, the whole lit color as OpenGL's
+// GL_MODULATE does, specular included), and decides whether the pixel is written: the
+// depth test, GL_LESS (screen polygons have none). A shadow test (Topic 4) is a further
+// step of this function.
 #pragma once
 
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <glm/gtc/type_precision.hpp>
 
 #include "core/raster/raster_polygon.h"
 #include "core/shading/shading.h"
@@ -24,6 +27,7 @@ struct FragmentIn {
     glm::vec3 color{0};       // the interpolated color (Gouraud; Phong with no lights)
     glm::vec3 m{0};           // Phong: the interpolated normal, not yet renormalized
     glm::vec3 P{0};           // Phong: the interpolated eye-space position
+    glm::vec2 st{0};          // textured: the interpolated texture coordinates (s, t)
     std::uint32_t depth = 0;  // the fragment's depth, 24 bits
     std::uint32_t stored = 0; // what the depth buffer holds there
 };
@@ -32,6 +36,7 @@ struct FragmentIn {
 struct FragmentOut {
     glm::vec3 color{0};  // the pixel's color, before rounding to bytes
     glm::vec3 m{0};      // Phong: the normal it was shaded with (renormalized, or not)
+    glm::i16vec2 texel{-1};  // textured with nearest filtering: the texel [c][r] read
     bool written = true; // the depth test passed (or there is none): the pixel takes the color
 };
 
@@ -53,14 +58,33 @@ inline glm::vec3 phongColor(const TilerSettings& s, const RasterPolygon& polygon
     return shade(s.lighting, in.P, m, material, s.lights.data(), s.lightCount, s.globalAmbient, s.renormalize).color;
 }
 
+// The shaded color c for this pixel, by the scene's shading mode.
+inline glm::vec3 shadedColor(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in, glm::vec3& m) {
+    switch (s.shading) {
+        case ShadingMode::flat: return flatColor(polygon);
+        case ShadingMode::gouraud: return gouraudColor(in);
+        case ShadingMode::phong: return phongColor(s, polygon, in, m);
+    }
+    return glm::vec3(0);
+}
+
+// A textured face: texture(s, t), then decal (the texture's color) or modulate (it
+// scales c). texel is the texel nearest filtering read ([c][r]), or -1.
+inline glm::vec3 texturedColor(const TilerSettings& s, const RasterPolygon& polygon, glm::vec2 st, glm::vec3 c,
+                               glm::i16vec2& texel) {
+    const TextureUse& use = polygon.texture;
+    if (use.texture < 0 || !s.textures || use.texture >= int(s.textures->size())) return c;
+    const Texture& t = (*s.textures)[std::size_t(use.texture)];
+    if (use.filter == TextureFilter::nearest) texel = glm::i16vec2(nearestTexel(t, st, use.wrap));
+    glm::vec3 read = sampleTexture(t, st, use.filter, use.wrap);
+    return use.mode == TextureMode::decal ? read : read * c;
+}
+
 inline FragmentOut fragment(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in) {
     FragmentOut out;
-    // The color c for this pixel.
-    switch (s.shading) {
-        case ShadingMode::flat: out.color = flatColor(polygon); break;
-        case ShadingMode::gouraud: out.color = gouraudColor(in); break;
-        case ShadingMode::phong: out.color = phongColor(s, polygon, in, out.m); break;
-    }
+    // The color c for this pixel, and the texture's part in it.
+    out.color = shadedColor(s, polygon, in, out.m);
+    out.color = texturedColor(s, polygon, in.st, out.color, out.texel);
     // Whether it goes into the pixel: the depth test.
     out.written = !s.depthTest || in.depth < in.stored;
     return out;

@@ -31,6 +31,7 @@ struct RasterPolygon {
     int face = 0;            // face index in its mesh, or the screen polygon's index
     int part = 0;            // opengl: which triangle of the face this is
     int material = 0;        // index into Scene::materials (Phong shading)
+    TextureUse texture;      // its object's texture (texture -1: none)
     bool clipped = false;    // the near or far plane (or the guard band) cut it
 };
 
@@ -47,6 +48,7 @@ struct TilerSettings {
     bool lit = false;              // Phong shading: shade each pixel (false: lerp colors)
     Convention lighting = Convention::opengl;  // Phong shading: which shading model
     const std::vector<Material>* materials = nullptr;
+    const std::vector<Texture>* textures = nullptr;  // the scene's, for texture(s, t)
     std::array<Light, kMaxLights> lights{};  // in this pass's eye space
     int lightCount = 0;
     glm::vec3 globalAmbient{0};

@@ -91,10 +91,13 @@ inline FragmentIn fragmentInAt(const Span& span, const ValueLayout& layout, int 
         float w = wAt(span.kernel, k);
         in.color = {colorAt(span.kernel, 0, k, w), colorAt(span.kernel, 1, k, w), colorAt(span.kernel, 2, k, w)};
     }
-    if (layout.has(Slot::normal)) {
+    if (layout.has(Slot::normal) || layout.has(Slot::texcoord)) {
+        // start + k inc, divided by its 1/w: hyperbolic (the notes' word) when the pass is
+        // perspective-correct, affine (q = 1 throughout) when it is screen-linear.
         Values v = divided(advanced(span.start, span.inc, double(k), layout), layout);
         in.m = glm::vec3(v.vec3(layout, Slot::normal));
         in.P = glm::vec3(v.vec3(layout, Slot::eye));
+        in.st = glm::vec2(v.vec2(layout, Slot::texcoord));
     }
     in.depth = std::uint32_t(depthAt(span.kernel, k));
     return in;
@@ -137,7 +140,7 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
         if constexpr (Sink::wantsDetail)
             detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.P,
                                  (span.kernel.depth + k * span.kernel.depthInc - 0.5) / kDepthFar};
-        sink.pixel(r, detail, PixelSide{out.m, in.P});
+        sink.pixel(r, detail, PixelSide{out.m, in.P, in.st, out.texel});
     }
 }
 
@@ -157,6 +160,16 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
         std::uint8_t* p = pixel ? pixel + 3 * k0 : nullptr;
         if (!p) {  // a depth-only target: the depth test is all
             depthChunk(span.kernel, k0, n, storedHere, chunk);
+        } else if (polygon.texture.texture >= 0) {  // textured: each pixel's values and its texture read
+            depthChunk(span.kernel, k0, n, storedHere, chunk);
+            for (int k = 0; k < n; ++k, p += 3) {
+                if (!chunk.passed[k]) continue;
+                glm::vec3 m;
+                glm::i16vec2 texel;
+                FragmentIn in = fragmentInAt(span, s.layout, k0 + k);
+                glm::vec3 c = texturedColor(s, polygon, in.st, shadedColor(s, polygon, in, m), texel);
+                p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
+            }
         } else if (s.shading == ShadingMode::gouraud) {
             gouraudChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3)

@@ -33,8 +33,9 @@ inline constexpr SlotInfo kSlots[] = {
     {"color", 3},   // the lit (or given) color, 0..1: flat and Gouraud shading
     {"normal", 3},  // the eye-space normal m: Phong shading
     {"eye", 3},     // the eye-space position P: Phong shading
+    {"texcoord", 2},  // (s, t): textures (Topic 3)
 };
-enum class Slot : std::uint8_t { color, normal, eye };  // the rows of kSlots, in order
+enum class Slot : std::uint8_t { color, normal, eye, texcoord };  // the rows of kSlots, in order
 
 inline constexpr int kSlotCount = int(sizeof kSlots / sizeof kSlots[0]);
 inline constexpr int kMaxSlotNumbers = [] {

@@ -15,6 +15,7 @@
 #include "core/scene/mesh.h"
 #include "core/shading/light.h"
 #include "core/shading/shading.h"
+#include "core/texture/texture.h"
 
 namespace rs {
 
@@ -32,11 +33,25 @@ struct ScreenPolygon {
     std::vector<glm::vec3> colors;    // one RGB color per vertex, 0..1
 };
 
+// How a texture combines with the light (Topic 7): decal (GL_DECAL, GL_REPLACE), the
+// pixel takes the texture's color, I = texture(s, t); modulate (GL_MODULATE), the
+// texture scales the lit color, I = texture(s, t) * I.
+enum class TextureMode { decal, modulate };
+
+// An object's texture: which one, and how it is read and combined.
+struct TextureUse {
+    int texture = -1;                               // index into Scene::textures; -1: none
+    TextureMode mode = TextureMode::modulate;       // OpenGL's default GL_TEXTURE_ENV_MODE
+    TextureFilter filter = TextureFilter::nearest;  // the notes' setTexture: GL_NEAREST
+    TextureWrap wrap = TextureWrap::repeat;         // GL_REPEAT, OpenGL's default
+};
+
 // A mesh placed in the world.
 struct Object {
     Mesh mesh;
     glm::mat4 transform{1.0f};  // model -> world: translate * rotate * scale
     int material = 0;           // index into Scene::materials
+    TextureUse texture;         // none by default
 };
 
 struct Scene {
@@ -56,6 +71,7 @@ struct Scene {
     glm::vec3 globalAmbient{0.2f};     // OpenGL's GL_LIGHT_MODEL_AMBIENT; textbook default 0
     std::vector<Material> materials = std::vector<Material>(1);  // [0] is the default material
 
+    std::vector<Texture> textures;            // bitmaps (files, or procedural ones baked), by index
     std::vector<Object> objects;              // 3D meshes, drawn with the depth test
     std::vector<ScreenPolygon> screenPolygons;  // drawn after them, in order, no depth test
 };

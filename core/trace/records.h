@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <glm/gtc/type_precision.hpp>
 
 namespace rs {
 
@@ -45,6 +46,7 @@ struct VertexRecord {
     glm::vec3 screen{0};      // window x, y in pixels and depth z in 0..1 (0 if w <= 0: behind the eye)
     glm::vec3 normal{0};      // unit normal in eye space
     glm::vec3 color{0};       // lit color (or the vertex color when unlit), clamped to 0..1
+    glm::vec2 texcoord{0};    // (s, t), the notes' glTexCoord2f (0 if the mesh has none)
 };
 
 // One corner of a polygon as the tiler sees it.
@@ -140,6 +142,8 @@ static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (thi
 struct PixelSide {
     glm::vec3 m{0};  // the interpolated normal, as shaded (renormalized unless the scene says not)
     glm::vec3 P{0};  // the interpolated eye-space position
+    glm::vec2 st{0};        // textured: the interpolated texture coordinates (s, t)
+    glm::i16vec2 texel{-1}; // textured, nearest: the texel [c][r] read (-1: none)
 };
 
 }  // namespace rs

@@ -1,0 +1,109 @@
+// Textures against real OpenGL (glref under OSMesa, llvmpipe): the notes' cube at several
+// angles, nearest and bilinear, decal and modulate under a light, repeat and clamp; the
+// notes' printed right face with its repeated vertex.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "app/glref/osmesa_context.h"
+#include "core/image/compare.h"
+#include "core/io/scene_json.h"
+#include "core/pipeline/pipeline.h"
+
+namespace rs {
+namespace {
+
+const std::string kScenes = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
+
+glref::OsmesaRenderer& gl() {
+    static glref::OsmesaRenderer renderer;
+    return renderer;
+}
+
+// The cube turned by xAngle about x, then yAngle about y (the notes' glRotated pair).
+Scene cubeAt(float xAngle, float yAngle) {
+    Scene s = loadScene(kScenes + "textured-cube.json");
+    glm::mat4 R = glm::rotate(glm::mat4(1), glm::radians(xAngle), glm::vec3(1, 0, 0));
+    R = glm::rotate(R, glm::radians(yAngle), glm::vec3(0, 1, 0));
+    for (Object& o : s.objects) o.transform = R;
+    return s;
+}
+
+// How many pixels differ, and how many by more than `allowed` in some channel.
+struct Difference {
+    std::int64_t differing = 0, beyond = 0, pixels = 0;
+};
+Difference differ(const Image& a, const Image& b, int allowed) {
+    Difference d;
+    d.pixels = std::int64_t(a.width) * a.height;
+    for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+        int worst = 0;
+        for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(int(a.rgb[i + k]) - int(b.rgb[i + k])));
+        d.differing += worst > 0;
+        d.beyond += worst > allowed;
+    }
+    return d;
+}
+
+void expectAgrees(const Scene& scene, const std::string& what, double identical, int allowed, double beyondShare) {
+    Image core = render(scene), opengl = gl().render(scene);
+    Difference d = differ(core, opengl, allowed);
+    std::printf("%s: %lld of %lld pixels differ, %lld by more than %d\n", what.c_str(), (long long)d.differing,
+                (long long)d.pixels, (long long)d.beyond, allowed);
+    EXPECT_GE(1.0 - double(d.differing) / double(d.pixels), identical) << what;
+    EXPECT_LE(double(d.beyond) / double(d.pixels), beyondShare) << what;
+}
+
+TEST(TextureOracle, TheNotesCubeWithNearestTexelsMatchesOpenGL) {
+    for (auto [x, y] : {std::pair{30.0f, -35.0f}, {0.0f, 0.0f}, {-20.0f, 60.0f}, {75.0f, 10.0f}, {45.0f, 45.0f}})
+        expectAgrees(cubeAt(x, y), "cube at " + std::to_string(int(x)) + ", " + std::to_string(int(y)), 0.999, 0, 0.001);
+}
+
+TEST(TextureOracle, BilinearIsWithinTwoInsideFaces) {
+    for (auto [x, y] : {std::pair{30.0f, -35.0f}, {-20.0f, 60.0f}}) {
+        Scene s = cubeAt(x, y);
+        for (Object& o : s.objects) o.texture.filter = TextureFilter::linear;
+        expectAgrees(s, "bilinear cube at " + std::to_string(int(x)), 0.0, 2, 0.001);
+    }
+}
+
+TEST(TextureOracle, ModulateUnderALightAndClampMatchOpenGL) {
+    Scene s = cubeAt(30, -35);
+    Light light;
+    light.position = glm::vec4(2, 3, 5, 1);
+    s.lights.push_back(light);
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        s.objects[i].texture.mode = TextureMode::modulate;
+        s.objects[i].texture.wrap = i % 2 ? TextureWrap::clamp : TextureWrap::repeat;
+    }
+    expectAgrees(s, "modulate, lit, Gouraud", 0.999, 1, 0.001);
+    s.shading = ShadingMode::flat;
+    expectAgrees(s, "modulate, lit, flat", 0.999, 1, 0.001);
+}
+
+// The notes' right face as printed: glVertex3f(1, -1, -1) twice, so the quad is the
+// triangle of its other three corners, and the texture corner (0, 2) given with the
+// repeated vertex is lost (the first of the two wins). OpenGL draws it so too; core
+// fills the same pixels, about half of the mended face's.
+TEST(TextureOracle, TheNotesPrintedRightFaceDrawsATriangle) {
+    Scene mended = cubeAt(30, -35);
+    Object right = mended.objects[1];
+    mended.objects = {right};
+    Scene printed = mended;
+    printed.objects[0].mesh.positions[0] = glm::vec3(1, -1, -1);  // as printed: vertex 1 repeats vertex 2
+    Image a = render(mended), b = render(printed);
+    auto covered = [&](const Image& image) {
+        std::int64_t n = 0;
+        for (std::size_t i = 0; i < image.rgb.size(); i += 3) n += image.rgb[i] != 255 || image.rgb[i + 1] != 255 || image.rgb[i + 2] != 255;
+        return n;
+    };
+    std::int64_t full = covered(a), triangle = covered(b);
+    EXPECT_GT(full, 1000);
+    EXPECT_NEAR(double(triangle) / double(full), 0.5, 0.1) << full << " then " << triangle;
+    expectAgrees(printed, "the printed right face", 0.999, 0, 0.001);
+}
+
+}  // namespace
+}  // namespace rs
