@@ -284,6 +284,14 @@ void readImageSettings(FieldReader& r, Scene& scene) {
     scene.interpolation = interpolation == "screen"        ? Interpolation::screen
                           : interpolation == "perspective" ? Interpolation::perspective
                                                            : Interpolation::byConvention;
+    if (r.has("stepping")) {
+        std::string stepping = r.choice("stepping", "hyperbolic", {"affine", "hyperbolic", "corrected"});
+        scene.stepping = stepping == "affine"       ? TextureStepping::affine
+                         : stepping == "corrected" ? TextureStepping::corrected
+                                                   : TextureStepping::hyperbolic;
+        scene.steppingGiven = true;
+    }
+    scene.correctEvery = r.integer("correctEvery", scene.correctEvery, 2, 1024);
     if (r.has("renormalize")) {
         if (!r.get("renormalize").is_boolean())
             r.place("renormalize").fail("expected true or false, got " + describe(r.get("renormalize")));

@@ -35,8 +35,12 @@ TilerSettings tilerSettings(const Scene& scene, const std::vector<Light>& eyeLig
     s.depthTest = !screen;
     s.renormalize = scene.renormalize;
     s.lit = !screen && !scene.lights.empty();
-    s.layout = slotsFor(scene.shading, s.lit, !screen && anyTextured(scene));
+    bool textured = !screen && anyTextured(scene);
+    s.layout = slotsFor(scene.shading, s.lit, textured);
     s.textures = &scene.textures;
+    s.stepping = textureStepping(scene);
+    s.correctEvery = scene.correctEvery;
+    if (textured && s.stepping != TextureStepping::affine) s.perspective = true;  // hyperbolic needs 1/w
     s.lighting = scene.convention;
     s.materials = &scene.materials;
     s.lightCount = int(std::min<std::size_t>(eyeLights.size(), kMaxLights));
@@ -65,8 +69,7 @@ std::vector<Pass> passes(const Scene& scene) {
     eye.eyeLights = eyeSpaceLights(scene, eye.view);
     eye.objectSettings = tilerSettings(scene, eye.eyeLights, false);
     eye.screenSettings = tilerSettings(scene, eye.eyeLights, true);
-    eye.pixelSides = (eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit) ||
-                     eye.objectSettings.layout.has(Slot::texcoord);
+    eye.pixelSides = eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit;
     return {eye};
 }
 

@@ -12,6 +12,7 @@
 #include "core/raster/values.h"
 #include "core/scene/scene.h"
 #include "core/shading/light.h"
+#include "core/texture/stepping.h"
 
 namespace rs {
 
@@ -49,6 +50,8 @@ struct TilerSettings {
     Convention lighting = Convention::opengl;  // Phong shading: which shading model
     const std::vector<Material>* materials = nullptr;
     const std::vector<Texture>* textures = nullptr;  // the scene's, for texture(s, t)
+    TextureStepping stepping = TextureStepping::hyperbolic;  // how (s, t) steps across a span
+    int correctEvery = 16;         // corrected stepping: exact every this many pixels
     std::array<Light, kMaxLights> lights{};  // in this pass's eye space
     int lightCount = 0;
     glm::vec3 globalAmbient{0};

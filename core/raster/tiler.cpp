@@ -20,6 +20,9 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
     r.flatCorner = polygon.flatCorner;
     r.clipped = polygon.clipped;
     r.perspective = s.perspective;
+    r.textured = polygon.texture.texture >= 0 && s.layout.has(Slot::texcoord);
+    r.stepping = s.stepping;
+    r.correctEvery = s.correctEvery;
     r.depthTest = s.depthTest;
     r.lit = s.lit;
     r.noArea = edges.noArea;

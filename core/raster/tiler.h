@@ -83,22 +83,30 @@ inline SpanInput kernelInput(const Values& start, const Values& inc, const Value
     return in;
 }
 
+// The texture coordinates at pixel k, stepped as the settings say (texture/stepping.h):
+// exact ones are start + j inc divided by its 1/w.
+inline glm::vec2 texcoordAt(const Span& span, const TilerSettings& s, int k) {
+    const ValueLayout& layout = s.layout;
+    auto exact = [&](int j) { return divided(advanced(span.start, span.inc, double(j), layout), layout).vec2(layout, Slot::texcoord); };
+    return glm::vec2(steppedTexcoord(s.stepping, s.correctEvery, k, span.ends.xright - span.ends.xleft + 1, exact));
+}
+
 // Pixel k's values for the fragment step (k = x - xleft): the color as the kernel finds
-// it, and (Phong) the normal and eye position, start + k inc divided by q.
-inline FragmentIn fragmentInAt(const Span& span, const ValueLayout& layout, int k) {
+// it, (Phong) the normal and eye position, start + k inc divided by q, and (textured) the
+// texture coordinates.
+inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k) {
+    const ValueLayout& layout = s.layout;
     FragmentIn in;
     if (layout.has(Slot::color)) {
         float w = wAt(span.kernel, k);
         in.color = {colorAt(span.kernel, 0, k, w), colorAt(span.kernel, 1, k, w), colorAt(span.kernel, 2, k, w)};
     }
-    if (layout.has(Slot::normal) || layout.has(Slot::texcoord)) {
-        // start + k inc, divided by its 1/w: hyperbolic (the notes' word) when the pass is
-        // perspective-correct, affine (q = 1 throughout) when it is screen-linear.
+    if (layout.has(Slot::normal)) {
         Values v = divided(advanced(span.start, span.inc, double(k), layout), layout);
         in.m = glm::vec3(v.vec3(layout, Slot::normal));
         in.P = glm::vec3(v.vec3(layout, Slot::eye));
-        in.st = glm::vec2(v.vec2(layout, Slot::texcoord));
     }
+    if (layout.has(Slot::texcoord)) in.st = texcoordAt(span, s, k);
     in.depth = std::uint32_t(depthAt(span.kernel, k));
     return in;
 }
@@ -115,7 +123,7 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
     for (int x = span.ends.xleft; x <= span.ends.xright; ++x) {
         // c = colorleft + (x - xleft) * colorinc (and so for every value), then the fragment step.
         int k = x - span.ends.xleft;
-        FragmentIn in = fragmentInAt(span, s.layout, k);
+        FragmentIn in = fragmentInAt(span, s, k);
         in.stored = depths ? depths[k] : 0;
         FragmentOut out = fragment(s, polygon, in);
         // Put c into the pixel at (x, ys), and its depth into the depth buffer.
@@ -140,7 +148,7 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
         if constexpr (Sink::wantsDetail)
             detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.P,
                                  (span.kernel.depth + k * span.kernel.depthInc - 0.5) / kDepthFar};
-        sink.pixel(r, detail, PixelSide{out.m, in.P, in.st, out.texel});
+        sink.pixel(r, detail, PixelSide{out.m, in.P});
     }
 }
 
@@ -166,7 +174,7 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
                 if (!chunk.passed[k]) continue;
                 glm::vec3 m;
                 glm::i16vec2 texel;
-                FragmentIn in = fragmentInAt(span, s.layout, k0 + k);
+                FragmentIn in = fragmentInAt(span, s, k0 + k);
                 glm::vec3 c = texturedColor(s, polygon, in.st, shadedColor(s, polygon, in, m), texel);
                 p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
             }
@@ -184,7 +192,7 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
             for (int k = 0; k < n; ++k, p += 3) {
                 if (!chunk.passed[k]) continue;
                 glm::vec3 m;
-                glm::vec3 c = phongColor(s, polygon, fragmentInAt(span, s.layout, k0 + k), m);
+                glm::vec3 c = phongColor(s, polygon, fragmentInAt(span, s, k0 + k), m);
                 p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
             }
         }
@@ -221,6 +229,13 @@ void recordScanline(int ys, const Span& span, const EdgePoint& left, const EdgeP
     r.cqinc = {span.kernel.cInc[0], span.kernel.cInc[1], span.kernel.cInc[2]};
     r.g0 = float(span.g);
     r.ginc = float(span.dg);
+    if (layout.has(Slot::texcoord)) {
+        r.stleft = glm::vec2(l.vec2(layout, Slot::texcoord));
+        r.stright = glm::vec2(rr.vec2(layout, Slot::texcoord));
+        glm::dvec2 st0 = span.start.vec2(layout, Slot::texcoord), stinc = span.inc.vec2(layout, Slot::texcoord);
+        r.stq0 = glm::dvec3(st0, span.start.q);
+        r.stqinc = glm::dvec3(stinc, span.inc.q);
+    }
     sink.scanline(r);
 }
 

@@ -15,6 +15,7 @@
 #include "core/scene/mesh.h"
 #include "core/shading/light.h"
 #include "core/shading/shading.h"
+#include "core/texture/stepping.h"
 #include "core/texture/texture.h"
 
 namespace rs {
@@ -63,6 +64,12 @@ struct Scene {
     ShadingMode shading = ShadingMode::gouraud;
     Interpolation interpolation = Interpolation::byConvention;
     bool renormalize = true;           // Phong shading: renormalize the lerped normal at each pixel
+    // How (s, t) steps across a span (texture/stepping.h): hyperbolic needs 1/w, so a
+    // textured scene stepped hyperbolically or corrected is perspective-correct throughout.
+    // Default: affine in the textbook convention, hyperbolic in OpenGL's (GL_NICEST).
+    TextureStepping stepping = TextureStepping::hyperbolic;
+    bool steppingGiven = false;        // false: as the convention says
+    int correctEvery = 16;             // corrected stepping: exact every this many pixels
 
     Camera camera;                     // the notes' cam.set((4,4,4),(0,0,0),(0,1,0)) by default
     bool aspectFromImage = true;       // the camera's aspect follows width / height
@@ -75,6 +82,12 @@ struct Scene {
     std::vector<Object> objects;              // 3D meshes, drawn with the depth test
     std::vector<ScreenPolygon> screenPolygons;  // drawn after them, in order, no depth test
 };
+
+// The stepping a scene's textures use: as given, else as its convention says.
+inline TextureStepping textureStepping(const Scene& scene) {
+    if (scene.steppingGiven) return scene.stepping;
+    return scene.convention == Convention::textbook ? TextureStepping::affine : TextureStepping::hyperbolic;
+}
 
 // The largest image side a scene, `--size` or the app accepts, in pixels.
 inline constexpr int kMaxImageSide = 8192;

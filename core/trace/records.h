@@ -15,6 +15,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/type_precision.hpp>
 
+#include "core/texture/stepping.h"
+
 namespace rs {
 
 // What a stage does. A run's stages are data (StageRecord): each pass of the pipeline
@@ -74,6 +76,9 @@ struct PolygonRecord {
     int flatCorner = 0;      // the face's corner (0-based) that color came from
     bool clipped = false;    // the near or far plane cut this polygon
     bool perspective = true; // values perspective-correct (false: linear in screen space)
+    bool textured = false;   // it wears a texture: its scan lines carry (s, t)
+    TextureStepping stepping = TextureStepping::hyperbolic;  // how (s, t) steps across a span
+    int correctEvery = 16;   // corrected stepping: exact every this many pixels
     bool depthTest = true;   // false: screen polygons, drawn with no depth test
     bool lit = false;        // Phong shading shades each pixel (false: the colors are lerped)
     bool noArea = false;     // it has no area (corners on one line, repeated, or not finite)
@@ -104,6 +109,11 @@ struct ScanlineRecord {
     float q0 = 1, qinc = 0;
     glm::vec3 cq0{0}, cqinc{0};
     float g0 = 0, ginc = 0;  // the fraction across the span at xleft, and per pixel
+    // Textured: (s, t) where the line crosses the left and right edges, and how (s, t)
+    // steps, as the tiler takes it (double): (s/w, t/w, 1/w) at pixel xleft and their
+    // change per pixel. spanTexcoordAt() gives (s, t) at any pixel, by the polygon's stepping.
+    glm::vec2 stleft{0}, stright{0};
+    glm::dvec3 stq0{0, 0, 1}, stqinc{0};
 };
 
 constexpr std::uint8_t kPixelWritten = 1;  // the depth test passed (or there was none)
@@ -142,8 +152,6 @@ static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (thi
 struct PixelSide {
     glm::vec3 m{0};  // the interpolated normal, as shaded (renormalized unless the scene says not)
     glm::vec3 P{0};  // the interpolated eye-space position
-    glm::vec2 st{0};        // textured: the interpolated texture coordinates (s, t)
-    glm::i16vec2 texel{-1}; // textured, nearest: the texel [c][r] read (-1: none)
 };
 
 }  // namespace rs

@@ -50,4 +50,18 @@ inline float spanInverseWAt(const ScanlineRecord& s, int x) { return inverseWAt(
 // opengl (x + 0.5 - xl) / (xr - xl).
 inline float spanFractionAt(const ScanlineRecord& s, int x) { return s.g0 + float(x - s.xleft) * s.ginc; }
 
+// Textured: the exact (hyperbolic) (s, t) at pixel k = x - xleft of scan line s, as the
+// tiler divides it: (s/w, t/w at k) / (1/w at k).
+inline glm::dvec2 spanExactTexcoordAt(const ScanlineRecord& s, int k) {
+    double w = 1.0 / (s.stq0.z + double(k) * s.stqinc.z);
+    return glm::dvec2((s.stq0.x + double(k) * s.stqinc.x) * w, (s.stq0.y + double(k) * s.stqinc.y) * w);
+}
+
+// Textured: (s, t) at pixel x, stepped as the polygon's record says (affine, hyperbolic
+// or corrected): the number the fragment step read the texture at, to the last bit.
+inline glm::vec2 spanTexcoordAt(const PolygonRecord& p, const ScanlineRecord& s, int x) {
+    auto exact = [&](int j) { return spanExactTexcoordAt(s, j); };
+    return glm::vec2(steppedTexcoord(p.stepping, p.correctEvery, x - s.xleft, s.xright - s.xleft + 1, exact));
+}
+
 }  // namespace rs
