@@ -23,6 +23,7 @@ add_library(rs_core STATIC
   trace/fill_counts.cpp
   texture/texture.cpp
   texture/procedural.cpp
+  texture/stepping_error.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)

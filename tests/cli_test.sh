@@ -208,6 +208,24 @@ assert e['pixelShading']['lights'][0]['lambert'] > 0" "$work/out"
 expect explain-one-line [ "$(wc -l <"$work/out")" = 1 ]
 check explain-pretty 0 "$cli" explain "$sphere" --shading phong --pixel 160,120 --pretty
 expect explain-pretty-indented [ "$(wc -l <"$work/out")" -gt 50 ]
+# A textured pixel: (s, t) by the stepping used and by both methods, and the texel read;
+# the recorded texel is the one whose color the pixel shows (the cube's faces are decal).
+cube="$src/assets/scenes/textured-cube.json"
+check explain-textured 0 "$cli" explain "$cube" --pixel 320,200
+expect explain-textured-st python3 -c "
+import json,sys
+e=json.load(open(sys.argv[1]))
+t=e['fragments'][-1]['texture']
+assert set(t) >= {'used', 'affine', 'hyperbolic', 'texture'}, t
+assert t['used'] == t['hyperbolic'], t
+assert all(0 <= v < 64 for v in t['used']['texel']), t" "$work/out"
+check render-textured-affine 0 "$cli" render "$cube" --stepping affine -o "$work/cube-affine.png"
+check render-textured 0 "$cli" render "$cube" -o "$work/cube.png"
+check compare-steppings 0 "$cli" compare "$work/cube.png" "$work/cube-affine.png"
+expect steppings-differ python3 -c "
+import json,sys
+assert json.load(open(sys.argv[1]))['differing'] > 100" "$work/out"
+check render-bad-stepping 2 "$cli" render "$cube" --stepping diagonal -o "$work/x.png"
 check explain-background 0 "$cli" explain "$quad" --pixel 0,0
 expect explain-background-says grep -q "no polygon covers this pixel" "$work/out"
 check explain-outside 2 "$cli" explain "$quad" --pixel 64,10

@@ -8,6 +8,7 @@
 
 #include "core/pipeline/pipeline.h"
 #include "core/texture/procedural.h"
+#include "core/texture/stepping_error.h"
 #include "core/trace/span_values.h"
 
 namespace rs {
@@ -197,6 +198,25 @@ TEST(Stepping, GrazingEdgeOnNearPlaneAndHugeCoordinatesStayInRange) {
                         << c.name << ": (" << st.x << ", " << st.y << ") outside the face's range";
                 }
             }
+}
+
+// The error measure: head-on every method is within rounding of the truth (a nearest
+// texel read is at most half a texel's diagonal off, and the recorded (s, t) is far
+// closer); tilted, hyperbolic stays within rounding while affine grows with the angle and
+// corrected every 8 lies between.
+TEST(Stepping, ErrorAgainstRayPlaneIntersectionsGrowsOnlyForAffine) {
+    SteppingError flat = steppingError(tiltedFace(0, 128, 256, TextureStepping::hyperbolic));
+    EXPECT_GT(flat.pixels, 3000);
+    EXPECT_LT(flat.max, 0.01);
+    EXPECT_LT(steppingError(tiltedFace(0, 128, 256, TextureStepping::affine)).max, 0.01);
+    SteppingError h = steppingError(tiltedFace(60, 128, 256, TextureStepping::hyperbolic));
+    SteppingError a = steppingError(tiltedFace(60, 128, 256, TextureStepping::affine));
+    SteppingError c = steppingError(tiltedFace(60, 128, 256, TextureStepping::corrected, 8));
+    EXPECT_LT(h.max, 0.01);
+    EXPECT_GT(a.max, 5.0) << "affine at 60 degrees is off by texels";
+    EXPECT_LT(c.max, a.max / 4);
+    EXPECT_GT(c.max, h.max);
+    EXPECT_GT(steppingError(tiltedFace(80, 128, 256, TextureStepping::affine)).rmse, a.rmse);
 }
 
 }  // namespace

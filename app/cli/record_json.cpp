@@ -10,7 +10,8 @@ Json toJson(glm::vec4 v) { return Json::array({v.x, v.y, v.z, v.w}); }
 Json toJson(const VertexRecord& r) {
     return Json{{"object", r.object}, {"vertex", r.vertex},     {"model", toJson(r.model)},
                 {"world", toJson(r.world)}, {"eye", toJson(r.eye)}, {"clip", toJson(r.clip)},
-                {"screen", toJson(r.screen)}, {"normal", toJson(r.normal)}, {"color", toJson(r.color)}};
+                {"screen", toJson(r.screen)}, {"normal", toJson(r.normal)}, {"color", toJson(r.color)},
+                {"texcoord", toJson(r.texcoord)}};
 }
 
 Json toJson(const PolygonRecord& r) {
@@ -23,10 +24,29 @@ Json toJson(const PolygonRecord& r) {
                 {"ybott", r.ybott},     {"ytop", r.ytop},     {"corners", corners},
                 {"flatColor", toJson(r.flatColor)}, {"flatCorner", r.flatCorner},
                 {"clipped", r.clipped}, {"perspective", r.perspective}, {"depthTest", r.depthTest},
-                {"lit", r.lit}, {"noArea", r.noArea}};
+                {"lit", r.lit}, {"noArea", r.noArea}, {"textured", r.textured},
+                {"stepping", steppingName(r.stepping)}, {"correctEvery", r.correctEvery}};
 }
 
+const char* steppingName(TextureStepping s) {
+    return s == TextureStepping::affine ? "affine" : s == TextureStepping::corrected ? "corrected" : "hyperbolic";
+}
+
+Json toJson(glm::dvec3 v) { return Json::array({v.x, v.y, v.z}); }
+
 Json toJson(const ScanlineRecord& r) {
+    Json j = scanlineJson(r);
+    // Textured spans: (s, t) on the edges and how (s/w, t/w, 1/w) steps from xleft.
+    if (r.stq0 != glm::dvec3(0, 0, 1) || r.stqinc != glm::dvec3(0)) {
+        j["stleft"] = toJson(r.stleft);
+        j["stright"] = toJson(r.stright);
+        j["stq0"] = toJson(r.stq0);
+        j["stqinc"] = toJson(r.stqinc);
+    }
+    return j;
+}
+
+Json scanlineJson(const ScanlineRecord& r) {
     return Json{{"ys", r.ys},
                 {"xleft", r.xleft},
                 {"xright", r.xright},

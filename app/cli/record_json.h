@@ -17,6 +17,8 @@ Json toJson(glm::vec4 v);
 Json toJson(const VertexRecord& r);
 Json toJson(const PolygonRecord& r);
 Json toJson(const ScanlineRecord& r);
+Json scanlineJson(const ScanlineRecord& r);  // the fields every scan line has
+const char* steppingName(TextureStepping s);
 Json toJson(const PixelRecord& r);
 Json toJson(const Shading& s);
 

@@ -1,4 +1,4 @@
-// app/cli/scene_options.cpp: SCENE [--shading M] [--convention C] [--size WxH].
+// app/cli/scene_options.cpp: SCENE [--shading M] [--convention C] [--size WxH] [--stepping S].
 #include "app/cli/scene_options.h"
 
 #include "app/cli/verbs.h"
@@ -17,6 +17,9 @@ void addSceneOptions(CLI::App* verb, SceneOptions& options, bool allShading) {
     verb->add_option("--convention", options.convention, "textbook (the notes) or opengl, instead of the scene's")
         ->check(CLI::IsMember({"textbook", "opengl"}));
     verb->add_option("--size", options.size, "Render at WxH instead of the scene's size");
+    verb->add_option("--stepping", options.stepping,
+                     "How texture coordinates step across a span, instead of the scene's (Topic 3)")
+        ->check(CLI::IsMember({"affine", "hyperbolic", "corrected"}));
 }
 
 ShadingMode shadingMode(const std::string& name) {
@@ -37,6 +40,12 @@ Scene loadWithOptions(const SceneOptions& options) {
     if (!options.shading.empty() && options.shading != "all") scene.shading = shadingMode(options.shading);
     if (!options.convention.empty())
         scene.convention = options.convention == "textbook" ? Convention::textbook : Convention::opengl;
+    if (!options.stepping.empty()) {
+        scene.stepping = options.stepping == "affine"      ? TextureStepping::affine
+                         : options.stepping == "corrected" ? TextureStepping::corrected
+                                                           : TextureStepping::hyperbolic;
+        scene.steppingGiven = true;
+    }
     return scene;
 }
 

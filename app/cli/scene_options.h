@@ -12,6 +12,7 @@ namespace rs::cli {
 struct SceneOptions {
     std::string scene;       // the scene file
     std::string shading;     // "flat", "gouraud", "phong", or empty for the scene's own
+    std::string stepping;    // "affine", "hyperbolic", "corrected", or empty for the scene's own
     std::string convention;  // "textbook", "opengl", or empty for the scene's own
     std::string size;        // "WxH", or empty for the scene's own size
 };

@@ -7,6 +7,7 @@
 #include "app/cli/scene_options.h"
 #include "app/cli/verbs.h"
 #include "core/pipeline/explain.h"
+#include "core/trace/span_values.h"
 
 namespace rs::cli {
 
@@ -17,7 +18,35 @@ struct ExplainOptions {
     bool pretty = false;  // indented, one number a line (default: one line)
 };
 
-Json fragmentJson(const Fragment& f) {
+Json fragmentBase(const Fragment& f);
+
+// A textured fragment's (s, t), by the polygon's own stepping and by both affine and
+// hyperbolic stepping (from its scan line's record), and the texel nearest filtering
+// reads at each.
+Json texcoordJson(const Scene& scene, const Fragment& f) {
+    Json j;
+    PolygonRecord p = f.polygon;
+    const Object& object = scene.objects[std::size_t(p.object)];
+    const Texture& texture = scene.textures[std::size_t(object.texture.texture)];
+    for (TextureStepping s : {p.stepping, TextureStepping::affine, TextureStepping::hyperbolic}) {
+        p.stepping = s;
+        glm::vec2 st = spanTexcoordAt(p, f.scanline, f.pixel.x);
+        glm::ivec2 texel = nearestTexel(texture, st, object.texture.wrap);
+        Json one{{"st", toJson(st)}, {"texel", Json::array({texel.x, texel.y})}};
+        if (s == f.polygon.stepping && !j.contains("used")) j["used"] = one;
+        j[steppingName(s)] = one;
+    }
+    j["texture"] = texture.name;
+    return j;
+}
+
+Json fragmentJson(const Scene& scene, const Fragment& f) {
+    Json j = fragmentBase(f);
+    if (f.polygon.textured && f.polygon.object >= 0) j["texture"] = texcoordJson(scene, f);
+    return j;
+}
+
+Json fragmentBase(const Fragment& f) {
     return Json{{"polygon", toJson(f.polygon)},
                 {"scanline", toJson(f.scanline)},
                 {"g", f.detail.g},
@@ -45,7 +74,7 @@ Json explanationJson(const Scene& scene, const Explanation& e) {
         j["winner"] = e.winner;
     }
     Json fragments = Json::array();
-    for (const Fragment& f : e.fragments) fragments.push_back(fragmentJson(f));
+    for (const Fragment& f : e.fragments) fragments.push_back(fragmentJson(scene, f));
     j["fragments"] = fragments;
     if (e.pixelShaded) j["pixelShading"] = toJson(e.shading);
     if (!e.corners.empty()) {

@@ -68,7 +68,19 @@ struct Span {
     Values start, inc;      // at pixel xleft (its center, opengl) and the change per pixel, times q
     SpanInput kernel;       // the same as the per-pixel arithmetic takes it (span_kernel.h)
     double g = 0, dg = 0;   // the fraction across the span at xleft, and per pixel
+    mutable TexcoordStepper st;  // textured: how (s, t) steps across it (k rising)
 };
+
+// The span's texture-coordinate stepper: (s/w, t/w, 1/w) at xleft and per pixel.
+inline void setUpTexcoords(Span& span, const TilerSettings& s) {
+    const ValueLayout& layout = s.layout;
+    span.st = TexcoordStepper{};
+    span.st.stq0 = glm::dvec3(span.start.vec2(layout, Slot::texcoord), span.start.q);
+    span.st.stqinc = glm::dvec3(span.inc.vec2(layout, Slot::texcoord), span.inc.q);
+    span.st.n = span.ends.xright - span.ends.xleft + 1;
+    span.st.stepping = s.stepping;
+    span.st.every = s.correctEvery;
+}
 
 // The span's start and step as span_kernel.h takes them: depth in 24-bit steps, and the
 // Gouraud color and 1/w in float.
@@ -83,13 +95,8 @@ inline SpanInput kernelInput(const Values& start, const Values& inc, const Value
     return in;
 }
 
-// The texture coordinates at pixel k, stepped as the settings say (texture/stepping.h):
-// exact ones are start + j inc divided by its 1/w.
-inline glm::vec2 texcoordAt(const Span& span, const TilerSettings& s, int k) {
-    const ValueLayout& layout = s.layout;
-    auto exact = [&](int j) { return divided(advanced(span.start, span.inc, double(j), layout), layout).vec2(layout, Slot::texcoord); };
-    return glm::vec2(steppedTexcoord(s.stepping, s.correctEvery, k, span.ends.xright - span.ends.xleft + 1, exact));
-}
+// The texture coordinates at pixel k, stepped as the settings say (texture/stepping.h).
+inline glm::vec2 texcoordAt(const Span& span, int k) { return glm::vec2(span.st.at(k)); }
 
 // Pixel k's values for the fragment step (k = x - xleft): the color as the kernel finds
 // it, (Phong) the normal and eye position, start + k inc divided by q, and (textured) the
@@ -106,7 +113,7 @@ inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k) 
         in.m = glm::vec3(v.vec3(layout, Slot::normal));
         in.P = glm::vec3(v.vec3(layout, Slot::eye));
     }
-    if (layout.has(Slot::texcoord)) in.st = texcoordAt(span, s, k);
+    if (layout.has(Slot::texcoord)) in.st = texcoordAt(span, k);
     in.depth = std::uint32_t(depthAt(span.kernel, k));
     return in;
 }
@@ -318,6 +325,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             span.inc = planes.ddx;
             span.kernel = kernelInput(span.start, span.inc, layout);
         }
+        if (layout.has(Slot::texcoord)) setUpTexcoords(span, s);
         if constexpr (Sink::records) fillSpanStepped(polygon, s, ys, span, fb, sink);
         else fillSpanFast(polygon, s, ys, span, fb);
     }

@@ -38,6 +38,40 @@ glm::dvec2 steppedTexcoord(TextureStepping stepping, int every, int k, int n, co
     return a + (b - a) * (double(k - k0) / double(k1 - k0));
 }
 
+// The exact (s, t) at pixel k of a span whose (s/w, t/w, 1/w) start at stq0 and change by
+// stqinc per pixel: (s/w, t/w) / (1/w), in the tiler's own order of operations.
+inline glm::dvec2 exactTexcoord(glm::dvec3 stq0, glm::dvec3 stqinc, int k) {
+    double w = 1.0 / (stq0.z + double(k) * stqinc.z);
+    return glm::dvec2((stq0.x + double(k) * stqinc.x) * w, (stq0.y + double(k) * stqinc.y) * w);
+}
+
+// The tiler's stepper across one span, pixel by pixel (k rising): hyperbolic divides at
+// each pixel; affine and corrected divide only at the ends of their runs (once a span,
+// or once every N pixels) and step s += sinc in between. Gives steppedTexcoord's
+// numbers exactly.
+struct TexcoordStepper {
+    glm::dvec3 stq0{0, 0, 1}, stqinc{0};
+    int n = 1;  // pixels in the span
+    TextureStepping stepping = TextureStepping::hyperbolic;
+    int every = 16;
+    int k0 = -1, k1 = -1;   // the run the cached ends belong to
+    glm::dvec2 a{0}, b{0};  // exact (s, t) at k0 and k1
+
+    glm::dvec2 at(int k) {
+        if (stepping == TextureStepping::hyperbolic || n <= 1) return exactTexcoord(stq0, stqinc, k);
+        int e = std::max(every, 1);
+        int run = stepping == TextureStepping::corrected ? k / e * e : 0;  // the run's first pixel
+        if (run != k0) {  // a new run: divide at its two ends
+            k0 = run;
+            k1 = stepping == TextureStepping::corrected ? std::min(k0 + e, n - 1) : n - 1;
+            a = exactTexcoord(stq0, stqinc, k0);
+            b = k1 != k0 ? exactTexcoord(stq0, stqinc, k1) : a;
+        }
+        if (k1 == k0) return a;
+        return a + (b - a) * (double(k - k0) / double(k1 - k0));
+    }
+};
+
 // The fraction g along the face at screen fraction f, for 1/w qL and qR at the ends.
 inline double faceFraction(double f, double qL, double qR) {
     double d = (1 - f) * qL + f * qR;

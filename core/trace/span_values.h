@@ -52,10 +52,7 @@ inline float spanFractionAt(const ScanlineRecord& s, int x) { return s.g0 + floa
 
 // Textured: the exact (hyperbolic) (s, t) at pixel k = x - xleft of scan line s, as the
 // tiler divides it: (s/w, t/w at k) / (1/w at k).
-inline glm::dvec2 spanExactTexcoordAt(const ScanlineRecord& s, int k) {
-    double w = 1.0 / (s.stq0.z + double(k) * s.stqinc.z);
-    return glm::dvec2((s.stq0.x + double(k) * s.stqinc.x) * w, (s.stq0.y + double(k) * s.stqinc.y) * w);
-}
+inline glm::dvec2 spanExactTexcoordAt(const ScanlineRecord& s, int k) { return exactTexcoord(s.stq0, s.stqinc, k); }
 
 // Textured: (s, t) at pixel x, stepped as the polygon's record says (affine, hyperbolic
 // or corrected): the number the fragment step read the texture at, to the last bit.
