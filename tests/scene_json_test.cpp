@@ -280,6 +280,12 @@ TEST(SceneJson, TexturesAreNamedCheckedAndRead) {
     expectError(R"({ "textures": { "t": { "procedural": "marble" } } })", "textures.t.procedural", "expected one of");
     expectError(R"({ "textures": { "t": { "procedural": "checkerboard", "size": 5000 } } })", "textures.t.size", "4096");
     expectError(R"({ "textures": { "t": { "procedural": "fakesphere", "size": [2.5, 3] } } })", "textures.t.size", "whole");
+    expectError(R"({ "textures": { "a": { "procedural": "checkerboard", "size": 4096 },
+                                   "b": { "procedural": "checkerboard", "size": 4096 },
+                                   "c": { "procedural": "checkerboard", "size": 4096 },
+                                   "d": { "procedural": "checkerboard", "size": 4096 },
+                                   "e": { "procedural": "checkerboard", "size": 16 } } })",
+                "textures.e", "more than 64 M texels");
     expectError(R"({ "textures": { "t": { "procedural": "checkerboard", "colors": [[1, 0, 0]] } } })",
                 "textures.t.colors", "at least 2");
     expectError(R"({ "textures": { "t": { "procedural": "fakesphere" } },

@@ -86,9 +86,13 @@ std::map<std::string, int> readTextures(const Json& value, const JsonPlace& plac
                                         Scene& scene) {
     if (!value.is_object()) place.fail("expected an object of named textures, got " + describe(value));
     std::map<std::string, int> byName;
+    std::int64_t texels = 0;
     for (const auto& item : value.items()) {
         scene.textures.push_back(readTexture(item.value(), place.field(item.key()), folder, item.key()));
         byName[item.key()] = int(scene.textures.size()) - 1;
+        texels += std::int64_t(scene.textures.back().columns) * scene.textures.back().rows;
+        if (texels > kMaxSceneTexels)
+            place.field(item.key()).fail("the scene's textures come to more than 64 M texels (192 MB) with this one");
     }
     return byName;
 }

@@ -11,6 +11,7 @@
 // (or, if not found there, to assets/), at most 4096 texels a side.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -22,6 +23,8 @@
 namespace rs {
 
 inline constexpr int kMaxTextureSide = 4096;
+// All of a scene's textures together: at most 64 M texels (192 MB), four 4096 x 4096 ones.
+inline constexpr std::int64_t kMaxSceneTexels = std::int64_t(1) << 26;
 
 // An image as a texture: rows flipped, so that row r = 0 is the picture's bottom (t = 0).
 Texture textureFromImage(const Image& image, const std::string& name);
