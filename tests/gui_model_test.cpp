@@ -750,6 +750,39 @@ struct Walk {
                         "the record's value at the edge");
                 if (q > 1e-3) expect3(l, (a * float(qa) + (b * float(qb) - a * float(qa)) * float(f)) / float(q), printed,
                                       0.015f, "the perspective lerp's arithmetic");
+            } else if (l.rfind("  stleft = ", 0) == 0 || l.rfind("  stright = ", 0) == 0) {
+                bool isLeft = l[4] == 'l';
+                const CornerRecord& lo = p.corners[isLeft ? s.leftLower : s.rightLower];
+                const CornerRecord& hi = p.corners[isLeft ? s.leftUpper : s.rightUpper];
+                std::vector<double> n = numbersIn(l.substr(l.find("= lerp(", 12)));
+                glm::vec2 st = isLeft ? s.stleft : s.stright;
+                glm::vec2 printed{float(n[n.size() - 2]), float(n.back())};
+                expect3(l, glm::vec3(printed, 0), glm::vec3(st, 0), 0.000051f, "(s, t) on the edge");
+                if (p.perspective) {  // (a) * qa, (b) * qb, f, q
+                    glm::dvec2 a(n[0], n[1]), b(n[3], n[4]);
+                    expect3(l, glm::vec3(glm::vec2(a), 0), glm::vec3(lo.texcoord, 0), 0.000051f, "lower corner's (s, t)");
+                    expect3(l, glm::vec3(glm::vec2(b), 0), glm::vec3(hi.texcoord, 0), 0.000051f, "upper corner's (s, t)");
+                    // (f and 1/w at the crossing at the record's precision: the printed ones are
+                    // rounded, and a steep 1/w magnifies that)
+                    double f = isLeft ? s.fleft : s.fright, q = n[2] + (n[5] - n[2]) * f;
+                    glm::dvec2 lerped = (a * n[2] + (b * n[5] - a * n[2]) * f) / q;
+                    expect3(l, glm::vec3(glm::vec2(lerped), 0), glm::vec3(printed, 0),
+                            0.002f + 0.0006f * float(glm::length(b - a)), "the perspective lerp's arithmetic");
+                } else {
+                    glm::dvec2 a(n[0], n[1]), b(n[2], n[3]);
+                    expect3(l, glm::vec3(glm::vec2(a), 0), glm::vec3(lo.texcoord, 0), 0.000051f, "lower corner's (s, t)");
+                    expect3(l, glm::vec3(glm::vec2(a + (b - a) * n[4]), 0), glm::vec3(printed, 0),
+                            0.0002f + 0.00051f * float(glm::length(b - a)), "the lerp's arithmetic");
+                }
+            } else if (l.rfind("(s/w, t/w, 1/w) from xleft: ", 0) == 0) {
+                std::vector<double> n = numbersIn(l.substr(28));
+                for (int i = 0; i < 3; ++i) {
+                    expect1(l, n[std::size_t(i)], s.stq0[i], 0.0000051 + std::abs(s.stq0[i]) * 1e-5, "(s/w, t/w, 1/w) at xleft");
+                    expect1(l, n[std::size_t(3 + i)], s.stqinc[i], 0.00000051 + std::abs(s.stqinc[i]) * 1e-5, "its step");
+                }
+                bool says = l.find(p.stepping == TextureStepping::affine ? "affine" : p.stepping == TextureStepping::corrected
+                                                                                        ? "corrected" : "hyperbolic") != std::string::npos;
+                if (!says) fail(l, "names another stepping than the record's");
             } else if (l.rfind("xleft = ceil(xl - 0.5) = ", 0) == 0) {
                 std::vector<double> n = numbersIn(l);  // 0.5, xleft, 0.5, xright
                 expect1(l, n[1], s.xleft, 0, "xleft");
@@ -837,6 +870,28 @@ struct Walk {
                     expect3(l, vec3After(l, 29), side->m, 0.00051f, "m");
                     expect3(l, vec3After(l, l.find("P = ")), side->P, 0.00051f, "P");
                 }
+            } else if (l.rfind("(s, t) = ", 0) == 0) {
+                glm::vec2 st = spanTexcoordAt(p, s, px.x);
+                std::size_t open = l.rfind("= (");
+                std::vector<double> n = numbersIn(l.substr(open));
+                expect3(l, glm::vec3(float(n[0]), float(n[1]), 0), glm::vec3(st, 0), 0.000051f, "(s, t)");
+            } else if (l.rfind("texel = [(int)(s * C)][(int)(t * R)]", 0) == 0) {
+                const TextureUse& use = scene.objects[std::size_t(p.object)].texture;
+                const Texture& tex = scene.textures[std::size_t(use.texture)];
+                std::vector<double> n = numbersIn(l.substr(l.rfind("= [")));
+                glm::ivec2 texel = nearestTexel(tex, spanTexcoordAt(p, s, px.x), use.wrap);
+                expect1(l, n[0], texel.x, 0, "texel c");
+                expect1(l, n[1], texel.y, 0, "texel r");
+                // Decal and nearest: the pixel shows that very texel.
+                if (use.mode == TextureMode::decal && written)
+                    for (int k = 0; k < 3; ++k) expect1(l, px.newColor[k], tex.texel(texel.x, texel.y)[k], 0, "the texel's byte");
+            } else if (l.rfind("bilinear: the 4 texels around", 0) == 0) {
+            } else if (l.rfind("texture(s, t) = ", 0) == 0) {
+                const TextureUse& use = scene.objects[std::size_t(p.object)].texture;
+                glm::vec3 read = sampleTexture(scene.textures[std::size_t(use.texture)], spanTexcoordAt(p, s, px.x), use.filter, use.wrap);
+                expect3(l, vec3After(l, 16), read, 0.00051f, "texture(s, t)");
+            } else if (l.rfind("decal: c = texture(s, t) = ", 0) == 0 || l.rfind("modulate: c = texture(s, t) * c = ", 0) == 0) {
+                c = vec3After(l, l.rfind("= "));
             } else if (l.rfind("depth test: ", 0) == 0) {
                 if (!p.depthTest) fail(l, "a depth test on a polygon that has none");
                 std::vector<double> n = numbersIn(l);
@@ -935,6 +990,18 @@ std::vector<std::pair<std::string, Scene>> walkScenes() {
     offImage.height = 30;
     offImage.screenPolygons.push_back({{{-10, 25}, {30, 28}, {35, -8}, {5, 2}}, {{1, 1, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}}});
     out.emplace_back("clockwise, half off the image", offImage);
+    for (const char* name : {"textured-cube", "topic3-textures"}) {  // textured: affine, hyperbolic, corrected
+        Scene s = loadScene(scenePath(std::string(name) + ".json"));
+        resize(s, 64, 48);
+        out.emplace_back(name, s);
+    }
+    Scene corrected = loadScene(scenePath("topic3-textures.json"));
+    resize(corrected, 64, 48);
+    corrected.stepping = TextureStepping::corrected;
+    corrected.steppingGiven = true;
+    corrected.correctEvery = 4;
+    for (Object& o : corrected.objects) o.texture.filter = TextureFilter::linear, o.texture.mode = TextureMode::modulate;
+    out.emplace_back("corrected, bilinear, modulate", corrected);
     Scene nearCut = loadScene(scenePath("cube-directional.json"));  // the eye inside the cube: faces cut by the near plane
     resize(nearCut, 40, 30);
     nearCut.camera.set({0.2f, 0.1f, 0.3f}, {0, 0, -1}, {0, 1, 0});
@@ -983,7 +1050,7 @@ TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
                 EXPECT_GT(walk.checked, 100);
                 ++scenes;
             }
-    EXPECT_EQ(scenes, 7 * 3 * 2);
+    EXPECT_EQ(scenes, 10 * 3 * 2);
     // The walk saw the hard cases, not only the easy ones.
     EXPECT_GT(clippedSeen, 0);
     EXPECT_GT(perspectiveSeen, 0);

@@ -19,7 +19,8 @@ Json toJson(const PolygonRecord& r) {
     for (int i = 0; i < std::min(r.cornerCount, kMaxRecordedCorners); ++i)
         corners.push_back(Json{{"screen", toJson(r.corners[i].screen)}, {"depth", r.corners[i].depth},
                                {"color", toJson(r.corners[i].color)}, {"normal", toJson(r.corners[i].normal)},
-                               {"invW", r.corners[i].invW}, {"faceCorner", r.corners[i].faceCorner}});
+                               {"invW", r.corners[i].invW}, {"faceCorner", r.corners[i].faceCorner},
+                               {"texcoord", toJson(r.corners[i].texcoord)}});
     return Json{{"object", r.object},   {"face", r.face},     {"part", r.part},
                 {"ybott", r.ybott},     {"ytop", r.ytop},     {"corners", corners},
                 {"flatColor", toJson(r.flatColor)}, {"flatCorner", r.flatCorner},

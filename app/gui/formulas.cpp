@@ -20,6 +20,7 @@ std::string printf(const char* f, ...) {
     return buffer;
 }
 
+std::string format2(glm::vec2 v) { return printf("(%.4f, %.4f)", v.x, v.y); }
 std::string format4(glm::vec4 v) { return printf("(%.3f, %.3f, %.3f, %.3f)", v.x, v.y, v.z, v.w); }
 std::string bytes(const std::array<std::uint8_t, 3>& c) { return printf("(%d, %d, %d)", c[0], c[1], c[2]); }
 
@@ -68,6 +69,58 @@ void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, cons
                              side.f, q));
     if (mode == ShadingMode::gouraud) value("color", lo.color, hi.color, side.color);
     if (mode == ShadingMode::phong) value("m", lo.normal, hi.normal, side.normal);
+    if (p.textured) {  // (s, t) along the edge, lerped as the values are
+        glm::vec2 st = side.name[0] == 'l' ? s.stleft : s.stright;
+        if (!perspective)
+            out.push_back(printf("  st%s = lerp(st%s, st%s, f) = lerp(%s, %s, %.3f) = %s", n, a, b, format2(lo.texcoord).c_str(),
+                                 format2(hi.texcoord).c_str(), side.f, format2(st).c_str()));
+        else
+            out.push_back(printf("  st%s = lerp(st%s/w%s, st%s/w%s, f) / (1/w) = lerp(%s * %.5f, %s * %.5f, %.3f) / %.5f = %s",
+                                 n, a, a, b, b, format2(lo.texcoord).c_str(), lo.invW, format2(hi.texcoord).c_str(),
+                                 hi.invW, side.f, q, format2(st).c_str()));
+    }
+}
+
+// The shaded c a texture combines with, as the fragment step had it: the flat color,
+// the lerped color (the tiler's own, from the record), or Phong's at the pixel.
+glm::vec3 shadedColor(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
+                      const PixelSide* side) {
+    if (scene.shading == ShadingMode::flat) return p.flatColor;
+    if (scene.shading == ShadingMode::phong && p.lit && side && p.object >= 0) return pixelShading(scene, p, *side).color;
+    return spanColorAt(s, px.x);
+}
+
+// A textured pixel: its (s, t) by the polygon's stepping, the texel read, texture(s, t)
+// and how it combines with c.
+void textureLines(Lines& out, const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s,
+                  const PixelRecord& px, glm::vec3 shaded) {
+    if (!p.textured || p.object < 0 || p.object >= int(scene.objects.size())) return;
+    const TextureUse& use = scene.objects[std::size_t(p.object)].texture;
+    if (use.texture < 0 || use.texture >= int(scene.textures.size())) return;
+    const Texture& t = scene.textures[std::size_t(use.texture)];
+    glm::vec2 st = spanTexcoordAt(p, s, px.x);
+    int k = px.x - s.xleft, n = s.xright - s.xleft;
+    if (p.stepping == TextureStepping::hyperbolic)
+        out.push_back(printf("(s, t) = (s/w, t/w) / (1/w) at k = %d = %s  (hyperbolic)", k, format2(st).c_str()));
+    else if (p.stepping == TextureStepping::affine)
+        out.push_back(printf("(s, t) = lerp((s, t) at xleft, at xright, %d / %d) = %s  (affine)", k, std::max(n, 1),
+                             format2(st).c_str()));
+    else
+        out.push_back(printf("(s, t) = lerp of the exact (s, t) at every %dth pixel, at k = %d = %s  (corrected)",
+                             p.correctEvery, k, format2(st).c_str()));
+    const char* wrap = use.wrap == TextureWrap::repeat ? "repeat: the fractional part" : "clamp to 0..1";
+    if (use.filter == TextureFilter::nearest) {
+        glm::ivec2 texel = nearestTexel(t, st, use.wrap);
+        out.push_back(printf("texel = [(int)(s * C)][(int)(t * R)] with C = %d, R = %d (%s) = [%d][%d]", t.columns,
+                             t.rows, wrap, texel.x, texel.y));
+    } else {
+        out.push_back(printf("bilinear: the 4 texels around (s * C - 0.5, t * R - 0.5) with C = %d, R = %d (%s)",
+                             t.columns, t.rows, wrap));
+    }
+    glm::vec3 read = sampleTexture(t, st, use.filter, use.wrap);
+    out.push_back("texture(s, t) = " + format(read, 3) + " from " + t.name);
+    if (use.mode == TextureMode::decal) out.push_back("decal: c = texture(s, t) = " + format(read, 3));
+    else out.push_back("modulate: c = texture(s, t) * c = " + format(read * shaded, 3));
 }
 
 }  // namespace
@@ -203,6 +256,12 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
                              format(s.colorinc, 4).c_str()));
     if (lerped == ShadingMode::gouraud && !p.perspective && s.xright == s.xleft)
         out.push_back("one pixel: c = colorleft, no colorinc");
+    if (p.textured && s.xright >= s.xleft)
+        out.push_back(printf("(s/w, t/w, 1/w) from xleft: (%.5f, %.5f, %.5f) + k * (%.6f, %.6f, %.6f), stepped %s",
+                             s.stq0.x, s.stq0.y, s.stq0.z, s.stqinc.x, s.stqinc.y, s.stqinc.z,
+                             p.stepping == TextureStepping::affine      ? "affine: s += sinc between the span's exact ends"
+                             : p.stepping == TextureStepping::corrected ? "corrected: exact every few pixels, affine between"
+                                                                        : "hyperbolic: divided at each pixel"));
     if (lerped == ShadingMode::gouraud && p.perspective && s.xright >= s.xleft)
         out.push_back(printf("across the span, from xleft: 1/w = %.5f + k * %.6f, color/w = %s + k * %s", s.q0, s.qinc,
                              format(s.cq0, 4).c_str(), format(s.cqinc, 5).c_str()));
@@ -241,6 +300,7 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
             out.push_back("m = lerp(mleft, mright, g) = " + format(side->m, 3) + ", P = " + format(side->P, 3) +
                           ", shaded at this pixel");
     }
+    textureLines(out, scene, p, s, px, shadedColor(scene, p, s, px, side));
     bool passed = px.flags & kPixelWritten;
     if (p.depthTest)
         out.push_back(printf("depth test: %u < %u (stored)? %s", px.depth(), px.oldDepth(),

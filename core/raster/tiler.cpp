@@ -14,7 +14,8 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
     for (int i = 0; i < std::min(r.cornerCount, kMaxRecordedCorners); ++i) {
         const RasterVertex& v = polygon.corners[i];
         r.corners[i] = CornerRecord{v.screen, v.depth, glm::vec3(v.values.vec3(s.layout, Slot::color)),
-                                    glm::vec3(v.values.vec3(s.layout, Slot::normal)), v.invW, v.faceCorner};
+                                    glm::vec3(v.values.vec3(s.layout, Slot::normal)), v.invW, v.faceCorner,
+                                    glm::vec2(v.values.vec2(s.layout, Slot::texcoord))};
     }
     r.flatColor = polygon.flatColor;
     r.flatCorner = polygon.flatCorner;

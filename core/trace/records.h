@@ -59,6 +59,7 @@ struct CornerRecord {
     glm::vec3 normal{0};   // its eye-space normal (Phong shading; 0 where none is carried)
     float invW = 1;        // 1/w (1 for screen polygons)
     int faceCorner = -1;   // which corner of the face this is (0-based), -1: made by clipping
+    glm::vec2 texcoord{0}; // its (s, t) (textured; 0 where none is carried)
 };
 
 constexpr int kMaxRecordedCorners = 8;  // polygons with more corners record the first 8
