@@ -49,7 +49,7 @@ def pixels(png):
 def region(image, x0, y0, x1, y1):
     """Fractions of the region's pixels that are saturated colors, neutral grays and red."""
     w, h, raw = image
-    saturated = gray = red = orange = 0
+    saturated = gray = red = orange = green = 0
     total = 1e-9
     for y in range(int(y0), min(int(y1), h)):
         row = raw[(y * w) * 3:(y * w + w) * 3]
@@ -64,7 +64,10 @@ def region(image, x0, y0, x1, y1):
                 red += 1
             if r > 235 and 130 < g < 170 and b < 30:
                 orange += 1
-    return {"saturated": saturated / total, "gray": gray / total, "red": red / total, "orange": orange / total}
+            if g > 100 and g - r > 60 and g - b > 60:
+                green += 1
+    return {"saturated": saturated / total, "gray": gray / total, "red": red / total, "orange": orange / total,
+            "green": green / total}
 
 
 def pixels_differ(a, b, box):
@@ -204,6 +207,16 @@ LEFT_COLUMN = (0.1 * W, 0.3 * H, 0.2 * W, 0.5 * H)  # the scene panel's text in 
 expect("key-f5-presents", region(presenting, *LEFT_COLUMN)["saturated"] > 0.1, str(region(presenting, *LEFT_COLUMN)))
 expect("key-f5-again-restores", region(back, *STAGE)["saturated"] > 0.1 and
        region(back, *LEFT_COLUMN)["saturated"] < 0.05, f"{region(back, *STAGE)} {region(back, *LEFT_COLUMN)}")
+
+# A textured scene: the texture view comes up in its tab (the right column's middle) with
+# the current polygon's texture, and the stage is textured too.
+TEXTURE_VIEW = (0.65 * W, 0.33 * H, 0.99 * W, 0.66 * H)
+shot = os.path.join(work, "textured.png")
+code, out, err = run("--scene", os.path.join(src, "assets/scenes/textured-cube.json"), "--screenshot", shot,
+                     "--frames", "4", "--play-to", "100000")
+expect("textured-exit", code == 0, err)
+view = region(pixels(shot), *TEXTURE_VIEW)
+expect("texture-view-shows-texture", view["green"] > 0.1, str(view))  # the last face's green checks
 
 # A bad scene on the command line: one line naming the file and the field; no PNG.
 bad = os.path.join(work, "bad.json")

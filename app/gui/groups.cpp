@@ -18,8 +18,9 @@ namespace {
 
 std::string groupTitle(const Group& g) {
     if (g.panels.size() == 1) return panelTitle(g.panels[0]);
-    bool controls = std::find(g.panels.begin(), g.panels.end(), Panel::timeline) != g.panels.end();
-    return controls ? "Controls" : "Images";
+    if (std::find(g.panels.begin(), g.panels.end(), Panel::timeline) != g.panels.end()) return "Controls";
+    if (std::find(g.panels.begin(), g.panels.end(), Panel::camera) != g.panels.end()) return "Camera and texture";
+    return "Images";
 }
 
 // Tab labels: short, so that three fit side by side at a large font.
@@ -29,6 +30,7 @@ const char* tabLabel(Panel p) {
         case Panel::opengl: return "OpenGL";
         case Panel::inspector: return "Inspector";
         case Panel::camera: return "Camera";
+        case Panel::texture: return "Texture";
         default: return panelTitle(p);
     }
 }

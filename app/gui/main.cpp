@@ -68,8 +68,10 @@ struct Views {
     FinalView final;
     CameraView camera;
     OpenGLView opengl;
+    TextureView texture;
     std::optional<Panel> reveal;  // a panel to bring into view next frame
     int pickShown = -1;           // the session's pick revision last seen
+    std::string opened;           // the scene last opened (a textured one shows its texture view)
 };
 
 // One frame's panels, laid out for the window's size and the font's.
@@ -81,6 +83,10 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     if (session.pickRevision() != v.pickShown) {
         if (v.pickShown >= 0) v.reveal = Panel::inspector;
         v.pickShown = session.pickRevision();
+    }
+    if (session.path() != v.opened) {
+        v.opened = session.path();
+        if (!session.scene().textures.empty()) v.reveal = Panel::texture;
     }
     ImGuiIO& io = ImGui::GetIO();
     Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout);
@@ -94,6 +100,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
             case Panel::opengl: return openglPanel(session, v.opengl);
             case Panel::camera: return cameraPanel(session, v.camera);
             case Panel::inspector: return inspectorPanel(session);
+            case Panel::texture: return texturePanel(session, v.texture);
         }
     }, v.reveal);
     drawSplitters(l, v.comfort.layout);

@@ -42,6 +42,12 @@ struct StageView {
     std::vector<std::string> hiddenLabels;  // labels dropped where they would overlap, last frame
 };
 
+struct TextureView {
+    GlTexture texture;  // the texture shown
+    int shown = -1;     // which of the scene's textures it holds
+    int revision = -1;  // the session revision it was uploaded at
+};
+
 struct FinalView {
     GlTexture texture;
     int shown = -1;  // the session revision the texture holds
@@ -99,6 +105,7 @@ void finalPanel(Session& session, FinalView& view);
 void inspectorPanel(Session& session);
 void cameraPanel(Session& session, CameraView& view);
 void openglPanel(const Session& session, OpenGLView& view);
+void texturePanel(Session& session, TextureView& view);
 
 // The layout's groups as windows; `draw` fills a panel's contents. A panel in `reveal`
 // has its tab selected (and its group opened) this frame, then reveal is cleared.

@@ -1,0 +1,169 @@
+// app/gui/panel_texture.cpp: the texture view (Topics 3 and 7).
+//
+// The current polygon's texture itself, and over it what the tiler read on the current
+// scan line: the line from (sleft, tleft) to (sright, tright) in texture space (the
+// notes' line Lt, against the screen line Ls), each pixel's (s, t) so far as a dot, and
+// the texel being read outlined. Equal steps on the screen become unequal steps here
+// when the face is tilted and the stepping is hyperbolic. Under it, the notes' question
+// "as f varies from 0 to 1, how exactly does g vary?" as a plot for this scan line:
+// affine, the diagonal; hyperbolic, g = f qR / ((1 - f) qL + f qR); the current pixel on
+// it. And the switches: stepping (affine, hyperbolic, corrected every N), filter, mode.
+// Every number drawn comes from the records (spanTexcoordAt, faceFraction on the
+// record's 1/w) and the scene's own texture.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/gui/panels.h"
+#include "core/trace/span_values.h"
+
+namespace rs::gui {
+
+namespace {
+
+// The texture as an image for the screen (top row first: texel row R - 1 at the top).
+Image textureImage(const Texture& t) {
+    Image image(t.columns, t.rows);
+    for (int r = 0; r < t.rows; ++r)
+        for (int c = 0; c < t.columns; ++c) {
+            glm::u8vec3 v = t.texel(c, r);
+            std::uint8_t* p = image.at(c, t.rows - 1 - r);
+            p[0] = v.r, p[1] = v.g, p[2] = v.b;
+        }
+    return image;
+}
+
+// The switches, for every textured object of the scene at once.
+bool textureControls(Session& session) {
+    Scene& s = session.scene();
+    bool changed = false;
+    TextureStepping stepping = textureStepping(s);
+    ImGui::TextUnformatted("stepping");
+    const struct { const char* name; TextureStepping value; const char* tip; } methods[] = {
+        {"affine", TextureStepping::affine, "s += sinc across the span, between its exact ends: cheap, and it swims on a tilted face"},
+        {"hyperbolic", TextureStepping::hyperbolic, "s/w, t/w and 1/w stepped, divided at each pixel: exact (OpenGL's GL_NICEST)"},
+        {"corrected", TextureStepping::corrected, "exact every N pixels, affine between: what software renderers did"}};
+    for (const auto& m : methods) {
+        sameLineIfFits(radioWidth(m.name));
+        if (ImGui::RadioButton(m.name, stepping == m.value)) {
+            s.stepping = m.value;
+            s.steppingGiven = changed = true;
+        }
+        tip(m.tip);
+    }
+    if (stepping == TextureStepping::corrected) {
+        ImGui::SetNextItemWidth(widthLeavingRoomFor("N (pixels)"));
+        changed |= ImGui::SliderInt("N (pixels)", &s.correctEvery, 2, 64);
+        tip("Corrected stepping: a divide every N pixels (8, 16 or 32 in the renderers of the 1990s)");
+    }
+    TextureUse* first = nullptr;
+    for (Object& o : s.objects)
+        if (o.texture.texture >= 0 && !first) first = &o.texture;
+    if (!first) return changed;
+    bool linear = first->filter == TextureFilter::linear, decal = first->mode == TextureMode::decal;
+    bool filterChanged = ImGui::Checkbox("bilinear", &linear);
+    tip("GL_LINEAR: the four texels around (s, t), weighted; off: GL_NEAREST, the texel that holds it (the notes' setTexture)");
+    sameLineIfFits(radioWidth("decal"));
+    bool modeChanged = ImGui::Checkbox("decal", &decal);
+    tip("Decal: I = texture(s, t); off: modulate, I = texture(s, t) * the lit color");
+    if (filterChanged || modeChanged) {
+        for (Object& o : s.objects)
+            if (o.texture.texture >= 0) {
+                o.texture.filter = linear ? TextureFilter::linear : TextureFilter::nearest;
+                o.texture.mode = decal ? TextureMode::decal : TextureMode::modulate;
+            }
+        changed = true;
+    }
+    return changed;
+}
+
+// The f-g plot of one scan line: the diagonal (affine) and the curve (hyperbolic) from the
+// span's 1/w at its two ends, and the current pixel.
+void fgPlot(ImDrawList* d, ImVec2 p0, float side, const ScanlineRecord& s, const PolygonRecord& p, int x) {
+    int n = s.xright - s.xleft;
+    double qL = s.stq0.z, qR = s.stq0.z + double(n) * s.stqinc.z;
+    ImU32 axis = IM_COL32(160, 160, 160, 255);
+    d->AddRectFilled(p0, ImVec2(p0.x + side, p0.y + side), IM_COL32(20, 22, 30, 255));
+    d->AddRect(p0, ImVec2(p0.x + side, p0.y + side), axis);
+    auto at = [&](double f, double g) { return ImVec2(p0.x + float(f) * side, p0.y + side - float(g) * side); };
+    d->AddLine(at(0, 0), at(1, 1), IM_COL32(255, 150, 0, 255), 1.5f);
+    for (int i = 0; i < 32; ++i)
+        d->AddLine(at(i / 32.0, faceFraction(i / 32.0, qL, qR)), at((i + 1) / 32.0, faceFraction((i + 1) / 32.0, qL, qR)),
+                   IM_COL32(80, 220, 255, 255), 2.0f);
+    if (n > 0) {
+        double f = double(x - s.xleft) / n;
+        double g = p.stepping == TextureStepping::affine ? f : faceFraction(f, qL, qR);
+        d->AddCircleFilled(at(f, g), 4, IM_COL32(255, 60, 60, 255));
+    }
+    d->AddText(ImVec2(p0.x + 3, p0.y + 2), axis, "g");
+    d->AddText(ImVec2(p0.x + side - 10, p0.y + side - ImGui::GetFontSize() - 2), axis, "f");
+}
+
+}  // namespace
+
+void texturePanel(Session& session, TextureView& view) {
+    if (textureControls(session)) session.changed();
+    const Scene& scene = session.stageScene();
+    const Timeline& t = session.timeline();
+    std::int64_t step = session.step();
+    StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
+    const PolygonRecord* p = info.polygon >= 0 ? &t.polygons()[std::size_t(info.polygon)] : nullptr;
+    // The texture: the current polygon's, else the scene's first.
+    int index = scene.textures.empty() ? -1 : 0;
+    if (p && p->object >= 0 && scene.objects[std::size_t(p->object)].texture.texture >= 0)
+        index = scene.objects[std::size_t(p->object)].texture.texture;
+    if (index < 0) {
+        ImGui::TextWrapped("This scene has no textures. Open textured-cube or topic3-textures from the example scenes.");
+        return;
+    }
+    const Texture& texture = scene.textures[std::size_t(index)];
+    if (view.shown != index || view.revision != session.revision()) {
+        view.texture.upload(textureImage(texture));
+        view.shown = index;
+        view.revision = session.revision();
+    }
+    ImGui::Text("%s: %d x %d texels", texture.name.c_str(), texture.columns, texture.rows);
+    // The picture, square-ish, with the plot beside or below it.
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    float plot = std::clamp(std::min(avail.x, avail.y) * 0.45f, 60.0f, 220.0f);
+    bool beside = avail.x > avail.y;
+    float room = beside ? avail.x - plot - 10 : avail.x;
+    float roomY = beside ? avail.y : avail.y - plot - 10;
+    float scale = std::max(std::min(room / texture.columns, roomY / texture.rows), 0.01f);
+    ImVec2 p0 = ImGui::GetCursorScreenPos(), size(texture.columns * scale, texture.rows * scale);
+    ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), size);
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    // Texture space (s, t) to the screen, wrapped into the picture (repeat shows the fraction).
+    auto toScreen = [&](glm::vec2 st) {
+        glm::vec2 f(repeatFraction(st.x), repeatFraction(st.y));
+        return ImVec2(p0.x + f.x * size.x, p0.y + (1 - f.y) * size.y);
+    };
+    bool onLine = p && p->textured && info.scanline >= 0 && info.kind != StepKind::polygon;
+    if (onLine) {
+        const ScanlineRecord& s = t.scanlines()[std::size_t(info.scanline)];
+        d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
+        // Lt: from (sleft, tleft) to (sright, tright), drawn when it stays inside one copy
+        // of the texture (a repeated texture's line crosses several: then only the dots).
+        bool oneTile = std::floor(s.stleft.x) == std::floor(s.stright.x) && std::floor(s.stleft.y) == std::floor(s.stright.y);
+        if (oneTile) d->AddLine(toScreen(s.stleft), toScreen(s.stright), IM_COL32(255, 220, 60, 200), 1.5f);
+        int last = info.kind == StepKind::pixel && info.pixel >= 0 ? t.pixels()[std::size_t(info.pixel)].x : s.xleft - 1;
+        for (int x = s.xleft; x <= last; ++x) d->AddCircleFilled(toScreen(spanTexcoordAt(*p, s, x)), 2.5f, IM_COL32(80, 220, 255, 255));
+        if (last >= s.xleft) {
+            const TextureUse& use = scene.objects[std::size_t(p->object)].texture;
+            glm::ivec2 texel = nearestTexel(texture, spanTexcoordAt(*p, s, last), use.wrap);
+            ImVec2 a(p0.x + texel.x * scale, p0.y + (texture.rows - 1 - texel.y) * scale);
+            d->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(a.x + scale + 2, a.y + scale + 2), IM_COL32(255, 60, 60, 255), 0, 0, 2);
+        }
+        d->PopClipRect();
+        ImVec2 q0 = beside ? ImVec2(p0.x + size.x + 10, p0.y) : ImVec2(p0.x, p0.y + size.y + 10);
+        fgPlot(d, q0, plot, s, *p, std::max(last, s.xleft));
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("dots: each pixel's (s, t) on this scan line so far; red: the texel read; line: (sleft, tleft) to (sright, tright)");
+    } else {
+        ImGui::TextWrapped("Step into a textured polygon's scan line to see its samples in texture space and its f-g plot.");
+    }
+}
+
+}  // namespace rs::gui
