@@ -25,9 +25,8 @@ glref::OsmesaRenderer& gl() {
 // The cube turned by xAngle about x, then yAngle about y (the notes' glRotated pair).
 Scene cubeAt(float xAngle, float yAngle) {
     Scene s = loadScene(kScenes + "textured-cube.json");
-    glm::mat4 R = glm::rotate(glm::mat4(1), glm::radians(xAngle), glm::vec3(1, 0, 0));
-    R = glm::rotate(R, glm::radians(yAngle), glm::vec3(0, 1, 0));
-    for (Object& o : s.objects) o.transform = R;
+    s.xAngle = xAngle;
+    s.yAngle = yAngle;
     return s;
 }
 

@@ -138,7 +138,7 @@ void drawObjects(const Scene& scene) {
     glDepthFunc(GL_LESS);
     std::vector<GLuint> names = loadTextures(scene);
     for (const auto& object : scene.objects) {
-        glLoadMatrixf(glm::value_ptr(V * object.transform));
+        glLoadMatrixf(glm::value_ptr(V * modelMatrix(scene, object)));
         if (lit) setMaterial(scene.materials[object.material]);
         bindTexture(object.texture, names);
         drawMesh(object.mesh, lit);

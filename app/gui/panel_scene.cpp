@@ -117,6 +117,12 @@ bool methodControls(Session& session) {
         s.interpolation = Interpolation(i);
         changed = true;
     }
+    if (!s.objects.empty()) {
+        changed |= ImGui::SliderFloat("xAngle", &s.xAngle, -180, 180, "%.0f");
+        tip("The notes' Topic 7 spin: every object turned by glRotated(xAngle, 1, 0, 0), then by yAngle");
+        changed |= ImGui::SliderFloat("yAngle", &s.yAngle, -180, 180, "%.0f");
+        tip("The notes' Topic 7 spin: then glRotated(yAngle, 0, 1, 0), before each object's own transform");
+    }
     if (s.shading == ShadingMode::phong) {
         changed |= ImGui::Checkbox("renormalize m at each pixel", &s.renormalize);
         tip("Make the lerped normal unit length again at each pixel, as the notes say it must be before shading");

@@ -292,6 +292,8 @@ void readImageSettings(FieldReader& r, Scene& scene) {
         scene.steppingGiven = true;
     }
     scene.correctEvery = r.integer("correctEvery", scene.correctEvery, 2, 1024);
+    scene.xAngle = float(r.number("xAngle", 0, -3600, 3600));
+    scene.yAngle = float(r.number("yAngle", 0, -3600, 3600));
     if (r.has("renormalize")) {
         if (!r.get("renormalize").is_boolean())
             r.place("renormalize").fail("expected true or false, got " + describe(r.get("renormalize")));

@@ -16,7 +16,8 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
     const Object& o = scene.objects[object];
     const Mesh& mesh = o.mesh;
     // The matrices: modelview MV = V * model, MVP = P * MV, and the normal matrix.
-    glm::mat4 modelView = view.V * o.transform;
+    glm::mat4 model = modelMatrix(scene, o);
+    glm::mat4 modelView = view.V * model;
     glm::mat4 mvp = view.P * modelView;
     glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
     const Material& material = scene.materials[o.material];
@@ -29,7 +30,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
         r.object = object;
         r.vertex = int(i);
         r.model = mesh.positions[i];
-        r.world = glm::vec3(o.transform * p);
+        r.world = glm::vec3(model * p);
         r.eye = glm::vec3(modelView * p);
         r.clip = mvp * p;
         r.screen = r.clip.w > 0 ? toWindow(r.clip, view.width, view.height) : glm::vec3(0);

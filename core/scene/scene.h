@@ -8,6 +8,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <string>
 #include <vector>
 
@@ -78,10 +79,23 @@ struct Scene {
     glm::vec3 globalAmbient{0.2f};     // OpenGL's GL_LIGHT_MODEL_AMBIENT; textbook default 0
     std::vector<Material> materials = std::vector<Material>(1);  // [0] is the default material
 
+    // The notes' Topic 7 spin: every object turned by glRotated(xAngle, 1, 0, 0) then
+    // glRotated(yAngle, 0, 1, 0) before its own transform (their display(), inside
+    // glPushMatrix), so a lesson or the app can turn the whole scene. Degrees.
+    float xAngle = 0, yAngle = 0;
+
     std::vector<Texture> textures;            // bitmaps (files, or procedural ones baked), by index
     std::vector<Object> objects;              // 3D meshes, drawn with the depth test
     std::vector<ScreenPolygon> screenPolygons;  // drawn after them, in order, no depth test
 };
+
+// The model matrix of object i: the scene's spin, then the object's own transform.
+inline glm::mat4 modelMatrix(const Scene& scene, const Object& object) {
+    glm::mat4 spin(1.0f);
+    if (scene.xAngle != 0) spin = glm::rotate(spin, glm::radians(scene.xAngle), glm::vec3(1, 0, 0));
+    if (scene.yAngle != 0) spin = glm::rotate(spin, glm::radians(scene.yAngle), glm::vec3(0, 1, 0));
+    return spin * object.transform;
+}
 
 // The stepping a scene's textures use: as given, else as its convention says.
 inline TextureStepping textureStepping(const Scene& scene) {

@@ -39,7 +39,7 @@ SteppingError steppingError(const Scene& scene) {
     if (scene.objects.empty() || scene.textures.empty()) return e;
     // The face in eye space: corner 0 and its two edges, along s and along t.
     const Object& o = scene.objects[0];
-    glm::dmat4 MV = glm::dmat4(scene.camera.viewMatrix()) * glm::dmat4(o.transform);
+    glm::dmat4 MV = glm::dmat4(scene.camera.viewMatrix()) * glm::dmat4(modelMatrix(scene, o));
     auto eye = [&](int i) { return glm::dvec3(MV * glm::dvec4(glm::dvec3(o.mesh.positions[std::size_t(i)]), 1)); };
     glm::dvec3 P0 = eye(0), U = eye(1) - P0, V = eye(3) - P0, N = glm::cross(U, V);
     double tanHalf = std::tan(glm::radians(double(scene.camera.viewAngle())) / 2), aspect = double(scene.camera.aspect());
