@@ -18,9 +18,10 @@ namespace {
 
 std::string groupTitle(const Group& g) {
     if (g.panels.size() == 1) return panelTitle(g.panels[0]);
-    if (std::find(g.panels.begin(), g.panels.end(), Panel::timeline) != g.panels.end()) return "Controls";
-    if (std::find(g.panels.begin(), g.panels.end(), Panel::camera) != g.panels.end()) return "Camera and texture";
-    return "Images";
+    auto holds = [&](Panel p) { return std::find(g.panels.begin(), g.panels.end(), p) != g.panels.end(); };
+    if (holds(Panel::timeline)) return "Controls";
+    if (holds(Panel::camera) && holds(Panel::texture)) return "Camera and texture";
+    return "Views";
 }
 
 // Tab labels: short, so that three fit side by side at a large font.
@@ -28,7 +29,7 @@ const char* tabLabel(Panel p) {
     switch (p) {
         case Panel::final: return "Final";
         case Panel::opengl: return "OpenGL";
-        case Panel::inspector: return "Inspector";
+        case Panel::inspector: return "Pixel";
         case Panel::camera: return "Camera";
         case Panel::texture: return "Texture";
         default: return panelTitle(p);

@@ -134,7 +134,7 @@ Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state) {
     l.mode = LayoutMode::narrow;
     std::vector<float> w = b.columns("narrow.columns", s.x, s.y, {0.38f, 0.62f});
     b.column("narrow.left", 0, w[0], s.y,
-             {{{Panel::timeline, Panel::scene, Panel::camera, Panel::texture}}, {{Panel::final, Panel::opengl, Panel::inspector}}},
+             {{{Panel::timeline, Panel::scene, Panel::texture}}, {{Panel::final, Panel::opengl, Panel::inspector, Panel::camera}}},
              {0.5f, 0.5f});
     b.column("narrow.lesson", w[0], w[1], s.y, {{{Panel::stage}}, {{Panel::values}}}, {0.56f, 0.44f});
     return l;

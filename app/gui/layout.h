@@ -9,8 +9,8 @@
 //     image and the OpenGL view side by side over the camera view and the pixel
 //     inspector on the right;
 //   - narrow (1280 x 800 at font scale 2, say): two columns; the controls as tabs of
-//     one window (timeline, scene, camera) over the images as tabs of another (final,
-//     OpenGL, inspector) on the left, and the lesson on the right;
+//     one window (timeline, scene, texture) over the views as tabs of another (final,
+//     OpenGL, pixel inspector, camera) on the left, and the lesson on the right;
 //   - presentation (one key, F5): the stage view and the values panel only, side by side.
 // A group is one window: one panel, or several as tabs. The user moves the splitters
 // between groups and collapses groups to their title bar; LayoutState keeps what they
