@@ -145,14 +145,21 @@ const KeyMove kKeyMoves[] = {
 // out as the matrix it is.
 void viewMatrix(const Camera& cam) {
     std::array<float, 16> m = cam.modelViewArray();
-    // One line when it fits, else a line for each (a name stays with its value).
+    // One line when it fits, else two, else a line for each (a name stays with its value).
     std::string line = "eye " + format(cam.eye()) + "  u " + format(cam.u()) + "  v " + format(cam.v()) + "  n " +
                        format(cam.n());
-    if (ImGui::CalcTextSize(line.c_str()).x <= ImGui::GetContentRegionAvail().x)
+    std::string first = "eye " + format(cam.eye()) + "  u " + format(cam.u());
+    std::string second = "  v " + format(cam.v()) + "  n " + format(cam.n());
+    float room = ImGui::GetContentRegionAvail().x;
+    if (ImGui::CalcTextSize(line.c_str()).x <= room) {
         ImGui::TextUnformatted(line.c_str());
-    else
+    } else if (ImGui::CalcTextSize(first.c_str()).x <= room && ImGui::CalcTextSize(second.c_str()).x <= room) {
+        ImGui::TextUnformatted(first.c_str());
+        ImGui::TextUnformatted(("   " + second.substr(1)).c_str());
+    } else {
         formulaText({"eye " + format(cam.eye()), "u   " + format(cam.u()), "v   " + format(cam.v()),
                      "n   " + format(cam.n())});
+    }
     // As many decimals as the panel has room for (3, else 2, else 1).
     const ImGuiStyle& style = ImGui::GetStyle();
     int decimals = 3;
