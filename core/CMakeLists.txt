@@ -43,6 +43,7 @@ add_library(rs_core_io STATIC
   io/json_reader.cpp
   io/scene_textures.cpp
   io/scene_json.cpp
+  io/scene_writer.cpp
   io/obj.cpp
   io/files.cpp
   io/image_io.cpp

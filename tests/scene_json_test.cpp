@@ -7,6 +7,7 @@
 #include "core/io/image_io.h"
 #include "core/io/load_error.h"
 #include "core/io/scene_json.h"
+#include "core/io/scene_writer.h"
 
 namespace rs {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "core/io/files.h"
 #include "core/io/scene_json.h"
+#include "core/io/scene_writer.h"
 #include "core/pipeline/pipeline.h"
 
 namespace rs::gui {

@@ -21,12 +21,6 @@ Scene parseScene(const std::string& text, const std::string& file);
 // of example scenes. Empty if the file cannot be read or has none.
 std::string sceneDescription(const std::string& path);
 
-// A scene of screen polygons only (the app's polygon editor) as the JSON text of a scene
-// file that loadScene reads back to the same scene: size, background, shading,
-// convention, interpolation, description and each polygon's corners and colors. Throws
-// std::invalid_argument if the scene has objects, lights or textures of its own.
-std::string screenSceneJson(const Scene& scene);
-
 // Where the shipped assets live (assets/ of the source tree, or $RASTERSTEP_ASSETS).
 std::string assetsDirectory();
 
