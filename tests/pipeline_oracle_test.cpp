@@ -12,21 +12,14 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/glref/osmesa_context.h"
 #include "core/image/compare.h"
 #include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
+#include "tests/oracle.h"
 #include "core/scene/mesh.h"
 
 namespace rs {
 namespace {
-
-const std::string kScenes = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
-
-glref::OsmesaRenderer& gl() {
-    static glref::OsmesaRenderer renderer;
-    return renderer;
-}
 
 // A point on the 1/256-pixel grid inside [lo, hi); every fourth one on a pixel center or
 // corner, so that centers fall exactly on edges and the tie rule decides.

@@ -7,20 +7,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/glref/osmesa_context.h"
 #include "core/image/compare.h"
 #include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
+#include "tests/oracle.h"
 
 namespace rs {
 namespace {
-
-const std::string kScenes = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
-
-glref::OsmesaRenderer& gl() {
-    static glref::OsmesaRenderer renderer;
-    return renderer;
-}
 
 // The cube turned by xAngle about x, then yAngle about y (the notes' glRotated pair).
 Scene cubeAt(float xAngle, float yAngle) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
 
 #include "app/gui/panels.h"
 #include "core/io/scene_json.h"
@@ -154,6 +155,14 @@ void labelLeft(const char* label) {
     ImGui::SetNextItemWidth(-1);
 }
 
+// One color row: its label on the left, the three numbers, and what it is.
+bool colorRow(const char* label, glm::vec3& color, const char* what) {
+    labelLeft(label);
+    bool changed = ImGui::ColorEdit3((std::string("##") + label).c_str(), &color.x, ImGuiColorEditFlags_Float);
+    tip(what);
+    return changed;
+}
+
 // Each light's position and intensities, each material's reflection coefficients.
 bool lightingControls(Scene& s) {
     bool changed = false;
@@ -165,15 +174,9 @@ bool lightingControls(Scene& s) {
             labelLeft("position");
             changed |= ImGui::DragFloat4("##position", &l.position.x, 0.05f);
             tip("The light's position: (x, y, z, 1) a local source, (x, y, z, 0) a remote one in that direction (GL_POSITION)");
-            labelLeft("Ia");
-            changed |= ImGui::ColorEdit3("##Ia", &l.ambient.x, ImGuiColorEditFlags_Float);
-            tip("Ia: the ambient light this source adds (GL_AMBIENT)");
-            labelLeft("Id");
-            changed |= ImGui::ColorEdit3("##Id", &l.diffuse.x, ImGuiColorEditFlags_Float);
-            tip("Id: the diffuse light, times rho_d and lambert (GL_DIFFUSE)");
-            labelLeft("Isp");
-            changed |= ImGui::ColorEdit3("##Isp", &l.specular.x, ImGuiColorEditFlags_Float);
-            tip("Isp: the specular light, times rho_s and phong^f (GL_SPECULAR)");
+            changed |= colorRow("Ia", l.ambient, "Ia: the ambient light this source adds (GL_AMBIENT)");
+            changed |= colorRow("Id", l.diffuse, "Id: the diffuse light, times rho_d and lambert (GL_DIFFUSE)");
+            changed |= colorRow("Isp", l.specular, "Isp: the specular light, times rho_s and phong^f (GL_SPECULAR)");
             ImGui::TreePop();
         }
         ImGui::PopID();
@@ -183,15 +186,9 @@ bool lightingControls(Scene& s) {
         Material& m = s.materials[i];
         ImGui::PushID(int(100 + i));
         if (ImGui::TreeNodeEx("material", ImGuiTreeNodeFlags_DefaultOpen, "material %zu", i)) {
-            labelLeft("rho_a");
-            changed |= ImGui::ColorEdit3("##rho_a", &m.ambient.x, ImGuiColorEditFlags_Float);
-            tip("rho_a: the ambient reflection coefficients, one per channel");
-            labelLeft("rho_d");
-            changed |= ImGui::ColorEdit3("##rho_d", &m.diffuse.x, ImGuiColorEditFlags_Float);
-            tip("rho_d: the diffuse reflection coefficients, one per channel");
-            labelLeft("rho_s");
-            changed |= ImGui::ColorEdit3("##rho_s", &m.specular.x, ImGuiColorEditFlags_Float);
-            tip("rho_s: the specular reflection coefficients, one per channel");
+            changed |= colorRow("rho_a", m.ambient, "rho_a: the ambient reflection coefficients, one per channel");
+            changed |= colorRow("rho_d", m.diffuse, "rho_d: the diffuse reflection coefficients, one per channel");
+            changed |= colorRow("rho_s", m.specular, "rho_s: the specular reflection coefficients, one per channel");
             labelLeft("f");
             changed |= ImGui::SliderFloat("##f", &m.shininess, 1.0f, fmax, "%.0f");
             tip("f: the Phong exponent of phong^f; the notes: usually between 1 and 200 (OpenGL stops at 128)");
