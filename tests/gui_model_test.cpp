@@ -718,6 +718,14 @@ struct Walk {
                 // (checked by expectEdgeFormulasAgree, against the record and its arithmetic)
             } else if (l.rfind("  1/w = lerp(", 0) == 0) {
                 std::vector<double> n = numbersIn(l.substr(l.find("= lerp(", 10)));
+                // The side is the last edge line's (left, then right).
+                bool leftSide = false;
+                for (const std::string& prior : scanlineFormulas(scene, p, s)) {
+                    if (prior.rfind("left edge:", 0) == 0) leftSide = true;
+                    if (prior.rfind("right edge:", 0) == 0) leftSide = false;
+                    if (prior == l) break;
+                }
+                expect1(l, n[3], leftSide ? s.qleft : s.qright, 0.0000051 + 1e-5 * std::abs(n[3]), "the record's 1/w on the edge");
                 expect1(l, n[0] + (n[1] - n[0]) * n[2], n[3], 0.00002 + 0.00051 * std::abs(n[1] - n[0]), "1/w = lerp");
             } else if (std::regex_match(l, m, screenLerp)) {
                 std::vector<double> n = numbersIn(m[3].str());

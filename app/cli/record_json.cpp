@@ -64,6 +64,8 @@ Json scanlineJson(const ScanlineRecord& r) {
                 {"colorinc", toJson(r.colorinc)},
                 {"mleft", toJson(r.mleft)},
                 {"mright", toJson(r.mright)},
+                {"qleft", r.qleft},
+                {"qright", r.qright},
                 {"q0", r.q0},
                 {"qinc", r.qinc},
                 {"cq0", toJson(r.cq0)},

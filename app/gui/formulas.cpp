@@ -31,6 +31,7 @@ struct Side {
     int lower, upper;    // indices into the polygon record's corners
     float f, x;          // the fraction along the edge, and where the line crosses it
     glm::vec3 color, normal;
+    float q;             // 1/w there, as the tiler lerped it
 };
 
 // A recorded corner, or a zero corner for an index the record could not keep (polygons
@@ -54,7 +55,7 @@ void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, cons
                          hi.screen.x, side.f, side.x));
     // Perspective-correct: the values over w are lerped along the edge, then divided by
     // the lerped 1/w.
-    float q = lo.invW + (hi.invW - lo.invW) * side.f;
+    float q = side.q;
     auto value = [&](const char* name, glm::vec3 low, glm::vec3 high, glm::vec3 result) {
         if (!perspective)
             out.push_back(printf("  %s%s = lerp(%s%s, %s%s, f) = lerp(%s, %s, %.3f) = %s", name, n, name, a, name, b,
@@ -235,9 +236,9 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
     Lines out;
     out.push_back(printf("scan line ys = %d, its center at y = %.1f", s.ys, s.ys + 0.5f));
     ShadingMode lerped = scene.shading == ShadingMode::phong && !p.lit ? ShadingMode::gouraud : scene.shading;
-    edgeLines(out, p, s, Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.mleft}, lerped,
+    edgeLines(out, p, s, Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.mleft, s.qleft}, lerped,
               p.perspective);
-    edgeLines(out, p, s, Side{"right", s.rightLower, s.rightUpper, s.fright, s.xr, s.colorright, s.mright}, lerped,
+    edgeLines(out, p, s, Side{"right", s.rightLower, s.rightUpper, s.fright, s.xr, s.colorright, s.mright, s.qright}, lerped,
               p.perspective);
     if (scene.convention == Convention::textbook)
         out.push_back(printf("xleft = ceil(xl - 0.5) = %d, xright = floor(xr - 0.5) = %d  (centers in the closed polygon)",

@@ -230,6 +230,8 @@ void recordScanline(int ys, const Span& span, const EdgePoint& left, const EdgeP
         r.colorinc = (r.colorright - r.colorleft) / float(span.ends.xright - span.ends.xleft);
     r.mleft = glm::vec3(l.vec3(layout, Slot::normal));
     r.mright = glm::vec3(rr.vec3(layout, Slot::normal));
+    r.qleft = float(left.value.q);
+    r.qright = float(right.value.q);
     r.q0 = span.kernel.q;
     r.qinc = span.kernel.qInc;
     r.cq0 = {span.kernel.c[0], span.kernel.c[1], span.kernel.c[2]};

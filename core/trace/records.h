@@ -108,6 +108,7 @@ struct ScanlineRecord {
     // (its center, opengl), and their change per pixel. Screen-linear: q0 = 1, qinc = 0,
     // and cq0, cqinc are colorleft and colorinc.
     float q0 = 1, qinc = 0;
+    float qleft = 1, qright = 1;  // 1/w where the line crosses the left and right edges
     glm::vec3 cq0{0}, cqinc{0};
     float g0 = 0, ginc = 0;  // the fraction across the span at xleft, and per pixel
     // Textured: (s, t) where the line crosses the left and right edges, and how (s, t)
