@@ -75,8 +75,14 @@ inline glm::vec3 texturedColor(const TilerSettings& s, const RasterPolygon& poly
     const TextureUse& use = polygon.texture;
     if (use.texture < 0 || !s.textures || use.texture >= int(s.textures->size())) return c;
     const Texture& t = (*s.textures)[std::size_t(use.texture)];
-    if (use.filter == TextureFilter::nearest) texel = glm::i16vec2(nearestTexel(t, st, use.wrap));
-    glm::vec3 read = sampleTexture(t, st, use.filter, use.wrap);
+    glm::vec3 read;
+    if (use.filter == TextureFilter::nearest) {  // the one texel, read once
+        glm::ivec2 i = nearestTexel(t, st, use.wrap);
+        texel = glm::i16vec2(i);
+        read = texelColor(t, i);
+    } else {
+        read = sampleTexture(t, st, use.filter, use.wrap);
+    }
     return use.mode == TextureMode::decal ? read : read * c;
 }
 

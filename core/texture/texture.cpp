@@ -8,8 +8,6 @@ namespace rs {
 
 namespace {
 
-glm::vec3 color(glm::u8vec3 t) { return glm::vec3(t) / 255.0f; }
-
 // One axis: the index i of n that coordinate u (in texels) falls in, wrapped.
 int wrapIndex(double i, int n, TextureWrap wrap) {
     if (wrap == TextureWrap::clamp) return int(std::clamp(i, 0.0, double(n - 1)));
@@ -48,8 +46,7 @@ glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap) 
 glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filter, TextureWrap wrap) {
     if (texture.columns <= 0 || texture.rows <= 0) return glm::vec3(1);
     if (filter == TextureFilter::nearest) {
-        glm::ivec2 i = nearestTexel(texture, st, wrap);
-        return color(texture.texel(i.x, i.y));
+        return texelColor(texture, nearestTexel(texture, st, wrap));
     }
     // Bilinear: the four texel centers around the point, each weighted by how near.
     int C = texture.columns, R = texture.rows;
@@ -58,8 +55,8 @@ glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filt
     float a = float(u - u0), b = float(v - v0);  // how far past the lower texel center
     int c0 = wrapIndex(u0, C, wrap), c1 = wrapIndex(u0 + 1, C, wrap);
     int r0 = wrapIndex(v0, R, wrap), r1 = wrapIndex(v0 + 1, R, wrap);
-    glm::vec3 low = color(texture.texel(c0, r0)) * (1 - a) + color(texture.texel(c1, r0)) * a;
-    glm::vec3 high = color(texture.texel(c0, r1)) * (1 - a) + color(texture.texel(c1, r1)) * a;
+    glm::vec3 low = texelColor(texture, {c0, r0}) * (1 - a) + texelColor(texture, {c1, r0}) * a;
+    glm::vec3 high = texelColor(texture, {c0, r1}) * (1 - a) + texelColor(texture, {c1, r1}) * a;
     return low * (1 - b) + high * b;
 }
 

@@ -54,6 +54,9 @@ float repeatFraction(float s);
 // bitmap.
 glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap);
 
+// Texel (c, r)'s color, 0..1 per channel.
+inline glm::vec3 texelColor(const Texture& texture, glm::ivec2 i) { return glm::vec3(texture.texel(i.x, i.y)) / 255.0f; }
+
 // texture(s, t): the color read at (s, t), 0..1 per channel.
 glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filter, TextureWrap wrap);
 
