@@ -93,8 +93,12 @@ void fgPlot(ImDrawList* d, ImVec2 p0, float side, const ScanlineRecord& s, const
         d->AddLine(at(i / 32.0, faceFraction(i / 32.0, qL, qR)), at((i + 1) / 32.0, faceFraction((i + 1) / 32.0, qL, qR)),
                    IM_COL32(80, 220, 255, 255), 2.0f);
     if (n > 0) {
+        // The current pixel: g is how far its recorded (s, t) lies from the first pixel's
+        // towards the last's, so the dot sits on the line its stepping really took.
         double f = double(x - s.xleft) / n;
-        double g = p.stepping == TextureStepping::affine ? f : faceFraction(f, qL, qR);
+        glm::dvec2 a(spanTexcoordAt(p, s, s.xleft)), b(spanTexcoordAt(p, s, s.xright)), c(spanTexcoordAt(p, s, x));
+        double span = glm::dot(b - a, b - a);
+        double g = span > 0 ? glm::dot(c - a, b - a) / span : f;
         d->AddCircleFilled(at(f, g), 4, IM_COL32(255, 60, 60, 255));
     }
     d->AddText(ImVec2(p0.x + 3, p0.y + 2), axis, "g");
