@@ -15,7 +15,8 @@ endfunction()
 rs_test(core_tests camera_test.cpp shading_test.cpp mesh_test.cpp scene_test.cpp compare_test.cpp texture_test.cpp)
 target_link_libraries(core_tests PRIVATE rs_core)
 
-rs_test(pipeline_tests tiler_test.cpp stability_test.cpp timeline_test.cpp values_test.cpp stepping_test.cpp)
+rs_test(pipeline_tests tiler_test.cpp stability_test.cpp timeline_test.cpp values_test.cpp stepping_test.cpp
+        specular_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE rs_core_io)
 
 rs_test(io_tests scene_json_test.cpp obj_test.cpp image_io_test.cpp)

@@ -651,11 +651,17 @@ struct Walk {
             else if (l.rfind("no lights: the vertex shows its own color", 0) == 0)
                 expect3(l, vec3After(l), v.color, 0.0051f, "own color");
             else if (shadingLine(l)) shading(l, sum, clamped);
-            else unknown(l);
+            else if (l.rfind("kept apart, each clamped: color = ", 0) == 0) {
+                if (!v.splitSpecular) fail(l, "kept apart, but the record keeps one color");
+                expect3(l, vec3After(l, l.find("= (")), v.color, 0.00051f, "the vertex's color, without specular");
+                expect3(l, vec3After(l, l.rfind("= (")), v.specular, 0.00051f, "the vertex's specular");
+            } else unknown(l);
         }
         if (!std::isnan(clamped.x)) {
             expect3("clamped", clamped, glm::clamp(sum, glm::vec3(0), glm::vec3(1)), 0.0006f, "clamp of I");
-            expect3("clamped", clamped, v.color, 0.0006f, "the vertex's recorded color");
+            // Kept apart, the two parts add up to the whole (each term is >= 0).
+            glm::vec3 whole = v.splitSpecular ? glm::min(v.color + v.specular, glm::vec3(1)) : v.color;
+            expect3("clamped", clamped, whole, 0.0006f, "the vertex's recorded color");
         }
     }
 
@@ -686,6 +692,13 @@ struct Walk {
                 expect1(l, std::stod(m[4].str()), c.screen.y, 0.0051, "corner y");
                 expect1(l, std::stod(m[5].str()), c.depth, 0.000051, "corner depth");
                 expect3(l, vec3After(m[7].str()), m[6].str() == "m" ? c.normal : c.color, 0.0051f, "corner value");
+                if (std::size_t at = l.find("  specular ("); at != std::string::npos) {
+                    if (!p.splitSpecular) fail(l, "a specular part on a polygon that keeps none");
+                    expect3(l, vec3After(l, at), c.specular, 0.0051f, "corner's specular");
+                }
+            } else if (l.rfind("and one specular part, kept apart", 0) == 0) {
+                if (!p.splitSpecular) fail(l, "a specular part on a polygon that keeps none");
+                expect3(l, vec3After(l, l.find(": (")), p.flatSpecular, 0.0051f, "flat specular");
             } else if (l.rfind("(and ", 0) == 0) {
             } else if (l.rfind("flat shading: every pixel gets one color ", 0) == 0) {
                 expect3(l, vec3After(l, 40), p.flatColor, 0.0051f, "flat color");
@@ -698,8 +711,17 @@ struct Walk {
     void scanline(const PolygonRecord& p, const ScanlineRecord& s) {
         where = "scan line ys = " + std::to_string(s.ys);
         std::regex edge(R"(^(left|right) edge: corner (\w+) -> corner (\w+)$)");
-        std::regex screenLerp(R"(^  (color|m)(left|right) = lerp\(\w+, \w+, f\) = lerp\((.*)\) = (\(.*\))$)");
-        std::regex perspectiveLerp(R"(^  (color|m)(left|right) = lerp\(\S+, \S+, f\) / \(1/w\) = lerp\((.*)\) / (\S+) = (\(.*\))$)");
+        std::regex screenLerp(R"(^  (color|m|specular)(left|right) = lerp\(\w+, \w+, f\) = lerp\((.*)\) = (\(.*\))$)");
+        std::regex perspectiveLerp(R"(^  (color|m|specular)(left|right) = lerp\(\S+, \S+, f\) / \(1/w\) = lerp\((.*)\) / (\S+) = (\(.*\))$)");
+        // The corner's and the record's value for a lerp line: color, m or specular.
+        auto valueOf = [](const std::string& name, const CornerRecord& c) {
+            return name == "color" ? c.color : name == "m" ? c.normal : c.specular;
+        };
+        auto recorded = [&](const std::string& name, bool isLeft) {
+            if (name == "color") return isLeft ? s.colorleft : s.colorright;
+            if (name == "m") return isLeft ? s.mleft : s.mright;
+            return isLeft ? s.specleft : s.specright;
+        };
         for (const std::string& l : scanlineFormulas(scene, p, s)) {
             std::smatch m;
             bool left = l.find("left") != std::string::npos && l.find("right") == std::string::npos;
@@ -736,11 +758,9 @@ struct Walk {
                 expect1(l, n[6], f, 0.00051, "f");
                 const CornerRecord& lo = p.corners[isLeft ? s.leftLower : s.rightLower];
                 const CornerRecord& hi = p.corners[isLeft ? s.leftUpper : s.rightUpper];
-                bool color = m[1] == "color";
-                expect3(l, a, color ? lo.color : lo.normal, 0.0051f, "lower corner's value");
-                expect3(l, b, color ? hi.color : hi.normal, 0.0051f, "upper corner's value");
-                expect3(l, printed, color ? (isLeft ? s.colorleft : s.colorright) : (isLeft ? s.mleft : s.mright), 0.0051f,
-                        "the record's value at the edge");
+                expect3(l, a, valueOf(m[1], lo), 0.0051f, "lower corner's value");
+                expect3(l, b, valueOf(m[1], hi), 0.0051f, "upper corner's value");
+                expect3(l, printed, recorded(m[1], isLeft), 0.0051f, "the record's value at the edge");
                 expect3(l, a + (b - a) * float(n[6]), printed, 0.012f, "the lerp's arithmetic");
             } else if (std::regex_match(l, m, perspectiveLerp)) {
                 std::vector<double> n = numbersIn(m[3].str());  // (a) * qa, (b) * qb, f
@@ -753,9 +773,9 @@ struct Walk {
                 expect1(l, qb, hi.invW, 0.00001 + hi.invW * 1e-5, "1/w at the upper corner");
                 expect1(l, q, qa + (qb - qa) * f, 0.00002 + 0.00051 * std::abs(qb - qa), "1/w on the edge");
                 glm::vec3 printed = vec3After(m[5].str());
-                bool color = m[1] == "color";
-                expect3(l, printed, color ? (isLeft ? s.colorleft : s.colorright) : (isLeft ? s.mleft : s.mright), 0.0051f,
-                        "the record's value at the edge");
+                expect3(l, a, valueOf(m[1], lo), 0.0051f, "lower corner's value");
+                expect3(l, b, valueOf(m[1], hi), 0.0051f, "upper corner's value");
+                expect3(l, printed, recorded(m[1], isLeft), 0.0051f, "the record's value at the edge");
                 if (q > 1e-3) expect3(l, (a * float(qa) + (b * float(qb) - a * float(qa)) * float(f)) / float(q), printed,
                                       0.015f, "the perspective lerp's arithmetic");
             } else if (l.rfind("  stleft = ", 0) == 0 || l.rfind("  stright = ", 0) == 0) {
@@ -824,6 +844,13 @@ struct Walk {
                 expect1(l, n[1], s.qinc, 0.0000006, "qinc");
                 expect3(l, glm::vec3(n[2], n[3], n[4]), s.cq0, 0.00006f, "color/w at xleft");
                 expect3(l, glm::vec3(n[5], n[6], n[7]), s.cqinc, 0.000006f, "its step");
+            } else if (l.rfind("specular beside it, from xleft: ", 0) == 0) {
+                if (!p.splitSpecular) fail(l, "a specular part on a polygon that keeps none");
+                std::vector<double> n = numbersIn(l.substr(l.find(") = (") + 4));
+                for (int i = 0; i < 4; ++i) {
+                    expect1(l, n[std::size_t(i)], s.spq0[i], 0.0000051 + std::abs(s.spq0[i]) * 1e-5, "(specular/w, 1/w) at xleft");
+                    expect1(l, n[std::size_t(4 + i)], s.spqinc[i], 0.00000051 + std::abs(s.spqinc[i]) * 1e-5, "its step");
+                }
             } else {
                 (void)left;
                 unknown(l);
@@ -838,6 +865,7 @@ struct Walk {
         where = "pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + ")";
         bool written = px.flags & kPixelWritten;
         std::optional<glm::vec3> c;  // the full-precision color the lines print
+        std::optional<glm::vec3> specular;  // the specular part kept apart, as printed
         Lines lines = pixelFormulas(scene, p, s, px, side);
         for (std::size_t i = 0; i < lines.size(); ++i) {
             const std::string& l = lines[i];
@@ -861,6 +889,19 @@ struct Walk {
                     expect3(lines[i + 1], *c, a + b * float(n[3]), 0.006f + 0.000051f * float(n[3]), "the sum");
                     ++i;
                 }
+            } else if (l.rfind("specular = ", 0) == 0) {
+                if (!p.splitSpecular) fail(l, "a specular part on a polygon that keeps none");
+                glm::vec3 expected = scene.shading == ShadingMode::flat ? p.flatSpecular
+                                     : scene.shading == ShadingMode::gouraud
+                                         ? spanSpecularAt(s, px.x)
+                                         : (side ? pixelShading(scene, p, *side).secondary : glm::vec3(NAN));
+                specular = vec3After(l, 11);
+                expect3(l, *specular, expected, 0.00051f, "the specular part");
+            } else if (l.rfind("c = min(1, c + specular) = ", 0) == 0) {
+                glm::vec3 printed = vec3After(l, 26);
+                if (!specular) fail(l, "adds a specular part it did not print");
+                else if (c) expect3(l, printed, glm::min(*c + *specular, glm::vec3(1)), 0.0011f, "the sum, clamped");
+                c = printed;
             } else if (l.rfind("c = ", 0) == 0) {
                 c = vec3After(l, l.rfind("= "));
             } else if (l.rfind("g = (x + 0.5 - xl) / (xr - xl) = ", 0) == 0) {
@@ -922,7 +963,7 @@ struct Walk {
         }
         if (!p.depthTest && written != true) ADD_FAILURE() << "no depth test, yet not written: " << where;
         // Phong's terms at the pixel end in the color it took.
-        if (side && p.lit && p.object >= 0 && scene.shading == ShadingMode::phong) {
+        if (side && p.lit && p.object >= 0 && scene.shading == ShadingMode::phong && !p.textured) {
             Shading shaded = pixelShading(scene, p, *side);
             glm::vec3 sum(NAN), clamped(NAN);
             for (const std::string& l : shadingFormulas(scene.convention, shaded)) shading(l, sum, clamped);
@@ -998,7 +1039,7 @@ std::vector<std::pair<std::string, Scene>> walkScenes() {
     offImage.height = 30;
     offImage.screenPolygons.push_back({{{-10, 25}, {30, 28}, {35, -8}, {5, 2}}, {{1, 1, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}}});
     out.emplace_back("clockwise, half off the image", offImage);
-    for (const char* name : {"textured-cube", "topic3-textures"}) {  // textured: affine, hyperbolic, corrected
+    for (const char* name : {"textured-cube", "topic3-textures", "textured-cube-modulate"}) {  // textured: steppings; lit modulate, specular apart
         Scene s = loadScene(scenePath(std::string(name) + ".json"));
         resize(s, 64, 48);
         out.emplace_back(name, s);
@@ -1058,7 +1099,7 @@ TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
                 EXPECT_GT(walk.checked, 100);
                 ++scenes;
             }
-    EXPECT_EQ(scenes, 10 * 3 * 2);
+    EXPECT_EQ(scenes, 11 * 3 * 2);
     // The walk saw the hard cases, not only the easy ones.
     EXPECT_GT(clippedSeen, 0);
     EXPECT_GT(perspectiveSeen, 0);

@@ -59,6 +59,18 @@ TEST(SceneJson, TextbookSceneHasNoGlobalAmbient) {
     EXPECT_EQ(scene.globalAmbient, glm::vec3(0));
 }
 
+// The specular kept apart: separate in the textbook convention (the notes' modulate),
+// single in OpenGL's (its default), either when given; anything else is refused by name.
+TEST(SceneJson, SpecularFollowsTheConventionUnlessGiven) {
+    EXPECT_EQ(specularColor(parseScene(R"({"convention": "textbook"})", "t.json")), SpecularColor::separate);
+    EXPECT_EQ(specularColor(parseScene("{}", "o.json")), SpecularColor::single);
+    EXPECT_EQ(specularColor(parseScene(R"({"specular": "separate"})", "o.json")), SpecularColor::separate);
+    EXPECT_EQ(specularColor(parseScene(R"({"convention": "textbook", "specular": "single"})", "t.json")),
+              SpecularColor::single);
+    expectError(R"({"specular": "apart"})", "specular", "expected one of single, separate");
+    expectError(R"({"specular": true})", "specular", "expected");
+}
+
 TEST(SceneJson, NotesTopic6ExampleLoadsAsWritten) {
     Scene scene = loadScene(kScenes + "topic6-triangle.json");
     ASSERT_EQ(scene.lights.size(), 1u);

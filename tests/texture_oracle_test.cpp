@@ -75,6 +75,34 @@ TEST(TextureOracle, ModulateUnderALightAndClampMatchOpenGL) {
     expectAgrees(s, "modulate, lit, flat", 0.999, 1, 0.001);
 }
 
+// The notes' modulate, I = texture(s, t) * [ambient + diffuse] + specular: OpenGL's
+// GL_SEPARATE_SPECULAR_COLOR. A shiny material, so highlights saturate at some corners
+// and lerping the two parts apart differs from lerping their clamped sum; and an
+// untextured object beside the cube, which OpenGL keeps apart too.
+TEST(TextureOracle, SeparateSpecularMatchesOpenGL) {
+    Scene s = cubeAt(30, -35);
+    Light light;
+    light.position = glm::vec4(1, 2, 6, 1);
+    s.lights.push_back(light);
+    Material shiny;
+    shiny.specular = glm::vec3(0.9f);
+    shiny.shininess = 8;
+    s.materials.push_back(shiny);
+    for (Object& o : s.objects) o.texture.mode = TextureMode::modulate, o.material = int(s.materials.size()) - 1;
+    Object plain = s.objects[0];
+    plain.texture = TextureUse{};
+    plain.transform = glm::translate(glm::mat4(1), glm::vec3(-2.5f, 0, 0)) * glm::scale(glm::mat4(1), glm::vec3(0.5f));
+    s.objects.push_back(plain);
+    s.specular = SpecularColor::separate;
+    s.specularGiven = true;
+    Image single = [&] { Scene one = s; one.specular = SpecularColor::single; return render(one); }();
+    Difference apart = differ(render(s), single, 0);
+    EXPECT_GT(apart.differing, 1000) << "keeping the specular apart changes the cube";
+    expectAgrees(s, "separate specular, Gouraud", 0.999, 1, 0.001);
+    s.shading = ShadingMode::flat;
+    expectAgrees(s, "separate specular, flat", 0.999, 1, 0.001);
+}
+
 // The notes' right face as printed: glVertex3f(1, -1, -1) twice, so the quad is the
 // triangle of its other three corners, and the texture corner (0, 2) given with the
 // repeated vertex is lost (the first of the two wins). OpenGL draws it so too; core

@@ -8,25 +8,31 @@ Json toJson(glm::vec3 v) { return Json::array({v.x, v.y, v.z}); }
 Json toJson(glm::vec4 v) { return Json::array({v.x, v.y, v.z, v.w}); }
 
 Json toJson(const VertexRecord& r) {
-    return Json{{"object", r.object}, {"vertex", r.vertex},     {"model", toJson(r.model)},
-                {"world", toJson(r.world)}, {"eye", toJson(r.eye)}, {"clip", toJson(r.clip)},
-                {"screen", toJson(r.screen)}, {"normal", toJson(r.normal)}, {"color", toJson(r.color)},
-                {"texcoord", toJson(r.texcoord)}};
+    Json j{{"object", r.object}, {"vertex", r.vertex},     {"model", toJson(r.model)},
+           {"world", toJson(r.world)}, {"eye", toJson(r.eye)}, {"clip", toJson(r.clip)},
+           {"screen", toJson(r.screen)}, {"normal", toJson(r.normal)}, {"color", toJson(r.color)},
+           {"texcoord", toJson(r.texcoord)}};
+    if (r.splitSpecular) j["specular"] = toJson(r.specular);  // kept apart: color is the rest
+    return j;
 }
 
 Json toJson(const PolygonRecord& r) {
     Json corners = Json::array();
-    for (int i = 0; i < std::min(r.cornerCount, kMaxRecordedCorners); ++i)
+    for (int i = 0; i < std::min(r.cornerCount, kMaxRecordedCorners); ++i) {
         corners.push_back(Json{{"screen", toJson(r.corners[i].screen)}, {"depth", r.corners[i].depth},
                                {"color", toJson(r.corners[i].color)}, {"normal", toJson(r.corners[i].normal)},
                                {"invW", r.corners[i].invW}, {"faceCorner", r.corners[i].faceCorner},
                                {"texcoord", toJson(r.corners[i].texcoord)}});
-    return Json{{"object", r.object},   {"face", r.face},     {"part", r.part},
+        if (r.splitSpecular) corners.back()["specular"] = toJson(r.corners[i].specular);
+    }
+    Json j{{"object", r.object},   {"face", r.face},     {"part", r.part},
                 {"ybott", r.ybott},     {"ytop", r.ytop},     {"corners", corners},
                 {"flatColor", toJson(r.flatColor)}, {"flatCorner", r.flatCorner},
                 {"clipped", r.clipped}, {"perspective", r.perspective}, {"depthTest", r.depthTest},
                 {"lit", r.lit}, {"noArea", r.noArea}, {"textured", r.textured},
                 {"stepping", steppingName(r.stepping)}, {"correctEvery", r.correctEvery}};
+    if (r.splitSpecular) j["splitSpecular"] = true, j["flatSpecular"] = toJson(r.flatSpecular);
+    return j;
 }
 
 const char* steppingName(TextureStepping s) {
@@ -43,6 +49,13 @@ Json toJson(const ScanlineRecord& r) {
         j["stright"] = toJson(r.stright);
         j["stq0"] = toJson(r.stq0);
         j["stqinc"] = toJson(r.stqinc);
+    }
+    // The specular kept apart (Gouraud): on the edges, and how (specular/w, 1/w) steps.
+    if (r.spq0 != glm::dvec4(0, 0, 0, 1) || r.spqinc != glm::dvec4(0)) {
+        j["specleft"] = toJson(r.specleft);
+        j["specright"] = toJson(r.specright);
+        j["spq0"] = Json::array({r.spq0.x, r.spq0.y, r.spq0.z, r.spq0.w});
+        j["spqinc"] = Json::array({r.spqinc.x, r.spqinc.y, r.spqinc.z, r.spqinc.w});
     }
     return j;
 }
@@ -102,7 +115,8 @@ Json toJson(const Shading& s) {
                               {"specular", toJson(t.specular)}});
     }
     return Json{{"emission", toJson(s.emission)}, {"globalAmbient", toJson(s.globalAmbient)},
-                {"lights", lights}, {"sum", toJson(s.sum)}, {"color", toJson(s.color)}};
+                {"lights", lights}, {"sum", toJson(s.sum)}, {"color", toJson(s.color)},
+                {"primary", toJson(s.primary)}, {"secondary", toJson(s.secondary)}};
 }
 
 }  // namespace rs::cli

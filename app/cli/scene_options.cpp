@@ -20,6 +20,10 @@ void addSceneOptions(CLI::App* verb, SceneOptions& options, bool allShading) {
     verb->add_option("--stepping", options.stepping,
                      "How texture coordinates step across a span, instead of the scene's (Topic 3)")
         ->check(CLI::IsMember({"affine", "hyperbolic", "corrected"}));
+    verb->add_option("--specular", options.specular,
+                     "single (one lit color) or separate (the specular added after the texture, the notes' "
+                     "modulate), instead of the scene's")
+        ->check(CLI::IsMember({"single", "separate"}));
 }
 
 ShadingMode shadingMode(const std::string& name) {
@@ -45,6 +49,10 @@ Scene loadWithOptions(const SceneOptions& options) {
                          : options.stepping == "corrected" ? TextureStepping::corrected
                                                            : TextureStepping::hyperbolic;
         scene.steppingGiven = true;
+    }
+    if (!options.specular.empty()) {
+        scene.specular = options.specular == "separate" ? SpecularColor::separate : SpecularColor::single;
+        scene.specularGiven = true;
     }
     return scene;
 }

@@ -14,6 +14,7 @@ struct SceneOptions {
     std::string shading;     // "flat", "gouraud", "phong", or empty for the scene's own
     std::string stepping;    // "affine", "hyperbolic", "corrected", or empty for the scene's own
     std::string convention;  // "textbook", "opengl", or empty for the scene's own
+    std::string specular;    // "single", "separate", or empty for the scene's own
     std::string size;        // "WxH", or empty for the scene's own size
 };
 

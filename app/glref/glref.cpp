@@ -25,6 +25,9 @@ void setLights(const Scene& scene) {
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    // The specular kept apart and added after the texture (OpenGL 1.2), or one color.
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL,
+                  specularColor(scene) == SpecularColor::separate ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
     for (int i = 0; i < kMaxLights; ++i) glDisable(GL_LIGHT0 + i);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];

@@ -32,6 +32,7 @@ struct Side {
     float f, x;          // the fraction along the edge, and where the line crosses it
     glm::vec3 color, normal;
     float q;             // 1/w there, as the tiler lerped it
+    glm::vec3 specular;  // the specular part there, where it is kept apart
 };
 
 // A recorded corner, or a zero corner for an index the record could not keep (polygons
@@ -69,6 +70,7 @@ void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, cons
         out.push_back(printf("  1/w = lerp(1/w%s, 1/w%s, f) = lerp(%.5f, %.5f, %.3f) = %.5f", a, b, lo.invW, hi.invW,
                              side.f, q));
     if (mode == ShadingMode::gouraud) value("color", lo.color, hi.color, side.color);
+    if (mode == ShadingMode::gouraud && p.splitSpecular) value("specular", lo.specular, hi.specular, side.specular);
     if (mode == ShadingMode::phong) value("m", lo.normal, hi.normal, side.normal);
     if (p.textured) {  // (s, t) along the edge, lerped as the values are
         glm::vec2 st = side.name[0] == 'l' ? s.stleft : s.stright;
@@ -83,21 +85,34 @@ void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, cons
 }
 
 // The shaded c a texture combines with, as the fragment step had it: the flat color,
-// the lerped color (the tiler's own, from the record), or Phong's at the pixel.
+// the lerped color (the tiler's own, from the record), or Phong's at the pixel (with the
+// specular kept apart, all but the specular).
 glm::vec3 shadedColor(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
                       const PixelSide* side) {
     if (scene.shading == ShadingMode::flat) return p.flatColor;
-    if (scene.shading == ShadingMode::phong && p.lit && side && p.object >= 0) return pixelShading(scene, p, *side).color;
+    if (scene.shading == ShadingMode::phong && p.lit && side && p.object >= 0) {
+        Shading shading = pixelShading(scene, p, *side);
+        return p.splitSpecular ? shading.primary : shading.color;
+    }
     return spanColorAt(s, px.x);
 }
 
+// The specular part kept apart at a pixel: flat, the polygon's; Gouraud, lerped beside the
+// color (from the record); Phong, the pixel's own.
+glm::vec3 specularPart(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
+                       const PixelSide* side) {
+    if (scene.shading == ShadingMode::flat) return p.flatSpecular;
+    if (scene.shading == ShadingMode::phong) return side && p.object >= 0 ? pixelShading(scene, p, *side).secondary : glm::vec3(0);
+    return spanSpecularAt(s, px.x);
+}
+
 // A textured pixel: its (s, t) by the polygon's stepping, the texel read, texture(s, t)
-// and how it combines with c.
-void textureLines(Lines& out, const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s,
-                  const PixelRecord& px, glm::vec3 shaded) {
-    if (!p.textured || p.object < 0 || p.object >= int(scene.objects.size())) return;
+// and how it combines with c (shaded). Gives back c after the texture.
+glm::vec3 textureLines(Lines& out, const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s,
+                       const PixelRecord& px, glm::vec3 shaded) {
+    if (!p.textured || p.object < 0 || p.object >= int(scene.objects.size())) return shaded;
     const TextureUse& use = scene.objects[std::size_t(p.object)].texture;
-    if (use.texture < 0 || use.texture >= int(scene.textures.size())) return;
+    if (use.texture < 0 || use.texture >= int(scene.textures.size())) return shaded;
     const Texture& t = scene.textures[std::size_t(use.texture)];
     glm::vec2 st = spanTexcoordAt(p, s, px.x);
     int k = px.x - s.xleft, n = s.xright - s.xleft;
@@ -120,8 +135,12 @@ void textureLines(Lines& out, const Scene& scene, const PolygonRecord& p, const 
     }
     glm::vec3 read = sampleTexture(t, st, use.filter, use.wrap);
     out.push_back("texture(s, t) = " + format(read, 3) + " from " + t.name);
-    if (use.mode == TextureMode::decal) out.push_back("decal: c = texture(s, t) = " + format(read, 3));
-    else out.push_back("modulate: c = texture(s, t) * c = " + format(read * shaded, 3));
+    if (use.mode == TextureMode::decal) {
+        out.push_back("decal: c = texture(s, t) = " + format(read, 3));
+        return read;
+    }
+    out.push_back("modulate: c = texture(s, t) * c = " + format(read * shaded, 3));
+    return read * shaded;
 }
 
 }  // namespace
@@ -198,6 +217,10 @@ Lines vertexFormulas(const Scene& scene, const VertexRecord& v) {
     }
     Shading s = vertexShading(scene, v);
     for (std::string& line : shadingFormulas(scene.convention, s)) out.push_back(std::move(line));
+    if (v.splitSpecular)
+        out.push_back("kept apart, each clamped: color = " + std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
+                      "sum(Ia*rho_a + Id*rho_d*lambert) = " + format(v.color, 3) +
+                      ", specular = sum(Isp*rho_s*phong^f) = " + format(v.specular, 3));
     return out;
 }
 
@@ -222,6 +245,7 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
                                   c.faceCorner < 0 ? " (cut by clipping)" : "", c.screen.x, c.screen.y, c.depth);
         if (scene.shading == ShadingMode::phong) line += "  m " + format(c.normal);
         else line += "  color " + format(c.color);
+        if (scene.shading == ShadingMode::gouraud && p.splitSpecular) line += "  specular " + format(c.specular);
         out.push_back(line);
     }
     if (p.cornerCount > n) out.push_back(printf("(and %d corners more)", p.cornerCount - n));
@@ -229,6 +253,9 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
         out.push_back("flat shading: every pixel gets one color " + format(p.flatColor) +
                       printf(scene.convention == Convention::textbook ? " (corner %d's)" : " (corner %d's, the provoking vertex)",
                              p.flatCorner + 1));
+    if (scene.shading == ShadingMode::flat && p.splitSpecular)
+        out.push_back("and one specular part, kept apart and added after the texture: " + format(p.flatSpecular) +
+                      " (the same corner's)");
     return out;
 }
 
@@ -236,10 +263,11 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
     Lines out;
     out.push_back(printf("scan line ys = %d, its center at y = %.1f", s.ys, s.ys + 0.5f));
     ShadingMode lerped = scene.shading == ShadingMode::phong && !p.lit ? ShadingMode::gouraud : scene.shading;
-    edgeLines(out, p, s, Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.mleft, s.qleft}, lerped,
-              p.perspective);
-    edgeLines(out, p, s, Side{"right", s.rightLower, s.rightUpper, s.fright, s.xr, s.colorright, s.mright, s.qright}, lerped,
-              p.perspective);
+    edgeLines(out, p, s, Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.mleft, s.qleft, s.specleft},
+              lerped, p.perspective);
+    edgeLines(out, p, s,
+              Side{"right", s.rightLower, s.rightUpper, s.fright, s.xr, s.colorright, s.mright, s.qright, s.specright},
+              lerped, p.perspective);
     if (scene.convention == Convention::textbook)
         out.push_back(printf("xleft = ceil(xl - 0.5) = %d, xright = floor(xr - 0.5) = %d  (centers in the closed polygon)",
                              s.xleft, s.xright));
@@ -266,6 +294,10 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
     if (lerped == ShadingMode::gouraud && p.perspective && s.xright >= s.xleft)
         out.push_back(printf("across the span, from xleft: 1/w = %.5f + k * %.6f, color/w = %s + k * %s", s.q0, s.qinc,
                              format(s.cq0, 4).c_str(), format(s.cqinc, 5).c_str()));
+    if (lerped == ShadingMode::gouraud && p.splitSpecular && s.xright >= s.xleft)
+        out.push_back(printf("specular beside it, from xleft: (specular/w, 1/w) = (%.5f, %.5f, %.5f, %.5f) + k * (%.6f, "
+                             "%.6f, %.6f, %.6f)", s.spq0.x, s.spq0.y, s.spq0.z, s.spq0.w, s.spqinc.x, s.spqinc.y,
+                             s.spqinc.z, s.spqinc.w));
     return out;
 }
 
@@ -301,7 +333,12 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
             out.push_back("m = lerp(mleft, mright, g) = " + format(side->m, 3) + ", P = " + format(side->P, 3) +
                           ", shaded at this pixel");
     }
-    textureLines(out, scene, p, s, px, shadedColor(scene, p, s, px, side));
+    glm::vec3 c = textureLines(out, scene, p, s, px, shadedColor(scene, p, s, px, side));
+    if (p.splitSpecular) {  // the specular kept apart, added after the texture
+        glm::vec3 specular = specularPart(scene, p, s, px, side);
+        out.push_back("specular = " + format(specular, 3) + "  (kept apart)");
+        out.push_back("c = min(1, c + specular) = " + format(glm::min(c + specular, glm::vec3(1)), 3));
+    }
     bool passed = px.flags & kPixelWritten;
     if (p.depthTest)
         out.push_back(printf("depth test: %u < %u (stored)? %s", px.depth(), px.oldDepth(),

@@ -68,6 +68,15 @@ bool textureControls(Session& session) {
     sameLineIfFits(radioWidth("decal"));
     bool modeChanged = ImGui::Checkbox("decal", &decal);
     tip("Decal: I = texture(s, t); off: modulate, I = texture(s, t) * the lit color");
+    if (!s.lights.empty() && !decal) {  // how the lit color meets the texture
+        bool apart = specularColor(s) == SpecularColor::separate;
+        if (ImGui::Checkbox("specular apart", &apart)) {
+            s.specular = apart ? SpecularColor::separate : SpecularColor::single;
+            s.specularGiven = changed = true;
+        }
+        tip("The notes' modulate: I = texture(s, t) * [ambient + diffuse] + specular, so the highlight stays the "
+            "light's color (GL_SEPARATE_SPECULAR_COLOR); off: the texture scales the specular too (GL_SINGLE_COLOR)");
+    }
     if (filterChanged || modeChanged) {
         for (Object& o : s.objects)
             if (o.texture.texture >= 0) {

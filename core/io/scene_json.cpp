@@ -290,6 +290,11 @@ void readImageSettings(FieldReader& r, Scene& scene) {
         scene.steppingGiven = true;
     }
     scene.correctEvery = r.integer("correctEvery", scene.correctEvery, 2, 1024);
+    if (r.has("specular")) {
+        bool separate = r.choice("specular", "single", {"single", "separate"}) == "separate";
+        scene.specular = separate ? SpecularColor::separate : SpecularColor::single;
+        scene.specularGiven = true;
+    }
     scene.xAngle = float(r.number("xAngle", 0, -3600, 3600));
     scene.yAngle = float(r.number("yAngle", 0, -3600, 3600));
     if (r.has("renormalize")) {

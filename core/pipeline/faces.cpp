@@ -71,6 +71,8 @@ void assemble(Convention convention, glm::ivec2 size, bool divide, const std::ve
         if (!toRaster(scratch.polygon, size, divide, polygon)) continue;
         polygon.flatColor = proto.flatColor;
         polygon.flatCorner = proto.flatCorner;
+        polygon.flatSpecular = proto.flatSpecular;
+        polygon.splitSpecular = proto.splitSpecular;
         polygon.object = proto.object;
         polygon.face = proto.face;
         polygon.material = proto.material;
@@ -90,6 +92,7 @@ Values cornerValues(const VertexRecord& v, const ValueLayout& layout) {
     values.set(layout, Slot::normal, v.normal);
     values.set(layout, Slot::eye, v.eye);
     values.set2(layout, Slot::texcoord, v.texcoord);  // the vertex's glTexCoord2f
+    values.set(layout, Slot::specular, v.specular);
     return values;
 }
 
@@ -116,6 +119,8 @@ void facePolygons(const Scene& scene, const View& view, const ValueLayout& layou
     proto.texture = scene.objects[object].texture;
     proto.flatCorner = int(flatCorner(indices.size(), scene.convention));
     proto.flatColor = vertices[indices[proto.flatCorner]].color;
+    proto.flatSpecular = vertices[indices[proto.flatCorner]].specular;
+    proto.splitSpecular = splitsSpecular(scene, scene.objects[object]);
     assemble(scene.convention, size, true, scratch.volumePlanes, layout, proto, scratch, out);
 }
 

@@ -9,12 +9,21 @@ namespace {
 
 // The slots a pass carries from the corners to the pixels (values.h): the color for
 // flat and Gouraud shading (and Phong with no lights), the normal and the eye position
-// for Phong shading that lights each pixel.
-ValueLayout slotsFor(ShadingMode shading, bool lit, bool textured) {
-    ValueLayout layout = shading == ShadingMode::phong && lit ? ValueLayout{Slot::normal, Slot::eye}
-                                                              : ValueLayout{Slot::color};
+// for Phong shading that lights each pixel; (s, t) on textured faces; and the specular
+// part beside the color where it is kept apart (Gouraud; Phong splits its own per pixel).
+ValueLayout slotsFor(ShadingMode shading, bool lit, bool textured, bool split) {
+    bool phong = shading == ShadingMode::phong && lit;
+    ValueLayout layout = phong ? ValueLayout{Slot::normal, Slot::eye} : ValueLayout{Slot::color};
     if (textured) layout.add(Slot::texcoord);
+    if (split && shading == ShadingMode::gouraud) layout.add(Slot::specular);  // flat: the polygon's own
     return layout;
+}
+
+// Whether any object of the scene keeps its specular apart.
+bool anySplit(const Scene& scene) {
+    for (const Object& o : scene.objects)
+        if (splitsSpecular(scene, o)) return true;
+    return false;
 }
 
 // Whether any object of the scene wears a texture (then the pass carries (s, t)).
@@ -36,7 +45,7 @@ TilerSettings tilerSettings(const Scene& scene, const std::vector<Light>& eyeLig
     s.renormalize = scene.renormalize;
     s.lit = !screen && !scene.lights.empty();
     bool textured = !screen && anyTextured(scene);
-    s.layout = slotsFor(scene.shading, s.lit, textured);
+    s.layout = slotsFor(scene.shading, s.lit, textured, !screen && anySplit(scene));
     s.textures = &scene.textures;
     s.stepping = textureStepping(scene);
     s.correctEvery = scene.correctEvery;

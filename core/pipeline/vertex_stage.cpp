@@ -22,6 +22,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
     glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
     const Material& material = scene.materials[o.material];
     bool lit = !scene.lights.empty();
+    bool split = splitsSpecular(scene, o);
 
     std::vector<VertexRecord> out(mesh.positions.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
@@ -41,10 +42,14 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
         r.normal = length > 0 ? m / length : glm::vec3(0);
         r.texcoord = mesh.texcoords.empty() ? glm::vec2(0) : mesh.texcoords[i];
         // The color: lit in eye space, or the vertex's own color (white if none).
-        if (lit)
-            r.color = shade(scene.convention, r.eye, r.normal, material, eyeLights.data(),
-                            int(eyeLights.size()), scene.globalAmbient).color;
-        else
+        // With the specular kept apart, the color is the rest and the specular its own.
+        if (lit) {
+            Shading s = shade(scene.convention, r.eye, r.normal, material, eyeLights.data(),
+                              int(eyeLights.size()), scene.globalAmbient);
+            r.splitSpecular = split;
+            r.color = split ? s.primary : s.color;
+            r.specular = split ? s.secondary : glm::vec3(0);
+        } else
             r.color = mesh.colors.empty() ? glm::vec3(1) : glm::clamp(mesh.colors[i], 0.0f, 1.0f);
     }
     return out;

@@ -7,8 +7,9 @@
 //   Gouraud: c = the interpolated color
 //   Phong:   m = the interpolated normal, made unit length again; c = the shading model at P
 // then, on a textured face, reads texture(s, t) and combines it (Topic 7: decal,
-// I = texture(s, t); modulate, I = texture(s, t) * I, the whole lit color as OpenGL's
-// GL_MODULATE does, specular included), and decides whether the pixel is written: the
+// I = texture(s, t); modulate, I = texture(s, t) * I), adds the specular part where it
+// is kept apart (the notes' I = texture(s, t) * [ambient + diffuse] + specular, OpenGL's
+// GL_SEPARATE_SPECULAR_COLOR: c = min(1, c + specular)), and decides whether the pixel is written: the
 // depth test, GL_LESS (screen polygons have none). A shadow test (Topic 4) is a further
 // step of this function.
 #pragma once
@@ -28,6 +29,7 @@ struct FragmentIn {
     glm::vec3 m{0};           // Phong: the interpolated normal, not yet renormalized
     glm::vec3 P{0};           // Phong: the interpolated eye-space position
     glm::vec2 st{0};          // textured: the interpolated texture coordinates (s, t)
+    glm::vec3 specular{0};    // Gouraud with the specular kept apart: its interpolated part
     std::uint32_t depth = 0;  // the fragment's depth, 24 bits
     std::uint32_t stored = 0; // what the depth buffer holds there
 };
@@ -36,6 +38,7 @@ struct FragmentIn {
 struct FragmentOut {
     glm::vec3 color{0};  // the pixel's color, before rounding to bytes
     glm::vec3 m{0};      // Phong: the normal it was shaded with (renormalized, or not)
+    glm::vec3 specular{0};   // the specular part added after the texture (kept apart; else 0)
     glm::i16vec2 texel{-1};  // textured with nearest filtering: the texel [c][r] read
     bool written = true; // the depth test passed (or there is none): the pixel takes the color
 };
@@ -46,8 +49,9 @@ inline glm::vec3 gouraudColor(const FragmentIn& in) { return in.color; }
 
 // Phong: shade P with the lerped normal (unless the scene has no lights: nothing to
 // shade per pixel, so the colors are lerped as Gouraud does).
+// With the specular kept apart, the color is the rest (primary) and specular its part.
 inline glm::vec3 phongColor(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
-                            glm::vec3& m) {
+                            glm::vec3& m, glm::vec3& specular) {
     m = in.m;
     if (!s.lit) return in.color;
     if (s.renormalize) {
@@ -55,15 +59,21 @@ inline glm::vec3 phongColor(const TilerSettings& s, const RasterPolygon& polygon
         if (length > 0) m /= length;
     }
     const Material& material = (*s.materials)[polygon.material];
-    return shade(s.lighting, in.P, m, material, s.lights.data(), s.lightCount, s.globalAmbient, s.renormalize).color;
+    Shading shading = shade(s.lighting, in.P, m, material, s.lights.data(), s.lightCount, s.globalAmbient,
+                            s.renormalize);
+    if (!polygon.splitSpecular) return shading.color;
+    specular = shading.secondary;
+    return shading.primary;
 }
 
-// The shaded color c for this pixel, by the scene's shading mode.
-inline glm::vec3 shadedColor(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in, glm::vec3& m) {
+// The shaded color c for this pixel, by the scene's shading mode, and (kept apart) its
+// specular part.
+inline glm::vec3 shadedColor(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in, glm::vec3& m,
+                             glm::vec3& specular) {
     switch (s.shading) {
-        case ShadingMode::flat: return flatColor(polygon);
-        case ShadingMode::gouraud: return gouraudColor(in);
-        case ShadingMode::phong: return phongColor(s, polygon, in, m);
+        case ShadingMode::flat: specular = polygon.flatSpecular; return flatColor(polygon);
+        case ShadingMode::gouraud: specular = in.specular; return gouraudColor(in);
+        case ShadingMode::phong: return phongColor(s, polygon, in, m, specular);
     }
     return glm::vec3(0);
 }
@@ -86,11 +96,18 @@ inline glm::vec3 texturedColor(const TilerSettings& s, const RasterPolygon& poly
     return use.mode == TextureMode::decal ? read : read * c;
 }
 
+// The pixel's color: shaded, textured, and the specular kept apart added last.
+inline glm::vec3 pixelColor(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
+                            FragmentOut& out) {
+    glm::vec3 c = shadedColor(s, polygon, in, out.m, out.specular);
+    c = texturedColor(s, polygon, in.st, c, out.texel);
+    if (!polygon.splitSpecular) return c;
+    return glm::min(c + out.specular, glm::vec3(1));
+}
+
 inline FragmentOut fragment(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in) {
     FragmentOut out;
-    // The color c for this pixel, and the texture's part in it.
-    out.color = shadedColor(s, polygon, in, out.m);
-    out.color = texturedColor(s, polygon, in.st, out.color, out.texel);
+    out.color = pixelColor(s, polygon, in, out);
     // Whether it goes into the pixel: the depth test.
     out.written = !s.depthTest || in.depth < in.stored;
     return out;

@@ -15,10 +15,13 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
         const RasterVertex& v = polygon.corners[i];
         r.corners[i] = CornerRecord{v.screen, v.depth, glm::vec3(v.values.vec3(s.layout, Slot::color)),
                                     glm::vec3(v.values.vec3(s.layout, Slot::normal)), v.invW, v.faceCorner,
-                                    glm::vec2(v.values.vec2(s.layout, Slot::texcoord))};
+                                    glm::vec2(v.values.vec2(s.layout, Slot::texcoord)),
+                                    glm::vec3(v.values.vec3(s.layout, Slot::specular))};
     }
     r.flatColor = polygon.flatColor;
     r.flatCorner = polygon.flatCorner;
+    r.flatSpecular = polygon.flatSpecular;
+    r.splitSpecular = polygon.splitSpecular;
     r.clipped = polygon.clipped;
     r.perspective = s.perspective;
     r.textured = polygon.texture.texture >= 0 && s.layout.has(Slot::texcoord);

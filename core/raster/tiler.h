@@ -69,7 +69,14 @@ struct Span {
     SpanInput kernel;       // the same as the per-pixel arithmetic takes it (span_kernel.h)
     double g = 0, dg = 0;   // the fraction across the span at xleft, and per pixel
     mutable TexcoordStepper st;  // textured: how (s, t) steps across it (k rising)
+    glm::dvec4 spq0{0, 0, 0, 1}, spqinc{0};  // specular kept apart: (specular/w, 1/w) at xleft, per pixel
 };
+
+// The span's specular part, kept apart: (specular/w, 1/w) at xleft and per pixel.
+inline void setUpSpecular(Span& span, const ValueLayout& layout) {
+    span.spq0 = glm::dvec4(span.start.vec3(layout, Slot::specular), span.start.q);
+    span.spqinc = glm::dvec4(span.inc.vec3(layout, Slot::specular), span.inc.q);
+}
 
 // The span's texture-coordinate stepper: (s/w, t/w, 1/w) at xleft and per pixel.
 inline void setUpTexcoords(Span& span, const TilerSettings& s) {
@@ -114,6 +121,7 @@ inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k) 
         in.P = glm::vec3(v.vec3(layout, Slot::eye));
     }
     if (layout.has(Slot::texcoord)) in.st = texcoordAt(span, k);
+    if (layout.has(Slot::specular)) in.specular = dividedAt(span.spq0, span.spqinc, k);
     in.depth = std::uint32_t(depthAt(span.kernel, k));
     return in;
 }
@@ -175,14 +183,13 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
         std::uint8_t* p = pixel ? pixel + 3 * k0 : nullptr;
         if (!p) {  // a depth-only target: the depth test is all
             depthChunk(span.kernel, k0, n, storedHere, chunk);
-        } else if (polygon.texture.texture >= 0) {  // textured: each pixel's values and its texture read
+        } else if (polygon.texture.texture >= 0 || polygon.splitSpecular) {
+            // Textured, or the specular kept apart: each pixel's values, its texture read, the sum.
             depthChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3) {
                 if (!chunk.passed[k]) continue;
-                glm::vec3 m;
-                glm::i16vec2 texel;
-                FragmentIn in = fragmentInAt(span, s, k0 + k);
-                glm::vec3 c = texturedColor(s, polygon, in.st, shadedColor(s, polygon, in, m), texel);
+                FragmentOut out;
+                glm::vec3 c = pixelColor(s, polygon, fragmentInAt(span, s, k0 + k), out);
                 p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
             }
         } else if (s.shading == ShadingMode::gouraud) {
@@ -198,8 +205,8 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
             depthChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3) {
                 if (!chunk.passed[k]) continue;
-                glm::vec3 m;
-                glm::vec3 c = phongColor(s, polygon, fragmentInAt(span, s, k0 + k), m);
+                glm::vec3 m, specular;
+                glm::vec3 c = phongColor(s, polygon, fragmentInAt(span, s, k0 + k), m, specular);
                 p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
             }
         }
@@ -244,6 +251,12 @@ void recordScanline(int ys, const Span& span, const EdgePoint& left, const EdgeP
         glm::dvec2 st0 = span.start.vec2(layout, Slot::texcoord), stinc = span.inc.vec2(layout, Slot::texcoord);
         r.stq0 = glm::dvec3(st0, span.start.q);
         r.stqinc = glm::dvec3(stinc, span.inc.q);
+    }
+    if (layout.has(Slot::specular)) {
+        r.specleft = glm::vec3(l.vec3(layout, Slot::specular));
+        r.specright = glm::vec3(rr.vec3(layout, Slot::specular));
+        r.spq0 = span.spq0;
+        r.spqinc = span.spqinc;
     }
     sink.scanline(r);
 }
@@ -320,12 +333,14 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
                 span.inc = planes.ddx;
             }
             span.kernel = kernelInput(span.start, span.inc, layout);
+            if (layout.has(Slot::specular)) setUpSpecular(span, layout);
             if constexpr (Sink::records) recordScanline(ys, span, left, right, layout, sink);
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
             span.start = planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout);
             span.inc = planes.ddx;
             span.kernel = kernelInput(span.start, span.inc, layout);
+            if (layout.has(Slot::specular)) setUpSpecular(span, layout);
         }
         if (layout.has(Slot::texcoord)) setUpTexcoords(span, s);
         if constexpr (Sink::records) fillSpanStepped(polygon, s, ys, span, fb, sink);

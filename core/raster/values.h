@@ -34,8 +34,9 @@ inline constexpr SlotInfo kSlots[] = {
     {"normal", 3},  // the eye-space normal m: Phong shading
     {"eye", 3},     // the eye-space position P: Phong shading
     {"texcoord", 2},  // (s, t): textures (Topic 3)
+    {"specular", 3},  // a lit color's specular part, kept apart (scene.h, SpecularColor)
 };
-enum class Slot : std::uint8_t { color, normal, eye, texcoord };  // the rows of kSlots, in order
+enum class Slot : std::uint8_t { color, normal, eye, texcoord, specular };  // the rows of kSlots, in order
 
 inline constexpr int kSlotCount = int(sizeof kSlots / sizeof kSlots[0]);
 inline constexpr int kMaxSlotNumbers = [] {
@@ -139,6 +140,14 @@ inline Values divided(const Values& v, const ValueLayout& layout) {
     double w = 1.0 / v.q;
     for (int i = 0; i < layout.count; ++i) r.a[i] = v.a[i] * w;
     return r;
+}
+
+// A value carried over w, stepped from a span's start: (a/w at k) / (1/w at k), where
+// aq0 and aqinc are (a/w, 1/w) at the span's first pixel and per pixel. The tiler and the
+// records' readers (trace/span_values.h) both take it so, to the last bit.
+inline glm::vec3 dividedAt(const glm::dvec4& aq0, const glm::dvec4& aqinc, int k) {
+    glm::dvec4 v = aq0 + double(k) * aqinc;
+    return glm::vec3(glm::dvec3(v) / v.w);
 }
 
 // A triangle's values as planes in screen space: value(x, y) = at + ddx (x - x0) + ddy (y - y0).

@@ -48,6 +48,13 @@ struct TextureUse {
     TextureWrap wrap = TextureWrap::repeat;         // GL_REPEAT, OpenGL's default
 };
 
+// How a lit color meets a texture. single (OpenGL's default GL_SINGLE_COLOR): one color,
+// I = ambient + diffuse + specular, which modulate scales whole. separate (the notes'
+// modulate, I = texture(s, t) * [Ia rho_a + Id rho_d lambert] + Isp rho_s phong^f;
+// OpenGL's GL_SEPARATE_SPECULAR_COLOR): the specular part is kept apart, carried to the
+// pixel beside the rest, and added after the texture, so a highlight stays the light's color.
+enum class SpecularColor { single, separate };
+
 // A mesh placed in the world.
 struct Object {
     Mesh mesh;
@@ -71,6 +78,10 @@ struct Scene {
     TextureStepping stepping = TextureStepping::hyperbolic;
     bool steppingGiven = false;        // false: as the convention says
     int correctEvery = 16;             // corrected stepping: exact every this many pixels
+    // Whether the specular part of a lit color is kept apart from the rest (below).
+    // Default: separate in the textbook convention (the notes' modulate), single in OpenGL's.
+    SpecularColor specular = SpecularColor::single;
+    bool specularGiven = false;        // false: as the convention says
 
     Camera camera;                     // the notes' cam.set((4,4,4),(0,0,0),(0,1,0)) by default
     bool aspectFromImage = true;       // the camera's aspect follows width / height
@@ -101,6 +112,22 @@ inline glm::mat4 modelMatrix(const Scene& scene, const Object& object) {
 inline TextureStepping textureStepping(const Scene& scene) {
     if (scene.steppingGiven) return scene.stepping;
     return scene.convention == Convention::textbook ? TextureStepping::affine : TextureStepping::hyperbolic;
+}
+
+// The specular mode a scene uses: as given, else as its convention says.
+inline SpecularColor specularColor(const Scene& scene) {
+    if (scene.specularGiven) return scene.specular;
+    return scene.convention == Convention::textbook ? SpecularColor::separate : SpecularColor::single;
+}
+
+// Whether object i's lit colors keep their specular part apart. OpenGL's separate
+// specular applies to every lit face; the textbook convention keeps it apart only where
+// a texture modulates the color (the notes' formula; elsewhere their Gouraud shading
+// lerps one color).
+inline bool splitsSpecular(const Scene& scene, const Object& object) {
+    if (scene.lights.empty() || specularColor(scene) != SpecularColor::separate) return false;
+    if (scene.convention == Convention::opengl) return true;
+    return object.texture.texture >= 0 && object.texture.mode == TextureMode::modulate;
 }
 
 // The largest image side a scene, `--size` or the app accepts, in pixels.

@@ -49,6 +49,9 @@ struct Shading {
     std::array<LightTerms, kMaxLights> lights{};
     glm::vec3 sum{0};    // every term added, before clamping
     glm::vec3 color{0};  // sum clamped to [0, 1] per channel
+    // The same sum in two parts, for a specular kept apart (scene.h, SpecularColor):
+    glm::vec3 primary{0};    // emission + global + sum(Ia rho_a + Id rho_d lambert), clamped
+    glm::vec3 secondary{0};  // sum(Isp rho_s phong^f), clamped
 };
 
 // The largest specular exponent f a convention allows: the notes' 200 ("usually lies

@@ -47,8 +47,11 @@ struct VertexRecord {
     glm::vec4 clip{0};        // after the projection (setShape)
     glm::vec3 screen{0};      // window x, y in pixels and depth z in 0..1 (0 if w <= 0: behind the eye)
     glm::vec3 normal{0};      // unit normal in eye space
-    glm::vec3 color{0};       // lit color (or the vertex color when unlit), clamped to 0..1
+    glm::vec3 color{0};       // lit color (or the vertex color when unlit), clamped to 0..1;
+                              // with the specular kept apart, only emission + ambient + diffuse
     glm::vec2 texcoord{0};    // (s, t), the notes' glTexCoord2f (0 if the mesh has none)
+    glm::vec3 specular{0};    // the specular part kept apart, clamped (0 where it is not)
+    bool splitSpecular = false;  // its object keeps the specular apart (scene.h, SpecularColor)
 };
 
 // One corner of a polygon as the tiler sees it.
@@ -60,6 +63,7 @@ struct CornerRecord {
     float invW = 1;        // 1/w (1 for screen polygons)
     int faceCorner = -1;   // which corner of the face this is (0-based), -1: made by clipping
     glm::vec2 texcoord{0}; // its (s, t) (textured; 0 where none is carried)
+    glm::vec3 specular{0}; // its specular part, kept apart (0 where none is carried)
 };
 
 constexpr int kMaxRecordedCorners = 8;  // polygons with more corners record the first 8
@@ -75,6 +79,8 @@ struct PolygonRecord {
     std::array<CornerRecord, kMaxRecordedCorners> corners{};
     glm::vec3 flatColor{0};  // the one color of flat shading
     int flatCorner = 0;      // the face's corner (0-based) that color came from
+    glm::vec3 flatSpecular{0};  // flat shading with the specular kept apart: that corner's
+    bool splitSpecular = false; // the specular is kept apart and added after the texture
     bool clipped = false;    // the near or far plane cut this polygon
     bool perspective = true; // values perspective-correct (false: linear in screen space)
     bool textured = false;   // it wears a texture: its scan lines carry (s, t)
@@ -116,6 +122,11 @@ struct ScanlineRecord {
     // change per pixel. spanTexcoordAt() gives (s, t) at any pixel, by the polygon's stepping.
     glm::vec2 stleft{0}, stright{0};
     glm::dvec3 stq0{0, 0, 1}, stqinc{0};
+    // Specular kept apart (Gouraud, flat's is the polygon's): the specular part where the
+    // line crosses the edges, and how it steps, as the tiler takes it (double): its
+    // (specular/w, 1/w) at pixel xleft and their change per pixel. spanSpecularAt() gives it.
+    glm::vec3 specleft{0}, specright{0};
+    glm::dvec4 spq0{0, 0, 0, 1}, spqinc{0};
 };
 
 constexpr std::uint8_t kPixelWritten = 1;  // the depth test passed (or there was none)

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "core/raster/span_kernel.h"
+#include "core/raster/values.h"
 #include "core/trace/records.h"
 
 namespace rs {
@@ -41,6 +42,10 @@ inline glm::vec3 pixelValue(bool flat, const PolygonRecord& p, const ScanlineRec
     if (flat) return p.flatColor;
     return spanColorAt(s, px.x);
 }
+
+// Specular kept apart (Gouraud): its interpolated part at pixel x of scan line s, as the
+// tiler divides it: (specular/w at x) / (1/w at x).
+inline glm::vec3 spanSpecularAt(const ScanlineRecord& s, int x) { return dividedAt(s.spq0, s.spqinc, x - s.xleft); }
 
 // 1/w at pixel x of scan line s, as the tiler steps it: q0 + (x - xleft) qinc (1 when
 // screen-linear).
