@@ -43,6 +43,11 @@ Json texcoordJson(const Scene& scene, const Fragment& f) {
 Json fragmentJson(const Scene& scene, const Fragment& f) {
     Json j = fragmentBase(f);
     if (f.polygon.textured && f.polygon.object >= 0) j["texture"] = texcoordJson(scene, f);
+    // The specular kept apart and added after the texture: flat, the polygon's; Gouraud,
+    // lerped beside the color (from the scan line); Phong's is pixelShading's "secondary".
+    if (f.polygon.splitSpecular && scene.shading != ShadingMode::phong)
+        j["specular"] = toJson(scene.shading == ShadingMode::flat ? f.polygon.flatSpecular
+                                                                  : spanSpecularAt(f.scanline, f.pixel.x));
     return j;
 }
 
