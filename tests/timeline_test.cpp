@@ -11,7 +11,8 @@ namespace rs {
 namespace {
 
 const std::string kScenes = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
-const char* kExampleScenes[] = {"topic6-triangle", "tiler-quad", "shared-edge", "lit-sphere", "cube-directional", "teapot"};
+const char* kExampleScenes[] = {"topic6-triangle", "tiler-quad", "shared-edge", "lit-sphere", "cube-directional", "teapot",
+                                "textured-cube", "topic3-textures", "textured-cube-modulate"};
 
 bool sameFrame(const Framebuffer& a, const Framebuffer& b) {
     return a.color.rgb == b.color.rgb && a.depth == b.depth;

@@ -96,6 +96,16 @@ inline glm::vec3 texturedColor(const TilerSettings& s, const RasterPolygon& poly
     return use.mode == TextureMode::decal ? read : read * c;
 }
 
+// The texture a decal face with nearest filtering shows as it is (null for any other face):
+// its pixels are their texels, whatever the shading (the fast path's shortcut).
+inline const Texture* decalTexture(const TilerSettings& s, const RasterPolygon& polygon) {
+    const TextureUse& use = polygon.texture;
+    if (use.texture < 0 || !s.textures || use.texture >= int(s.textures->size())) return nullptr;
+    if (use.mode != TextureMode::decal || use.filter != TextureFilter::nearest || polygon.splitSpecular) return nullptr;
+    const Texture& t = (*s.textures)[std::size_t(use.texture)];
+    return t.columns > 0 && t.rows > 0 ? &t : nullptr;
+}
+
 // The pixel's color: shaded, textured, and the specular kept apart added last.
 inline glm::vec3 pixelColor(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
                             FragmentOut& out) {

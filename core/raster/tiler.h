@@ -107,11 +107,12 @@ inline glm::vec2 texcoordAt(const Span& span, int k) { return glm::vec2(span.st.
 
 // Pixel k's values for the fragment step (k = x - xleft): the color as the kernel finds
 // it, (Phong) the normal and eye position, start + k inc divided by q, and (textured) the
-// texture coordinates.
-inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k) {
+// texture coordinates. A decal face's color is its texture's, so withColor false leaves
+// the lerped color out.
+inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k, bool withColor = true) {
     const ValueLayout& layout = s.layout;
     FragmentIn in;
-    if (layout.has(Slot::color)) {
+    if (withColor && layout.has(Slot::color)) {
         float w = wAt(span.kernel, k);
         in.color = {colorAt(span.kernel, 0, k, w), colorAt(span.kernel, 1, k, w), colorAt(span.kernel, 2, k, w)};
     }
@@ -135,10 +136,11 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
     std::uint8_t* row = s.writeColor ? fb.pixel(span.ends.xleft, ys) : nullptr;
     std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
     const bool showNormal = s.shading == ShadingMode::phong && s.lit;
+    const bool withColor = !decalTexture(s, polygon);
     for (int x = span.ends.xleft; x <= span.ends.xright; ++x) {
         // c = colorleft + (x - xleft) * colorinc (and so for every value), then the fragment step.
         int k = x - span.ends.xleft;
-        FragmentIn in = fragmentInAt(span, s, k);
+        FragmentIn in = fragmentInAt(span, s, k, withColor);
         in.stored = depths ? depths[k] : 0;
         FragmentOut out = fragment(s, polygon, in);
         // Put c into the pixel at (x, ys), and its depth into the depth buffer.
@@ -176,6 +178,8 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
     std::uint32_t* stored = s.depthTest ? &fb.depthAt(xleft, ys) : nullptr;
     const std::uint8_t flat[3] = {toByte(polygon.flatColor.r), toByte(polygon.flatColor.g),
                                   toByte(polygon.flatColor.b)};
+    // Decal with nearest filtering (and no specular kept apart): the pixel is its texel.
+    const Texture* decal = decalTexture(s, polygon);
     ChunkValues chunk;
     for (int k0 = 0; k0 < count; k0 += kChunk) {
         int n = std::min(kChunk, count - k0);
@@ -183,6 +187,13 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
         std::uint8_t* p = pixel ? pixel + 3 * k0 : nullptr;
         if (!p) {  // a depth-only target: the depth test is all
             depthChunk(span.kernel, k0, n, storedHere, chunk);
+        } else if (decal) {  // decal, nearest: the texel is the color; nothing else to find
+            depthChunk(span.kernel, k0, n, storedHere, chunk);
+            for (int k = 0; k < n; ++k, p += 3) {
+                if (!chunk.passed[k]) continue;
+                glm::vec3 c = texelColor(*decal, nearestTexel(*decal, texcoordAt(span, k0 + k), polygon.texture.wrap));
+                p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
+            }
         } else if (polygon.texture.texture >= 0 || polygon.splitSpecular) {
             // Textured, or the specular kept apart: each pixel's values, its texture read, the sum.
             depthChunk(span.kernel, k0, n, storedHere, chunk);

@@ -6,27 +6,6 @@
 
 namespace rs {
 
-namespace {
-
-// One axis: the index i of n that coordinate u (in texels) falls in, wrapped.
-int wrapIndex(double i, int n, TextureWrap wrap) {
-    if (wrap == TextureWrap::clamp) return int(std::clamp(i, 0.0, double(n - 1)));
-    double m = std::fmod(i, double(n));
-    return int(m < 0 ? m + n : m);
-}
-
-// Where coordinate s falls along one axis, in texels: s times n (clamped to the bitmap
-// for clamp), in double, so that a fraction just below 1 never rounds up to n. Repeat
-// wraps the texel index afterwards (floor(s n) mod n), as OpenGL does; that is the
-// notes' fractional part times n, without rounding the fraction first.
-double texelCoordinate(float s, int n, TextureWrap wrap) {
-    if (!std::isfinite(s)) return 0;
-    double f = wrap == TextureWrap::repeat ? double(s) : std::clamp(double(s), 0.0, 1.0);
-    return f * n;
-}
-
-}  // namespace
-
 glm::ivec2 notesTexel(float s, float t, int columns, int rows) {
     return glm::ivec2(int(s * float(columns)), int(t * float(rows)));  // (int)(s * C), (int)(t * R)
 }
@@ -35,12 +14,6 @@ float repeatFraction(float s) {
     if (!std::isfinite(s)) return 0;
     float f = s - std::floor(s);
     return f < 1.0f ? f : 0.0f;  // (a tiny negative s gives 1 - tiny, which rounds to 1)
-}
-
-glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap) {
-    int C = texture.columns, R = texture.rows;
-    double c = std::floor(texelCoordinate(st.x, C, wrap)), r = std::floor(texelCoordinate(st.y, R, wrap));
-    return glm::ivec2(wrapIndex(c, C, wrap), wrapIndex(r, R, wrap));
 }
 
 glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filter, TextureWrap wrap) {

@@ -21,6 +21,8 @@
 // weighted by nearness). Wrap: repeat (GL_REPEAT) or clamp (GL_CLAMP_TO_EDGE).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -50,9 +52,36 @@ glm::ivec2 notesTexel(float s, float t, int columns, int rows);
 // (and 0 for infinities and NaN).
 float repeatFraction(float s);
 
+// One axis: the index of n that whole number i (a floor, in texels) falls in, wrapped.
+// Repeat is i mod n, in integers where i fits them exactly (the same number fmod gives,
+// at a fraction of its cost: the textured fast path takes it once a pixel).
+inline int wrapIndex(double i, int n, TextureWrap wrap) {
+    if (wrap == TextureWrap::clamp) return int(std::clamp(i, 0.0, double(n - 1)));
+    if (std::abs(i) < 4.5e15) {
+        std::int64_t m = std::int64_t(i) % n;
+        return int(m < 0 ? m + n : m);
+    }
+    double m = std::fmod(i, double(n));
+    return int(m < 0 ? m + n : m);
+}
+
+// Where coordinate s falls along one axis, in texels: s times n (clamped to the bitmap
+// for clamp), in double, so that a fraction just below 1 never rounds up to n. Repeat
+// wraps the texel index afterwards (floor(s n) mod n), as OpenGL does; that is the
+// notes' fractional part times n, without rounding the fraction first.
+inline double texelCoordinate(float s, int n, TextureWrap wrap) {
+    if (!std::isfinite(s)) return 0;
+    double f = wrap == TextureWrap::repeat ? double(s) : std::clamp(double(s), 0.0, 1.0);
+    return f * n;
+}
+
 // The texel (c, r) that nearest filtering reads at (s, t), wrapped; always inside the
 // bitmap.
-glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap);
+inline glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap) {
+    int C = texture.columns, R = texture.rows;
+    double c = std::floor(texelCoordinate(st.x, C, wrap)), r = std::floor(texelCoordinate(st.y, R, wrap));
+    return glm::ivec2(wrapIndex(c, C, wrap), wrapIndex(r, R, wrap));
+}
 
 // Texel (c, r)'s color, 0..1 per channel.
 inline glm::vec3 texelColor(const Texture& texture, glm::ivec2 i) { return glm::vec3(texture.texel(i.x, i.y)) / 255.0f; }
