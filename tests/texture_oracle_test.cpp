@@ -53,6 +53,16 @@ TEST(TextureOracle, TheNotesCubeWithNearestTexelsMatchesOpenGL) {
         expectAgrees(cubeAt(x, y), "cube at " + std::to_string(int(x)) + ", " + std::to_string(int(y)), 0.999, 0, 0.001);
 }
 
+// Topic 3's scene: the notes' glTexCoord2f quad, a repeated texture, and a floor seen at
+// a grazing angle (where affine stepping would bend its checks; OpenGL, and core in its
+// convention, step hyperbolically).
+TEST(TextureOracle, TopicThreesQuadRepeatedTextureAndGrazingFloorMatchOpenGL) {
+    Scene s = loadScene(kScenes + "topic3-textures.json");
+    expectAgrees(s, "topic 3, nearest", 0.999, 0, 0.001);
+    for (Object& o : s.objects) o.texture.filter = TextureFilter::linear;
+    expectAgrees(s, "topic 3, bilinear", 0.0, 2, 0.001);
+}
+
 TEST(TextureOracle, BilinearIsWithinTwoInsideFaces) {
     for (auto [x, y] : {std::pair{30.0f, -35.0f}, {-20.0f, 60.0f}}) {
         Scene s = cubeAt(x, y);
