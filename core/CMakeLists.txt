@@ -24,6 +24,7 @@ add_library(rs_core STATIC
   texture/texture.cpp
   texture/procedural.cpp
   texture/stepping_error.cpp
+  shadow/projected.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -16,13 +16,13 @@ rs_test(core_tests camera_test.cpp shading_test.cpp mesh_test.cpp scene_test.cpp
 target_link_libraries(core_tests PRIVATE rs_core)
 
 rs_test(pipeline_tests tiler_test.cpp stability_test.cpp timeline_test.cpp values_test.cpp stepping_test.cpp
-        specular_test.cpp)
+        specular_test.cpp shadow_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE rs_core_io)
 
 rs_test(io_tests scene_json_test.cpp obj_test.cpp image_io_test.cpp)
 target_link_libraries(io_tests PRIVATE rs_core_io)
 
-rs_test(oracle_tests glref_oracle_test.cpp pipeline_oracle_test.cpp texture_oracle_test.cpp)
+rs_test(oracle_tests glref_oracle_test.cpp pipeline_oracle_test.cpp texture_oracle_test.cpp shadow_oracle_test.cpp)
 target_link_libraries(oracle_tests PRIVATE rs_glref_osmesa rs_core_io)
 
 # The app's model (session, playback, layout, formulas), with no window.

@@ -23,31 +23,6 @@ Scene cubeAt(float xAngle, float yAngle) {
     return s;
 }
 
-// How many pixels differ, and how many by more than `allowed` in some channel.
-struct Difference {
-    std::int64_t differing = 0, beyond = 0, pixels = 0;
-};
-Difference differ(const Image& a, const Image& b, int allowed) {
-    Difference d;
-    d.pixels = std::int64_t(a.width) * a.height;
-    for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
-        int worst = 0;
-        for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(int(a.rgb[i + k]) - int(b.rgb[i + k])));
-        d.differing += worst > 0;
-        d.beyond += worst > allowed;
-    }
-    return d;
-}
-
-void expectAgrees(const Scene& scene, const std::string& what, double identical, int allowed, double beyondShare) {
-    Image core = render(scene), opengl = gl().render(scene);
-    Difference d = differ(core, opengl, allowed);
-    std::printf("%s: %lld of %lld pixels differ, %lld by more than %d\n", what.c_str(), (long long)d.differing,
-                (long long)d.pixels, (long long)d.beyond, allowed);
-    EXPECT_GE(1.0 - double(d.differing) / double(d.pixels), identical) << what;
-    EXPECT_LE(double(d.beyond) / double(d.pixels), beyondShare) << what;
-}
-
 TEST(TextureOracle, TheNotesCubeWithNearestTexelsMatchesOpenGL) {
     for (auto [x, y] : {std::pair{30.0f, -35.0f}, {0.0f, 0.0f}, {-20.0f, 60.0f}, {75.0f, 10.0f}, {45.0f, 45.0f}})
         expectAgrees(cubeAt(x, y), "cube at " + std::to_string(int(x)) + ", " + std::to_string(int(y)), 0.999, 0, 0.001);

@@ -16,6 +16,27 @@ Json toJson(const VertexRecord& r) {
     return j;
 }
 
+Json toJson(const ProjectionRecord& r) {
+    Json j{{"object", r.object}, {"face", r.faceIndex}, {"S", toJson(r.S)}, {"A", toJson(r.A)}, {"n", toJson(r.n)},
+           {"numerator", r.numerator}};
+    if (r.face) {
+        j["faceDone"] = true;
+        j["corners"] = r.corners;
+        j["shadowObject"] = r.shadowObject;
+        j["shadowFace"] = r.shadowFace;
+        j["degenerate"] = r.degenerate;
+        j["lightBelow"] = r.lightBelow;
+        return j;
+    }
+    j["corner"] = r.corner;
+    j["V"] = toJson(r.V);
+    j["denominator"] = r.denominator;
+    j["t"] = r.t;
+    j["Vp"] = toJson(r.Vp);
+    j["outcome"] = outcomeName(r.outcome);
+    return j;
+}
+
 Json toJson(const PolygonRecord& r) {
     Json corners = Json::array();
     for (int i = 0; i < std::min(r.cornerCount, kMaxRecordedCorners); ++i) {

@@ -15,6 +15,7 @@ Json toJson(glm::vec2 v);
 Json toJson(glm::vec3 v);
 Json toJson(glm::vec4 v);
 Json toJson(const VertexRecord& r);
+Json toJson(const ProjectionRecord& r);
 Json toJson(const PolygonRecord& r);
 Json toJson(const ScanlineRecord& r);
 Json scanlineJson(const ScanlineRecord& r);  // the fields every scan line has

@@ -27,6 +27,7 @@ const char* kindName(StepKind k) {
         case StepKind::vertex: return "vertex";
         case StepKind::polygon: return "polygon";
         case StepKind::scanline: return "scanline";
+        case StepKind::projection: return "projection";
         default: return "pixel";
     }
 }
@@ -41,6 +42,7 @@ Json stepJson(const StreamStep& step, bool flat) {
             j["target"] = step.stage->target;
             return j;
         case StepKind::vertex: record = toJson(*step.vertex); break;
+        case StepKind::projection: record = toJson(*step.projection); break;
         case StepKind::polygon: record = toJson(*step.polygonRecord); j["polygon"] = step.polygon; break;
         case StepKind::scanline:
             record = toJson(*step.scanlineRecord);
@@ -66,7 +68,7 @@ Action addTraceVerb(CLI::App& app) {
     auto options = std::make_shared<TraceOptions>();
     CLI::App* verb = app.add_subcommand("trace", "Print the recorded timeline as JSON lines, one record a line");
     addSceneOptions(verb, options->scene);
-    verb->add_option("--stage", options->stage, "Only this stage's records")->check(CLI::IsMember({"vertex", "raster"}));
+    verb->add_option("--stage", options->stage, "Only this stage's records")->check(CLI::IsMember({"projection", "vertex", "raster"}));
     verb->add_option("--from", options->from, "Skip the first K records (of the chosen stage)")->check(CLI::NonNegativeNumber);
     verb->add_option("--count", options->count, "Print at most N records")->check(CLI::NonNegativeNumber);
     verb->add_flag("--summary", options->summary, "Print one JSON object of counts (steps, records, double fills)");
@@ -77,6 +79,7 @@ Action addTraceVerb(CLI::App& app) {
             RunCounts c = countRun(scene);
             Json j{{"steps", c.steps},
                    {"vertices", c.vertices},
+                   {"projections", c.projections},
                    {"polygons", c.polygons},
                    {"scanlines", c.scanlines},
                    {"pixelRecords", c.fills.pixelRecords},

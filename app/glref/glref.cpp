@@ -1,5 +1,6 @@
 // app/glref/glref.cpp: a Scene through glLoadMatrixf, glLightfv, glMaterialfv, glBegin.
 #include "app/glref/glref.h"
+#include "core/shadow/projected.h"
 
 #include <GL/gl.h>
 
@@ -124,6 +125,41 @@ void bindTexture(const TextureUse& use, const std::vector<GLuint>& names) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, use.mode == TextureMode::decal ? GL_DECAL : GL_MODULATE);
 }
 
+// Topic 4's shadows as texture, the classic way: each caster drawn again through the
+// shadow matrix M = (P.L) I - L P^T, which projects from the light L = (S, 1) onto the
+// plane P = (n, -n.A) (lifted by the scene's offset, as core's F' is), with the receiver's
+// material under ambient light only (each light's diffuse and specular set to 0 meanwhile).
+void drawProjectedShadows(const Scene& scene, const glm::mat4& V, bool lit) {
+    ShadowPlane plane = receiverPlane(scene);
+    const ShadowSettings& s = scene.shadows;
+    if (!plane.valid || s.light < 0 || s.light >= int(scene.lights.size())) return;
+    glm::vec4 L = scene.lights[std::size_t(s.light)].position;
+    if (L.w == 0 || glm::dot(plane.n, glm::vec3(L) / L.w - plane.A) <= 0) return;  // (core draws none then)
+    glm::vec3 A = plane.A + plane.n * s.offset;
+    glm::vec4 P(plane.n, -glm::dot(plane.n, A));
+    float d = glm::dot(P, L);
+    glm::mat4 M(0.0f);
+    for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 4; ++row) M[col][row] = (row == col ? d : 0.0f) - L[row] * P[col];
+    if (lit)
+        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+            setColor(GL_LIGHT0 + GLenum(i), GL_DIFFUSE, glm::vec3(0));
+            setColor(GL_LIGHT0 + GLenum(i), GL_SPECULAR, glm::vec3(0));
+        }
+    glDisable(GL_TEXTURE_2D);
+    for (const Object& caster : scene.objects) {
+        if (!caster.castsShadow || caster.shadowOf >= 0 || &caster == &scene.objects[std::size_t(s.receiver)]) continue;
+        glLoadMatrixf(glm::value_ptr(V * M * modelMatrix(scene, caster)));
+        if (lit) setMaterial(scene.materials[scene.objects[std::size_t(s.receiver)].material]);
+        drawMesh(caster.mesh, lit);
+    }
+    if (lit)
+        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+            setColor(GL_LIGHT0 + GLenum(i), GL_DIFFUSE, scene.lights[i].diffuse);
+            setColor(GL_LIGHT0 + GLenum(i), GL_SPECULAR, scene.lights[i].specular);
+        }
+}
+
 void drawObjects(const Scene& scene) {
     bool lit = !scene.lights.empty();
     glMatrixMode(GL_PROJECTION);
@@ -140,11 +176,15 @@ void drawObjects(const Scene& scene) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     std::vector<GLuint> names = loadTextures(scene);
-    for (const auto& object : scene.objects) {
+    bool projected = scene.shadows.method == ShadowMethod::projected;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& object = scene.objects[i];
+        if (object.shadowOf >= 0) continue;  // (core's own F'; OpenGL makes its own below)
         glLoadMatrixf(glm::value_ptr(V * modelMatrix(scene, object)));
         if (lit) setMaterial(scene.materials[object.material]);
         bindTexture(object.texture, names);
         drawMesh(object.mesh, lit);
+        if (projected && int(i) == scene.shadows.receiver) drawProjectedShadows(scene, V, lit);
     }
     glDisable(GL_TEXTURE_2D);
     if (!names.empty()) glDeleteTextures(GLsizei(names.size()), names.data());

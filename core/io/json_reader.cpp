@@ -164,6 +164,13 @@ std::string FieldReader::choice(const std::string& name, const std::string& fall
     place(name).fail("expected one of " + list + ", got " + rs::quoted(value));
 }
 
+bool FieldReader::boolean(const std::string& name, bool fallback) {
+    if (!has(name)) return fallback;
+    const Json& v = get(name);
+    if (!v.is_boolean()) place(name).fail("expected true or false, got " + describe(v));
+    return v.get<bool>();
+}
+
 void FieldReader::finish() const {
     for (const auto& item : object_.items())
         if (!known_.count(item.key())) {

@@ -58,6 +58,7 @@ public:
     JsonPlace place(const std::string& name) const { return place_.field(name); }
     const JsonPlace& here() const { return place_; }
     double number(const std::string& name, double fallback, double lo, double hi);
+    bool boolean(const std::string& name, bool fallback);  // true or false, nothing else
     int integer(const std::string& name, int fallback, int lo, int hi);
     glm::vec3 vec3(const std::string& name, glm::vec3 fallback);
     glm::vec3 color(const std::string& name, glm::vec3 fallback);

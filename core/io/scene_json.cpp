@@ -238,6 +238,14 @@ void readObject(const Json& value, const JsonPlace& place, Scene& scene, const C
         if (object.mesh.colors.empty()) object.mesh.colors.assign(n, glm::vec3(1));
         object.material = readObjectMaterial(r, scene, context);
         object.transform = readTransform(r);
+        // Shadows (Topic 4): whether its faces cast them, and whether it is the plane they fall on.
+        object.castsShadow = r.boolean("castsShadow", true);
+        if (r.boolean("receivesShadows", false)) {
+            if (scene.shadows.receiver >= 0)
+                r.place("receivesShadows").fail("a second receiver: only one object may receive projected shadows");
+            scene.shadows.receiver = int(scene.objects.size());
+            object.castsShadow = false;
+        }
         if (r.has("texture")) {
             object.texture = readTextureUse(r.get("texture"), r.place("texture"), context.textureByName);
             if (object.mesh.texcoords.empty())
@@ -328,6 +336,27 @@ void readLighting(FieldReader& r, Scene& scene, Context& context) {
     }
 }
 
+// "shadows": the method, its light (a point light), the offset; the receiver is the object
+// that says "receivesShadows" (read with the objects, before this).
+void readShadows(const Json& value, const JsonPlace& place, Scene& scene) {
+    FieldReader r(value, place);
+    bool projected = r.choice("method", "none", {"none", "projected"}) == "projected";
+    ShadowSettings& s = scene.shadows;
+    s.method = projected ? ShadowMethod::projected : ShadowMethod::none;
+    s.offset = float(r.number("offset", s.offset, 0, 10));
+    if (r.has("light")) {
+        int count = int(scene.lights.size());
+        if (count == 0) r.place("light").fail("the scene has no lights to cast shadows");
+        s.light = r.integer("light", 0, 0, count - 1);
+    }
+    r.finish();
+    if (!projected) return;
+    if (s.light >= int(scene.lights.size())) place.fail("projected shadows need a light (the scene has none)");
+    if (scene.lights[std::size_t(s.light)].position.w == 0)
+        place.field("light").fail("projected shadows need a point light (w = 1), not a direction (w = 0)");
+    if (s.receiver < 0) place.fail("projected shadows need an object that says \"receivesShadows\": true (the plane)");
+}
+
 }  // namespace
 
 std::string sceneDescription(const std::string& path) {
@@ -358,6 +387,7 @@ Scene parseScene(const std::string& text, const std::string& file) {
         for (std::size_t i = 0; i < objects.size(); ++i)
             readObject(objects[i], r.place("objects").index(i), scene, context);
     }
+    if (r.has("shadows")) readShadows(r.get("shadows"), r.place("shadows"), scene);
     r.finish();
     return scene;
 }

@@ -7,6 +7,7 @@
 #include "core/pipeline/pass.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/vertex_stage.h"
+#include "core/shadow/projected.h"
 
 namespace rs {
 
@@ -42,7 +43,8 @@ Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const Pix
                  scene.globalAmbient, scene.renormalize);
 }
 
-Explanation explain(const Scene& scene, int x, int y) {
+Explanation explain(const Scene& given, int x, int y) {
+    Scene scene = withShadows(given);  // the objects the pipeline draws (projected shadows too)
     if (x < 0 || y < 0 || x >= scene.width || y >= scene.height)
         throw std::out_of_range("pixel " + std::to_string(x) + "," + std::to_string(y) +
                                 " is outside the " + std::to_string(scene.width) + " x " +

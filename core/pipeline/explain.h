@@ -37,6 +37,7 @@ struct PixelProbe {
     ScanlineRecord scanlineNow;
     void stage(const StageRecord& s) { targetNow = s.target; }
     void vertex(const VertexRecord&) {}
+    void projection(const ProjectionRecord&) {}
     void polygon(const PolygonRecord& r) { polygonNow = r; }
     void scanline(const ScanlineRecord& r) { scanlineNow = r; }
     PixelRecord slot;

@@ -73,6 +73,7 @@ void assemble(Convention convention, glm::ivec2 size, bool divide, const std::ve
         polygon.flatCorner = proto.flatCorner;
         polygon.flatSpecular = proto.flatSpecular;
         polygon.splitSpecular = proto.splitSpecular;
+        polygon.shadowOf = proto.shadowOf;
         polygon.object = proto.object;
         polygon.face = proto.face;
         polygon.material = proto.material;
@@ -121,6 +122,7 @@ void facePolygons(const Scene& scene, const View& view, const ValueLayout& layou
     proto.flatColor = vertices[indices[proto.flatCorner]].color;
     proto.flatSpecular = vertices[indices[proto.flatCorner]].specular;
     proto.splitSpecular = splitsSpecular(scene, scene.objects[object]);
+    proto.shadowOf = scene.objects[object].shadowOf;
     assemble(scene.convention, size, true, scratch.volumePlanes, layout, proto, scratch, out);
 }
 

@@ -5,6 +5,7 @@
 #include "core/pipeline/faces.h"
 #include "core/pipeline/vertex_stage.h"
 #include "core/raster/tiler.h"
+#include "core/shadow/projected.h"
 #include "core/trace/timeline.h"
 
 #include <algorithm>
@@ -25,9 +26,10 @@ void eachPolygon(const Scene& scene, const Pass& pass, const std::vector<std::ve
     FaceScratch scratch;
     std::vector<RasterPolygon> pieces;
     if (pass.objects)
-        for (std::size_t o = 0; o < scene.objects.size(); ++o)
-            for (std::size_t f = 0; f < scene.objects[o].mesh.faces.size(); ++f) {
-                facePolygons(scene, pass.view, pass.objectSettings.layout, int(o), int(f), vertices[o], scratch, pieces);
+        for (int o : drawingOrder(scene))  // (projected shadows right after their receiver)
+            for (std::size_t f = 0; f < scene.objects[std::size_t(o)].mesh.faces.size(); ++f) {
+                facePolygons(scene, pass.view, pass.objectSettings.layout, o, int(f), vertices[std::size_t(o)], scratch,
+                             pieces);
                 for (RasterPolygon& polygon : pieces) fill(polygon, pass.objectSettings);
             }
     if (pass.screenPolygons)
@@ -109,8 +111,20 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
 }  // namespace
 
 template <class Sink>
-void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& sink, int threads) {
+void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& sink, int threads) {
+    // Projected shadows (Topic 4): the projection stage makes the faces F', which are drawn
+    // as objects of their own (withShadows), right after their receiver.
+    Scene projected;
+    std::vector<ProjectionRecord> steps;
+    bool projecting = given.shadows.method == ShadowMethod::projected;
+    if (projecting) projected = withShadows(given, &steps);
+    const Scene& scene = projecting ? projected : given;
     std::vector<Pass> list = passes(scene);
+    if (projecting) {
+        sink.stage(StageRecord{StageKind::projection, 0, 0, false});
+        if constexpr (Sink::records)
+            for (const ProjectionRecord& r : steps) sink.projection(r);
+    }
     for (std::size_t p = 0; p < list.size(); ++p) runPass(scene, list[p], int(p), targets, sink, threads);
 }
 
@@ -166,7 +180,7 @@ RunCounts countRun(const Scene& scene) {
     RunCounts c = sink.counts;
     addPixelsWritten(sink.writes, c.fills);
     std::int64_t events = c.steps - c.fills.pixelRecords;
-    c.bytes = Timeline::bytesFor(events, c.vertices, c.polygons, c.scanlines, c.fills.pixelRecords, c.sides, targets);
+    c.bytes = Timeline::bytesFor(events, c.vertices, c.projections, c.polygons, c.scanlines, c.fills.pixelRecords, c.sides, targets);
     return c;
 }
 

@@ -47,7 +47,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
             Shading s = shade(scene.convention, r.eye, r.normal, material, eyeLights.data(),
                               int(eyeLights.size()), scene.globalAmbient);
             r.splitSpecular = split;
-            r.color = split ? s.primary : s.color;
+            r.color = o.shadowOf >= 0 ? s.ambientOnly : split ? s.primary : s.color;  // a shadow: ambient only
             r.specular = split ? s.secondary : glm::vec3(0);
         } else
             r.color = mesh.colors.empty() ? glm::vec3(1) : glm::clamp(mesh.colors[i], 0.0f, 1.0f);

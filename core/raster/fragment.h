@@ -61,6 +61,7 @@ inline glm::vec3 phongColor(const TilerSettings& s, const RasterPolygon& polygon
     const Material& material = (*s.materials)[polygon.material];
     Shading shading = shade(s.lighting, in.P, m, material, s.lights.data(), s.lightCount, s.globalAmbient,
                             s.renormalize);
+    if (polygon.shadowOf >= 0) return shading.ambientOnly;  // a projected shadow
     if (!polygon.splitSpecular) return shading.color;
     specular = shading.secondary;
     return shading.primary;

@@ -30,6 +30,7 @@ struct RasterPolygon {
     int flatCorner = 0;      // which corner of the face gave it (0-based)
     glm::vec3 flatSpecular{0};  // flat shading's specular part, when kept apart
     bool splitSpecular = false; // its lit color keeps the specular apart (scene.h)
+    int shadowOf = -1;          // a projected shadow F' (Topic 4), lit by ambient light only: its caster
     int object = -1;         // index into Scene::objects; -1 for a screen polygon
     int face = 0;            // face index in its mesh, or the screen polygon's index
     int part = 0;            // opengl: which triangle of the face this is

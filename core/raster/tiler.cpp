@@ -22,6 +22,7 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
     r.flatCorner = polygon.flatCorner;
     r.flatSpecular = polygon.flatSpecular;
     r.splitSpecular = polygon.splitSpecular;
+    r.shadowOf = polygon.shadowOf;
     r.clipped = polygon.clipped;
     r.perspective = s.perspective;
     r.textured = polygon.texture.texture >= 0 && s.layout.has(Slot::texcoord);

@@ -61,6 +61,22 @@ struct Object {
     glm::mat4 transform{1.0f};  // model -> world: translate * rotate * scale
     int material = 0;           // index into Scene::materials
     TextureUse texture;         // none by default
+    bool castsShadow = true;    // shadows (Topic 4): its faces cast them (the receiver never does)
+    // Made by the pipeline, not read from a file: a caster's projected faces F' (Topic 4),
+    // in world coordinates (no spin, no transform), lit by ambient light only.
+    int shadowOf = -1;          // the caster whose faces these are (-1: an object of the scene)
+};
+
+// Topic 4's shadows: none, or "shadows as texture", each caster's faces projected from a
+// point light onto a receiving plane and drawn with ambient light only (core/shadow/projected.h).
+enum class ShadowMethod { none, projected };
+
+struct ShadowSettings {
+    ShadowMethod method = ShadowMethod::none;
+    int light = 0;         // which of the scene's lights casts them (a point light)
+    int receiver = -1;     // the object whose plane receives them (its first face's plane)
+    float offset = 0.001f; // F' is lifted this far off the plane (world units), so it wins the
+                           // depth test against the plane it lies on; 0 shows the fighting
 };
 
 struct Scene {
@@ -95,6 +111,8 @@ struct Scene {
     // glPushMatrix), so a lesson or the app can turn the whole scene. Degrees.
     float xAngle = 0, yAngle = 0;
 
+    ShadowSettings shadows;                   // Topic 4: none by default
+
     std::vector<Texture> textures;            // bitmaps (files, or procedural ones baked), by index
     std::vector<Object> objects;              // 3D meshes, drawn with the depth test
     std::vector<ScreenPolygon> screenPolygons;  // drawn after them, in order, no depth test
@@ -102,6 +120,7 @@ struct Scene {
 
 // The model matrix of object i: the scene's spin, then the object's own transform.
 inline glm::mat4 modelMatrix(const Scene& scene, const Object& object) {
+    if (object.shadowOf >= 0) return glm::mat4(1.0f);  // projected faces: made in world coordinates
     glm::mat4 spin(1.0f);
     if (scene.xAngle != 0) spin = glm::rotate(spin, glm::radians(scene.xAngle), glm::vec3(1, 0, 0));
     if (scene.yAngle != 0) spin = glm::rotate(spin, glm::radians(scene.yAngle), glm::vec3(0, 1, 0));

@@ -79,11 +79,13 @@ Shading shade(Convention convention, glm::vec3 P, glm::vec3 m, const Material& m
         out.lights[i] = t;
     }
     out.color = glm::clamp(out.sum, 0.0f, 1.0f);
-    glm::vec3 primary = out.emission + out.globalAmbient, specular(0);
+    glm::vec3 primary = out.emission + out.globalAmbient, specular(0), ambient = primary;
     for (int i = 0; i < out.lightCount; ++i) {
         primary += out.lights[i].ambient + out.lights[i].diffuse;
         specular += out.lights[i].specular;
+        ambient += out.lights[i].ambient;
     }
+    out.ambientOnly = glm::clamp(ambient, 0.0f, 1.0f);
     out.primary = glm::clamp(primary, 0.0f, 1.0f);
     out.secondary = glm::clamp(specular, 0.0f, 1.0f);
     return out;

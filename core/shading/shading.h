@@ -52,6 +52,7 @@ struct Shading {
     // The same sum in two parts, for a specular kept apart (scene.h, SpecularColor):
     glm::vec3 primary{0};    // emission + global + sum(Ia rho_a + Id rho_d lambert), clamped
     glm::vec3 secondary{0};  // sum(Isp rho_s phong^f), clamped
+    glm::vec3 ambientOnly{0};  // emission + global + sum(Ia rho_a), clamped: a point in shadow (Topic 4)
 };
 
 // The largest specular exponent f a convention allows: the notes' 200 ("usually lies

@@ -22,12 +22,15 @@ namespace rs {
 // What a stage does. A run's stages are data (StageRecord): each pass of the pipeline
 // (pipeline/pass.h) has a vertex stage and a raster stage, into that pass's target.
 enum class StageKind : std::uint8_t {
-    vertex,  // every vertex through model -> world -> eye -> clip -> screen, lit
-    raster,  // every face clipped, divided by w and filled by the tiler
+    vertex,      // every vertex through model -> world -> eye -> clip -> screen, lit
+    raster,      // every face clipped, divided by w and filled by the tiler
+    projection,  // Topic 4: each caster's faces projected from the light onto the plane (V -> V')
 };
 
 // The stage's name, as `trace` prints it.
-inline const char* stageName(StageKind k) { return k == StageKind::vertex ? "vertex" : "raster"; }
+inline const char* stageName(StageKind k) {
+    return k == StageKind::vertex ? "vertex" : k == StageKind::raster ? "raster" : "projection";
+}
 
 // A stage begins.
 struct StageRecord {
@@ -52,6 +55,44 @@ struct VertexRecord {
     glm::vec2 texcoord{0};    // (s, t), the notes' glTexCoord2f (0 if the mesh has none)
     glm::vec3 specular{0};    // the specular part kept apart, clamped (0 where it is not)
     bool splitSpecular = false;  // its object keeps the specular apart (scene.h, SpecularColor)
+};
+
+// Topic 4, shadows as texture: the ray from the light S through a caster's vertex V hits
+// the plane through A with normal n at V' = S + (V - S) t, t = n.(A - S) / n.(V - S).
+// Where that fails, the outcome says how (and the face is cut so only what can cast does).
+enum class ProjectionOutcome : std::uint8_t {
+    hit,      // 0 <= height of V < the light's: V' is on the plane, beyond V from S
+    level,    // V is level with the light: n.(V - S) = 0, the ray runs along the plane, no hit
+    beyond,   // V is above the light: the ray meets the plane behind S (t < 0); using that
+              // hit would mirror the shadow, so the face is cut at just below the light
+    below,    // V is under the plane (t < 1): it casts nothing onto the plane's front; cut at the plane
+    made,     // a corner made where the face was cut (at the plane, or just below the light)
+};
+inline const char* outcomeName(ProjectionOutcome o) {
+    const char* names[] = {"hit", "level", "beyond", "below", "made"};
+    return names[int(o)];
+}
+
+// A projection step: one vertex V of a caster's face projected (face = false), or the face
+// F' those make, ready to fill (face = true: corners, drawn or why not).
+struct ProjectionRecord {
+    bool face = false;       // false: a vertex; true: the face F' is done
+    int object = 0;          // the caster (index into Scene::objects)
+    int faceIndex = 0;       // its face
+    int corner = -1;         // vertex steps: the face's corner (0-based), -1 for one made by cutting
+    glm::vec3 V{0}, S{0};    // the vertex and the light, world coordinates
+    glm::vec3 A{0}, n{0};    // the plane: a point on it and its unit normal (the receiver's)
+    float numerator = 0;     // n.(A - S)
+    float denominator = 0;   // n.(V - S)
+    float t = 0;             // numerator / denominator (0 when there is no hit)
+    glm::vec3 Vp{0};         // V' = S + (V - S) t, lifted by the offset along n (hit and made only)
+    ProjectionOutcome outcome = ProjectionOutcome::hit;
+    // Face steps:
+    int corners = 0;         // corners of F' (after cutting)
+    int shadowObject = -1;   // the object F' was added to (-1: not drawn)
+    int shadowFace = -1;     // its face there
+    bool degenerate = false; // F' has no area (the face is edge-on to the light): not drawn
+    bool lightBelow = false; // the light is not above the plane: no shadow falls on its front
 };
 
 // One corner of a polygon as the tiler sees it.
@@ -81,6 +122,7 @@ struct PolygonRecord {
     int flatCorner = 0;      // the face's corner (0-based) that color came from
     glm::vec3 flatSpecular{0};  // flat shading with the specular kept apart: that corner's
     bool splitSpecular = false; // the specular is kept apart and added after the texture
+    int shadowOf = -1;       // a projected shadow F' (ambient light only): the caster it is of
     bool clipped = false;    // the near or far plane cut this polygon
     bool perspective = true; // values perspective-correct (false: linear in screen space)
     bool textured = false;   // it wears a texture: its scan lines carry (s, t)

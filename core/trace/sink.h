@@ -34,6 +34,7 @@ struct NullSink {
     static constexpr bool wantsDetail = false;  // PixelDetail is worked out only for sinks that keep it
     void stage(const StageRecord&) {}
     void vertex(const VertexRecord&) {}
+    void projection(const ProjectionRecord&) {}
     void polygon(const PolygonRecord&) {}
     void scanline(const ScanlineRecord&) {}
     PixelRecord& pixelSlot() { return slot; }

@@ -30,6 +30,7 @@ struct StreamStep {
     const StageRecord* stage = nullptr;  // the stage it is in
     int polygon = -1, scanline = -1;     // the indices a Timeline would give its records
     const VertexRecord* vertex = nullptr;
+    const ProjectionRecord* projection = nullptr;
     const PolygonRecord* polygonRecord = nullptr;    // the current polygon (polygon, scan line, pixel steps)
     const ScanlineRecord* scanlineRecord = nullptr;  // the current scan line (scan line, pixel steps)
     const PixelRecord* pixel = nullptr;
@@ -52,6 +53,11 @@ struct StreamSink {
     void vertex(const VertexRecord& r) {
         StreamStep s = step(StepKind::vertex);
         s.vertex = &r;
+        send(s);
+    }
+    void projection(const ProjectionRecord& r) {
+        StreamStep s = step(StepKind::projection);
+        s.projection = &r;
         send(s);
     }
     void polygon(const PolygonRecord& r) {
@@ -88,7 +94,7 @@ private:
         s.kind = kind;
         s.step = steps++;
         s.stage = &stageNow;
-        s.polygon = kind == StepKind::stage || kind == StepKind::vertex ? -1 : polygonIndex;
+        s.polygon = kind == StepKind::stage || kind == StepKind::vertex || kind == StepKind::projection ? -1 : polygonIndex;
         s.scanline = kind == StepKind::scanline || kind == StepKind::pixel ? scanlineIndex : -1;
         if (s.polygon >= 0) s.polygonRecord = &polygonNow;
         if (s.scanline >= 0) s.scanlineRecord = &scanlineNow;
@@ -102,7 +108,7 @@ private:
 
 // What a whole run would record, counted and not kept.
 struct RunCounts {
-    std::int64_t steps = 0, vertices = 0, polygons = 0, scanlines = 0, sides = 0;
+    std::int64_t steps = 0, vertices = 0, projections = 0, polygons = 0, scanlines = 0, sides = 0;
     FillCounts fills;  // of the image (target 0)
     // The memory a Timeline of this run takes, in bytes, as timelineBytes() counts it.
     std::int64_t bytes = 0;
@@ -129,6 +135,7 @@ struct CountSink {
         sidesNow = s.pixelSides;
     }
     void vertex(const VertexRecord&) { ++counts.steps, ++counts.vertices; }
+    void projection(const ProjectionRecord&) { ++counts.steps, ++counts.projections; }
     void polygon(const PolygonRecord&) { ++counts.steps, ++counts.polygons; }
     void scanline(const ScanlineRecord&) { ++counts.steps, ++counts.scanlines; }
     PixelRecord& pixelSlot() { return slot; }

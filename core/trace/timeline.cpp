@@ -14,6 +14,7 @@ void Timeline::reset(const std::vector<Framebuffer>& cleared) {
     stages_.clear();
     stageStarts_.clear();
     vertices_.clear();
+    projections_.clear();
     polygons_.clear();
     scanlines_.clear();
     pixelCount_ = 0;
@@ -70,6 +71,7 @@ void Timeline::growSides() {
 std::int64_t Timeline::bytes() const {
     std::int64_t b = std::int64_t(pixels_.size() * sizeof(PixelRecord) + sides_.size() * sizeof(PixelSide) +
                                   events_.capacity() * sizeof(Event) + vertices_.capacity() * sizeof(VertexRecord) +
+                                  projections_.capacity() * sizeof(ProjectionRecord) +
                                   polygons_.capacity() * sizeof(PolygonRecord) +
                                   scanlines_.capacity() * sizeof(ScanlineRecord));
     for (const Target& t : targets_)
@@ -77,10 +79,11 @@ std::int64_t Timeline::bytes() const {
     return b;
 }
 
-std::int64_t Timeline::bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t polygons,
+std::int64_t Timeline::bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t projections, std::int64_t polygons,
                                 std::int64_t scanlines, std::int64_t pixels, std::int64_t sides,
                                 const std::vector<Framebuffer>& targets) {
     std::int64_t b = events * std::int64_t(sizeof(Event)) + vertices * std::int64_t(sizeof(VertexRecord)) +
+                     projections * std::int64_t(sizeof(ProjectionRecord)) +
                      polygons * std::int64_t(sizeof(PolygonRecord)) + scanlines * std::int64_t(sizeof(ScanlineRecord)) +
                      pixels * std::int64_t(sizeof(PixelRecord)) + sides * std::int64_t(sizeof(PixelSide));
     // A checkpoint per image's worth of pixel records (at most: assuming they all hit one target).
@@ -95,7 +98,7 @@ std::int64_t Timeline::bytesFor(std::int64_t events, std::int64_t vertices, std:
 std::int64_t Timeline::pushEvent(StepKind kind, int index) {
     int polygon = events_.empty() ? -1 : events_.back().polygon;
     int scanline = events_.empty() ? -1 : events_.back().scanline;
-    if (kind == StepKind::stage || kind == StepKind::vertex) polygon = scanline = -1;
+    if (kind == StepKind::stage || kind == StepKind::vertex || kind == StepKind::projection) polygon = scanline = -1;
     if (kind == StepKind::polygon) { polygon = index; scanline = -1; }
     if (kind == StepKind::scanline) scanline = index;
     append(events_, Event{kind, int(stages_.size()) - 1, index, polygon, scanline, stepCount_,
@@ -116,6 +119,12 @@ void Timeline::addVertex(const VertexRecord& r) {
     roomForEvent();
     append(vertices_, r);
     pushEvent(StepKind::vertex, int(vertices_.size()) - 1);
+}
+
+void Timeline::addProjection(const ProjectionRecord& r) {
+    roomForEvent();
+    append(projections_, r);
+    pushEvent(StepKind::projection, int(projections_.size()) - 1);
 }
 
 void Timeline::addPolygon(const PolygonRecord& r) {
@@ -162,6 +171,7 @@ StepInfo Timeline::at(std::int64_t step) const {
     if (event.step == step) {
         info.kind = event.kind;
         if (event.kind == StepKind::vertex) info.vertex = event.index;
+        if (event.kind == StepKind::projection) info.projection = event.index;
     } else {
         info.kind = StepKind::pixel;
         info.pixel = int(event.firstPixel + (step - event.step - 1));

@@ -30,7 +30,7 @@
 
 namespace rs {
 
-enum class StepKind : std::uint8_t { stage, vertex, polygon, scanline, pixel };
+enum class StepKind : std::uint8_t { stage, vertex, polygon, scanline, pixel, projection };
 
 // The memory a recording may take unless told otherwise: 2 GiB (docs/trace-format.md).
 inline constexpr std::int64_t kDefaultRecordingBudget = std::int64_t(2) << 30;
@@ -47,6 +47,7 @@ struct StepInfo {
     std::int64_t step = 0;
     int stage = -1;               // index into stages(): the stage this step is in
     int vertex = -1;              // index into vertices() (vertex steps)
+    int projection = -1;          // index into projections() (projection steps)
     int polygon = -1;             // the polygon being filled (raster steps)
     int scanline = -1;            // the scan line being filled
     int pixel = -1;               // index into pixels() (pixel steps)
@@ -66,6 +67,7 @@ public:
     // Appending, in the pipeline's order (the Recorder does this).
     void beginStage(const StageRecord& stage);
     void addVertex(const VertexRecord& r);
+    void addProjection(const ProjectionRecord& r);
     void addPolygon(const PolygonRecord& r);
     void addScanline(const ScanlineRecord& r);
     // A pixel, written in place: the slot for its record, then the commit with its side
@@ -101,6 +103,7 @@ public:
     const std::vector<StageRecord>& stages() const { return stages_; }
     int targetCount() const { return int(targets_.size()); }
     const std::vector<VertexRecord>& vertices() const { return vertices_; }
+    const std::vector<ProjectionRecord>& projections() const { return projections_; }
     const std::vector<PolygonRecord>& polygons() const { return polygons_; }
     const std::vector<ScanlineRecord>& scanlines() const { return scanlines_; }
     std::span<const PixelRecord> pixels() const { return {pixels_.data(), pixelCount_}; }
@@ -123,7 +126,7 @@ public:
     bool truncated() const { return truncated_; }
     // The bytes a timeline of a run with these counts takes (for a message that says how
     // much a recording would need).
-    static std::int64_t bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t polygons,
+    static std::int64_t bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t projections, std::int64_t polygons,
                                  std::int64_t scanlines, std::int64_t pixels, std::int64_t sides,
                                  const std::vector<Framebuffer>& targets);
 
@@ -178,6 +181,7 @@ private:
     std::vector<StageRecord> stages_;
     std::vector<StageStart> stageStarts_;
     std::vector<VertexRecord> vertices_;
+    std::vector<ProjectionRecord> projections_;
     std::vector<PolygonRecord> polygons_;
     std::vector<ScanlineRecord> scanlines_;
     std::vector<PixelRecord> pixels_;  // the first pixelCount_ are this recording's
@@ -199,6 +203,7 @@ struct Recorder {
     const std::vector<Framebuffer>& live;  // the targets the pipeline draws into
     void stage(const StageRecord& s) { timeline.beginStage(s); }
     void vertex(const VertexRecord& r) { timeline.addVertex(r); }
+    void projection(const ProjectionRecord& r) { timeline.addProjection(r); }
     void polygon(const PolygonRecord& r) { timeline.addPolygon(r); }
     void scanline(const ScanlineRecord& r) { timeline.addScanline(r); }
     PixelRecord& pixelSlot() { return timeline.nextPixel(); }
