@@ -10,8 +10,11 @@
 #include <random>
 #include <regex>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "app/gui/formulas.h"
 #include "app/gui/layout.h"
+#include "core/shadow/projected.h"
 #include "app/gui/playback.h"
 #include "app/gui/session.h"
 #include "core/image/image.h"
@@ -651,7 +654,12 @@ struct Walk {
             else if (l.rfind("no lights: the vertex shows its own color", 0) == 0)
                 expect3(l, vec3After(l), v.color, 0.0051f, "own color");
             else if (shadingLine(l)) shading(l, sum, clamped);
-            else if (l.rfind("kept apart, each clamped: color = ", 0) == 0) {
+            else if (l.rfind("a corner of F', the shadow of object ", 0) == 0) {
+                if (v.shadowOf < 0) fail(l, "a shadow corner, but the record is not one");
+                expect1(l, numbersIn(l)[0], v.shadowOf, 0, "the caster");
+                expect3(l, vec3After(l, l.rfind("= (")), v.color, 0.00051f, "the recorded color");
+                expect3(l, vec3After(l, l.rfind("= (")), vertexShading(scene, v).ambientOnly, 0.00051f, "ambient only");
+            } else if (l.rfind("kept apart, each clamped: color = ", 0) == 0) {
                 if (!v.splitSpecular) fail(l, "kept apart, but the record keeps one color");
                 expect3(l, vec3After(l, l.find("= (")), v.color, 0.00051f, "the vertex's color, without specular");
                 expect3(l, vec3After(l, l.rfind("= (")), v.specular, 0.00051f, "the vertex's specular");
@@ -661,7 +669,60 @@ struct Walk {
             expect3("clamped", clamped, glm::clamp(sum, glm::vec3(0), glm::vec3(1)), 0.0006f, "clamp of I");
             // Kept apart, the two parts add up to the whole (each term is >= 0).
             glm::vec3 whole = v.splitSpecular ? glm::min(v.color + v.specular, glm::vec3(1)) : v.color;
-            expect3("clamped", clamped, whole, 0.0006f, "the vertex's recorded color");
+            if (v.shadowOf < 0) expect3("clamped", clamped, whole, 0.0006f, "the vertex's recorded color");
+        }
+    }
+
+    void projection(const ProjectionRecord& r) {
+        where = "projection of object " + std::to_string(r.object) + " face " + std::to_string(r.faceIndex);
+        for (const std::string& l : projectionFormulas(r)) {
+            std::vector<double> n = numbersIn(l);
+            if (l.rfind("face ", 0) == 0 && l.find(": F' is done") != std::string::npos) {
+                if (!r.face) fail(l, "a face line on a vertex step");
+                expect1(l, n[0], r.faceIndex, 0, "face");
+                expect1(l, n[1], r.object, 0, "object");
+            } else if (l.rfind("face ", 0) == 0) {
+                expect1(l, n[0], r.faceIndex, 0, "face");
+                expect1(l, n[1], r.object, 0, "object");
+                if (r.corner >= 0) expect1(l, n[2], r.corner + 1, 0, "corner");
+                expect3(l, vec3After(l, l.rfind("V = ")), r.V, 0.00051f, "V");
+            } else if (l.rfind("light S = ", 0) == 0) {
+                expect3(l, vec3After(l, 10), r.S, 0.00051f, "S");
+                expect3(l, vec3After(l, l.find("A = ")), r.A, 0.000051f, "A");
+                expect3(l, vec3After(l, l.find("n = ")), r.n, 0.00051f, "n");
+            } else if (l.rfind("n.(A - S) = ", 0) == 0) {
+                expect1(l, n[0], glm::dot(r.n, r.A - r.S), 0.00051, "n.(A - S), worked from A, S and n");
+                expect1(l, n[0], r.numerator, 0.000051, "the record's n.(A - S)");
+                expect1(l, n[1], r.denominator, 0.000051, "the record's n.(V - S)");
+                expect1(l, n[1], glm::dot(r.n, r.V - r.S), 0.00051, "n.(V - S), worked from V, S and n");
+            } else if (l.rfind("t = n.(A - S) / n.(V - S) = ", 0) == 0 && l.find("<") == std::string::npos) {
+                expect1(l, n[0] / n[1], n[2], 0.0002 + std::abs(n[2]) * 1e-4, "t, the division");
+                expect1(l, n[2], r.t, 0.000051, "the record's t");
+            } else if (l.rfind("V' = S + (V - S) t = ", 0) == 0) {
+                std::vector<double> m = numbersIn(l.substr(21));  // S (3), V - S (3), t, V' (3)
+                glm::vec3 S(m[0], m[1], m[2]), d(m[3], m[4], m[5]), Vp(m[7], m[8], m[9]);
+                expect3(l, S + d * float(m[6]), Vp, 0.0012f + 0.0006f * glm::length(d), "S + (V - S) t");
+                expect3(l, Vp, r.Vp, 0.000051f, "the record's V'");
+                expect3(l, d, r.V - r.S, 0.00051f, "V - S");
+                if (r.outcome != ProjectionOutcome::hit && r.outcome != ProjectionOutcome::made) fail(l, "V' for a vertex with no hit");
+            } else if (l.rfind("n.(V - S) = 0: V is level", 0) == 0) {
+                if (r.outcome != ProjectionOutcome::level) fail(l, "level, against the record");
+            } else if (l.find("V is above the light") != std::string::npos) {
+                if (r.outcome != ProjectionOutcome::beyond) fail(l, "above the light, against the record");
+                if (!(n[0] < 0)) fail(l, "t is not negative");
+            } else if (l.find("V is under the plane") != std::string::npos) {
+                if (r.outcome != ProjectionOutcome::below) fail(l, "under the plane, against the record");
+            } else if (l.rfind("F' has ", 0) == 0 && l.find("drawn as face") != std::string::npos) {
+                expect1(l, n[0], r.corners, 0, "corners");
+                expect1(l, n[1], r.shadowFace, 0, "the shadow face");
+                expect1(l, n[2], r.shadowObject, 0, "the shadow object");
+            } else if (l.rfind("F' has ", 0) == 0) {
+                if (!r.degenerate) fail(l, "no area, but the record says it has");
+            } else if (l.rfind("the light is not above the plane", 0) == 0) {
+                if (!r.lightBelow) fail(l, "the light below, against the record");
+            } else if (l.rfind("no part of the face lies between", 0) == 0) {
+                if (r.corners >= 3) fail(l, "nothing cast, but the record has corners");
+            } else unknown(l);
         }
     }
 
@@ -897,6 +958,12 @@ struct Walk {
                                          : (side ? pixelShading(scene, p, *side).secondary : glm::vec3(NAN));
                 specular = vec3After(l, 11);
                 expect3(l, *specular, expected, 0.00051f, "the specular part");
+            } else if (l.rfind("F' takes ambient light only: c = ", 0) == 0) {
+                if (p.shadowOf < 0 || !side) fail(l, "ambient only, but the polygon is no shadow");
+                else {
+                    c = vec3After(l, l.rfind("= ("));
+                    expect3(l, *c, pixelShading(scene, p, *side).ambientOnly, 0.00051f, "the ambient terms");
+                }
             } else if (l.rfind("c = min(1, c + specular) = ", 0) == 0) {
                 glm::vec3 printed = vec3After(l, 26);
                 if (!specular) fail(l, "adds a specular part it did not print");
@@ -963,7 +1030,7 @@ struct Walk {
         }
         if (!p.depthTest && written != true) ADD_FAILURE() << "no depth test, yet not written: " << where;
         // Phong's terms at the pixel end in the color it took.
-        if (side && p.lit && p.object >= 0 && scene.shading == ShadingMode::phong && !p.textured) {
+        if (side && p.lit && p.object >= 0 && scene.shading == ShadingMode::phong && !p.textured && p.shadowOf < 0) {
             Shading shaded = pixelShading(scene, p, *side);
             glm::vec3 sum(NAN), clamped(NAN);
             for (const std::string& l : shadingFormulas(scene.convention, shaded)) shading(l, sum, clamped);
@@ -1051,6 +1118,12 @@ std::vector<std::pair<std::string, Scene>> walkScenes() {
     corrected.correctEvery = 4;
     for (Object& o : corrected.objects) o.texture.filter = TextureFilter::linear, o.texture.mode = TextureMode::modulate;
     out.emplace_back("corrected, bilinear, modulate", corrected);
+    Scene shadows = loadScene(scenePath("shadow-box.json"));  // projected shadows: V -> V', F' ambient only
+    resize(shadows, 48, 36);
+    out.emplace_back("shadow-box", shadows);
+    Scene pole = shadows;  // a caster through the light's height and one under the floor: cut faces, made corners
+    pole.objects[1].transform = glm::scale(glm::translate(glm::mat4(1), glm::vec3(0, 2.5f, 0)), glm::vec3(0.2f, 3, 0.2f));
+    out.emplace_back("shadow of a pole through the light's height", pole);
     Scene nearCut = loadScene(scenePath("cube-directional.json"));  // the eye inside the cube: faces cut by the near plane
     resize(nearCut, 40, 30);
     nearCut.camera.set({0.2f, 0.1f, 0.3f}, {0, 0, -1}, {0, 1, 0});
@@ -1059,7 +1132,7 @@ std::vector<std::pair<std::string, Scene>> walkScenes() {
 }
 
 TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
-    int scenes = 0, clippedSeen = 0, perspectiveSeen = 0, noDepthSeen = 0, failedDepthSeen = 0;
+    int scenes = 0, clippedSeen = 0, perspectiveSeen = 0, noDepthSeen = 0, failedDepthSeen = 0, projectionsSeen = 0;
     for (auto& [name, given] : walkScenes())
         for (ShadingMode shading : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
             for (Convention convention : {Convention::textbook, Convention::opengl}) {
@@ -1067,10 +1140,13 @@ TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
                 scene.shading = shading;
                 scene.convention = convention;
                 Timeline t = record(scene);
+                scene = withShadows(scene);  // the objects the records name, as the app keeps them
                 SCOPED_TRACE(name + std::string(", ") + (convention == Convention::textbook ? "textbook" : "opengl") +
                              ", shading " + std::to_string(int(shading)));
                 Walk walk{scene, t, "", 0};
                 for (const VertexRecord& v : t.vertices()) walk.vertex(v);
+                for (const ProjectionRecord& r : t.projections()) walk.projection(r);
+                projectionsSeen += int(t.projections().size());
                 int edgeLines = 0;
                 expectEdgeFormulasAgree(scene, t, edgeLines);
                 for (std::int64_t step = 0; step < t.stepCount(); ++step) {
@@ -1099,7 +1175,8 @@ TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
                 EXPECT_GT(walk.checked, 100);
                 ++scenes;
             }
-    EXPECT_EQ(scenes, 11 * 3 * 2);
+    EXPECT_EQ(scenes, 13 * 3 * 2);
+    EXPECT_GT(projectionsSeen, 0);
     // The walk saw the hard cases, not only the easy ones.
     EXPECT_GT(clippedSeen, 0);
     EXPECT_GT(perspectiveSeen, 0);

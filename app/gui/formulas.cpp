@@ -217,10 +217,57 @@ Lines vertexFormulas(const Scene& scene, const VertexRecord& v) {
     }
     Shading s = vertexShading(scene, v);
     for (std::string& line : shadingFormulas(scene.convention, s)) out.push_back(std::move(line));
+    if (v.shadowOf >= 0)
+        out.push_back(printf("a corner of F', the shadow of object %d: ambient light only, color = ", v.shadowOf) +
+                      std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
+                      "sum(Ia*rho_a) = " + format(v.color, 3));
     if (v.splitSpecular)
         out.push_back("kept apart, each clamped: color = " + std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
                       "sum(Ia*rho_a + Id*rho_d*lambert) = " + format(v.color, 3) +
                       ", specular = sum(Isp*rho_s*phong^f) = " + format(v.specular, 3));
+    return out;
+}
+
+Lines projectionFormulas(const ProjectionRecord& r) {
+    Lines out;
+    if (r.face) {
+        out.push_back(printf("face %d of object %d: F' is done", r.faceIndex, r.object));
+        if (r.lightBelow)
+            out.push_back(printf("the light is not above the plane (n.(A - S) = %.4f >= 0): no shadow falls on its front, "
+                                 "nothing to draw", r.numerator));
+        else if (r.corners < 3)
+            out.push_back("no part of the face lies between the plane and the light's height: it casts nothing");
+        else if (r.degenerate)
+            out.push_back(printf("F' has %d corners but no area: the face is edge-on to the light, nothing to draw", r.corners));
+        else
+            out.push_back(printf("F' has %d corners: drawn as face %d of object %d, after the plane, with ambient light only",
+                                 r.corners, r.shadowFace, r.shadowObject));
+        return out;
+    }
+    std::string corner = r.corner >= 0 ? printf("corner %d", r.corner + 1) : std::string("a corner made by the cut");
+    out.push_back(printf("face %d of object %d, %s: V = %s", r.faceIndex, r.object, corner.c_str(), format(r.V, 3).c_str()));
+    out.push_back("light S = " + format(r.S, 3) + "; plane through A = " + format(r.A, 4) + " with n = " + format(r.n, 3));
+    out.push_back(printf("n.(A - S) = %.4f, n.(V - S) = %.4f", r.numerator, r.denominator));
+    switch (r.outcome) {
+        case ProjectionOutcome::level:
+            out.push_back("n.(V - S) = 0: V is level with the light, the ray runs along the plane and never meets it");
+            break;
+        case ProjectionOutcome::beyond:
+            out.push_back(printf("t = n.(A - S) / n.(V - S) = %.4f < 0: V is above the light, and the ray meets the plane "
+                                 "behind S; that would mirror the shadow, so the face is cut just below the light",
+                                 r.numerator / r.denominator));
+            break;
+        case ProjectionOutcome::below:
+            out.push_back(printf("t = %.4f < 1: V is under the plane and casts nothing onto its front; the face is cut "
+                                 "at the plane", r.numerator / r.denominator));
+            break;
+        case ProjectionOutcome::hit:
+        case ProjectionOutcome::made:
+            out.push_back(printf("t = n.(A - S) / n.(V - S) = %.4f / %.4f = %.4f", r.numerator, r.denominator, r.t));
+            out.push_back("V' = S + (V - S) t = " + format(r.S, 3) + " + " + format(r.V - r.S, 3) + printf(" * %.4f", r.t) +
+                          " = " + format(r.Vp, 4));
+            break;
+    }
     return out;
 }
 
@@ -229,6 +276,9 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
     // In the opengl convention a face is split into triangles (part: which one).
     std::string part = scene.convention == Convention::opengl ? printf(", triangle %d", p.part + 1) : "";
     if (p.object < 0) out.push_back(printf("screen polygon %d%s", p.face, part.c_str()));
+    else if (p.shadowOf >= 0)
+        out.push_back(printf("object %d, face %d%s%s: F', the shadow of object %d, ambient light only", p.object, p.face,
+                             part.c_str(), p.clipped ? " (clipped)" : "", p.shadowOf));
     else out.push_back(printf("object %d, face %d%s%s", p.object, p.face, part.c_str(), p.clipped ? " (clipped)" : ""));
     if (p.ytop >= p.ybott)
         out.push_back(printf("for ys = ybott = %d to ytop = %d  (%d scan lines; one with no pixel center between its "
@@ -332,6 +382,10 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
         if (side)
             out.push_back("m = lerp(mleft, mright, g) = " + format(side->m, 3) + ", P = " + format(side->P, 3) +
                           ", shaded at this pixel");
+        if (side && p.shadowOf >= 0 && p.object >= 0)  // a projected shadow: the ambient terms alone
+            out.push_back("F' takes ambient light only: c = " +
+                          std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
+                          "sum(Ia*rho_a) = " + format(pixelShading(scene, p, *side).ambientOnly, 3));
     }
     glm::vec3 c = textureLines(out, scene, p, s, px, shadedColor(scene, p, s, px, side));
     if (p.splitSpecular) {  // the specular kept apart, added after the texture

@@ -44,6 +44,9 @@ Lines vertexFormulas(const Scene& scene, const VertexRecord& v);
 // A polygon begins: ybott, ytop, its corners and (flat shading) its one color.
 Lines polygonFormulas(const Scene& scene, const PolygonRecord& p);
 
+// A projection step (Topic 4): V -> V' from the light onto the plane, or the face F' made.
+Lines projectionFormulas(const ProjectionRecord& r);
+
 // A scan line begins: where its center ys + 0.5 crosses the left and right edges, the
 // fractions f, xleft and xright, and colorleft, colorright, colorinc (or mleft, mright).
 Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s);

@@ -207,6 +207,43 @@ void currentVertex(ImDrawList* d, const Observer& o, const Session& session) {
     if (auto q = o.at(v.world)) d->AddCircle(*q, 6, IM_COL32(255, 255, 255, 255), 0, 2);
 }
 
+// In the projection stage (Topic 4), the current face's rays: from the light S through
+// each vertex V so far on to where it hits the plane, V'; once the face is done, F' itself.
+void projectionRays(ImDrawList* d, const Observer& o, const Session& session) {
+    if (session.step() < 0) return;
+    const Timeline& t = session.timeline();
+    StepInfo info = t.at(session.step());
+    if (info.projection < 0) return;
+    const std::vector<ProjectionRecord>& all = t.projections();
+    int first = info.projection;  // the current face's first record
+    while (first > 0 && !all[std::size_t(first - 1)].face) --first;
+    const ImU32 ray = IM_COL32(255, 220, 60, 200), hit = IM_COL32(255, 140, 40, 255), none = IM_COL32(255, 80, 80, 255);
+    for (int k = first; k <= info.projection; ++k) {
+        const ProjectionRecord& r = all[std::size_t(k)];
+        if (r.face) {
+            const Scene& stage = session.stageScene();
+            if (r.shadowObject < 0 || r.shadowObject >= int(stage.objects.size())) continue;
+            const Mesh& mesh = stage.objects[std::size_t(r.shadowObject)].mesh;
+            const std::vector<int>& face = mesh.faces[std::size_t(r.shadowFace)];
+            for (std::size_t i = 0; i < face.size(); ++i)
+                o.line(d, mesh.positions[std::size_t(face[i])], mesh.positions[std::size_t(face[(i + 1) % face.size()])], hit, 2.5f);
+            continue;
+        }
+        bool lands = r.outcome == ProjectionOutcome::hit || r.outcome == ProjectionOutcome::made;
+        o.line(d, r.S, r.V, ray, k == info.projection ? 2.0f : 1.0f);
+        if (lands) {
+            o.line(d, r.V, r.Vp, hit, k == info.projection ? 2.0f : 1.0f);
+            if (auto q = o.at(r.Vp)) d->AddCircleFilled(*q, k == info.projection ? 5.0f : 3.0f, hit);
+        }
+        if (auto q = o.at(r.V)) d->AddCircle(*q, k == info.projection ? 6.0f : 4.0f, lands ? ray : none, 0, 2);
+        if (k == info.projection) {
+            o.text(d, r.V, ray, "V");
+            if (lands) o.text(d, r.Vp, hit, "V'");
+        }
+    }
+    if (auto q = o.at(all[std::size_t(info.projection)].S)) d->AddText(ImVec2(q->x + 6, q->y + 2), ray, "S");
+}
+
 // The observer orbiting the scene's middle: dragging turns it, the wheel moves it in.
 // Call just after the canvas's InvisibleButton.
 Observer orbit(CameraView& view, glm::vec3 center, float radius, ImVec2 p0, ImVec2 size) {
@@ -260,6 +297,7 @@ void cameraPanel(Session& session, CameraView& view) {
     lights(d, o, s, center, radius);
     lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
     currentVertex(d, o, session);
+    projectionRays(d, o, session);
     float wrap = size.x - 12;
     if (s.objects.empty())
         d->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(p0.x + 6, p0.y + 4), IM_COL32(200, 200, 200, 255),

@@ -18,9 +18,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "app/gui/panels.h"
+#include "core/pipeline/vertex_stage.h"
 #include "core/raster/polygon_shape.h"
 #include "core/trace/fill_counts.h"
 #include "core/trace/span_values.h"
@@ -228,6 +230,46 @@ void doubleFills(ImDrawList* d, const Canvas& c, const Timeline& t, std::int64_t
             }
 }
 
+// The projection stage (Topic 4): the current face's vertices V and where they land, V',
+// seen through the stage's camera, and F' once the face is done.
+void projectionOverlay(ImDrawList* d, const Canvas& c, const Session& session, int current, Labels& labels) {
+    const Scene& stage = session.stageScene();
+    const std::vector<ProjectionRecord>& all = session.timeline().projections();
+    glm::mat4 PV = stage.camera.projectionMatrix() * stage.camera.viewMatrix();
+    auto at = [&](glm::vec3 world) -> std::optional<ImVec2> {
+        glm::vec4 clip = PV * glm::vec4(world, 1);
+        if (clip.w <= 0) return std::nullopt;
+        glm::vec3 w = toWindow(clip, stage.width, stage.height);
+        return c.at(w.x, w.y);
+    };
+    const ImU32 vColor = IM_COL32(120, 200, 255, 255), hit = IM_COL32(255, 140, 40, 255);
+    int first = current;
+    while (first > 0 && !all[std::size_t(first - 1)].face) --first;
+    for (int k = first; k <= current; ++k) {
+        const ProjectionRecord& r = all[std::size_t(k)];
+        if (r.face) {
+            if (r.shadowObject < 0 || r.shadowObject >= int(stage.objects.size())) continue;
+            const Mesh& mesh = stage.objects[std::size_t(r.shadowObject)].mesh;
+            const std::vector<int>& face = mesh.faces[std::size_t(r.shadowFace)];
+            for (std::size_t i = 0; i < face.size(); ++i) {
+                auto a = at(mesh.positions[std::size_t(face[i])]), b = at(mesh.positions[std::size_t(face[(i + 1) % face.size()])]);
+                if (a && b) d->AddLine(*a, *b, hit, 2.5f);
+            }
+            continue;
+        }
+        bool lands = r.outcome == ProjectionOutcome::hit || r.outcome == ProjectionOutcome::made;
+        auto v = at(r.V);
+        auto vp = lands ? at(r.Vp) : std::nullopt;
+        if (v && vp) d->AddLine(*v, *vp, IM_COL32(255, 220, 60, 160), 1.5f);
+        if (v) d->AddCircle(*v, 5, vColor, 0, 2);
+        if (vp) d->AddCircleFilled(*vp, 4, hit);
+        if (k == current) {
+            if (v) labels.add(*v, vColor, "V");
+            if (vp) labels.add(*vp, hit, "V'");
+        }
+    }
+}
+
 void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubles, Labels& labels) {
     const Timeline& t = session.timeline();
     std::int64_t step = session.step();
@@ -235,6 +277,10 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     StepInfo info = t.at(step);
     ShadingMode mode = session.stageScene().shading;
     if (doubles && session.stageScene().objects.empty()) doubleFills(d, c, t, step);
+    if (info.projection >= 0) {
+        projectionOverlay(d, c, session, info.projection, labels);
+        return;
+    }
     if (info.stage >= 0 && t.stages()[info.stage].kind == StageKind::vertex) {
         if (info.vertex >= 0) vertexOverlay(d, c, t, info.vertex, labels);
         return;

@@ -9,7 +9,11 @@ namespace rs::gui {
 
 namespace {
 
-const char* stageTitle(StageKind s) { return s == StageKind::vertex ? "vertex stage" : "raster stage (the tiler)"; }
+const char* stageTitle(StageKind s) {
+    return s == StageKind::vertex       ? "vertex stage"
+           : s == StageKind::projection ? "projection stage (V -> V')"
+                                        : "raster stage (the tiler)";
+}
 
 // "step 1234 of 5678: raster stage, polygon 3, scan line 20, pixel (30, 20)"
 void whereWeAre(const Session& session) {

@@ -13,20 +13,30 @@ namespace rs::gui {
 
 namespace {
 
-// The notes' loop (Topic 2), with the line for this kind of step marked.
-void notesLoop(StepKind kind, bool vertexStage) {
-    const char* lines[] = {
+// The notes' loop (Topic 2), with the line for this kind of step marked; in the
+// projection stage, Topic 4's recipe for shadows as texture.
+void notesLoop(StepKind kind, bool vertexStage, bool projectionStage, bool faceDone) {
+    const char* tiler[] = {
         "for each vertex: world = M*model, eye = V*world, clip = P*eye; light it",
         "for each polygon: ybott, ytop = its lowest and highest scan lines",
         "  for (ys = ybott; ys <= ytop; ys++) { find xleft, xright, colorleft, colorright",
         "    for (x = xleft; x <= xright; x++) { find c; put c into pixel (x, ys) } }",
     };
-    int marked = vertexStage ? 0 : kind == StepKind::polygon ? 1 : kind == StepKind::scanline ? 2 : 3;
+    const char* shadows[] = {
+        "draw the plane with ambient, diffuse and specular light",
+        "for each face F of the box: for each vertex V of F:",
+        "    V' = S + (V - S) * n.(A - S) / n.(V - S)   (where the ray from S through V hits the plane)",
+        "  draw F' = (V'...) on the plane with ambient light only; finally draw the box",
+    };
+    const char* const* lines = projectionStage ? shadows : tiler;
+    int marked = projectionStage ? (kind == StepKind::stage ? 0 : faceDone ? 3 : 2)
+                 : vertexStage   ? 0
+                 : kind == StepKind::polygon ? 1 : kind == StepKind::scanline ? 2 : 3;
     // The whole loop when each line fits on one; else only the line this step is on, so
     // that the numbers below stay in view.
     bool fits = true;
-    for (const char* line : lines)
-        fits = fits && ImGui::CalcTextSize((std::string("> ") + line).c_str()).x <= ImGui::GetContentRegionAvail().x;
+    for (int i = 0; i < 4; ++i)
+        fits = fits && ImGui::CalcTextSize((std::string("> ") + lines[i]).c_str()).x <= ImGui::GetContentRegionAvail().x;
     for (int i = 0; i < 4; ++i) {
         if (!fits && i != marked) continue;
         if (i == marked) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.86f, 0.24f, 1));
@@ -67,9 +77,17 @@ void valuesPanel(const Session& session) {
     const Scene& scene = session.stageScene();
     std::int64_t step = session.step();
     StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
-    notesLoop(info.kind, step >= 0 && info.stage >= 0 && t.stages()[info.stage].kind == StageKind::vertex);
+    StageKind stage = step >= 0 && info.stage >= 0 ? t.stages()[info.stage].kind : StageKind::vertex;
+    const ProjectionRecord* projection = info.projection >= 0 ? &t.projections()[std::size_t(info.projection)] : nullptr;
+    notesLoop(info.kind, step >= 0 && stage == StageKind::vertex, step >= 0 && stage == StageKind::projection,
+              projection && projection->face);
     if (step < 0) {
         formulaText({"Before the first step. Press space to play, or the right arrow to take one step."});
+        return;
+    }
+    if (projection) {
+        heading(projection->face ? "this step: a projected face F' is made" : "this step: a vertex projected from the light");
+        formulaText(projectionFormulas(*projection));
         return;
     }
     if (info.vertex >= 0) {

@@ -8,6 +8,7 @@
 #include "core/io/files.h"
 #include "core/io/scene_json.h"
 #include "core/io/scene_writer.h"
+#include "core/shadow/projected.h"
 #include "core/pipeline/pipeline.h"
 
 namespace rs::gui {
@@ -54,6 +55,7 @@ void Session::rebuild() {
     stage_ = scene_;
     resize(stage_, stageSize.x, stageSize.y);
     record(stage_, timeline_);
+    stage_ = withShadows(stage_);  // the objects its records name: projected shadows F' too
     recordingNote_ = timeline_.truncated()
                          ? "Only part of this scene is recorded: " + budgetMessage(stage_, timeline_) +
                                ". A smaller stage size records it all."
@@ -64,6 +66,7 @@ void Session::rebuild() {
     final_ = scene_;
     resize(final_, finalSize.x, finalSize.y);
     finalImage_ = render(final_);
+    final_ = withShadows(final_);
 
     // Keep the step where it still exists, and the picked pixel if it is still inside.
     step_ = std::clamp<std::int64_t>(step_, -1, lastStep());

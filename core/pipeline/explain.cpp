@@ -27,18 +27,27 @@ std::vector<CornerShading> cornerShading(const Scene& scene, const Fragment& win
     return out;
 }
 
+// An object's material: a projected shadow's (an index past the scene's own objects, for a
+// scene given without its shadows) is its receiver's.
+const Material& objectMaterial(const Scene& scene, int object) {
+    if (object >= 0 && object < int(scene.objects.size())) return scene.materials[scene.objects[std::size_t(object)].material];
+    int r = scene.shadows.receiver;
+    if (r >= 0 && r < int(scene.objects.size())) return scene.materials[scene.objects[std::size_t(r)].material];
+    return scene.materials[0];
+}
+
 }  // namespace
 
 Shading vertexShading(const Scene& scene, const VertexRecord& v) {
     std::vector<Light> eyeLights = eyeSpaceLights(scene, cameraView(scene));
-    const Material& material = scene.materials[scene.objects[v.object].material];
+    const Material& material = objectMaterial(scene, v.object);
     return shade(scene.convention, v.eye, v.normal, material, eyeLights.data(), int(eyeLights.size()),
                  scene.globalAmbient);
 }
 
 Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const PixelSide& side) {
     std::vector<Light> eyeLights = eyeSpaceLights(scene, cameraView(scene));
-    const Material& material = scene.materials[scene.objects[polygon.object].material];
+    const Material& material = objectMaterial(scene, polygon.object);
     return shade(scene.convention, side.P, side.m, material, eyeLights.data(), int(eyeLights.size()),
                  scene.globalAmbient, scene.renormalize);
 }

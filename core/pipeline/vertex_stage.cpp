@@ -29,6 +29,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
         VertexRecord& r = out[i];
         glm::vec4 p(mesh.positions[i], 1.0f);
         r.object = object;
+        r.shadowOf = o.shadowOf;
         r.vertex = int(i);
         r.model = mesh.positions[i];
         r.world = glm::vec3(model * p);

@@ -55,6 +55,7 @@ struct VertexRecord {
     glm::vec2 texcoord{0};    // (s, t), the notes' glTexCoord2f (0 if the mesh has none)
     glm::vec3 specular{0};    // the specular part kept apart, clamped (0 where it is not)
     bool splitSpecular = false;  // its object keeps the specular apart (scene.h, SpecularColor)
+    int shadowOf = -1;        // a vertex V' of a projected shadow (ambient light only): its caster
 };
 
 // Topic 4, shadows as texture: the ray from the light S through a caster's vertex V hits
