@@ -13,6 +13,7 @@ Json toJson(const VertexRecord& r) {
            {"screen", toJson(r.screen)}, {"normal", toJson(r.normal)}, {"color", toJson(r.color)},
            {"texcoord", toJson(r.texcoord)}};
     if (r.splitSpecular) j["specular"] = toJson(r.specular);  // kept apart: color is the rest
+    if (r.shadowOf >= 0) j["shadowOf"] = r.shadowOf;          // a corner of F': ambient light only
     return j;
 }
 
@@ -53,6 +54,7 @@ Json toJson(const PolygonRecord& r) {
                 {"lit", r.lit}, {"noArea", r.noArea}, {"textured", r.textured},
                 {"stepping", steppingName(r.stepping)}, {"correctEvery", r.correctEvery}};
     if (r.splitSpecular) j["splitSpecular"] = true, j["flatSpecular"] = toJson(r.flatSpecular);
+    if (r.shadowOf >= 0) j["shadowOf"] = r.shadowOf;
     return j;
 }
 
