@@ -71,6 +71,29 @@ TEST(SceneJson, SpecularFollowsTheConventionUnlessGiven) {
     expectError(R"({"specular": true})", "specular", "expected");
 }
 
+// Projected shadows need a point light and one receiver; each mistake is named by its field.
+TEST(SceneJson, ShadowsAreChecked) {
+    const std::string floor = R"({"shape": "plane", "receivesShadows": true})", box = R"({"shape": "cube"})";
+    const std::string point = R"("lights": [{"position": [0, 4, 0, 1]}])";
+    Scene ok = parseScene("{" + point + R"(, "shadows": {"method": "projected", "offset": 0.01}, "objects": [)" + floor +
+                              ", " + box + "]}", "s.json");
+    EXPECT_EQ(ok.shadows.method, ShadowMethod::projected);
+    EXPECT_EQ(ok.shadows.receiver, 0);
+    EXPECT_FALSE(ok.objects[0].castsShadow);
+    EXPECT_TRUE(ok.objects[1].castsShadow);
+    EXPECT_FLOAT_EQ(ok.shadows.offset, 0.01f);
+    expectError("{" + point + R"(, "shadows": {"method": "projected"}, "objects": [)" + box + "]}", "shadows",
+                "receivesShadows");
+    expectError(R"({"lights": [{"position": [0, 1, 0, 0]}], "shadows": {"method": "projected"}, "objects": [)" + floor + "]}",
+                "shadows.light", "point light");
+    expectError(R"({"shadows": {"method": "projected", "light": 0}, "objects": [)" + floor + "]}", "shadows.light",
+                "no lights");
+    expectError("{" + point + R"(, "objects": [)" + floor + ", " + floor + "]}", "objects[1].receivesShadows", "second receiver");
+    expectError("{" + point + R"(, "shadows": {"method": "buffered"}})", "shadows.method", "expected one of");
+    expectError("{" + point + R"(, "shadows": {"offset": -1}})", "shadows.offset", "");
+    expectError(R"({"objects": [{"shape": "cube", "castsShadow": 1}]})", "objects[0].castsShadow", "expected true or false");
+}
+
 TEST(SceneJson, NotesTopic6ExampleLoadsAsWritten) {
     Scene scene = loadScene(kScenes + "topic6-triangle.json");
     ASSERT_EQ(scene.lights.size(), 1u);
