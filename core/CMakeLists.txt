@@ -25,6 +25,8 @@ add_library(rs_core STATIC
   texture/procedural.cpp
   texture/stepping_error.cpp
   shadow/projected.cpp
+  shadow/shadow_buffer.cpp
+  shadow/shadow_reference.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)

@@ -72,6 +72,7 @@ void assemble(Convention convention, glm::ivec2 size, bool divide, const std::ve
         polygon.flatColor = proto.flatColor;
         polygon.flatCorner = proto.flatCorner;
         polygon.flatSpecular = proto.flatSpecular;
+        polygon.flatAmbient = proto.flatAmbient;
         polygon.splitSpecular = proto.splitSpecular;
         polygon.shadowOf = proto.shadowOf;
         polygon.object = proto.object;
@@ -94,6 +95,8 @@ Values cornerValues(const VertexRecord& v, const ValueLayout& layout) {
     values.set(layout, Slot::eye, v.eye);
     values.set2(layout, Slot::texcoord, v.texcoord);  // the vertex's glTexCoord2f
     values.set(layout, Slot::specular, v.specular);
+    values.set4(layout, Slot::lightClip, glm::dvec4(v.lightClip));
+    values.set(layout, Slot::ambient, v.ambient);
     return values;
 }
 
@@ -121,6 +124,7 @@ void facePolygons(const Scene& scene, const View& view, const ValueLayout& layou
     proto.flatCorner = int(flatCorner(indices.size(), scene.convention));
     proto.flatColor = vertices[indices[proto.flatCorner]].color;
     proto.flatSpecular = vertices[indices[proto.flatCorner]].specular;
+    proto.flatAmbient = vertices[indices[proto.flatCorner]].ambient;
     proto.splitSpecular = splitsSpecular(scene, scene.objects[object]);
     proto.shadowOf = scene.objects[object].shadowOf;
     assemble(scene.convention, size, true, scratch.volumePlanes, layout, proto, scratch, out);

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "core/shadow/shadow_buffer.h"
+
 namespace rs {
 
 namespace {
@@ -71,6 +73,26 @@ std::vector<Light> eyeSpaceLights(const Scene& scene, const View& view) {
 }
 
 std::vector<Pass> passes(const Scene& scene) {
+    std::vector<Pass> list;
+    bool buffered = usesShadowBuffer(scene);
+    Camera light = lightCamera(scene);
+    if (buffered) {
+        // The light pass: the shadow buffer loaded, testing only pseudodepth (no color).
+        Pass load;
+        int n = scene.shadows.resolution;
+        load.view = View{light.viewMatrix(), light.projectionMatrix(), n, n};
+        load.target = 1;
+        load.screenPolygons = false;
+        TilerSettings& s = load.objectSettings;
+        s.ownership = scene.convention;
+        s.perspective = true;
+        s.shading = ShadingMode::flat;
+        s.layout = ValueLayout{};
+        s.writeColor = false;
+        s.depthSlopeOffset = scene.shadows.slopeBias;
+        s.materials = &scene.materials;
+        list.push_back(load);
+    }
     // The eye pass: the scene through its camera, into the image.
     Pass eye;
     eye.view = cameraView(scene);
@@ -79,12 +101,24 @@ std::vector<Pass> passes(const Scene& scene) {
     eye.objectSettings = tilerSettings(scene, eye.eyeLights, false);
     eye.screenSettings = tilerSettings(scene, eye.eyeLights, true);
     eye.pixelSides = eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit;
-    return {eye};
+    if (buffered) {  // each pixel tested against the buffer: P's light clip coordinates carried
+        TilerSettings& s = eye.objectSettings;
+        eye.shadowTest = true;
+        eye.lightViewProjection = light.projectionMatrix() * light.viewMatrix();
+        s.shadowTarget = 1;
+        s.shadowBias = scene.shadows.bias;
+        s.layout.add(Slot::lightClip);
+        if (s.shading == ShadingMode::gouraud && s.lit) s.layout.add(Slot::ambient);
+    }
+    list.push_back(eye);
+    return list;
 }
 
 std::vector<Framebuffer> clearedTargets(const Scene& scene) {
     std::vector<Framebuffer> targets;
     targets.emplace_back(scene.width, scene.height, scene.background);
+    if (usesShadowBuffer(scene))  // every element starts at 1.0, the largest pseudodepth
+        targets.push_back(Framebuffer::depthOnly(scene.shadows.resolution, scene.shadows.resolution));
     return targets;
 }
 

@@ -4,7 +4,9 @@
 // and a size: the eye's camera, or a camera at a light) into one target (the image with
 // its depth buffer, or a depth-only buffer such as a shadow buffer). The fast path and
 // the recorder walk the same list (pipeline.h), so a new pass is one more entry here.
-// Today's list has one pass, "eye": the scene through its camera into the image.
+// The list: with a shadow buffer (Topic 4), first "light", the scene through the light
+// camera into a depth-only target, the buffer d[i][j]; then "eye", the scene through its
+// camera into the image (testing each pixel against the buffer, when there is one).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -33,6 +35,10 @@ struct Pass {
     TilerSettings screenSettings;  // and the screen polygons
     std::vector<Light> eyeLights;  // the scene's lights in the view's eye space (the vertex stage lights with them)
     bool pixelSides = false;   // its pixel records keep side data (lit Phong: m and P)
+    // The shadow buffer's eye pass: the light camera's P * V, so each vertex knows where the
+    // light sees it (the objects' settings say which target holds the loaded buffer).
+    bool shadowTest = false;
+    glm::mat4 lightViewProjection{1.0f};
 };
 
 // The scene's camera as a view of the scene's own size.

@@ -21,8 +21,8 @@ namespace {
 // the recorder fills it at once, the fast path keeps it for its bands. (Fill is whatever
 // function the caller passes; the order lives here, once.)
 template <class Fill>
-void eachPolygon(const Scene& scene, const Pass& pass, const std::vector<std::vector<VertexRecord>>& vertices,
-                 Fill&& fill) {
+void eachPolygon(const Scene& scene, const Pass& pass, const TilerSettings& objectSettings,
+                 const std::vector<std::vector<VertexRecord>>& vertices, Fill&& fill) {
     FaceScratch scratch;
     std::vector<RasterPolygon> pieces;
     if (pass.objects)
@@ -30,7 +30,7 @@ void eachPolygon(const Scene& scene, const Pass& pass, const std::vector<std::ve
             for (std::size_t f = 0; f < scene.objects[std::size_t(o)].mesh.faces.size(); ++f) {
                 facePolygons(scene, pass.view, pass.objectSettings.layout, o, int(f), vertices[std::size_t(o)], scratch,
                              pieces);
-                for (RasterPolygon& polygon : pieces) fill(polygon, pass.objectSettings);
+                for (RasterPolygon& polygon : pieces) fill(polygon, objectSettings);
             }
     if (pass.screenPolygons)
         for (std::size_t i = 0; i < scene.screenPolygons.size(); ++i) {
@@ -78,11 +78,15 @@ template <class Sink>
 void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Framebuffer>& targets, Sink& sink,
              int threads) {
     Framebuffer& target = targets[pass.target];
+    // The eye pass of a shadow buffer tests against the target the light pass loaded.
+    TilerSettings objectSettings = pass.objectSettings;
+    if (objectSettings.shadowTarget >= 0) objectSettings.shadowBuffer = &targets[std::size_t(objectSettings.shadowTarget)];
     // The vertex stage: every vertex of every object, through every space, lit.
     sink.stage(StageRecord{StageKind::vertex, passIndex, pass.target, false});
     std::vector<std::vector<VertexRecord>> vertices(pass.objects ? scene.objects.size() : 0);
     for (std::size_t o = 0; o < vertices.size(); ++o) {
-        vertices[o] = transformObject(scene, pass.view, int(o), pass.eyeLights);
+        vertices[o] = transformObject(scene, pass.view, int(o), pass.eyeLights,
+                                      pass.shadowTest ? &pass.lightViewProjection : nullptr);
         if constexpr (Sink::records)
             for (const VertexRecord& r : vertices[o]) sink.vertex(r);
     }
@@ -91,12 +95,12 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
     sink.stage(StageRecord{StageKind::raster, passIndex, pass.target, pass.pixelSides});
     if constexpr (Sink::records) {
         TilerScratch scratch;
-        eachPolygon(scene, pass, vertices, [&](const RasterPolygon& polygon, const TilerSettings& settings) {
+        eachPolygon(scene, pass, objectSettings, vertices, [&](const RasterPolygon& polygon, const TilerSettings& settings) {
             fillPolygon(polygon, settings, target, scratch, sink);
         });
     } else {
         std::vector<BandPolygon> all;
-        eachPolygon(scene, pass, vertices, [&](RasterPolygon& polygon, const TilerSettings& settings) {
+        eachPolygon(scene, pass, objectSettings, vertices, [&](RasterPolygon& polygon, const TilerSettings& settings) {
             float ymin = polygon.corners[0].screen.y, ymax = ymin;
             for (const RasterVertex& v : polygon.corners) {
                 ymin = std::min(ymin, v.screen.y);

@@ -12,7 +12,7 @@ glm::vec3 toWindow(glm::vec4 clip, int width, int height) {
 }
 
 std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, int object,
-                                          const std::vector<Light>& eyeLights) {
+                                          const std::vector<Light>& eyeLights, const glm::mat4* lightViewProjection) {
     const Object& o = scene.objects[object];
     const Mesh& mesh = o.mesh;
     // The matrices: modelview MV = V * model, MVP = P * MV, and the normal matrix.
@@ -36,6 +36,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
         r.eye = glm::vec3(modelView * p);
         r.clip = mvp * p;
         r.screen = r.clip.w > 0 ? toWindow(r.clip, view.width, view.height) : glm::vec3(0);
+        if (lightViewProjection) r.lightClip = *lightViewProjection * glm::vec4(r.world, 1.0f);
         // The normal in eye space, unit length (a mesh without normals faces +z).
         glm::vec3 n = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
         glm::vec3 m = normalMatrix * n;
@@ -50,6 +51,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
             r.splitSpecular = split;
             r.color = o.shadowOf >= 0 ? s.ambientOnly : split ? s.primary : s.color;  // a shadow: ambient only
             r.specular = split ? s.secondary : glm::vec3(0);
+            r.ambient = s.ambientOnly;
         } else
             r.color = mesh.colors.empty() ? glm::vec3(1) : glm::clamp(mesh.colors[i], 0.0f, 1.0f);
     }

@@ -18,8 +18,10 @@ namespace rs {
 
 // Every vertex of object `object` as `view` sees it, through every space, lit (when the
 // scene has lights; eyeLights are the lights in the view's eye space).
+// lightViewProjection (the shadow buffer's eye pass): each vertex's light clip coordinates too.
 std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, int object,
-                                          const std::vector<Light>& eyeLights);
+                                          const std::vector<Light>& eyeLights,
+                                          const glm::mat4* lightViewProjection = nullptr);
 
 // The window position of a clip-space point, as OpenGL's viewport transform does it.
 glm::vec3 toWindow(glm::vec4 clip, int width, int height);

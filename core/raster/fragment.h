@@ -30,6 +30,8 @@ struct FragmentIn {
     glm::vec3 P{0};           // Phong: the interpolated eye-space position
     glm::vec2 st{0};          // textured: the interpolated texture coordinates (s, t)
     glm::vec3 specular{0};    // Gouraud with the specular kept apart: its interpolated part
+    glm::vec3 ambient{0};     // the shadow buffer, Gouraud: the interpolated ambient-only color
+    bool shadowed = false;    // the shadow buffer's test found P in shadow: ambient light only
     std::uint32_t depth = 0;  // the fragment's depth, 24 bits
     std::uint32_t stored = 0; // what the depth buffer holds there
 };
@@ -61,7 +63,7 @@ inline glm::vec3 phongColor(const TilerSettings& s, const RasterPolygon& polygon
     const Material& material = (*s.materials)[polygon.material];
     Shading shading = shade(s.lighting, in.P, m, material, s.lights.data(), s.lightCount, s.globalAmbient,
                             s.renormalize);
-    if (polygon.shadowOf >= 0) return shading.ambientOnly;  // a projected shadow
+    if (polygon.shadowOf >= 0 || in.shadowed) return shading.ambientOnly;  // a shadow: ambient light only
     if (!polygon.splitSpecular) return shading.color;
     specular = shading.secondary;
     return shading.primary;
@@ -72,8 +74,14 @@ inline glm::vec3 phongColor(const TilerSettings& s, const RasterPolygon& polygon
 inline glm::vec3 shadedColor(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in, glm::vec3& m,
                              glm::vec3& specular) {
     switch (s.shading) {
-        case ShadingMode::flat: specular = polygon.flatSpecular; return flatColor(polygon);
-        case ShadingMode::gouraud: specular = in.specular; return gouraudColor(in);
+        case ShadingMode::flat:
+            if (in.shadowed) return polygon.flatAmbient;  // in the shadow buffer's shadow: ambient only
+            specular = polygon.flatSpecular;
+            return flatColor(polygon);
+        case ShadingMode::gouraud:
+            if (in.shadowed) return in.ambient;
+            specular = in.specular;
+            return gouraudColor(in);
         case ShadingMode::phong: return phongColor(s, polygon, in, m, specular);
     }
     return glm::vec3(0);

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "core/raster/framebuffer.h"
 #include "core/raster/values.h"
 #include "core/scene/scene.h"
 #include "core/shading/light.h"
@@ -29,6 +30,7 @@ struct RasterPolygon {
     glm::vec3 flatColor{0};  // flat shading's one color, chosen before the loops
     int flatCorner = 0;      // which corner of the face gave it (0-based)
     glm::vec3 flatSpecular{0};  // flat shading's specular part, when kept apart
+    glm::vec3 flatAmbient{0};   // flat shading's color in shadow (the shadow buffer), ambient only
     bool splitSpecular = false; // its lit color keeps the specular apart (scene.h)
     int shadowOf = -1;          // a projected shadow F' (Topic 4), lit by ambient light only: its caster
     int object = -1;         // index into Scene::objects; -1 for a screen polygon
@@ -58,6 +60,12 @@ struct TilerSettings {
     std::array<Light, kMaxLights> lights{};  // in this pass's eye space
     int lightCount = 0;
     glm::vec3 globalAmbient{0};
+    // The shadow buffer (Topic 4). The eye pass tests each pixel against the loaded buffer;
+    // the light pass loads it, each face pushed back by depthSlopeOffset times its depth slope.
+    const Framebuffer* shadowBuffer = nullptr;  // set for the eye pass while it runs
+    int shadowTarget = -1;         // which target holds it (-1: no shadow test)
+    double shadowBias = 0;         // P is in shadow if d[i][j] < D - shadowBias
+    double depthSlopeOffset = 0;   // the light pass: glPolygonOffset(factor, 0)
 };
 
 }  // namespace rs

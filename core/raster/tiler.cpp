@@ -23,6 +23,8 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
     r.flatSpecular = polygon.flatSpecular;
     r.splitSpecular = polygon.splitSpecular;
     r.shadowOf = polygon.shadowOf;
+    r.shadowTested = s.shadowBuffer != nullptr;
+    r.flatAmbient = polygon.flatAmbient;
     r.clipped = polygon.clipped;
     r.perspective = s.perspective;
     r.textured = polygon.texture.texture >= 0 && s.layout.has(Slot::texcoord);

@@ -32,6 +32,7 @@
 #include "core/raster/framebuffer.h"
 #include "core/raster/span_kernel.h"
 #include "core/raster/values.h"
+#include "core/shadow/shadow_buffer.h"
 #include "core/trace/sink.h"
 
 namespace rs {
@@ -70,12 +71,23 @@ struct Span {
     double g = 0, dg = 0;   // the fraction across the span at xleft, and per pixel
     mutable TexcoordStepper st;  // textured: how (s, t) steps across it (k rising)
     glm::dvec4 spq0{0, 0, 0, 1}, spqinc{0};  // specular kept apart: (specular/w, 1/w) at xleft, per pixel
+    glm::dvec4 lcq0{0}, lcqinc{0};           // the shadow buffer: light clip coordinates / w
+    glm::dvec3 amq0{0}, amqinc{0};           // and the ambient-only color / w
 };
 
-// The span's specular part, kept apart: (specular/w, 1/w) at xleft and per pixel.
-inline void setUpSpecular(Span& span, const ValueLayout& layout) {
+// The span's values kept in double beside the kernel's: the specular part kept apart
+// ((specular/w, 1/w) at xleft and per pixel), the light clip coordinates and the
+// ambient-only color of the shadow buffer's eye pass.
+inline void setUpDoubles(Span& span, const ValueLayout& layout) {
     span.spq0 = glm::dvec4(span.start.vec3(layout, Slot::specular), span.start.q);
     span.spqinc = glm::dvec4(span.inc.vec3(layout, Slot::specular), span.inc.q);
+    span.lcq0 = span.start.vec4(layout, Slot::lightClip);
+    span.lcqinc = span.inc.vec4(layout, Slot::lightClip);
+    span.amq0 = span.start.vec3(layout, Slot::ambient);
+    span.amqinc = span.inc.vec3(layout, Slot::ambient);
+}
+inline bool carriesDoubles(const ValueLayout& layout) {
+    return layout.has(Slot::specular) || layout.has(Slot::lightClip) || layout.has(Slot::ambient);
 }
 
 // The span's texture-coordinate stepper: (s/w, t/w, 1/w) at xleft and per pixel.
@@ -123,6 +135,10 @@ inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k, 
     }
     if (layout.has(Slot::texcoord)) in.st = texcoordAt(span, k);
     if (layout.has(Slot::specular)) in.specular = dividedAt(span.spq0, span.spqinc, k);
+    if (layout.has(Slot::ambient)) in.ambient = dividedAt(span.amq0, span.amqinc, span.spq0.w, span.spqinc.w, k);
+    if (layout.has(Slot::lightClip) && s.shadowBuffer)  // the shadow test, at P
+        in.shadowed = lookUpShadow(dividedAt(span.lcq0, span.lcqinc, span.spq0.w, span.spqinc.w, k), *s.shadowBuffer,
+                                   s.shadowBias).shadowed;
     in.depth = std::uint32_t(depthAt(span.kernel, k));
     return in;
 }
@@ -158,7 +174,8 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
         r.y = std::int16_t(ys);
         r.oldColor = before;
         r.newColor = after;
-        r.flags = std::uint8_t((out.written ? kPixelWritten : 0) | (out.written && depths ? kDepthWritten : 0));
+        r.flags = std::uint8_t((out.written ? kPixelWritten : 0) | (out.written && depths ? kDepthWritten : 0) |
+                               (in.shadowed ? kPixelShadowed : 0));
         r.setDepth(in.depth);
         r.setOldDepth(in.stored);
         PixelDetail detail;
@@ -194,8 +211,9 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
                 glm::vec3 c = texelColor(*decal, nearestTexel(*decal, texcoordAt(span, k0 + k), polygon.texture.wrap));
                 p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
             }
-        } else if (polygon.texture.texture >= 0 || polygon.splitSpecular) {
-            // Textured, or the specular kept apart: each pixel's values, its texture read, the sum.
+        } else if (polygon.texture.texture >= 0 || polygon.splitSpecular || s.shadowBuffer) {
+            // Textured, the specular kept apart, or shadow-tested: each pixel's values, its
+            // texture read, its shadow test, the sum.
             depthChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3) {
                 if (!chunk.passed[k]) continue;
@@ -269,10 +287,37 @@ void recordScanline(int ys, const Span& span, const EdgePoint& left, const EdgeP
         r.spq0 = span.spq0;
         r.spqinc = span.spqinc;
     }
+    if (layout.has(Slot::lightClip) || layout.has(Slot::ambient)) {
+        r.lcq0 = span.lcq0;
+        r.lcqinc = span.lcqinc;
+        r.amq0 = span.amq0;
+        r.amqinc = span.amqinc;
+        r.dq0 = span.spq0.w;
+        r.dqinc = span.spqinc.w;
+    }
     sink.scanline(r);
 }
 
 PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges, const TilerSettings& s);
+
+// glPolygonOffset(factor, 0) as the shadow buffer is loaded: every corner's depth pushed
+// back by factor times the face's largest depth slope in the window, m = max(|dz/dx|, |dz/dy|),
+// from the widest triangle of its corners.
+inline void pushBack(TilerScratch& scratch, double factor) {
+    const PolygonEdges& e = scratch.edges;
+    if (e.p.size() < 3) return;
+    double m = 0, widest = -1;
+    for (std::size_t i = 1; i + 1 < e.p.size(); ++i) {
+        glm::dvec2 e1 = e.p[i] - e.p[0], e2 = e.p[i + 1] - e.p[0];
+        double det = e1.x * e2.y - e2.x * e1.y;
+        if (std::abs(det) <= widest) continue;
+        widest = std::abs(det);
+        double z0 = scratch.values[std::size_t(e.corner[0])].z;
+        double d1 = scratch.values[std::size_t(e.corner[i])].z - z0, d2 = scratch.values[std::size_t(e.corner[i + 1])].z - z0;
+        m = std::max(std::abs((d1 * e2.y - d2 * e1.y) / det), std::abs((d2 * e1.x - d1 * e2.x) / det));
+    }
+    for (Values& v : scratch.values) v.z = std::min(1.0, v.z + factor * m);
+}
 
 // The planes through the polygon's widest triangle of corners (0, i, i + 1): a clipped
 // triangle can have corners nearly in line, and those would make the planes ill-conditioned.
@@ -308,6 +353,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         v.z = corner.depth;
         scratch.values.push_back(v);
     }
+    if (s.depthSlopeOffset != 0) pushBack(scratch, s.depthSlopeOffset);
     if constexpr (Sink::records) sink.polygon(polygonRecord(polygon, edges, s));
     bool textbook = s.ownership == Convention::textbook;
 
@@ -344,14 +390,14 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
                 span.inc = planes.ddx;
             }
             span.kernel = kernelInput(span.start, span.inc, layout);
-            if (layout.has(Slot::specular)) setUpSpecular(span, layout);
+            if (carriesDoubles(layout)) setUpDoubles(span, layout);
             if constexpr (Sink::records) recordScanline(ys, span, left, right, layout, sink);
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
             span.start = planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout);
             span.inc = planes.ddx;
             span.kernel = kernelInput(span.start, span.inc, layout);
-            if (layout.has(Slot::specular)) setUpSpecular(span, layout);
+            if (carriesDoubles(layout)) setUpDoubles(span, layout);
         }
         if (layout.has(Slot::texcoord)) setUpTexcoords(span, s);
         if constexpr (Sink::records) fillSpanStepped(polygon, s, ys, span, fb, sink);

@@ -35,8 +35,10 @@ inline constexpr SlotInfo kSlots[] = {
     {"eye", 3},     // the eye-space position P: Phong shading
     {"texcoord", 2},  // (s, t): textures (Topic 3)
     {"specular", 3},  // a lit color's specular part, kept apart (scene.h, SpecularColor)
+    {"lightClip", 4}, // the shadow buffer (Topic 4): P as the light camera sees it, clip coordinates
+    {"ambient", 3},   // the shadow buffer, Gouraud: the color under ambient light only (P in shadow)
 };
-enum class Slot : std::uint8_t { color, normal, eye, texcoord, specular };  // the rows of kSlots, in order
+enum class Slot : std::uint8_t { color, normal, eye, texcoord, specular, lightClip, ambient };  // the rows of kSlots, in order
 
 inline constexpr int kSlotCount = int(sizeof kSlots / sizeof kSlots[0]);
 inline constexpr int kMaxSlotNumbers = [] {
@@ -80,6 +82,15 @@ struct Values {
         int o = layout.offset[int(s)];
         if (o < 0) return;
         a[o] = v.x, a[o + 1] = v.y, a[o + 2] = v.z;
+    }
+    glm::dvec4 vec4(const ValueLayout& layout, Slot s) const {
+        int o = layout.offset[int(s)];
+        return o < 0 ? glm::dvec4(0) : glm::dvec4(a[o], a[o + 1], a[o + 2], a[o + 3]);
+    }
+    void set4(const ValueLayout& layout, Slot s, glm::dvec4 v) {
+        int o = layout.offset[int(s)];
+        if (o < 0) return;
+        a[o] = v.x, a[o + 1] = v.y, a[o + 2] = v.z, a[o + 3] = v.w;
     }
     void set2(const ValueLayout& layout, Slot s, glm::dvec2 v) {
         int o = layout.offset[int(s)];
@@ -148,6 +159,14 @@ inline Values divided(const Values& v, const ValueLayout& layout) {
 inline glm::vec3 dividedAt(const glm::dvec4& aq0, const glm::dvec4& aqinc, int k) {
     glm::dvec4 v = aq0 + double(k) * aqinc;
     return glm::vec3(glm::dvec3(v) / v.w);
+}
+
+// The same for four numbers with 1/w kept apart in double: (a/w at k) / (1/w at k).
+inline glm::dvec4 dividedAt(const glm::dvec4& a0, const glm::dvec4& ainc, double q0, double qinc, int k) {
+    return (a0 + double(k) * ainc) / (q0 + double(k) * qinc);
+}
+inline glm::vec3 dividedAt(const glm::dvec3& a0, const glm::dvec3& ainc, double q0, double qinc, int k) {
+    return glm::vec3((a0 + double(k) * ainc) / (q0 + double(k) * qinc));
 }
 
 // A triangle's values as planes in screen space: value(x, y) = at + ddx (x - x0) + ddy (y - y0).

@@ -67,16 +67,27 @@ struct Object {
     int shadowOf = -1;          // the caster whose faces these are (-1: an object of the scene)
 };
 
-// Topic 4's shadows: none, or "shadows as texture", each caster's faces projected from a
-// point light onto a receiving plane and drawn with ambient light only (core/shadow/projected.h).
-enum class ShadowMethod { none, projected };
+// Topic 4's shadows: none; "shadows as texture", each caster's faces projected from a
+// point light onto a receiving plane and drawn with ambient light only (core/shadow/projected.h);
+// or the shadow buffer, a depth picture of the scene from the light, loaded first and then
+// tested at every pixel the eye sees (core/shadow/shadow_buffer.h).
+enum class ShadowMethod { none, projected, buffer };
 
 struct ShadowSettings {
     ShadowMethod method = ShadowMethod::none;
     int light = 0;         // which of the scene's lights casts them (a point light)
+    // Projected:
     int receiver = -1;     // the object whose plane receives them (its first face's plane)
     float offset = 0.001f; // F' is lifted this far off the plane (world units), so it wins the
                            // depth test against the plane it lies on; 0 shows the fighting
+    // The shadow buffer:
+    int resolution = 1024;     // d[i][j] has resolution x resolution elements (64..4096)
+    float bias = 0.0005f;      // P is in shadow if d[i][j] < D - bias (pseudodepth, 0..1)
+    float slopeBias = 1.0f;    // and each face is loaded that many times its depth slope
+                               // further away (glPolygonOffset(slopeBias, 0) while loading)
+    float nearDist = 0.5f;     // the light camera's near and far planes
+    float farDist = 30.0f;
+    float viewAngle = 0;       // its view angle (degrees); 0: just wide enough for the objects
 };
 
 struct Scene {

@@ -56,6 +56,8 @@ struct VertexRecord {
     glm::vec3 specular{0};    // the specular part kept apart, clamped (0 where it is not)
     bool splitSpecular = false;  // its object keeps the specular apart (scene.h, SpecularColor)
     int shadowOf = -1;        // a vertex V' of a projected shadow (ambient light only): its caster
+    glm::vec4 lightClip{0};   // the shadow buffer's eye pass: where the light camera sees it (clip)
+    glm::vec3 ambient{0};     // and its color under ambient light only (lit scenes)
 };
 
 // Topic 4, shadows as texture: the ray from the light S through a caster's vertex V hits
@@ -124,6 +126,8 @@ struct PolygonRecord {
     glm::vec3 flatSpecular{0};  // flat shading with the specular kept apart: that corner's
     bool splitSpecular = false; // the specular is kept apart and added after the texture
     int shadowOf = -1;       // a projected shadow F' (ambient light only): the caster it is of
+    bool shadowTested = false;  // the shadow buffer's eye pass: each pixel is tested (kPixelShadowed)
+    glm::vec3 flatAmbient{0};   // and flat shading's color in shadow (the same corner's, ambient only)
     bool clipped = false;    // the near or far plane cut this polygon
     bool perspective = true; // values perspective-correct (false: linear in screen space)
     bool textured = false;   // it wears a texture: its scan lines carry (s, t)
@@ -170,10 +174,17 @@ struct ScanlineRecord {
     // (specular/w, 1/w) at pixel xleft and their change per pixel. spanSpecularAt() gives it.
     glm::vec3 specleft{0}, specright{0};
     glm::dvec4 spq0{0, 0, 0, 1}, spqinc{0};
+    // The shadow buffer's eye pass: how the light clip coordinates of P step across the span
+    // (times 1/w, at xleft and per pixel, with 1/w itself in double: dq0, dqinc), and (Gouraud)
+    // the ambient-only color. spanLightClipAt() and spanAmbientAt() give any pixel's.
+    glm::dvec4 lcq0{0}, lcqinc{0};
+    glm::dvec3 amq0{0}, amqinc{0};
+    double dq0 = 1, dqinc = 0;
 };
 
 constexpr std::uint8_t kPixelWritten = 1;  // the depth test passed (or there was none)
 constexpr std::uint8_t kDepthWritten = 2;  // the depth buffer took the fragment's depth
+constexpr std::uint8_t kPixelShadowed = 4; // the shadow buffer's test found P in shadow (ambient light only)
 
 // A pixel is decided. Packed into 18 bytes (a 1024 x 1024 recording writes a million of
 // them, and the recorder's speed is the speed of writing them). Its interpolated value is

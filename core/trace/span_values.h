@@ -47,6 +47,13 @@ inline glm::vec3 pixelValue(bool flat, const PolygonRecord& p, const ScanlineRec
 // tiler divides it: (specular/w at x) / (1/w at x).
 inline glm::vec3 spanSpecularAt(const ScanlineRecord& s, int x) { return dividedAt(s.spq0, s.spqinc, x - s.xleft); }
 
+// The shadow buffer's eye pass: P's light clip coordinates at pixel x, as the tiler divides
+// them, and (Gouraud) its color under ambient light only.
+inline glm::dvec4 spanLightClipAt(const ScanlineRecord& s, int x) {
+    return dividedAt(s.lcq0, s.lcqinc, s.dq0, s.dqinc, x - s.xleft);
+}
+inline glm::vec3 spanAmbientAt(const ScanlineRecord& s, int x) { return dividedAt(s.amq0, s.amqinc, s.dq0, s.dqinc, x - s.xleft); }
+
 // 1/w at pixel x of scan line s, as the tiler steps it: q0 + (x - xleft) qinc (1 when
 // screen-linear).
 inline float spanInverseWAt(const ScanlineRecord& s, int x) { return inverseWAt(spanInput(s), x - s.xleft); }

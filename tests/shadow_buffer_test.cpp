@@ -1,0 +1,157 @@
+// Topic 4's shadow buffer: loading worked by hand (every element starts at 1.0 and keeps
+// the smallest pseudodepth), the test at one pixel, and the method measured against rays
+// cast towards the light: acne with no bias, peter-panning with too much, jagged edges at a
+// low resolution, and under 0.5% of visible pixels wrong at 2048 with the default bias.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/io/scene_json.h"
+#include "core/pipeline/pipeline.h"
+#include "core/shadow/shadow_buffer.h"
+#include "core/shadow/shadow_reference.h"
+#include "core/trace/span_values.h"
+#include "core/trace/timeline.h"
+
+namespace rs {
+namespace {
+
+const std::string kScenes = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
+
+// Planes facing a light straight above at (0, 4, 0); the light camera looks down at them
+// (viewAngle 60, near 1, far 10), so the middle element sees the planes' middles.
+Scene planesUnderALight(std::vector<float> heights) {
+    Scene s;
+    s.width = 64;
+    s.height = 48;
+    Light l;
+    l.position = glm::vec4(0, 4, 0, 1);
+    s.lights.push_back(l);
+    for (float h : heights) {
+        Object plane;
+        plane.mesh = makePlane(1);
+        plane.transform = glm::scale(glm::translate(glm::mat4(1), glm::vec3(0, h, 0)), glm::vec3(h > 0 ? 0.5f : 3, 1, h > 0 ? 0.5f : 3));
+        s.objects.push_back(plane);
+    }
+    s.shadows.method = ShadowMethod::buffer;
+    s.shadows.resolution = 64;
+    s.shadows.nearDist = 1;
+    s.shadows.farDist = 10;
+    s.shadows.viewAngle = 60;
+    s.shadows.slopeBias = 0;
+    return s;
+}
+
+// The pseudodepth of a point at distance z in front of a camera with near n and far f, as
+// the window keeps it: (1 + (f + n)/(f - n) - 2 f n / ((f - n) z)) / 2.
+double pseudodepth(double z, double n, double f) { return (1 + (f + n) / (f - n) - 2 * f * n / ((f - n) * z)) / 2; }
+
+TEST(ShadowBuffer, LoadingKeepsTheSmallestPseudodepthWorkedByHand) {
+    // n = 1, f = 10: the floor at distance 4 has 11/18 + ... = (1 + 11/9 - 20/36) / 2 = 0.8333.
+    EXPECT_NEAR(pseudodepth(4, 1, 10), 0.83333333, 1e-7);
+    Scene floorOnly = planesUnderALight({0});
+    std::vector<Framebuffer> targets = clearedTargets(floorOnly);
+    ASSERT_EQ(targets.size(), 2u);
+    for (std::uint32_t d : targets[1].depth) ASSERT_EQ(d, kDepthFar) << "every element starts at 1.0";
+    Timeline t = record(floorOnly);
+    std::int64_t last = t.stepCount() - 1;
+    Framebuffer loaded = t.frameAt(last, 1);
+    EXPECT_NEAR(loaded.depthAt(32, 32) / double(kDepthFar), pseudodepth(4, 1, 10), 2e-6);
+    // A small square at height 1 (distance 3) above the floor: the middle keeps the nearer.
+    Scene two = planesUnderALight({0, 1});
+    Framebuffer both = record(two).frameAt(record(two).stepCount() - 1, 1);
+    EXPECT_NEAR(both.depthAt(32, 32) / double(kDepthFar), pseudodepth(3, 1, 10), 2e-6);
+    EXPECT_NEAR(both.depthAt(2, 2) / double(kDepthFar), loaded.depthAt(2, 2) / double(kDepthFar), 1e-9)
+        << "outside the square, the floor";
+    // Each loading step records the element's old and new d[i][j].
+    int loads = 0;
+    for (std::int64_t step = 0; step < t.stepCount(); ++step) {
+        StepInfo info = t.at(step);
+        if (info.kind != StepKind::pixel || t.stages()[std::size_t(info.stage)].target != 1) continue;
+        const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
+        EXPECT_EQ(px.oldDepth(), kDepthFar);
+        EXPECT_LT(px.depth(), kDepthFar);
+        ++loads;
+    }
+    EXPECT_EQ(loads, 64 * 64) << "the floor fills the light's whole view";
+}
+
+// The test at one pixel: P under the square is in shadow (d = its pseudodepth 3 < D at 4),
+// P beside it is not; the recorded flag and the lookup from the scan line's record agree.
+TEST(ShadowBuffer, ThePixelTestFindsTheSquaresShadow) {
+    Scene s = planesUnderALight({0, 1});
+    s.camera.set({0, 6, 0.01f}, {0, 0, 0}, {0, 0, -1});
+    s.camera.setShape(60, 64.0f / 48, 1, 20);
+    Timeline t = record(s);
+    Framebuffer buffer = t.frameAt(t.stepCount() - 1, 1);
+    int shadowed = 0, lit = 0, checked = 0;
+    for (std::int64_t step = 0; step < t.stepCount(); ++step) {
+        StepInfo info = t.at(step);
+        if (info.kind != StepKind::pixel || t.stages()[std::size_t(info.stage)].target != 0) continue;
+        const PolygonRecord& p = t.polygons()[std::size_t(info.polygon)];
+        if (p.object != 0) continue;  // the floor
+        const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
+        ShadowLookup look = lookUpShadow(spanLightClipAt(t.scanlines()[std::size_t(info.scanline)], px.x), buffer, s.shadows.bias);
+        EXPECT_EQ(look.shadowed, (px.flags & kPixelShadowed) != 0);
+        EXPECT_TRUE(p.shadowTested);
+        if (look.inside) {
+            EXPECT_NEAR(look.D, pseudodepth(4, 1, 10), 0.01) << "the floor, about 4 below the light";
+        }
+        shadowed += look.shadowed;
+        lit += !look.shadowed;
+        ++checked;
+    }
+    EXPECT_GT(checked, 500);
+    EXPECT_GT(shadowed, 20);
+    EXPECT_GT(lit, 20);
+}
+
+// Against rays cast towards the light, on the example scene at 160 x 120.
+ShadowErrors errorsOf(Scene s) {
+    resize(s, 160, 120);
+    return compareShadows(shadowVerdicts(s), shadowReference(s));
+}
+
+TEST(ShadowBuffer, AgainstTheRayCastReference) {
+    Scene s = loadScene(kScenes + "shadow-buffer.json");
+    ShadowErrors good = errorsOf(s);
+    std::printf("2048, bias %.4f, slope %.1f: %lld of %lld visible pixels wrong (%lld acne, %lld missed)\n",
+                double(s.shadows.bias), double(s.shadows.slopeBias), (long long)(good.acne + good.missed),
+                (long long)good.visible, (long long)good.acne, (long long)good.missed);
+    EXPECT_GT(good.visible, 5000);
+    EXPECT_LT(good.wrongShare(), 0.005);
+    // Acne: no bias at all, and faces shadow themselves.
+    Scene noBias = s;
+    noBias.shadows.bias = 0;
+    noBias.shadows.slopeBias = 0;
+    ShadowErrors acne = errorsOf(noBias);
+    EXPECT_GT(acne.acne, 10 * (good.acne + 5)) << "acne with no bias";
+    // Peter-panning: a bias so large the shadow comes loose from its caster.
+    Scene panning = s;
+    panning.shadows.bias = 0.15f;
+    ShadowErrors loose = errorsOf(panning);
+    EXPECT_GT(loose.missed, 5 * (good.missed + 5)) << "too much bias: shadows missed";
+    std::printf("no bias: %lld acne; bias 0.15: %lld missed\n", (long long)acne.acne, (long long)loose.missed);
+    // Jagged edges: a 64 x 64 buffer misses and invents far more at the shadows' edges.
+    Scene coarse = s;
+    coarse.shadows.resolution = 64;
+    ShadowErrors jagged = errorsOf(coarse);
+    EXPECT_GT(jagged.acne + jagged.missed, 3 * (good.acne + good.missed + 5)) << "jagged at 64 x 64";
+    std::printf("64 x 64: %lld wrong\n", (long long)(jagged.acne + jagged.missed));
+}
+
+// The fast path and the recorder give the same image with a shadow buffer, in each shading.
+TEST(ShadowBuffer, TheFastPathAndTheRecorderAgree) {
+    Scene s = loadScene(kScenes + "shadow-buffer.json");
+    resize(s, 160, 120);
+    s.shadows.resolution = 256;
+    for (ShadingMode shading : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+        s.shading = shading;
+        Timeline t = record(s);
+        EXPECT_EQ(t.frameAt(t.stepCount() - 1).color.rgb, render(s, 1).rgb) << int(shading);
+        EXPECT_EQ(render(s, 1).rgb, render(s, 3).rgb) << int(shading);
+    }
+}
+
+}  // namespace
+}  // namespace rs
