@@ -646,9 +646,12 @@ struct Walk {
             } else if (l.rfind("screen ", 0) == 0) {
                 std::vector<double> n = numbersIn(l.substr(eq));
                 expect3(l, glm::vec3(n[0], n[1], n[2]), v.screen, 0.0051f, "screen");
+                // The light pass's viewport is the buffer's, the eye pass's the image's.
+                double w = v.fromLight ? scene.shadows.resolution : scene.width, h = v.fromLight ? w : scene.height;
+                if (v.fromLight) expect1(l, numbersIn(l)[0], scene.shadows.resolution, 0, "the buffer's size");
                 if (v.clip.w > 0) {  // the viewport's arithmetic, on the record's clip
-                    expect1(l, n[0], (v.clip.x / v.clip.w * 0.5 + 0.5) * scene.width, 0.01, "viewport x");
-                    expect1(l, n[1], (v.clip.y / v.clip.w * 0.5 + 0.5) * scene.height, 0.01, "viewport y");
+                    expect1(l, n[0], (v.clip.x / v.clip.w * 0.5 + 0.5) * w, 0.01, "viewport x");
+                    expect1(l, n[1], (v.clip.y / v.clip.w * 0.5 + 0.5) * h, 0.01, "viewport y");
                 }
             } else if (l.rfind("m (eye-space normal)", 0) == 0) expect3(l, vec3After(l, eq), v.normal, 0.00051f, "m");
             else if (l.rfind("no lights: the vertex shows its own color", 0) == 0)
@@ -757,6 +760,8 @@ struct Walk {
                     if (!p.splitSpecular) fail(l, "a specular part on a polygon that keeps none");
                     expect3(l, vec3After(l, at), c.specular, 0.0051f, "corner's specular");
                 }
+            } else if (l.rfind("loaded into the shadow buffer from the light", 0) == 0) {
+                if (!p.depthOnly) fail(l, "loaded, but the polygon is not the light pass's");
             } else if (l.rfind("and one specular part, kept apart", 0) == 0) {
                 if (!p.splitSpecular) fail(l, "a specular part on a polygon that keeps none");
                 expect3(l, vec3After(l, l.find(": (")), p.flatSpecular, 0.0051f, "flat specular");
@@ -922,12 +927,23 @@ struct Walk {
     void pixel(const PolygonRecord& p, const ScanlineRecord& s, std::int64_t index) {
         pixel(p, s, t.pixels()[index], t.side(index));
     }
-    void pixel(const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px, const PixelSide* side) {
+    // The shadow buffer's test at a pixel, by core, against the buffer the recording loaded.
+    std::optional<ShadowLookup> shadowAt(const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px) {
+        if (!p.shadowTested || t.targetCount() < 2) return std::nullopt;
+        if (!buffer) buffer = t.frameAt(t.stepCount() - 1, 1);
+        return lookUpShadow(spanLightClipAt(s, px.x), *buffer, scene.shadows.bias);
+    }
+    std::optional<Framebuffer> buffer;
+    void pixel(const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px, const PixelSide* side,
+               std::optional<ShadowLookup> given = std::nullopt) {
         where = "pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + ")";
         bool written = px.flags & kPixelWritten;
         std::optional<glm::vec3> c;  // the full-precision color the lines print
         std::optional<glm::vec3> specular;  // the specular part kept apart, as printed
-        Lines lines = pixelFormulas(scene, p, s, px, side);
+        std::optional<ShadowLookup> shadow = given ? given : shadowAt(p, s, px);
+        bool inShadow = p.shadowTested && (px.flags & kPixelShadowed);
+        if (shadow && shadow->shadowed != inShadow) fail("(record)", "the recorded verdict is not core's lookup");
+        Lines lines = pixelFormulas(scene, p, s, px, side, shadow ? &*shadow : nullptr);
         for (std::size_t i = 0; i < lines.size(); ++i) {
             const std::string& l = lines[i];
             if (l.rfind("pixel (x, ys) = ", 0) == 0) {
@@ -958,6 +974,43 @@ struct Walk {
                                          : (side ? pixelShading(scene, p, *side).secondary : glm::vec3(NAN));
                 specular = vec3After(l, 11);
                 expect3(l, *specular, expected, 0.00051f, "the specular part");
+            } else if (l.rfind("loading the shadow buffer: element [i][j] = [", 0) == 0) {
+                if (!p.depthOnly) fail(l, "loading, but the polygon is not the light pass's");
+                std::vector<double> n = numbersIn(l.substr(l.find("= [")));  // i, j, D, D24, 2, 24, 1, d, d24
+                expect1(l, n[0], px.x, 0, "i");
+                expect1(l, n[1], px.y, 0, "j");
+                expect1(l, n[2], px.depth() / double(kDepthFar), 0.0000006, "D");
+                expect1(l, n[3], px.depth(), 0, "D, 24 bits");
+                expect1(l, n[7], px.oldDepth() / double(kDepthFar), 0.0000006, "d[i][j] before");
+                expect1(l, n[8], px.oldDepth(), 0, "d[i][j] before, 24 bits");
+            } else if (l.rfind("D < d[i][j]? ", 0) == 0) {
+                bool yes = l.find("? yes") != std::string::npos;
+                if (yes != written) fail(l, "the answer is not the record's");
+                if (yes != (px.depth() < px.oldDepth())) fail(l, "the answer is not what D < d says");
+            } else if (l.rfind("shadow test: P falls in element [i][j] = [", 0) == 0) {
+                if (!shadow || !shadow->inside) fail(l, "a shadow test core did not find inside the buffer");
+                else {
+                    std::vector<double> n = numbersIn(l.substr(l.find("= [")));  // i, j, D, d, bias
+                    expect1(l, n[0], shadow->i, 0, "i");
+                    expect1(l, n[1], shadow->j, 0, "j");
+                    expect1(l, n[2], shadow->D, 0.0000006, "D");
+                    expect1(l, n[3], shadow->d, 0.0000006, "d[i][j]");
+                    expect1(l, n[3], buffer->depthAt(shadow->i, shadow->j) / double(kDepthFar), 0.0000006, "the loaded element");
+                    expect1(l, n[4], scene.shadows.bias, 0.00006, "bias");
+                    bool yes = l.find("? yes") != std::string::npos;
+                    if (yes != inShadow) fail(l, "the verdict is not the record's");
+                    if (yes != (n[3] < n[2] - n[4] - 1e-6) && std::abs(n[3] - (n[2] - n[4])) > 2e-6)
+                        fail(l, "the verdict is not what the printed comparison says");
+                }
+            } else if (l.rfind("shadow test: P lies outside the light camera's view", 0) == 0) {
+                if (!shadow || shadow->inside || inShadow) fail(l, "outside, against core's lookup or the record");
+            } else if (l.rfind("in shadow: c = ", 0) == 0) {
+                if (!inShadow) fail(l, "in shadow, but the record says lit");
+                glm::vec3 expected = scene.shading == ShadingMode::flat     ? p.flatAmbient
+                                     : scene.shading == ShadingMode::gouraud ? spanAmbientAt(s, px.x)
+                                     : side ? pixelShading(scene, p, *side).ambientOnly : glm::vec3(NAN);
+                c = vec3After(l, l.find("= ("));
+                expect3(l, *c, expected, 0.00051f, "the ambient-only color");
             } else if (l.rfind("F' takes ambient light only: c = ", 0) == 0) {
                 if (p.shadowOf < 0 || !side) fail(l, "ambient only, but the polygon is no shadow");
                 else {
@@ -1030,7 +1083,8 @@ struct Walk {
         }
         if (!p.depthTest && written != true) ADD_FAILURE() << "no depth test, yet not written: " << where;
         // Phong's terms at the pixel end in the color it took.
-        if (side && p.lit && p.object >= 0 && scene.shading == ShadingMode::phong && !p.textured && p.shadowOf < 0) {
+        if (side && p.lit && p.object >= 0 && scene.shading == ShadingMode::phong && !p.textured && p.shadowOf < 0 &&
+            !inShadow) {
             Shading shaded = pixelShading(scene, p, *side);
             glm::vec3 sum(NAN), clamped(NAN);
             for (const std::string& l : shadingFormulas(scene.convention, shaded)) shading(l, sum, clamped);
@@ -1087,7 +1141,8 @@ void walkExplanation(Walk& walk, const Scene& scene, const Explanation& e, const
     for (const Fragment& f : e.fragments) {
         walk.polygon(f.polygon);
         walk.scanline(f.polygon, f.scanline);
-        walk.pixel(f.polygon, f.scanline, f.pixel, &f.side);
+        walk.pixel(f.polygon, f.scanline, f.pixel, &f.side,
+                   f.polygon.shadowTested ? std::optional<ShadowLookup>(f.shadow) : std::nullopt);
         for (const std::string& l : scanlineFormulas(scene, f.polygon, f.scanline))
             EXPECT_TRUE(contains(lines, "  " + l)) << "the inspector leaves out: " << l;
     }
@@ -1124,6 +1179,10 @@ std::vector<std::pair<std::string, Scene>> walkScenes() {
     Scene pole = shadows;  // a caster through the light's height and one under the floor: cut faces, made corners
     pole.objects[1].transform = glm::scale(glm::translate(glm::mat4(1), glm::vec3(0, 2.5f, 0)), glm::vec3(0.2f, 3, 0.2f));
     out.emplace_back("shadow of a pole through the light's height", pole);
+    Scene buffered = loadScene(scenePath("shadow-buffer.json"));  // the shadow buffer: loading, then the test
+    resize(buffered, 48, 36);
+    buffered.shadows.resolution = 64;
+    out.emplace_back("shadow-buffer", buffered);
     Scene nearCut = loadScene(scenePath("cube-directional.json"));  // the eye inside the cube: faces cut by the near plane
     resize(nearCut, 40, 30);
     nearCut.camera.set({0.2f, 0.1f, 0.3f}, {0, 0, -1}, {0, 1, 0});
@@ -1143,7 +1202,7 @@ TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
                 scene = withShadows(scene);  // the objects the records name, as the app keeps them
                 SCOPED_TRACE(name + std::string(", ") + (convention == Convention::textbook ? "textbook" : "opengl") +
                              ", shading " + std::to_string(int(shading)));
-                Walk walk{scene, t, "", 0};
+                Walk walk{scene, t, "", 0, std::nullopt};
                 for (const VertexRecord& v : t.vertices()) walk.vertex(v);
                 for (const ProjectionRecord& r : t.projections()) walk.projection(r);
                 projectionsSeen += int(t.projections().size());
@@ -1175,7 +1234,7 @@ TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
                 EXPECT_GT(walk.checked, 100);
                 ++scenes;
             }
-    EXPECT_EQ(scenes, 13 * 3 * 2);
+    EXPECT_EQ(scenes, 14 * 3 * 2);
     EXPECT_GT(projectionsSeen, 0);
     // The walk saw the hard cases, not only the easy ones.
     EXPECT_GT(clippedSeen, 0);

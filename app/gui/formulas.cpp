@@ -203,6 +203,17 @@ Lines wrapFormula(const std::string& line, float width, const std::function<floa
 
 Lines vertexFormulas(const Scene& scene, const VertexRecord& v) {
     Lines out;
+    if (v.fromLight) {  // the shadow buffer's light pass: where the light camera sees the vertex
+        out.push_back(printf("vertex %d of object %d, seen from the light camera (loading the shadow buffer)", v.vertex + 1,
+                             v.object));
+        out.push_back("model  " + format(v.model, 3));
+        out.push_back("world  = M * model      = " + format(v.world, 3));
+        out.push_back("eye    = Vlight * world = " + format(v.eye, 3));
+        out.push_back("clip   = Plight * eye   = " + format4(v.clip));
+        out.push_back(printf("screen = viewport(clip / w) in the %d x %d buffer = (%.2f, %.2f), pseudodepth %.4f",
+                             scene.shadows.resolution, scene.shadows.resolution, v.screen.x, v.screen.y, v.screen.z));
+        return out;
+    }
     out.push_back(printf("vertex %d of object %d", v.vertex + 1, v.object));
     out.push_back("model  " + format(v.model, 3));
     out.push_back("world  = M * model      = " + format(v.world, 3));
@@ -299,6 +310,11 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
         out.push_back(line);
     }
     if (p.cornerCount > n) out.push_back(printf("(and %d corners more)", p.cornerCount - n));
+    if (p.depthOnly) {
+        out.push_back("loaded into the shadow buffer from the light: only pseudodepth is tested, no color "
+                      "(the face pushed back by its depth slope as it loads)");
+        return out;
+    }
     if (scene.shading == ShadingMode::flat)
         out.push_back("flat shading: every pixel gets one color " + format(p.flatColor) +
                       printf(scene.convention == Convention::textbook ? " (corner %d's)" : " (corner %d's, the provoking vertex)",
@@ -352,12 +368,38 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
 }
 
 Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
-                    const PixelSide* side) {
+                    const PixelSide* side, const ShadowLookup* shadow) {
     Lines out;
     out.push_back(printf("pixel (x, ys) = (%d, %d)", px.x, px.y));
+    bool passed = px.flags & kPixelWritten;
+    if (p.depthOnly) {  // loading the shadow buffer: only pseudodepth
+        double D = px.depth() / double(kDepthFar), d = px.oldDepth() / double(kDepthFar);
+        out.push_back(printf("loading the shadow buffer: element [i][j] = [%d][%d], D = %.6f (%u of 2^24 - 1), "
+                             "d[i][j] was %.6f (%u)", px.x, px.y, D, px.depth(), d, px.oldDepth()));
+        out.push_back(passed ? "D < d[i][j]? yes: d[i][j] = D, the nearest seen so far"
+                             : "D < d[i][j]? no: d[i][j] keeps the nearer pseudodepth it has");
+        return out;
+    }
     float g = spanFractionAt(s, px.x);
     bool lerped = scene.shading == ShadingMode::gouraud || (scene.shading == ShadingMode::phong && !p.lit);
-    if (scene.shading == ShadingMode::flat) {
+    bool inShadow = p.shadowTested && (px.flags & kPixelShadowed);
+    if (p.shadowTested && shadow) {
+        if (!shadow->inside)
+            out.push_back("shadow test: P lies outside the light camera's view, so the buffer knows nothing of it: lit");
+        else
+            out.push_back(printf("shadow test: P falls in element [i][j] = [%d][%d], D = %.6f from the source, d[i][j] = "
+                                 "%.6f: d < D - bias (%.4f)? %s", shadow->i, shadow->j, shadow->D, shadow->d, shadow->bias,
+                                 inShadow ? "yes: P is in shadow, lit by ambient light only" : "no: P is lit"));
+    }
+    if (inShadow) {  // the color under ambient light only
+        glm::vec3 c = scene.shading == ShadingMode::flat     ? p.flatAmbient
+                      : scene.shading == ShadingMode::gouraud ? spanAmbientAt(s, px.x)
+                      : side && p.object >= 0                 ? pixelShading(scene, p, *side).ambientOnly
+                                                              : glm::vec3(0);
+        out.push_back("in shadow: c = " + std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
+                      "sum(Ia*rho_a) = " + format(c, 3) +
+                      (scene.shading == ShadingMode::gouraud ? "  (lerped from the corners' ambient-only colors)" : ""));
+    } else if (scene.shading == ShadingMode::flat) {
         out.push_back("flat: c = the polygon's one color " + format(p.flatColor, 3));
     } else if (lerped && scene.shading == ShadingMode::phong) {
         // Phong with no lights: nothing to shade at a pixel, so the colors are lerped as
@@ -387,13 +429,18 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
                           std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
                           "sum(Ia*rho_a) = " + format(pixelShading(scene, p, *side).ambientOnly, 3));
     }
-    glm::vec3 c = textureLines(out, scene, p, s, px, shadedColor(scene, p, s, px, side));
-    if (p.splitSpecular) {  // the specular kept apart, added after the texture
+    glm::vec3 shaded = shadedColor(scene, p, s, px, side);
+    if (inShadow)
+        shaded = scene.shading == ShadingMode::flat     ? p.flatAmbient
+                 : scene.shading == ShadingMode::gouraud ? spanAmbientAt(s, px.x)
+                 : side && p.object >= 0                 ? pixelShading(scene, p, *side).ambientOnly
+                                                         : shaded;
+    glm::vec3 c = textureLines(out, scene, p, s, px, shaded);
+    if (p.splitSpecular && !inShadow) {  // the specular kept apart, added after the texture
         glm::vec3 specular = specularPart(scene, p, s, px, side);
         out.push_back("specular = " + format(specular, 3) + "  (kept apart)");
         out.push_back("c = min(1, c + specular) = " + format(glm::min(c + specular, glm::vec3(1)), 3));
     }
-    bool passed = px.flags & kPixelWritten;
     if (p.depthTest)
         out.push_back(printf("depth test: %u < %u (stored)? %s", px.depth(), px.oldDepth(),
                              passed ? "yes: the pixel takes the color" : "no: the pixel keeps its color"));
@@ -437,7 +484,8 @@ Lines explanationFormulas(const Scene& scene, const Explanation& e) {
         out.push_back(printf("-- fragment %zu%s", i + 1, int(i) == e.winner ? " (the winner)" : ""));
         for (std::string& line : polygonFormulas(scene, f.polygon)) out.push_back("  " + line);
         for (std::string& line : scanlineFormulas(scene, f.polygon, f.scanline)) out.push_back("  " + line);
-        for (std::string& line : pixelFormulas(scene, f.polygon, f.scanline, f.pixel, &f.side)) out.push_back("  " + line);
+        for (std::string& line : pixelFormulas(scene, f.polygon, f.scanline, f.pixel, &f.side, &f.shadow))
+            out.push_back("  " + line);
     }
     if (e.pixelShaded) {
         out.push_back("-- Phong shading at this pixel, P = " + format(e.fragments[e.winner].detail.eye, 3));

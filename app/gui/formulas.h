@@ -17,6 +17,7 @@
 
 #include "core/pipeline/explain.h"
 #include "core/scene/scene.h"
+#include "core/shadow/shadow_buffer.h"
 #include "core/shading/shading.h"
 #include "core/trace/records.h"
 
@@ -54,8 +55,10 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
 // A pixel is decided: its value (c = colorleft + (x - xleft) * colorinc, or the
 // perspective-correct value, at full precision from the scan-line record; Phong: m and P
 // from the pixel's side data), the depth test (objects only), and the old and new color.
+// shadow: the shadow buffer's test at this pixel (a polygon whose record says
+// shadowTested), looked up by core from the scan line's record and the loaded buffer.
 Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
-                    const PixelSide* side);
+                    const PixelSide* side, const ShadowLookup* shadow = nullptr);
 
 // The shading terms: per light s, m, v, r (or h), lambert, phong, phong^f, and the sum
 // I = emission + global ambient + sum over lights of (ambient + diffuse + specular).

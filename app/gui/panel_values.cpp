@@ -5,9 +5,11 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "app/gui/formulas.h"
 #include "app/gui/panels.h"
+#include "core/trace/span_values.h"
 
 namespace rs::gui {
 
@@ -104,7 +106,11 @@ void valuesPanel(const Session& session) {
     if (onLine && info.pixel >= 0 && info.kind == StepKind::pixel) {
         const PixelRecord& px = t.pixels()[info.pixel];
         heading("this step: a pixel is filled");
-        formulaText(pixelFormulas(scene, p, t.scanlines()[info.scanline], px, t.side(info.pixel)));
+        const ScanlineRecord& line = t.scanlines()[info.scanline];
+        std::optional<ShadowLookup> shadow;  // the shadow buffer's test, by core, against the loaded buffer
+        if (p.shadowTested && session.shadowBuffer())
+            shadow = lookUpShadow(spanLightClipAt(line, px.x), *session.shadowBuffer(), scene.shadows.bias);
+        formulaText(pixelFormulas(scene, p, line, px, t.side(info.pixel), shadow ? &*shadow : nullptr));
         formulaText(phongTerms(scene, p, t.side(info.pixel)));
         ImGui::Separator();
     }

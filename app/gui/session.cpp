@@ -56,6 +56,8 @@ void Session::rebuild() {
     resize(stage_, stageSize.x, stageSize.y);
     record(stage_, timeline_);
     stage_ = withShadows(stage_);  // the objects its records name: projected shadows F' too
+    shadowBuffer_ = timeline_.targetCount() > 1 && timeline_.stepCount() > 0 ? timeline_.frameAt(timeline_.stepCount() - 1, 1)
+                                                                          : Framebuffer();
     recordingNote_ = timeline_.truncated()
                          ? "Only part of this scene is recorded: " + budgetMessage(stage_, timeline_) +
                                ". A smaller stage size records it all."

@@ -57,6 +57,8 @@ public:
     const std::string& recordingNote() const { return recordingNote_; }
 
     const Scene& stageScene() const { return stage_; }
+    // The stage's shadow buffer as its light pass loaded it (null: the scene has none).
+    const Framebuffer* shadowBuffer() const { return shadowBuffer_.depth.empty() ? nullptr : &shadowBuffer_; }
     const Scene& finalScene() const { return final_; }
     const Timeline& timeline() const { return timeline_; }
     const Image& finalImage() const { return finalImage_; }
@@ -106,6 +108,7 @@ private:
     bool dirty_ = false;
     int revision_ = 0;
     Scene stage_, final_;
+    Framebuffer shadowBuffer_;  // the stage's, loaded (empty: none)
     Timeline timeline_;
     Framebuffer frame_;
     std::int64_t step_ = -1;

@@ -12,6 +12,7 @@
 
 #include "core/scene/scene.h"
 #include "core/shading/shading.h"
+#include "core/shadow/shadow_buffer.h"
 #include "core/trace/sink.h"
 
 namespace rs {
@@ -23,6 +24,7 @@ struct Fragment {
     PixelRecord pixel;
     PixelDetail detail;
     PixelSide side;  // Phong: the normal and the point shaded there
+    ShadowLookup shadow;  // the shadow buffer's test there (its polygon's record says shadowTested)
 };
 
 // The sink: remembers the current polygon and scan line, keeps the fragments that reach
@@ -43,7 +45,7 @@ struct PixelProbe {
     PixelRecord slot;
     PixelRecord& pixelSlot() { return slot; }
     void pixel(const PixelRecord& r, const PixelDetail& d, const PixelSide& side) {
-        if (targetNow == 0 && r.x == x && r.y == y) fragments.push_back(Fragment{polygonNow, scanlineNow, r, d, side});
+        if (targetNow == 0 && r.x == x && r.y == y) fragments.push_back(Fragment{polygonNow, scanlineNow, r, d, side, ShadowLookup{}});
     }
 };
 

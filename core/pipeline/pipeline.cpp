@@ -87,6 +87,8 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
     for (std::size_t o = 0; o < vertices.size(); ++o) {
         vertices[o] = transformObject(scene, pass.view, int(o), pass.eyeLights,
                                       pass.shadowTest ? &pass.lightViewProjection : nullptr);
+        if (pass.target != 0)  // the light pass: positions only (its tiler tests pseudodepth alone)
+            for (VertexRecord& r : vertices[o]) r.fromLight = true, r.color = r.ambient = r.specular = glm::vec3(0);
         if constexpr (Sink::records)
             for (const VertexRecord& r : vertices[o]) sink.vertex(r);
     }

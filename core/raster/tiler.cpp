@@ -24,6 +24,7 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
     r.splitSpecular = polygon.splitSpecular;
     r.shadowOf = polygon.shadowOf;
     r.shadowTested = s.shadowBuffer != nullptr;
+    r.depthOnly = !s.writeColor;
     r.flatAmbient = polygon.flatAmbient;
     r.clipped = polygon.clipped;
     r.perspective = s.perspective;

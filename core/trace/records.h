@@ -56,6 +56,7 @@ struct VertexRecord {
     glm::vec3 specular{0};    // the specular part kept apart, clamped (0 where it is not)
     bool splitSpecular = false;  // its object keeps the specular apart (scene.h, SpecularColor)
     int shadowOf = -1;        // a vertex V' of a projected shadow (ambient light only): its caster
+    bool fromLight = false;   // the shadow buffer's light pass: seen by the light camera, not lit
     glm::vec4 lightClip{0};   // the shadow buffer's eye pass: where the light camera sees it (clip)
     glm::vec3 ambient{0};     // and its color under ambient light only (lit scenes)
 };
@@ -127,6 +128,7 @@ struct PolygonRecord {
     bool splitSpecular = false; // the specular is kept apart and added after the texture
     int shadowOf = -1;       // a projected shadow F' (ambient light only): the caster it is of
     bool shadowTested = false;  // the shadow buffer's eye pass: each pixel is tested (kPixelShadowed)
+    bool depthOnly = false;     // the shadow buffer's light pass: loaded, testing only pseudodepth
     glm::vec3 flatAmbient{0};   // and flat shading's color in shadow (the same corner's, ambient only)
     bool clipped = false;    // the near or far plane cut this polygon
     bool perspective = true; // values perspective-correct (false: linear in screen space)
