@@ -882,7 +882,8 @@ struct Walk {
                 expect1(l, n[1], s.xleft, 0, "xleft");
                 expect1(l, n[3], s.xright, 0, "xright");
                 expect1(l, n[1], std::max(0.0, std::ceil(double(s.xl) - 0.5)), 0, "ceil(xl - 0.5)");
-                expect1(l, n[3], std::min(scene.width - 1.0, std::floor(double(s.xr) - 0.5)), 0, "floor(xr - 0.5)");
+                double width = p.depthOnly ? scene.shadows.resolution : scene.width;  // the light pass: the buffer's
+                expect1(l, n[3], std::min(width - 1.0, std::floor(double(s.xr) - 0.5)), 0, "floor(xr - 0.5)");
             } else if (l.rfind("xleft = ", 0) == 0) {
                 std::vector<double> n = numbersIn(l);
                 expect1(l, n[0], s.xleft, 0, "xleft");
@@ -890,8 +891,9 @@ struct Walk {
             } else if (l.rfind("xleft is held at column 0", 0) == 0) {
                 if (s.xleft != 0 || s.xl >= 0.5f) fail(l, "says xleft is held, but it is not");
             } else if (l.rfind("xright is held at the image's last column", 0) == 0) {
-                expect1(l, numbersIn(l)[0], scene.width - 1, 0, "the last column");
-                if (s.xright != scene.width - 1 || s.xr - 0.5f <= float(scene.width - 1)) fail(l, "says xright is held");
+                int width = p.depthOnly ? scene.shadows.resolution : scene.width;
+                expect1(l, numbersIn(l)[0], width - 1, 0, "the last column");
+                if (s.xright != width - 1 || s.xr - 0.5f <= float(width - 1)) fail(l, "says xright is held");
             } else if (l.rfind("no pixel center lies between the edges", 0) == 0) {
                 if (s.xright >= s.xleft) fail(l, "says no pixel, but the span has some");
             } else if (l.rfind("colorinc = ", 0) == 0) {

@@ -1,11 +1,16 @@
 // app/glref/glref.cpp: a Scene through glLoadMatrixf, glLightfv, glMaterialfv, glBegin.
 #include "app/glref/glref.h"
 #include "core/shadow/projected.h"
+#include "core/shadow/shadow_buffer.h"
 
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -160,7 +165,12 @@ void drawProjectedShadows(const Scene& scene, const glm::mat4& V, bool lit) {
         }
 }
 
-void drawObjects(const Scene& scene) {
+// How drawObjects draws: the whole scene as it is, or (the shadow buffer's two passes)
+// first under ambient light only, then fully lit over the same depths where the shadow
+// test passes, the shadow texture left bound.
+enum class Lighting { full, ambientOnly, litWhereTestPasses };
+
+void drawObjects(const Scene& scene, Lighting lighting = Lighting::full) {
     bool lit = !scene.lights.empty();
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix()));
@@ -170,23 +180,28 @@ void drawObjects(const Scene& scene) {
     if (lit) {
         glEnable(GL_LIGHTING);
         setLights(scene);
+        if (lighting == Lighting::ambientOnly)
+            for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+                setColor(GL_LIGHT0 + GLenum(i), GL_DIFFUSE, glm::vec3(0));
+                setColor(GL_LIGHT0 + GLenum(i), GL_SPECULAR, glm::vec3(0));
+            }
     } else {
         glDisable(GL_LIGHTING);
     }
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    std::vector<GLuint> names = loadTextures(scene);
+    glDepthFunc(lighting == Lighting::litWhereTestPasses ? GL_EQUAL : GL_LESS);
+    std::vector<GLuint> names = lighting == Lighting::litWhereTestPasses ? std::vector<GLuint>() : loadTextures(scene);
     bool projected = scene.shadows.method == ShadowMethod::projected;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& object = scene.objects[i];
         if (object.shadowOf >= 0) continue;  // (core's own F'; OpenGL makes its own below)
         glLoadMatrixf(glm::value_ptr(V * modelMatrix(scene, object)));
         if (lit) setMaterial(scene.materials[object.material]);
-        bindTexture(object.texture, names);
+        if (lighting != Lighting::litWhereTestPasses) bindTexture(object.texture, names);
         drawMesh(object.mesh, lit);
         if (projected && int(i) == scene.shadows.receiver) drawProjectedShadows(scene, V, lit);
     }
-    glDisable(GL_TEXTURE_2D);
+    if (lighting != Lighting::litWhereTestPasses) glDisable(GL_TEXTURE_2D);
     if (!names.empty()) glDeleteTextures(GLsizei(names.size()), names.data());
 }
 
@@ -212,7 +227,145 @@ void drawScreenPolygons(const Scene& scene) {
     glEnd();
 }
 
+// The rule of framebuffer completeness a status names (glCheckFramebufferStatus; the notes'
+// glCheckFramebufferStatusEXT is the same entry point under OpenGL 3.0's name, which both
+// OSMesa and the window's libGL export).
+const char* incompleteRule(GLenum status) {
+    switch (status) {
+        case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT: return "an attachment is not attachment complete (its size or format)";
+        case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT: return "no image is attached (missing attachment)";
+        case GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT: return "the attached images differ in size";
+        case GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT: return "the color attachments differ in format";
+        case GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT: return "a draw buffer names an attachment with no image";
+        case GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT: return "the read buffer names an attachment with no image";
+        case GL_FRAMEBUFFER_UNSUPPORTED: return "this combination of formats is not supported";
+        default: return "an unknown status";
+    }
+}
+
+// The shadow matrix of the light's eye linear texture generation: window coordinates of
+// the light camera (x, y in 0..1 across the buffer, r its pseudodepth less the bias).
+glm::mat4 shadowTextureMatrix(const Scene& scene) {
+    Camera light = lightCamera(scene);
+    glm::mat4 bias(0.5f);
+    bias[3] = glm::vec4(0.5f, 0.5f, 0.5f - scene.shadows.bias, 1.0f);
+    return bias * light.projectionMatrix() * light.viewMatrix();
+}
+
+// The shadow buffer's two passes with OpenGL's own shadow mapping: the depth texture
+// from the loaded buffer, compared with r (GL_COMPARE_R_TO_TEXTURE, GL_LEQUAL: lit where
+// r <= d), its result as alpha; the scene under ambient light only, then fully lit over the
+// same depths (GL_EQUAL) where the alpha test passes.
+void drawWithShadowBuffer(const Scene& scene) {
+    int n = scene.shadows.resolution;
+    std::vector<std::uint32_t> d24 = loadShadowBuffer(scene);
+    std::vector<GLuint> d32(d24.size());
+    for (std::size_t i = 0; i < d24.size(); ++i) d32[i] = (d24[i] << 8) | (d24[i] >> 16);  // 24 bits to 32
+    glViewport(0, 0, scene.width, scene.height);
+    drawObjects(scene, Lighting::ambientOnly);
+
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, n, n, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, d32.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    GLfloat far[4] = {1, 1, 1, 1};  // outside the buffer: depth 1.0, lit (as core says)
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, far);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_ALPHA);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    // Eye linear planes given under the camera's V: OpenGL keeps them times V's inverse, so
+    // they act on world coordinates.
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(glm::value_ptr(scene.camera.viewMatrix()));
+    glm::mat4 T = shadowTextureMatrix(scene);
+    GLenum coords[4] = {GL_S, GL_T, GL_R, GL_Q}, gens[4] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q};
+    for (int i = 0; i < 4; ++i) {
+        GLfloat plane[4] = {T[0][i], T[1][i], T[2][i], T[3][i]};
+        glTexGeni(coords[i], GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+        glTexGenfv(coords[i], GL_EYE_PLANE, plane);
+        glEnable(gens[i]);
+    }
+    glAlphaFunc(GL_GREATER, 0.5f);
+    glEnable(GL_ALPHA_TEST);
+    glDepthMask(GL_FALSE);
+    drawObjects(scene, Lighting::litWhereTestPasses);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_ALPHA_TEST);
+    for (GLenum g : gens) glDisable(g);
+    glDisable(GL_TEXTURE_2D);
+    glDeleteTextures(1, &texture);
+}
+
 }  // namespace
+
+std::vector<std::uint32_t> loadShadowBuffer(const Scene& scene) {
+    int n = scene.shadows.resolution;
+    GLint previous = 0, viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    GLuint fbo = 0, depth = 0;
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, n, n);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    std::vector<std::uint32_t> out;
+    try {
+        requireComplete("the shadow buffer");
+        // Every element from 1.0; each face tested on pseudodepth alone, pushed back by its slope.
+        glViewport(0, 0, n, n);
+        glClearDepth(1.0);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_LIGHTING);
+        glDisable(GL_TEXTURE_2D);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(scene.shadows.slopeBias, 0);
+        Camera light = lightCamera(scene);
+        glMatrixMode(GL_PROJECTION);
+        glLoadMatrixf(glm::value_ptr(light.projectionMatrix()));
+        glMatrixMode(GL_MODELVIEW);
+        for (const Object& object : scene.objects) {
+            if (object.shadowOf >= 0) continue;
+            glLoadMatrixf(glm::value_ptr(light.viewMatrix() * modelMatrix(scene, object)));
+            drawMesh(object.mesh, false);
+        }
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        std::vector<GLuint> read(std::size_t(n) * std::size_t(n));
+        glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        glReadPixels(0, 0, n, n, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, read.data());
+        out.resize(read.size());
+        for (std::size_t i = 0; i < read.size(); ++i) out[i] = read[i] >> 8;  // 32 bits to the 24 kept
+    } catch (...) {
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+        glDeleteRenderbuffers(1, &depth);
+        glDeleteFramebuffers(1, &fbo);
+        throw;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+    glDeleteRenderbuffers(1, &depth);
+    glDeleteFramebuffers(1, &fbo);
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    return out;
+}
+
+void requireComplete(const char* what) {
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error(std::string("glref: ") + what + ": the framebuffer object is incomplete: " +
+                                 incompleteRule(status));
+}
 
 void draw(const Scene& scene) {
     // The frame: viewport, no dithering, cleared color and depth.
@@ -226,7 +379,8 @@ void draw(const Scene& scene) {
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    drawObjects(scene);
+    if (usesShadowBuffer(scene)) drawWithShadowBuffer(scene);
+    else drawObjects(scene);
     drawScreenPolygons(scene);
     glFinish();
 }

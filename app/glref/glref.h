@@ -8,6 +8,9 @@
 // (global ambient included); Phong shading, which OpenGL lacks, is drawn as GL_SMOOTH.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "core/image/image.h"
 #include "core/scene/scene.h"
 
@@ -15,6 +18,18 @@ namespace rs::glref {
 
 // Clears and draws the whole scene into the current framebuffer, viewport (0, 0, w, h).
 void draw(const Scene& scene);
+
+// The shadow buffer (Topic 4) loaded by OpenGL, as the notes' questions name it: a
+// framebuffer object (glGenFramebuffersEXT) with a 24-bit depth renderbuffer
+// (glFramebufferRenderbufferEXT), checked complete (glCheckFramebufferStatusEXT), drawn
+// from the light camera with glPolygonOffset(slopeBias, 0), read back with
+// glReadPixels(GL_DEPTH_COMPONENT). 24-bit depths, window order (row 0 at the bottom).
+// Leaves the framebuffer binding and viewport as they were.
+std::vector<std::uint32_t> loadShadowBuffer(const Scene& scene);
+
+// Throws std::runtime_error naming the rule of completeness the bound framebuffer object
+// breaks, if it breaks one.
+void requireComplete(const char* what);
 
 // The current framebuffer's pixels as an Image, top row first.
 Image readPixels(int width, int height);

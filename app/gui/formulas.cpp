@@ -340,10 +340,11 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
     else
         out.push_back(printf("xleft = %d, xright = %d  (centers on a left edge in, on a right edge out)", s.xleft,
                              s.xright));
+    int width = p.depthOnly ? scene.shadows.resolution : scene.width;  // (the light pass fills the buffer)
     if (s.xleft == 0 && s.xl < 0.5f) out.push_back("xleft is held at column 0: the polygon goes on past the image's left side");
-    if (s.xright == scene.width - 1 && s.xr - 0.5f > float(scene.width - 1))
+    if (s.xright == width - 1 && s.xr - 0.5f > float(width - 1))
         out.push_back(printf("xright is held at the image's last column, %d: the polygon goes on past its right side",
-                             scene.width - 1));
+                             width - 1));
     if (s.xright < s.xleft) out.push_back("no pixel center lies between the edges: nothing to fill");
     if (lerped == ShadingMode::gouraud && !p.perspective && s.xright > s.xleft)
         out.push_back(printf("colorinc = (colorright - colorleft) / (xright - xleft) = %s / %d = %s",

@@ -69,6 +69,7 @@ struct Views {
     CameraView camera;
     OpenGLView opengl;
     TextureView texture;
+    LightView light;
     std::optional<Panel> reveal;  // a panel to bring into view next frame
     int pickShown = -1;           // the session's pick revision last seen
     std::string opened;           // the scene last opened (a textured one shows its texture view)
@@ -87,6 +88,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     if (session.path() != v.opened) {
         v.opened = session.path();
         if (!session.scene().textures.empty()) v.reveal = Panel::texture;
+        if (session.scene().shadows.method == ShadowMethod::buffer) v.reveal = Panel::light;
     }
     ImGuiIO& io = ImGui::GetIO();
     Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout);
@@ -101,6 +103,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
             case Panel::camera: return cameraPanel(session, v.camera);
             case Panel::inspector: return inspectorPanel(session);
             case Panel::texture: return texturePanel(session, v.texture);
+            case Panel::light: return lightPanel(session, v.light);
         }
     }, v.reveal);
     drawSplitters(l, v.comfort.layout);

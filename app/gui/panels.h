@@ -48,6 +48,14 @@ struct TextureView {
     int revision = -1;  // the session revision it was uploaded at
 };
 
+// The light view: the shadow buffer d[i][j] at the current step, as a gray picture.
+struct LightView {
+    GlTexture texture;
+    std::int64_t shown = -2;  // the step it shows
+    int revision = -1;        // the session revision
+    double lo = 0, hi = 1;    // the pseudodepths the grays span
+};
+
 struct FinalView {
     GlTexture texture;
     int shown = -1;  // the session revision the texture holds
@@ -106,6 +114,7 @@ void inspectorPanel(Session& session);
 void cameraPanel(Session& session, CameraView& view);
 void openglPanel(const Session& session, OpenGLView& view);
 void texturePanel(Session& session, TextureView& view);
+void lightPanel(Session& session, LightView& view);
 
 // The layout's groups as windows; `draw` fills a panel's contents. A panel in `reveal`
 // has its tab selected (and its group opened) this frame, then reveal is cleared.

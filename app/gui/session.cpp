@@ -54,6 +54,8 @@ void Session::rebuild() {
     glm::ivec2 stageSize = stageSizeWanted.value_or(fitStageSize(own));
     stage_ = scene_;
     resize(stage_, stageSize.x, stageSize.y);
+    // The stage's shadow buffer is loaded step by step too: a coarser one keeps its steps few.
+    stage_.shadows.resolution = std::min(stage_.shadows.resolution, kStageShadowResolution);
     record(stage_, timeline_);
     stage_ = withShadows(stage_);  // the objects its records name: projected shadows F' too
     shadowBuffer_ = timeline_.targetCount() > 1 && timeline_.stepCount() > 0 ? timeline_.frameAt(timeline_.stepCount() - 1, 1)

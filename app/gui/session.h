@@ -27,6 +27,9 @@ constexpr glm::ivec2 kMaxStageSize{160, 120};
 // kMaxStageSize, else the largest size with its aspect that fits (never below 1 x 1).
 glm::ivec2 fitStageSize(glm::ivec2 scene);
 
+// The largest shadow buffer the stage records (the final image keeps the scene's own).
+inline constexpr int kStageShadowResolution = 128;
+
 class Session {
 public:
     // Sizes the user asked for (command line or the scene panel); unset: the defaults.

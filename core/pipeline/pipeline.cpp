@@ -140,6 +140,14 @@ template void runPipeline<PixelProbe>(const Scene&, std::vector<Framebuffer>&, P
 template void runPipeline<StreamSink>(const Scene&, std::vector<Framebuffer>&, StreamSink&, int);
 template void runPipeline<CountSink>(const Scene&, std::vector<Framebuffer>&, CountSink&, int);
 
+Framebuffer loadedShadowBuffer(const Scene& scene) {
+    std::vector<Framebuffer> targets = clearedTargets(scene);
+    if (targets.size() < 2) return Framebuffer();
+    NullSink sink;
+    runPipeline(scene, targets, sink, 1);
+    return std::move(targets[1]);
+}
+
 Image render(const Scene& scene, int threads) {
     std::vector<Framebuffer> targets = clearedTargets(scene);
     NullSink sink;

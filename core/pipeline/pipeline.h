@@ -35,6 +35,10 @@ template <class Sink>
 void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& sink, int threads = 1);
 
 // The fast path: the scene's final image.
+// The shadow buffer d[i][j] of a scene drawn with one (its light pass's target), loaded by
+// the fast path; an empty Framebuffer for a scene without.
+Framebuffer loadedShadowBuffer(const Scene& scene);
+
 Image render(const Scene& scene, int threads = 0);
 
 // The same run, recorded: every step of every stage, ready to step through. A recording

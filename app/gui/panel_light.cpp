@@ -1,0 +1,101 @@
+// app/gui/panel_light.cpp: the light view, the shadow buffer d[i][j] (Topic 4) as a gray
+// picture, near the light bright and far dark, filling in as the light pass loads it; the
+// element being loaded is marked, and during the eye pass the element the current pixel's
+// point P falls in, with its test.
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "app/gui/panels.h"
+#include "core/shadow/shadow_buffer.h"
+#include "core/trace/span_values.h"
+
+namespace rs::gui {
+
+namespace {
+
+// The buffer as a picture: unloaded elements (still 1.0) dark blue, loaded ones gray from
+// bright (lo, near the light) to dark (hi).
+Image bufferImage(const Framebuffer& fb, double lo, double hi) {
+    int n = fb.width();
+    Image image(n, fb.height());
+    double span = std::max(hi - lo, 1e-9);
+    for (int j = 0; j < fb.height(); ++j)
+        for (int i = 0; i < n; ++i) {
+            std::uint8_t* p = image.at(i, fb.height() - 1 - j);
+            std::uint32_t d = fb.depthAt(i, j);
+            if (d == kDepthFar) {
+                p[0] = 18, p[1] = 22, p[2] = 48;
+                continue;
+            }
+            double f = std::clamp((d / double(kDepthFar) - lo) / span, 0.0, 1.0);
+            auto g = std::uint8_t(235 - 185 * f);
+            p[0] = p[1] = p[2] = g;
+        }
+    return image;
+}
+
+}  // namespace
+
+void lightPanel(Session& session, LightView& view) {
+    const Scene& scene = session.stageScene();
+    const Timeline& t = session.timeline();
+    if (t.targetCount() < 2 || !session.shadowBuffer()) {
+        ImGui::TextWrapped("This scene has no shadow buffer. Open shadow-buffer from the example scenes (its \"shadows\" "
+                           "say \"method\": \"buffer\").");
+        return;
+    }
+    std::int64_t step = session.step();
+    if (view.revision != session.revision()) {  // the grays span what the whole loading leaves
+        const Framebuffer& full = *session.shadowBuffer();
+        view.lo = 1, view.hi = 0;
+        for (std::uint32_t d : full.depth)
+            if (d != kDepthFar) view.lo = std::min(view.lo, d / double(kDepthFar)), view.hi = std::max(view.hi, d / double(kDepthFar));
+    }
+    if (view.shown != step || view.revision != session.revision()) {
+        view.texture.upload(bufferImage(t.frameAt(step, 1), view.lo, view.hi));
+        view.shown = step;
+        view.revision = session.revision();
+    }
+    Camera light = lightCamera(scene);
+    int n = scene.shadows.resolution;
+    ImGui::TextWrapped("d[i][j], %d x %d, from the light at (%.2f, %.2f, %.2f): view angle %.1f, near %.2f, far %.2f; "
+                       "bright is near the light, dark blue still 1.0", n, n, light.eye().x, light.eye().y, light.eye().z,
+                       light.viewAngle(), light.nearDist(), light.farDist());
+    // What this step does to the buffer, or asks of it.
+    StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
+    std::optional<glm::ivec2> element;
+    ImU32 mark = IM_COL32(255, 80, 255, 255);
+    if (info.kind == StepKind::pixel && info.pixel >= 0 && info.polygon >= 0) {
+        const PolygonRecord& p = t.polygons()[std::size_t(info.polygon)];
+        const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
+        if (p.depthOnly) {
+            element = glm::ivec2(px.x, px.y);
+            ImGui::TextWrapped("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
+                               px.oldDepth() / double(kDepthFar), (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
+        } else if (p.shadowTested) {
+            ShadowLookup look = lookUpShadow(spanLightClipAt(t.scanlines()[std::size_t(info.scanline)], px.x),
+                                             *session.shadowBuffer(), scene.shadows.bias);
+            if (look.inside) {
+                element = glm::ivec2(look.i, look.j);
+                mark = look.shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);
+                ImGui::TextWrapped("pixel (%d, %d): P falls in [%d][%d], D = %.5f, d = %.5f: %s", px.x, px.y, look.i, look.j,
+                                   look.D, look.d, look.shadowed ? "in shadow (ambient only)" : "lit");
+            } else {
+                ImGui::TextWrapped("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
+            }
+        }
+    }
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    float side = std::max(std::min(avail.x, avail.y), 16.0f);
+    ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), ImVec2(side, side));
+    if (element) {  // the element, at least a few screen pixels wide
+        float cell = side / float(n), r = std::max(cell, 4.0f);
+        ImVec2 c(p0.x + (element->x + 0.5f) * cell, p0.y + (n - element->y - 0.5f) * cell);
+        ImDrawList* d = ImGui::GetWindowDrawList();
+        d->AddRect(ImVec2(c.x - r, c.y - r), ImVec2(c.x + r, c.y + r), mark, 0, 0, 2.0f);
+    }
+}
+
+}  // namespace rs::gui
