@@ -27,6 +27,7 @@ add_library(rs_core STATIC
   shadow/projected.cpp
   shadow/shadow_buffer.cpp
   shadow/shadow_reference.cpp
+  shadow/shadow_cache.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)

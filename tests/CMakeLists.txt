@@ -48,6 +48,6 @@ add_test(NAME CoreCannotIncludeOpenGL
 set_tests_properties(CoreCannotIncludeOpenGL PROPERTIES PASS_REGULAR_EXPRESSION "poisoned")
 
 # Benchmarks: built with the tests, run by hand (docs/performance.md), never timed in ctest.
-add_executable(rasterstep_bench bench/timeline_bench.cpp bench/stepping_bench.cpp)
+add_executable(rasterstep_bench bench/timeline_bench.cpp bench/stepping_bench.cpp bench/shadow_bench.cpp)
 target_link_libraries(rasterstep_bench PRIVATE rs_core_io benchmark::benchmark rs_warnings)
 target_compile_definitions(rasterstep_bench PRIVATE RASTERSTEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

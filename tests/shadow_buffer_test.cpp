@@ -9,6 +9,7 @@
 #include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
 #include "core/shadow/shadow_buffer.h"
+#include "core/shadow/shadow_cache.h"
 #include "core/shadow/shadow_reference.h"
 #include "core/trace/span_values.h"
 #include "core/trace/timeline.h"
@@ -151,6 +152,32 @@ TEST(ShadowBuffer, TheFastPathAndTheRecorderAgree) {
         EXPECT_EQ(t.frameAt(t.stepCount() - 1).color.rgb, render(s, 1).rgb) << int(shading);
         EXPECT_EQ(render(s, 1).rgb, render(s, 3).rgb) << int(shading);
     }
+}
+
+// The notes: loaded once while only the eye moves, loaded again when an object or the light
+// moves. Each cached image is the uncached one, bit for bit.
+TEST(ShadowBuffer, LoadedOnceWhileOnlyTheEyeMoves) {
+    Scene s = loadScene(kScenes + "shadow-buffer.json");
+    resize(s, 160, 120);
+    s.shadows.resolution = 256;
+    ShadowCache cache;
+    EXPECT_EQ(render(s, cache).rgb, render(s).rgb);
+    EXPECT_EQ(cache.loads(), 1);
+    for (int i = 0; i < 3; ++i) {  // the eye moves (and the image size changes): no loading
+        s.camera.slide(0.3f, 0.1f, 0.2f);
+        if (i == 2) resize(s, 200, 150);
+        EXPECT_EQ(render(s, cache).rgb, render(s).rgb);
+    }
+    EXPECT_EQ(cache.loads(), 1) << "only the eye moved";
+    s.objects[1].transform = glm::translate(s.objects[1].transform, glm::vec3(0.2f, 0, 0));  // the box moves
+    EXPECT_EQ(render(s, cache).rgb, render(s).rgb);
+    EXPECT_EQ(cache.loads(), 2) << "an object moved";
+    s.lights[0].position.x += 0.5f;  // the light moves
+    EXPECT_EQ(render(s, cache).rgb, render(s).rgb);
+    EXPECT_EQ(cache.loads(), 3) << "the light moved";
+    s.yAngle = 10;  // the whole scene turns (the notes' spin): the objects move relative to the light
+    render(s, cache);
+    EXPECT_EQ(cache.loads(), 4) << "the scene turned";
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "core/io/scene_json.h"
 #include "core/io/scene_writer.h"
 #include "core/shadow/projected.h"
+#include "core/shadow/shadow_cache.h"
 #include "core/pipeline/pipeline.h"
 
 namespace rs::gui {
@@ -69,7 +70,7 @@ void Session::rebuild() {
     glm::ivec2 finalSize = finalSizeWanted.value_or(own);
     final_ = scene_;
     resize(final_, finalSize.x, finalSize.y);
-    finalImage_ = render(final_);
+    finalImage_ = render(final_, shadowCache_);  // (the shadow buffer loaded again only if the light sees a change)
     final_ = withShadows(final_);
 
     // Keep the step where it still exists, and the picked pixel if it is still inside.

@@ -16,6 +16,7 @@
 
 #include "core/pipeline/explain.h"
 #include "core/scene/scene.h"
+#include "core/shadow/shadow_cache.h"
 #include "core/trace/timeline.h"
 
 namespace rs::gui {
@@ -112,6 +113,7 @@ private:
     int revision_ = 0;
     Scene stage_, final_;
     Framebuffer shadowBuffer_;  // the stage's, loaded (empty: none)
+    ShadowCache shadowCache_;   // the final image's: loaded once while only the eye moves
     Timeline timeline_;
     Framebuffer frame_;
     std::int64_t step_ = -1;

@@ -6,6 +6,8 @@
 #include "core/pipeline/vertex_stage.h"
 #include "core/raster/tiler.h"
 #include "core/shadow/projected.h"
+#include "core/shadow/shadow_cache.h"
+#include "core/shadow/shadow_buffer.h"
 #include "core/trace/timeline.h"
 
 #include <algorithm>
@@ -117,7 +119,7 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
 }  // namespace
 
 template <class Sink>
-void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& sink, int threads) {
+void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& sink, int threads, const Framebuffer* loaded) {
     // Projected shadows (Topic 4): the projection stage makes the faces F', which are drawn
     // as objects of their own (withShadows), right after their receiver.
     Scene projected;
@@ -131,14 +133,29 @@ void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& si
         if constexpr (Sink::records)
             for (const ProjectionRecord& r : steps) sink.projection(r);
     }
-    for (std::size_t p = 0; p < list.size(); ++p) runPass(scene, list[p], int(p), targets, sink, threads);
+    for (std::size_t p = 0; p < list.size(); ++p) {
+        if (loaded && list[p].target == 1 && targets.size() > 1) {  // the cache's buffer: no loading
+            targets[1] = *loaded;
+            continue;
+        }
+        runPass(scene, list[p], int(p), targets, sink, threads);
+    }
 }
 
-template void runPipeline<NullSink>(const Scene&, std::vector<Framebuffer>&, NullSink&, int);
-template void runPipeline<Recorder>(const Scene&, std::vector<Framebuffer>&, Recorder&, int);
-template void runPipeline<PixelProbe>(const Scene&, std::vector<Framebuffer>&, PixelProbe&, int);
-template void runPipeline<StreamSink>(const Scene&, std::vector<Framebuffer>&, StreamSink&, int);
-template void runPipeline<CountSink>(const Scene&, std::vector<Framebuffer>&, CountSink&, int);
+template void runPipeline<NullSink>(const Scene&, std::vector<Framebuffer>&, NullSink&, int, const Framebuffer*);
+template void runPipeline<Recorder>(const Scene&, std::vector<Framebuffer>&, Recorder&, int, const Framebuffer*);
+template void runPipeline<PixelProbe>(const Scene&, std::vector<Framebuffer>&, PixelProbe&, int, const Framebuffer*);
+template void runPipeline<StreamSink>(const Scene&, std::vector<Framebuffer>&, StreamSink&, int, const Framebuffer*);
+template void runPipeline<CountSink>(const Scene&, std::vector<Framebuffer>&, CountSink&, int, const Framebuffer*);
+
+Image render(const Scene& scene, ShadowCache& cache, int threads) {
+    if (!usesShadowBuffer(scene)) return render(scene, threads);
+    const Framebuffer& loaded = cache.buffer(scene);
+    std::vector<Framebuffer> targets = clearedTargets(scene);
+    NullSink sink;
+    runPipeline(scene, targets, sink, threads, &loaded);
+    return std::move(targets[0].color);
+}
 
 Framebuffer loadedShadowBuffer(const Scene& scene) {
     std::vector<Framebuffer> targets = clearedTargets(scene);

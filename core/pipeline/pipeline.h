@@ -31,8 +31,11 @@ namespace rs {
 // time on `threads` threads (0: one per processor, at most 8); the image is the same,
 // bit for bit, whatever the number of threads, and the same as a recording's.
 // Instantiated for NullSink, Recorder and PixelProbe.
+// loaded: a shadow buffer already loaded for this scene (ShadowCache): the light pass is
+// not run again, its target takes this.
 template <class Sink>
-void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& sink, int threads = 1);
+void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& sink, int threads = 1,
+                 const Framebuffer* loaded = nullptr);
 
 // The fast path: the scene's final image.
 // The shadow buffer d[i][j] of a scene drawn with one (its light pass's target), loaded by
@@ -40,6 +43,9 @@ void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& si
 Framebuffer loadedShadowBuffer(const Scene& scene);
 
 Image render(const Scene& scene, int threads = 0);
+// The same with the shadow buffer from a cache: loaded only when what the light sees changed.
+class ShadowCache;
+Image render(const Scene& scene, ShadowCache& cache, int threads = 0);
 
 // The same run, recorded: every step of every stage, ready to step through. A recording
 // stops at the timeline's memory budget (Timeline::budget): then the timeline holds the

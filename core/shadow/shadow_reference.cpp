@@ -114,12 +114,14 @@ std::vector<std::int8_t> shadowVerdicts(const Scene& scene) {
         if (step.kind != StepKind::pixel || step.stage->target != 0 || !step.polygonRecord || step.polygonRecord->object < 0)
             return true;
         const PixelRecord& px = *step.pixel;
-        if (px.flags & kPixelWritten)
-            out[std::size_t(px.y) * std::size_t(scene.width) + std::size_t(px.x)] = (px.flags & kPixelShadowed) ? 1 : 0;
+        bool shadowed = (px.flags & kPixelShadowed) || step.polygonRecord->shadowOf >= 0;
+        if (px.flags & kPixelWritten) out[std::size_t(px.y) * std::size_t(scene.width) + std::size_t(px.x)] = shadowed ? 1 : 0;
         return true;
     });
     return out;
 }
+
+ShadowErrors shadowErrors(const Scene& scene) { return compareShadows(shadowVerdicts(scene), shadowReference(scene)); }
 
 ShadowErrors compareShadows(const std::vector<std::int8_t>& verdicts, const std::vector<std::int8_t>& truth) {
     ShadowErrors e;

@@ -19,8 +19,9 @@ namespace rs {
 // 0 lit, 1 in shadow.
 std::vector<std::int8_t> shadowReference(const Scene& scene);
 
-// The shadow buffer's verdict at each pixel, as its eye pass decided it: the last written
-// fragment's kPixelShadowed (-1 where no object was drawn). Window order.
+// A shadow method's verdict at each pixel, as the eye pass decided it: the last written
+// fragment's kPixelShadowed (the shadow buffer), or whether it belongs to a projected
+// shadow F' (-1 where no object was drawn). Window order.
 std::vector<std::int8_t> shadowVerdicts(const Scene& scene);
 
 struct ShadowErrors {
@@ -30,5 +31,9 @@ struct ShadowErrors {
     double wrongShare() const { return visible ? double(acne + missed) / double(visible) : 0.0; }
 };
 ShadowErrors compareShadows(const std::vector<std::int8_t>& verdicts, const std::vector<std::int8_t>& truth);
+
+// The scene's shadow method against the reference (the data of speed against accuracy:
+// docs/performance.md; the time is the benchmark's).
+ShadowErrors shadowErrors(const Scene& scene);
 
 }  // namespace rs
