@@ -329,6 +329,7 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
     Lines out;
     out.push_back(printf("scan line ys = %d, its center at y = %.1f", s.ys, s.ys + 0.5f));
     ShadingMode lerped = scene.shading == ShadingMode::phong && !p.lit ? ShadingMode::gouraud : scene.shading;
+    if (p.depthOnly) lerped = ShadingMode::flat;  // loading the shadow buffer: only pseudodepth, no values
     edgeLines(out, p, s, Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.mleft, s.qleft, s.specleft},
               lerped, p.perspective);
     edgeLines(out, p, s,

@@ -287,6 +287,10 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     }
     if (info.polygon < 0) return;
     const PolygonRecord& polygon = t.polygons()[info.polygon];
+    if (polygon.depthOnly) {  // the light pass fills the shadow buffer, not this picture
+        labels.add(c.at(2, float(c.size.y) - 2), IM_COL32(255, 220, 60, 255), "loading the shadow buffer: see the Light view");
+        return;
+    }
     polygonOverlay(d, c, polygon, mode, labels);
     std::int64_t polygonStep = t.previous(step + 1, StepKind::polygon);
     std::int64_t scanStep = t.previous(step + 1, StepKind::scanline);

@@ -9,10 +9,12 @@ namespace rs::gui {
 
 namespace {
 
-const char* stageTitle(StageKind s) {
-    return s == StageKind::vertex       ? "vertex stage"
-           : s == StageKind::projection ? "projection stage (V -> V')"
-                                        : "raster stage (the tiler)";
+const char* stageTitle(const StageRecord& s) {
+    if (s.target != 0)  // the shadow buffer's light pass (Topic 4)
+        return s.kind == StageKind::vertex ? "vertex stage, from the light" : "loading d[i][j], the shadow buffer";
+    return s.kind == StageKind::vertex       ? "vertex stage"
+           : s.kind == StageKind::projection ? "projection stage (V -> V')"
+                                             : "raster stage (the tiler)";
 }
 
 // "step 1234 of 5678: raster stage, polygon 3, scan line 20, pixel (30, 20)"
@@ -30,7 +32,7 @@ void whereWeAre(const Session& session) {
         return;
     }
     StepInfo info = t.at(step);
-    if (info.stage >= 0) ImGui::Text("%s", stageTitle(t.stages()[info.stage].kind));
+    if (info.stage >= 0) ImGui::TextWrapped("%s", stageTitle(t.stages()[info.stage]));
     if (info.vertex >= 0) {
         const VertexRecord& v = t.vertices()[info.vertex];
         ImGui::Text("vertex %d of object %d", v.vertex + 1, v.object);
