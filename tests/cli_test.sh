@@ -226,6 +226,30 @@ expect steppings-differ python3 -c "
 import json,sys
 assert json.load(open(sys.argv[1]))['differing'] > 100" "$work/out"
 check render-bad-stepping 2 "$cli" render "$cube" --stepping diagonal -o "$work/x.png"
+# Shadows (Topic 4): explain gives the shadow buffer's test at a pixel, and trace the
+# projection stage's V -> V' records before any vertex of the eye pass.
+buffered="$src/assets/scenes/shadow-buffer.json"
+check explain-shadowed 0 "$cli" explain "$buffered" --pixel 230,250 --size 640x480
+expect explain-shadowed-test python3 -c "
+import json,sys
+f=json.load(open(sys.argv[1]))
+s=f['fragments'][f['winner']]['shadow']
+assert s['inside'] and s['shadowed'] and s['d'] < s['D'] - s['bias'], s" "$work/out"
+check explain-lit-by-the-light 0 "$cli" explain "$buffered" --pixel 200,280
+expect explain-lit-test python3 -c "
+import json,sys
+f=json.load(open(sys.argv[1]))
+s=f['fragments'][f['winner']]['shadow']
+assert s['inside'] and not s['shadowed'] and s['d'] >= s['D'] - s['bias'], s" "$work/out"
+check trace-projection 0 "$cli" trace "$src/assets/scenes/shadow-box.json" --stage projection --count 4
+expect trace-projection-records python3 -c "
+import json,sys
+lines=[json.loads(l) for l in open(sys.argv[1])]
+assert [l['kind'] for l in lines] == ['stage'] + ['projection'] * 3, lines
+assert lines[0]['stage'] == 'projection' and lines[0]['step'] == 0
+v=lines[1]
+assert v['outcome']=='hit' and abs(v['t'] - v['numerator'] / v['denominator']) < 1e-5, v" "$work/out"
+
 check explain-background 0 "$cli" explain "$quad" --pixel 0,0
 expect explain-background-says grep -q "no polygon covers this pixel" "$work/out"
 check explain-outside 2 "$cli" explain "$quad" --pixel 64,10

@@ -141,6 +141,21 @@ TEST(ShadowBuffer, AgainstTheRayCastReference) {
     std::printf("64 x 64: %lld wrong\n", (long long)(jagged.acne + jagged.missed));
 }
 
+// A small near distance spends the pseudodepth's precision close to the light: at the
+// scene's distances (about 4 to 8 from it) D changes little per unit, so the same
+// constant bias stands for a far longer distance and shadows come loose (and the 24-bit
+// steps grow). Near 0.01 against the scene's 2, same far, same bias.
+TEST(ShadowBuffer, ASmallNearDistanceLosesPrecision) {
+    Scene s = loadScene(kScenes + "shadow-buffer.json");
+    ShadowErrors good = errorsOf(s);
+    Scene nearby = s;
+    nearby.shadows.nearDist = 0.01f;
+    ShadowErrors poor = errorsOf(nearby);
+    std::printf("near 2: %lld wrong; near 0.01: %lld wrong (%lld missed)\n", (long long)(good.acne + good.missed),
+                (long long)(poor.acne + poor.missed), (long long)poor.missed);
+    EXPECT_GT(poor.acne + poor.missed, 5 * (good.acne + good.missed + 5));
+}
+
 // The fast path and the recorder give the same image with a shadow buffer, in each shading.
 TEST(ShadowBuffer, TheFastPathAndTheRecorderAgree) {
     Scene s = loadScene(kScenes + "shadow-buffer.json");

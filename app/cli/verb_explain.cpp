@@ -45,6 +45,13 @@ Json fragmentJson(const Scene& scene, const Fragment& f) {
     if (f.polygon.textured && f.polygon.object >= 0) j["texture"] = texcoordJson(scene, f);
     // The specular kept apart and added after the texture: flat, the polygon's; Gouraud,
     // lerped beside the color (from the scan line); Phong's is pixelShading's "secondary".
+    // The shadow buffer's test at this pixel (Topic 4): the element P falls in, its
+    // pseudodepth D from the light, the element's d[i][j], the bias and the verdict.
+    if (f.polygon.shadowTested)
+        j["shadow"] = Json{{"inside", f.shadow.inside}, {"element", Json::array({f.shadow.i, f.shadow.j})},
+                           {"D", f.shadow.D}, {"d", f.shadow.d}, {"bias", f.shadow.bias},
+                           {"shadowed", (f.pixel.flags & kPixelShadowed) != 0}};
+    if (f.polygon.shadowOf >= 0) j["shadowOf"] = f.polygon.shadowOf;  // a projected shadow F'
     if (f.polygon.splitSpecular && scene.shading != ShadingMode::phong)
         j["specular"] = toJson(scene.shading == ShadingMode::flat ? f.polygon.flatSpecular
                                                                   : spanSpecularAt(f.scanline, f.pixel.x));

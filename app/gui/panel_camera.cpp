@@ -20,6 +20,8 @@
 
 #include "app/gui/formulas.h"
 #include "app/gui/panels.h"
+#include "core/shadow/shadow_buffer.h"
+#include "core/trace/span_values.h"
 
 namespace rs::gui {
 
@@ -105,6 +107,46 @@ void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axi
     }
     if (auto p = o.at(e)) d->AddCircleFilled(*p, 4, IM_COL32(255, 255, 255, 255));
     o.text(d, e, IM_COL32(255, 255, 255, 255), "eye");
+}
+
+// The shadow buffer's light camera (Topic 4): its view volume in yellow, from the light
+// to its far plane (or as far as the scene reaches), next to the eye's; and in the eye
+// pass, the ray from the light through the current pixel's point P.
+void lightCameraVolume(ImDrawList* d, const Observer& o, const Session& session, float reach) {
+    const Scene& stage = session.stageScene();
+    if (!usesShadowBuffer(stage)) return;
+    Camera cam = lightCamera(stage);
+    glm::vec3 e = cam.eye();
+    float far = std::min(cam.farDist(), reach), t = std::tan(glm::radians(cam.viewAngle()) * 0.5f);
+    ImU32 volume = IM_COL32(255, 220, 60, 130);
+    auto corner = [&](float dist, float sx, float sy) {
+        return e - cam.n() * dist + cam.u() * (sx * dist * t * cam.aspect()) + cam.v() * (sy * dist * t);
+    };
+    for (float dist : {cam.nearDist(), far})
+        for (int i = 0; i < 4; ++i) {
+            float ax[4] = {-1, 1, 1, -1}, ay[4] = {-1, -1, 1, 1};
+            o.line(d, corner(dist, ax[i], ay[i]), corner(dist, ax[(i + 1) % 4], ay[(i + 1) % 4]), volume);
+        }
+    for (float sx : {-1.0f, 1.0f})
+        for (float sy : {-1.0f, 1.0f}) o.line(d, e, corner(far, sx, sy), IM_COL32(255, 220, 60, 70));
+    o.text(d, corner(cam.nearDist(), 1, 1), IM_COL32(255, 220, 60, 255), "light camera");
+    // The ray from the light through P (the point of the current eye-pass pixel, from its
+    // light clip coordinates taken back through the light camera).
+    const Timeline& tl = session.timeline();
+    if (session.step() < 0) return;
+    StepInfo info = tl.at(session.step());
+    if (info.kind != StepKind::pixel || info.pixel < 0 || info.polygon < 0) return;
+    const PolygonRecord& p = tl.polygons()[std::size_t(info.polygon)];
+    if (!p.shadowTested) return;
+    glm::dvec4 clip = spanLightClipAt(tl.scanlines()[std::size_t(info.scanline)], tl.pixels()[std::size_t(info.pixel)].x);
+    glm::dvec4 world = glm::inverse(glm::dmat4(cam.projectionMatrix() * cam.viewMatrix())) * clip;
+    if (world.w == 0) return;
+    glm::vec3 P = glm::vec3(glm::dvec3(world) / world.w);
+    bool shadowed = tl.pixels()[std::size_t(info.pixel)].flags & kPixelShadowed;
+    ImU32 ray = shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);
+    o.line(d, e, P, ray, 2.0f);
+    if (auto q = o.at(P)) d->AddCircleFilled(*q, 4, ray);
+    o.text(d, P, ray, shadowed ? "P (in shadow)" : "P (lit)");
 }
 
 void lights(ImDrawList* d, const Observer& o, const Scene& s, glm::vec3 center, float radius) {
@@ -298,6 +340,7 @@ void cameraPanel(Session& session, CameraView& view) {
     lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
     currentVertex(d, o, session);
     projectionRays(d, o, session);
+    lightCameraVolume(d, o, session, radius * 2.5f);
     float wrap = size.x - 12;
     if (s.objects.empty())
         d->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(p0.x + 6, p0.y + 4), IM_COL32(200, 200, 200, 255),
