@@ -8,6 +8,7 @@
 
 #include "app/glref/glref.h"
 #include "core/io/scene_json.h"
+#include "core/pipeline/explain.h"
 #include "tests/oracle.h"
 
 namespace rs {
@@ -70,6 +71,32 @@ TEST(ShadowOracle, UsingTheBufferMatchesOpenGLsShadowMapping) {
     coarse.shadows.resolution = 256;
     coarse.shadows.bias = 0.002f;
     expectAgrees(coarse, "shadow buffer 256, bias 0.002", 0.995, 1, 0.002);
+    // Where the two disagree on lit or shadowed (a pixel more than rounding apart), core's
+    // test is on a shadow edge: some element next to P's gives the other verdict.
+    Image mine = render(coarse), theirs = gl().render(coarse);
+    Framebuffer buffer = loadedShadowBuffer(coarse);
+    int disagreements = 0;
+    for (int y = 0; y < coarse.height; ++y)
+        for (int x = 0; x < coarse.width; ++x) {
+            const std::uint8_t *a = mine.at(x, y), *b = theirs.at(x, y);
+            int worst = std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+            if (worst <= 1) continue;
+            ++disagreements;
+            Explanation e = explain(coarse, x, y);
+            ASSERT_GE(e.winner, 0) << x << ", " << y;
+            const ShadowLookup& look = e.fragments[std::size_t(e.winner)].shadow;
+            ASSERT_TRUE(look.inside) << x << ", " << y;
+            bool edge = false;
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di) {
+                    int i = std::clamp(look.i + di, 0, buffer.width() - 1), j = std::clamp(look.j + dj, 0, buffer.height() - 1);
+                    bool shadowed = buffer.depthAt(i, j) / double(kDepthFar) < look.D - look.bias;
+                    edge = edge || shadowed != look.shadowed;
+                }
+            EXPECT_TRUE(edge) << "pixel " << x << ", " << y << " disagrees with OpenGL away from any shadow edge";
+        }
+    std::printf("shadow buffer 256: %d pixels disagree on the verdict, each within one element of a shadow edge\n",
+                disagreements);
 }
 
 // A framebuffer object with nothing attached breaks the rule that one image at least be
