@@ -46,6 +46,7 @@ set_source_files_properties(pipeline/pipeline.cpp raster/framebuffer.cpp raster/
 add_library(rs_core_io STATIC
   io/json_reader.cpp
   io/scene_textures.cpp
+  io/scene_shadows.cpp
   io/scene_json.cpp
   io/scene_writer.cpp
   io/obj.cpp

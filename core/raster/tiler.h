@@ -300,24 +300,6 @@ void recordScanline(int ys, const Span& span, const EdgePoint& left, const EdgeP
 
 PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges, const TilerSettings& s);
 
-// glPolygonOffset(factor, 0) as the shadow buffer is loaded: every corner's depth pushed
-// back by factor times the face's largest depth slope in the window, m = max(|dz/dx|, |dz/dy|),
-// from the widest triangle of its corners.
-inline void pushBack(TilerScratch& scratch, double factor) {
-    const PolygonEdges& e = scratch.edges;
-    if (e.p.size() < 3) return;
-    double m = 0, widest = -1;
-    for (std::size_t i = 1; i + 1 < e.p.size(); ++i) {
-        glm::dvec2 e1 = e.p[i] - e.p[0], e2 = e.p[i + 1] - e.p[0];
-        double det = e1.x * e2.y - e2.x * e1.y;
-        if (std::abs(det) <= widest) continue;
-        widest = std::abs(det);
-        double z0 = scratch.values[std::size_t(e.corner[0])].z;
-        double d1 = scratch.values[std::size_t(e.corner[i])].z - z0, d2 = scratch.values[std::size_t(e.corner[i + 1])].z - z0;
-        m = std::max(std::abs((d1 * e2.y - d2 * e1.y) / det), std::abs((d2 * e1.x - d1 * e2.x) / det));
-    }
-    for (Values& v : scratch.values) v.z = std::min(1.0, v.z + factor * m);
-}
 
 // The planes through the polygon's widest triangle of corners (0, i, i + 1): a clipped
 // triangle can have corners nearly in line, and those would make the planes ill-conditioned.
@@ -353,7 +335,13 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         v.z = corner.depth;
         scratch.values.push_back(v);
     }
-    if (s.depthSlopeOffset != 0) pushBack(scratch, s.depthSlopeOffset);
+    // The shadow buffer's light pass: glPolygonOffset(factor, 0), every corner pushed back by
+    // factor times the face's largest depth slope, m = max(|dz/dx|, |dz/dy|), from its planes.
+    if (s.depthSlopeOffset != 0 && polygon.corners.size() >= 3) {
+        ValuePlanes z = facePlanes(scratch, layout);
+        double m = z.valid ? std::max(std::abs(z.ddx.z), std::abs(z.ddy.z)) : 0.0;
+        for (Values& v : scratch.values) v.z = std::min(1.0, v.z + s.depthSlopeOffset * m);
+    }
     if constexpr (Sink::records) sink.polygon(polygonRecord(polygon, edges, s));
     bool textbook = s.ownership == Convention::textbook;
 
