@@ -130,6 +130,15 @@ void bindTexture(const TextureUse& use, const std::vector<GLuint>& names) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, use.mode == TextureMode::decal ? GL_DECAL : GL_MODULATE);
 }
 
+// Every light's diffuse and specular set to 0 (ambient light only: a shadow), or back to
+// the scene's.
+void ambientOnly(const Scene& scene, bool only) {
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        setColor(GL_LIGHT0 + GLenum(i), GL_DIFFUSE, only ? glm::vec3(0) : scene.lights[i].diffuse);
+        setColor(GL_LIGHT0 + GLenum(i), GL_SPECULAR, only ? glm::vec3(0) : scene.lights[i].specular);
+    }
+}
+
 // Topic 4's shadows as texture, the classic way: each caster drawn again through the
 // shadow matrix M = (P.L) I - L P^T, which projects from the light L = (S, 1) onto the
 // plane P = (n, -n.A) (lifted by the scene's offset, as core's F' is), with the receiver's
@@ -146,11 +155,7 @@ void drawProjectedShadows(const Scene& scene, const glm::mat4& V, bool lit) {
     glm::mat4 M(0.0f);
     for (int col = 0; col < 4; ++col)
         for (int row = 0; row < 4; ++row) M[col][row] = (row == col ? d : 0.0f) - L[row] * P[col];
-    if (lit)
-        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-            setColor(GL_LIGHT0 + GLenum(i), GL_DIFFUSE, glm::vec3(0));
-            setColor(GL_LIGHT0 + GLenum(i), GL_SPECULAR, glm::vec3(0));
-        }
+    if (lit) ambientOnly(scene, true);
     glDisable(GL_TEXTURE_2D);
     for (const Object& caster : scene.objects) {
         if (!caster.castsShadow || caster.shadowOf >= 0 || &caster == &scene.objects[std::size_t(s.receiver)]) continue;
@@ -158,11 +163,7 @@ void drawProjectedShadows(const Scene& scene, const glm::mat4& V, bool lit) {
         if (lit) setMaterial(scene.materials[scene.objects[std::size_t(s.receiver)].material]);
         drawMesh(caster.mesh, lit);
     }
-    if (lit)
-        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-            setColor(GL_LIGHT0 + GLenum(i), GL_DIFFUSE, scene.lights[i].diffuse);
-            setColor(GL_LIGHT0 + GLenum(i), GL_SPECULAR, scene.lights[i].specular);
-        }
+    if (lit) ambientOnly(scene, false);
 }
 
 // How drawObjects draws: the whole scene as it is, or (the shadow buffer's two passes)
@@ -180,11 +181,7 @@ void drawObjects(const Scene& scene, Lighting lighting = Lighting::full) {
     if (lit) {
         glEnable(GL_LIGHTING);
         setLights(scene);
-        if (lighting == Lighting::ambientOnly)
-            for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-                setColor(GL_LIGHT0 + GLenum(i), GL_DIFFUSE, glm::vec3(0));
-                setColor(GL_LIGHT0 + GLenum(i), GL_SPECULAR, glm::vec3(0));
-            }
+        if (lighting == Lighting::ambientOnly) ambientOnly(scene, true);
     } else {
         glDisable(GL_LIGHTING);
     }

@@ -86,9 +86,15 @@ void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, cons
 
 // The shaded c a texture combines with, as the fragment step had it: the flat color,
 // the lerped color (the tiler's own, from the record), or Phong's at the pixel (with the
-// specular kept apart, all but the specular).
+// specular kept apart, all but the specular). In the shadow buffer's shadow (the pixel's
+// record says so), the same under ambient light only.
 glm::vec3 shadedColor(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
                       const PixelSide* side) {
+    if (p.shadowTested && (px.flags & kPixelShadowed)) {
+        if (scene.shading == ShadingMode::flat) return p.flatAmbient;
+        if (scene.shading == ShadingMode::gouraud) return spanAmbientAt(s, px.x);
+        return side && p.object >= 0 ? pixelShading(scene, p, *side).ambientOnly : glm::vec3(0);
+    }
     if (scene.shading == ShadingMode::flat) return p.flatColor;
     if (scene.shading == ShadingMode::phong && p.lit && side && p.object >= 0) {
         Shading shading = pixelShading(scene, p, *side);
@@ -394,10 +400,7 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
                                  inShadow ? "yes: P is in shadow, lit by ambient light only" : "no: P is lit"));
     }
     if (inShadow) {  // the color under ambient light only
-        glm::vec3 c = scene.shading == ShadingMode::flat     ? p.flatAmbient
-                      : scene.shading == ShadingMode::gouraud ? spanAmbientAt(s, px.x)
-                      : side && p.object >= 0                 ? pixelShading(scene, p, *side).ambientOnly
-                                                              : glm::vec3(0);
+        glm::vec3 c = shadedColor(scene, p, s, px, side);
         out.push_back("in shadow: c = " + std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
                       "sum(Ia*rho_a) = " + format(c, 3) +
                       (scene.shading == ShadingMode::gouraud ? "  (lerped from the corners' ambient-only colors)" : ""));
@@ -431,13 +434,7 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
                           std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
                           "sum(Ia*rho_a) = " + format(pixelShading(scene, p, *side).ambientOnly, 3));
     }
-    glm::vec3 shaded = shadedColor(scene, p, s, px, side);
-    if (inShadow)
-        shaded = scene.shading == ShadingMode::flat     ? p.flatAmbient
-                 : scene.shading == ShadingMode::gouraud ? spanAmbientAt(s, px.x)
-                 : side && p.object >= 0                 ? pixelShading(scene, p, *side).ambientOnly
-                                                         : shaded;
-    glm::vec3 c = textureLines(out, scene, p, s, px, shaded);
+    glm::vec3 c = textureLines(out, scene, p, s, px, shadedColor(scene, p, s, px, side));
     if (p.splitSpecular && !inShadow) {  // the specular kept apart, added after the texture
         glm::vec3 specular = specularPart(scene, p, s, px, side);
         out.push_back("specular = " + format(specular, 3) + "  (kept apart)");

@@ -81,11 +81,12 @@ void objects(ImDrawList* d, const Observer& o, const Scene& s, const Timeline& t
 }
 
 // The lesson camera: eye, u v n (red, green, blue) and the view volume out to `reach`.
-void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axis, float reach) {
+// A camera's view volume: its near and far rectangles (the far one no further than reach)
+// and the edges from its eye; gives back the near plane's top right corner (for a label).
+glm::vec3 viewVolume(ImDrawList* d, const Observer& o, const Camera& cam, float reach, ImU32 volume, ImU32 edges) {
     glm::vec3 e = cam.eye();
     float far = std::min(cam.farDist(), reach);
     float t = std::tan(glm::radians(cam.viewAngle()) * 0.5f);
-    ImU32 volume = IM_COL32(255, 255, 255, 150);
     auto corner = [&](float dist, float sx, float sy) {
         return e - cam.n() * dist + cam.u() * (sx * dist * t * cam.aspect()) + cam.v() * (sy * dist * t);
     };
@@ -96,7 +97,13 @@ void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axi
         o.line(d, corner(dist, -1, 1), corner(dist, -1, -1), volume);
     }
     for (float sx : {-1.0f, 1.0f})
-        for (float sy : {-1.0f, 1.0f}) o.line(d, e, corner(far, sx, sy), IM_COL32(255, 255, 255, 90));
+        for (float sy : {-1.0f, 1.0f}) o.line(d, e, corner(far, sx, sy), edges);
+    return corner(cam.nearDist(), 1, 1);
+}
+
+void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axis, float reach) {
+    glm::vec3 e = cam.eye();
+    viewVolume(d, o, cam, reach, IM_COL32(255, 255, 255, 150), IM_COL32(255, 255, 255, 90));
     const struct { glm::vec3 dir; ImU32 color; const char* name; } axes[] = {
         {cam.u(), IM_COL32(255, 80, 80, 255), "u"},
         {cam.v(), IM_COL32(80, 255, 80, 255), "v"},
@@ -117,19 +124,8 @@ void lightCameraVolume(ImDrawList* d, const Observer& o, const Session& session,
     if (!usesShadowBuffer(stage)) return;
     Camera cam = lightCamera(stage);
     glm::vec3 e = cam.eye();
-    float far = std::min(cam.farDist(), reach), t = std::tan(glm::radians(cam.viewAngle()) * 0.5f);
-    ImU32 volume = IM_COL32(255, 220, 60, 130);
-    auto corner = [&](float dist, float sx, float sy) {
-        return e - cam.n() * dist + cam.u() * (sx * dist * t * cam.aspect()) + cam.v() * (sy * dist * t);
-    };
-    for (float dist : {cam.nearDist(), far})
-        for (int i = 0; i < 4; ++i) {
-            float ax[4] = {-1, 1, 1, -1}, ay[4] = {-1, -1, 1, 1};
-            o.line(d, corner(dist, ax[i], ay[i]), corner(dist, ax[(i + 1) % 4], ay[(i + 1) % 4]), volume);
-        }
-    for (float sx : {-1.0f, 1.0f})
-        for (float sy : {-1.0f, 1.0f}) o.line(d, e, corner(far, sx, sy), IM_COL32(255, 220, 60, 70));
-    o.text(d, corner(cam.nearDist(), 1, 1), IM_COL32(255, 220, 60, 255), "light camera");
+    glm::vec3 label = viewVolume(d, o, cam, reach, IM_COL32(255, 220, 60, 130), IM_COL32(255, 220, 60, 70));
+    o.text(d, label, IM_COL32(255, 220, 60, 255), "light camera");
     // The ray from the light through P (the point of the current eye-pass pixel, from its
     // light clip coordinates taken back through the light camera).
     const Timeline& tl = session.timeline();
