@@ -234,7 +234,8 @@ expect explain-shadowed-test python3 -c "
 import json,sys
 f=json.load(open(sys.argv[1]))
 s=f['fragments'][f['winner']]['shadow']
-assert s['inside'] and s['shadowed'] and s['d'] < s['D'] - s['bias'], s" "$work/out"
+assert s['inside'] and s['shadowed'] and s['d'] < s['D'] - s['bias'], s
+assert abs(s['P'][1]) < 1e-3, ('P lies on the floor, the plane y = 0', s)" "$work/out"
 check explain-lit-by-the-light 0 "$cli" explain "$buffered" --pixel 200,280
 expect explain-lit-test python3 -c "
 import json,sys

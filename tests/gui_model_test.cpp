@@ -933,7 +933,7 @@ struct Walk {
     std::optional<ShadowLookup> shadowAt(const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px) {
         if (!p.shadowTested || t.targetCount() < 2) return std::nullopt;
         if (!buffer) buffer = t.frameAt(t.stepCount() - 1, 1);
-        return lookUpShadow(spanLightClipAt(s, px.x), *buffer, scene.shadows.bias);
+        return shadowTestAt(scene, spanLightClipAt(s, px.x), *buffer);
     }
     std::optional<Framebuffer> buffer;
     void pixel(const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px, const PixelSide* side,
@@ -989,6 +989,32 @@ struct Walk {
                 bool yes = l.find("? yes") != std::string::npos;
                 if (yes != written) fail(l, "the answer is not the record's");
                 if (yes != (px.depth() < px.oldDepth())) fail(l, "the answer is not what D < d says");
+            } else if (l.rfind("P = (", 0) == 0 && l.find("in world coordinates") != std::string::npos) {
+                // P, carried back from the light camera's clip coordinates, must be the point
+                // the eye sees at this pixel: through the eye camera it lands on the pixel's center.
+                if (!shadow || !shadow->located) fail(l, "P printed where core located none");
+                else {
+                    std::vector<double> n = numbersIn(l);  // P.xyz, lightClip.xyzw
+                    glm::dvec4 clip = spanLightClipAt(s, px.x);
+                    for (int k = 0; k < 3; ++k) expect1(l, n[std::size_t(k)], shadow->P[k], 0.00006, "P");
+                    for (int k = 0; k < 4; ++k)
+                        expect1(l, n[std::size_t(3 + k)], clip[k], 0.00006 + 1e-5 * std::abs(clip[k]), "the light clip coordinates");
+                    glm::dvec4 eye = glm::dmat4(scene.camera.projectionMatrix()) * glm::dmat4(scene.camera.viewMatrix()) *
+                                     glm::dvec4(shadow->P, 1.0);
+                    double wx = (eye.x / eye.w * 0.5 + 0.5) * scene.width, wy = (eye.y / eye.w * 0.5 + 0.5) * scene.height;
+                    // Lerped perspective-correctly, P is the point the eye sees: in the opengl
+                    // convention the pixel center's own (it lerps at centers); in the notes' lerp,
+                    // which runs from the edge crossing xl at pixel xleft to xr at xright, a point
+                    // on the scan line's center between the two crossings. (Lerped screen-linearly,
+                    // as the textbook convention does by default, P drifts off the surface's point:
+                    // the approximation the notes accept.)
+                    bool along = scene.convention == Convention::opengl
+                                     ? std::abs(wx - (px.x + 0.5)) <= 0.02
+                                     : wx >= std::min(s.xl, s.xr) - 0.02 && wx <= std::max(s.xl, s.xr) + 0.02;
+                    if (p.perspective && (!along || std::abs(wy - (px.y + 0.5)) > 0.02))
+                        fail(l, "P seen by the eye lands at (" + std::to_string(wx) + ", " + std::to_string(wy) +
+                                    "), not on the pixel's center");
+                }
             } else if (l.rfind("shadow test: P falls in element [i][j] = [", 0) == 0) {
                 if (!shadow || !shadow->inside) fail(l, "a shadow test core did not find inside the buffer");
                 else {

@@ -50,7 +50,10 @@ Json fragmentJson(const Scene& scene, const Fragment& f) {
     if (f.polygon.shadowTested)
         j["shadow"] = Json{{"inside", f.shadow.inside}, {"element", Json::array({f.shadow.i, f.shadow.j})},
                            {"D", f.shadow.D}, {"d", f.shadow.d}, {"bias", f.shadow.bias},
-                           {"shadowed", (f.pixel.flags & kPixelShadowed) != 0}};
+                           {"shadowed", (f.pixel.flags & kPixelShadowed) != 0},
+                           {"P", Json::array({f.shadow.P.x, f.shadow.P.y, f.shadow.P.z})},
+                           {"lightClip", Json::array({f.shadow.lightClip.x, f.shadow.lightClip.y, f.shadow.lightClip.z,
+                                                      f.shadow.lightClip.w})}};
     if (f.polygon.shadowOf >= 0) j["shadowOf"] = f.polygon.shadowOf;  // a projected shadow F'
     if (f.polygon.splitSpecular && scene.shading != ShadingMode::phong)
         j["specular"] = toJson(scene.shading == ShadingMode::flat ? f.polygon.flatSpecular

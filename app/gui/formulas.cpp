@@ -392,6 +392,10 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
     bool lerped = scene.shading == ShadingMode::gouraud || (scene.shading == ShadingMode::phong && !p.lit);
     bool inShadow = p.shadowTested && (px.flags & kPixelShadowed);
     if (p.shadowTested && shadow) {
+        if (shadow->located)
+            out.push_back(printf("P = (%.4f, %.4f, %.4f) in world coordinates, (%.4f, %.4f, %.4f, %.4f) in the light "
+                                 "camera's clip coordinates", shadow->P.x, shadow->P.y, shadow->P.z,
+                                 shadow->lightClip.x, shadow->lightClip.y, shadow->lightClip.z, shadow->lightClip.w));
         if (!shadow->inside)
             out.push_back("shadow test: P lies outside the light camera's view, so the buffer knows nothing of it: lit");
         else

@@ -12,11 +12,9 @@
 
 namespace rs::gui {
 
-namespace {
-
 // The buffer as a picture: unloaded elements (still 1.0) dark blue, loaded ones gray from
 // bright (lo, near the light) to dark (hi).
-Image bufferImage(const Framebuffer& fb, double lo, double hi) {
+Image shadowBufferImage(const Framebuffer& fb, double lo, double hi) {
     int n = fb.width();
     Image image(n, fb.height());
     double span = std::max(hi - lo, 1e-9);
@@ -35,7 +33,12 @@ Image bufferImage(const Framebuffer& fb, double lo, double hi) {
     return image;
 }
 
-}  // namespace
+DepthRange loadedDepthRange(const Framebuffer& fb) {
+    DepthRange r{1, 0};
+    for (std::uint32_t d : fb.depth)
+        if (d != kDepthFar) r.lo = std::min(r.lo, d / double(kDepthFar)), r.hi = std::max(r.hi, d / double(kDepthFar));
+    return r;
+}
 
 void lightPanel(Session& session, LightView& view) {
     const Scene& scene = session.stageScene();
@@ -47,13 +50,11 @@ void lightPanel(Session& session, LightView& view) {
     }
     std::int64_t step = session.step();
     if (view.revision != session.revision()) {  // the grays span what the whole loading leaves
-        const Framebuffer& full = *session.shadowBuffer();
-        view.lo = 1, view.hi = 0;
-        for (std::uint32_t d : full.depth)
-            if (d != kDepthFar) view.lo = std::min(view.lo, d / double(kDepthFar)), view.hi = std::max(view.hi, d / double(kDepthFar));
+        DepthRange range = loadedDepthRange(*session.shadowBuffer());
+        view.lo = range.lo, view.hi = range.hi;
     }
     if (view.shown != step || view.revision != session.revision()) {
-        view.texture.upload(bufferImage(t.frameAt(step, 1), view.lo, view.hi));
+        view.texture.upload(shadowBufferImage(t.frameAt(step, 1), view.lo, view.hi));
         view.shown = step;
         view.revision = session.revision();
     }
@@ -74,13 +75,14 @@ void lightPanel(Session& session, LightView& view) {
             ImGui::TextWrapped("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
                                px.oldDepth() / double(kDepthFar), (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
         } else if (p.shadowTested) {
-            ShadowLookup look = lookUpShadow(spanLightClipAt(t.scanlines()[std::size_t(info.scanline)], px.x),
-                                             *session.shadowBuffer(), scene.shadows.bias);
+            ShadowLookup look = shadowTestAt(scene, spanLightClipAt(t.scanlines()[std::size_t(info.scanline)], px.x),
+                                             *session.shadowBuffer());
             if (look.inside) {
                 element = glm::ivec2(look.i, look.j);
                 mark = look.shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);
-                ImGui::TextWrapped("pixel (%d, %d): P falls in [%d][%d], D = %.5f, d = %.5f: %s", px.x, px.y, look.i, look.j,
-                                   look.D, look.d, look.shadowed ? "in shadow (ambient only)" : "lit");
+                ImGui::TextWrapped("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s", px.x,
+                                   px.y, look.P.x, look.P.y, look.P.z, look.i, look.j, look.D, look.d,
+                                   look.shadowed ? "in shadow (ambient only)" : "lit");
             } else {
                 ImGui::TextWrapped("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
             }

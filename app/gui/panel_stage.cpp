@@ -287,10 +287,6 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     }
     if (info.polygon < 0) return;
     const PolygonRecord& polygon = t.polygons()[info.polygon];
-    if (polygon.depthOnly) {  // the light pass fills the shadow buffer, not this picture
-        labels.add(c.at(2, float(c.size.y) - 2), IM_COL32(255, 220, 60, 255), "loading the shadow buffer: see the Light view");
-        return;
-    }
     polygonOverlay(d, c, polygon, mode, labels);
     std::int64_t polygonStep = t.previous(step + 1, StepKind::polygon);
     std::int64_t scanStep = t.previous(step + 1, StepKind::scanline);
@@ -519,26 +515,43 @@ void stagePanel(Session& session, StageView& view) {
     for (const ShapeNote& n : notes) ImGui::TextWrapped("%s", n.text.c_str());
     ImGui::PopStyleColor();
 
-    if (view.shown != session.frameRevision()) {
+    // During the light pass (Topic 4) the tiler fills the shadow buffer, not the image: the
+    // stage shows the buffer as it loads, in its own elements [i][j], and the records over it.
+    const Timeline& t = session.timeline();
+    std::int64_t step = session.step();
+    int stageIndex = step >= 0 ? t.at(step).stage : -1;
+    bool lightPass = stageIndex >= 0 && t.stages()[std::size_t(stageIndex)].target == 1 && session.shadowBuffer();
+    glm::ivec2 shape(stage.width, stage.height);
+    if (lightPass) {
+        shape = glm::ivec2(session.shadowBuffer()->width(), session.shadowBuffer()->height());
+        if (view.lightShown != step || view.lightRevision != session.revision()) {
+            DepthRange range = loadedDepthRange(*session.shadowBuffer());
+            view.lightFrame = t.frameAt(step, 1);
+            view.lightTexture.upload(shadowBufferImage(view.lightFrame, range.lo, range.hi));
+            view.lightShown = step;
+            view.lightRevision = session.revision();
+        }
+        ImGui::TextWrapped("The light pass: the tiler loads the shadow buffer d[i][j], %d x %d, as the light camera sees "
+                           "the scene (bright: near the light; dark blue: still 1.0).", shape.x, shape.y);
+    } else if (view.shown != session.frameRevision()) {
         view.texture.upload(session.stageFrame().color);
         view.shown = session.frameRevision();
     }
     ImVec2 size = ImGui::GetContentRegionAvail();
-    if (size.x < 8 || size.y < 8 || stage.width <= 0 || stage.height <= 0) return;
+    if (size.x < 8 || size.y < 8 || shape.x <= 0 || shape.y <= 0) return;
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("stage", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     ImVec2 center(p0.x + size.x / 2, p0.y + size.y / 2);
     // The stage leaves a margin for the row labels at its left and right.
     float margin = ImGui::CalcTextSize("ys 00").x + 4;
-    float cell = std::min((size.x - 2 * margin) / stage.width, size.y / stage.height);
+    float cell = std::min((size.x - 2 * margin) / shape.x, size.y / shape.y);
     cell = std::max(cell, 1e-3f) * view.zoom;
-    Canvas c{ImVec2(center.x - stage.width * cell / 2 + view.pan.x, center.y - stage.height * cell / 2 + view.pan.y),
-             cell, {stage.width, stage.height}};
+    Canvas c{ImVec2(center.x - shape.x * cell / 2 + view.pan.x, center.y - shape.y * cell / 2 + view.pan.y), cell, shape};
     ImDrawList* d = ImGui::GetWindowDrawList();
     ImVec2 p1(p0.x + size.x, p0.y + size.y);
     d->PushClipRect(p0, p1, true);
-    d->AddImage((ImTextureID)(intptr_t)view.texture.id(), c.origin,
-                ImVec2(c.origin.x + stage.width * cell, c.origin.y + stage.height * cell));
+    d->AddImage((ImTextureID)(intptr_t)(lightPass ? view.lightTexture.id() : view.texture.id()), c.origin,
+                ImVec2(c.origin.x + shape.x * cell, c.origin.y + shape.y * cell));
     if (view.grid) gridLines(d, c);
     Labels labels;
     bool onHandle = false;
@@ -547,7 +560,7 @@ void stagePanel(Session& session, StageView& view) {
         onHandle = editCorners(d, c, session, view);
     }
     overlays(d, c, session, view.doubles, labels);
-    pickedPixel(d, c, session, labels);
+    if (!lightPass) pickedPixel(d, c, session, labels);
     labels.draw(d, p0, p1);
     d->PopClipRect();
     zoomAndPan(view, center, onHandle);
@@ -558,7 +571,9 @@ void stagePanel(Session& session, StageView& view) {
         int x = int(std::floor((io.MousePos.x - c.origin.x) / c.cell));
         int y = int(std::floor(c.size.y - (io.MousePos.y - c.origin.y) / c.cell));
         if (x >= 0 && y >= 0 && x < c.size.x && y < c.size.y) {
-            std::string text = "pixel (x, ys) = (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+            std::string text = lightPass ? "element [i][j] = [" + std::to_string(x) + "][" + std::to_string(y) + "], d = " +
+                                               std::to_string(view.lightFrame.depthAt(x, y) / double(kDepthFar))
+                                         : "pixel (x, ys) = (" + std::to_string(x) + ", " + std::to_string(y) + ")";
             if (!labels.dropped.empty()) {
                 text += "\nlabels left out where they would cover another:";
                 for (const std::string& l : labels.dropped) text += " " + l + ";";

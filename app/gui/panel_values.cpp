@@ -109,7 +109,7 @@ void valuesPanel(const Session& session) {
         const ScanlineRecord& line = t.scanlines()[info.scanline];
         std::optional<ShadowLookup> shadow;  // the shadow buffer's test, by core, against the loaded buffer
         if (p.shadowTested && session.shadowBuffer())
-            shadow = lookUpShadow(spanLightClipAt(line, px.x), *session.shadowBuffer(), scene.shadows.bias);
+            shadow = shadowTestAt(scene, spanLightClipAt(line, px.x), *session.shadowBuffer());
         formulaText(pixelFormulas(scene, p, line, px, t.side(info.pixel), shadow ? &*shadow : nullptr));
         formulaText(phongTerms(scene, p, t.side(info.pixel)));
         ImGui::Separator();

@@ -35,6 +35,10 @@ struct StageView {
     bool doubles = true;       // mark pixels filled more than once so far (screen polygons)
     GlTexture texture;         // the stage frame at the current step
     std::int64_t shown = -1;   // the frame revision the texture holds
+    GlTexture lightTexture;    // during the light pass: the shadow buffer at the current step
+    Framebuffer lightFrame;    // that buffer
+    std::int64_t lightShown = -2;  // the step it holds
+    int lightRevision = -1;    // the session revision it was made at
     bool edit = false;         // the polygon editor (scenes of screen polygons)
     int dragPolygon = -1, dragCorner = -1;  // the corner being dragged
     std::string savePath;      // where "save as" writes the edited scene
@@ -115,6 +119,13 @@ void cameraPanel(Session& session, CameraView& view);
 void openglPanel(const Session& session, OpenGLView& view);
 void texturePanel(Session& session, TextureView& view);
 void lightPanel(Session& session, LightView& view);
+
+// The shadow buffer as a picture: unloaded elements (still 1.0) dark blue, loaded ones gray
+// from bright (lo, near the light) to dark (hi). The light view and, during the light
+// pass, the stage view show it.
+Image shadowBufferImage(const Framebuffer& fb, double lo, double hi);
+struct DepthRange { double lo, hi; };
+DepthRange loadedDepthRange(const Framebuffer& fb);  // the loaded elements' smallest and largest d
 
 // The layout's groups as windows; `draw` fills a panel's contents. A panel in `reveal`
 // has its tab selected (and its group opened) this frame, then reveal is cleared.

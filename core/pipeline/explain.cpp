@@ -78,7 +78,7 @@ Explanation explain(const Scene& given, int x, int y) {
     e.fragments = std::move(probe.fragments);
     for (Fragment& f : e.fragments)  // the shadow buffer's test, against the buffer the light pass loaded
         if (f.polygon.shadowTested && targets.size() > 1)
-            f.shadow = lookUpShadow(spanLightClipAt(f.scanline, f.pixel.x), targets[1], scene.shadows.bias);
+            f.shadow = shadowTestAt(scene, spanLightClipAt(f.scanline, f.pixel.x), targets[1]);
     const std::uint8_t* c = fb.color.at(x, y);
     e.color = {c[0], c[1], c[2]};
     for (int i = int(e.fragments.size()) - 1; i >= 0 && e.winner < 0; --i)

@@ -60,4 +60,17 @@ ShadowLookup lookUpShadow(const glm::dvec4& lightClip, const Framebuffer& buffer
     return r;
 }
 
+ShadowLookup shadowTestAt(const Scene& scene, const glm::dvec4& lightClip, const Framebuffer& buffer) {
+    ShadowLookup r = lookUpShadow(lightClip, buffer, scene.shadows.bias);
+    r.lightClip = lightClip;
+    Camera light = lightCamera(scene);
+    glm::dmat4 toClip = glm::dmat4(light.projectionMatrix()) * glm::dmat4(light.viewMatrix());
+    glm::dvec4 world = glm::inverse(toClip) * lightClip;
+    if (world.w != 0 && std::isfinite(world.w)) {
+        r.P = glm::dvec3(world) / world.w;
+        r.located = true;
+    }
+    return r;
+}
+
 }  // namespace rs

@@ -36,9 +36,17 @@ struct ShadowLookup {
     double d = 1;           // d[i][j], the smallest pseudodepth loaded there, 0..1
     double bias = 0;        // the scene's constant bias
     bool shadowed = false;  // d < D - bias: something nearer the light hides P
+    bool located = false;   // P below is filled (by shadowTestAt; the tiler's own test leaves it out)
+    glm::dvec4 lightClip{0};  // P in the light camera's clip coordinates, as the pixel carries them
+    glm::dvec3 P{0};          // P in world coordinates: those clip coordinates carried back
 };
 
 // The test for P at light clip coordinates lightClip, against the loaded buffer.
 ShadowLookup lookUpShadow(const glm::dvec4& lightClip, const Framebuffer& buffer, double bias);
+
+// The same test as the app and explain print it: lookUpShadow with the scene's bias, and P
+// in world coordinates, (light projection x light view)^-1 applied to its light clip
+// coordinates. For one pixel at a time (it builds the light camera).
+ShadowLookup shadowTestAt(const Scene& scene, const glm::dvec4& lightClip, const Framebuffer& buffer);
 
 }  // namespace rs
