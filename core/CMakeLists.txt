@@ -28,6 +28,9 @@ add_library(rs_core STATIC
   shadow/shadow_buffer.cpp
   shadow/shadow_reference.cpp
   shadow/shadow_cache.cpp
+  measure/exact.cpp
+  measure/measure.cpp
+  measure/chart.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)

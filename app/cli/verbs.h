@@ -25,6 +25,7 @@ Action addRenderVerb(CLI::App& app);
 Action addTraceVerb(CLI::App& app);
 Action addExplainVerb(CLI::App& app);
 Action addBenchVerb(CLI::App& app);
+Action addMeasureVerb(CLI::App& app);
 
 // "WxH" -> width, height (each 1..8192); throws UsageError otherwise.
 void parseSize(const std::string& text, int& width, int& height);

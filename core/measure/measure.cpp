@@ -1,0 +1,246 @@
+// core/measure/measure.cpp: each family's scenes, timed and compared with their references.
+#include "core/measure/measure.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "core/measure/exact.h"
+#include "core/pipeline/pipeline.h"
+#include "core/scene/mesh.h"
+#include "core/shadow/shadow_reference.h"
+#include "core/texture/procedural.h"
+#include "core/texture/stepping_error.h"
+
+namespace rs {
+
+namespace {
+
+// The median time of `repeats` renders, after one to warm the caches.
+double medianMs(const Scene& scene, int repeats) {
+    Image warm = render(scene);
+    (void)warm;
+    std::vector<double> ms;
+    for (int i = 0; i < repeats; ++i) {
+        auto start = std::chrono::steady_clock::now();
+        Image image = render(scene);
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    return ms[ms.size() / 2];
+}
+
+// The brightest pixel of the covered part, as the mean of its channels (0..255).
+double peak(const Image& image, const std::vector<std::uint8_t>& covered) {
+    double best = 0;
+    for (int row = 0; row < image.height; ++row)
+        for (int x = 0; x < image.width; ++x) {
+            if (!covered[std::size_t(image.height - 1 - row) * image.width + x]) continue;
+            const std::uint8_t* p = image.at(x, row);
+            best = std::max(best, (p[0] + p[1] + p[2]) / 3.0);
+        }
+    return best;
+}
+
+// One planned point: its labels and scene, measured later (so the total is known first).
+struct Plan {
+    std::string family, method, setting, group;
+    Scene scene;
+};
+
+void planShading(const MeasureOptions& o, std::vector<Plan>& out) {
+    std::vector<int> segments = o.quick ? std::vector<int>{8, 32, 128} : std::vector<int>{4, 8, 16, 32, 64, 128, 256};
+    int w = o.quick ? 320 : 640, h = o.quick ? 240 : 480;
+    struct Method { const char* name; ShadingMode shading; Convention convention; bool renormalize; };
+    const Method methods[] = {
+        {"flat", ShadingMode::flat, Convention::opengl, true},
+        {"gouraud", ShadingMode::gouraud, Convention::opengl, true},
+        {"phong", ShadingMode::phong, Convention::opengl, true},
+        {"phong, not renormalized", ShadingMode::phong, Convention::opengl, false},
+        {"flat (textbook)", ShadingMode::flat, Convention::textbook, true},
+        {"gouraud (textbook)", ShadingMode::gouraud, Convention::textbook, true},
+        {"phong (textbook)", ShadingMode::phong, Convention::textbook, true},
+    };
+    for (const Method& m : methods)
+        for (int n : segments) {
+            Scene s = litSphere(n, m.shading, m.convention, w, h);
+            s.renormalize = m.renormalize;
+            out.push_back({"shading", m.name, std::to_string(n) + " segments",
+                           m.convention == Convention::opengl ? "opengl" : "textbook", s});
+        }
+}
+
+void planStepping(const MeasureOptions& o, std::vector<Plan>& out) {
+    std::vector<int> tilts = o.quick ? std::vector<int>{0, 60, 85} : std::vector<int>{0, 30, 45, 60, 75, 85};
+    int size = o.quick ? 256 : 512;
+    struct Method { std::string name; TextureStepping stepping; int every; };
+    const Method methods[] = {{"affine", TextureStepping::affine, 16},
+                              {"affine, exact every 8", TextureStepping::corrected, 8},
+                              {"affine, exact every 16", TextureStepping::corrected, 16},
+                              {"affine, exact every 32", TextureStepping::corrected, 32},
+                              {"hyperbolic", TextureStepping::hyperbolic, 16}};
+    for (const Method& m : methods)
+        for (int tilt : tilts)
+            out.push_back({"stepping", m.name, std::to_string(tilt) + " deg", std::to_string(tilt) + " deg",
+                           tiltedFace(tilt, size, 256, m.stepping, m.every)});
+}
+
+void planFiltering(const MeasureOptions& o, std::vector<Plan>& out) {
+    int size = o.quick ? 128 : 256;
+    struct Setting { const char* name; double tilt; int texels, check; };
+    const Setting settings[] = {{"magnified", 0, 16, 2}, {"minified", 0, 1024, 4}, {"minified, 60 deg", 60, 1024, 4}};
+    for (TextureFilter filter : {TextureFilter::nearest, TextureFilter::linear})
+        for (const Setting& st : settings) {
+            Scene s = tiltedFace(st.tilt, size, st.texels, TextureStepping::hyperbolic);
+            s.textures[0] = makeCheckerboard(st.texels, st.check, glm::vec3(0.9f, 0.2f, 0.1f), glm::vec3(1));
+            s.objects[0].texture.filter = filter;
+            out.push_back({"filtering", filter == TextureFilter::nearest ? "nearest" : "bilinear", st.name, st.name, s});
+        }
+}
+
+void planShadows(const MeasureOptions& o, std::vector<Plan>& out) {
+    if (!o.shadowScene) return;
+    Scene base = *o.shadowScene;
+    resize(base, 320, 240);
+    Scene projected = base;
+    projected.shadows.method = ShadowMethod::projected;
+    out.push_back({"shadows", "projected", "on the plane", "", projected});
+    std::vector<int> resolutions = o.quick ? std::vector<int>{64, 256, 1024} : std::vector<int>{64, 256, 1024, 2048, 4096};
+    struct Bias { const char* name; float bias, slope; };
+    const Bias biases[] = {{"buffer, no bias", 0, 0}, {"buffer, bias 0.0005 + slope 2", 0.0005f, 2}, {"buffer, bias 0.05 + slope 2", 0.05f, 2}};
+    for (const Bias& b : biases)
+        for (int n : resolutions) {
+            Scene s = base;
+            s.shadows.method = ShadowMethod::buffer;
+            s.shadows.resolution = n;
+            s.shadows.bias = b.bias;
+            s.shadows.slopeBias = b.slope;
+            out.push_back({"shadows", b.name, std::to_string(n), "", s});
+        }
+}
+
+MeasurePoint run(const Plan& p, int repeats) {
+    MeasurePoint m{p.family, p.method, p.setting, p.group, 0, 0, 0, "", 0, false, p.scene};
+    m.ms = medianMs(p.scene, repeats);
+    const Scene& s = p.scene;
+    if (p.family == "shading") {
+        Reference ref = exactSphere(s);
+        Image image = render(s);
+        ImageError e = imageError(image, ref, s.background);
+        m.rmse = e.rmse, m.max = e.max;
+        m.failure = "highlight peak lost";
+        m.failureCount = peak(ref.image, ref.covered) - peak(image, ref.covered);
+    } else if (p.family == "stepping") {
+        Reference ref = exactTexturedFace(s, 1, TextureFilter::nearest);
+        ImageError e = imageError(render(s), ref, s.background, false);
+        m.rmse = e.rmse, m.max = e.max;
+        m.failure = "(s, t) RMSE, texels";
+        m.failureCount = steppingError(s).rmse;
+    } else if (p.family == "filtering") {
+        Reference ref = exactTexturedFace(s, 4, TextureFilter::linear);
+        ImageError e = imageError(render(s), ref, s.background, false);
+        m.rmse = e.rmse, m.max = e.max;
+        m.failure = "pixels off by more than 2";
+        m.failureCount = double(e.differing);
+    } else {
+        ShadowErrors e = shadowErrors(s);
+        m.rmse = m.max = 100.0 * e.wrongShare();
+        m.failure = s.shadows.method == ShadowMethod::projected ? "missed pixels" : "acne pixels";
+        m.failureCount = double(s.shadows.method == ShadowMethod::projected ? e.missed : e.acne);
+    }
+    return m;
+}
+
+}  // namespace
+
+Scene litSphere(int segments, ShadingMode shading, Convention convention, int width, int height) {
+    Scene s;  // assets/scenes/lit-sphere.json, in code
+    s.width = width, s.height = height;
+    s.background = glm::vec3(0.1f, 0.1f, 0.15f);
+    s.shading = shading;
+    s.convention = convention;
+    s.globalAmbient = glm::vec3(convention == Convention::opengl ? 0.2f : 0.0f);
+    s.camera.set({0, 0, 5}, {0, 0, 0}, {0, 1, 0});
+    s.camera.setShape(35, float(width) / float(height), 0.5f, 50);
+    Light light;
+    light.position = glm::vec4(3, 4, 5, 1);
+    light.ambient = glm::vec3(0.1f), light.diffuse = glm::vec3(0.9f), light.specular = glm::vec3(1);
+    s.lights.push_back(light);
+    Material red;
+    red.ambient = {0.3f, 0.05f, 0.05f}, red.diffuse = {0.8f, 0.1f, 0.1f}, red.specular = glm::vec3(0.9f), red.shininess = 40;
+    s.materials.push_back(red);
+    Object o;
+    o.mesh = makeSphere(segments);
+    o.material = 1;
+    s.objects.push_back(o);
+    return s;
+}
+
+const std::vector<std::string>& measureFamilies() {
+    static const std::vector<std::string> names{"shading", "stepping", "filtering", "shadows"};
+    return names;
+}
+
+std::string errorUnit(const std::string& family) { return family == "shadows" ? "% of visible pixels" : "0..255"; }
+
+void markPareto(std::vector<MeasurePoint>& points) {
+    for (MeasurePoint& p : points) {
+        p.pareto = true;
+        for (const MeasurePoint& q : points)
+            if (&q != &p && q.family == p.family && q.group == p.group && q.ms <= p.ms && q.rmse <= p.rmse && (q.ms < p.ms || q.rmse < p.rmse)) {
+                p.pareto = false;
+                break;
+            }
+    }
+}
+
+std::vector<Cheapest> cheapestWithin(const std::vector<MeasurePoint>& points, double budget) {
+    std::vector<Cheapest> out;
+    auto best = [&](const std::string& family, const std::string& group, const std::string& method) {
+        Cheapest c{family, group, method, nullptr};
+        for (const MeasurePoint& p : points)
+            if (p.family == family && p.group == group && (method.empty() || p.method == method) && p.rmse <= budget &&
+                (!c.point || p.ms < c.point->ms))
+                c.point = &p;
+        return c;
+    };
+    for (const std::string& family : measureFamilies()) {
+        std::vector<std::string> groups;
+        for (const MeasurePoint& p : points)
+            if (p.family == family && std::find(groups.begin(), groups.end(), p.group) == groups.end()) groups.push_back(p.group);
+        for (const std::string& group : groups) {
+            out.push_back(best(family, group, ""));
+            std::vector<std::string> methods;
+            for (const MeasurePoint& p : points)
+                if (p.family == family && p.group == group && std::find(methods.begin(), methods.end(), p.method) == methods.end())
+                    methods.push_back(p.method);
+            for (const std::string& m : methods) out.push_back(best(family, group, m));
+        }
+    }
+    return out;
+}
+
+std::vector<MeasurePoint> measure(const MeasureOptions& options) {
+    for (const std::string& f : options.families)
+        if (std::find(measureFamilies().begin(), measureFamilies().end(), f) == measureFamilies().end())
+            throw std::invalid_argument("unknown family \"" + f + "\" (shading, stepping, filtering or shadows)");
+    auto wanted = [&](const char* f) {
+        return options.families.empty() || std::find(options.families.begin(), options.families.end(), f) != options.families.end();
+    };
+    std::vector<Plan> plans;
+    if (wanted("shading")) planShading(options, plans);
+    if (wanted("stepping")) planStepping(options, plans);
+    if (wanted("filtering")) planFiltering(options, plans);
+    if (wanted("shadows")) planShadows(options, plans);
+    int repeats = options.repeats > 0 ? options.repeats : (options.quick ? 3 : 7);
+    std::vector<MeasurePoint> points;
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+        if (options.progress) options.progress(int(i), int(plans.size()), plans[i].family + " " + plans[i].method + " " + plans[i].setting);
+        points.push_back(run(plans[i], repeats));
+    }
+    if (options.progress) options.progress(int(plans.size()), int(plans.size()), "done");
+    markPareto(points);
+    return points;
+}
+
+}  // namespace rs

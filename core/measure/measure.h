@@ -1,0 +1,74 @@
+// core/measure/measure.h: speed against accuracy, one table for every method.
+//
+// For each family of methods and each setting: the fast path's time per frame (the
+// median of repeated renders in this process) and its error against the family's exact
+// reference (exact.h), RMSE and max in 0..255 units, plus the method's own named failure
+// where it has one. Families:
+//   shading    flat, Gouraud, Phong (and Phong without renormalizing) on the lit sphere
+//              at 4 ... 256 segments, in both conventions; failure: the highlight's peak
+//              lost (0..255)
+//   stepping   affine, affine corrected every 8/16/32 pixels, hyperbolic, on a face tilted
+//              0 ... 85 degrees; failure: RMSE of (s, t) in texels
+//   filtering  nearest and bilinear, magnified and minified, against 4 x 4 samples a pixel;
+//              failure: pixels off by more than 2
+//   shadows    projected and the shadow buffer at 64 ... 4096 and three biases, against
+//              rays to the light; error: the share of visible pixels wrong (percent)
+// The Pareto front of a family is the points no other point beats in both time and error.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/scene/scene.h"
+
+namespace rs {
+
+struct MeasurePoint {
+    std::string family;      // shading, stepping, filtering, shadows
+    std::string method;      // the series: "gouraud", "phong (textbook)", "affine every 16", ...
+    std::string setting;     // the point's label: "32 segments", "60 deg", "1024, bias 0.0005"
+    std::string group;       // the scene it is measured on: fronts compare points of one group
+                             // (shading: the convention; stepping, filtering: the setting)
+    double ms = 0;           // time per frame, median
+    double rmse = 0;         // error against the reference (the family's unit)
+    double max = 0;
+    std::string failure;     // the method's own failure count's name ("" none)
+    double failureCount = 0;
+    bool pareto = false;     // on its family's front
+    Scene scene;             // what was rendered (the app shows it when the point is picked)
+};
+
+struct MeasureOptions {
+    std::vector<std::string> families;   // empty: all
+    bool quick = false;                  // fewer settings, smaller images, fewer repeats
+    int repeats = 0;                     // renders timed per point (0: 3 quick, 7 full)
+    std::optional<Scene> shadowScene;    // the shadows family's scene (none: that family is left out)
+    std::function<void(int done, int total, const std::string& what)> progress;  // optional
+};
+
+// The families measure() knows, in order, and each one's error unit.
+const std::vector<std::string>& measureFamilies();
+std::string errorUnit(const std::string& family);  // "0..255" or "% of visible pixels"
+
+// Every point of every family asked for, the Pareto fronts marked. Throws
+// std::invalid_argument naming an unknown family.
+std::vector<MeasurePoint> measure(const MeasureOptions& options);
+
+// Marks each group's front: a point is on it when no point of its family and group is at
+// least as fast and as accurate and strictly better in one.
+void markPareto(std::vector<MeasurePoint>& points);
+
+// "Model no more than a scene needs": the cheapest point of each family and group, and of
+// each method in it, whose RMSE is at most budget (none where no point is). Family order.
+struct Cheapest {
+    std::string family, group, method;  // method "": the cheapest of the whole group
+    const MeasurePoint* point = nullptr;  // null: nothing stays within the budget
+};
+std::vector<Cheapest> cheapestWithin(const std::vector<MeasurePoint>& points, double budget);
+
+// The scenes measured (also for tests): the lit sphere at segments, width x height.
+Scene litSphere(int segments, ShadingMode shading, Convention convention, int width, int height);
+
+}  // namespace rs
