@@ -16,7 +16,7 @@ rs_test(core_tests camera_test.cpp shading_test.cpp mesh_test.cpp scene_test.cpp
 target_link_libraries(core_tests PRIVATE rs_core)
 
 rs_test(pipeline_tests tiler_test.cpp stability_test.cpp timeline_test.cpp values_test.cpp stepping_test.cpp
-        specular_test.cpp shadow_test.cpp shadow_buffer_test.cpp)
+        specular_test.cpp shadow_test.cpp shadow_buffer_test.cpp measure_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE rs_core_io)
 
 rs_test(io_tests scene_json_test.cpp obj_test.cpp image_io_test.cpp)
@@ -33,6 +33,11 @@ target_link_libraries(gui_model_tests PRIVATE rs_gui_model)
 add_test(NAME CliBehavesAsDocumented
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:rasterstep-cli> ${CMAKE_SOURCE_DIR})
 set_tests_properties(CliBehavesAsDocumented PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}")
+
+# measure --quick, as CI checks it: every method, finite numbers, the fronts, the orderings.
+add_test(NAME MeasureQuickIsComplete
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/measure_cli_test.sh $<TARGET_FILE:rasterstep-cli>)
+set_tests_properties(MeasureQuickIsComplete PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}" TIMEOUT 900)
 
 # rasterstep, the window app, under Xvfb: screenshots checked by region.
 add_test(NAME AppUnderXvfb

@@ -2,6 +2,7 @@
 // [--svg OUT] [--json] [--budget E]`: speed against accuracy (core/measure/measure.h).
 // A progress bar on stderr; the table on stdout (or JSON); the chart as SVG; with
 // --budget, the cheapest method and setting of each family within that error.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -71,6 +72,9 @@ Action addMeasureVerb(CLI::App& app) {
         ->check(CLI::Range(1, 1000));
     verb->add_option("--shadow-scene", o->shadowScene, "The shadows family's scene (default: the example shadow-box.json)");
     return [o]() {
+        for (const std::string& f : o->families)  // before anything is loaded or a folder made
+            if (std::find(measureFamilies().begin(), measureFamilies().end(), f) == measureFamilies().end())
+                throw UsageError("--family: unknown family \"" + f + "\" (shading, stepping, filtering or shadows)");
         MeasureOptions options;
         options.families = o->families;
         options.quick = o->quick;
@@ -80,12 +84,7 @@ Action addMeasureVerb(CLI::App& app) {
         if (shadows) options.shadowScene = loadScene(o->shadowScene.empty() ? assetsDirectory() + "/scenes/shadow-box.json" : o->shadowScene);
         if (!o->csv.empty()) prepareOutput(o->csv);
         if (!o->svg.empty()) prepareOutput(o->svg);
-        std::vector<MeasurePoint> points;
-        try {
-            points = measure(options);
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(std::string("--family: ") + e.what());
-        }
+        std::vector<MeasurePoint> points = measure(options);
         if (!o->csv.empty()) writeTextFile(o->csv, measureCsv(points));
         if (!o->svg.empty()) writeTextFile(o->svg, chartSvg(points));
         std::vector<Cheapest> cheapest;
