@@ -31,6 +31,7 @@ add_library(rs_core STATIC
   measure/exact.cpp
   measure/measure.cpp
   measure/chart.cpp
+  measure/needs.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)

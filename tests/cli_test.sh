@@ -258,6 +258,12 @@ expect explain-outside-line one_line_error "outside the 64 x 48 image"
 check explain-bad-pixel 2 "$cli" explain "$quad" --pixel here
 expect explain-bad-pixel-line one_line_error "--pixel: expected X,Y"
 
+# render notes, on one line to stderr, a scene that models more than its image shows.
+check render-notes-texture 0 "$cli" render "$src/assets/scenes/textured-cube.json" --size 64x48 -o "$work/tiny.png"
+expect render-notes-one-line one_line_error "16 x 16 would do"
+check render-no-note 0 "$cli" render "$src/assets/scenes/textured-cube.json" -o "$work/full.png"
+expect render-no-note-quiet test ! -s "$work/err"
+
 # bench: one JSON object with every renderer's speed and the ratios.
 check bench 0 "$cli" bench "$quad" --frames 2
 expect bench-json python3 -c "

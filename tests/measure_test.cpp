@@ -8,6 +8,7 @@
 #include "core/measure/chart.h"
 #include "core/measure/exact.h"
 #include "core/measure/measure.h"
+#include "core/measure/needs.h"
 #include "core/pipeline/pipeline.h"
 #include "core/scene/mesh.h"
 #include "core/texture/stepping_error.h"
@@ -182,6 +183,31 @@ TEST(Measure, TheOrderingsTheNotesPredictHold) {
     MeasureOptions unknown;
     unknown.families = {"colour"};
     EXPECT_THROW(measure(unknown), std::invalid_argument);
+}
+
+TEST(Needs, AMeshOfFacesUnderAPixelIsNotedAndOneThatShowsIsNot) {
+    // 256 segments: 32,768 faces on a sphere about 45 pixels across (160 x 120): most under
+    // a pixel. 16 segments at 640 x 480: 128 faces, each hundreds of pixels.
+    std::vector<ModellingNote> fine = modellingNotes(litSphere(256, ShadingMode::gouraud, Convention::opengl, 160, 120));
+    ASSERT_EQ(fine.size(), 1u);
+    EXPECT_EQ(fine[0].object, 0);
+    EXPECT_NE(fine[0].text.find("cover under a pixel"), std::string::npos) << fine[0].text;
+    EXPECT_TRUE(modellingNotes(litSphere(16, ShadingMode::gouraud, Convention::opengl, 640, 480)).empty());
+    // Seen from behind (the eye inside it) nothing is on screen to note.
+    Scene inside = litSphere(256, ShadingMode::gouraud, Convention::opengl, 160, 120);
+    inside.camera.set({0, 0, 0.5f}, {0, 0, 0}, {0, 1, 0});
+    for (const ModellingNote& n : modellingNotes(inside)) EXPECT_EQ(n.text.find("texture"), std::string::npos);
+}
+
+TEST(Needs, ATextureFarLargerThanItsFaceIsNotedWithWhatWouldDo) {
+    // The 2 x 2 face at distance 3 under a 60-degree view spans 2 / (2 * 3 tan 30) = 0.577 of
+    // the 64 x 64 image each way: 36.95^2 = 1365 pixels. 1024 x 1024 texels is 768 times
+    // that; halving both sides until within 4 times the pixels (5460): 64 x 64 (4096).
+    std::vector<ModellingNote> big = modellingNotes(tiltedFace(0, 64, 1024, TextureStepping::hyperbolic));
+    ASSERT_EQ(big.size(), 1u);
+    EXPECT_NE(big[0].text.find("1024 x 1024 texels for about 1365 pixels"), std::string::npos) << big[0].text;
+    EXPECT_NE(big[0].text.find("64 x 64 would do"), std::string::npos) << big[0].text;
+    EXPECT_TRUE(modellingNotes(tiltedFace(0, 512, 256, TextureStepping::hyperbolic)).empty());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "app/cli/scene_options.h"
 #include "app/cli/verbs.h"
 #include "core/io/image_io.h"
+#include "core/measure/needs.h"
 #include "core/pipeline/pipeline.h"
 
 namespace rs::cli {
@@ -32,6 +33,13 @@ Action addRenderVerb(CLI::App& app) {
         Scene scene = loadWithOptions(options->scene);
         std::vector<ShadingMode> modes = {scene.shading};
         if (options->scene.shading == "all") modes = {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
+        // "Model no more than a scene needs": one line, when it models far more than its image shows.
+        std::vector<ModellingNote> notes = modellingNotes(scene);
+        if (!notes.empty()) {
+            std::string line = "rasterstep-cli: note: more than this image can show: ";
+            for (std::size_t i = 0; i < notes.size(); ++i) line += (i ? "; " : "") + notes[i].text;
+            std::cerr << line << "\n";
+        }
         prepareOutput(options->output);
         for (ShadingMode mode : modes) {
             scene.shading = mode;
