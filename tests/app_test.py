@@ -218,6 +218,19 @@ expect("textured-exit", code == 0, err)
 view = region(pixels(shot), *TEXTURE_VIEW)
 expect("texture-view-shows-texture", view["green"] > 0.1, str(view))  # the last face's green checks
 
+# The chart: a quick measurement drawn as series of colored points and lines in its tab,
+# and point 0 (flat shading, 8 segments) opened as a click would: the final image is that
+# sphere and the OpenGL view its error against the exact reference, red and yellow.
+shot = os.path.join(work, "chart.png")
+code, out, err = run("--chart", "--chart-pick", "0", "--screenshot", shot, "--frames", "5")
+expect("chart-exit", code == 0, err)
+expect("chart-opened-the-point", "measured: flat, 8 segments" in out, out)
+image = pixels(shot)
+chart = region(image, 0.65 * W, 0.40 * H, 0.99 * W, 0.60 * H)
+expect("chart-has-series", chart["saturated"] > 0.003 and chart["green"] > 0.001, str(chart))
+error_map = region(image, 0.83 * W, 100, 0.99 * W, 210)
+expect("chart-error-map", error_map["saturated"] > 0.05 and error_map["red"] > 0.005, str(error_map))
+
 # A bad scene on the command line: one line naming the file and the field; no PNG.
 bad = os.path.join(work, "bad.json")
 with open(bad, "w") as f:

@@ -19,6 +19,7 @@
 #include "app/gui/session.h"
 #include "core/image/image.h"
 #include "core/io/scene_json.h"
+#include "core/measure/measure.h"
 #include "core/pipeline/pipeline.h"
 #include "core/trace/span_values.h"
 
@@ -251,6 +252,35 @@ TEST(Formulas, VertexShadingEndsInTheRecordedColor) {
         EXPECT_TRUE(contains(lines, "clamped to [0, 1]: " + format(v.color, 3))) << joined(lines);
         EXPECT_TRUE(contains(lines, "lambert = max(0, s.m)")) << joined(lines);
     }
+}
+
+// A point picked on the chart opens its scene, and the session keeps its error against the
+// exact reference: a coarse flat sphere is far off on many more pixels than a fine Phong one,
+// and the map follows an edit (switching the same mesh to Phong shading shrinks it).
+TEST(Session, APointFromTheChartOpensWithItsErrorAgainstTheExactReference) {
+    auto wrong = [](const Image& map) {  // heat map pixels off by 32 or more (yellow)
+        long n = 0;
+        for (int y = 0; y < map.height; ++y)
+            for (int x = 0; x < map.width; ++x) n += map.at(x, y)[0] == 255 && map.at(x, y)[1] == 255 && map.at(x, y)[2] == 0;
+        return n;
+    };
+    Session s;
+    s.openMeasured(litSphere(8, ShadingMode::flat, Convention::opengl, 160, 120), "measured: flat, 8 segments", "shading");
+    ASSERT_EQ(s.errorMap().width, 160);
+    EXPECT_EQ(s.measuredFamily(), "shading");
+    long coarse = wrong(s.errorMap());
+    s.scene().shading = ShadingMode::phong;
+    s.changed();
+    s.update();
+    long phong = wrong(s.errorMap());
+    s.openMeasured(litSphere(128, ShadingMode::phong, Convention::opengl, 160, 120), "measured: phong, 128 segments", "shading");
+    long fine = wrong(s.errorMap());
+    EXPECT_GT(coarse, 300);
+    EXPECT_LT(phong, coarse);
+    EXPECT_LT(fine * 4, coarse);
+    ASSERT_TRUE(s.open(scenePath("tiler-quad.json")));
+    EXPECT_TRUE(s.errorMap().rgb.empty());  // a scene file has no reference
+    EXPECT_EQ(s.measuredFamily(), "");
 }
 
 TEST(Session, ABadSceneKeepsTheOneThatWasOpen) {

@@ -49,6 +49,8 @@ struct Options {
     double rate = 240;           // steps per second when playing
     std::string openLater;       // after the first frame, open this as the Open box does
     float fontScale = 1.0f;      // the lecture hall's font size
+    bool chart = false;          // start a quick measurement and show the chart
+    int chartPick = -1;          // once measured, open this point as a click would
 };
 
 // "WxH" as a size, or a UsageError naming the option.
@@ -70,6 +72,7 @@ struct Views {
     OpenGLView opengl;
     TextureView texture;
     LightView light;
+    ChartView chart;
     std::optional<Panel> reveal;  // a panel to bring into view next frame
     int pickShown = -1;           // the session's pick revision last seen
     std::string opened;           // the scene last opened (a textured one shows its texture view)
@@ -87,8 +90,13 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     }
     if (session.path() != v.opened) {
         v.opened = session.path();
-        if (!session.scene().textures.empty()) v.reveal = Panel::texture;
-        if (session.scene().shadows.method == ShadowMethod::buffer) v.reveal = Panel::light;
+        v.form.path = shownPath(session.path());
+        if (session.path() == v.chart.opened) {
+            v.reveal = Panel::opengl;  // picked on the chart: show its error, and leave the chart's tab alone
+        } else {
+            if (!session.scene().textures.empty()) v.reveal = Panel::texture;
+            if (session.scene().shadows.method == ShadowMethod::buffer) v.reveal = Panel::light;
+        }
     }
     ImGuiIO& io = ImGui::GetIO();
     Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout);
@@ -104,6 +112,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
             case Panel::inspector: return inspectorPanel(session);
             case Panel::texture: return texturePanel(session, v.texture);
             case Panel::light: return lightPanel(session, v.light);
+            case Panel::chart: return chartPanel(session, v.chart);
         }
     }, v.reveal);
     drawSplitters(l, v.comfort.layout);
@@ -188,6 +197,10 @@ int run(const Options& o) {
                                                              scenes + "tiler-quad.json", scenes + "shared-edge.json",
                                                              scenes + "cube-directional.json"});
     }
+    if (o.chart) {
+        startMeasure(views.chart, true, 1);
+        views.reveal = Panel::chart;
+    }
     views.comfort.fontScale = o.fontScale;
     views.comfort.layout.presentation = o.present;
     // A lecturer's first frame is step 0, paused, unless asked to play.
@@ -197,7 +210,9 @@ int run(const Options& o) {
     std::vector<double> cpu, wall;
     Pacer pacer;
     Clock::time_point last = Clock::now();
-    for (int frame = 1; !window.shouldClose(); ++frame) {
+    int frame = 0;  // frames counted towards --frames (not while a --chart measurement runs)
+    while (!window.shouldClose()) {
+        if (!views.chart.job) ++frame;
         Clock::time_point start = Clock::now();
         double cpuStart = processSeconds();
         double dt = o.benchFrames > 0 ? 1.0 / 60 : std::chrono::duration<double>(start - last).count();
@@ -206,6 +221,7 @@ int run(const Options& o) {
         // Update: re-record after edits, then play.
         if (frame == 2 && !o.openLater.empty() && !session.open(o.openLater))
             std::cerr << "rasterstep: " << session.error() << "\n";
+        if (collectMeasure(views.chart) && o.chartPick >= 0) pickMeasured(session, views.chart, o.chartPick);
         session.update();
         views.playback.advance(session, std::min(dt, 0.1));
         if (views.comfort.fullscreen != window.fullscreen()) window.setFullscreen(views.comfort.fullscreen);
@@ -267,6 +283,9 @@ int main(int argc, char** argv) {
     app.add_option("--record-budget", o.recordBudgetMB, "memory the stage recording may take, in MB (default 2048)")
         ->check(CLI::Range(1, 1 << 20));
     app.add_option("--final-size", o.finalSize, "final image resolution WxH (default: the scene's)");
+    app.add_flag("--chart", o.chart, "start a quick measurement of every method (speed against accuracy) and show the chart");
+    app.add_option("--chart-pick", o.chartPick, "with --chart: once measured, open point N as clicking it does")
+        ->check(CLI::Range(0, 100000));
     app.add_option("--rate", o.rate, "playing rate, steps per second")->check(CLI::Range(rs::gui::kSlowestRate, rs::gui::kFastestRate));
     try {
         app.parse(argc, argv);

@@ -18,6 +18,28 @@ void openglPanel(const Session& session, OpenGLView& view) {
         view.heat.upload(heatMap(session.finalImage(), gl));
         view.shown = session.revision();
     }
+    // A scene opened from the chart: its error against the exact reference, by core.
+    const Image& error = session.errorMap();
+    if (!error.rgb.empty()) {
+        if (view.errorShown != session.revision()) {
+            view.errorMap.upload(error);
+            view.errorShown = session.revision();
+        }
+        ImGui::Checkbox("error vs exact", &view.againstReference);
+        tip("Instead of OpenGL: where core's image differs from the exact reference its method is measured against (the chart's error)");
+        if (view.againstReference) {
+            bool shadows = session.measuredFamily() == "shadows";
+            ImGui::TextWrapped("%s", shadows ? "Each visible pixel's verdict against rays cast to the light: gray agree "
+                                               "(dark in shadow), red acne (shadowed but lit), blue missed (lit but in shadow)."
+                                             : "Core's image against the exact reference (ray-traced): dim where equal, red "
+                                               "where not, brighter for more.");
+            ImVec2 avail = ImGui::GetContentRegionAvail();
+            float scale = std::min(avail.x / std::max(error.width, 1), avail.y / std::max(error.height, 1));
+            if (scale > 0)
+                ImGui::Image((ImTextureID)(intptr_t)view.errorMap.id(), ImVec2(error.width * scale, error.height * scale));
+            return;
+        }
+    }
     ImGui::Checkbox("difference heat map", &view.heatMap);
     tip("Show where core's image and OpenGL's differ, brighter where they differ more");
     const Comparison& c = view.comparison;

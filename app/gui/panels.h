@@ -5,9 +5,13 @@
 // state storage on user side". The structs below are that view state.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -18,6 +22,7 @@
 #include "app/gui/playback.h"
 #include "app/gui/session.h"
 #include "core/image/compare.h"
+#include "core/measure/measure.h"
 
 namespace rs::gui {
 
@@ -79,9 +84,44 @@ struct OpenGLView {
     GlrefTarget target;
     GlTexture texture, heat;
     bool heatMap = false;  // show where core's final image and OpenGL's differ
+    bool againstReference = true;  // a measured scene: its error against the exact reference instead
+    GlTexture errorMap;    // that error, as the session holds it
+    int errorShown = -1;   // the session revision it holds
     int shown = -1;        // the session revision drawn
     Comparison comparison;
 };
+
+// A measurement running on a thread of its own (core/measure), so the app keeps drawing.
+struct MeasureJob {
+    std::thread thread;
+    std::atomic<int> done{0}, total{1};
+    std::atomic<bool> cancel{false}, finished{false};
+    std::mutex mutex;                 // guards what and result
+    std::string what;                 // the point being measured
+    std::vector<MeasurePoint> result;
+    ~MeasureJob() {
+        cancel = true;  // the point under way finishes, then it stops
+        if (thread.joinable()) thread.join();
+    }
+};
+
+// The speed-against-accuracy chart: the last measurement, one family shown at a time.
+struct ChartView {
+    std::vector<MeasurePoint> points;
+    int family = 0;                    // index into measureFamilies()
+    int picked = -1;                   // the point whose scene is open (index into points)
+    std::unique_ptr<MeasureJob> job;   // null: none running
+    std::string note;                  // what the last run or pick said
+    std::string opened;                // the session path of the scene the last pick opened
+};
+
+// Starts a measurement (quick or full) on its own thread, unless one is running;
+// collectMeasure takes its points once it has finished (each frame; true when it did).
+void startMeasure(ChartView& view, bool quick, int repeats = 0);
+bool collectMeasure(ChartView& view);
+// Opens point `index`'s scene, as clicking it does: the final image shows that method and
+// setting, the OpenGL view its error against the exact reference.
+void pickMeasured(Session& session, ChartView& view, int index);
 
 struct SceneForm {
     std::string path;  // the path being typed in the open box
@@ -119,6 +159,7 @@ void cameraPanel(Session& session, CameraView& view);
 void openglPanel(const Session& session, OpenGLView& view);
 void texturePanel(Session& session, TextureView& view);
 void lightPanel(Session& session, LightView& view);
+void chartPanel(Session& session, ChartView& view);
 
 // The shadow buffer as a picture: unloaded elements (still 1.0) dark blue, loaded ones gray
 // from bright (lo, near the light) to dark (hi). The light view and, during the light

@@ -8,6 +8,7 @@
 #include "core/io/files.h"
 #include "core/io/scene_json.h"
 #include "core/io/scene_writer.h"
+#include "core/measure/measure.h"
 #include "core/shadow/projected.h"
 #include "core/shadow/shadow_cache.h"
 #include "core/pipeline/pipeline.h"
@@ -32,12 +33,24 @@ bool Session::open(const std::string& path) {
     }
     scene_ = std::move(loaded);
     path_ = path;
+    measuredFamily_.clear();
     error_.clear();
     step_ = -1;  // a new scene starts from its cleared frame
     pickedPixel_.reset();
     rebuild();
     explainAt(final_.width / 2, final_.height / 2);  // the inspector starts at the middle pixel
     return true;
+}
+
+void Session::openMeasured(const Scene& scene, const std::string& name, const std::string& family) {
+    scene_ = scene;
+    path_ = name;
+    measuredFamily_ = family;
+    error_.clear();
+    step_ = -1;
+    pickedPixel_.reset();
+    rebuild();
+    explainAt(final_.width / 2, final_.height / 2);
 }
 
 bool Session::update() {
@@ -71,6 +84,7 @@ void Session::rebuild() {
     final_ = scene_;
     resize(final_, finalSize.x, finalSize.y);
     finalImage_ = render(final_, shadowCache_);  // (the shadow buffer loaded again only if the light sees a change)
+    errorMap_ = measuredFamily_.empty() ? Image() : rs::errorMap(measuredFamily_, final_, finalImage_);
     final_ = withShadows(final_);
 
     // Keep the step where it still exists, and the picked pixel if it is still inside.

@@ -40,6 +40,12 @@ public:
     // Opens a scene file. On failure the scene that was open stays open, and error()
     // holds the one-line reason; returns whether it loaded.
     bool open(const std::string& path);
+    // Opens a scene made in memory (a measured point of the chart), named `name` where a
+    // path would be; its error against `family`'s exact reference is then kept as
+    // errorMap() (core/measure/measure.h), redrawn with every rebuild. open() forgets it.
+    void openMeasured(const Scene& scene, const std::string& name, const std::string& family);
+    const std::string& measuredFamily() const { return measuredFamily_; }
+    const Image& errorMap() const { return errorMap_; }  // empty: none
     const std::string& error() const { return error_; }
     void clearError() { error_.clear(); }
     void setError(std::string e) { error_ = std::move(e); }
@@ -109,6 +115,8 @@ private:
 
     Scene scene_;
     std::string path_, error_, recordingNote_;
+    std::string measuredFamily_;
+    Image errorMap_;
     bool dirty_ = false;
     int revision_ = 0;
     Scene stage_, final_;

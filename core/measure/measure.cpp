@@ -5,6 +5,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "core/image/compare.h"
 #include "core/measure/exact.h"
 #include "core/pipeline/pipeline.h"
 #include "core/scene/mesh.h"
@@ -65,6 +66,8 @@ void planShading(const MeasureOptions& o, std::vector<Plan>& out) {
         for (int n : segments) {
             Scene s = litSphere(n, m.shading, m.convention, w, h);
             s.renormalize = m.renormalize;
+            s.description = std::string("Measured: ") + m.name + " shading of the lit sphere as a mesh of " + std::to_string(n) +
+                            " segments, against the true sphere ray-traced and shaded exactly at each pixel center.";
             out.push_back({"shading", m.name, std::to_string(n) + " segments",
                            m.convention == Convention::opengl ? "opengl" : "textbook", s});
         }
@@ -80,9 +83,12 @@ void planStepping(const MeasureOptions& o, std::vector<Plan>& out) {
                               {"affine, exact every 32", TextureStepping::corrected, 32},
                               {"hyperbolic", TextureStepping::hyperbolic, 16}};
     for (const Method& m : methods)
-        for (int tilt : tilts)
-            out.push_back({"stepping", m.name, std::to_string(tilt) + " deg", std::to_string(tilt) + " deg",
-                           tiltedFace(tilt, size, 256, m.stepping, m.every)});
+        for (int tilt : tilts) {
+            Scene s = tiltedFace(tilt, size, 256, m.stepping, m.every);
+            s.description = "Measured: " + m.name + " texture stepping on a face turned " + std::to_string(tilt) +
+                            " degrees, against (s, t) from an exact ray-plane intersection at each pixel center.";
+            out.push_back({"stepping", m.name, std::to_string(tilt) + " deg", std::to_string(tilt) + " deg", s});
+        }
 }
 
 void planFiltering(const MeasureOptions& o, std::vector<Plan>& out) {
@@ -94,6 +100,8 @@ void planFiltering(const MeasureOptions& o, std::vector<Plan>& out) {
             Scene s = tiltedFace(st.tilt, size, st.texels, TextureStepping::hyperbolic);
             s.textures[0] = makeCheckerboard(st.texels, st.check, glm::vec3(0.9f, 0.2f, 0.1f), glm::vec3(1));
             s.objects[0].texture.filter = filter;
+            s.description = std::string("Measured: ") + (filter == TextureFilter::nearest ? "nearest" : "bilinear") +
+                            " filtering, " + st.name + ", against 4 x 4 exact samples a pixel, averaged.";
             out.push_back({"filtering", filter == TextureFilter::nearest ? "nearest" : "bilinear", st.name, st.name, s});
         }
 }
@@ -104,6 +112,8 @@ void planShadows(const MeasureOptions& o, std::vector<Plan>& out) {
     resize(base, 320, 240);
     Scene projected = base;
     projected.shadows.method = ShadowMethod::projected;
+    projected.description = "Measured: projected shadows (Topic 4's shadows as texture), against rays cast from each "
+                            "visible point to the light.";
     out.push_back({"shadows", "projected", "on the plane", "", projected});
     std::vector<int> resolutions = o.quick ? std::vector<int>{64, 256, 1024} : std::vector<int>{64, 256, 1024, 2048, 4096};
     struct Bias { const char* name; float bias, slope; };
@@ -115,6 +125,8 @@ void planShadows(const MeasureOptions& o, std::vector<Plan>& out) {
             s.shadows.resolution = n;
             s.shadows.bias = b.bias;
             s.shadows.slopeBias = b.slope;
+            s.description = std::string("Measured: the shadow buffer at ") + std::to_string(n) + " x " + std::to_string(n) +
+                            ", " + b.name + ", against rays cast from each visible point to the light.";
             out.push_back({"shadows", b.name, std::to_string(n), "", s});
         }
 }
@@ -220,6 +232,27 @@ std::vector<Cheapest> cheapestWithin(const std::vector<MeasurePoint>& points, do
     return out;
 }
 
+Image errorMap(const std::string& family, const Scene& scene, const Image& rendered) {
+    if (family == "shading") return heatMap(rendered, exactSphere(scene).image);
+    if (family == "stepping") return heatMap(rendered, exactTexturedFace(scene, 1, TextureFilter::nearest).image);
+    if (family == "filtering") return heatMap(rendered, exactTexturedFace(scene, 4, TextureFilter::linear).image);
+    if (family != "shadows") return Image();
+    std::vector<std::int8_t> truth = shadowReference(scene), verdicts = shadowVerdicts(scene);
+    Image map(scene.width, scene.height);
+    for (int y = 0; y < scene.height; ++y)
+        for (int x = 0; x < scene.width; ++x) {
+            std::size_t i = std::size_t(y) * scene.width + x;  // window order, row 0 at the bottom
+            std::uint8_t* p = map.at(x, scene.height - 1 - y);
+            glm::u8vec3 c(12, 12, 16);                                // nothing seen
+            if (truth[i] >= 0 && verdicts[i] >= 0) {
+                if (truth[i] == verdicts[i]) c = truth[i] ? glm::u8vec3(70) : glm::u8vec3(140);  // agree: dark in shadow
+                else c = verdicts[i] ? glm::u8vec3(255, 40, 40) : glm::u8vec3(60, 120, 255);       // acne : missed
+            }
+            p[0] = c.r, p[1] = c.g, p[2] = c.b;
+        }
+    return map;
+}
+
 std::vector<MeasurePoint> measure(const MeasureOptions& options) {
     for (const std::string& f : options.families)
         if (std::find(measureFamilies().begin(), measureFamilies().end(), f) == measureFamilies().end())
@@ -235,10 +268,11 @@ std::vector<MeasurePoint> measure(const MeasureOptions& options) {
     int repeats = options.repeats > 0 ? options.repeats : (options.quick ? 3 : 7);
     std::vector<MeasurePoint> points;
     for (std::size_t i = 0; i < plans.size(); ++i) {
+        if (options.cancelled && options.cancelled()) break;
         if (options.progress) options.progress(int(i), int(plans.size()), plans[i].family + " " + plans[i].method + " " + plans[i].setting);
         points.push_back(run(plans[i], repeats));
     }
-    if (options.progress) options.progress(int(plans.size()), int(plans.size()), "done");
+    if (options.progress && points.size() == plans.size()) options.progress(int(plans.size()), int(plans.size()), "done");
     markPareto(points);
     return points;
 }

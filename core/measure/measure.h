@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/image/image.h"
 #include "core/scene/scene.h"
 
 namespace rs {
@@ -46,6 +47,7 @@ struct MeasureOptions {
     int repeats = 0;                     // renders timed per point (0: 3 quick, 7 full)
     std::optional<Scene> shadowScene;    // the shadows family's scene (none: that family is left out)
     std::function<void(int done, int total, const std::string& what)> progress;  // optional
+    std::function<bool()> cancelled;     // optional: checked before each point; true stops (the points so far are returned)
 };
 
 // The families measure() knows, in order, and each one's error unit.
@@ -67,6 +69,12 @@ struct Cheapest {
     const MeasurePoint* point = nullptr;  // null: nothing stays within the budget
 };
 std::vector<Cheapest> cheapestWithin(const std::vector<MeasurePoint>& points, double budget);
+
+// Where a point's picture is wrong, for showing (the app's OpenGL view): `rendered` (the
+// scene by core) against the family's exact reference as a heat map (compare.h: dim where
+// equal, red where not); for shadows each visible pixel's verdict against the rays' (gray:
+// agree, red: acne, shadowed but lit; blue: missed, lit but in shadow). Unknown family: empty.
+Image errorMap(const std::string& family, const Scene& scene, const Image& rendered);
 
 // The scenes measured (also for tests): the lit sphere at segments, width x height.
 Scene litSphere(int segments, ShadingMode shading, Convention convention, int width, int height);

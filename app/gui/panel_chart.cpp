@@ -1,0 +1,219 @@
+// app/gui/panel_chart.cpp: speed against accuracy (core/measure), drawn with ImDrawList.
+//
+// The same layout as the SVG chart (core/measure/chart.h): one family at a time, time per
+// frame across and error up on log scales, a series per method, the Pareto front dashed.
+// Hovering a point names its method, setting, time and error; clicking it opens its scene,
+// so the final image shows that method at that setting and the OpenGL view its error
+// against the exact reference. A measurement runs on a thread of its own, with progress.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/gui/panels.h"
+#include "core/io/scene_json.h"
+#include "core/measure/chart.h"
+
+namespace rs::gui {
+
+namespace {
+
+ImU32 color(int series, float alpha = 1.0f) {
+    glm::vec3 c = seriesColor(series);
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha));
+}
+
+// A dashed line from a to b (ImDrawList has none).
+void dashed(ImDrawList* d, ImVec2 a, ImVec2 b, ImU32 c, float thickness) {
+    float dx = b.x - a.x, dy = b.y - a.y, length = std::sqrt(dx * dx + dy * dy);
+    for (float t = 0; t < length; t += 10) {
+        float u = std::min(t + 6, length);
+        d->AddLine(ImVec2(a.x + dx * t / length, a.y + dy * t / length), ImVec2(a.x + dx * u / length, a.y + dy * u / length),
+                   c, thickness);
+    }
+}
+
+std::string tick(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+void controls(ChartView& view) {
+    bool running = view.job && !view.job->finished;
+    if (running) {
+        MeasureJob& job = *view.job;
+        std::string what;
+        {
+            std::lock_guard<std::mutex> lock(job.mutex);
+            what = job.what;
+        }
+        ImGui::ProgressBar(float(job.done) / float(std::max(1, int(job.total))), ImVec2(-1, 0),
+                           (std::to_string(job.done) + " / " + std::to_string(job.total)).c_str());
+        ImGui::TextWrapped("measuring %s", what.c_str());
+        if (ImGui::SmallButton("stop")) job.cancel = true;
+        tip("Stop after the point being measured; the points so far are kept");
+        return;
+    }
+    if (ImGui::SmallButton("measure (quick)")) startMeasure(view, true);
+    tip("Every method at a few settings, small images, 3 timed renders each: some seconds");
+    sameLineIfFits(buttonWidth("measure (full)"));
+    if (ImGui::SmallButton("measure (full)")) startMeasure(view, false);
+    tip("Every setting at full size, 7 timed renders each: a few minutes (the committed chart, docs/images/speed-accuracy.svg)");
+    const std::vector<std::string>& families = measureFamilies();
+    for (int i = 0; i < int(families.size()); ++i) {
+        if (i > 0) sameLineIfFits(radioWidth(families[std::size_t(i)].c_str()));
+        ImGui::RadioButton(families[std::size_t(i)].c_str(), &view.family, i);
+    }
+}
+
+}  // namespace
+
+bool collectMeasure(ChartView& view) {
+    if (!view.job || !view.job->finished) return false;
+    {
+        std::lock_guard<std::mutex> lock(view.job->mutex);
+        view.points = std::move(view.job->result);
+    }
+    view.note = std::to_string(view.points.size()) + " points measured";
+    view.picked = -1;
+    view.job->thread.join();
+    view.job.reset();
+    return true;
+}
+
+void pickMeasured(Session& session, ChartView& view, int index) {
+    if (index < 0 || index >= int(view.points.size())) return;
+    const MeasurePoint& q = view.points[std::size_t(index)];
+    view.picked = index;
+    view.opened = "measured: " + q.method + ", " + q.setting;
+    session.openMeasured(q.scene, view.opened, q.family);
+    view.note = "open: " + q.method + ", " + q.setting + " (the OpenGL view shows its error against the exact reference)";
+    view.family = int(std::find(measureFamilies().begin(), measureFamilies().end(), q.family) - measureFamilies().begin());
+}
+
+void startMeasure(ChartView& view, bool quick, int repeats) {
+    if (view.job) return;
+    view.job = std::make_unique<MeasureJob>();
+    MeasureJob* job = view.job.get();
+    MeasureOptions options;
+    options.quick = quick;
+    options.repeats = repeats;
+    try {
+        options.shadowScene = loadScene(assetsDirectory() + "/scenes/shadow-box.json");
+    } catch (const std::exception&) {  // without its scene the shadows family is left out
+    }
+    options.progress = [job](int done, int total, const std::string& what) {
+        job->done = done, job->total = total;
+        std::lock_guard<std::mutex> lock(job->mutex);
+        job->what = what;
+    };
+    options.cancelled = [job] { return bool(job->cancel); };
+    job->thread = std::thread([job, options] {
+        std::vector<MeasurePoint> points = measure(options);
+        markPareto(points);
+        std::lock_guard<std::mutex> lock(job->mutex);
+        job->result = std::move(points);
+        job->finished = true;
+    });
+}
+
+void chartPanel(Session& session, ChartView& view) {
+    controls(view);
+    const std::string& family = measureFamilies()[std::size_t(view.family)];
+    std::vector<ChartPanel> panels = chartPanels(view.points);
+    auto panel = std::find_if(panels.begin(), panels.end(), [&](const ChartPanel& p) { return p.family == family; });
+    if (panel == panels.end()) {
+        ImGui::TextWrapped(view.points.empty() ? "Nothing measured yet: \"measure (quick)\" times every method and "
+                                                 "compares it with an exact reference."
+                                               : "This family was not measured.");
+        return;
+    }
+    if (!view.note.empty()) ImGui::TextWrapped("%s", view.note.c_str());
+    ImGui::TextUnformatted(panel->error.label.c_str());  // the error axis, above it
+    // The plot: room for the error ticks at the left, the time ticks and label below, and
+    // the legend under that, a line per two methods.
+    float line = ImGui::GetTextLineHeightWithSpacing();
+    float legend = line * float((panel->methods.size() + 2) / 2 + 1);
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    float left = ImGui::CalcTextSize("0.0001").x + 6, bottom = 2 * line + 4;
+    ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImVec2 size(std::max(avail.x, 60.0f), std::max(avail.y - legend, 6 * line));
+    ImGui::InvisibleButton("chart", size);
+    bool hovering = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
+    ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - 8, p0.y + size.y - bottom);
+    auto at = [&](double ms, double error) {
+        return ImVec2(a.x + float(panel->time.at(ms)) * (b.x - a.x), b.y - float(panel->error.at(error)) * (b.y - a.y));
+    };
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    ImU32 grid = IM_COL32(90, 90, 100, 255), text = ImGui::GetColorU32(ImGuiCol_Text);
+    d->AddRect(a, b, grid);
+    for (double t : panel->time.ticks) {
+        ImVec2 q = at(t, panel->error.lo);
+        d->AddLine(ImVec2(q.x, a.y), ImVec2(q.x, b.y), IM_COL32(60, 60, 70, 255));
+        std::string label = tick(t);
+        d->AddText(ImVec2(q.x - ImGui::CalcTextSize(label.c_str()).x / 2, b.y + 2), text, label.c_str());
+    }
+    for (double e : panel->error.ticks) {
+        ImVec2 q = at(panel->time.lo, e);
+        d->AddLine(ImVec2(a.x, q.y), ImVec2(b.x, q.y), IM_COL32(60, 60, 70, 255));
+        std::string label = tick(e);
+        d->AddText(ImVec2(a.x - 4 - ImGui::CalcTextSize(label.c_str()).x, q.y - line / 2), text, label.c_str());
+    }
+    const char* xLabel = panel->time.label.c_str();
+    d->AddText(ImVec2((a.x + b.x - ImGui::CalcTextSize(xLabel).x) / 2, b.y + line + 2), text, xLabel);
+    if (panel->zeroOnFloor) d->AddText(ImVec2(a.x + 4, b.y - line), IM_COL32(150, 150, 160, 255), "on the floor: error 0");
+    // The series, each joined in setting order; the point nearest the pointer.
+    int nearest = -1;
+    float best = 10 * 10;
+    ImVec2 mouse = ImGui::GetIO().MousePos;
+    for (int m = 0; m < int(panel->methods.size()); ++m) {
+        ImVec2 last;
+        bool first = true;
+        for (int i = 0; i < int(view.points.size()); ++i) {
+            const MeasurePoint& q = view.points[std::size_t(i)];
+            if (q.family != family || q.method != panel->methods[std::size_t(m)]) continue;
+            ImVec2 c = at(q.ms, q.rmse);
+            if (!first) d->AddLine(last, c, color(m, 0.7f), 1.5f);
+            d->AddCircleFilled(c, 4, color(m));
+            if (i == view.picked) d->AddCircle(c, 8, IM_COL32(255, 80, 255, 255), 0, 2);
+            float dx = c.x - mouse.x, dy = c.y - mouse.y;
+            if (hovering && dx * dx + dy * dy < best) best = dx * dx + dy * dy, nearest = i;
+            last = c, first = false;
+        }
+    }
+    // Each scene's Pareto front, fastest first.
+    std::vector<std::string> groups;
+    for (const MeasurePoint& q : view.points)
+        if (q.family == family && std::find(groups.begin(), groups.end(), q.group) == groups.end()) groups.push_back(q.group);
+    for (const std::string& g : groups) {
+        std::vector<const MeasurePoint*> front;
+        for (const MeasurePoint& q : view.points)
+            if (q.family == family && q.group == g && q.pareto) front.push_back(&q);
+        std::sort(front.begin(), front.end(), [](auto* x, auto* y) { return x->ms < y->ms; });
+        for (std::size_t i = 1; i < front.size(); ++i)
+            dashed(d, at(front[i - 1]->ms, front[i - 1]->rmse), at(front[i]->ms, front[i]->rmse), IM_COL32(240, 240, 240, 255), 2);
+    }
+    if (nearest >= 0) {
+        const MeasurePoint& q = view.points[std::size_t(nearest)];
+        ImGui::SetTooltip("%s, %s\n%.3f ms a frame (median)\nerror: RMSE %.4g, max %.4g (%s)\n%s: %.4g%s\nclick: open it in the "
+                          "final image, its error against the exact reference in the OpenGL view",
+                          q.method.c_str(), q.setting.c_str(), q.ms, q.rmse, q.max, errorUnit(q.family).c_str(),
+                          q.failure.c_str(), q.failureCount, q.pareto ? "\non the Pareto front" : "");
+        if (clicked) pickMeasured(session, view, nearest);
+    }
+    // The legend: the methods' colors, then the front.
+    for (int m = 0; m < int(panel->methods.size()); ++m) {
+        const char* name = panel->methods[std::size_t(m)].c_str();
+        if (m > 0) sameLineIfFits(ImGui::CalcTextSize(name).x + line * 1.5f);
+        ImVec2 c = ImGui::GetCursorScreenPos();
+        d->AddRectFilled(ImVec2(c.x, c.y + line * 0.2f), ImVec2(c.x + line * 0.6f, c.y + line * 0.8f), color(m));
+        ImGui::Dummy(ImVec2(line * 0.8f, line * 0.6f));
+        ImGui::SameLine(0, 2);
+        ImGui::TextUnformatted(name);
+    }
+    sameLineIfFits(ImGui::CalcTextSize("- - Pareto front").x + 8);
+    ImGui::TextUnformatted("- - Pareto front");
+}
+
+}  // namespace rs::gui
