@@ -17,14 +17,15 @@ namespace rs {
 
 namespace {
 
-// The median time of `repeats` renders, after one to warm the caches.
+// The median time of `repeats` renders on one thread (steadier on a shared machine than
+// several, and each method's own cost), after one to warm the caches.
 double medianMs(const Scene& scene, int repeats) {
-    Image warm = render(scene);
+    Image warm = render(scene, 1);
     (void)warm;
     std::vector<double> ms;
     for (int i = 0; i < repeats; ++i) {
         auto start = std::chrono::steady_clock::now();
-        Image image = render(scene);
+        Image image = render(scene, 1);
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     std::sort(ms.begin(), ms.end());

@@ -1,7 +1,7 @@
 // core/measure/measure.h: speed against accuracy, one table for every method.
 //
-// For each family of methods and each setting: the fast path's time per frame (the
-// median of repeated renders in this process) and its error against the family's exact
+// For each family of methods and each setting: the fast path's time per frame on one
+// thread (the median of repeated renders in this process) and its error against the family's exact
 // reference (exact.h), RMSE and max in 0..255 units, plus the method's own named failure
 // where it has one. Families:
 //   shading    flat, Gouraud, Phong (and Phong without renormalizing) on the lit sphere

@@ -56,18 +56,26 @@ constexpr int kBandRows = 32;  // rows per band: a band's color and depth stay i
 // shared out between threads (band b to thread b mod threads), which write only their
 // own rows.
 void fillInBands(const std::vector<BandPolygon>& all, Framebuffer& fb, int threads) {
-    if (threads <= 0) threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
-    int bandRows = threads == 1 ? fb.height() : kBandRows;  // one thread: one band, the image
+    int bandRows = kBandRows;
     int bands = (fb.height() + bandRows - 1) / bandRows;
     threads = std::max(1, std::min(threads, bands));
+    // Each band's polygons, in the scene's order: a band looks at those that reach it only,
+    // not at every polygon of the scene.
+    std::vector<std::vector<int>> inBand(std::size_t(std::max(bands, 0)));
+    for (int i = 0; i < int(all.size()); ++i) {
+        int lo = std::max(all[std::size_t(i)].rowLo, 0) / bandRows, hi = std::min(all[std::size_t(i)].rowHi, fb.height() - 1);
+        if (hi < 0 || lo >= bands) continue;
+        for (int b = lo; b <= hi / bandRows; ++b) inBand[std::size_t(b)].push_back(i);
+    }
     auto work = [&](int first) {
         TilerScratch scratch;
         NullSink sink;
         for (int b = first; b < bands; b += threads) {
             int rowMin = b * bandRows, rowMax = rowMin + bandRows - 1;
-            for (const BandPolygon& p : all)
-                if (p.rowHi >= rowMin && p.rowLo <= rowMax)
-                    fillPolygon(p.polygon, *p.settings, fb, scratch, sink, rowMin, rowMax);
+            for (int i : inBand[std::size_t(b)]) {
+                const BandPolygon& p = all[std::size_t(i)];
+                fillPolygon(p.polygon, *p.settings, fb, scratch, sink, rowMin, rowMax);
+            }
         }
     };
     std::vector<std::thread> helpers;
@@ -97,12 +105,13 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
 
     // The raster stage: each face clipped, divided by w and tiled, then the screen polygons.
     sink.stage(StageRecord{StageKind::raster, passIndex, pass.target, pass.pixelSides});
-    if constexpr (Sink::records) {
+    if (threads <= 0) threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
+    if (Sink::records || threads == 1) {  // one polygon at a time, as it is made
         TilerScratch scratch;
         eachPolygon(scene, pass, objectSettings, vertices, [&](const RasterPolygon& polygon, const TilerSettings& settings) {
             fillPolygon(polygon, settings, target, scratch, sink);
         });
-    } else {
+    } else {  // all made first, then filled a band of rows at a time on several threads
         std::vector<BandPolygon> all;
         eachPolygon(scene, pass, objectSettings, vertices, [&](RasterPolygon& polygon, const TilerSettings& settings) {
             float ymin = polygon.corners[0].screen.y, ymax = ymin;
