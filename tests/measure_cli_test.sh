@@ -20,7 +20,7 @@ points = out["points"]
 methods = {
     "shading": {"flat", "gouraud", "phong", "phong, not renormalized", "flat (textbook)", "gouraud (textbook)", "phong (textbook)"},
     "stepping": {"affine", "affine, exact every 8", "affine, exact every 16", "affine, exact every 32", "hyperbolic"},
-    "filtering": {"nearest", "bilinear"},
+    "filtering": {"nearest", "bilinear", "nearest, mipmap level"},
     "shadows": {"projected", "buffer, no bias", "buffer, bias 0.0005 + slope 2", "buffer, bias 0.05 + slope 2"},
 }
 for family, wanted in methods.items():

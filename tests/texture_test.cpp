@@ -128,5 +128,25 @@ TEST(Texture, CheckerboardAlternatesByCheck) {
     EXPECT_EQ(t.texel(63, 63), glm::u8vec3(255, 0, 0));
 }
 
+TEST(Texture, HalvedAveragesEachTwoByTwo) {
+    // 2 x 2 texels (0, 0, 0), (255, 0, 0), (0, 255, 0), (1, 1, 3) -> one texel, their mean
+    // rounded (sum + 2) / 4: red (256 + 2) / 4 = 64, green the same, blue (3 + 2) / 4 = 1.
+    Texture t;
+    t.columns = t.rows = 2;
+    t.texels = {{0, 0, 0}, {255, 0, 0}, {0, 255, 0}, {1, 1, 3}};
+    Texture h = halved(t);
+    ASSERT_EQ(h.columns, 1);
+    ASSERT_EQ(h.rows, 1);
+    EXPECT_EQ(h.texel(0, 0), glm::u8vec3(64, 64, 1));
+    // A 4 x 1 strip halves along its length only.
+    t.columns = 4, t.rows = 1;
+    t.texels = {{10, 0, 0}, {20, 0, 0}, {30, 0, 0}, {41, 0, 0}};
+    h = halved(t);
+    ASSERT_EQ(h.columns, 2);
+    ASSERT_EQ(h.rows, 1);
+    EXPECT_EQ(h.texel(0, 0).r, 15);
+    EXPECT_EQ(h.texel(1, 0).r, 36);  // (30 + 41 + 1) / 2 = 36
+}
+
 }  // namespace
 }  // namespace rs

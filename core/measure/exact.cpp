@@ -62,7 +62,7 @@ Reference exactSphere(const Scene& scene) {
     return r;
 }
 
-Reference exactTexturedFace(const Scene& scene, int samples, TextureFilter filter) {
+Reference exactTexturedFace(const Scene& scene, int samples, TextureFilter filter, int textureIndex) {
     Reference r = blank(scene);
     if (scene.objects.empty() || scene.textures.empty()) return r;
     const Object& o = scene.objects[0];
@@ -70,7 +70,8 @@ Reference exactTexturedFace(const Scene& scene, int samples, TextureFilter filte
     auto eye = [&](int i) { return glm::dvec3(MV * glm::dvec4(glm::dvec3(o.mesh.positions[std::size_t(i)]), 1)); };
     glm::dvec3 P0 = eye(0), U = eye(1) - P0, V = eye(3) - P0, N = glm::cross(U, V);
     double uu = glm::dot(U, U), uv = glm::dot(U, V), vv = glm::dot(V, V), det = uu * vv - uv * uv;
-    const Texture& texture = scene.textures[std::size_t(std::max(o.texture.texture, 0))];
+    int which = textureIndex >= 0 && textureIndex < int(scene.textures.size()) ? textureIndex : std::max(o.texture.texture, 0);
+    const Texture& texture = scene.textures[std::size_t(which)];
     samples = std::max(samples, 1);
     for (int y = 0; y < scene.height; ++y)
         for (int x = 0; x < scene.width; ++x) {

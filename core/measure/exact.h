@@ -32,8 +32,10 @@ Reference exactSphere(const Scene& scene);
 // The scene's first object taken as the textured parallelogram tiltedFace makes (corners
 // 0, 1, 3 at (s, t) = (0, 0), (1, 0), (0, 1)), decal: each pixel the texture read at the
 // exact (s, t) of samples x samples points spread over it (1: its center), with `filter`,
-// averaged. A pixel is covered when all its points lie on the face.
-Reference exactTexturedFace(const Scene& scene, int samples, TextureFilter filter);
+// averaged. A pixel is covered when all its points lie on the face. The texture read is
+// the object's, or the scene's texture `texture` when given (filtering: the whole one, where
+// the object wears a mipmap level of it).
+Reference exactTexturedFace(const Scene& scene, int samples, TextureFilter filter, int texture = -1);
 
 // How far an image is from a reference, in 0..255 units, over the pixels either covers
 // (`also`: the pixels the method drew, as differing from the background, count too).

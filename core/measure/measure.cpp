@@ -96,14 +96,27 @@ void planFiltering(const MeasureOptions& o, std::vector<Plan>& out) {
     int size = o.quick ? 128 : 256;
     struct Setting { const char* name; double tilt; int texels, check; };
     const Setting settings[] = {{"magnified", 0, 16, 2}, {"minified", 0, 1024, 4}, {"minified, 60 deg", 60, 1024, 4}};
-    for (TextureFilter filter : {TextureFilter::nearest, TextureFilter::linear})
+    // Nearest, bilinear, and nearest on the mipmap level whose texels are about as many as
+    // the face's pixels (the texture halved until a quarter of it would be fewer).
+    const char* methods[] = {"nearest", "bilinear", "nearest, mipmap level"};
+    for (int m = 0; m < 3; ++m)
         for (const Setting& st : settings) {
             Scene s = tiltedFace(st.tilt, size, st.texels, TextureStepping::hyperbolic);
             s.textures[0] = makeCheckerboard(st.texels, st.check, glm::vec3(0.9f, 0.2f, 0.1f), glm::vec3(1));
-            s.objects[0].texture.filter = filter;
-            s.description = std::string("Measured: ") + (filter == TextureFilter::nearest ? "nearest" : "bilinear") +
-                            " filtering, " + st.name + ", against 4 x 4 exact samples a pixel, averaged.";
-            out.push_back({"filtering", filter == TextureFilter::nearest ? "nearest" : "bilinear", st.name, st.name, s});
+            s.objects[0].texture.filter = m == 1 ? TextureFilter::linear : TextureFilter::nearest;
+            if (m == 2) {  // the level is a second texture; the first, whole, stays the reference's
+                std::int64_t area = 0;
+                for (std::uint8_t c : exactTexturedFace(s, 1, TextureFilter::nearest).covered) area += c;
+                Texture level = s.textures[0];
+                while (level.columns > 1 && double(level.columns) * level.rows / 4 >= double(area)) level = halved(level);
+                s.textures.push_back(level);
+                s.objects[0].texture.texture = 1;
+            }
+            const Texture& worn = s.textures.back();
+            s.description = std::string("Measured: ") + methods[m] + " filtering, " + st.name + " (" +
+                            std::to_string(worn.columns) + " x " + std::to_string(worn.rows) +
+                            " texels), against 4 x 4 exact samples a pixel of the whole texture, averaged.";
+            out.push_back({"filtering", methods[m], st.name, st.name, s});
         }
 }
 
@@ -150,7 +163,7 @@ MeasurePoint run(const Plan& p, int repeats) {
         m.failure = "(s, t) RMSE, texels";
         m.failureCount = steppingError(s).rmse;
     } else if (p.family == "filtering") {
-        Reference ref = exactTexturedFace(s, 4, TextureFilter::linear);
+        Reference ref = exactTexturedFace(s, 4, TextureFilter::linear, 0);  // the whole texture
         ImageError e = imageError(render(s), ref, s.background, false);
         m.rmse = e.rmse, m.max = e.max;
         m.failure = "pixels off by more than 2";
@@ -236,7 +249,7 @@ std::vector<Cheapest> cheapestWithin(const std::vector<MeasurePoint>& points, do
 Image errorMap(const std::string& family, const Scene& scene, const Image& rendered) {
     if (family == "shading") return heatMap(rendered, exactSphere(scene).image);
     if (family == "stepping") return heatMap(rendered, exactTexturedFace(scene, 1, TextureFilter::nearest).image);
-    if (family == "filtering") return heatMap(rendered, exactTexturedFace(scene, 4, TextureFilter::linear).image);
+    if (family == "filtering") return heatMap(rendered, exactTexturedFace(scene, 4, TextureFilter::linear, 0).image);
     if (family != "shadows") return Image();
     std::vector<std::int8_t> truth = shadowReference(scene), verdicts = shadowVerdicts(scene);
     Image map(scene.width, scene.height);

@@ -9,7 +9,8 @@
 //              lost (0..255)
 //   stepping   affine, affine corrected every 8/16/32 pixels, hyperbolic, on a face tilted
 //              0 ... 85 degrees; failure: RMSE of (s, t) in texels
-//   filtering  nearest and bilinear, magnified and minified, against 4 x 4 samples a pixel;
+//   filtering  nearest, bilinear, and nearest on a mipmap level (texture/texture.h, halved),
+//              magnified and minified, against 4 x 4 samples a pixel of the whole texture;
 //              failure: pixels off by more than 2
 //   shadows    projected and the shadow buffer at 64 ... 4096 and three biases, against
 //              rays to the light; error: the share of visible pixels wrong (percent)

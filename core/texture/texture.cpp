@@ -33,4 +33,21 @@ glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filt
     return low * (1 - b) + high * b;
 }
 
+Texture halved(const Texture& t) {
+    Texture h;
+    h.name = t.name;
+    h.columns = std::max(1, t.columns / 2), h.rows = std::max(1, t.rows / 2);
+    h.texels.resize(std::size_t(h.columns) * std::size_t(h.rows));
+    int sc = t.columns > 1 ? 2 : 1, sr = t.rows > 1 ? 2 : 1;  // texels averaged along each side
+    for (int r = 0; r < h.rows; ++r)
+        for (int c = 0; c < h.columns; ++c) {
+            glm::ivec3 sum(0);
+            for (int j = 0; j < sr; ++j)
+                for (int i = 0; i < sc; ++i) sum += glm::ivec3(t.texel(c * sc + i, r * sr + j));
+            int n = sc * sr;
+            h.texels[std::size_t(r) * std::size_t(h.columns) + std::size_t(c)] = glm::u8vec3((sum + n / 2) / n);
+        }
+    return h;
+}
+
 }  // namespace rs

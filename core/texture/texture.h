@@ -89,4 +89,10 @@ inline glm::vec3 texelColor(const Texture& texture, glm::ivec2 i) { return glm::
 // texture(s, t): the color read at (s, t), 0..1 per channel.
 glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filter, TextureWrap wrap);
 
+// The texture at half the size each way, each texel the mean (rounded) of the 2 x 2 it
+// replaces: one level of a mipmap. What minification needs (docs/failures.md): nearest
+// on a level the size of the face on screen reads the mean of the texels under a pixel.
+// A side of 1 stays 1 (its texels are averaged in pairs along the other side only).
+Texture halved(const Texture& texture);
+
 }  // namespace rs
