@@ -114,11 +114,12 @@ TEST(SceneJson, NotesTopic6ExampleLoadsAsWritten) {
 
 TEST(SceneJson, EveryExampleSceneLoads) {
     int count = 0;
-    for (const auto& entry : std::filesystem::directory_iterator(kScenes)) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenes)) {  // failures/ too
+        if (entry.path().extension() != ".json") continue;
         EXPECT_NO_THROW(loadScene(entry.path().string())) << entry.path();
         ++count;
     }
-    EXPECT_GE(count, 5);
+    EXPECT_GE(count, 25);
 }
 
 TEST(SceneJson, TransformAppliesTranslateRotateScaleInGlOrder) {

@@ -42,20 +42,22 @@ void errorBox(Session& session) {
     ImGui::Separator();
 }
 
-// The example scenes of assets/scenes, sorted, each labelled with its file and the first
-// words of its description ("tiler-quad: Topic 2's convex quadrilateral ...").
+// The example scenes of assets/scenes and its folders (failures/), sorted, each labelled
+// with its file and the first words of its description ("tiler-quad: Topic 2's convex
+// quadrilateral ...", "failures/mach-bands: Where flat shading fails ...").
 std::vector<std::pair<std::string, std::string>> exampleScenes() {
     std::filesystem::path folder = std::filesystem::path(assetsDirectory()) / "scenes";
     std::vector<std::filesystem::path> files;
     std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(folder, ec))
         if (entry.path().extension() == ".json") files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     std::vector<std::pair<std::string, std::string>> out;
     for (const auto& p : files) {
         std::string about = sceneDescription(p.string());
         if (about.size() > 48) about = about.substr(0, about.rfind(' ', 48)) + " ...";
-        out.emplace_back(p.string(), p.stem().string() + (about.empty() ? "" : ": " + about));
+        std::string name = std::filesystem::relative(p, folder, ec).replace_extension().generic_string();
+        out.emplace_back(p.string(), (name.empty() ? p.stem().string() : name) + (about.empty() ? "" : ": " + about));
     }
     return out;
 }
