@@ -175,6 +175,8 @@ TEST(Measure, TheOrderingsTheNotesPredictHold) {
     EXPECT_LT(at("stepping", "affine, exact every 8", "60 deg").rmse, at("stepping", "affine, exact every 32", "60 deg").rmse);
     EXPECT_LT(at("stepping", "affine", "0 deg").rmse, 1);
     EXPECT_LT(at("filtering", "bilinear", "magnified").rmse, at("filtering", "nearest", "magnified").rmse / 5);
+    EXPECT_LT(at("filtering", "nearest, mipmap level", "minified").rmse, at("filtering", "nearest", "minified").rmse / 5);
+    EXPECT_GT(at("filtering", "bilinear", "minified").rmse, at("filtering", "nearest", "minified").rmse / 2);  // no fix
     EXPECT_GT(at("shadows", "buffer, no bias", "256").rmse, 10 * at("shadows", "buffer, bias 0.0005 + slope 2", "256").rmse);
     EXPECT_LT(at("shadows", "buffer, bias 0.0005 + slope 2", "1024").rmse, at("shadows", "buffer, bias 0.0005 + slope 2", "64").rmse);
     EXPECT_LT(at("shadows", "projected", "on the plane").rmse, 0.05);

@@ -96,8 +96,8 @@ void planFiltering(const MeasureOptions& o, std::vector<Plan>& out) {
     int size = o.quick ? 128 : 256;
     struct Setting { const char* name; double tilt; int texels, check; };
     const Setting settings[] = {{"magnified", 0, 16, 2}, {"minified", 0, 1024, 4}, {"minified, 60 deg", 60, 1024, 4}};
-    // Nearest, bilinear, and nearest on the mipmap level whose texels are about as many as
-    // the face's pixels (the texture halved until a quarter of it would be fewer).
+    // Nearest, bilinear, and nearest on the mipmap level with at most a texel for each of
+    // the face's pixels (the texture halved until it has no more texels than those).
     const char* methods[] = {"nearest", "bilinear", "nearest, mipmap level"};
     for (int m = 0; m < 3; ++m)
         for (const Setting& st : settings) {
@@ -108,7 +108,7 @@ void planFiltering(const MeasureOptions& o, std::vector<Plan>& out) {
                 std::int64_t area = 0;
                 for (std::uint8_t c : exactTexturedFace(s, 1, TextureFilter::nearest).covered) area += c;
                 Texture level = s.textures[0];
-                while (level.columns > 1 && double(level.columns) * level.rows / 4 >= double(area)) level = halved(level);
+                while (level.columns > 1 && double(level.columns) * level.rows > double(area)) level = halved(level);
                 s.textures.push_back(level);
                 s.objects[0].texture.texture = 1;
             }
