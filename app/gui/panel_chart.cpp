@@ -130,22 +130,41 @@ void chartPanel(Session& session, ChartView& view) {
         return;
     }
     if (!view.note.empty()) ImGui::TextWrapped("%s", view.note.c_str());
-    ImGui::TextUnformatted(panel->error.label.c_str());  // the error axis, above it
-    // The plot: room for the error ticks at the left, the time ticks and label below, and
-    // the legend under that, a line per two methods.
+    // The legend first (the methods' colors, then the front), so the plot takes what is left;
+    // where the panel is too short for both, the plot keeps the room and hovering names a point.
+    ImDrawList* d = ImGui::GetWindowDrawList();
     float line = ImGui::GetTextLineHeightWithSpacing();
-    float legend = line * float((panel->methods.size() + 2) / 2 + 1);
+    bool room = ImGui::GetContentRegionAvail().y > 12 * line;
+    if (!room) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("hover a point to name it");
+        ImGui::PopStyleColor();
+    }
+    for (int m = 0; room && m < int(panel->methods.size()); ++m) {
+        const char* name = panel->methods[std::size_t(m)].c_str();
+        if (m > 0) sameLineIfFits(ImGui::CalcTextSize(name).x + line * 1.5f);
+        ImVec2 c = ImGui::GetCursorScreenPos();
+        d->AddRectFilled(ImVec2(c.x, c.y + line * 0.2f), ImVec2(c.x + line * 0.6f, c.y + line * 0.8f), color(m));
+        ImGui::Dummy(ImVec2(line * 0.8f, line * 0.6f));
+        ImGui::SameLine(0, 2);
+        ImGui::TextUnformatted(name);
+    }
+    if (room) {
+        sameLineIfFits(ImGui::CalcTextSize("- - Pareto front").x + 8);
+        ImGui::TextUnformatted("- - Pareto front");
+    }
+    ImGui::TextUnformatted(panel->error.label.c_str());  // the error axis, above it
+    // The plot: room for the error ticks at the left, the time ticks and label below.
     ImVec2 avail = ImGui::GetContentRegionAvail();
     float left = ImGui::CalcTextSize("0.0001").x + 6, bottom = 2 * line + 4;
     ImVec2 p0 = ImGui::GetCursorScreenPos();
-    ImVec2 size(std::max(avail.x, 60.0f), std::max(avail.y - legend, 6 * line));
+    ImVec2 size(std::max(avail.x, 60.0f), std::max(avail.y, 5 * line));
     ImGui::InvisibleButton("chart", size);
     bool hovering = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
     ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - 8, p0.y + size.y - bottom);
     auto at = [&](double ms, double error) {
         return ImVec2(a.x + float(panel->time.at(ms)) * (b.x - a.x), b.y - float(panel->error.at(error)) * (b.y - a.y));
     };
-    ImDrawList* d = ImGui::GetWindowDrawList();
     ImU32 grid = IM_COL32(90, 90, 100, 255), text = ImGui::GetColorU32(ImGuiCol_Text);
     d->AddRect(a, b, grid);
     for (double t : panel->time.ticks) {
@@ -202,18 +221,6 @@ void chartPanel(Session& session, ChartView& view) {
                           q.failure.c_str(), q.failureCount, q.pareto ? "\non the Pareto front" : "");
         if (clicked) pickMeasured(session, view, nearest);
     }
-    // The legend: the methods' colors, then the front.
-    for (int m = 0; m < int(panel->methods.size()); ++m) {
-        const char* name = panel->methods[std::size_t(m)].c_str();
-        if (m > 0) sameLineIfFits(ImGui::CalcTextSize(name).x + line * 1.5f);
-        ImVec2 c = ImGui::GetCursorScreenPos();
-        d->AddRectFilled(ImVec2(c.x, c.y + line * 0.2f), ImVec2(c.x + line * 0.6f, c.y + line * 0.8f), color(m));
-        ImGui::Dummy(ImVec2(line * 0.8f, line * 0.6f));
-        ImGui::SameLine(0, 2);
-        ImGui::TextUnformatted(name);
-    }
-    sameLineIfFits(ImGui::CalcTextSize("- - Pareto front").x + 8);
-    ImGui::TextUnformatted("- - Pareto front");
 }
 
 }  // namespace rs::gui
