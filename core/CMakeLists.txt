@@ -32,6 +32,7 @@ add_library(rs_core STATIC
   measure/measure.cpp
   measure/chart.cpp
   measure/needs.cpp
+  lesson/lesson.cpp
 )
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
@@ -56,7 +57,9 @@ add_library(rs_core_io STATIC
   io/obj.cpp
   io/files.cpp
   io/image_io.cpp
+  io/lesson_json.cpp
 )
 target_link_libraries(rs_core_io PUBLIC rs_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB rs_warnings)
 target_compile_options(rs_core_io PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
-target_compile_definitions(rs_core_io PRIVATE RASTERSTEP_ASSETS="${RASTERSTEP_ASSETS}")
+target_compile_definitions(rs_core_io PRIVATE RASTERSTEP_ASSETS="${RASTERSTEP_ASSETS}"
+                                           RASTERSTEP_LESSONS="${CMAKE_SOURCE_DIR}/lessons")

@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     std::map<CLI::App*, rs::cli::Action> actions;
     for (auto add : {rs::cli::addRenderVerb, rs::cli::addTraceVerb, rs::cli::addExplainVerb,
-                     rs::cli::addBenchVerb, rs::cli::addMeasureVerb, rs::cli::addGlrefVerb, rs::cli::addCompareVerb}) {
+                     rs::cli::addBenchVerb, rs::cli::addMeasureVerb, rs::cli::addLessonVerb, rs::cli::addGlrefVerb, rs::cli::addCompareVerb}) {
         rs::cli::Action action = add(app);
         actions[app.get_subcommands({}).back()] = action;
     }

@@ -26,6 +26,7 @@ Action addTraceVerb(CLI::App& app);
 Action addExplainVerb(CLI::App& app);
 Action addBenchVerb(CLI::App& app);
 Action addMeasureVerb(CLI::App& app);
+Action addLessonVerb(CLI::App& app);
 
 // "WxH" -> width, height (each 1..8192); throws UsageError otherwise.
 void parseSize(const std::string& text, int& width, int& height);

@@ -1,0 +1,192 @@
+// core/io/lesson_json.cpp: reading and checking a lesson, field by field.
+#include "core/io/lesson_json.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/io/files.h"
+#include "core/io/json_reader.h"
+#include "core/io/scene_json.h"
+
+namespace rs {
+
+namespace {
+
+Json parseLessonJson(const std::string& text, const std::string& file) {
+    try {
+        return Json::parse(text);
+    } catch (const Json::exception& e) {
+        std::string what = e.what();
+        auto at = what.find("] ");
+        throw LoadError(file + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at + 2)));
+    }
+}
+
+std::vector<std::string> readStrings(const Json& value, const JsonPlace& place) {
+    std::vector<std::string> out;
+    const Json& list = readArray(value, place);
+    for (std::size_t i = 0; i < list.size(); ++i) out.push_back(readString(list[i], place.index(i)));
+    return out;
+}
+
+glm::vec3 vec3At(FieldReader& r, const std::string& name) {
+    std::vector<double> n = readNumbers(r.get(name), r.place(name), 3);
+    return glm::vec3(n[0], n[1], n[2]);
+}
+
+LessonQuestion readQuestion(const Json& value, const JsonPlace& place) {
+    FieldReader r(value, place);
+    LessonQuestion q;
+    q.id = readString(r.get("id"), r.place("id"));
+    q.ask = readString(r.get("ask"), r.place("ask"));
+    (void)r.get("kind");  // required
+    q.kind = r.choice("kind", "", questionKinds());
+    q.tolerance = r.number("tolerance", 0.01, 0, 1000);
+    const std::string& k = q.kind;
+    auto need = [&](const char* name) {
+        if (!r.has(name)) place.field(name).fail("is needed by a \"" + k + "\" question");
+    };
+    if (k == "colorinc" || k == "xleft" || k == "xright" || k == "ybott" || k == "ytop") {
+        need("polygon");
+        q.polygon = r.integer("polygon", 0, 0, 1 << 24);
+        if (k != "ybott" && k != "ytop") {
+            need("ys");
+            q.ys = r.integer("ys", 0, -kMaxImageSide, kMaxImageSide);
+        }
+    } else if (k == "pixel" || k == "shadowed") {
+        need("x"), need("y");
+        q.x = r.integer("x", 0, 0, kMaxImageSide - 1);
+        q.y = r.integer("y", 0, 0, kMaxImageSide - 1);
+    } else if (k == "texel") {
+        need("s"), need("t"), need("columns"), need("rows");
+        q.st = glm::vec2(float(r.number("s", 0, -1e6, 1e6)), float(r.number("t", 0, -1e6, 1e6)));
+        q.columns = r.integer("columns", 1, 1, 4096);
+        q.rows = r.integer("rows", 1, 1, 4096);
+    } else {  // lambert, phong: vectors
+        need("s"), need("m");
+        q.s = vec3At(r, "s"), q.m = vec3At(r, "m");
+        if (glm::length(q.s) == 0) place.field("s").fail("must not be the zero vector");
+        if (glm::length(q.m) == 0) place.field("m").fail("must not be the zero vector");
+        if (k == "phong") {
+            need("v"), need("f");
+            q.v = vec3At(r, "v");
+            if (glm::length(q.v) == 0) place.field("v").fail("must not be the zero vector");
+            q.f = float(r.number("f", 1, 1, 200));
+        }
+    }
+    r.finish();
+    return q;
+}
+
+// A scene: a file's name (beside the lesson, or in assets/scenes), or the scene itself.
+Scene readLessonScene(const Json& scene, const JsonPlace& place, const std::string& file, std::string& sceneFile) {
+    if (scene.is_string()) {
+        std::string name = scene.get<std::string>();
+        std::filesystem::path beside = std::filesystem::path(file).parent_path() / name;
+        std::filesystem::path shipped = std::filesystem::path(assetsDirectory()) / "scenes" / name;
+        sceneFile = std::filesystem::exists(beside) ? beside.string() : shipped.string();
+        return loadScene(sceneFile);
+    }
+    if (scene.is_object()) return parseScene(scene.dump(), file + " (" + place.path + ")");
+    place.fail("must be a scene file's name or a scene, not " + describe(scene));
+}
+
+}  // namespace
+
+Lesson parseLesson(const std::string& text, const std::string& file) {
+    Json document = parseLessonJson(text, file);
+    FieldReader r(document, JsonPlace{file, ""});
+    Lesson lesson;
+    lesson.file = file;
+    lesson.id = readString(r.get("id"), r.place("id"));
+    lesson.title = readString(r.get("title"), r.place("title"));
+    lesson.topic = readString(r.get("topic"), r.place("topic"));
+    // The scene: a file's name, or the scene itself.
+    lesson.scene = readLessonScene(r.get("scene"), r.place("scene"), file, lesson.sceneFile);
+    if (r.has("panels")) {
+        lesson.panels = readStrings(r.get("panels"), r.place("panels"));
+        for (std::size_t i = 0; i < lesson.panels.size(); ++i)
+            if (std::find(lessonPanels().begin(), lessonPanels().end(), lesson.panels[i]) == lessonPanels().end())
+                r.place("panels").index(i).fail("is not a panel: \"" + lesson.panels[i] + "\"");
+    }
+    const Json& steps = readArray(r.get("steps"), r.place("steps"), 1);
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        JsonPlace place = r.place("steps").index(i);
+        FieldReader s(steps[i], place);
+        LessonStep step;
+        step.at = s.has("at") ? readString(s.get("at"), s.place("at")) : "start";
+        std::string wrong = checkPlace(step.at);
+        if (!wrong.empty()) s.place("at").fail(wrong);
+        step.text = readString(s.get("text"), s.place("text"));
+        if (s.has("scene")) step.scene = readLessonScene(s.get("scene"), s.place("scene"), file, step.sceneFile);
+        if (s.has("highlight")) step.highlight = readStrings(s.get("highlight"), s.place("highlight"));
+        s.finish();
+        lesson.steps.push_back(step);
+    }
+    if (r.has("parameters")) {
+        const Json& list = readArray(r.get("parameters"), r.place("parameters"));
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            FieldReader p(list[i], r.place("parameters").index(i));
+            LessonParameter parameter;
+            (void)p.get("field");
+            parameter.field = p.choice("field", "", lessonParameters());
+            parameter.lo = p.number("min", 0, -kMaxCoordinate, kMaxCoordinate);
+            parameter.hi = p.number("max", 1, -kMaxCoordinate, kMaxCoordinate);
+            if (!(parameter.lo < parameter.hi)) p.place("max").fail("must be greater than min");
+            p.finish();
+            lesson.parameters.push_back(parameter);
+        }
+    }
+    if (r.has("switches")) {
+        const Json& list = readArray(r.get("switches"), r.place("switches"));
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            FieldReader p(list[i], r.place("switches").index(i));
+            LessonSwitch sw;
+            (void)p.get("name");
+            sw.name = p.choice("name", "", switchNames());
+            sw.says = readString(p.get("says"), p.place("says"));
+            p.finish();
+            lesson.switches.push_back(sw);
+        }
+    }
+    if (r.has("questions")) {
+        const Json& list = readArray(r.get("questions"), r.place("questions"));
+        for (std::size_t i = 0; i < list.size(); ++i) lesson.questions.push_back(readQuestion(list[i], r.place("questions").index(i)));
+    }
+    r.finish();
+    return lesson;
+}
+
+Lesson loadLesson(const std::string& path) { return parseLesson(readTextFile(path, "lesson"), path); }
+
+std::string lessonsDirectory() {
+    const char* fromEnvironment = std::getenv("RASTERSTEP_LESSONS");
+    return fromEnvironment && *fromEnvironment ? fromEnvironment : RASTERSTEP_LESSONS;
+}
+
+std::vector<std::string> lessonFiles() {
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(lessonsDirectory(), ec))
+        if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::string findLesson(const std::string& id) {
+    std::string ids;
+    for (const std::string& file : lessonFiles()) {
+        std::string stem = std::filesystem::path(file).stem().string();
+        std::string lessonId;
+        try {
+            Json j = Json::parse(readTextFile(file, "lesson"));
+            if (j.is_object() && j.contains("id") && j["id"].is_string()) lessonId = j["id"].get<std::string>();
+        } catch (const std::exception&) {
+        }
+        if (id == lessonId || id == stem) return file;
+        ids += (ids.empty() ? "" : ", ") + (lessonId.empty() ? stem : lessonId);
+    }
+    throw LoadError("no lesson \"" + id + "\" in " + lessonsDirectory() + " (there are: " + ids + ")");
+}
+
+}  // namespace rs

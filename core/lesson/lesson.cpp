@@ -1,0 +1,211 @@
+// core/lesson/lesson.cpp: places in a timeline, the switches, and core's answers.
+#include "core/lesson/lesson.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/pipeline/explain.h"
+#include "core/pipeline/pipeline.h"
+#include "core/texture/texture.h"
+
+namespace rs {
+
+namespace {
+
+std::string format(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+    char text[200];
+    std::snprintf(text, sizeof text, f, a, b, c, d);
+    return text;
+}
+
+// The words of a place: its keyword and up to two whole numbers.
+struct Place {
+    std::string word;
+    std::vector<long long> numbers;
+};
+
+bool parsePlace(const std::string& at, Place& p) {
+    std::istringstream in(at);
+    if (!(in >> p.word)) return false;
+    long long n;
+    while (in >> n) p.numbers.push_back(n);
+    if (!in.eof()) return false;  // something after the numbers that is not one
+    std::size_t wanted = p.word == "start" || p.word == "end" ? 0
+                         : p.word == "stage" || p.word == "polygon" || p.word == "step" ? 1
+                         : p.word == "scanline" || p.word == "pixel" ? 2
+                                                                    : 99;
+    return p.numbers.size() == wanted;
+}
+
+}  // namespace
+
+const std::vector<std::string>& switchNames() {
+    static const std::vector<std::string> names{"textbook-fill", "no-renormalize", "affine", "zero-bias", "no-reorthonormalize"};
+    return names;
+}
+
+Scene broken(const Scene& scene, const std::string& name) {
+    Scene s = scene;
+    if (name == "textbook-fill") s.convention = Convention::textbook;
+    else if (name == "no-renormalize") s.renormalize = false;
+    else if (name == "affine") s.stepping = TextureStepping::affine, s.steppingGiven = true;
+    else if (name == "zero-bias") s.shadows.bias = 0, s.shadows.slopeBias = 0;
+    else if (name == "no-reorthonormalize") s.camera.keepOrthonormal = false;
+    return s;
+}
+
+const std::vector<std::string>& questionKinds() {
+    static const std::vector<std::string> kinds{"colorinc", "xleft", "xright", "ybott", "ytop", "pixel",
+                                                "texel", "shadowed", "lambert", "phong"};
+    return kinds;
+}
+
+const std::vector<std::string>& lessonPanels() {
+    static const std::vector<std::string> names{"scene", "timeline", "stage", "values", "final", "opengl",
+                                                "camera", "inspector", "texture", "light", "chart"};
+    return names;
+}
+
+const std::vector<std::string>& lessonParameters() {
+    static const std::vector<std::string> names{"shininess", "lightX", "lightY", "lightZ", "xAngle",
+                                                "yAngle", "bias", "resolution", "correctEvery"};
+    return names;
+}
+
+std::string checkPlace(const std::string& at) {
+    Place p;
+    if (parsePlace(at, p)) return "";
+    return "expected start, end, stage K, polygon P, scanline P YS, pixel X Y or step K, got \"" + at + "\"";
+}
+
+std::int64_t resolveStep(const Timeline& t, const std::string& at) {
+    Place p;
+    if (!parsePlace(at, p)) return -2;
+    if (p.word == "start") return -1;
+    if (p.word == "end") return t.stepCount() - 1;
+    if (p.word == "step") return p.numbers[0] >= -1 && p.numbers[0] < t.stepCount() ? p.numbers[0] : -2;
+    for (std::int64_t step = 0; step < t.stepCount(); ++step) {
+        StepInfo info = t.at(step);
+        if (p.word == "stage" && info.kind == StepKind::stage && info.stage == p.numbers[0]) return step;
+        if (p.word == "polygon" && info.kind == StepKind::polygon && info.polygon == p.numbers[0]) return step;
+        if (p.word == "scanline" && info.kind == StepKind::scanline && info.polygon == p.numbers[0] &&
+            t.scanlines()[std::size_t(info.scanline)].ys == p.numbers[1])
+            return step;
+        if (p.word == "pixel" && info.kind == StepKind::pixel && info.stage >= 0 &&
+            t.stages()[std::size_t(info.stage)].target == 0) {
+            const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
+            if (px.x == p.numbers[0] && px.y == p.numbers[1]) return step;
+        }
+    }
+    return -2;
+}
+
+LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
+    LessonAnswer a;
+    const Scene& scene = lesson.scene;
+    const std::string& k = q.kind;
+    if (k == "lambert" || k == "phong") {
+        glm::dvec3 s = glm::normalize(glm::dvec3(q.s)), m = glm::normalize(glm::dvec3(q.m));
+        double lambert = std::max(0.0, glm::dot(s, m));
+        if (k == "lambert") {
+            a.values = {lambert};
+            a.worked = format("s.m / (|s| |m|) = %.4f, so lambert = max(0, %.4f) = %.4f", glm::dot(s, m), glm::dot(s, m), lambert);
+            return a;
+        }
+        glm::dvec3 v = glm::normalize(glm::dvec3(q.v)), r = 2 * glm::dot(s, m) * m - s;  // the mirror of s about m
+        double rv = std::max(0.0, glm::dot(r, v)), term = glm::dot(s, m) > 0 ? std::pow(rv, double(q.f)) : 0.0;
+        a.values = {term};
+        a.worked = format("r = 2 (s.m) m - s; r.v = %.4f; phong^f = %.4f^%.0f = %.4f", glm::dot(r, v), rv, q.f, term);
+        return a;
+    }
+    if (k == "texel") {
+        Texture t;
+        t.columns = q.columns, t.rows = q.rows;
+        glm::ivec2 i = nearestTexel(t, q.st, TextureWrap::repeat);
+        a.values = {double(i.x), double(i.y)};
+        a.worked = format("c = (int)(s C) = (int)(%.4f x %.0f), r = (int)(t R) = (int)(%.4f x %.0f)", q.st.x, q.columns,
+                          q.st.y, q.rows) +
+                   format(": texel (%.0f, %.0f)", i.x, i.y);
+        return a;
+    }
+    if (k == "pixel" || k == "shadowed") {
+        if (q.x < 0 || q.y < 0 || q.x >= scene.width || q.y >= scene.height) return LessonAnswer{{}, "outside the image", false};
+        Explanation e = explain(scene, q.x, scene.height - 1 - q.y);
+        if (k == "pixel") {
+            a.values = {double(e.color[0]), double(e.color[1]), double(e.color[2])};
+            a.worked = format("pixel (%.0f, %.0f) is (%.0f, %.0f", q.x, q.y, e.color[0], e.color[1]) + format(", %.0f)", e.color[2]) +
+                       (e.winner >= 0 ? format(", written by polygon %.0f", e.fragments[std::size_t(e.winner)].polygon.face) : ", the background");
+            return a;
+        }
+        bool shadowed = e.winner >= 0 && (e.fragments[std::size_t(e.winner)].pixel.flags & kPixelShadowed);
+        a.values = {shadowed ? 1.0 : 0.0};
+        if (e.winner >= 0 && e.fragments[std::size_t(e.winner)].polygon.shadowTested) {
+            const ShadowLookup& l = e.fragments[std::size_t(e.winner)].shadow;
+            a.worked = format("P falls in element [%.0f][%.0f]: D = %.5f, d = %.5f", l.i, l.j, l.D, l.d) +
+                       format(", bias %.4f: %s", l.bias) + (shadowed ? "in shadow" : "lit");
+        } else {
+            a.worked = shadowed ? "in shadow" : "no shadow test here: lit";
+        }
+        return a;
+    }
+    // The tiler's records: polygon P, and its scan line ys.
+    Timeline t;
+    record(scene, t);
+    if (q.polygon < 0 || q.polygon >= int(t.polygons().size())) return LessonAnswer{{}, "no such polygon", false};
+    const PolygonRecord& p = t.polygons()[std::size_t(q.polygon)];
+    if (k == "ybott" || k == "ytop") {
+        a.values = {double(k == "ybott" ? p.ybott : p.ytop)};
+        a.worked = format("ybott = %.0f, ytop = %.0f: the first and last rows whose centers lie in the polygon", p.ybott, p.ytop);
+        return a;
+    }
+    std::int64_t step = resolveStep(t, "scanline " + std::to_string(q.polygon) + " " + std::to_string(q.ys));
+    if (step < 0) return LessonAnswer{{}, "the polygon has no scan line " + std::to_string(q.ys), false};
+    const ScanlineRecord& s = t.scanlines()[std::size_t(t.at(step).scanline)];
+    if (k == "xleft" || k == "xright") {
+        a.values = {double(k == "xleft" ? s.xleft : s.xright)};
+        a.worked = format("the edges cross ys + 0.5 at xl = %.3f and xr = %.3f: xleft = %.0f, xright = %.0f", s.xl, s.xr, s.xleft,
+                          s.xright);
+        return a;
+    }
+    a.values = {s.colorinc.r, s.colorinc.g, s.colorinc.b};
+    a.worked = format("colorinc = (colorright - colorleft) / (xright - xleft) = (%.4f, %.4f, %.4f)", s.colorinc.r, s.colorinc.g,
+                      s.colorinc.b) +
+               format(" over %.0f pixels", s.xright - s.xleft);
+    return a;
+}
+
+bool accepts(const LessonQuestion& q, const LessonAnswer& a, const std::vector<double>& given) {
+    if (!a.found || given.size() != a.values.size()) return false;
+    for (std::size_t i = 0; i < given.size(); ++i)
+        if (!(std::abs(given[i] - a.values[i]) <= q.tolerance)) return false;
+    return true;
+}
+
+double parameterValue(const Scene& scene, const std::string& field) {
+    if (field == "shininess") return scene.materials.size() > 1 ? scene.materials[1].shininess : scene.materials[0].shininess;
+    if (field == "lightX" || field == "lightY" || field == "lightZ")
+        return scene.lights.empty() ? 0 : scene.lights[0].position[field == "lightX" ? 0 : field == "lightY" ? 1 : 2];
+    if (field == "xAngle") return scene.xAngle;
+    if (field == "yAngle") return scene.yAngle;
+    if (field == "bias") return scene.shadows.bias;
+    if (field == "resolution") return scene.shadows.resolution;
+    if (field == "correctEvery") return scene.correctEvery;
+    return 0;
+}
+
+void setParameter(Scene& scene, const LessonParameter& p, double value) {
+    value = std::clamp(value, p.lo, p.hi);
+    if (p.field == "shininess")
+        for (Material& m : scene.materials) m.shininess = float(value);
+    else if ((p.field == "lightX" || p.field == "lightY" || p.field == "lightZ") && !scene.lights.empty())
+        scene.lights[0].position[p.field == "lightX" ? 0 : p.field == "lightY" ? 1 : 2] = float(value);
+    else if (p.field == "xAngle") scene.xAngle = float(value);
+    else if (p.field == "yAngle") scene.yAngle = float(value);
+    else if (p.field == "bias") scene.shadows.bias = float(value);
+    else if (p.field == "resolution") scene.shadows.resolution = int(value);
+    else if (p.field == "correctEvery") scene.correctEvery = int(value);
+}
+
+}  // namespace rs

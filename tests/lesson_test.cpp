@@ -1,0 +1,169 @@
+// Lessons (lessons/*.json, core/lesson): every lesson loads, every step's place exists in
+// its scene's recording, every question's answer is what the notes or an independent
+// computation give; bad lesson files are one line naming the file and the field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/io/lesson_json.h"
+#include "core/io/load_error.h"
+#include "core/pipeline/pipeline.h"
+#include "core/shadow/shadow_reference.h"
+
+namespace rs {
+namespace {
+
+// The stage the app records a lesson's scene at: its own size if at most 160 x 120.
+Scene staged(Scene s) {
+    if (s.width > 160 || s.height > 120) {
+        double k = std::min(160.0 / s.width, 120.0 / s.height);
+        resize(s, int(s.width * k), int(s.height * k));
+    }
+    s.shadows.resolution = std::min(s.shadows.resolution, 128);
+    return s;
+}
+
+TEST(Lessons, AllElevenLoadInTheNotesOrderAndEveryStepIsAPlaceInItsScene) {
+    std::vector<std::string> files = lessonFiles();
+    const char* ids[] = {"shading-model", "tiler", "gouraud", "phong", "texture", "stepping", "projected-shadows",
+                         "shadow-buffer", "camera", "shaded-objects", "rendering-textures"};
+    ASSERT_EQ(files.size(), 11u);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        Lesson l = loadLesson(files[i]);
+        EXPECT_EQ(l.id, ids[i]) << files[i];
+        EXPECT_FALSE(l.title.empty());
+        EXPECT_EQ(l.topic.rfind("Topic ", 0), 0u) << l.topic;
+        ASSERT_FALSE(l.steps.empty());
+        for (const LessonStep& step : l.steps) {
+            Timeline t;
+            record(staged(stepScene(l, step)), t);
+            std::int64_t at = resolveStep(t, step.at);
+            EXPECT_GE(at, -1) << l.id << ": \"" << step.at << "\" is no place in its stage's recording";
+            EXPECT_FALSE(step.text.empty());
+        }
+        for (const LessonQuestion& q : l.questions) EXPECT_TRUE(answer(l, q).found) << l.id << " " << q.id;
+        EXPECT_EQ(findLesson(l.id), files[i]);
+    }
+}
+
+const LessonQuestion& question(const Lesson& l, const std::string& id) {
+    for (const LessonQuestion& q : l.questions)
+        if (q.id == id) return q;
+    throw std::out_of_range(id);
+}
+
+TEST(Lessons, TheTilersAnswersAreTheNotesQuadrilateralWorkedByHand) {
+    Lesson l = loadLesson(findLesson("tiler"));
+    // Corners y 6.25 .. 40.5: the first center at or above 6.25 is 6.5 (row 6), the last at
+    // or below 40.5 is 40.5 (row 40, the notes' <= loops keep it).
+    EXPECT_EQ(answer(l, question(l, "ybott")).values, std::vector<double>{6});
+    EXPECT_EQ(answer(l, question(l, "ytop")).values, std::vector<double>{40});
+    // Row 20's center y = 20.5: the left edge (12.5, 6.25)-(8.75, 30) at x = 12.5 - 0.6 * 3.75 =
+    // 10.25, the right (52.75, 14.5)-(44.25, 40.5) at 52.75 - 8.5 * 6 / 26 = 50.79.
+    // xleft = ceil(10.25 - 0.5) = 10, xright = floor(50.79 - 0.5) = 50.
+    EXPECT_EQ(answer(l, question(l, "xleft-20")).values, std::vector<double>{10});
+    EXPECT_EQ(answer(l, question(l, "xright-20")).values, std::vector<double>{50});
+}
+
+TEST(Lessons, GouraudsColorincAndPixelAreTheNotesNumbers) {
+    Lesson l = loadLesson(findLesson("gouraud"));
+    // docs: on scan line 20, f = 0.6 on the left edge, colorleft = (1, 0.6, 0); colorright at
+    // f = 0.2308 on the right edge: (0, 0.769, 0.231); colorinc = (colorright - colorleft) / 40.
+    const LessonQuestion& q = question(l, "colorinc-20");
+    LessonAnswer a = answer(l, q);
+    ASSERT_EQ(a.values.size(), 3u);
+    EXPECT_NEAR(a.values[0], -1.0 / 40, 1e-4);
+    EXPECT_NEAR(a.values[1], (0.7692 - 0.6) / 40, 1e-4);
+    EXPECT_NEAR(a.values[2], 0.2308 / 40, 1e-4);
+    EXPECT_TRUE(accepts(q, a, {-0.025, 0.0042, 0.0058}));    // the notes' rounded numbers
+    EXPECT_FALSE(accepts(q, a, {-0.025, 0.0042, 0.0158}));   // one of them off
+    EXPECT_FALSE(accepts(q, a, {-0.025, 0.0042}));           // too few
+    // Pixel (30, 20): colorleft + 20 colorinc = (0.5, 0.6846, 0.1154) -> (128, 175, 29).
+    EXPECT_EQ(answer(l, question(l, "pixel-30-20")).values, (std::vector<double>{128, 175, 29}));
+}
+
+TEST(Lessons, TheShadingModelsAndTexturesAnswersWorkedByHand) {
+    Lesson model = loadLesson(findLesson("shading-model"));
+    EXPECT_NEAR(answer(model, question(model, "lambert-45")).values[0], std::sqrt(0.5), 1e-6);  // cos 45
+    // r = 2 (s.m) m - s = (-0.7071, 0.7071, 0); r.v = 0.7071; 0.7071^10 = 1/32.
+    EXPECT_NEAR(answer(model, question(model, "phong-f10")).values[0], 1.0 / 32, 1e-6);
+    Lesson texture = loadLesson(findLesson("texture"));
+    // The notes: (int)(0.261 x 600) = 156, (int)(0.783 x 400) = 313.
+    EXPECT_EQ(answer(texture, question(texture, "texel")).values, (std::vector<double>{156, 313}));
+}
+
+TEST(Lessons, TheShadowQuestionsAgreeWithRaysCastToTheLight) {
+    Lesson l = loadLesson(findLesson("shadow-buffer"));
+    std::vector<std::int8_t> truth = shadowReference(l.scene);
+    for (const char* id : {"in-shadow", "lit"}) {
+        const LessonQuestion& q = question(l, id);
+        double expected = truth[std::size_t(q.y) * l.scene.width + q.x];
+        EXPECT_EQ(answer(l, q).values, std::vector<double>{expected}) << id;
+    }
+    EXPECT_EQ(answer(l, question(l, "in-shadow")).values[0], 1);
+    EXPECT_EQ(answer(l, question(l, "lit")).values[0], 0);
+}
+
+TEST(Lessons, PixelAnswersReadTheFinalImageInWindowCoordinates) {
+    for (const std::string& file : lessonFiles()) {
+        Lesson l = loadLesson(file);
+        Image image = render(l.scene);
+        for (const LessonQuestion& q : l.questions) {
+            if (q.kind != "pixel") continue;
+            const std::uint8_t* p = image.at(q.x, image.height - 1 - q.y);  // the PNG's row from the top
+            EXPECT_EQ(answer(l, q).values, (std::vector<double>{double(p[0]), double(p[1]), double(p[2])})) << l.id << " " << q.id;
+        }
+    }
+}
+
+void expectRefused(const std::string& text, const std::string& says) {
+    try {
+        parseLesson(text, "bad.json");
+        ADD_FAILURE() << "accepted: " << text;
+    } catch (const LoadError& e) {
+        std::string what = e.what();
+        EXPECT_NE(what.find("bad.json"), std::string::npos) << what;
+        EXPECT_NE(what.find(says), std::string::npos) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+}
+
+TEST(Lessons, ABadLessonIsOneLineNamingTheFieldPath) {
+    const std::string head = R"({"id": "x", "title": "t", "topic": "Topic 2", "scene": "tiler-quad.json", )";
+    expectRefused(head + R"("steps": [{"at": "polygon", "text": "a"}]})", "steps[0].at");
+    expectRefused(head + R"("steps": [{"at": "polygon 1", "text": "a", "colour": 1}]})", "colour");
+    expectRefused(head + R"("steps": []})", "steps");
+    expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "colour"}]})",
+                  "questions[0].kind");
+    expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "colorinc", "polygon": 0}]})",
+                  "questions[0].ys");
+    expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "phong", "s": [1, 0, 0], "m": [0, 1, 0], "v": [0, 1, 0], "f": 500}]})",
+                  "questions[0].f");
+    expectRefused(head + R"("steps": [{"text": "a"}], "parameters": [{"field": "shininess", "min": 5, "max": 1}]})",
+                  "parameters[0].max");
+    expectRefused(head + R"("steps": [{"text": "a"}], "switches": [{"name": "break", "says": "?"}]})", "switches[0].name");
+    expectRefused(head + R"("steps": [{"text": "a"}], "panels": ["stage", "chat"]})", "panels[1]");
+    expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": 3, "steps": [{"text": "a"}]})", "scene");
+    expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": {"width": 0}, "steps": [{"text": "a"}]})", "width");
+    expectRefused(R"({"id": "x", "title": )", "malformed JSON");
+    EXPECT_THROW(findLesson("no-such-lesson"), LoadError);
+}
+
+TEST(Lessons, BreakItSwitchesSetTheClassicBug) {
+    Lesson l = loadLesson(findLesson("shadow-buffer"));
+    Scene acne = broken(l.scene, "zero-bias");
+    EXPECT_EQ(acne.shadows.bias, 0);
+    EXPECT_EQ(acne.shadows.slopeBias, 0);
+    Lesson phong = loadLesson(findLesson("phong"));
+    EXPECT_FALSE(broken(phong.scene, "no-renormalize").renormalize);
+    EXPECT_EQ(broken(phong.scene, "textbook-fill").convention, Convention::textbook);
+    EXPECT_EQ(broken(phong.scene, "affine").stepping, TextureStepping::affine);
+    EXPECT_FALSE(broken(phong.scene, "no-reorthonormalize").camera.keepOrthonormal);
+    // Parameters stay in their range.
+    Scene s = phong.scene;
+    setParameter(s, LessonParameter{"shininess", 1, 128}, 500);
+    EXPECT_EQ(parameterValue(s, "shininess"), 128);
+}
+
+}  // namespace
+}  // namespace rs
