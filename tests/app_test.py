@@ -33,7 +33,8 @@ def expect(name, condition, detail=""):
 def run(*args, expect_exit=0):
     """Runs the app under its own Xvfb screen; returns (exit code, stdout, stderr)."""
     cmd = ["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", app, *args]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    env = dict(os.environ, RASTERSTEP_NO_PROGRESS="1")  # never the tester's own progress file
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300, env=env)
     return p.returncode, p.stdout, p.stderr
 
 
@@ -230,6 +231,41 @@ chart = region(image, 0.65 * W, 0.40 * H, 0.99 * W, 0.60 * H)
 expect("chart-has-series", chart["saturated"] > 0.003 and chart["green"] > 0.001, str(chart))
 error_map = region(image, 0.83 * W, 100, 0.99 * W, 210)
 expect("chart-error-map", error_map["saturated"] > 0.05 and error_map["red"] > 0.005, str(error_map))
+
+# Every lesson opens at its first step: the lesson panel (the left column's top) carries its
+# text, and the stage view is not blank. A bad lesson id is one line and exit 1.
+def bright(image, x0, y0, x1, y1):
+    """The fraction of the region's pixels that are light text (every channel above 170)."""
+    w, h, raw = image
+    n = total = 0
+    for y in range(int(y0), min(int(y1), h)):
+        for x in range(int(x0), min(int(x1), w)):
+            i = (y * w + x) * 3
+            total += 1
+            n += min(raw[i], raw[i + 1], raw[i + 2]) > 170
+    return n / max(total, 1)
+
+
+LESSON_PANEL = (0, 0.06 * H, 0.22 * W, 0.55 * H)
+for lesson in ["shading-model", "tiler", "gouraud", "phong", "texture", "stepping", "projected-shadows",
+               "shadow-buffer", "camera", "shaded-objects", "rendering-textures"]:
+    shot = os.path.join(work, f"lesson-{lesson}.png")
+    code, out, err = run("--lesson", lesson, "--screenshot", shot, "--frames", "4")
+    expect(f"lesson-{lesson}-exit", code == 0, err)
+    expect(f"lesson-{lesson}-opened", f"scene lesson {lesson}" in out, out)
+    image = pixels(shot)
+    text = bright(image, *LESSON_PANEL)
+    expect(f"lesson-{lesson}-panel-has-text", text > 0.01, f"{text:.4f}")
+code, out, err = run("--lesson", "no-such-lesson", "--screenshot", os.path.join(work, "none.png"))
+expect("lesson-bad-id", code == 1 and err.count("\n") == 1 and "no-such-lesson" in err, repr(err))
+
+# A lesson's step puts the timeline at its place: the Gouraud lesson's step 2, pixel (30, 20),
+# where rasterstep-cli lesson (core's resolveStep on the same scene) says it is.
+cli = os.path.join(os.path.dirname(app), "rasterstep-cli")
+said = subprocess.run([cli, "lesson", "gouraud", "--step", "2"], capture_output=True, text=True).stdout
+place = said.split("(timeline step ")[1].split(")")[0] if "(timeline step " in said else "?"
+code, out, err = run("--lesson", "gouraud", "--step", "2", "--screenshot", os.path.join(work, "lesson-step.png"), "--frames", "3")
+expect("lesson-step-place", place != "?" and f"step {place} of" in out and int(place) > 0, out + said)
 
 # A bad scene on the command line: one line naming the file and the field; no PNG.
 bad = os.path.join(work, "bad.json")

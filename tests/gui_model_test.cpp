@@ -9,6 +9,8 @@
 #include <optional>
 #include <random>
 #include <regex>
+#include <set>
+#include <unistd.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -16,6 +18,7 @@
 #include "app/gui/layout.h"
 #include "core/shadow/projected.h"
 #include "app/gui/playback.h"
+#include "app/gui/progress.h"
 #include "app/gui/session.h"
 #include "core/image/image.h"
 #include "core/io/scene_json.h"
@@ -281,6 +284,34 @@ TEST(Session, APointFromTheChartOpensWithItsErrorAgainstTheExactReference) {
     ASSERT_TRUE(s.open(scenePath("tiler-quad.json")));
     EXPECT_TRUE(s.errorMap().rgb.empty());  // a scene file has no reference
     EXPECT_EQ(s.measuredFamily(), "");
+}
+
+// A student's progress survives a restart; a broken, missing or unwritable file never
+// stops the app (it starts afresh and says why once).
+TEST(Progress, RoundTripsAndABrokenFileStartsAfresh) {
+    std::string dir = std::filesystem::temp_directory_path() / ("rs-progress-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::string path = dir + "/rasterstep/progress.json";
+    Progress p = loadProgress(path);  // missing: empty, no complaint
+    EXPECT_TRUE(p.lessons.empty());
+    EXPECT_TRUE(p.note.empty());
+    p.lessons["tiler"].step = 3;
+    p.lessons["tiler"].done = true;
+    p.lessons["tiler"].answered = {"ybott", "ytop"};
+    ASSERT_TRUE(saveProgress(path, p));  // its folder made
+    Progress back = loadProgress(path);
+    ASSERT_EQ(back.lessons.count("tiler"), 1u);
+    EXPECT_EQ(back.lessons["tiler"].step, 3);
+    EXPECT_TRUE(back.lessons["tiler"].done);
+    EXPECT_EQ(back.lessons["tiler"].answered, (std::set<std::string>{"ybott", "ytop"}));
+    for (const char* broken : {"{ \"lessons\": ", "[1, 2]", "{\"lessons\": {\"tiler\": {\"step\": \"three\"}}}"}) {
+        std::ofstream(path) << broken;
+        Progress afresh = loadProgress(path);
+        EXPECT_TRUE(afresh.lessons.empty()) << broken;
+        EXPECT_NE(afresh.note.find("starting with no progress"), std::string::npos) << broken;
+    }
+    EXPECT_FALSE(saveProgress("/proc/no-such-folder/progress.json", p));
+    std::filesystem::remove_all(dir);
 }
 
 TEST(Session, ABadSceneKeepsTheOneThatWasOpen) {

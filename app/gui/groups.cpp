@@ -20,6 +20,7 @@ std::string groupTitle(const Group& g) {
     if (g.panels.size() == 1) return panelTitle(g.panels[0]);
     auto holds = [&](Panel p) { return std::find(g.panels.begin(), g.panels.end(), p) != g.panels.end(); };
     if (holds(Panel::timeline)) return "Controls";
+    if (holds(Panel::scene) && holds(Panel::lesson)) return "Scene and lesson";
     if (holds(Panel::camera) && holds(Panel::texture)) return "Camera, texture, light and chart";
     return "Views";
 }
@@ -34,6 +35,7 @@ const char* tabLabel(Panel p) {
         case Panel::texture: return "Texture";
         case Panel::light: return "Light";
         case Panel::chart: return "Chart";
+        case Panel::lesson: return "Lesson";
         default: return panelTitle(p);
     }
 }

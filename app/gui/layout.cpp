@@ -94,7 +94,7 @@ struct Builder {
 const char* panelTitle(Panel p) {
     static const char* titles[kPanelCount] = {"Scene", "Timeline", "Stage view", "Values",
                                               "Final image", "OpenGL view", "Camera view", "Pixel inspector", "Texture view",
-                                              "Light view", "Speed against accuracy"};
+                                              "Light view", "Speed against accuracy", "Lesson"};
     return titles[int(p)];
 }
 
@@ -122,7 +122,7 @@ Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state) {
         float middle = std::max(s.x - left - right, 0.0f);
         float total = std::max(s.x, 1.0f);
         std::vector<float> w = b.columns("wide.columns", s.x, s.y, {left / total, middle / total, right / total});
-        b.column("wide.left", 0, w[0], s.y, {{{Panel::scene}}, {{Panel::timeline}}}, {0.56f, 0.44f});
+        b.column("wide.left", 0, w[0], s.y, {{{Panel::scene, Panel::lesson}}, {{Panel::timeline}}}, {0.56f, 0.44f});
         b.column("wide.middle", w[0], w[1], s.y, {{{Panel::stage}}, {{Panel::values}}}, {0.62f, 0.38f});
         // The two images share a row; its height follows their 4:3 shape and a caption.
         float imageRow = std::min(s.y * 0.36f, w[2] * 0.5f * 0.75f + 3 * fontSize + 4);
@@ -135,7 +135,7 @@ Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state) {
     l.mode = LayoutMode::narrow;
     std::vector<float> w = b.columns("narrow.columns", s.x, s.y, {0.38f, 0.62f});
     b.column("narrow.left", 0, w[0], s.y,
-             {{{Panel::timeline, Panel::scene, Panel::texture, Panel::light, Panel::chart}},
+             {{{Panel::timeline, Panel::lesson, Panel::scene, Panel::texture, Panel::light, Panel::chart}},
               {{Panel::final, Panel::opengl, Panel::inspector, Panel::camera}}},
              {0.5f, 0.5f});
     b.column("narrow.lesson", w[0], w[1], s.y, {{{Panel::stage}}, {{Panel::values}}}, {0.56f, 0.44f});

@@ -26,6 +26,7 @@
 #include "app/gui/soak.h"
 #include "app/gui/window.h"
 #include "core/io/image_io.h"
+#include "core/io/lesson_json.h"
 #include "core/io/scene_json.h"
 
 namespace rs::gui {
@@ -49,6 +50,8 @@ struct Options {
     double rate = 240;           // steps per second when playing
     std::string openLater;       // after the first frame, open this as the Open box does
     float fontScale = 1.0f;      // the lecture hall's font size
+    std::string lesson;          // open this lesson (its id or file name)
+    int lessonStep = 1;          // at this step (1-based)
     bool chart = false;          // start a quick measurement and show the chart
     int chartPick = -1;          // once measured, open this point as a click would
 };
@@ -73,6 +76,7 @@ struct Views {
     TextureView texture;
     LightView light;
     ChartView chart;
+    LessonView lesson;
     std::optional<Panel> reveal;  // a panel to bring into view next frame
     int pickShown = -1;           // the session's pick revision last seen
     std::string opened;           // the scene last opened (a textured one shows its texture view)
@@ -91,7 +95,9 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     if (session.path() != v.opened) {
         v.opened = session.path();
         v.form.path = shownPath(session.path());
-        if (session.path() == v.chart.opened) {
+        if (v.lesson.lesson && session.path().rfind("lesson ", 0) == 0) {
+            v.reveal = Panel::lesson;  // a lesson's step: keep its text in view
+        } else if (session.path() == v.chart.opened) {
             v.reveal = Panel::opengl;  // picked on the chart: show its error, and leave the chart's tab alone
         } else {
             if (!session.scene().textures.empty()) v.reveal = Panel::texture;
@@ -113,6 +119,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
             case Panel::texture: return texturePanel(session, v.texture);
             case Panel::light: return lightPanel(session, v.light);
             case Panel::chart: return chartPanel(session, v.chart);
+            case Panel::lesson: return lessonPanel(session, v.lesson);
         }
     }, v.reveal);
     drawSplitters(l, v.comfort.layout);
@@ -197,6 +204,20 @@ int run(const Options& o) {
                                                              scenes + "tiler-quad.json", scenes + "shared-edge.json",
                                                              scenes + "cube-directional.json"});
     }
+    views.lesson.progressFile = std::getenv("RASTERSTEP_NO_PROGRESS") ? "" : progressPath();
+    if (!views.lesson.progressFile.empty()) views.lesson.progress = loadProgress(views.lesson.progressFile);
+    if (!o.lesson.empty()) {
+        std::string file;
+        try {
+            file = findLesson(o.lesson);
+        } catch (const std::exception& e) {
+            if (headless) throw;
+            views.lesson.error = e.what();
+        }
+        if (!file.empty() && !openLesson(session, views.lesson, file, o.lessonStep - 1) && headless)
+            throw std::runtime_error(views.lesson.error);
+        views.reveal = Panel::lesson;
+    }
     if (o.chart) {
         startMeasure(views.chart, true, 1);
         views.reveal = Panel::chart;
@@ -204,7 +225,7 @@ int run(const Options& o) {
     views.comfort.fontScale = o.fontScale;
     views.comfort.layout.presentation = o.present;
     // A lecturer's first frame is step 0, paused, unless asked to play.
-    session.moveTo(o.playTo);
+    if (!views.lesson.lesson) session.moveTo(o.playTo);  // a lesson starts at its step's place
     views.playback.playing = o.play || o.benchFrames > 0 || o.soakSeconds > 0;
 
     std::vector<double> cpu, wall;
@@ -283,6 +304,8 @@ int main(int argc, char** argv) {
     app.add_option("--record-budget", o.recordBudgetMB, "memory the stage recording may take, in MB (default 2048)")
         ->check(CLI::Range(1, 1 << 20));
     app.add_option("--final-size", o.finalSize, "final image resolution WxH (default: the scene's)");
+    app.add_option("--lesson", o.lesson, "open this lesson (its id, such as tiler, or file name; lessons/)");
+    app.add_option("--step", o.lessonStep, "with --lesson: at this step (1-based)")->check(CLI::Range(1, 1000));
     app.add_flag("--chart", o.chart, "start a quick measurement of every method (speed against accuracy) and show the chart");
     app.add_option("--chart-pick", o.chartPick, "with --chart: once measured, open point N as clicking it does")
         ->check(CLI::Range(0, 100000));

@@ -8,9 +8,11 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 #include <string>
 #include <vector>
@@ -20,8 +22,10 @@
 #include "app/gui/keys.h"
 #include "app/gui/layout.h"
 #include "app/gui/playback.h"
+#include "app/gui/progress.h"
 #include "app/gui/session.h"
 #include "core/image/compare.h"
+#include "core/lesson/lesson.h"
 #include "core/measure/measure.h"
 
 namespace rs::gui {
@@ -123,6 +127,26 @@ bool collectMeasure(ChartView& view);
 // setting, the OpenGL view its error against the exact reference.
 void pickMeasured(Session& session, ChartView& view, int index);
 
+// A lesson open in the app: where in it the student is, what they typed, what is on.
+struct LessonView {
+    std::optional<Lesson> lesson;
+    int step = 0;                                 // 0-based
+    std::string shownScene;                       // the session path of the scene the step shows
+    std::map<std::string, std::string> typed;     // question id -> the numbers typed
+    std::map<std::string, std::string> verdict;   // question id -> "right" / "not yet", after Check
+    std::set<std::string> switchesOn;
+    std::vector<std::pair<std::string, std::string>> list;  // lesson files and titles, read once
+    Progress progress;
+    std::string progressFile;                     // "" : progress is not kept
+    std::string error;                            // a lesson that failed to open, in one line
+};
+
+// Opens lesson `file` at step 0 (or the one its progress remembers); false and view.error
+// on failure, the open scene left as it was.
+bool openLesson(Session& session, LessonView& view, const std::string& file, int step = -1);
+// Moves to step k of the open lesson: its scene, and its place in the timeline.
+void goToLessonStep(Session& session, LessonView& view, int k);
+
 struct SceneForm {
     std::string path;  // the path being typed in the open box
     // The example scenes (assets/scenes), each with its file and its description's first
@@ -160,6 +184,7 @@ void openglPanel(const Session& session, OpenGLView& view);
 void texturePanel(Session& session, TextureView& view);
 void lightPanel(Session& session, LightView& view);
 void chartPanel(Session& session, ChartView& view);
+void lessonPanel(Session& session, LessonView& view);
 
 // The shadow buffer as a picture: unloaded elements (still 1.0) dark blue, loaded ones gray
 // from bright (lo, near the light) to dark (hi). The light view and, during the light

@@ -44,6 +44,7 @@ public:
     // path would be; its error against `family`'s exact reference is then kept as
     // errorMap() (core/measure/measure.h), redrawn with every rebuild. open() forgets it.
     void openMeasured(const Scene& scene, const std::string& name, const std::string& family);
+    void openScene(const Scene& scene, const std::string& name) { openMeasured(scene, name, ""); }  // a lesson's
     const std::string& measuredFamily() const { return measuredFamily_; }
     const Image& errorMap() const { return errorMap_; }  // empty: none
     const std::string& error() const { return error_; }

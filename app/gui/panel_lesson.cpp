@@ -1,0 +1,192 @@
+// app/gui/panel_lesson.cpp: a lesson of the unit (lessons/*.json) in the app.
+//
+// The step's text, back and next (each moves the timeline to the step's place, in the
+// step's scene), what to look at, the "break it" switches, the parameters a student may
+// change, and the questions: numbers typed, checked against core's answer within the
+// lesson's tolerance, the worked answer shown after an attempt. Progress (steps seen,
+// questions answered) is saved to the user's config folder after each change.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <sstream>
+
+#include "app/gui/panels.h"
+#include "core/io/lesson_json.h"
+#include "core/io/load_error.h"
+
+namespace rs::gui {
+
+namespace {
+
+std::vector<double> numbers(const std::string& text) {
+    std::vector<double> out;
+    std::string cleaned = text;
+    for (char& c : cleaned)
+        if (c == ',' || c == '(' || c == ')' || c == '[' || c == ']') c = ' ';
+    std::istringstream in(cleaned);
+    double v;
+    while (in >> v) out.push_back(v);
+    return out;
+}
+
+// The lesson's scene (or the step's), with the switches that are on.
+Scene sceneFor(const LessonView& view, const LessonStep& step) {
+    Scene s = stepScene(*view.lesson, step);
+    for (const std::string& name : view.switchesOn) s = broken(s, name);
+    return s;
+}
+
+void save(LessonView& view) {
+    if (!view.progressFile.empty()) saveProgress(view.progressFile, view.progress);
+}
+
+void lessonList(Session& session, LessonView& view) {
+    if (view.list.empty())
+        for (const std::string& file : lessonFiles()) {
+            try {
+                Lesson l = loadLesson(file);
+                view.list.emplace_back(file, l.title + " (" + l.topic + ")");
+            } catch (const std::exception& e) {
+                view.list.emplace_back(file, std::string("(cannot open: ") + e.what() + ")");
+            }
+        }
+    const char* current = view.lesson ? view.lesson->title.c_str() : "choose a lesson...";
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::BeginCombo("##lessons", current)) {
+        for (std::size_t i = 0; i < view.list.size(); ++i) {
+            const auto& [file, title] = view.list[i];
+            bool done = false;
+            for (const auto& [id, p] : view.progress.lessons)
+                if (p.done && file.find(id) != std::string::npos) done = true;
+            std::string label = std::to_string(i + 1) + ". " + title + (done ? "  (done)" : "");
+            if (ImGui::Selectable(label.c_str())) openLesson(session, view, file);
+        }
+        ImGui::EndCombo();
+    }
+}
+
+}  // namespace
+
+bool openLesson(Session& session, LessonView& view, const std::string& file, int step) {
+    try {
+        view.lesson = loadLesson(file);
+    } catch (const std::exception& e) {
+        view.error = e.what();
+        return false;
+    }
+    view.error.clear();
+    view.typed.clear(), view.verdict.clear(), view.switchesOn.clear(), view.shownScene.clear();
+    int remembered = view.progress.lessons.count(view.lesson->id) ? view.progress.lessons[view.lesson->id].step : 0;
+    goToLessonStep(session, view, step >= 0 ? step : remembered);
+    return true;
+}
+
+void goToLessonStep(Session& session, LessonView& view, int k) {
+    if (!view.lesson) return;
+    const Lesson& l = *view.lesson;
+    view.step = std::clamp(k, 0, int(l.steps.size()) - 1);
+    const LessonStep& step = l.steps[std::size_t(view.step)];
+    std::string name = "lesson " + l.id + (step.scene ? ": " + step.sceneFile : std::string());
+    if (session.path() != name) {
+        session.openScene(sceneFor(view, step), name);
+        view.shownScene = name;
+    }
+    std::int64_t at = resolveStep(session.timeline(), step.at);
+    session.moveTo(at >= -1 ? at : session.lastStep());
+    LessonProgress& p = view.progress.lessons[l.id];
+    p.step = view.step;
+    if (view.step + 1 == int(l.steps.size())) p.done = true;
+    save(view);
+}
+
+void lessonPanel(Session& session, LessonView& view) {
+    lessonList(session, view);
+    if (!view.error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.47f, 0.47f, 1));
+        ImGui::TextWrapped("%s", view.error.c_str());
+        ImGui::PopStyleColor();
+    }
+    if (!view.progress.note.empty()) ImGui::TextDisabled("%s", view.progress.note.c_str());
+    if (!view.lesson) {
+        ImGui::TextWrapped("A lesson follows one topic of the notes on one scene, step by step, with questions core "
+                           "answers. Choose one above.");
+        return;
+    }
+    Lesson& l = *view.lesson;
+    ImGui::TextWrapped("%s", l.title.c_str());
+    ImGui::TextDisabled("%s", l.topic.c_str());
+    ImGui::Separator();
+    const LessonStep& step = l.steps[std::size_t(view.step)];
+    ImGui::Text("step %d of %d", view.step + 1, int(l.steps.size()));
+    sameLineIfFits(buttonWidth("back") + buttonWidth("next") + 8);
+    ImGui::BeginDisabled(view.step == 0);
+    if (ImGui::SmallButton("back")) goToLessonStep(session, view, view.step - 1);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(view.step + 1 >= int(l.steps.size()));
+    if (ImGui::SmallButton("next")) goToLessonStep(session, view, view.step + 1);
+    ImGui::EndDisabled();
+    ImGui::TextWrapped("%s", step.text.c_str());
+    if (!step.highlight.empty()) {
+        std::string look = "look at:";
+        for (const std::string& h : step.highlight) look += " " + h;
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.86f, 0.24f, 1));
+        ImGui::TextWrapped("%s", look.c_str());
+        ImGui::PopStyleColor();
+    }
+    if (!l.switches.empty()) {
+        ImGui::Separator();
+        ImGui::TextDisabled("break it");
+        for (const LessonSwitch& sw : l.switches) {
+            bool on = view.switchesOn.count(sw.name) != 0;
+            if (ImGui::Checkbox(sw.name.c_str(), &on)) {
+                if (on) view.switchesOn.insert(sw.name);
+                else view.switchesOn.erase(sw.name);
+                session.scene() = sceneFor(view, step);
+                session.changed();
+            }
+            tip(sw.says.c_str());
+            if (on) ImGui::TextWrapped("%s", sw.says.c_str());
+        }
+    }
+    if (!l.parameters.empty()) {
+        ImGui::Separator();
+        ImGui::TextDisabled("change");
+        for (const LessonParameter& p : l.parameters) {
+            float value = float(parameterValue(session.scene(), p.field));
+            ImGui::SetNextItemWidth(widthLeavingRoomFor(p.field.c_str()));
+            if (ImGui::SliderFloat(p.field.c_str(), &value, float(p.lo), float(p.hi))) {
+                setParameter(session.scene(), p, value);
+                session.changed();
+            }
+        }
+    }
+    if (!l.questions.empty()) {
+        ImGui::Separator();
+        ImGui::TextDisabled("questions");
+        for (const LessonQuestion& q : l.questions) {
+            ImGui::PushID(q.id.c_str());
+            bool right = view.progress.lessons[l.id].answered.count(q.id) != 0;
+            ImGui::TextWrapped("%s%s", q.ask.c_str(), right ? "  (answered)" : "");
+            ImGui::SetNextItemWidth(widthLeavingRoomFor("check"));
+            ImGui::InputText("##answer", &view.typed[q.id]);
+            ImGui::SameLine();
+            if (ImGui::SmallButton("check")) {
+                LessonAnswer a = answer(l, q);
+                bool ok = accepts(q, a, numbers(view.typed[q.id]));
+                view.verdict[q.id] = ok ? "right" : "not yet";
+                if (ok) view.progress.lessons[l.id].answered.insert(q.id), save(view);
+            }
+            auto v = view.verdict.find(q.id);
+            if (v != view.verdict.end()) {
+                LessonAnswer a = answer(l, q);
+                ImGui::PushStyleColor(ImGuiCol_Text, v->second == "right" ? ImVec4(0.4f, 0.9f, 0.5f, 1) : ImVec4(1, 0.6f, 0.3f, 1));
+                ImGui::TextWrapped("%s. %s", v->second == "right" ? "Right" : "Not yet", a.worked.c_str());
+                ImGui::PopStyleColor();
+            }
+            ImGui::PopID();
+        }
+    }
+}
+
+}  // namespace rs::gui
