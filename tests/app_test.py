@@ -267,6 +267,19 @@ place = said.split("(timeline step ")[1].split(")")[0] if "(timeline step " in s
 code, out, err = run("--lesson", "gouraud", "--step", "2", "--screenshot", os.path.join(work, "lesson-step.png"), "--frames", "3")
 expect("lesson-step-place", place != "?" and f"step {place} of" in out and int(place) > 0, out + said)
 
+# Export for slides: every step of a lesson as numbered PNGs, and an animated GIF of them.
+frames = os.path.join(work, "frames")
+code, out, err = run("--lesson", "tiler", "--export-frames", frames, "--gif", os.path.join(frames, "tiler.gif"), "--frames", "3")
+expect("export-exit", code == 0, err)
+pngs = sorted(f for f in os.listdir(frames) if f.endswith(".png")) if os.path.isdir(frames) else []
+expect("export-one-png-a-step", pngs == ["step-01.png", "step-02.png", "step-03.png", "step-04.png"], str(pngs))
+gif_frames = subprocess.run(["identify", os.path.join(frames, "tiler.gif")], capture_output=True, text=True).stdout.count("GIF")
+expect("export-gif-frames", gif_frames == 4, str(gif_frames))
+expect("export-steps-differ", len(pngs) == 4 and pixels_differ(pixels(os.path.join(frames, pngs[0])),
+                                                                 pixels(os.path.join(frames, pngs[1])), STAGE), "")
+code, out, err = run("--export-frames", frames)
+expect("export-needs-lesson", code == 1 and "needs --lesson" in err, repr(err))
+
 # A bad scene on the command line: one line naming the file and the field; no PNG.
 bad = os.path.join(work, "bad.json")
 with open(bad, "w") as f:

@@ -16,6 +16,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <ctime>
 #include <iostream>
 #include <optional>
@@ -52,6 +54,8 @@ struct Options {
     float fontScale = 1.0f;      // the lecture hall's font size
     std::string lesson;          // open this lesson (its id or file name)
     int lessonStep = 1;          // at this step (1-based)
+    std::string exportFrames;    // with --lesson: every step's window as DIR/step-NN.png
+    std::string gif;             // and those frames joined into this animated GIF (ImageMagick)
     bool chart = false;          // start a quick measurement and show the chart
     int chartPick = -1;          // once measured, open this point as a click would
 };
@@ -186,8 +190,36 @@ void printBench(const Options& o, const Session& session, const Window& window, 
                 percentile(wall, 0.95));
 }
 
+// The exported frames as one animated GIF, two seconds a step, by ImageMagick; the GIF is
+// written beside its name and renamed, so a failure leaves nothing half-written.
+int writeGif(const std::string& dir, int frames, const std::string& gif) {
+    std::string partial = gif + ".partial.gif";
+    std::string command = "convert -delay 200 -loop 0";
+    for (int k = 1; k <= frames; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/step-%02d.png", k);
+        command += " '" + dir + name + "'";
+    }
+    command += " '" + partial + "'";
+    if (gif.find('\'') != std::string::npos || dir.find('\'') != std::string::npos || std::system(command.c_str()) != 0) {
+        std::remove(partial.c_str());
+        std::fprintf(stderr, "rasterstep: --gif: ImageMagick's convert could not write %s\n", gif.c_str());
+        return 1;
+    }
+    std::rename(partial.c_str(), gif.c_str());
+    std::printf("rasterstep: wrote %s (%d frames)\n", gif.c_str(), frames);
+    return 0;
+}
+
 int run(const Options& o) {
-    bool headless = !o.screenshot.empty() || o.benchFrames > 0 || o.soakSeconds > 0;
+    bool headless = !o.screenshot.empty() || o.benchFrames > 0 || o.soakSeconds > 0 || !o.exportFrames.empty();
+    if (!o.exportFrames.empty() && o.lesson.empty()) throw std::runtime_error("--export-frames: needs --lesson (its steps are the frames)");
+    if (!o.gif.empty() && o.exportFrames.empty()) throw std::runtime_error("--gif: needs --export-frames DIR (the frames it joins)");
+    if (!o.exportFrames.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(o.exportFrames, ec);
+        if (!std::filesystem::is_directory(o.exportFrames)) throw std::runtime_error("--export-frames: cannot make the folder " + o.exportFrames);
+    }
     glm::ivec2 windowSize = parseSize(o.windowSize, "--window-size");
     Session session;
     openFirstScene(session, o, headless);
@@ -249,9 +281,24 @@ int run(const Options& o) {
 
         // Draw.
         // (A screenshot shows no tooltip of wherever Xvfb's pointer happens to be.)
-        window.beginFrame(views.comfort.fontScale, o.screenshot.empty());
+        window.beginFrame(views.comfort.fontScale, o.screenshot.empty() && o.exportFrames.empty());
         drawPanels(window.takeKeyPresses(), session, views);
         window.endFrame();
+        if (!o.exportFrames.empty() && frame >= o.frames) {  // one PNG a step of the lesson, then the next
+            int k = views.lesson.step, n = int(views.lesson.lesson->steps.size());
+            char name[32];
+            std::snprintf(name, sizeof name, "/step-%02d.png", k + 1);
+            writePng(o.exportFrames + name, window.screenshot());
+            std::fprintf(stderr, "\rrasterstep: exporting [%-20s] %d/%d", std::string(std::size_t(20 * (k + 1) / n), '#').c_str(), k + 1, n);
+            if (k + 1 >= n) {
+                std::fprintf(stderr, "\n");
+                std::printf("rasterstep: wrote %d frames to %s (lesson %s)\n", n, o.exportFrames.c_str(), views.lesson.lesson->id.c_str());
+                if (!o.gif.empty()) return writeGif(o.exportFrames, n, o.gif);
+                return 0;
+            }
+            goToLessonStep(session, views.lesson, k + 1);
+            frame = 0;
+        }
         if (!o.screenshot.empty() && frame >= o.frames) {
             writePng(o.screenshot, window.screenshot());
             std::printf("rasterstep: wrote %s (%d x %d, step %lld of %lld, scene %s)\n", o.screenshot.c_str(),
@@ -306,6 +353,8 @@ int main(int argc, char** argv) {
     app.add_option("--final-size", o.finalSize, "final image resolution WxH (default: the scene's)");
     app.add_option("--lesson", o.lesson, "open this lesson (its id, such as tiler, or file name; lessons/)");
     app.add_option("--step", o.lessonStep, "with --lesson: at this step (1-based)")->check(CLI::Range(1, 1000));
+    app.add_option("--export-frames", o.exportFrames, "with --lesson: write each step's window as DIR/step-NN.png, then exit");
+    app.add_option("--gif", o.gif, "with --export-frames: also join the frames into this animated GIF (ImageMagick's convert)");
     app.add_flag("--chart", o.chart, "start a quick measurement of every method (speed against accuracy) and show the chart");
     app.add_option("--chart-pick", o.chartPick, "with --chart: once measured, open point N as clicking it does")
         ->check(CLI::Range(0, 100000));
