@@ -176,5 +176,19 @@ TEST(Shading, LightAtThePointOrZeroNormalGivesNoNaN) {
     }
 }
 
+TEST(Shading, BlinnsHalfwayVectorIsGivenInBothConventions) {
+    // P = (0, 0, -5), the eye at the origin: v = (0, 0, 1). A light at (5, 0, -5): s = (1, 0, 0).
+    // h = normalize(s + v) = (0.7071, 0, 0.7071), whichever convention shades.
+    Light light;
+    light.position = glm::vec4(5, 0, -5, 1);
+    Material m;
+    for (Convention c : {Convention::textbook, Convention::opengl}) {
+        Shading sh = shade(c, glm::vec3(0, 0, -5), glm::vec3(0, 0, 1), m, &light, 1, glm::vec3(0));
+        EXPECT_NEAR(sh.lights[0].h.x, std::sqrt(0.5f), 1e-6f);
+        EXPECT_NEAR(sh.lights[0].h.y, 0, 1e-6f);
+        EXPECT_NEAR(sh.lights[0].h.z, std::sqrt(0.5f), 1e-6f);
+    }
+}
+
 }  // namespace
 }  // namespace rs

@@ -21,7 +21,7 @@ std::string groupTitle(const Group& g) {
     auto holds = [&](Panel p) { return std::find(g.panels.begin(), g.panels.end(), p) != g.panels.end(); };
     if (holds(Panel::timeline)) return "Controls";
     if (holds(Panel::scene) && holds(Panel::lesson)) return "Scene and lesson";
-    if (holds(Panel::camera) && holds(Panel::texture)) return "Camera, texture, light and chart";
+    if (holds(Panel::camera) && holds(Panel::texture)) return "Model, camera, texture, light, chart";
     return "Views";
 }
 
@@ -36,6 +36,7 @@ const char* tabLabel(Panel p) {
         case Panel::light: return "Light";
         case Panel::chart: return "Chart";
         case Panel::lesson: return "Lesson";
+        case Panel::shading: return "Model";
         default: return panelTitle(p);
     }
 }

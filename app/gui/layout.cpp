@@ -94,7 +94,7 @@ struct Builder {
 const char* panelTitle(Panel p) {
     static const char* titles[kPanelCount] = {"Scene", "Timeline", "Stage view", "Values",
                                               "Final image", "OpenGL view", "Camera view", "Pixel inspector", "Texture view",
-                                              "Light view", "Speed against accuracy", "Lesson"};
+                                              "Light view", "Speed against accuracy", "Lesson", "Shading model"};
     return titles[int(p)];
 }
 
@@ -128,7 +128,7 @@ Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state) {
         float imageRow = std::min(s.y * 0.36f, w[2] * 0.5f * 0.75f + 3 * fontSize + 4);
         float image = s.y > 0 ? imageRow / s.y : 0.36f;
         b.column("wide.right", w[0] + w[1], w[2], s.y,
-                 {{{Panel::final}, {Panel::opengl}}, {{Panel::camera, Panel::texture, Panel::light, Panel::chart}}, {{Panel::inspector}}},
+                 {{{Panel::final}, {Panel::opengl}}, {{Panel::shading, Panel::camera, Panel::texture, Panel::light, Panel::chart}}, {{Panel::inspector}}},
                  {image, (1 - image) * 0.55f, (1 - image) * 0.45f});
         return l;
     }
@@ -136,7 +136,7 @@ Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state) {
     std::vector<float> w = b.columns("narrow.columns", s.x, s.y, {0.38f, 0.62f});
     b.column("narrow.left", 0, w[0], s.y,
              {{{Panel::timeline, Panel::lesson, Panel::scene, Panel::texture, Panel::light, Panel::chart}},
-              {{Panel::final, Panel::opengl, Panel::inspector, Panel::camera}}},
+              {{Panel::final, Panel::opengl, Panel::inspector, Panel::camera, Panel::shading}}},
              {0.5f, 0.5f});
     b.column("narrow.lesson", w[0], w[1], s.y, {{{Panel::stage}}, {{Panel::values}}}, {0.56f, 0.44f});
     return l;

@@ -31,8 +31,8 @@ struct Rect {
     glm::vec2 size{0};      // never negative
 };
 
-enum class Panel { scene, timeline, stage, values, final, opengl, camera, inspector, texture, light, chart, lesson };
-constexpr int kPanelCount = 12;
+enum class Panel { scene, timeline, stage, values, final, opengl, camera, inspector, texture, light, chart, lesson, shading };
+constexpr int kPanelCount = 13;
 const char* panelTitle(Panel p);  // "Stage view", ...
 
 // One window: the panels it holds as tabs (the first is the one shown at first).

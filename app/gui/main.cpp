@@ -81,7 +81,9 @@ struct Views {
     LightView light;
     ChartView chart;
     LessonView lesson;
+    ShadingView shading;
     std::optional<Panel> reveal;  // a panel to bring into view next frame
+    std::vector<Panel> revealLater;  // more, one a frame (a lesson's panels)
     int pickShown = -1;           // the session's pick revision last seen
     std::string opened;           // the scene last opened (a textured one shows its texture view)
 };
@@ -100,13 +102,27 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
         v.opened = session.path();
         v.form.path = shownPath(session.path());
         if (v.lesson.lesson && session.path().rfind("lesson ", 0) == 0) {
-            v.reveal = Panel::lesson;  // a lesson's step: keep its text in view
+            // A lesson's step: the panels it names, then its own text, in view.
+            static const std::vector<std::pair<std::string, Panel>> byName{
+                {"stage", Panel::stage}, {"values", Panel::values}, {"final", Panel::final}, {"opengl", Panel::opengl},
+                {"camera", Panel::camera}, {"inspector", Panel::inspector}, {"texture", Panel::texture},
+                {"light", Panel::light}, {"chart", Panel::chart}, {"shading", Panel::shading}, {"timeline", Panel::timeline}};
+            v.revealLater.clear();
+            const std::vector<std::string>& named = v.lesson.lesson->panels;  // the first named last, so it stays in front
+            for (auto it = named.rbegin(); it != named.rend(); ++it)
+                for (const auto& [n, p] : byName)
+                    if (n == *it) v.revealLater.push_back(p);
+            v.revealLater.push_back(Panel::lesson);
         } else if (session.path() == v.chart.opened) {
             v.reveal = Panel::opengl;  // picked on the chart: show its error, and leave the chart's tab alone
         } else {
             if (!session.scene().textures.empty()) v.reveal = Panel::texture;
             if (session.scene().shadows.method == ShadowMethod::buffer) v.reveal = Panel::light;
         }
+    }
+    if (!v.reveal && !v.revealLater.empty()) {
+        v.reveal = v.revealLater.front();
+        v.revealLater.erase(v.revealLater.begin());
     }
     ImGuiIO& io = ImGui::GetIO();
     Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout);
@@ -124,6 +140,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
             case Panel::light: return lightPanel(session, v.light);
             case Panel::chart: return chartPanel(session, v.chart);
             case Panel::lesson: return lessonPanel(session, v.lesson);
+            case Panel::shading: return shadingPanel(session, v.shading);
         }
     }, v.reveal);
     drawSplitters(l, v.comfort.layout);

@@ -127,6 +127,14 @@ bool collectMeasure(ChartView& view);
 // setting, the OpenGL view its error against the exact reference.
 void pickMeasured(Session& session, ChartView& view, int index);
 
+// Topic 1's shading-model view: one point P, the light and eye around it, f, the material
+// and the light (its own copies, edited in the view).
+struct ShadingView {
+    float lightAngle = 40, eyeAngle = -25, f = 20;
+    Material material{{0.2f, 0.1f, 0.1f}, {0.7f, 0.2f, 0.2f}, {0.8f, 0.8f, 0.8f}, {0, 0, 0}, 20};
+    Light light{{0, 1, 0, 0}, {0.3f, 0.3f, 0.3f}, {0.9f, 0.9f, 0.9f}, {1, 1, 1}};
+};
+
 // A lesson open in the app: where in it the student is, what they typed, what is on.
 struct LessonView {
     std::optional<Lesson> lesson;
@@ -185,6 +193,7 @@ void texturePanel(Session& session, TextureView& view);
 void lightPanel(Session& session, LightView& view);
 void chartPanel(Session& session, ChartView& view);
 void lessonPanel(Session& session, LessonView& view);
+void shadingPanel(Session& session, ShadingView& view);
 
 // The shadow buffer as a picture: unloaded elements (still 1.0) dark blue, loaded ones gray
 // from bright (lo, near the light) to dark (hi). The light view and, during the light

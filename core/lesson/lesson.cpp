@@ -64,7 +64,7 @@ const std::vector<std::string>& questionKinds() {
 
 const std::vector<std::string>& lessonPanels() {
     static const std::vector<std::string> names{"scene", "timeline", "stage", "values", "final", "opengl",
-                                                "camera", "inspector", "texture", "light", "chart"};
+                                                "camera", "inspector", "texture", "light", "chart", "shading"};
     return names;
 }
 

@@ -32,6 +32,9 @@ LightTerms lightGeometry(Convention convention, glm::vec3 P, glm::vec3 m, const 
     t.s = unit(toLight);
     t.lambert = std::max(0.0f, glm::dot(t.s, t.m));
 
+    // Blinn's halfway vector between s and the local viewer's v, in both conventions, for
+    // showing beside r (the textbook's mirror direction) in Topic 1's shading-model view.
+    t.h = unit(t.s + unit(-P));
     if (convention == Convention::textbook) {
         // v points from P to the eye at the origin; r is s mirrored about m.
         t.v = unit(-P);

@@ -1,0 +1,124 @@
+// app/gui/panel_shading.cpp: Topic 1's shading-model view, one point P on a surface.
+//
+// A cross-section through P: the surface, its normal m, s towards the light, v towards the
+// eye, r (s mirrored about m) and Blinn's h, drawn as arrows with their angles; the Phong
+// lobe max(0, cos)^f about r as a polar curve; and the sum as bars per channel, ambient,
+// diffuse and specular, with the nine coefficients and the light's nine intensities
+// editable. Every number comes from core's shade() (core/shading/shading.h), in the
+// textbook convention (the notes' model, with a local viewer).
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/gui/panels.h"
+#include "core/shading/shading.h"
+
+namespace rs::gui {
+
+namespace {
+
+// The point P and the eye and light around it, in P's plane of incidence (x along the
+// surface, y along m); the eye at the origin of eye space, as shade() wants it.
+Shading shadeAt(const ShadingView& view) {
+    glm::vec3 e(std::sin(glm::radians(view.eyeAngle)), std::cos(glm::radians(view.eyeAngle)), 0);
+    glm::vec3 l(std::sin(glm::radians(view.lightAngle)), std::cos(glm::radians(view.lightAngle)), 0);
+    glm::vec3 P = -5.0f * e;  // the eye 5 units from P, along e
+    Light light = view.light;
+    light.position = glm::vec4(P + 5.0f * l, 1);
+    Material m = view.material;
+    m.shininess = view.f;
+    return shade(Convention::textbook, P, glm::vec3(0, 1, 0), m, &light, 1, glm::vec3(0));
+}
+
+float degrees(glm::vec3 a, glm::vec3 b) {
+    float la = glm::length(a), lb = glm::length(b);
+    return la > 0 && lb > 0 ? glm::degrees(std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f))) : 0.0f;
+}
+
+void arrow(ImDrawList* d, ImVec2 from, glm::vec3 dir, float length, ImU32 c, const char* label) {
+    ImVec2 to(from.x + dir.x * length, from.y - dir.y * length);
+    d->AddLine(from, to, c, 2.5f);
+    glm::vec2 back = glm::normalize(glm::vec2(-dir.x, dir.y)) * 9.0f;
+    glm::vec2 side(-back.y * 0.5f, back.x * 0.5f);
+    d->AddTriangleFilled(to, ImVec2(to.x + back.x + side.x, to.y + back.y + side.y), ImVec2(to.x + back.x - side.x, to.y + back.y - side.y), c);
+    d->AddText(ImVec2(to.x + 4, to.y - ImGui::GetFontSize()), c, label);
+}
+
+}  // namespace
+
+void shadingPanel(Session& session, ShadingView& view) {
+    (void)session;
+    Shading sh = shadeAt(view);
+    const LightTerms& t = sh.lights[0];
+    // The controls: where the light and eye are, and f.
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("light angle"));
+    ImGui::SliderFloat("light angle", &view.lightAngle, -89, 89, "%.0f deg");
+    tip("The light's direction from P, measured from the normal m");
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("eye angle"));
+    ImGui::SliderFloat("eye angle", &view.eyeAngle, -89, 89, "%.0f deg");
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("f"));
+    ImGui::SliderFloat("f", &view.f, 1, 200, "%.0f", ImGuiSliderFlags_Logarithmic);
+    tip("The specular exponent: large f, a small sharp highlight (the notes: between 1 and 200)");
+    ImGui::TextWrapped("s.m = cos %.1f = %.3f (Lambert), r.v = cos %.1f = %.3f, (r.v)^f = %.4f; h is %.1f deg from m "
+                       "(Blinn's m.h = %.3f)", degrees(t.s, t.m), t.lambert, degrees(t.r, t.v), t.phong, t.phongf,
+                       degrees(t.h, t.m), std::max(0.0f, glm::dot(t.h, t.m)));
+    // The cross-section and the lobe.
+    float line = ImGui::GetTextLineHeightWithSpacing();
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    float bars = 5 * line, side = std::max(std::min(avail.x * 0.6f, avail.y - bars), 6 * line);
+    ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("model", ImVec2(side, side * 0.6f));
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    ImVec2 P(p0.x + side / 2, p0.y + side * 0.55f);
+    float L = side * 0.4f;
+    d->AddLine(ImVec2(p0.x + 4, P.y), ImVec2(p0.x + side - 4, P.y), IM_COL32(160, 160, 170, 255), 3);
+    // The lobe: at each direction u above the surface, max(0, u.r)^f, drawn as a radius.
+    glm::vec3 r = glm::length(t.r) > 0 ? glm::normalize(t.r) : glm::vec3(0, 1, 0);
+    std::vector<ImVec2> lobe;
+    for (int k = 0; k <= 90; ++k) {
+        float a = glm::radians(-90.0f + 2.0f * k);
+        glm::vec3 u(std::sin(a), std::cos(a), 0);
+        float rho = std::pow(std::max(0.0f, glm::dot(u, r)), view.f) * L * 0.9f;
+        lobe.push_back(ImVec2(P.x + u.x * rho, P.y - u.y * rho));
+    }
+    d->AddPolyline(lobe.data(), int(lobe.size()), IM_COL32(255, 140, 200, 200), 0, 1.5f);
+    arrow(d, P, t.m, L, IM_COL32(230, 230, 230, 255), "m");
+    arrow(d, P, t.s, L, IM_COL32(255, 220, 60, 255), "s");
+    arrow(d, P, t.v, L, IM_COL32(120, 200, 255, 255), "v");
+    arrow(d, P, t.r, L * 0.8f, IM_COL32(255, 140, 200, 255), "r");
+    arrow(d, P, t.h, L * 0.6f, IM_COL32(120, 230, 140, 255), "h");
+    d->AddCircleFilled(P, 4, IM_COL32(255, 255, 255, 255));
+    d->AddText(ImVec2(P.x + 6, P.y + 2), IM_COL32(255, 255, 255, 255), "P");
+    // The sum as bars, per channel: ambient, diffuse, specular stacked, 1.0 the full bar.
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    const char* names[3] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c) {
+        ImVec2 q = ImGui::GetCursorScreenPos();
+        float w = std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("R 0.00").x - 2 * ImGui::GetStyle().ItemSpacing.x, 3 * line);
+        float a = t.ambient[c], df = t.diffuse[c], sp = t.specular[c];
+        d->AddRectFilled(ImVec2(q.x, q.y + 2), ImVec2(q.x + w * std::min(a, 1.0f), q.y + line - 2), IM_COL32(90, 90, 140, 255));
+        d->AddRectFilled(ImVec2(q.x + w * std::min(a, 1.0f), q.y + 2), ImVec2(q.x + w * std::min(a + df, 1.0f), q.y + line - 2),
+                         IM_COL32(220, 180, 60, 255));
+        d->AddRectFilled(ImVec2(q.x + w * std::min(a + df, 1.0f), q.y + 2), ImVec2(q.x + w * std::min(a + df + sp, 1.0f), q.y + line - 2),
+                         IM_COL32(255, 255, 255, 255));
+        d->AddRect(ImVec2(q.x, q.y + 2), ImVec2(q.x + w, q.y + line - 2), IM_COL32(120, 120, 130, 255));
+        ImGui::Dummy(ImVec2(w, line));
+        ImGui::SameLine();
+        ImGui::Text("%s %.2f", names[c], sh.color[c]);
+    }
+    ImGui::TextDisabled("ambient, diffuse, specular");
+    ImGui::EndGroup();
+    // The nine coefficients and the light's nine intensities.
+    ImGui::ColorEdit3("rho_a", &view.material.ambient.x, ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("rho_d", &view.material.diffuse.x, ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("rho_s", &view.material.specular.x, ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("Ia", &view.light.ambient.x, ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("Id", &view.light.diffuse.x, ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("Isp", &view.light.specular.x, ImGuiColorEditFlags_Float);
+    ImGui::TextWrapped("I = Ia rho_a + Id rho_d lambert + Isp rho_s phong^f = (%.3f, %.3f, %.3f), each channel clamped to 1",
+                       sh.color.r, sh.color.g, sh.color.b);
+}
+
+}  // namespace rs::gui
