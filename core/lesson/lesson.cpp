@@ -144,7 +144,7 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
         if (e.winner >= 0 && e.fragments[std::size_t(e.winner)].polygon.shadowTested) {
             const ShadowLookup& l = e.fragments[std::size_t(e.winner)].shadow;
             a.worked = format("P falls in element [%.0f][%.0f]: D = %.5f, d = %.5f", l.i, l.j, l.D, l.d) +
-                       format(", bias %.4f: %s", l.bias) + (shadowed ? "in shadow" : "lit");
+                       format(", bias %.4f: ", l.bias) + (shadowed ? "in shadow" : "lit");
         } else {
             a.worked = shadowed ? "in shadow" : "no shadow test here: lit";
         }
