@@ -174,14 +174,14 @@ void lessonPanel(Session& session, LessonView& view) {
             if (ImGui::SmallButton("check")) {
                 LessonAnswer a = answer(l, q);
                 bool ok = accepts(q, a, numbers(view.typed[q.id]));
-                view.verdict[q.id] = ok ? "right" : "not yet";
+                view.verdict[q.id] = (ok ? "Right. " : "Not yet. ") + a.worked;  // core's answer, once a check
                 if (ok) view.progress.lessons[l.id].answered.insert(q.id), save(view);
             }
             auto v = view.verdict.find(q.id);
             if (v != view.verdict.end()) {
-                LessonAnswer a = answer(l, q);
-                ImGui::PushStyleColor(ImGuiCol_Text, v->second == "right" ? ImVec4(0.4f, 0.9f, 0.5f, 1) : ImVec4(1, 0.6f, 0.3f, 1));
-                ImGui::TextWrapped("%s. %s", v->second == "right" ? "Right" : "Not yet", a.worked.c_str());
+                bool rightNow = v->second.rfind("Right", 0) == 0;
+                ImGui::PushStyleColor(ImGuiCol_Text, rightNow ? ImVec4(0.4f, 0.9f, 0.5f, 1) : ImVec4(1, 0.6f, 0.3f, 1));
+                ImGui::TextWrapped("%s", v->second.c_str());
                 ImGui::PopStyleColor();
             }
             ImGui::PopID();

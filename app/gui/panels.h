@@ -141,7 +141,7 @@ struct LessonView {
     int step = 0;                                 // 0-based
     std::string shownScene;                       // the session path of the scene the step shows
     std::map<std::string, std::string> typed;     // question id -> the numbers typed
-    std::map<std::string, std::string> verdict;   // question id -> "right" / "not yet", after Check
+    std::map<std::string, std::string> verdict;   // question id -> "Right. " or "Not yet. " and core's worked answer, after Check
     std::set<std::string> switchesOn;
     std::vector<std::pair<std::string, std::string>> list;  // lesson files and titles, read once
     Progress progress;

@@ -180,4 +180,15 @@ void FieldReader::finish() const {
         }
 }
 
+Json parseJson(const std::string& text, const std::string& file) {
+    try {
+        return Json::parse(text);
+    } catch (const Json::exception& e) {
+        // Syntax errors, and numbers too large for a double (1e999: JSON has no infinity or NaN).
+        std::string what = e.what();
+        auto at = what.find("] ");
+        throw LoadError(file + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at + 2)));
+    }
+}
+
 }  // namespace rs

@@ -37,6 +37,9 @@ inline constexpr double kMaxColor = 1e3;
 // cut to 40 characters ("... (1000 characters)").
 std::string quoted(const std::string& text);
 
+// A whole document; throws LoadError "FILE: malformed JSON: ..." (scenes, lessons).
+Json parseJson(const std::string& text, const std::string& file);
+
 // Plain readers for a value at a place.
 double readNumber(const Json& value, const JsonPlace& place, double lo, double hi);
 int readInteger(const Json& value, const JsonPlace& place, int lo, int hi);

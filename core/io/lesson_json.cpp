@@ -12,16 +12,6 @@ namespace rs {
 
 namespace {
 
-Json parseLessonJson(const std::string& text, const std::string& file) {
-    try {
-        return Json::parse(text);
-    } catch (const Json::exception& e) {
-        std::string what = e.what();
-        auto at = what.find("] ");
-        throw LoadError(file + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at + 2)));
-    }
-}
-
 std::vector<std::string> readStrings(const Json& value, const JsonPlace& place) {
     std::vector<std::string> out;
     const Json& list = readArray(value, place);
@@ -94,7 +84,7 @@ Scene readLessonScene(const Json& scene, const JsonPlace& place, const std::stri
 }  // namespace
 
 Lesson parseLesson(const std::string& text, const std::string& file) {
-    Json document = parseLessonJson(text, file);
+    Json document = parseJson(text, file);
     FieldReader r(document, JsonPlace{file, ""});
     Lesson lesson;
     lesson.file = file;
