@@ -143,6 +143,7 @@ TEST(Lessons, ABadLessonIsOneLineNamingTheFieldPath) {
                   "parameters[0].max");
     expectRefused(head + R"("steps": [{"text": "a"}], "switches": [{"name": "break", "says": "?"}]})", "switches[0].name");
     expectRefused(head + R"("steps": [{"text": "a"}], "panels": ["stage", "chat"]})", "panels[1]");
+    expectRefused(head + R"("steps": [{"text": "a", "highlight": ["xleft", "xlfet"]}]})", "steps[0].highlight[1]");
     expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": 3, "steps": [{"text": "a"}]})", "scene");
     expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": {"width": 0}, "steps": [{"text": "a"}]})", "width");
     expectRefused(R"({"id": "x", "title": )", "malformed JSON");

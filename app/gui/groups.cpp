@@ -62,8 +62,23 @@ float widthLeavingRoomFor(const char* label) {
     return -(ImGui::CalcTextSize(label, nullptr, true).x + ImGui::GetStyle().ItemInnerSpacing.x + 2);
 }
 
+void markRect(ImDrawList* d, ImVec2 min, ImVec2 max, float pad) {
+    d->AddRect(ImVec2(min.x - pad, min.y - pad), ImVec2(max.x + pad, max.y + pad), kHighlight, 0, 0, 3.0f);
+}
+
+void markCircle(ImDrawList* d, ImVec2 center, float radius) { d->AddCircle(center, radius, kHighlight, 0, 3.0f); }
+
+void markLine(ImDrawList* d, ImVec2 from, ImVec2 to) { d->AddLine(from, to, kHighlight, 8.0f); }
+
 void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Panel)>& draw,
-                std::optional<Panel>& reveal) {
+                std::optional<Panel>& reveal, const std::set<Panel>& marked) {
+    // A marked panel: a frame just inside its window (over its contents, on the
+    // foreground), and one around its tab.
+    auto frame = [&](Panel p) {
+        if (!marked.count(p)) return;
+        ImVec2 a = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+        markRect(ImGui::GetForegroundDrawList(), ImVec2(a.x + 4, a.y + 4), ImVec2(a.x + size.x - 4, a.y + size.y - 4), 0);
+    };
     for (const Group& g : l.groups) {
         ImGui::SetNextWindowPos(ImVec2(g.rect.position.x, g.rect.position.y), ImGuiCond_Always);
         ImGui::SetNextWindowSize(ImVec2(g.rect.size.x, g.rect.size.y), ImGuiCond_Always);
@@ -78,11 +93,15 @@ void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Pa
         if (collapsed != g.collapsed) state.collapsed[g.id] = collapsed;
         if (open && g.panels.size() == 1) {
             draw(g.panels[0]);
+            frame(g.panels[0]);
         } else if (open && ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {
             for (Panel p : g.panels) {
                 bool select = revealHere && p == *reveal;
-                if (ImGui::BeginTabItem(tabLabel(p), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0)) {
+                bool shown = ImGui::BeginTabItem(tabLabel(p), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
+                if (marked.count(p)) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 0);
+                if (shown) {
                     draw(p);
+                    frame(p);
                     ImGui::EndTabItem();
                 }
             }

@@ -88,6 +88,16 @@ struct Views {
     std::string opened;           // the scene last opened (a textured one shows its texture view)
 };
 
+// The panels a lesson names, by the names it gives them (core/lesson/lesson.h's lessonPanels).
+const std::vector<std::pair<std::string, Panel>>& panelsByName() {
+    static const std::vector<std::pair<std::string, Panel>> byName{
+        {"stage", Panel::stage}, {"values", Panel::values}, {"final", Panel::final}, {"opengl", Panel::opengl},
+        {"camera", Panel::camera}, {"inspector", Panel::inspector}, {"texture", Panel::texture},
+        {"light", Panel::light}, {"chart", Panel::chart}, {"shading", Panel::shading}, {"timeline", Panel::timeline},
+        {"scene", Panel::scene}, {"lesson", Panel::lesson}};
+    return byName;
+}
+
 // One frame's panels, laid out for the window's size and the font's.
 void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     timelineKeys(keys, session, v.playback);
@@ -103,10 +113,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
         v.form.path = shownPath(session.path());
         if (v.lesson.lesson && session.path().rfind("lesson ", 0) == 0) {
             // A lesson's step: the panels it names, then its own text, in view.
-            static const std::vector<std::pair<std::string, Panel>> byName{
-                {"stage", Panel::stage}, {"values", Panel::values}, {"final", Panel::final}, {"opengl", Panel::opengl},
-                {"camera", Panel::camera}, {"inspector", Panel::inspector}, {"texture", Panel::texture},
-                {"light", Panel::light}, {"chart", Panel::chart}, {"shading", Panel::shading}, {"timeline", Panel::timeline}};
+            const auto& byName = panelsByName();
             v.revealLater.clear();
             const std::vector<std::string>& named = v.lesson.lesson->panels;  // the first named last, so it stays in front
             for (auto it = named.rbegin(); it != named.rend(); ++it)
@@ -124,6 +131,9 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
         v.reveal = v.revealLater.front();
         v.revealLater.erase(v.revealLater.begin());
     }
+    std::set<Panel> marked;  // the panels the lesson's step points to
+    for (const auto& [n, p] : panelsByName())
+        if (session.highlights.count(n)) marked.insert(p);
     ImGuiIO& io = ImGui::GetIO();
     Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout);
     drawGroups(l, v.comfort.layout, [&](Panel p) {
@@ -142,7 +152,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
             case Panel::lesson: return lessonPanel(session, v.lesson);
             case Panel::shading: return shadingPanel(session, v.shading);
         }
-    }, v.reveal);
+    }, v.reveal, marked);
     drawSplitters(l, v.comfort.layout);
 }
 

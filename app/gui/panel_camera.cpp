@@ -101,7 +101,8 @@ glm::vec3 viewVolume(ImDrawList* d, const Observer& o, const Camera& cam, float 
     return corner(cam.nearDist(), 1, 1);
 }
 
-void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axis, float reach) {
+void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axis, float reach,
+                  const std::set<std::string>& marks) {
     glm::vec3 e = cam.eye();
     viewVolume(d, o, cam, reach, IM_COL32(255, 255, 255, 150), IM_COL32(255, 255, 255, 90));
     const struct { glm::vec3 dir; ImU32 color; const char* name; } axes[] = {
@@ -109,6 +110,7 @@ void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axi
         {cam.v(), IM_COL32(80, 255, 80, 255), "v"},
         {cam.n(), IM_COL32(90, 140, 255, 255), "n"}};
     for (const auto& a : axes) {
+        if (marks.count(a.name)) o.line(d, e, e + a.dir * axis, kHighlight, 9.0f);  // a lesson points to it
         o.line(d, e, e + a.dir * axis, a.color, 3.0f);
         o.text(d, e + a.dir * axis, a.color, a.name);
     }
@@ -333,7 +335,7 @@ void cameraPanel(Session& session, CameraView& view) {
     d->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
     objects(d, o, session.stageScene(), session.timeline());
     lights(d, o, s, center, radius);
-    lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f);
+    lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f, session.highlights);
     currentVertex(d, o, session);
     projectionRays(d, o, session);
     lightCameraVolume(d, o, session, radius * 2.5f);

@@ -90,7 +90,7 @@ void stageLinks(Session& session) {
 void inspectorPanel(Session& session) {
     stageLinks(session);
     if (const auto& e = session.picked()) {
-        formulaText(explanationFormulas(session.finalScene(), *e));
+        formulaText(explanationFormulas(session.finalScene(), *e), &session.highlights);
     } else {
         ImGui::TextWrapped("Click a pixel of the final image to see why it has its color: the polygons that "
                            "reached it, their scan lines and lerps, the depth test and every shading term.");

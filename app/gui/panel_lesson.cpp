@@ -91,6 +91,7 @@ void goToLessonStep(Session& session, LessonView& view, int k) {
         session.openScene(sceneFor(view, step), name);
         view.shownScene = name;
     }
+    session.highlights = std::set<std::string>(step.highlight.begin(), step.highlight.end());
     std::int64_t at = resolveStep(session.timeline(), step.at);
     session.moveTo(at >= -1 ? at : session.lastStep());
     LessonProgress& p = view.progress.lessons[l.id];
@@ -128,7 +129,7 @@ void lessonPanel(Session& session, LessonView& view) {
     ImGui::EndDisabled();
     ImGui::TextWrapped("%s", step.text.c_str());
     if (!step.highlight.empty()) {
-        std::string look = "look at:";
+        std::string look = "look at (framed in amber):";
         for (const std::string& h : step.highlight) look += " " + h;
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.86f, 0.24f, 1));
         ImGui::TextWrapped("%s", look.c_str());

@@ -36,8 +36,10 @@ float degrees(glm::vec3 a, glm::vec3 b) {
     return la > 0 && lb > 0 ? glm::degrees(std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f))) : 0.0f;
 }
 
-void arrow(ImDrawList* d, ImVec2 from, glm::vec3 dir, float length, ImU32 c, const char* label) {
+void arrow(ImDrawList* d, ImVec2 from, glm::vec3 dir, float length, ImU32 c, const char* label,
+           const std::set<std::string>& marks) {
     ImVec2 to(from.x + dir.x * length, from.y - dir.y * length);
+    if (marks.count(label)) markLine(d, from, to);  // a lesson points to it
     d->AddLine(from, to, c, 2.5f);
     glm::vec2 back = glm::normalize(glm::vec2(-dir.x, dir.y)) * 9.0f;
     glm::vec2 side(-back.y * 0.5f, back.x * 0.5f);
@@ -48,7 +50,6 @@ void arrow(ImDrawList* d, ImVec2 from, glm::vec3 dir, float length, ImU32 c, con
 }  // namespace
 
 void shadingPanel(Session& session, ShadingView& view) {
-    (void)session;
     Shading sh = shadeAt(view);
     const LightTerms& t = sh.lights[0];
     // The controls: where the light and eye are, and f.
@@ -59,10 +60,13 @@ void shadingPanel(Session& session, ShadingView& view) {
     ImGui::SliderFloat("eye angle", &view.eyeAngle, -89, 89, "%.0f deg");
     ImGui::SetNextItemWidth(widthLeavingRoomFor("f"));
     ImGui::SliderFloat("f", &view.f, 1, 200, "%.0f", ImGuiSliderFlags_Logarithmic);
+    const std::set<std::string>& marks = session.highlights;
+    if (marks.count("f")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
     tip("The specular exponent: large f, a small sharp highlight (the notes: between 1 and 200)");
     ImGui::TextWrapped("s.m = cos %.1f = %.3f (Lambert), r.v = cos %.1f = %.3f, (r.v)^f = %.4f; h is %.1f deg from m "
                        "(Blinn's m.h = %.3f)", degrees(t.s, t.m), t.lambert, degrees(t.r, t.v), t.phong, t.phongf,
                        degrees(t.h, t.m), std::max(0.0f, glm::dot(t.h, t.m)));
+    if (marks.count("lambert")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
     // The cross-section and the lobe.
     float line = ImGui::GetTextLineHeightWithSpacing();
     ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -82,12 +86,13 @@ void shadingPanel(Session& session, ShadingView& view) {
         float rho = std::pow(std::max(0.0f, glm::dot(u, r)), view.f) * L * 0.9f;
         lobe.push_back(ImVec2(P.x + u.x * rho, P.y - u.y * rho));
     }
+    if (marks.count("phong")) d->AddPolyline(lobe.data(), int(lobe.size()), kHighlight, 0, 6.0f);
     d->AddPolyline(lobe.data(), int(lobe.size()), IM_COL32(255, 140, 200, 200), 0, 1.5f);
-    arrow(d, P, t.m, L, IM_COL32(230, 230, 230, 255), "m");
-    arrow(d, P, t.s, L, IM_COL32(255, 220, 60, 255), "s");
-    arrow(d, P, t.v, L, IM_COL32(120, 200, 255, 255), "v");
-    arrow(d, P, t.r, L * 0.8f, IM_COL32(255, 140, 200, 255), "r");
-    arrow(d, P, t.h, L * 0.6f, IM_COL32(120, 230, 140, 255), "h");
+    arrow(d, P, t.m, L, IM_COL32(230, 230, 230, 255), "m", marks);
+    arrow(d, P, t.s, L, IM_COL32(255, 220, 60, 255), "s", marks);
+    arrow(d, P, t.v, L, IM_COL32(120, 200, 255, 255), "v", marks);
+    arrow(d, P, t.r, L * 0.8f, IM_COL32(255, 140, 200, 255), "r", marks);
+    arrow(d, P, t.h, L * 0.6f, IM_COL32(120, 230, 140, 255), "h", marks);
     d->AddCircleFilled(P, 4, IM_COL32(255, 255, 255, 255));
     d->AddText(ImVec2(P.x + 6, P.y + 2), IM_COL32(255, 255, 255, 255), "P");
     // The sum as bars, per channel: ambient, diffuse, specular stacked, 1.0 the full bar.

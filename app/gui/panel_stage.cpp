@@ -19,6 +19,8 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "app/gui/panels.h"
@@ -131,7 +133,8 @@ void vertexOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, int curren
 
 // The polygon: its edges and its corners, named as the face numbers them, with their
 // colors or normals.
-void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, ShadingMode mode, Labels& labels) {
+void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, ShadingMode mode, Labels& labels,
+                    const std::set<std::string>& marks) {
     int n = std::min(p.cornerCount, kMaxRecordedCorners);
     for (int i = 0; i < n; ++i) {
         const CornerRecord &a = p.corners[i], &b = p.corners[(i + 1) % n];
@@ -142,6 +145,7 @@ void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, Shad
         ImVec2 q = c.at(k.screen.x, k.screen.y);
         d->AddCircleFilled(q, 6, mode == ShadingMode::phong ? kEdge : rgb(k.color));
         d->AddCircle(q, 6, kWhite);
+        if (marks.count("texcoords") || marks.count("corners")) markCircle(d, q, 10);
         labels.marker(q, 7);
         if (mode == ShadingMode::phong)
             d->AddLine(q, ImVec2(q.x + k.normal.x * 24, q.y - k.normal.y * 24), kEdge, 2.0f);
@@ -154,21 +158,26 @@ void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, Shad
 
 // ybott and ytop, at the polygon's lowest and highest rows (asked after the scan line's
 // labels, which matter more).
-void rowLabels(const Canvas& c, const PolygonRecord& p, Labels& labels) {
+void rowLabels(ImDrawList* d, const Canvas& c, const PolygonRecord& p, Labels& labels, const std::set<std::string>& marks) {
     if (p.ytop < p.ybott) return;
+    for (const auto& [name, row] : {std::pair<const char*, int>{"ybott", p.ybott}, {"ytop", p.ytop}})
+        if (marks.count(name)) markRect(d, c.at(0, float(row + 1)), c.at(float(c.size.x), float(row)), 1);
     labels.add(c.at(0.2f, float(p.ybott) + 0.5f), kEdge, "ybott " + std::to_string(p.ybott));
     labels.add(c.at(0.2f, float(p.ytop) + 0.5f), kEdge, "ytop " + std::to_string(p.ytop));
 }
 
 // The scan line: its row, the edge crossings xl and xr, the pixels xleft and xright,
 // and (Gouraud) colorleft and colorright at the crossings.
-void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, ShadingMode mode, Labels& labels) {
+void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, ShadingMode mode, Labels& labels,
+                     const std::set<std::string>& marks) {
     d->AddRectFilled(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys)), IM_COL32(255, 255, 255, 40));
     d->AddRect(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys)), IM_COL32(255, 255, 255, 160));
     float yc = s.ys + 0.5f;
     if (s.xright >= s.xleft) {
         d->AddRect(c.pixelMin(s.xleft, s.ys), c.pixelMax(s.xleft, s.ys), kMark, 0, 0, 2.0f);
         d->AddRect(c.pixelMin(s.xright, s.ys), c.pixelMax(s.xright, s.ys), kMark, 0, 0, 2.0f);
+        if (marks.count("xleft")) markRect(d, c.pixelMin(s.xleft, s.ys), c.pixelMax(s.xleft, s.ys), 4);
+        if (marks.count("xright")) markRect(d, c.pixelMin(s.xright, s.ys), c.pixelMax(s.xright, s.ys), 4);
     }
     float half = std::clamp(c.cell * 0.35f, 3.0f, 10.0f);
     if (mode == ShadingMode::gouraud) {
@@ -178,6 +187,8 @@ void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, Sh
         d->AddCircleFilled(c.at(s.xl, yc), 3.5f, kMark);
         d->AddCircleFilled(c.at(s.xr, yc), 3.5f, kMark);
     }
+    if (marks.count("colorleft") || marks.count("xl")) markCircle(d, c.at(s.xl, yc), half + 5);
+    if (marks.count("colorright") || marks.count("xr")) markCircle(d, c.at(s.xr, yc), half + 5);
     labels.marker(c.at(s.xl, yc), half);
     labels.marker(c.at(s.xr, yc), half);
     labels.add(c.at(float(s.xleft) + 0.5f, yc), kMark, "xleft " + std::to_string(s.xleft));
@@ -189,7 +200,7 @@ void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, Sh
 // pixels' side data), and the current pixel outlined, with the running c beside it
 // (Gouraud: the tiler's own number, from the scan line's record).
 void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, const ScanlineRecord& s, std::int64_t from,
-                  std::int64_t to, ShadingMode mode, Labels& labels) {
+                  std::int64_t to, ShadingMode mode, Labels& labels, const std::set<std::string>& marks) {
     auto pixels = t.pixels();
     if (mode == ShadingMode::phong && c.cell >= 8) {
         for (std::int64_t i = from; i < to; ++i) {
@@ -205,12 +216,14 @@ void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, const Scanl
     if (to <= 0) return;
     const PixelRecord& p = pixels[to - 1];
     d->AddRect(c.pixelMin(p.x, p.y), c.pixelMax(p.x, p.y), IM_COL32(255, 60, 60, 255), 0, 0, 3.0f);
+    if (marks.count("pixel") || marks.count("c")) markRect(d, c.pixelMin(p.x, p.y), c.pixelMax(p.x, p.y), 5);
     labels.marker(c.at(p.x + 0.5f, p.y + 0.5f), c.cell * 0.5f + 2);
     if (mode == ShadingMode::gouraud) {
         ImVec2 q = c.at(p.x + 0.5f, float(p.y + 1));
         float half = std::clamp(c.cell * 0.35f, 4.0f, 10.0f);
         ImVec2 at(q.x, q.y - half - 4);
         swatch(d, at, half, spanColorAt(s, p.x));
+        if (marks.count("colorinc") || marks.count("c")) markRect(d, ImVec2(at.x - half, at.y - half), ImVec2(at.x + half, at.y + half), 4);
         labels.marker(at, half + 1);
         labels.add(ImVec2(at.x + half, at.y - half), kWhite, "c");
     }
@@ -233,6 +246,7 @@ void doubleFills(ImDrawList* d, const Canvas& c, const Timeline& t, std::int64_t
 // The projection stage (Topic 4): the current face's vertices V and where they land, V',
 // seen through the stage's camera, and F' once the face is done.
 void projectionOverlay(ImDrawList* d, const Canvas& c, const Session& session, int current, Labels& labels) {
+    const std::set<std::string>& marks = session.highlights;
     const Scene& stage = session.stageScene();
     const std::vector<ProjectionRecord>& all = session.timeline().projections();
     glm::mat4 PV = stage.camera.projectionMatrix() * stage.camera.viewMatrix();
@@ -253,6 +267,7 @@ void projectionOverlay(ImDrawList* d, const Canvas& c, const Session& session, i
             const std::vector<int>& face = mesh.faces[std::size_t(r.shadowFace)];
             for (std::size_t i = 0; i < face.size(); ++i) {
                 auto a = at(mesh.positions[std::size_t(face[i])]), b = at(mesh.positions[std::size_t(face[(i + 1) % face.size()])]);
+                if (a && b && marks.count("F'")) markLine(d, *a, *b);
                 if (a && b) d->AddLine(*a, *b, hit, 2.5f);
             }
             continue;
@@ -264,6 +279,8 @@ void projectionOverlay(ImDrawList* d, const Canvas& c, const Session& session, i
         if (v) d->AddCircle(*v, 5, vColor, 0, 2);
         if (vp) d->AddCircleFilled(*vp, 4, hit);
         if (k == current) {
+            if (v && marks.count("V")) markCircle(d, *v, 10);
+            if (vp && marks.count("V'")) markCircle(d, *vp, 10);
             if (v) labels.add(*v, vColor, "V");
             if (vp) labels.add(*vp, hit, "V'");
         }
@@ -287,15 +304,16 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     }
     if (info.polygon < 0) return;
     const PolygonRecord& polygon = t.polygons()[info.polygon];
-    polygonOverlay(d, c, polygon, mode, labels);
+    const std::set<std::string>& marks = session.highlights;
+    polygonOverlay(d, c, polygon, mode, labels, marks);
     std::int64_t polygonStep = t.previous(step + 1, StepKind::polygon);
     std::int64_t scanStep = t.previous(step + 1, StepKind::scanline);
     if (info.scanline >= 0 && scanStep >= polygonStep && info.kind != StepKind::polygon) {
         pixelOverlay(d, c, t, t.scanlines()[info.scanline], t.pixelsThrough(scanStep),
-                     info.kind == StepKind::pixel ? t.pixelsThrough(step) : 0, mode, labels);
-        scanlineOverlay(d, c, t.scanlines()[info.scanline], mode, labels);
+                     info.kind == StepKind::pixel ? t.pixelsThrough(step) : 0, mode, labels, marks);
+        scanlineOverlay(d, c, t.scanlines()[info.scanline], mode, labels, marks);
     }
-    rowLabels(c, polygon, labels);
+    rowLabels(d, c, polygon, labels, marks);
 }
 
 // The inspector's pixel, outlined in magenta where the stage holds it.

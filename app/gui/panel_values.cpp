@@ -65,11 +65,43 @@ Lines phongTerms(const Scene& scene, const PolygonRecord& polygon, const PixelSi
 
 }  // namespace
 
-void formulaText(const Lines& lines) {
+// Whether a formula line shows one of `marks`: its first word, or a word just before one
+// of its " =" ("s", "m" and "v" of "light 0: s = (...)  m = (...)  v = (...)"), is a mark,
+// or a mark with "left" or "right" after it ("f" marks "fleft = ...").
+bool showsMark(const std::string& line, const std::set<std::string>& marks) {
+    auto named = [&](const std::string& word) {
+        for (const std::string& m : marks)
+            if (word == m || word == m + "left" || word == m + "right") return true;
+        return false;
+    };
+    std::size_t start = line.find_first_not_of(' ');
+    if (start == std::string::npos) return false;
+    std::size_t firstEnd = line.find_first_of(" :", start);
+    if (named(line.substr(start, firstEnd == std::string::npos ? std::string::npos : firstEnd - start))) return true;
+    for (std::size_t eq = line.find(" ="); eq != std::string::npos; eq = line.find(" =", eq + 2)) {
+        std::size_t end = line.find_last_not_of(' ', eq);
+        if (end == std::string::npos) continue;
+        std::size_t space = line.find_last_of(' ', end);
+        std::size_t begin = space == std::string::npos ? 0 : space + 1;
+        if (named(line.substr(begin, end + 1 - begin))) return true;
+    }
+    return false;
+}
+
+void formulaText(const Lines& lines, const std::set<std::string>* marks) {
     float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
     auto measure = [](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; };
-    for (const std::string& line : lines)
+    for (const std::string& line : lines) {
+        bool marked = marks && !marks->empty() && showsMark(line, *marks);
+        ImVec2 top = ImGui::GetCursorScreenPos();
         for (const std::string& part : wrapFormula(line, width, measure)) ImGui::TextUnformatted(part.c_str());
+        if (marked) {  // framed, with a wash behind it
+            ImVec2 min(top.x - 3, top.y - 1), max(top.x + width - 1, ImGui::GetItemRectMax().y + 1);
+            ImDrawList* d = ImGui::GetWindowDrawList();
+            d->AddRectFilled(min, max, IM_COL32(255, 170, 0, 40));
+            markRect(d, min, max, 0);
+        }
+    }
 }
 
 // The current step's record first, then the records it belongs to (its scan line, its
@@ -89,12 +121,12 @@ void valuesPanel(const Session& session) {
     }
     if (projection) {
         heading(projection->face ? "this step: a projected face F' is made" : "this step: a vertex projected from the light");
-        formulaText(projectionFormulas(*projection));
+        formulaText(projectionFormulas(*projection), &session.highlights);
         return;
     }
     if (info.vertex >= 0) {
         heading("this step: a vertex through the vertex stage");
-        formulaText(vertexFormulas(scene, t.vertices()[info.vertex]));
+        formulaText(vertexFormulas(scene, t.vertices()[info.vertex]), &session.highlights);
         return;
     }
     if (info.polygon < 0) {
@@ -110,17 +142,17 @@ void valuesPanel(const Session& session) {
         std::optional<ShadowLookup> shadow;  // the shadow buffer's test, by core, against the loaded buffer
         if (p.shadowTested && session.shadowBuffer())
             shadow = shadowTestAt(scene, spanLightClipAt(line, px.x), *session.shadowBuffer());
-        formulaText(pixelFormulas(scene, p, line, px, t.side(info.pixel), shadow ? &*shadow : nullptr));
-        formulaText(phongTerms(scene, p, t.side(info.pixel)));
+        formulaText(pixelFormulas(scene, p, line, px, t.side(info.pixel), shadow ? &*shadow : nullptr), &session.highlights);
+        formulaText(phongTerms(scene, p, t.side(info.pixel)), &session.highlights);
         ImGui::Separator();
     }
     if (onLine) {
         heading(info.kind == StepKind::scanline ? "this step: a scan line begins" : "on the scan line");
-        formulaText(scanlineFormulas(scene, p, t.scanlines()[info.scanline]));
+        formulaText(scanlineFormulas(scene, p, t.scanlines()[info.scanline]), &session.highlights);
         ImGui::Separator();
     }
     heading(info.kind == StepKind::polygon ? "this step: a polygon begins" : "of the polygon");
-    formulaText(polygonFormulas(scene, p));
+    formulaText(polygonFormulas(scene, p), &session.highlights);
 }
 
 }  // namespace rs::gui

@@ -5,6 +5,8 @@
 // state storage on user side". The structs below are that view state.
 #pragma once
 
+#include <imgui.h>
+
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -163,7 +165,16 @@ struct SceneForm {
 };
 
 // Formula lines, wrapped to the panel's width without splitting a value (wrapFormula).
-void formulaText(const Lines& lines);
+// A line whose leading name (the word before its " =") is in `marks` is highlighted.
+void formulaText(const Lines& lines, const std::set<std::string>* marks = nullptr);
+
+// A lesson step's highlights (Session::highlights): an amber no other mark uses, drawn
+// opaque, so that a screenshot can be checked for it. markRect frames a box (outset by
+// `pad`), markCircle rings a point, markLine lays a wide band under a line or arrow.
+constexpr ImU32 kHighlight = IM_COL32(255, 170, 0, 255);
+void markRect(ImDrawList* d, ImVec2 min, ImVec2 max, float pad = 3);
+void markCircle(ImDrawList* d, ImVec2 center, float radius);
+void markLine(ImDrawList* d, ImVec2 from, ImVec2 to);
 
 // Flowing controls: the next one goes on the same line as the last if `width` more
 // pixels fit in the window, else on a line of its own (so nothing is cut at a large font).
@@ -204,8 +215,10 @@ DepthRange loadedDepthRange(const Framebuffer& fb);  // the loaded elements' sma
 
 // The layout's groups as windows; `draw` fills a panel's contents. A panel in `reveal`
 // has its tab selected (and its group opened) this frame, then reveal is cleared.
+// A panel in `marked` (a lesson step's highlight names a panel) is framed in kHighlight,
+// its tab too.
 void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Panel)>& draw,
-                std::optional<Panel>& reveal);
+                std::optional<Panel>& reveal, const std::set<Panel>& marked = {});
 // The bars between groups, which the user drags to share the room differently.
 void drawSplitters(const Layout& l, LayoutState& state);
 

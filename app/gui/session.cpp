@@ -33,6 +33,7 @@ bool Session::open(const std::string& path) {
     }
     scene_ = std::move(loaded);
     path_ = path;
+    highlights.clear();
     measuredFamily_.clear();
     error_.clear();
     step_ = -1;  // a new scene starts from its cleared frame
@@ -45,6 +46,7 @@ bool Session::open(const std::string& path) {
 void Session::openMeasured(const Scene& scene, const std::string& name, const std::string& family) {
     scene_ = scene;
     path_ = name;
+    highlights.clear();
     measuredFamily_ = family;
     error_.clear();
     step_ = -1;

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ public:
     // Sizes the user asked for (command line or the scene panel); unset: the defaults.
     std::optional<glm::ivec2> stageSizeWanted;  // default fitStageSize(scene size)
     std::optional<glm::ivec2> finalSizeWanted;  // default the scene's own size
+    // What the open lesson's step marks (its "highlight" names, core/lesson/lesson.h): each
+    // panel that shows one draws it in kHighlight. Opening a scene forgets them.
+    std::set<std::string> highlights;
 
     // Opens a scene file. On failure the scene that was open stays open, and error()
     // holds the one-line reason; returns whether it loaded.

@@ -109,7 +109,14 @@ Lesson parseLesson(const std::string& text, const std::string& file) {
         if (!wrong.empty()) s.place("at").fail(wrong);
         step.text = readString(s.get("text"), s.place("text"));
         if (s.has("scene")) step.scene = readLessonScene(s.get("scene"), s.place("scene"), file, step.sceneFile);
-        if (s.has("highlight")) step.highlight = readStrings(s.get("highlight"), s.place("highlight"));
+        if (s.has("highlight")) {
+            step.highlight = readStrings(s.get("highlight"), s.place("highlight"));
+            const std::vector<std::string>& known = lessonHighlights();
+            for (std::size_t h = 0; h < step.highlight.size(); ++h)
+                if (std::find(known.begin(), known.end(), step.highlight[h]) == known.end())
+                    s.place("highlight").index(h).fail("is not a name the app highlights: \"" + step.highlight[h] +
+                                                      "\" (docs/lesson-format.md lists them)");
+        }
         s.finish();
         lesson.steps.push_back(step);
     }

@@ -68,6 +68,18 @@ const std::vector<std::string>& lessonPanels() {
     return names;
 }
 
+const std::vector<std::string>& lessonHighlights() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n = lessonPanels();
+        for (const char* name : {"ybott", "ytop", "xl", "xr", "xleft", "xright", "colorleft", "colorright", "colorinc", "c",
+                                 "pixel", "corners", "texcoords", "V", "V'", "F'", "f", "g", "st", "m", "s", "v", "r", "h",
+                                 "lambert", "phong", "d", "D", "P", "I", "u", "n"})
+            n.push_back(name);
+        return n;
+    }();
+    return names;
+}
+
 const std::vector<std::string>& lessonParameters() {
     static const std::vector<std::string> names{"shininess", "lightX", "lightY", "lightZ", "xAngle",
                                                 "yAngle", "bias", "resolution", "correctEvery"};
@@ -88,7 +100,8 @@ std::int64_t resolveStep(const Timeline& t, const std::string& at) {
     if (p.word == "step") return p.numbers[0] >= -1 && p.numbers[0] < t.stepCount() ? p.numbers[0] : -2;
     for (std::int64_t step = 0; step < t.stepCount(); ++step) {
         StepInfo info = t.at(step);
-        if (p.word == "stage" && info.kind == StepKind::stage && info.stage == p.numbers[0]) return step;
+        if (p.word == "stage" && info.kind == StepKind::stage && info.stage == p.numbers[0])  // its first record
+            return step + 1 < t.stepCount() && t.at(step + 1).stage == info.stage ? step + 1 : step;
         if (p.word == "polygon" && info.kind == StepKind::polygon && info.polygon == p.numbers[0]) return step;
         if (p.word == "scanline" && info.kind == StepKind::scanline && info.polygon == p.numbers[0] &&
             t.scanlines()[std::size_t(info.scanline)].ys == p.numbers[1])

@@ -20,8 +20,8 @@
 namespace rs {
 
 // Where a step puts the timeline, as written in the lesson:
-//   "start" (before the first step), "end" (after the last), "stage K" (the first step of
-//   stage K), "polygon P" (polygon record P begins), "scanline P YS" (polygon P's scan
+//   "start" (before the first step), "end" (after the last), "stage K" (stage K's first
+//   record: its first vertex, projection or polygon), "polygon P" (polygon record P begins), "scanline P YS" (polygon P's scan
 //   line ys begins), "pixel X Y" (the first pixel record at window (x, y)), or "step K".
 struct LessonStep {
     std::string at = "start";
@@ -86,6 +86,13 @@ struct Lesson {
 inline const Scene& stepScene(const Lesson& lesson, const LessonStep& step) { return step.scene ? *step.scene : lesson.scene; }
 const std::vector<std::string>& lessonPanels();     // the panel names a lesson may give
 const std::vector<std::string>& lessonParameters(); // the parameter fields it may give
+// The names a step may highlight: a panel (lessonPanels), or what a panel draws: in the
+// stage view ybott, ytop, xl, xr, xleft, xright, colorleft, colorright, colorinc, c, pixel,
+// corners, texcoords, V, V', F'; in the values panel and the inspector any of these that
+// names a formula line (its first word, or a word just before its " ="), and f, g, st, m,
+// s, v, r, h, lambert, phong, d, D, P, I; in the model view s, m, v, r, h, f, lambert,
+// phong; in the camera view u, v, n.
+const std::vector<std::string>& lessonHighlights();
 
 // The timeline step a place names (-1: before the first); -2 if the timeline has no such
 // place (a polygon or scan line the scene does not make).
