@@ -7,6 +7,7 @@ add_library(rs_core STATIC
   shading/shading.cpp
   scene/mesh.cpp
   scene/scene.cpp
+  scene/stage_size.cpp
   image/compare.cpp
   raster/edges.cpp
   raster/polygon_shape.cpp

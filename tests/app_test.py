@@ -247,18 +247,83 @@ def bright(image, x0, y0, x1, y1):
     return n / max(total, 1)
 
 
+def amber(image):
+    """How many pixels are the lessons' highlight amber, RGB (255, 170, 0), which nothing else draws."""
+    w, h, raw = image
+    return sum(1 for i in range(0, w * h * 3, 3) if raw[i] == 255 and raw[i + 1] == 170 and raw[i + 2] == 0)
+
+
+def busy(image, x0, y0, x1, y1):
+    """How many distinct colors the region holds (a blank view holds one or two)."""
+    w, h, raw = image
+    colors = set()
+    for y in range(int(y0), min(int(y1), h), 2):
+        for x in range(int(x0), min(int(x1), w), 2):
+            i = (y * w + x) * 3
+            colors.add(raw[i:i + 3])
+    return len(colors)
+
+
+# Each lesson's first step, and its last: the panel has text, the step's highlights are
+# drawn (amber), and at the last step the stage view is not blank. A scene opened without a
+# lesson draws no amber at all.
 LESSON_PANEL = (0, 0.06 * H, 0.22 * W, 0.55 * H)
+STAGE_VIEW = (0.23 * W, 0.14 * H, 0.63 * W, 0.60 * H)
+steps_of = {}
 for lesson in ["shading-model", "tiler", "gouraud", "phong", "texture", "stepping", "projected-shadows",
                "shadow-buffer", "camera", "shaded-objects", "rendering-textures"]:
-    shot = os.path.join(work, f"lesson-{lesson}.png")
-    code, out, err = run("--lesson", lesson, "--screenshot", shot, "--frames", "4")
-    expect(f"lesson-{lesson}-exit", code == 0, err)
-    expect(f"lesson-{lesson}-opened", f"scene lesson {lesson}" in out, out)
-    image = pixels(shot)
-    text = bright(image, *LESSON_PANEL)
-    expect(f"lesson-{lesson}-panel-has-text", text > 0.01, f"{text:.4f}")
+    listing = subprocess.run([os.path.join(os.path.dirname(app), "rasterstep-cli"), "lesson", lesson],
+                             capture_output=True, text=True).stdout
+    steps_of[lesson] = listing.count("\nstep ")
+    for step in sorted({1, max(steps_of[lesson], 1)}):
+        shot = os.path.join(work, f"lesson-{lesson}-{step}.png")
+        code, out, err = run("--lesson", lesson, "--step", str(step), "--screenshot", shot, "--frames", "4")
+        name = f"lesson-{lesson}-step-{step}"
+        expect(f"{name}-exit", code == 0, err)
+        expect(f"{name}-opened", f"scene lesson {lesson}" in out, out)
+        image = pixels(shot)
+        text = bright(image, *LESSON_PANEL)
+        expect(f"{name}-panel-has-text", text > 0.01, f"{text:.4f}")
+        marks = amber(image)
+        expect(f"{name}-highlights-drawn", marks > 150, f"{marks} amber pixels")
+        if step > 1:
+            colors = busy(image, *STAGE_VIEW)
+            expect(f"{name}-stage-not-blank", colors > 8, f"{colors} colors")
+plain = amber(pixels(os.path.join(work, "middle.png")))
+expect("no-lesson-no-amber", plain == 0, f"{plain} amber pixels in a scene opened without a lesson")
 code, out, err = run("--lesson", "no-such-lesson", "--screenshot", os.path.join(work, "none.png"))
 expect("lesson-bad-id", code == 1 and err.count("\n") == 1 and "no-such-lesson" in err, repr(err))
+code, out, err = run("--lesson", "tiler", "--step", "9", "--screenshot", os.path.join(work, "none.png"))
+expect("lesson-step-past-end", code == 1 and err.count("\n") == 1 and "past its end" in err, repr(err))
+
+
+def reddish(image, x0, y0, x1, y1):
+    """How many pixels of the region are the error text's red (255, 120, 120), give or take."""
+    w, h, raw = image
+    n = 0
+    for y in range(int(y0), min(int(y1), h)):
+        for x in range(int(x0), min(int(x1), w)):
+            i = (y * w + x) * 3
+            n += raw[i] > 200 and 90 < raw[i + 1] < 150 and 90 < raw[i + 2] < 150
+    return n
+
+
+# A broken lesson file opened in the app (as the list does): the app stays up, says what is
+# wrong in one line naming the file and the field, in red in the lesson panel, over the list.
+for name, body, field in [("wrong-field", '{"id": "x", "title": "t", "topic": "T", "scene": "tiler-quad.json", '
+                           '"steps": [{"at": "polygon", "text": "a"}]}', "steps[0].at"),
+                          ("missing-scene", '{"id": "x", "title": "t", "topic": "T", "scene": "nowhere.json", '
+                           '"steps": [{"text": "a"}]}', "scene")]:
+    broken = os.path.join(work, f"{name}.json")
+    with open(broken, "w") as f:
+        f.write(body)
+    shot = os.path.join(work, f"lesson-{name}.png")
+    code, out, err = run("--open-lesson", broken, "--screenshot", shot, "--frames", "5")
+    expect(f"lesson-{name}-stays-up", code == 0 and os.path.exists(shot), f"exit {code} {err}")
+    expect(f"lesson-{name}-one-line", err.count("\n") == 1 and broken in err and field in err, repr(err))
+    image = pixels(shot)
+    expect(f"lesson-{name}-error-shown", reddish(image, *LESSON_PANEL) > 100, str(reddish(image, *LESSON_PANEL)))
+    expect(f"lesson-{name}-list-shown", bright(image, *LESSON_PANEL) > 0.01, "")
 
 # A lesson's step puts the timeline at its place: the Gouraud lesson's step 2, pixel (30, 20),
 # where rasterstep-cli lesson (core's resolveStep on the same scene) says it is.

@@ -8,20 +8,11 @@
 #include "core/io/lesson_json.h"
 #include "core/io/load_error.h"
 #include "core/pipeline/pipeline.h"
+#include "core/scene/stage_size.h"
 #include "core/shadow/shadow_reference.h"
 
 namespace rs {
 namespace {
-
-// The stage the app records a lesson's scene at: its own size if at most 160 x 120.
-Scene staged(Scene s) {
-    if (s.width > 160 || s.height > 120) {
-        double k = std::min(160.0 / s.width, 120.0 / s.height);
-        resize(s, int(s.width * k), int(s.height * k));
-    }
-    s.shadows.resolution = std::min(s.shadows.resolution, 128);
-    return s;
-}
 
 TEST(Lessons, AllElevenLoadInTheNotesOrderAndEveryStepIsAPlaceInItsScene) {
     std::vector<std::string> files = lessonFiles();
@@ -36,7 +27,7 @@ TEST(Lessons, AllElevenLoadInTheNotesOrderAndEveryStepIsAPlaceInItsScene) {
         ASSERT_FALSE(l.steps.empty());
         for (const LessonStep& step : l.steps) {
             Timeline t;
-            record(staged(stepScene(l, step)), t);
+            record(stagedScene(stepScene(l, step)), t);
             std::int64_t at = resolveStep(t, step.at);
             EXPECT_GE(at, -1) << l.id << ": \"" << step.at << "\" is no place in its stage's recording";
             EXPECT_FALSE(step.text.empty());
@@ -145,6 +136,8 @@ TEST(Lessons, ABadLessonIsOneLineNamingTheFieldPath) {
     expectRefused(head + R"("steps": [{"text": "a"}], "panels": ["stage", "chat"]})", "panels[1]");
     expectRefused(head + R"("steps": [{"text": "a", "highlight": ["xleft", "xlfet"]}]})", "steps[0].highlight[1]");
     expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": 3, "steps": [{"text": "a"}]})", "scene");
+    expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": "nowhere.json", "steps": [{"text": "a"}]})",
+                  "scene: no scene file \"nowhere.json\"");
     expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": {"width": 0}, "steps": [{"text": "a"}]})", "width");
     expectRefused(R"({"id": "x", "title": )", "malformed JSON");
     EXPECT_THROW(findLesson("no-such-lesson"), LoadError);

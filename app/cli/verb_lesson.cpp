@@ -6,6 +6,7 @@
 #include "app/cli/verbs.h"
 #include "core/io/lesson_json.h"
 #include "core/pipeline/pipeline.h"
+#include "core/scene/stage_size.h"
 
 namespace rs::cli {
 
@@ -34,14 +35,15 @@ Action addLessonVerb(CLI::App& app) {
             throw UsageError("--step: lesson " + lesson.id + " has " + std::to_string(lesson.steps.size()) + " steps, not " +
                              std::to_string(o->step));
         Timeline timeline;
-        record(lesson.scene, timeline);
+        record(stagedScene(lesson.scene), timeline);  // where the app finds the places: its stage
         std::cout << lesson.title << " (" << lesson.topic << ")\nscene: "
-                  << (lesson.sceneFile.empty() ? "inline" : lesson.sceneFile) << ", " << timeline.stepCount() << " steps\n";
+                  << (lesson.sceneFile.empty() ? "inline" : lesson.sceneFile) << ", " << timeline.stepCount() << " steps, staged at "
+                  << stagedScene(lesson.scene).width << " x " << stagedScene(lesson.scene).height << "\n";
         for (int i = 0; i < int(lesson.steps.size()); ++i) {
             if (o->step > 0 && i + 1 != o->step) continue;
             const LessonStep& s = lesson.steps[std::size_t(i)];
             Timeline own;
-            if (s.scene) record(*s.scene, own);
+            if (s.scene) record(stagedScene(*s.scene), own);
             std::cout << "\nstep " << i + 1 << " of " << lesson.steps.size() << ", at " << s.at << " (timeline step "
                       << resolveStep(s.scene ? own : timeline, s.at) << (s.scene ? " of " + s.sceneFile : std::string())
                       << "):\n  " << s.text << "\n";

@@ -53,6 +53,7 @@ struct Options {
     std::string openLater;       // after the first frame, open this as the Open box does
     float fontScale = 1.0f;      // the lecture hall's font size
     std::string lesson;          // open this lesson (its id or file name)
+    std::string openLessonLater; // after the first frame, open this lesson as the lesson list does
     int lessonStep = 1;          // at this step (1-based)
     std::string exportFrames;    // with --lesson: every step's window as DIR/step-NN.png
     std::string gif;             // and those frames joined into this animated GIF (ImageMagick)
@@ -301,6 +302,17 @@ int run(const Options& o) {
         // Update: re-record after edits, then play.
         if (frame == 2 && !o.openLater.empty() && !session.open(o.openLater))
             std::cerr << "rasterstep: " << session.error() << "\n";
+        if (frame == 2 && !o.openLessonLater.empty()) {
+            views.reveal = Panel::lesson;
+            std::string file;
+            try {
+                file = findLesson(o.openLessonLater);
+            } catch (const std::exception& e) {
+                views.lesson.error = e.what();
+            }
+            if (!file.empty()) openLesson(session, views.lesson, file, o.lessonStep - 1);
+            if (!views.lesson.error.empty()) std::cerr << "rasterstep: " << views.lesson.error << "\n";
+        }
         if (collectMeasure(views.chart) && o.chartPick >= 0) pickMeasured(session, views.chart, o.chartPick);
         session.update();
         views.playback.advance(session, std::min(dt, 0.1));
@@ -379,6 +391,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 1 << 20));
     app.add_option("--final-size", o.finalSize, "final image resolution WxH (default: the scene's)");
     app.add_option("--lesson", o.lesson, "open this lesson (its id, such as tiler, or file name; lessons/)");
+    app.add_option("--open-lesson", o.openLessonLater, "after the first frame, open this lesson as the lesson list does "
+                   "(a bad one is shown in the lesson panel; the app stays up)");
     app.add_option("--step", o.lessonStep, "with --lesson: at this step (1-based)")->check(CLI::Range(1, 1000));
     app.add_option("--export-frames", o.exportFrames, "with --lesson: write each step's window as DIR/step-NN.png, then exit");
     app.add_option("--gif", o.gif, "with --export-frames: also join the frames into this animated GIF (ImageMagick's convert)");

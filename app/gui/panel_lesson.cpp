@@ -68,12 +68,19 @@ void lessonList(Session& session, LessonView& view) {
 }  // namespace
 
 bool openLesson(Session& session, LessonView& view, const std::string& file, int step) {
+    Lesson loaded;
     try {
-        view.lesson = loadLesson(file);
+        loaded = loadLesson(file);
     } catch (const std::exception& e) {
         view.error = e.what();
         return false;
     }
+    if (step >= int(loaded.steps.size())) {
+        view.error = "lesson " + loaded.id + " has " + std::to_string(loaded.steps.size()) + " steps: step " +
+                     std::to_string(step + 1) + " is past its end";
+        return false;
+    }
+    view.lesson = std::move(loaded);
     view.error.clear();
     view.typed.clear(), view.verdict.clear(), view.switchesOn.clear(), view.shownScene.clear();
     int remembered = view.progress.lessons.count(view.lesson->id) ? view.progress.lessons[view.lesson->id].step : 0;
@@ -108,9 +115,16 @@ void lessonPanel(Session& session, LessonView& view) {
         ImGui::PopStyleColor();
     }
     if (!view.progress.note.empty()) ImGui::TextDisabled("%s", view.progress.note.c_str());
-    if (!view.lesson) {
+    if (!view.lesson) {  // the lesson list
         ImGui::TextWrapped("A lesson follows one topic of the notes on one scene, step by step, with questions core "
-                           "answers. Choose one above.");
+                           "answers. Choose one:");
+        for (std::size_t i = 0; i < view.list.size(); ++i) {
+            const auto& [file, title] = view.list[i];
+            std::string label = std::to_string(i + 1) + ". " + title;
+            for (const auto& [id, p] : view.progress.lessons)
+                if (p.done && file.find(id) != std::string::npos) label += "  (done)";
+            if (ImGui::Selectable(label.c_str())) openLesson(session, view, file);
+        }
         return;
     }
     Lesson& l = *view.lesson;

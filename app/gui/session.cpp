@@ -15,13 +15,6 @@
 
 namespace rs::gui {
 
-glm::ivec2 fitStageSize(glm::ivec2 scene) {
-    if (scene.x <= kMaxStageSize.x && scene.y <= kMaxStageSize.y) return glm::max(scene, glm::ivec2(1));
-    double scale = std::min(double(kMaxStageSize.x) / scene.x, double(kMaxStageSize.y) / scene.y);
-    return glm::max(glm::ivec2(int(std::floor(scene.x * scale)), int(std::floor(scene.y * scale))),
-                    glm::ivec2(1));
-}
-
 bool Session::open(const std::string& path) {
     // Parse into a new scene; the open one is replaced only if this one loads whole.
     Scene loaded;
@@ -67,11 +60,7 @@ void Session::rebuild() {
     glm::ivec2 own(scene_.width, scene_.height);
 
     // The stage scene, recorded step by step.
-    glm::ivec2 stageSize = stageSizeWanted.value_or(fitStageSize(own));
-    stage_ = scene_;
-    resize(stage_, stageSize.x, stageSize.y);
-    // The stage's shadow buffer is loaded step by step too: a coarser one keeps its steps few.
-    stage_.shadows.resolution = std::min(stage_.shadows.resolution, kStageShadowResolution);
+    stage_ = stagedScene(scene_, stageSizeWanted);
     record(stage_, timeline_);
     stage_ = withShadows(stage_);  // the objects its records name: projected shadows F' too
     shadowBuffer_ = timeline_.targetCount() > 1 && timeline_.stepCount() > 0 ? timeline_.frameAt(timeline_.stepCount() - 1, 1)

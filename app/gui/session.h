@@ -17,20 +17,11 @@
 
 #include "core/pipeline/explain.h"
 #include "core/scene/scene.h"
+#include "core/scene/stage_size.h"
 #include "core/shadow/shadow_cache.h"
 #include "core/trace/timeline.h"
 
 namespace rs::gui {
-
-// The largest teaching resolution; a scene smaller than this is staged at its own size.
-constexpr glm::ivec2 kMaxStageSize{160, 120};
-
-// The stage size for a scene of size `scene`: the scene's own size if it fits in
-// kMaxStageSize, else the largest size with its aspect that fits (never below 1 x 1).
-glm::ivec2 fitStageSize(glm::ivec2 scene);
-
-// The largest shadow buffer the stage records (the final image keeps the scene's own).
-inline constexpr int kStageShadowResolution = 128;
 
 class Session {
 public:

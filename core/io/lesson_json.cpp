@@ -75,6 +75,8 @@ Scene readLessonScene(const Json& scene, const JsonPlace& place, const std::stri
         std::filesystem::path beside = std::filesystem::path(file).parent_path() / name;
         std::filesystem::path shipped = std::filesystem::path(assetsDirectory()) / "scenes" / name;
         sceneFile = std::filesystem::exists(beside) ? beside.string() : shipped.string();
+        if (!std::filesystem::is_regular_file(sceneFile))
+            place.fail("no scene file \"" + name + "\" beside the lesson or in " + (std::filesystem::path(assetsDirectory()) / "scenes").string());
         return loadScene(sceneFile);
     }
     if (scene.is_object()) return parseScene(scene.dump(), file + " (" + place.path + ")");
@@ -171,6 +173,11 @@ std::vector<std::string> lessonFiles() {
 }
 
 std::string findLesson(const std::string& id) {
+    // A file named as a path (a lesson being written) is that file.
+    if (id.find('/') != std::string::npos || (id.size() > 5 && id.compare(id.size() - 5, 5, ".json") == 0)) {
+        if (!std::filesystem::is_regular_file(id)) throw LoadError(id + ": no such lesson file");
+        return id;
+    }
     std::string ids;
     for (const std::string& file : lessonFiles()) {
         std::string stem = std::filesystem::path(file).stem().string();

@@ -1,6 +1,8 @@
 // core/lesson/lesson.cpp: places in a timeline, the switches, and core's answers.
 #include "core/lesson/lesson.h"
 
+#include "core/scene/stage_size.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +10,7 @@
 
 #include "core/pipeline/explain.h"
 #include "core/pipeline/pipeline.h"
+#include "core/scene/stage_size.h"
 #include "core/texture/texture.h"
 
 namespace rs {
@@ -163,9 +166,9 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
         }
         return a;
     }
-    // The tiler's records: polygon P, and its scan line ys.
+    // The tiler's records, as the stage view shows them: polygon P, and its scan line ys.
     Timeline t;
-    record(scene, t);
+    record(stagedScene(scene), t);
     if (q.polygon < 0 || q.polygon >= int(t.polygons().size())) return LessonAnswer{{}, "no such polygon", false};
     const PolygonRecord& p = t.polygons()[std::size_t(q.polygon)];
     if (k == "ybott" || k == "ytop") {
