@@ -61,6 +61,22 @@ TEST(Texture, TheFormulaAsPrintedFailsAtOneAndWrapsDoNot) {
     EXPECT_EQ(nearestTexel(big, {0.99999994f, 0}, TextureWrap::clamp).x, 4095);
 }
 
+// The "break it" switch notes-index: the formula as printed, read from the notes' array
+// txtr[C][R] as C lays it out (element c R + r). Worked by hand on C = 4, R = 2.
+TEST(Texture, TheNotesIndexReadsTheNextColumnOrPastTheArray) {
+    Texture t = numbered(4, 2);
+    auto at = [&](float s, float u) { return nearestTexel(t, {s, u}, TextureWrap::notes); };
+    EXPECT_EQ(at(0.3f, 0.2f), glm::ivec2(1, 0));    // (int)1.2, (int)0.4: in range, itself
+    EXPECT_EQ(at(0.5f, 1.0f), glm::ivec2(3, 0));    // [2][2] is element 2*2 + 2 = 6: column 3's bottom texel
+    EXPECT_EQ(at(1.0f, 0.5f), glm::ivec2(-1, -1));  // [4][1] is element 9 of 8: past the end
+    EXPECT_EQ(at(1.5f, 0.0f), glm::ivec2(-1, -1));  // a repeated face's s = 1.5: past the end, no fraction taken
+    EXPECT_EQ(at(-0.1f, 0.5f), glm::ivec2(0, 1));   // (int) truncates toward 0: -0.4 reads column 0
+    EXPECT_EQ(at(-0.3f, 0.0f), glm::ivec2(-1, -1)); // [-1][0]: before the array
+    EXPECT_EQ(texelColor(t, at(1.0f, 0.5f)), kPastTheArray);
+    EXPECT_EQ(sampleTexture(t, {1.0f, 0.5f}, TextureFilter::linear, TextureWrap::notes), kPastTheArray);
+    EXPECT_EQ(nearestTexel(t, {1e30f, 0}, TextureWrap::notes), glm::ivec2(-1, -1));  // no int overflow
+}
+
 // A float keeps 24 bits: at s near 1e6 the fraction moves in steps of 1/16, and from
 // 2^23 on it is 0 (every such s reads column 0).
 TEST(Texture, LargeCoordinatesKeepFewBitsOfTheirFraction) {

@@ -122,7 +122,7 @@ void bindTexture(const TextureUse& use, const std::vector<GLuint>& names) {
     glEnable(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, names[std::size_t(use.texture)]);
     GLint filter = use.filter == TextureFilter::linear ? GL_LINEAR : GL_NEAREST;
-    GLint wrap = use.wrap == TextureWrap::clamp ? GL_CLAMP_TO_EDGE : GL_REPEAT;
+    GLint wrap = use.wrap == TextureWrap::clamp ? GL_CLAMP_TO_EDGE : GL_REPEAT;  // (OpenGL has no notes' wrap)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);

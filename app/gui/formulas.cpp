@@ -130,8 +130,19 @@ glm::vec3 textureLines(Lines& out, const Scene& scene, const PolygonRecord& p, c
     else
         out.push_back(printf("(s, t) = lerp of the exact (s, t) at every %dth pixel, at k = %d = %s  (corrected)",
                              p.correctEvery, k, format2(st).c_str()));
-    const char* wrap = use.wrap == TextureWrap::repeat ? "repeat: the fractional part" : "clamp to 0..1";
-    if (use.filter == TextureFilter::nearest) {
+    const char* wrap = use.wrap == TextureWrap::repeat ? "repeat: the fractional part"
+                       : use.wrap == TextureWrap::clamp  ? "clamp to 0..1"
+                                                         : "as printed: no wrap, txtr[c][r] at element c * R + r";
+    if (use.wrap == TextureWrap::notes) {
+        glm::ivec2 as = notesTexel(st.x, st.y, t.columns, t.rows);
+        glm::ivec2 texel = nearestTexel(t, st, use.wrap);
+        if (texel.x < 0)
+            out.push_back(printf("texel = [(int)(s * C)][(int)(t * R)] with C = %d, R = %d = [%d][%d]: past the end of the "
+                                 "array (undefined in C; drawn magenta)", t.columns, t.rows, as.x, as.y));
+        else
+            out.push_back(printf("texel = [(int)(s * C)][(int)(t * R)] with C = %d, R = %d (%s) = [%d][%d], which reads "
+                                 "[%d][%d]", t.columns, t.rows, wrap, as.x, as.y, texel.x, texel.y));
+    } else if (use.filter == TextureFilter::nearest) {
         glm::ivec2 texel = nearestTexel(t, st, use.wrap);
         out.push_back(printf("texel = [(int)(s * C)][(int)(t * R)] with C = %d, R = %d (%s) = [%d][%d]", t.columns,
                              t.rows, wrap, texel.x, texel.y));

@@ -55,6 +55,7 @@ struct Options {
     std::string lesson;          // open this lesson (its id or file name)
     std::string openLessonLater; // after the first frame, open this lesson as the lesson list does
     int lessonStep = 1;          // at this step (1-based)
+    std::vector<std::string> switches;  // with --lesson: these "break it" switches on
     std::string exportFrames;    // with --lesson: every step's window as DIR/step-NN.png
     std::string gif;             // and those frames joined into this animated GIF (ImageMagick)
     bool chart = false;          // start a quick measurement and show the chart
@@ -276,6 +277,12 @@ int run(const Options& o) {
         }
         if (!file.empty() && !openLesson(session, views.lesson, file, o.lessonStep - 1) && headless)
             throw std::runtime_error(views.lesson.error);
+        for (const std::string& name : o.switches)
+            if (!setLessonSwitch(session, views.lesson, name, true)) {
+                std::string why = "--switch: lesson " + o.lesson + " has no switch \"" + name + "\"";
+                if (headless) throw std::runtime_error(why);
+                views.lesson.error = why;
+            }
         views.reveal = Panel::lesson;
     }
     if (o.chart) {
@@ -393,6 +400,7 @@ int main(int argc, char** argv) {
     app.add_option("--lesson", o.lesson, "open this lesson (its id, such as tiler, or file name; lessons/)");
     app.add_option("--open-lesson", o.openLessonLater, "after the first frame, open this lesson as the lesson list does "
                    "(a bad one is shown in the lesson panel; the app stays up)");
+    app.add_option("--switch", o.switches, "with --lesson: turn on this \"break it\" switch (repeatable)");
     app.add_option("--step", o.lessonStep, "with --lesson: at this step (1-based)")->check(CLI::Range(1, 1000));
     app.add_option("--export-frames", o.exportFrames, "with --lesson: write each step's window as DIR/step-NN.png, then exit");
     app.add_option("--gif", o.gif, "with --export-frames: also join the frames into this animated GIF (ImageMagick's convert)");

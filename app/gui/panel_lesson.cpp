@@ -8,6 +8,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "app/gui/panels.h"
@@ -107,6 +108,17 @@ void goToLessonStep(Session& session, LessonView& view, int k) {
     save(view);
 }
 
+bool setLessonSwitch(Session& session, LessonView& view, const std::string& name, bool on) {
+    if (!view.lesson) return false;
+    const auto& all = view.lesson->switches;
+    if (std::none_of(all.begin(), all.end(), [&](const LessonSwitch& s) { return s.name == name; })) return false;
+    if (on) view.switchesOn.insert(name);
+    else view.switchesOn.erase(name);
+    session.scene() = sceneFor(view, view.lesson->steps[std::size_t(view.step)]);
+    session.changed();
+    return true;
+}
+
 void lessonPanel(Session& session, LessonView& view) {
     lessonList(session, view);
     if (!view.error.empty()) {
@@ -154,12 +166,7 @@ void lessonPanel(Session& session, LessonView& view) {
         ImGui::TextDisabled("break it");
         for (const LessonSwitch& sw : l.switches) {
             bool on = view.switchesOn.count(sw.name) != 0;
-            if (ImGui::Checkbox(sw.name.c_str(), &on)) {
-                if (on) view.switchesOn.insert(sw.name);
-                else view.switchesOn.erase(sw.name);
-                session.scene() = sceneFor(view, step);
-                session.changed();
-            }
+            if (ImGui::Checkbox(sw.name.c_str(), &on)) setLessonSwitch(session, view, sw.name, on);
             tip(sw.says.c_str());
             if (on) ImGui::TextWrapped("%s", sw.says.c_str());
         }

@@ -156,6 +156,8 @@ struct LessonView {
 bool openLesson(Session& session, LessonView& view, const std::string& file, int step = -1);
 // Moves to step k of the open lesson: its scene, and its place in the timeline.
 void goToLessonStep(Session& session, LessonView& view, int k);
+// Turns one of the open lesson's "break it" switches on or off (false: it has none of that name).
+bool setLessonSwitch(Session& session, LessonView& view, const std::string& name, bool on);
 
 struct SceneForm {
     std::string path;  // the path being typed in the open box

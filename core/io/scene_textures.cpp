@@ -116,7 +116,8 @@ TextureUse readTextureUse(const Json& value, const JsonPlace& place, const std::
                                                                                             : TextureMode::decal;
     use.filter = r.choice("filter", "nearest", {"nearest", "linear"}) == "linear" ? TextureFilter::linear
                                                                                   : TextureFilter::nearest;
-    use.wrap = r.choice("wrap", "repeat", {"repeat", "clamp"}) == "clamp" ? TextureWrap::clamp : TextureWrap::repeat;
+    std::string wrap = r.choice("wrap", "repeat", {"repeat", "clamp", "notes"});
+    use.wrap = wrap == "clamp" ? TextureWrap::clamp : wrap == "notes" ? TextureWrap::notes : TextureWrap::repeat;
     r.finish();
     return use;
 }

@@ -45,7 +45,8 @@ bool parsePlace(const std::string& at, Place& p) {
 }  // namespace
 
 const std::vector<std::string>& switchNames() {
-    static const std::vector<std::string> names{"textbook-fill", "no-renormalize", "affine", "zero-bias", "no-reorthonormalize"};
+    static const std::vector<std::string> names{"textbook-fill", "no-renormalize", "affine", "zero-bias", "no-reorthonormalize",
+                                                "notes-index"};
     return names;
 }
 
@@ -56,6 +57,8 @@ Scene broken(const Scene& scene, const std::string& name) {
     else if (name == "affine") s.stepping = TextureStepping::affine, s.steppingGiven = true;
     else if (name == "zero-bias") s.shadows.bias = 0, s.shadows.slopeBias = 0;
     else if (name == "no-reorthonormalize") s.camera.keepOrthonormal = false;
+    else if (name == "notes-index")
+        for (Object& o : s.objects) o.texture.wrap = TextureWrap::notes;
     return s;
 }
 
@@ -141,9 +144,14 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
         t.columns = q.columns, t.rows = q.rows;
         glm::ivec2 i = nearestTexel(t, q.st, TextureWrap::repeat);
         a.values = {double(i.x), double(i.y)};
-        a.worked = format("c = (int)(s C) = (int)(%.4f x %.0f), r = (int)(t R) = (int)(%.4f x %.0f)", q.st.x, q.columns,
-                          q.st.y, q.rows) +
-                   format(": texel (%.0f, %.0f)", i.x, i.y);
+        glm::ivec2 printed = notesTexel(q.st.x, q.st.y, q.columns, q.rows);
+        a.worked = format("s C = %.4f x %.0f = %.2f, t R = ", q.st.x, q.columns, double(q.st.x) * q.columns) +
+                   format("%.4f x %.0f = %.2f", q.st.y, q.rows, double(q.st.y) * q.rows) +
+                   format("; the notes' (int) gives [%.0f][%.0f]", printed.x, printed.y);
+        if (printed != i)
+            a.worked += format(", past the bitmap: repeat keeps the fraction, floor(s C) mod C, floor(t R) mod R = (%.0f, %.0f)", i.x, i.y);
+        else
+            a.worked += format(": texel (%.0f, %.0f)", i.x, i.y);
         return a;
     }
     if (k == "pixel" || k == "shadowed") {

@@ -45,6 +45,8 @@ struct LessonParameter {
 //   affine               affine texture stepping
 //   zero-bias            the shadow buffer with no bias (acne)
 //   no-reorthonormalize  the camera's u, v, n never re-orthonormalized (drift as it turns)
+//   notes-index          every texture read as the notes print it, (int)(s * C) with no wrap:
+//                        s = 1, or past 1 on a repeated face, reads past the array (magenta)
 struct LessonSwitch {
     std::string name;
     std::string says;  // what to look for once it is on

@@ -18,7 +18,7 @@ float repeatFraction(float s) {
 
 glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filter, TextureWrap wrap) {
     if (texture.columns <= 0 || texture.rows <= 0) return glm::vec3(1);
-    if (filter == TextureFilter::nearest) {
+    if (filter == TextureFilter::nearest || wrap == TextureWrap::notes) {  // (the notes read one texel)
         return texelColor(texture, nearestTexel(texture, st, wrap));
     }
     // Bilinear: the four texel centers around the point, each weighted by how near.

@@ -18,7 +18,11 @@
 //     steps of 1/16), and from 2^23 on none. Large coordinates read a few texels, or one.
 // Filtering: nearest (GL_NEAREST, the notes' setTexture: the texel whose area holds
 // (s C, t R)) or bilinear (GL_LINEAR: the four texels around (s C - 0.5, t R - 0.5),
-// weighted by nearness). Wrap: repeat (GL_REPEAT) or clamp (GL_CLAMP_TO_EDGE).
+// weighted by nearness). Wrap: repeat (GL_REPEAT) or clamp (GL_CLAMP_TO_EDGE), or notes:
+// the formula as printed, for the lessons' "break it" switch: (int)(s * C) with no wrap,
+// read from txtr[C][R] as C lays it out (element c R + r), so t = 1 reads the next
+// column's bottom texel and s = 1 (or any s past 1, as a repeated face has) reads past the
+// end of the array, undefined in C; here it reads magenta (kPastTheArray).
 #pragma once
 
 #include <algorithm>
@@ -33,7 +37,7 @@
 namespace rs {
 
 enum class TextureFilter { nearest, linear };
-enum class TextureWrap { repeat, clamp };
+enum class TextureWrap { repeat, clamp, notes };
 
 struct Texture {
     std::string name;
@@ -47,6 +51,16 @@ struct Texture {
 // The texel the notes' formula names, as printed: ((int)(s * C), (int)(t * R)), with no
 // wrap and no check (s = 1 gives C; s < 0 gives a negative index).
 glm::ivec2 notesTexel(float s, float t, int columns, int rows);
+
+// What TextureWrap::notes reads at the notes' [c][r] (notesTexel): the texel at element
+// c R + r of txtr[C][R], itself when both are in range; {-1, -1} past either end of the
+// array (which texelColor shows as kPastTheArray).
+inline glm::ivec2 notesArrayRead(glm::ivec2 cr, int C, int R) {
+    long long k = (long long)cr.x * R + cr.y;
+    if (k < 0 || k >= (long long)C * R) return {-1, -1};
+    return {int(k / R), int(k % R)};
+}
+inline constexpr glm::vec3 kPastTheArray{1, 0, 1};
 
 // The fractional part the notes repeat with: s - floor(s), in [0, 1) for every finite s
 // (and 0 for infinities and NaN).
@@ -76,15 +90,23 @@ inline double texelCoordinate(float s, int n, TextureWrap wrap) {
 }
 
 // The texel (c, r) that nearest filtering reads at (s, t), wrapped; always inside the
-// bitmap.
+// bitmap (TextureWrap::notes: {-1, -1} past the array).
 inline glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap) {
     int C = texture.columns, R = texture.rows;
+    if (wrap == TextureWrap::notes) {  // as printed, in float, truncated: kept in int's range first
+        glm::vec2 f = glm::clamp(st * glm::vec2(C, R), glm::vec2(-1e9f), glm::vec2(1e9f));
+        if (!std::isfinite(f.x) || !std::isfinite(f.y)) return {-1, -1};
+        return notesArrayRead(glm::ivec2(int(f.x), int(f.y)), C, R);
+    }
     double c = std::floor(texelCoordinate(st.x, C, wrap)), r = std::floor(texelCoordinate(st.y, R, wrap));
     return glm::ivec2(wrapIndex(c, C, wrap), wrapIndex(r, R, wrap));
 }
 
 // Texel (c, r)'s color, 0..1 per channel.
-inline glm::vec3 texelColor(const Texture& texture, glm::ivec2 i) { return glm::vec3(texture.texel(i.x, i.y)) / 255.0f; }
+inline glm::vec3 texelColor(const Texture& texture, glm::ivec2 i) {
+    if (i.x < 0) return kPastTheArray;
+    return glm::vec3(texture.texel(i.x, i.y)) / 255.0f;
+}
 
 // texture(s, t): the color read at (s, t), 0..1 per channel.
 glm::vec3 sampleTexture(const Texture& texture, glm::vec2 st, TextureFilter filter, TextureWrap wrap);
