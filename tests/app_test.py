@@ -345,6 +345,21 @@ expect("export-steps-differ", len(pngs) == 4 and pixels_differ(pixels(os.path.jo
                                                                  pixels(os.path.join(frames, pngs[1])), STAGE), "")
 code, out, err = run("--export-frames", frames)
 expect("export-needs-lesson", code == 1 and "needs --lesson" in err, repr(err))
+# One panel of a range of steps: only the stage view's window, steps 2 and 3, and their GIF.
+part = os.path.join(work, "part")
+code, out, err = run("--lesson", "tiler", "--export-frames", part, "--steps", "2-3", "--panel", "stage",
+                     "--gif", os.path.join(part, "range.gif"), "--frames", "3")
+pngs = sorted(f for f in os.listdir(part) if f.endswith(".png")) if os.path.isdir(part) else []
+expect("export-range-steps", code == 0 and pngs == ["step-02.png", "step-03.png"], f"{pngs} {err}")
+sizes = [subprocess.run(["identify", "-format", "%w %h", os.path.join(part, f)], capture_output=True, text=True).stdout
+         for f in pngs]
+expect("export-panel-is-smaller", all(0 < int(w) < W and 0 < int(h) < H for w, h in (z.split() for z in sizes)), str(sizes))
+gif_frames = subprocess.run(["identify", os.path.join(part, "range.gif")], capture_output=True, text=True).stdout.count("GIF")
+expect("export-range-gif", gif_frames == 2, str(gif_frames))
+code, out, err = run("--lesson", "tiler", "--export-frames", part, "--steps", "3-9")
+expect("export-range-past-end", code == 1 and err.count("\n") == 1 and "--steps" in err, repr(err))
+code, out, err = run("--lesson", "tiler", "--screenshot", os.path.join(work, "p.png"), "--panel", "stgae")
+expect("panel-unknown", code == 1 and err.count("\n") == 1 and "stgae" in err, repr(err))
 
 # A bad scene on the command line: one line naming the file and the field; no PNG.
 bad = os.path.join(work, "bad.json")

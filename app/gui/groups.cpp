@@ -71,12 +71,13 @@ void markCircle(ImDrawList* d, ImVec2 center, float radius) { d->AddCircle(cente
 void markLine(ImDrawList* d, ImVec2 from, ImVec2 to) { d->AddLine(from, to, kHighlight, 8.0f); }
 
 void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Panel)>& draw,
-                std::optional<Panel>& reveal, const std::set<Panel>& marked) {
+                std::optional<Panel>& reveal, const std::set<Panel>& marked, std::map<Panel, PanelRect>* shown) {
     // A marked panel: a frame just inside its window (over its contents, on the
     // foreground), and one around its tab.
     auto frame = [&](Panel p) {
-        if (!marked.count(p)) return;
         ImVec2 a = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+        if (shown) (*shown)[p] = PanelRect{a, ImVec2(a.x + size.x, a.y + size.y)};
+        if (!marked.count(p)) return;
         markRect(ImGui::GetForegroundDrawList(), ImVec2(a.x + 4, a.y + 4), ImVec2(a.x + size.x - 4, a.y + size.y - 4), 0);
     };
     for (const Group& g : l.groups) {

@@ -20,8 +20,10 @@
 #include <filesystem>
 #include <ctime>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "app/gui/panels.h"
@@ -56,11 +58,26 @@ struct Options {
     std::string openLessonLater; // after the first frame, open this lesson as the lesson list does
     int lessonStep = 1;          // at this step (1-based)
     std::vector<std::string> switches;  // with --lesson: these "break it" switches on
+    std::string panel;           // --screenshot and --export-frames write this panel only, not the window
+    std::string steps;           // with --export-frames: only steps A-B (1-based), not all
     std::string exportFrames;    // with --lesson: every step's window as DIR/step-NN.png
     std::string gif;             // and those frames joined into this animated GIF (ImageMagick)
     bool chart = false;          // start a quick measurement and show the chart
     int chartPick = -1;          // once measured, open this point as a click would
 };
+
+// "A-B" (or "A") as the 1-based steps of a lesson of n steps, or a UsageError naming the option.
+std::pair<int, int> parseSteps(const std::string& text, int n) {
+    int a = 0, b = 0;
+    char dash = 0, extra = 0;
+    int got = std::sscanf(text.c_str(), "%d%c%d%c", &a, &dash, &b, &extra);
+    if (got == 1) b = a;
+    bool ok = (got == 1 || (got == 3 && dash == '-')) && a >= 1 && a <= b && b <= n;
+    if (!ok)
+        throw std::runtime_error("--steps: expected A-B with 1 <= A <= B <= " + std::to_string(n) +
+                                 " (the lesson's steps), got \"" + text + "\"");
+    return {a, b};
+}
 
 // "WxH" as a size, or a UsageError naming the option.
 glm::ivec2 parseSize(const std::string& text, const char* option) {
@@ -86,6 +103,8 @@ struct Views {
     ShadingView shading;
     std::optional<Panel> reveal;  // a panel to bring into view next frame
     std::vector<Panel> revealLater;  // more, one a frame (a lesson's panels)
+    std::optional<Panel> keepShown;  // --panel: this panel's tab stays selected (once the lesson's are shown)
+    std::map<Panel, PanelRect> shown;  // the panels drawn last frame, and where
     int pickShown = -1;           // the session's pick revision last seen
     std::string opened;           // the scene last opened (a textured one shows its texture view)
 };
@@ -133,6 +152,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
         v.reveal = v.revealLater.front();
         v.revealLater.erase(v.revealLater.begin());
     }
+    if (!v.reveal && v.revealLater.empty() && v.keepShown) v.reveal = v.keepShown;
     std::set<Panel> marked;  // the panels the lesson's step points to
     for (const auto& [n, p] : panelsByName())
         if (session.highlights.count(n)) marked.insert(p);
@@ -154,8 +174,25 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
             case Panel::lesson: return lessonPanel(session, v.lesson);
             case Panel::shading: return shadingPanel(session, v.shading);
         }
-    }, v.reveal, marked);
+    }, v.reveal, marked, &v.shown);
     drawSplitters(l, v.comfort.layout);
+}
+
+// The picture to save: the window, or only the panel asked for (its window's rectangle, in
+// framebuffer pixels); the window if that panel is not on screen.
+Image picture(const Window& window, const Views& v) {
+    Image whole = window.screenshot();
+    if (!v.keepShown) return whole;
+    auto it = v.shown.find(*v.keepShown);
+    if (it == v.shown.end()) return whole;
+    ImVec2 k = ImGui::GetIO().DisplayFramebufferScale;
+    int x0 = std::clamp(int(it->second.min.x * k.x), 0, whole.width), y0 = std::clamp(int(it->second.min.y * k.y), 0, whole.height);
+    int x1 = std::clamp(int(it->second.max.x * k.x), x0, whole.width), y1 = std::clamp(int(it->second.max.y * k.y), y0, whole.height);
+    if (x1 - x0 < 1 || y1 - y0 < 1) return whole;
+    Image part(x1 - x0, y1 - y0);
+    for (int y = y0; y < y1; ++y)
+        std::copy(whole.at(x0, y), whole.at(x0, y) + 3 * (x1 - x0), part.at(0, y - y0));
+    return part;
 }
 
 double processSeconds() {
@@ -221,10 +258,11 @@ void printBench(const Options& o, const Session& session, const Window& window, 
 
 // The exported frames as one animated GIF, two seconds a step, by ImageMagick; the GIF is
 // written beside its name and renamed, so a failure leaves nothing half-written.
-int writeGif(const std::string& dir, int frames, const std::string& gif) {
+int writeGif(const std::string& dir, int first, int last, const std::string& gif) {
     std::string partial = gif + ".partial.gif";
     std::string command = "convert -delay 200 -loop 0";
-    for (int k = 1; k <= frames; ++k) {
+    int frames = last - first + 1;
+    for (int k = first; k <= last; ++k) {
         char name[32];
         std::snprintf(name, sizeof name, "/step-%02d.png", k);
         command += " '" + dir + name + "'";
@@ -243,6 +281,7 @@ int writeGif(const std::string& dir, int frames, const std::string& gif) {
 int run(const Options& o) {
     bool headless = !o.screenshot.empty() || o.benchFrames > 0 || o.soakSeconds > 0 || !o.exportFrames.empty();
     if (!o.exportFrames.empty() && o.lesson.empty()) throw std::runtime_error("--export-frames: needs --lesson (its steps are the frames)");
+    if (!o.steps.empty() && o.exportFrames.empty()) throw std::runtime_error("--steps: needs --export-frames DIR (the steps it writes)");
     if (!o.gif.empty() && o.exportFrames.empty()) throw std::runtime_error("--gif: needs --export-frames DIR (the frames it joins)");
     if (!o.exportFrames.empty()) {
         std::error_code ec;
@@ -291,6 +330,20 @@ int run(const Options& o) {
     }
     views.comfort.fontScale = o.fontScale;
     views.comfort.layout.presentation = o.present;
+    // Export: the steps asked for (all by default), from the first; one panel, if asked.
+    int exportFirst = 1, exportLast = views.lesson.lesson ? int(views.lesson.lesson->steps.size()) : 0;
+    if (!o.exportFrames.empty() && views.lesson.lesson) {
+        if (!o.steps.empty()) std::tie(exportFirst, exportLast) = parseSteps(o.steps, exportLast);
+        goToLessonStep(session, views.lesson, exportFirst - 1);
+    }
+    if (!o.panel.empty()) {
+        std::string names;
+        for (const auto& [n, p] : panelsByName()) {
+            if (n == o.panel) views.keepShown = p;
+            names += (names.empty() ? "" : ", ") + n;
+        }
+        if (!views.keepShown) throw std::runtime_error("--panel: no panel \"" + o.panel + "\" (there are: " + names + ")");
+    }
     // A lecturer's first frame is step 0, paused, unless asked to play.
     if (!views.lesson.lesson) session.moveTo(o.playTo);  // a lesson starts at its step's place
     views.playback.playing = o.play || o.benchFrames > 0 || o.soakSeconds > 0;
@@ -331,24 +384,26 @@ int run(const Options& o) {
         drawPanels(window.takeKeyPresses(), session, views);
         window.endFrame();
         if (!o.exportFrames.empty() && frame >= o.frames) {  // one PNG a step of the lesson, then the next
-            int k = views.lesson.step, n = int(views.lesson.lesson->steps.size());
+            int k = views.lesson.step, n = exportLast - exportFirst + 1, done = k + 2 - exportFirst;
             char name[32];
             std::snprintf(name, sizeof name, "/step-%02d.png", k + 1);
-            writePng(o.exportFrames + name, window.screenshot());
-            std::fprintf(stderr, "\rrasterstep: exporting [%-20s] %d/%d", std::string(std::size_t(20 * (k + 1) / n), '#').c_str(), k + 1, n);
-            if (k + 1 >= n) {
+            writePng(o.exportFrames + name, picture(window, views));
+            std::fprintf(stderr, "\rrasterstep: exporting [%-20s] %d/%d", std::string(std::size_t(20 * done / n), '#').c_str(), done, n);
+            if (k + 1 >= exportLast) {
                 std::fprintf(stderr, "\n");
-                std::printf("rasterstep: wrote %d frames to %s (lesson %s)\n", n, o.exportFrames.c_str(), views.lesson.lesson->id.c_str());
-                if (!o.gif.empty()) return writeGif(o.exportFrames, n, o.gif);
+                std::printf("rasterstep: wrote %d frames to %s (lesson %s, steps %d-%d)\n", n, o.exportFrames.c_str(),
+                            views.lesson.lesson->id.c_str(), exportFirst, exportLast);
+                if (!o.gif.empty()) return writeGif(o.exportFrames, exportFirst, exportLast, o.gif);
                 return 0;
             }
             goToLessonStep(session, views.lesson, k + 1);
             frame = 0;
         }
         if (!o.screenshot.empty() && frame >= o.frames) {
-            writePng(o.screenshot, window.screenshot());
+            Image shot = picture(window, views);
+            writePng(o.screenshot, shot);
             std::printf("rasterstep: wrote %s (%d x %d, step %lld of %lld, scene %s)\n", o.screenshot.c_str(),
-                        window.framebufferWidth(), window.framebufferHeight(), (long long)session.step(),
+                        shot.width, shot.height, (long long)session.step(),
                         (long long)session.lastStep(), session.path().c_str());
             return 0;
         }
@@ -402,6 +457,9 @@ int main(int argc, char** argv) {
                    "(a bad one is shown in the lesson panel; the app stays up)");
     app.add_option("--switch", o.switches, "with --lesson: turn on this \"break it\" switch (repeatable)");
     app.add_option("--step", o.lessonStep, "with --lesson: at this step (1-based)")->check(CLI::Range(1, 1000));
+    app.add_option("--panel", o.panel, "--screenshot and --export-frames write only this panel (stage, values, final, "
+                   "opengl, camera, inspector, texture, light, chart, shading, timeline, scene, lesson), not the window");
+    app.add_option("--steps", o.steps, "with --export-frames: only steps A-B of the lesson (1-based), for a GIF of a range");
     app.add_option("--export-frames", o.exportFrames, "with --lesson: write each step's window as DIR/step-NN.png, then exit");
     app.add_option("--gif", o.gif, "with --export-frames: also join the frames into this animated GIF (ImageMagick's convert)");
     app.add_flag("--chart", o.chart, "start a quick measurement of every method (speed against accuracy) and show the chart");

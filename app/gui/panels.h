@@ -219,8 +219,12 @@ DepthRange loadedDepthRange(const Framebuffer& fb);  // the loaded elements' sma
 // has its tab selected (and its group opened) this frame, then reveal is cleared.
 // A panel in `marked` (a lesson step's highlight names a panel) is framed in kHighlight,
 // its tab too.
+// `shown`, if given, gets each panel drawn this frame and its window's rectangle (screen
+// pixels: min, max), for exporting one panel.
+struct PanelRect { ImVec2 min, max; };
 void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Panel)>& draw,
-                std::optional<Panel>& reveal, const std::set<Panel>& marked = {});
+                std::optional<Panel>& reveal, const std::set<Panel>& marked = {},
+                std::map<Panel, PanelRect>* shown = nullptr);
 // The bars between groups, which the user drags to share the room differently.
 void drawSplitters(const Layout& l, LayoutState& state);
 
