@@ -62,6 +62,7 @@ struct Options {
     std::string steps;           // with --export-frames: only steps A-B (1-based), not all
     std::string exportFrames;    // with --lesson: every step's window as DIR/step-NN.png
     std::string gif;             // and those frames joined into this animated GIF (ImageMagick)
+    std::vector<int> pick;       // after the first frame, click this final-image pixel (PNG x, y)
     bool chart = false;          // start a quick measurement and show the chart
     int chartPick = -1;          // once measured, open this point as a click would
 };
@@ -362,6 +363,13 @@ int run(const Options& o) {
         // Update: re-record after edits, then play.
         if (frame == 2 && !o.openLater.empty() && !session.open(o.openLater))
             std::cerr << "rasterstep: " << session.error() << "\n";
+        if (frame == 2 && o.pick.size() == 2) {
+            if (o.pick[0] >= session.finalScene().width || o.pick[1] >= session.finalScene().height)
+                throw std::runtime_error("--pick: (" + std::to_string(o.pick[0]) + ", " + std::to_string(o.pick[1]) +
+                                         ") is outside the final image, " + std::to_string(session.finalScene().width) +
+                                         " x " + std::to_string(session.finalScene().height));
+            session.pick(o.pick[0], o.pick[1]);
+        }
         if (frame == 2 && !o.openLessonLater.empty()) {
             views.reveal = Panel::lesson;
             std::string file;
@@ -462,6 +470,9 @@ int main(int argc, char** argv) {
     app.add_option("--steps", o.steps, "with --export-frames: only steps A-B of the lesson (1-based), for a GIF of a range");
     app.add_option("--export-frames", o.exportFrames, "with --lesson: write each step's window as DIR/step-NN.png, then exit");
     app.add_option("--gif", o.gif, "with --export-frames: also join the frames into this animated GIF (ImageMagick's convert)");
+    app.add_option("--pick", o.pick, "after the first frame, click this pixel of the final image (x y, PNG coordinates: "
+                   "0 0 the top left), as the inspector and the model view's P do")
+        ->expected(2)->check(CLI::Range(0, 1 << 20));
     app.add_flag("--chart", o.chart, "start a quick measurement of every method (speed against accuracy) and show the chart");
     app.add_option("--chart-pick", o.chartPick, "with --chart: once measured, open point N as clicking it does")
         ->check(CLI::Range(0, 100000));

@@ -36,8 +36,33 @@ float degrees(glm::vec3 a, glm::vec3 b) {
     return la > 0 && lb > 0 ? glm::degrees(std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f))) : 0.0f;
 }
 
+// The terms at the picked pixel, as core's explanation keeps them: the pixel's own (Phong
+// shading) or its face's first corner's (flat and Gouraud shade the corners); null if the
+// pixel shows no lit object. `where` says which, `f` gets the material's shininess.
+const Shading* pickedTerms(const Session& session, std::string& where, float& f) {
+    const auto& e = session.picked();
+    if (!e || e->winner < 0) return nullptr;
+    const Fragment& w = e->fragments[std::size_t(e->winner)];
+    const Scene& scene = session.finalScene();
+    if (w.polygon.object < 0 || w.polygon.object >= int(scene.objects.size())) return nullptr;
+    int material = scene.objects[std::size_t(w.polygon.object)].material;
+    if (material < 0 || material >= int(scene.materials.size())) return nullptr;
+    f = scene.materials[std::size_t(material)].shininess;
+    const Shading* sh = nullptr;
+    if (e->pixelShaded) {
+        sh = &e->shading;
+        where = "P at pixel (" + std::to_string(e->x) + ", " + std::to_string(e->windowY) + "), Phong shading: its own terms";
+    } else if (!e->corners.empty()) {
+        sh = &e->corners[0].shading;
+        where = "pixel (" + std::to_string(e->x) + ", " + std::to_string(e->windowY) + ") is " +
+                (scene.shading == ShadingMode::flat ? "flat" : "Gouraud") + " shaded: P is its face's first corner";
+    }
+    return sh && sh->lightCount > 0 ? sh : nullptr;
+}
+
 void arrow(ImDrawList* d, ImVec2 from, glm::vec3 dir, float length, ImU32 c, const char* label,
            const std::set<std::string>& marks) {
+    if (glm::length(glm::vec2(dir)) < 1e-3f) return;  // seen end on
     ImVec2 to(from.x + dir.x * length, from.y - dir.y * length);
     if (marks.count(label)) markLine(d, from, to);  // a lesson points to it
     d->AddLine(from, to, c, 2.5f);
@@ -50,8 +75,33 @@ void arrow(ImDrawList* d, ImVec2 from, glm::vec3 dir, float length, ImU32 c, con
 }  // namespace
 
 void shadingPanel(Session& session, ShadingView& view) {
-    Shading sh = shadeAt(view);
+    if (session.pickRevision() != view.pickSeen) view.pickSeen = session.pickRevision(), view.fromPixel = true;
+    std::string where;
+    float pickedF = view.f;
+    const Shading* picked = view.fromPixel ? pickedTerms(session, where, pickedF) : nullptr;
+    Shading sh = picked ? *picked : shadeAt(view);
     const LightTerms& t = sh.lights[0];
+    float f = picked ? pickedF : view.f;
+    if (picked) {
+        ImGui::TextWrapped("%s (light 0; click another pixel, or)", where.c_str());
+        sameLineIfFits(buttonWidth("free point"));
+        if (ImGui::SmallButton("free point")) view.fromPixel = false;
+        tip("Leave the picked pixel: place the light and the eye around P yourself");
+    }
+    // The plane drawn: m up, and across it s's part along the surface (else v's); a vector
+    // out of that plane is drawn shorter, as seen from the side.
+    glm::vec3 Y = glm::length(t.m) > 0 ? glm::normalize(t.m) : glm::vec3(0, 1, 0);
+    glm::vec3 X(1, 0, 0);
+    for (glm::vec3 w : {t.s, t.v}) {
+        glm::vec3 across = w - glm::dot(w, Y) * Y;
+        if (glm::length(across) > 1e-3f) {
+            X = glm::normalize(across);
+            break;
+        }
+    }
+    if (!picked) X = glm::vec3(1, 0, 0), Y = glm::vec3(0, 1, 0);
+    auto inPlane = [&](glm::vec3 w) { return glm::vec3(glm::dot(w, X), glm::dot(w, Y), 0); };
+    ImGui::BeginDisabled(picked != nullptr);
     // The controls: where the light and eye are, and f.
     ImGui::SetNextItemWidth(widthLeavingRoomFor("light angle"));
     ImGui::SliderFloat("light angle", &view.lightAngle, -89, 89, "%.0f deg");
@@ -63,6 +113,7 @@ void shadingPanel(Session& session, ShadingView& view) {
     const std::set<std::string>& marks = session.highlights;
     if (marks.count("f")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
     tip("The specular exponent: large f, a small sharp highlight (the notes: between 1 and 200)");
+    ImGui::EndDisabled();
     ImGui::TextWrapped("s.m = cos %.1f = %.3f (Lambert), r.v = cos %.1f = %.3f, (r.v)^f = %.4f; h is %.1f deg from m "
                        "(Blinn's m.h = %.3f)", degrees(t.s, t.m), t.lambert, degrees(t.r, t.v), t.phong, t.phongf,
                        degrees(t.h, t.m), std::max(0.0f, glm::dot(t.h, t.m)));
@@ -78,21 +129,21 @@ void shadingPanel(Session& session, ShadingView& view) {
     float L = side * 0.4f;
     d->AddLine(ImVec2(p0.x + 4, P.y), ImVec2(p0.x + side - 4, P.y), IM_COL32(160, 160, 170, 255), 3);
     // The lobe: at each direction u above the surface, max(0, u.r)^f, drawn as a radius.
-    glm::vec3 r = glm::length(t.r) > 0 ? glm::normalize(t.r) : glm::vec3(0, 1, 0);
+    glm::vec3 r = glm::length(inPlane(t.r)) > 0 ? glm::normalize(inPlane(t.r)) : glm::vec3(0, 1, 0);
     std::vector<ImVec2> lobe;
     for (int k = 0; k <= 90; ++k) {
         float a = glm::radians(-90.0f + 2.0f * k);
         glm::vec3 u(std::sin(a), std::cos(a), 0);
-        float rho = std::pow(std::max(0.0f, glm::dot(u, r)), view.f) * L * 0.9f;
+        float rho = std::pow(std::max(0.0f, glm::dot(u, r)), f) * L * 0.9f;
         lobe.push_back(ImVec2(P.x + u.x * rho, P.y - u.y * rho));
     }
     if (marks.count("phong")) d->AddPolyline(lobe.data(), int(lobe.size()), kHighlight, 0, 6.0f);
     d->AddPolyline(lobe.data(), int(lobe.size()), IM_COL32(255, 140, 200, 200), 0, 1.5f);
-    arrow(d, P, t.m, L, IM_COL32(230, 230, 230, 255), "m", marks);
-    arrow(d, P, t.s, L, IM_COL32(255, 220, 60, 255), "s", marks);
-    arrow(d, P, t.v, L, IM_COL32(120, 200, 255, 255), "v", marks);
-    arrow(d, P, t.r, L * 0.8f, IM_COL32(255, 140, 200, 255), "r", marks);
-    arrow(d, P, t.h, L * 0.6f, IM_COL32(120, 230, 140, 255), "h", marks);
+    arrow(d, P, inPlane(t.m), L, IM_COL32(230, 230, 230, 255), "m", marks);
+    arrow(d, P, inPlane(t.s), L, IM_COL32(255, 220, 60, 255), "s", marks);
+    arrow(d, P, inPlane(t.v), L, IM_COL32(120, 200, 255, 255), "v", marks);
+    arrow(d, P, inPlane(t.r), L * 0.8f, IM_COL32(255, 140, 200, 255), "r", marks);
+    arrow(d, P, inPlane(t.h), L * 0.6f, IM_COL32(120, 230, 140, 255), "h", marks);
     d->AddCircleFilled(P, 4, IM_COL32(255, 255, 255, 255));
     d->AddText(ImVec2(P.x + 6, P.y + 2), IM_COL32(255, 255, 255, 255), "P");
     // The sum as bars, per channel: ambient, diffuse, specular stacked, 1.0 the full bar.
@@ -116,6 +167,13 @@ void shadingPanel(Session& session, ShadingView& view) {
     ImGui::TextDisabled("ambient, diffuse, specular");
     ImGui::EndGroup();
     // The nine coefficients and the light's nine intensities.
+    if (picked) {  // the scene's own material and light: their products, as core found them
+        formulaText({"Ia*rho_a = " + format(t.ambient, 3), "Id*rho_d*lambert = " + format(t.diffuse, 3),
+                     "Isp*rho_s*phong^f = " + format(t.specular, 3) + " (f = " + std::to_string(int(std::lround(f))) + ")",
+                     "I = " + format(sh.sum, 3) + " (all lights), clamped: " + format(sh.color, 3)},
+                    &session.highlights);
+        return;
+    }
     ImGui::ColorEdit3("rho_a", &view.material.ambient.x, ImGuiColorEditFlags_Float);
     ImGui::ColorEdit3("rho_d", &view.material.diffuse.x, ImGuiColorEditFlags_Float);
     ImGui::ColorEdit3("rho_s", &view.material.specular.x, ImGuiColorEditFlags_Float);

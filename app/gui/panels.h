@@ -133,6 +133,11 @@ void pickMeasured(Session& session, ChartView& view, int index);
 // and the light (its own copies, edited in the view).
 struct ShadingView {
     float lightAngle = 40, eyeAngle = -25, f = 20;
+    // A pixel picked in the final image sets P there: the view then shows core's terms at
+    // that pixel (Phong shading) or at its face's first corner (flat, Gouraud), until "free
+    // point" gives the model back.
+    bool fromPixel = false;
+    int pickSeen = 0;  // the session's pick revision last followed
     Material material{{0.2f, 0.1f, 0.1f}, {0.7f, 0.2f, 0.2f}, {0.8f, 0.8f, 0.8f}, {0, 0, 0}, 20};
     Light light{{0, 1, 0, 0}, {0.3f, 0.3f, 0.3f}, {0.9f, 0.9f, 0.9f}, {1, 1, 1}};
 };
