@@ -67,11 +67,12 @@ Lines phongTerms(const Scene& scene, const PolygonRecord& polygon, const PixelSi
 
 // Whether a formula line shows one of `marks`: its first word, or a word just before one
 // of its " =" ("s", "m" and "v" of "light 0: s = (...)  m = (...)  v = (...)"), is a mark,
-// or a mark with "left" or "right" after it ("f" marks "fleft = ...").
+// or a mark of two letters or more with "left" or "right" after it ("st" marks "stleft =
+// ..."; "f", the Phong exponent as often as the edge fraction, marks only "f").
 bool showsMark(const std::string& line, const std::set<std::string>& marks) {
     auto named = [&](const std::string& word) {
         for (const std::string& m : marks)
-            if (word == m || word == m + "left" || word == m + "right") return true;
+            if (word == m || (m.size() > 1 && (word == m + "left" || word == m + "right"))) return true;
         return false;
     };
     std::size_t start = line.find_first_not_of(' ');

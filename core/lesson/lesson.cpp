@@ -78,7 +78,7 @@ const std::vector<std::string>& lessonHighlights() {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> n = lessonPanels();
         for (const char* name : {"ybott", "ytop", "xl", "xr", "xleft", "xright", "colorleft", "colorright", "colorinc", "c",
-                                 "pixel", "corners", "texcoords", "V", "V'", "F'", "f", "g", "st", "m", "s", "v", "r", "h",
+                                 "pixel", "corners", "texcoords", "V", "V'", "F'", "f", "fleft", "fright", "g", "st", "m", "s", "v", "r", "h",
                                  "lambert", "phong", "d", "D", "P", "I", "u", "n"})
             n.push_back(name);
         return n;

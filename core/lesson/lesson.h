@@ -91,7 +91,8 @@ const std::vector<std::string>& lessonParameters(); // the parameter fields it m
 // The names a step may highlight: a panel (lessonPanels), or what a panel draws: in the
 // stage view ybott, ytop, xl, xr, xleft, xright, colorleft, colorright, colorinc, c, pixel,
 // corners, texcoords, V, V', F'; in the values panel and the inspector any of these that
-// names a formula line (its first word, or a word just before its " ="), and f, g, st, m,
+// names a formula line (its first word, or a word just before its " ="), and f, fleft,
+// fright, g, st, m,
 // s, v, r, h, lambert, phong, d, D, P, I; in the model view s, m, v, r, h, f, lambert,
 // phong; in the camera view u, v, n.
 const std::vector<std::string>& lessonHighlights();
