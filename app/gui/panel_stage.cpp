@@ -316,6 +316,29 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     rowLabels(d, c, polygon, labels, marks);
 }
 
+// A lesson's "profile" (Topic 2's Mach bands): the intensity along one row of the stage
+// frame, drawn as a curve over the stage above that row: the inspected pixel's row (click
+// the final image to move it), or the middle row's. Flat shading gives a staircase, steps
+// with flat treads; the bands the eye sees at each step are not in it.
+void intensityProfile(ImDrawList* d, const Canvas& c, const Session& session, Labels& labels) {
+    const Image& frame = session.stageFrame().color;
+    if (frame.width != c.size.x || frame.height != c.size.y || frame.width < 2) return;
+    std::optional<glm::ivec2> picked = session.pickedStagePixel();
+    int row = std::clamp(picked ? picked->y : c.size.y / 2, 0, c.size.y - 1);
+    const std::uint8_t* px = &frame.rgb[std::size_t(frame.height - 1 - row) * std::size_t(frame.width) * 3];
+    float base = c.at(0, float(row + 1)).y, height = c.cell * float(c.size.y) * 0.3f;
+    std::vector<ImVec2> curve;
+    for (int x = 0; x < frame.width; ++x) {
+        float lum = (0.299f * px[3 * x] + 0.587f * px[3 * x + 1] + 0.114f * px[3 * x + 2]) / 255.0f;
+        curve.push_back(ImVec2(c.at(float(x), 0).x, base - lum * height));
+        curve.push_back(ImVec2(c.at(float(x + 1), 0).x, base - lum * height));  // one tread a pixel
+    }
+    d->AddLine(ImVec2(c.at(0, 0).x, base), ImVec2(c.at(float(c.size.x), 0).x, base), IM_COL32(255, 255, 255, 120), 1);
+    d->AddPolyline(curve.data(), int(curve.size()), kHighlight, 0, 5.0f);
+    d->AddPolyline(curve.data(), int(curve.size()), kWhite, 0, 1.5f);
+    labels.add(ImVec2(c.at(0, 0).x, base - height), kWhite, "intensity along ys = " + std::to_string(row));
+}
+
 // The inspector's pixel, outlined in magenta where the stage holds it.
 void pickedPixel(ImDrawList* d, const Canvas& c, const Session& session, Labels& labels) {
     std::optional<glm::ivec2> p = session.pickedStagePixel();
@@ -578,6 +601,7 @@ void stagePanel(Session& session, StageView& view) {
         onHandle = editCorners(d, c, session, view);
     }
     overlays(d, c, session, view.doubles, labels);
+    if (!lightPass && session.highlights.count("profile")) intensityProfile(d, c, session, labels);
     if (!lightPass) pickedPixel(d, c, session, labels);
     labels.draw(d, p0, p1);
     d->PopClipRect();

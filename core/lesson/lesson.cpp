@@ -1,17 +1,17 @@
 // core/lesson/lesson.cpp: places in a timeline, the switches, and core's answers.
 #include "core/lesson/lesson.h"
 
-#include "core/scene/stage_size.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "core/pipeline/explain.h"
 #include "core/pipeline/pipeline.h"
 #include "core/scene/stage_size.h"
 #include "core/texture/texture.h"
+#include "core/trace/stream.h"
 
 namespace rs {
 
@@ -79,7 +79,7 @@ const std::vector<std::string>& lessonHighlights() {
         std::vector<std::string> n = lessonPanels();
         for (const char* name : {"ybott", "ytop", "xl", "xr", "xleft", "xright", "colorleft", "colorright", "colorinc", "c",
                                  "pixel", "corners", "texcoords", "V", "V'", "F'", "f", "fleft", "fright", "g", "st", "m", "s", "v", "r", "h",
-                                 "lambert", "phong", "d", "D", "P", "I", "u", "n"})
+                                 "lambert", "phong", "d", "D", "P", "I", "u", "n", "profile"})
             n.push_back(name);
         return n;
     }();
@@ -174,19 +174,33 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
         }
         return a;
     }
-    // The tiler's records, as the stage view shows them: polygon P, and its scan line ys.
-    Timeline t;
-    record(stagedScene(scene), t);
-    if (q.polygon < 0 || q.polygon >= int(t.polygons().size())) return LessonAnswer{{}, "no such polygon", false};
-    const PolygonRecord& p = t.polygons()[std::size_t(q.polygon)];
-    if (k == "ybott" || k == "ytop") {
+    // The tiler's records, as the stage view shows them: polygon P, and its scan line ys,
+    // streamed and kept nowhere (the run stops once they are seen), so an answer takes the
+    // memory of two records, not of the scene's recording.
+    std::optional<PolygonRecord> polygon;
+    std::optional<ScanlineRecord> line;
+    bool wantsLine = !(k == "ybott" || k == "ytop");
+    stream(stagedScene(scene), [&](const StreamStep& step) {
+        if (step.polygon > q.polygon) return false;  // polygon records only come later
+        if (step.kind == StepKind::polygon && step.polygon == q.polygon) {
+            polygon = *step.polygonRecord;
+            return wantsLine;
+        }
+        if (polygon && step.kind == StepKind::scanline && step.polygon == q.polygon && step.scanlineRecord->ys == q.ys) {
+            line = *step.scanlineRecord;
+            return false;
+        }
+        return true;
+    });
+    if (!polygon) return LessonAnswer{{}, "no such polygon", false};
+    const PolygonRecord& p = *polygon;
+    if (!wantsLine) {
         a.values = {double(k == "ybott" ? p.ybott : p.ytop)};
         a.worked = format("ybott = %.0f, ytop = %.0f: the first and last rows whose centers lie in the polygon", p.ybott, p.ytop);
         return a;
     }
-    std::int64_t step = resolveStep(t, "scanline " + std::to_string(q.polygon) + " " + std::to_string(q.ys));
-    if (step < 0) return LessonAnswer{{}, "the polygon has no scan line " + std::to_string(q.ys), false};
-    const ScanlineRecord& s = t.scanlines()[std::size_t(t.at(step).scanline)];
+    if (!line) return LessonAnswer{{}, "the polygon has no scan line " + std::to_string(q.ys), false};
+    const ScanlineRecord& s = *line;
     if (k == "xleft" || k == "xright") {
         a.values = {double(k == "xleft" ? s.xleft : s.xright)};
         a.worked = format("the edges cross ys + 0.5 at xl = %.3f and xr = %.3f: xleft = %.0f, xright = %.0f", s.xl, s.xr, s.xleft,

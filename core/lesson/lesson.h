@@ -90,7 +90,7 @@ const std::vector<std::string>& lessonPanels();     // the panel names a lesson 
 const std::vector<std::string>& lessonParameters(); // the parameter fields it may give
 // The names a step may highlight: a panel (lessonPanels), or what a panel draws: in the
 // stage view ybott, ytop, xl, xr, xleft, xright, colorleft, colorright, colorinc, c, pixel,
-// corners, texcoords, V, V', F'; in the values panel and the inspector any of these that
+// corners, texcoords, V, V', F', profile (the intensity along the inspected row); in the values panel and the inspector any of these that
 // names a formula line (its first word, or a word just before its " ="), and f, fleft,
 // fright, g, st, m,
 // s, v, r, h, lambert, phong, d, D, P, I; in the model view s, m, v, r, h, f, lambert,
@@ -109,6 +109,8 @@ struct LessonAnswer {
     std::string worked;  // the numbers that give it, in the notes' terms
     bool found = true;   // false: the scene has no such polygon, scan line or pixel
 };
+// A tiler question streams the staged scene (stagedScene) and stops at its record, keeping
+// two records; a pixel question renders the final image once, at the scene's size.
 LessonAnswer answer(const Lesson& lesson, const LessonQuestion& question);
 // Whether a student's numbers are within the question's tolerance of core's.
 bool accepts(const LessonQuestion& question, const LessonAnswer& answer, const std::vector<double>& given);
