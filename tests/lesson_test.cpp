@@ -81,6 +81,40 @@ TEST(Lessons, TheShadingModelsAndTexturesAnswersWorkedByHand) {
     Lesson texture = loadLesson(findLesson("texture"));
     // The notes: (int)(0.261 x 600) = 156, (int)(0.783 x 400) = 313.
     EXPECT_EQ(answer(texture, question(texture, "texel")).values, (std::vector<double>{156, 313}));
+    // s = 1: (int)(1 x 600) = 600 is past the last column; repeat reads 600 mod 600 = 0, and
+    // t = 0.5 reads row 200.
+    EXPECT_EQ(answer(texture, question(texture, "texel-at-one")).values, (std::vector<double>{0, 200}));
+}
+
+// A tiler question's answer (streamed, stopped at its record) is the record the stage view
+// shows at that place: the same polygon and scan line in the app's whole recording.
+TEST(Lessons, TilerAnswersAreTheStageRecordingsRecords) {
+    int checked = 0;
+    for (const std::string& file : lessonFiles()) {
+        Lesson l = loadLesson(file);
+        Timeline t;
+        record(stagedScene(l.scene), t);
+        for (const LessonQuestion& q : l.questions) {
+            bool rows = q.kind == "ybott" || q.kind == "ytop";
+            if (!rows && q.kind != "xleft" && q.kind != "xright" && q.kind != "colorinc") continue;
+            LessonAnswer a = answer(l, q);
+            ASSERT_TRUE(a.found) << l.id << " " << q.id;
+            const PolygonRecord& p = t.polygons()[std::size_t(q.polygon)];
+            std::vector<double> expected;
+            if (rows) {
+                expected = {double(q.kind == "ybott" ? p.ybott : p.ytop)};
+            } else {
+                std::int64_t step = resolveStep(t, "scanline " + std::to_string(q.polygon) + " " + std::to_string(q.ys));
+                ASSERT_GE(step, 0) << l.id << " " << q.id;
+                const ScanlineRecord& s = t.scanlines()[std::size_t(t.at(step).scanline)];
+                if (q.kind == "colorinc") expected = {s.colorinc.r, s.colorinc.g, s.colorinc.b};
+                else expected = {double(q.kind == "xleft" ? s.xleft : s.xright)};
+            }
+            EXPECT_EQ(a.values, expected) << l.id << " " << q.id;
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 5);  // the tiler's four and Gouraud's colorinc
 }
 
 TEST(Lessons, TheShadowQuestionsAgreeWithRaysCastToTheLight) {
