@@ -352,9 +352,10 @@ int run(const Options& o) {
     std::vector<double> cpu, wall;
     Pacer pacer;
     Clock::time_point last = Clock::now();
-    int frame = 0;  // frames counted towards --frames (not while a --chart measurement runs)
+    int frame = 0;  // frames counted towards --frames (not while a --chart measurement runs or panels come forward)
     while (!window.shouldClose()) {
-        if (!views.chart.job) ++frame;
+        // (Frames count once the lesson's panels are all in view: each comes forward a frame.)
+        if (!views.chart.job && views.revealLater.empty()) ++frame;
         Clock::time_point start = Clock::now();
         double cpuStart = processSeconds();
         double dt = o.benchFrames > 0 ? 1.0 / 60 : std::chrono::duration<double>(start - last).count();
