@@ -104,21 +104,11 @@ struct Views {
     ShadingView shading;
     std::optional<Panel> reveal;  // a panel to bring into view next frame
     std::vector<Panel> revealLater;  // more, one a frame (a lesson's panels)
-    std::optional<Panel> keepShown;  // --panel: this panel's tab stays selected (once the lesson's are shown)
+    std::optional<Panel> keepShown;  // an export's panel: its tab stays selected (once the lesson's are shown)
     std::map<Panel, PanelRect> shown;  // the panels drawn last frame, and where
     int pickShown = -1;           // the session's pick revision last seen
     std::string opened;           // the scene last opened (a textured one shows its texture view)
 };
-
-// The panels a lesson names, by the names it gives them (core/lesson/lesson.h's lessonPanels).
-const std::vector<std::pair<std::string, Panel>>& panelsByName() {
-    static const std::vector<std::pair<std::string, Panel>> byName{
-        {"stage", Panel::stage}, {"values", Panel::values}, {"final", Panel::final}, {"opengl", Panel::opengl},
-        {"camera", Panel::camera}, {"inspector", Panel::inspector}, {"texture", Panel::texture},
-        {"light", Panel::light}, {"chart", Panel::chart}, {"shading", Panel::shading}, {"timeline", Panel::timeline},
-        {"scene", Panel::scene}, {"lesson", Panel::lesson}};
-    return byName;
-}
 
 // One frame's panels, laid out for the window's size and the font's.
 void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
@@ -135,7 +125,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
         v.form.path = shownPath(session.path());
         if (v.lesson.lesson && session.path().rfind("lesson ", 0) == 0) {
             // A lesson's step: the panels it names, then its own text, in view.
-            const auto& byName = panelsByName();
+            const auto& byName = exportablePanels();
             v.revealLater.clear();
             const std::vector<std::string>& named = v.lesson.lesson->panels;  // the first named last, so it stays in front
             for (auto it = named.rbegin(); it != named.rend(); ++it)
@@ -155,7 +145,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     }
     if (!v.reveal && v.revealLater.empty() && v.keepShown) v.reveal = v.keepShown;
     std::set<Panel> marked;  // the panels the lesson's step points to
-    for (const auto& [n, p] : panelsByName())
+    for (const auto& [n, p] : exportablePanels())
         if (session.highlights.count(n)) marked.insert(p);
     ImGuiIO& io = ImGui::GetIO();
     Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout);
@@ -227,10 +217,10 @@ void openFirstScene(Session& session, const Options& o, bool headless) {
 struct Pacer {
     int settleFrames = 3;  // frames still to draw at 60 a second before sleeping
 
-    void wait(Window& window, const Playback& playback, Clock::time_point start, bool headless) {
-        if (headless || playback.playing || settleFrames > 0)
+    void wait(Window& window, const Playback& playback, Clock::time_point start, bool headless, bool busy) {
+        if (headless || busy || playback.playing || settleFrames > 0)
             std::this_thread::sleep_until(start + std::chrono::microseconds(16667));
-        if (headless) return window.waitEvents(0);
+        if (headless || busy) return window.waitEvents(0);  // (busy: an export draws its steps)
         if (playback.playing) {
             settleFrames = 3;
             double due = playback.secondsToNextStep() - 1.0 / 60;
@@ -259,7 +249,7 @@ void printBench(const Options& o, const Session& session, const Window& window, 
 
 // The exported frames as one animated GIF, two seconds a step, by ImageMagick; the GIF is
 // written beside its name and renamed, so a failure leaves nothing half-written.
-int writeGif(const std::string& dir, int first, int last, const std::string& gif) {
+bool writeGif(const std::string& dir, int first, int last, const std::string& gif, std::string& said) {
     std::string partial = gif + ".partial.gif";
     std::string command = "convert -delay 200 -loop 0";
     int frames = last - first + 1;
@@ -271,12 +261,51 @@ int writeGif(const std::string& dir, int first, int last, const std::string& gif
     command += " '" + partial + "'";
     if (gif.find('\'') != std::string::npos || dir.find('\'') != std::string::npos || std::system(command.c_str()) != 0) {
         std::remove(partial.c_str());
-        std::fprintf(stderr, "rasterstep: --gif: ImageMagick's convert could not write %s\n", gif.c_str());
-        return 1;
+        said = "ImageMagick's convert could not write " + gif;
+        return false;
     }
     std::rename(partial.c_str(), gif.c_str());
-    std::printf("rasterstep: wrote %s (%d frames)\n", gif.c_str(), frames);
-    return 0;
+    said = "wrote " + gif + " (" + std::to_string(frames) + " frames)";
+    return true;
+}
+
+// One frame of an export under way: once its step has settled, the step's picture, then
+// the next step (or, after the last, the GIF). Returns whether the export ended this
+// frame; `failed` then says whether it failed.
+bool exportFrame(Session& session, Views& v, const Window& window, bool& failed) {
+    LessonExport& e = *v.lesson.exporting;
+    v.keepShown = e.panel;
+    if (!v.revealLater.empty() || e.settle-- > 0) return false;
+    char name[32];
+    std::snprintf(name, sizeof name, "/step-%02d.png", e.at + 1);
+    std::string why;
+    try {
+        writePng(e.dir + name, picture(window, v));
+    } catch (const std::exception& error) {
+        failed = true, why = error.what();
+    }
+    ++e.at;
+    std::fprintf(stderr, "\rrasterstep: exporting [%-20s] %d/%d", std::string(std::size_t(20 * e.written() / e.count()), '#').c_str(),
+                 e.written(), e.count());
+    if (!failed && e.at <= e.last) {
+        goToLessonStep(session, v.lesson, e.at);
+        e.settle = e.framesPerStep;
+        return false;
+    }
+    std::fprintf(stderr, "\n");
+    std::string said = failed ? why
+                              : "wrote " + std::to_string(e.count()) + " frames to " + e.dir + " (lesson " + v.lesson.lesson->id +
+                                    ", steps " + std::to_string(e.first + 1) + "-" + std::to_string(e.last + 1) + ")";
+    std::string gifSaid;
+    if (!failed && !e.gif.empty()) {
+        failed = !writeGif(e.dir, e.first + 1, e.last + 1, e.gif, gifSaid);
+        said += "; " + gifSaid;
+    }
+    (failed ? std::cerr : std::cout) << "rasterstep: " << said << "\n";
+    v.lesson.exportNote = said;
+    v.lesson.exporting.reset();
+    v.keepShown.reset();
+    return true;
 }
 
 int run(const Options& o) {
@@ -331,19 +360,23 @@ int run(const Options& o) {
     }
     views.comfort.fontScale = o.fontScale;
     views.comfort.layout.presentation = o.present;
-    // Export: the steps asked for (all by default), from the first; one panel, if asked.
-    int exportFirst = 1, exportLast = views.lesson.lesson ? int(views.lesson.lesson->steps.size()) : 0;
-    if (!o.exportFrames.empty() && views.lesson.lesson) {
-        if (!o.steps.empty()) std::tie(exportFirst, exportLast) = parseSteps(o.steps, exportLast);
-        goToLessonStep(session, views.lesson, exportFirst - 1);
-    }
+    // One panel, if asked; an export: the steps asked for (all by default), from the first.
     if (!o.panel.empty()) {
         std::string names;
-        for (const auto& [n, p] : panelsByName()) {
+        for (const auto& [n, p] : exportablePanels()) {
             if (n == o.panel) views.keepShown = p;
             names += (names.empty() ? "" : ", ") + n;
         }
         if (!views.keepShown) throw std::runtime_error("--panel: no panel \"" + o.panel + "\" (there are: " + names + ")");
+    }
+    if (!o.exportFrames.empty() && views.lesson.lesson) {
+        LessonExport e;
+        int first = 1, last = int(views.lesson.lesson->steps.size());
+        if (!o.steps.empty()) std::tie(first, last) = parseSteps(o.steps, last);
+        e.dir = o.exportFrames, e.panel = views.keepShown, e.first = first - 1, e.last = last - 1, e.at = first - 1;
+        e.gif = o.gif, e.framesPerStep = e.settle = o.frames;
+        views.lesson.exporting = e;
+        goToLessonStep(session, views.lesson, e.first);
     }
     // A lecturer's first frame is step 0, paused, unless asked to play.
     if (!views.lesson.lesson) session.moveTo(o.playTo);  // a lesson starts at its step's place
@@ -389,25 +422,12 @@ int run(const Options& o) {
 
         // Draw.
         // (A screenshot shows no tooltip of wherever Xvfb's pointer happens to be.)
-        window.beginFrame(views.comfort.fontScale, o.screenshot.empty() && o.exportFrames.empty());
+        window.beginFrame(views.comfort.fontScale, o.screenshot.empty() && !views.lesson.exporting);
         drawPanels(window.takeKeyPresses(), session, views);
         window.endFrame();
-        if (!o.exportFrames.empty() && frame >= o.frames) {  // one PNG a step of the lesson, then the next
-            int k = views.lesson.step, n = exportLast - exportFirst + 1, done = k + 2 - exportFirst;
-            char name[32];
-            std::snprintf(name, sizeof name, "/step-%02d.png", k + 1);
-            writePng(o.exportFrames + name, picture(window, views));
-            std::fprintf(stderr, "\rrasterstep: exporting [%-20s] %d/%d", std::string(std::size_t(20 * done / n), '#').c_str(), done, n);
-            if (k + 1 >= exportLast) {
-                std::fprintf(stderr, "\n");
-                std::printf("rasterstep: wrote %d frames to %s (lesson %s, steps %d-%d)\n", n, o.exportFrames.c_str(),
-                            views.lesson.lesson->id.c_str(), exportFirst, exportLast);
-                if (!o.gif.empty()) return writeGif(o.exportFrames, exportFirst, exportLast, o.gif);
-                return 0;
-            }
-            goToLessonStep(session, views.lesson, k + 1);
-            frame = 0;
-        }
+        bool failed = false;  // an export (the lesson panel's, or --export-frames): a step at a time
+        if (views.lesson.exporting && exportFrame(session, views, window, failed) && !o.exportFrames.empty())
+            return failed ? 1 : 0;
         if (!o.screenshot.empty() && frame >= o.frames) {
             Image shot = picture(window, views);
             writePng(o.screenshot, shot);
@@ -426,7 +446,7 @@ int run(const Options& o) {
             if (int(cpu.size()) == o.benchFrames) break;
             window.waitEvents(0);
         } else {
-            pacer.wait(window, views.playback, start, headless);
+            pacer.wait(window, views.playback, start, headless, views.lesson.exporting.has_value());
         }
     }
     if (o.benchFrames > 0) printBench(o, session, window, cpu, wall);

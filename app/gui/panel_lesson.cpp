@@ -9,6 +9,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <sstream>
 
 #include "app/gui/panels.h"
@@ -108,6 +109,68 @@ void goToLessonStep(Session& session, LessonView& view, int k) {
     save(view);
 }
 
+const std::vector<std::pair<std::string, Panel>>& exportablePanels() {
+    static const std::vector<std::pair<std::string, Panel>> byName{
+        {"stage", Panel::stage}, {"values", Panel::values}, {"final", Panel::final}, {"opengl", Panel::opengl},
+        {"camera", Panel::camera}, {"inspector", Panel::inspector}, {"texture", Panel::texture},
+        {"light", Panel::light}, {"chart", Panel::chart}, {"shading", Panel::shading}, {"timeline", Panel::timeline},
+        {"scene", Panel::scene}, {"lesson", Panel::lesson}};
+    return byName;
+}
+
+namespace {
+
+// The export box: where, the window or one panel, this step or all, a GIF; then a progress
+// bar while the main loop draws and writes the steps.
+void exportBox(Session& session, LessonView& view) {
+    const Lesson& l = *view.lesson;
+    if (view.exporting) {
+        const LessonExport& e = *view.exporting;
+        ImGui::ProgressBar(float(e.written()) / float(e.count()), ImVec2(-1, 0),
+                           (std::to_string(e.written()) + " of " + std::to_string(e.count()) + " steps").c_str());
+        if (ImGui::SmallButton("stop")) view.exporting.reset(), view.exportNote = "export stopped";
+        return;
+    }
+    if (view.exportDir.empty()) view.exportDir = "out/lesson-" + l.id;
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("folder"));
+    ImGui::InputText("folder", &view.exportDir);
+    tip("Where the pictures go: step-NN.png, one a step (and lesson.gif)");
+    std::string current = view.exportPanel == 0 ? "the window" : exportablePanels()[std::size_t(view.exportPanel - 1)].first;
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("picture"));
+    if (ImGui::BeginCombo("picture", current.c_str())) {
+        if (ImGui::Selectable("the window", view.exportPanel == 0)) view.exportPanel = 0;
+        for (std::size_t i = 0; i < exportablePanels().size(); ++i)
+            if (ImGui::Selectable(exportablePanels()[i].first.c_str(), view.exportPanel == int(i) + 1)) view.exportPanel = int(i) + 1;
+        ImGui::EndCombo();
+    }
+    tip("The whole window, or only one panel's window, at the window's present size");
+    ImGui::Checkbox("and a GIF", &view.exportGif);
+    tip("Join the pictures into an animated GIF, two seconds a step (ImageMagick's convert)");
+    auto start = [&](int first, int last) {
+        std::error_code ec;
+        std::filesystem::create_directories(view.exportDir, ec);
+        if (!std::filesystem::is_directory(view.exportDir)) {
+            view.exportNote = "cannot make the folder " + view.exportDir;
+            return;
+        }
+        LessonExport e;
+        e.dir = view.exportDir;
+        if (view.exportPanel > 0) e.panel = exportablePanels()[std::size_t(view.exportPanel - 1)].second;
+        e.first = first, e.last = last, e.at = first;
+        if (view.exportGif) e.gif = (std::filesystem::path(view.exportDir) / "lesson.gif").string();
+        view.exporting = e;
+        view.exportNote.clear();
+        goToLessonStep(session, view, first);
+    };
+    sameLineIfFits(buttonWidth("this step") + buttonWidth("all steps") + 8);
+    if (ImGui::SmallButton("this step")) start(view.step, view.step);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("all steps")) start(0, int(l.steps.size()) - 1);
+    if (!view.exportNote.empty()) ImGui::TextWrapped("%s", view.exportNote.c_str());
+}
+
+}  // namespace
+
 bool setLessonSwitch(Session& session, LessonView& view, const std::string& name, bool on) {
     if (!view.lesson) return false;
     const auto& all = view.lesson->switches;
@@ -183,6 +246,8 @@ void lessonPanel(Session& session, LessonView& view) {
             }
         }
     }
+    ImGui::Separator();
+    if (ImGui::CollapsingHeader("export for slides")) exportBox(session, view);
     if (!l.questions.empty()) {
         ImGui::Separator();
         ImGui::TextDisabled("questions");

@@ -142,6 +142,21 @@ struct ShadingView {
     Light light{{0, 1, 0, 0}, {0.3f, 0.3f, 0.3f}, {0.9f, 0.9f, 0.9f}, {1, 1, 1}};
 };
 
+// Exporting a lesson's steps for slides, one step every few frames, by the main loop: the
+// lesson panel's export box and --export-frames alike. Each step's window (or one panel's)
+// goes to DIR/step-NN.png, then, if asked, all of them to an animated GIF.
+struct LessonExport {
+    std::string dir;
+    std::optional<Panel> panel;  // none: the whole window
+    int first = 0, last = 0;     // the steps, 0-based, inclusive
+    int at = 0;                  // the step being drawn now
+    int settle = 5;              // frames still to draw before its picture
+    int framesPerStep = 5;
+    std::string gif;             // "": none
+    int written() const { return at - first; }
+    int count() const { return last - first + 1; }
+};
+
 // A lesson open in the app: where in it the student is, what they typed, what is on.
 struct LessonView {
     std::optional<Lesson> lesson;
@@ -154,7 +169,15 @@ struct LessonView {
     Progress progress;
     std::string progressFile;                     // "" : progress is not kept
     std::string error;                            // a lesson that failed to open, in one line
+    std::optional<LessonExport> exporting;        // an export under way
+    std::string exportDir;                        // the export box: the folder,
+    int exportPanel = 0;                          // the window (0) or a panel (exportablePanels()[i - 1]),
+    bool exportGif = false;                       // and a GIF too
+    std::string exportNote;                       // what the last export wrote, or why it could not
 };
+
+// The panels an export may write alone, with the names --panel takes.
+const std::vector<std::pair<std::string, Panel>>& exportablePanels();
 
 // Opens lesson `file` at step 0 (or the one its progress remembers); false and view.error
 // on failure, the open scene left as it was.
