@@ -86,6 +86,21 @@ TEST(Lessons, TheShadingModelsAndTexturesAnswersWorkedByHand) {
     EXPECT_EQ(answer(texture, question(texture, "texel-at-one")).values, (std::vector<double>{0, 200}));
 }
 
+// The camera lesson's axes, by hand: eye - look = (0, 3.3, 9), |.| = sqrt(10.89 + 81) =
+// 9.5859; n = (0, 0.34426, 0.93888); u = up x n = (0.93888, 0, 0) normalized = (1, 0, 0);
+// v = n x u = (0, 0.93888, -0.34426).
+TEST(Lessons, TheCameraAxesAreSetsWorkedByHand) {
+    Lesson l = loadLesson(findLesson("camera"));
+    auto near = [](const std::vector<double>& a, glm::dvec3 b) {
+        return a.size() == 3 && std::abs(a[0] - b.x) < 1e-4 && std::abs(a[1] - b.y) < 1e-4 && std::abs(a[2] - b.z) < 1e-4;
+    };
+    double len = std::sqrt(3.3 * 3.3 + 81.0);
+    EXPECT_TRUE(near(answer(l, question(l, "n")).values, {0, 3.3 / len, 9 / len}));
+    EXPECT_TRUE(near(answer(l, question(l, "u")).values, {1, 0, 0}));
+    EXPECT_TRUE(near(answer(l, question(l, "v")).values, {0, 9 / len, -3.3 / len}));
+    EXPECT_TRUE(accepts(question(l, "n"), answer(l, question(l, "n")), {0, 0.344, 0.939}));
+}
+
 // A tiler question's answer (streamed, stopped at its record) is the record the stage view
 // shows at that place: the same polygon and scan line in the app's whole recording.
 TEST(Lessons, TilerAnswersAreTheStageRecordingsRecords) {
@@ -164,6 +179,10 @@ TEST(Lessons, ABadLessonIsOneLineNamingTheFieldPath) {
                   "questions[0].ys");
     expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "phong", "s": [1, 0, 0], "m": [0, 1, 0], "v": [0, 1, 0], "f": 500}]})",
                   "questions[0].f");
+    expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "axis"}]})",
+                  "questions[0].axis");
+    expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "axis", "axis": "w"}]})",
+                  "questions[0].axis");
     expectRefused(head + R"("steps": [{"text": "a"}], "parameters": [{"field": "shininess", "min": 5, "max": 1}]})",
                   "parameters[0].max");
     expectRefused(head + R"("steps": [{"text": "a"}], "switches": [{"name": "break", "says": "?"}]})", "switches[0].name");

@@ -64,7 +64,7 @@ Scene broken(const Scene& scene, const std::string& name) {
 
 const std::vector<std::string>& questionKinds() {
     static const std::vector<std::string> kinds{"colorinc", "xleft", "xright", "ybott", "ytop", "pixel",
-                                                "texel", "shadowed", "lambert", "phong"};
+                                                "texel", "shadowed", "lambert", "phong", "axis"};
     return kinds;
 }
 
@@ -137,6 +137,17 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
         double rv = std::max(0.0, glm::dot(r, v)), term = glm::dot(s, m) > 0 ? std::pow(rv, double(q.f)) : 0.0;
         a.values = {term};
         a.worked = format("r = 2 (s.m) m - s; r.v = %.4f; phong^f = %.4f^%.0f = %.4f", glm::dot(r, v), rv, q.f, term);
+        return a;
+    }
+    if (k == "axis") {
+        const Camera& c = scene.camera;
+        glm::vec3 v = q.axis == "u" ? c.u() : q.axis == "v" ? c.v() : c.n();
+        a.values = {v.x, v.y, v.z};
+        glm::vec3 e = c.eye();
+        a.worked = format("eye = (%.2f, %.2f, %.2f): n = (eye - look) / |eye - look|", e.x, e.y, e.z) +
+                   format(" = (%.4f, %.4f, %.4f), u = up x n normalized", c.n().x, c.n().y, c.n().z) +
+                   format(" = (%.4f, %.4f, %.4f), v = n x u", c.u().x, c.u().y, c.u().z) +
+                   format(" = (%.4f, %.4f, %.4f)", c.v().x, c.v().y, c.v().z);
         return a;
     }
     if (k == "texel") {

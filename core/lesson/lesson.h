@@ -63,12 +63,14 @@ Scene broken(const Scene& scene, const std::string& switchName);  // the scene w
 //   shadowed X Y       whether the pixel at window (x, y) is in shadow: 1 or 0
 //   lambert S M        max(0, s.m / (|s| |m|)) (1 number)
 //   phong S M V F      the textbook specular term max(0, r.v)^f, r the mirror of s about m
+//   axis A             the scene camera's axis u, v or n as set(eye, look, up) makes it (3 numbers)
 struct LessonQuestion {
     std::string id, ask, kind;
     int polygon = 0, ys = 0, x = 0, y = 0, columns = 0, rows = 0;
     glm::vec2 st{0};
     glm::vec3 s{0}, m{0}, v{0};
     float f = 1;
+    std::string axis;  // "u", "v" or "n"
     double tolerance = 0.01;  // each number of an answer within this of core's
 };
 const std::vector<std::string>& questionKinds();
