@@ -1,6 +1,6 @@
 # libFuzzer targets (clang only): configure with -DRASTERSTEP_FUZZ=ON and clang, as
 # tools/fuzz does. Each target links core_io built with the same sanitizers.
-foreach(target scene obj image)
+foreach(target scene obj image lesson)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE rs_core_io)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
