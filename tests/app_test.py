@@ -338,10 +338,11 @@ frames = os.path.join(work, "frames")
 code, out, err = run("--lesson", "tiler", "--export-frames", frames, "--gif", os.path.join(frames, "tiler.gif"), "--frames", "3")
 expect("export-exit", code == 0, err)
 pngs = sorted(f for f in os.listdir(frames) if f.endswith(".png")) if os.path.isdir(frames) else []
-expect("export-one-png-a-step", pngs == ["step-01.png", "step-02.png", "step-03.png", "step-04.png"], str(pngs))
+n = steps_of["tiler"]  # as rasterstep-cli lesson lists them
+expect("export-one-png-a-step", n >= 4 and pngs == [f"step-{k:02d}.png" for k in range(1, n + 1)], f"{pngs} of {n}")
 gif_frames = subprocess.run(["identify", os.path.join(frames, "tiler.gif")], capture_output=True, text=True).stdout.count("GIF")
-expect("export-gif-frames", gif_frames == 4, str(gif_frames))
-expect("export-steps-differ", len(pngs) == 4 and pixels_differ(pixels(os.path.join(frames, pngs[0])),
+expect("export-gif-frames", gif_frames == n, str(gif_frames))
+expect("export-steps-differ", len(pngs) == n and pixels_differ(pixels(os.path.join(frames, pngs[0])),
                                                                  pixels(os.path.join(frames, pngs[1])), STAGE), "")
 code, out, err = run("--export-frames", frames)
 expect("export-needs-lesson", code == 1 and "needs --lesson" in err, repr(err))

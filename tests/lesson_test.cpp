@@ -193,6 +193,11 @@ TEST(Lessons, ABadLessonIsOneLineNamingTheFieldPath) {
                   "scene: no scene file \"nowhere.json\"");
     expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": {"width": 0}, "steps": [{"text": "a"}]})", "width");
     expectRefused(R"({"id": "x", "title": )", "malformed JSON");
+    // Found by fuzz_lesson: a scene name too long for the file system threw filesystem_error.
+    expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": ")" + std::string(5000, 'a') +
+                      R"(.json", "steps": [{"text": "a"}]})",
+                  "scene: no scene file");
+    EXPECT_THROW(findLesson(std::string(5000, 'b') + ".json"), LoadError);
     EXPECT_THROW(findLesson("no-such-lesson"), LoadError);
 }
 

@@ -313,6 +313,9 @@ TEST(SceneJson, TexturesAreNamedCheckedAndRead) {
     expectError(R"({ "objects": [ { "shape": "quad", "texture": "nowhere" } ] })", "objects[0].texture",
                 "no texture named \"nowhere\"");
     expectError(R"({ "textures": { "t": { "file": "no-such.png" } } })", "textures.t.file", "no-such.png");
+    // A name too long for the file system is one more file that is not there (fuzz_lesson
+    // found the same in the lesson loader: std::filesystem threw instead).
+    expectError(R"({ "textures": { "t": { "file": ")" + std::string(5000, 'x') + R"(.png" } } })", "textures.t.file", "xxxx");
     expectError(R"({ "textures": { "t": { } } })", "textures.t", "either \"file\" or \"procedural\"");
     expectError(R"({ "textures": { "t": { "procedural": "marble" } } })", "textures.t.procedural", "expected one of");
     expectError(R"({ "textures": { "t": { "procedural": "checkerboard", "size": 5000 } } })", "textures.t.size", "4096");

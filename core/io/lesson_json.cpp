@@ -77,8 +77,9 @@ Scene readLessonScene(const Json& scene, const JsonPlace& place, const std::stri
         std::string name = scene.get<std::string>();
         std::filesystem::path beside = std::filesystem::path(file).parent_path() / name;
         std::filesystem::path shipped = std::filesystem::path(assetsDirectory()) / "scenes" / name;
-        sceneFile = std::filesystem::exists(beside) ? beside.string() : shipped.string();
-        if (!std::filesystem::is_regular_file(sceneFile))
+        std::error_code ec;  // (a name too long for the file system is simply not there)
+        sceneFile = std::filesystem::exists(beside, ec) ? beside.string() : shipped.string();
+        if (!std::filesystem::is_regular_file(sceneFile, ec))
             place.fail("no scene file \"" + name + "\" beside the lesson or in " + (std::filesystem::path(assetsDirectory()) / "scenes").string());
         return loadScene(sceneFile);
     }
@@ -178,7 +179,8 @@ std::vector<std::string> lessonFiles() {
 std::string findLesson(const std::string& id) {
     // A file named as a path (a lesson being written) is that file.
     if (id.find('/') != std::string::npos || (id.size() > 5 && id.compare(id.size() - 5, 5, ".json") == 0)) {
-        if (!std::filesystem::is_regular_file(id)) throw LoadError(id + ": no such lesson file");
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(id, ec)) throw LoadError(id + ": no such lesson file");
         return id;
     }
     std::string ids;

@@ -19,7 +19,8 @@ Texture readTexture(const Json& value, const JsonPlace& place, const std::filesy
         std::filesystem::path file = readString(r.get("file"), r.place("file"));
         if (file.is_relative()) {
             std::filesystem::path inScene = folder / file, inAssets = std::filesystem::path(assetsDirectory()) / file;
-            file = std::filesystem::exists(inScene) || !std::filesystem::exists(inAssets) ? inScene : inAssets;
+            std::error_code ec;  // (a name too long for the file system is simply not there)
+            file = std::filesystem::exists(inScene, ec) || !std::filesystem::exists(inAssets, ec) ? inScene : inAssets;
         }
         Image image;
         try {
