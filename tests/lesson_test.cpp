@@ -101,6 +101,24 @@ TEST(Lessons, TheCameraAxesAreSetsWorkedByHand) {
     EXPECT_TRUE(accepts(question(l, "n"), answer(l, question(l, "n")), {0, 0.344, 0.939}));
 }
 
+// The projected-shadow lesson's top corner, by hand: S = (2, 4, 1), the plane y = 0.002 (the
+// offset), V = (0.5, 1, -0.5): t = (0.002 - 4) / (1 - 4) = 1.332667, V' = S + (V - S) t =
+// (2 - 1.5 t, 4 - 3 t, 1 - 1.5 t) = (0.001, 0.002, -0.999).
+TEST(Lessons, TheProjectionOfTheBoxsTopCornerWorkedByHand) {
+    Lesson l = loadLesson(findLesson("projected-shadows"));
+    double t = 3.998 / 3;
+    LessonAnswer at = answer(l, question(l, "t-top"));
+    ASSERT_EQ(at.values.size(), 1u);
+    EXPECT_NEAR(at.values[0], t, 1e-5);
+    LessonAnswer vp = answer(l, question(l, "vprime-top"));
+    ASSERT_EQ(vp.values.size(), 3u);
+    EXPECT_NEAR(vp.values[0], 2 - 1.5 * t, 1e-5);
+    EXPECT_NEAR(vp.values[1], 0.002, 1e-5);
+    EXPECT_NEAR(vp.values[2], 1 - 1.5 * t, 1e-5);
+    EXPECT_TRUE(accepts(question(l, "t-top"), at, {1.333}));
+    EXPECT_FALSE(accepts(question(l, "t-top"), at, {1.0}));  // V itself: t = 1 only on the plane
+}
+
 // A tiler question's answer (streamed, stopped at its record) is the record the stage view
 // shows at that place: the same polygon and scan line in the app's whole recording.
 TEST(Lessons, TilerAnswersAreTheStageRecordingsRecords) {
@@ -179,6 +197,8 @@ TEST(Lessons, ABadLessonIsOneLineNamingTheFieldPath) {
                   "questions[0].ys");
     expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "phong", "s": [1, 0, 0], "m": [0, 1, 0], "v": [0, 1, 0], "f": 500}]})",
                   "questions[0].f");
+    expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "t"}]})",
+                  "questions[0].record");
     expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "axis"}]})",
                   "questions[0].axis");
     expectRefused(head + R"("steps": [{"text": "a"}], "questions": [{"id": "q", "ask": "?", "kind": "axis", "axis": "w"}]})",

@@ -52,6 +52,9 @@ LessonQuestion readQuestion(const Json& value, const JsonPlace& place) {
         q.st = glm::vec2(float(r.number("s", 0, -1e6, 1e6)), float(r.number("t", 0, -1e6, 1e6)));
         q.columns = r.integer("columns", 1, 1, 4096);
         q.rows = r.integer("rows", 1, 1, 4096);
+    } else if (k == "t" || k == "vprime") {
+        need("record");
+        q.record = r.integer("record", 0, 0, 1 << 24);
     } else if (k == "axis") {
         need("axis");
         q.axis = r.choice("axis", "n", {"u", "v", "n"});

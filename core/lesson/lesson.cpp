@@ -64,7 +64,7 @@ Scene broken(const Scene& scene, const std::string& name) {
 
 const std::vector<std::string>& questionKinds() {
     static const std::vector<std::string> kinds{"colorinc", "xleft", "xright", "ybott", "ytop", "pixel",
-                                                "texel", "shadowed", "lambert", "phong", "axis"};
+                                                "texel", "shadowed", "lambert", "phong", "axis", "t", "vprime"};
     return kinds;
 }
 
@@ -137,6 +137,27 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
         double rv = std::max(0.0, glm::dot(r, v)), term = glm::dot(s, m) > 0 ? std::pow(rv, double(q.f)) : 0.0;
         a.values = {term};
         a.worked = format("r = 2 (s.m) m - s; r.v = %.4f; phong^f = %.4f^%.0f = %.4f", glm::dot(r, v), rv, q.f, term);
+        return a;
+    }
+    if (k == "t" || k == "vprime") {  // streamed, stopped at the record
+        std::optional<ProjectionRecord> found;
+        int seen = 0;
+        stream(stagedScene(scene), [&](const StreamStep& step) {
+            if (!step.projection) return seen == 0;  // the projection stage comes first, all in one run
+            if (seen++ == q.record) {
+                found = *step.projection;
+                return false;
+            }
+            return true;
+        });
+        if (!found || found->face) return LessonAnswer{{}, "no projected vertex " + std::to_string(q.record), false};
+        const ProjectionRecord& r = *found;
+        if (r.outcome != ProjectionOutcome::hit && r.outcome != ProjectionOutcome::made)
+            return LessonAnswer{{}, "projection record " + std::to_string(q.record) + " meets no plane", false};
+        a.values = k == "t" ? std::vector<double>{r.t} : std::vector<double>{r.Vp.x, r.Vp.y, r.Vp.z};
+        a.worked = format("V = (%.3f, %.3f, %.3f)", r.V.x, r.V.y, r.V.z) + format(", S = (%.3f, %.3f, %.3f)", r.S.x, r.S.y, r.S.z) +
+                   format(": t = n.(A - S) / n.(V - S) = %.4f / %.4f = %.4f", r.numerator, r.denominator, r.t) +
+                   format(", V' = S + (V - S) t = (%.4f, %.4f, %.4f)", r.Vp.x, r.Vp.y, r.Vp.z);
         return a;
     }
     if (k == "axis") {

@@ -64,6 +64,8 @@ Scene broken(const Scene& scene, const std::string& switchName);  // the scene w
 //   lambert S M        max(0, s.m / (|s| |m|)) (1 number)
 //   phong S M V F      the textbook specular term max(0, r.v)^f, r the mirror of s about m
 //   axis A             the scene camera's axis u, v or n as set(eye, look, up) makes it (3 numbers)
+//   t K / vprime K     projection record K's t = n.(A - S) / n.(V - S) (1 number) or its V'
+//                      (3 numbers): Topic 4's projected shadows
 struct LessonQuestion {
     std::string id, ask, kind;
     int polygon = 0, ys = 0, x = 0, y = 0, columns = 0, rows = 0;
@@ -71,6 +73,7 @@ struct LessonQuestion {
     glm::vec3 s{0}, m{0}, v{0};
     float f = 1;
     std::string axis;  // "u", "v" or "n"
+    int record = 0;    // t, vprime: the projection record, counted from 0 as the timeline does
     double tolerance = 0.01;  // each number of an answer within this of core's
 };
 const std::vector<std::string>& questionKinds();
