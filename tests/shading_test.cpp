@@ -187,6 +187,7 @@ TEST(Shading, BlinnsHalfwayVectorIsGivenInBothConventions) {
         EXPECT_NEAR(sh.lights[0].h.x, std::sqrt(0.5f), 1e-6f);
         EXPECT_NEAR(sh.lights[0].h.y, 0, 1e-6f);
         EXPECT_NEAR(sh.lights[0].h.z, std::sqrt(0.5f), 1e-6f);
+        EXPECT_NEAR(sh.lights[0].blinn, std::sqrt(0.5f), 1e-6f);  // m = (0, 0, 1): m.h = 0.7071
     }
 }
 

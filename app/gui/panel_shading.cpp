@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "app/gui/panels.h"
 #include "core/shading/shading.h"
@@ -39,6 +40,8 @@ float degrees(glm::vec3 a, glm::vec3 b) {
 // The terms at the picked pixel, as core's explanation keeps them: the pixel's own (Phong
 // shading) or its face's first corner's (flat and Gouraud shade the corners); null if the
 // pixel shows no lit object. `where` says which, `f` gets the material's shininess.
+// (The scene's convention says what its terms hold: in opengl's, r is Blinn's h with the
+// non-local viewer, and phong is m.h.)
 const Shading* pickedTerms(const Session& session, std::string& where, float& f) {
     const auto& e = session.picked();
     if (!e || e->winner < 0) return nullptr;
@@ -82,6 +85,7 @@ void shadingPanel(Session& session, ShadingView& view) {
     Shading sh = picked ? *picked : shadeAt(view);
     const LightTerms& t = sh.lights[0];
     float f = picked ? pickedF : view.f;
+    bool blinnsScene = picked && session.finalScene().convention == Convention::opengl;  // t.r is h, phong is m.h
     if (picked) {
         ImGui::TextWrapped("%s (light 0; click another pixel, or)", where.c_str());
         sameLineIfFits(buttonWidth("free point"));
@@ -101,22 +105,34 @@ void shadingPanel(Session& session, ShadingView& view) {
     }
     if (!picked) X = glm::vec3(1, 0, 0), Y = glm::vec3(0, 1, 0);
     auto inPlane = [&](glm::vec3 w) { return glm::vec3(glm::dot(w, X), glm::dot(w, Y), 0); };
-    ImGui::BeginDisabled(picked != nullptr);
-    // The controls: where the light and eye are, and f.
-    ImGui::SetNextItemWidth(widthLeavingRoomFor("light angle"));
-    ImGui::SliderFloat("light angle", &view.lightAngle, -89, 89, "%.0f deg");
-    tip("The light's direction from P, measured from the normal m");
-    ImGui::SetNextItemWidth(widthLeavingRoomFor("eye angle"));
-    ImGui::SliderFloat("eye angle", &view.eyeAngle, -89, 89, "%.0f deg");
-    ImGui::SetNextItemWidth(widthLeavingRoomFor("f"));
-    ImGui::SliderFloat("f", &view.f, 1, 200, "%.0f", ImGuiSliderFlags_Logarithmic);
+    // The controls: where the light and eye are, and f (a picked pixel has the scene's own).
+    if (picked) {
+        ImGui::Text("f = %.0f, the material's shininess", f);
+    } else {
+        ImGui::SetNextItemWidth(widthLeavingRoomFor("light angle"));
+        ImGui::SliderFloat("light angle", &view.lightAngle, -89, 89, "%.0f deg");
+        tip("The light's direction from P, measured from the normal m");
+        ImGui::SetNextItemWidth(widthLeavingRoomFor("eye angle"));
+        ImGui::SliderFloat("eye angle", &view.eyeAngle, -89, 89, "%.0f deg");
+        ImGui::SetNextItemWidth(widthLeavingRoomFor("f"));
+        ImGui::SliderFloat("f", &view.f, 1, 200, "%.0f", ImGuiSliderFlags_Logarithmic);
+        tip("The specular exponent: large f, a small sharp highlight (the notes: between 1 and 200)");
+    }
     const std::set<std::string>& marks = session.highlights;
     if (marks.count("f")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
-    tip("The specular exponent: large f, a small sharp highlight (the notes: between 1 and 200)");
-    ImGui::EndDisabled();
-    ImGui::TextWrapped("s.m = cos %.1f = %.3f (Lambert), r.v = cos %.1f = %.3f, (r.v)^f = %.4f; h is %.1f deg from m "
-                       "(Blinn's m.h = %.3f)", degrees(t.s, t.m), t.lambert, degrees(t.r, t.v), t.phong, t.phongf,
-                       degrees(t.h, t.m), std::max(0.0f, glm::dot(t.h, t.m)));
+    // The readout, wrapped between values, never inside a number (formulaText).
+    char readout[320];
+    if (blinnsScene)
+        std::snprintf(readout, sizeof readout, "s.m = cos %.1f = %.3f (Lambert), m.h = cos %.1f = %.3f, (m.h)^f = %.4f "
+                      "(OpenGL: Blinn's h with the non-local viewer, v = (0, 0, 1))", degrees(t.s, t.m), t.lambert,
+                      degrees(t.r, t.m), t.phong, t.phongf);
+    else
+        std::snprintf(readout, sizeof readout, "s.m = cos %.1f = %.3f (Lambert), r.v = cos %.1f = %.3f, (r.v)^f = %.4f; "
+                      "h is %.1f deg from m (Blinn's m.h = %.3f)", degrees(t.s, t.m), t.lambert, degrees(t.r, t.v), t.phong,
+                      t.phongf, degrees(t.h, t.m), t.blinn);
+    ImGui::BeginGroup();
+    formulaText({readout});
+    ImGui::EndGroup();
     if (marks.count("lambert")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
     // The cross-section and the lobe.
     float line = ImGui::GetTextLineHeightWithSpacing();
@@ -128,22 +144,23 @@ void shadingPanel(Session& session, ShadingView& view) {
     ImVec2 P(p0.x + side / 2, p0.y + side * 0.55f);
     float L = side * 0.4f;
     d->AddLine(ImVec2(p0.x + 4, P.y), ImVec2(p0.x + side - 4, P.y), IM_COL32(160, 160, 170, 255), 3);
-    // The lobe: at each direction u above the surface, max(0, u.r)^f, drawn as a radius.
+    // The lobe: at each direction u above the surface, max(0, u.r)^f, drawn as a radius
+    // (the textbook's r; a scene in OpenGL's convention has no r, only h).
     glm::vec3 r = glm::length(inPlane(t.r)) > 0 ? glm::normalize(inPlane(t.r)) : glm::vec3(0, 1, 0);
     std::vector<ImVec2> lobe;
-    for (int k = 0; k <= 90; ++k) {
+    for (int k = 0; k <= 90 && !blinnsScene; ++k) {
         float a = glm::radians(-90.0f + 2.0f * k);
         glm::vec3 u(std::sin(a), std::cos(a), 0);
         float rho = std::pow(std::max(0.0f, glm::dot(u, r)), f) * L * 0.9f;
         lobe.push_back(ImVec2(P.x + u.x * rho, P.y - u.y * rho));
     }
-    if (marks.count("phong")) d->AddPolyline(lobe.data(), int(lobe.size()), kHighlight, 0, 6.0f);
-    d->AddPolyline(lobe.data(), int(lobe.size()), IM_COL32(255, 140, 200, 200), 0, 1.5f);
+    if (marks.count("phong") && !lobe.empty()) d->AddPolyline(lobe.data(), int(lobe.size()), kHighlight, 0, 6.0f);
+    if (!lobe.empty()) d->AddPolyline(lobe.data(), int(lobe.size()), IM_COL32(255, 140, 200, 200), 0, 1.5f);
     arrow(d, P, inPlane(t.m), L, IM_COL32(230, 230, 230, 255), "m", marks);
     arrow(d, P, inPlane(t.s), L, IM_COL32(255, 220, 60, 255), "s", marks);
     arrow(d, P, inPlane(t.v), L, IM_COL32(120, 200, 255, 255), "v", marks);
-    arrow(d, P, inPlane(t.r), L * 0.8f, IM_COL32(255, 140, 200, 255), "r", marks);
-    arrow(d, P, inPlane(t.h), L * 0.6f, IM_COL32(120, 230, 140, 255), "h", marks);
+    if (!blinnsScene) arrow(d, P, inPlane(t.r), L * 0.8f, IM_COL32(255, 140, 200, 255), "r", marks);
+    arrow(d, P, inPlane(blinnsScene ? t.r : t.h), L * 0.6f, IM_COL32(120, 230, 140, 255), "h", marks);
     d->AddCircleFilled(P, 4, IM_COL32(255, 255, 255, 255));
     d->AddText(ImVec2(P.x + 6, P.y + 2), IM_COL32(255, 255, 255, 255), "P");
     // The sum as bars, per channel: ambient, diffuse, specular stacked, 1.0 the full bar.

@@ -35,6 +35,7 @@ LightTerms lightGeometry(Convention convention, glm::vec3 P, glm::vec3 m, const 
     // Blinn's halfway vector between s and the local viewer's v, in both conventions, for
     // showing beside r (the textbook's mirror direction) in Topic 1's shading-model view.
     t.h = unit(t.s + unit(-P));
+    t.blinn = std::max(0.0f, glm::dot(t.m, t.h));
     if (convention == Convention::textbook) {
         // v points from P to the eye at the origin; r is s mirrored about m.
         t.v = unit(-P);

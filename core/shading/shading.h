@@ -33,6 +33,7 @@ struct LightTerms {
     glm::vec3 v{0};         // unit vector towards the viewer
     glm::vec3 r{0};         // textbook: mirror direction of s about m; opengl: halfway h
     glm::vec3 h{0};         // Blinn's halfway normalize(s + v) with the local viewer's v, either convention
+    float blinn = 0;        // max(0, m.h) with that h, either convention (shown beside phong)
     float lambert = 0;      // max(0, s.m)
     float phong = 0;        // max(0, r.v) (textbook) or max(0, m.h) (opengl); 0 if s.m <= 0
     float phongf = 0;       // phong raised to the material's shininess f
