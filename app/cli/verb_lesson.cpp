@@ -35,10 +35,11 @@ Action addLessonVerb(CLI::App& app) {
             throw UsageError("--step: lesson " + lesson.id + " has " + std::to_string(lesson.steps.size()) + " steps, not " +
                              std::to_string(o->step));
         Timeline timeline;
-        record(stagedScene(lesson.scene), timeline);  // where the app finds the places: its stage
+        Scene stage = stagedScene(lesson.scene);  // where the app finds the places: its stage
+        record(stage, timeline);
         std::cout << lesson.title << " (" << lesson.topic << ")\nscene: "
                   << (lesson.sceneFile.empty() ? "inline" : lesson.sceneFile) << ", " << timeline.stepCount() << " steps, staged at "
-                  << stagedScene(lesson.scene).width << " x " << stagedScene(lesson.scene).height << "\n";
+                  << stage.width << " x " << stage.height << "\n";
         for (int i = 0; i < int(lesson.steps.size()); ++i) {
             if (o->step > 0 && i + 1 != o->step) continue;
             const LessonStep& s = lesson.steps[std::size_t(i)];

@@ -42,6 +42,19 @@ void save(LessonView& view) {
     if (!view.progressFile.empty()) saveProgress(view.progressFile, view.progress);
 }
 
+// Every lesson as a line to click ("2. Flat shading and the tiler (Topic 2)  (done)"): the
+// menu's entries, and the list itself when no lesson is open.
+void lessonChoices(Session& session, LessonView& view) {
+    for (std::size_t i = 0; i < view.list.size(); ++i) {
+        const auto& [file, title] = view.list[i];
+        bool done = false;
+        for (const auto& [id, p] : view.progress.lessons)
+            if (p.done && file.find(id) != std::string::npos) done = true;
+        std::string label = std::to_string(i + 1) + ". " + title + (done ? "  (done)" : "");
+        if (ImGui::Selectable(label.c_str())) openLesson(session, view, file);
+    }
+}
+
 void lessonList(Session& session, LessonView& view) {
     if (view.list.empty())
         for (const std::string& file : lessonFiles()) {
@@ -55,14 +68,7 @@ void lessonList(Session& session, LessonView& view) {
     const char* current = view.lesson ? view.lesson->title.c_str() : "choose a lesson...";
     ImGui::SetNextItemWidth(-1);
     if (ImGui::BeginCombo("##lessons", current)) {
-        for (std::size_t i = 0; i < view.list.size(); ++i) {
-            const auto& [file, title] = view.list[i];
-            bool done = false;
-            for (const auto& [id, p] : view.progress.lessons)
-                if (p.done && file.find(id) != std::string::npos) done = true;
-            std::string label = std::to_string(i + 1) + ". " + title + (done ? "  (done)" : "");
-            if (ImGui::Selectable(label.c_str())) openLesson(session, view, file);
-        }
+        lessonChoices(session, view);
         ImGui::EndCombo();
     }
 }
@@ -193,13 +199,7 @@ void lessonPanel(Session& session, LessonView& view) {
     if (!view.lesson) {  // the lesson list
         ImGui::TextWrapped("A lesson follows one topic of the notes on one scene, step by step, with questions core "
                            "answers. Choose one:");
-        for (std::size_t i = 0; i < view.list.size(); ++i) {
-            const auto& [file, title] = view.list[i];
-            std::string label = std::to_string(i + 1) + ". " + title;
-            for (const auto& [id, p] : view.progress.lessons)
-                if (p.done && file.find(id) != std::string::npos) label += "  (done)";
-            if (ImGui::Selectable(label.c_str())) openLesson(session, view, file);
-        }
+        lessonChoices(session, view);
         return;
     }
     Lesson& l = *view.lesson;
