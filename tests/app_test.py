@@ -264,11 +264,12 @@ def busy(image, x0, y0, x1, y1):
     return len(colors)
 
 
-# Each lesson's first step, and its last: the panel has text, the step's highlights are
-# drawn (amber), and at the last step the stage view is not blank. A scene opened without a
+# Each lesson's first step, and its last: the lesson band (where the app's layout report
+# says it is) has text, the step's highlights are drawn (amber), and at the last step the
+# step's own panel, in front, shows a picture that is not blank. A scene opened without a
 # lesson draws no amber at all.
-LESSON_PANEL = (0, 0.06 * H, 0.22 * W, 0.55 * H)
-STAGE_VIEW = (0.23 * W, 0.14 * H, 0.63 * W, 0.60 * H)
+LESSON_PANEL = (0, 0.06 * H, 0.22 * W, 0.55 * H)  # (the lesson list's place, with no lesson open)
+PICTURES = {"stage", "final", "opengl", "camera", "light", "texture", "chart", "shading"}
 steps_of = {}
 for lesson in ["shading-model", "tiler", "gouraud", "phong", "texture", "stepping", "projected-shadows",
                "shadow-buffer", "camera", "shaded-objects", "rendering-textures"]:
@@ -277,18 +278,24 @@ for lesson in ["shading-model", "tiler", "gouraud", "phong", "texture", "steppin
     steps_of[lesson] = listing.count("\nstep ")
     for step in sorted({1, max(steps_of[lesson], 1)}):
         shot = os.path.join(work, f"lesson-{lesson}-{step}.png")
-        code, out, err = run("--lesson", lesson, "--step", str(step), "--screenshot", shot, "--frames", "4")
+        layout = os.path.join(work, f"lesson-{lesson}-{step}.json")
+        code, out, err = run("--lesson", lesson, "--step", str(step), "--screenshot", shot, "--frames", "4",
+                             "--layout-report", layout)
         name = f"lesson-{lesson}-step-{step}"
         expect(f"{name}-exit", code == 0, err)
         expect(f"{name}-opened", f"scene lesson {lesson}" in out, out)
+        report = json.load(open(layout)) if os.path.exists(layout) else {"panels": {}, "focus": ["?"]}
         image = pixels(shot)
-        text = bright(image, *LESSON_PANEL)
-        expect(f"{name}-panel-has-text", text > 0.01, f"{text:.4f}")
+        band = report["panels"].get("lesson", {}).get("window", [0, 0, 1, 1])
+        text = bright(image, *band)
+        expect(f"{name}-band-has-text", text > 0.01, f"{text:.4f} in {band}")
         marks = amber(image)
         expect(f"{name}-highlights-drawn", marks > 150, f"{marks} amber pixels")
-        if step > 1:
-            colors = busy(image, *STAGE_VIEW)
-            expect(f"{name}-stage-not-blank", colors > 8, f"{colors} colors")
+        focus = report["focus"][0]
+        if step > 1 and focus in PICTURES:
+            picture = report["panels"].get(focus, {}).get("picture", [0, 0, 1, 1])
+            colors = busy(image, *picture)
+            expect(f"{name}-focus-not-blank", colors > 8, f"{focus}: {colors} colors in {picture}")
 plain = amber(pixels(os.path.join(work, "middle.png")))
 expect("no-lesson-no-amber", plain == 0, f"{plain} amber pixels in a scene opened without a lesson")
 code, out, err = run("--lesson", "no-such-lesson", "--screenshot", os.path.join(work, "none.png"))
@@ -354,7 +361,7 @@ pngs = sorted(f for f in os.listdir(part) if f.endswith(".png")) if os.path.isdi
 expect("export-range-steps", code == 0 and pngs == ["step-02.png", "step-03.png"], f"{pngs} {err}")
 sizes = [subprocess.run(["identify", "-format", "%w %h", os.path.join(part, f)], capture_output=True, text=True).stdout
          for f in pngs]
-expect("export-panel-is-smaller", all(0 < int(w) < W and 0 < int(h) < H for w, h in (z.split() for z in sizes)), str(sizes))
+expect("export-panel-is-smaller", all(0 < int(w) * int(h) < W * H for w, h in (z.split() for z in sizes)), str(sizes))
 gif_frames = subprocess.run(["identify", os.path.join(part, "range.gif")], capture_output=True, text=True).stdout.count("GIF")
 expect("export-range-gif", gif_frames == 2, str(gif_frames))
 code, out, err = run("--lesson", "tiler", "--export-frames", part, "--steps", "3-9")
@@ -380,6 +387,104 @@ expect("bad-open-logged", bad in err and "shadng" in err, repr(err))
 expect("bad-open-keeps-scene", quad in out, out)
 panel = region(pixels(shot), *SCENE_PANEL)
 expect("bad-open-red-line", panel["red"] > 0.005, str(panel))
+
+# The step decides the layout: every step of every lesson, at a lecture hall's sizes, as the
+# app's own layout report says the room sees it (--export-frames with --layout-report writes
+# it beside each step's picture): the step's panel in front; its picture (for the panels
+# that draw one) at least a third of the window; the lesson band whole, with nothing below
+# its bottom; no label over another and no number broken across lines.
+def run_at(size, *args, timeout=300):
+    cmd = ["xvfb-run", "-a", "-s", f"-screen 0 {size}x24", app, "--window-size", size, *args]
+    env = dict(os.environ, RASTERSTEP_NO_PROGRESS="1")
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
+    return p.returncode, p.stdout, p.stderr
+
+
+def area(rect):
+    return max(rect[2] - rect[0], 0) * max(rect[3] - rect[1], 0)
+
+
+LESSONS = list(steps_of)
+LARGE = {"stage", "camera", "light", "texture", "chart", "final", "opengl"}  # the pictures a focus must show large
+for size, font in [("1280x800", "2"), ("1920x1080", "2"), ("1920x1080", "1.5"), ("1280x800", "1")]:
+    w, h = (int(v) for v in size.split("x"))
+    bad = []
+    for lesson in LESSONS:
+        folder = os.path.join(work, f"layout-{size}-{font}", lesson)
+        code, out, err = run_at(size, "--lesson", lesson, "--font-scale", font, "--export-frames", folder,
+                                "--layout-report", "on", "--frames", "3")
+        if code != 0:
+            bad.append(f"{lesson}: exit {code} {err.strip()}")
+            continue
+        for k in range(1, steps_of[lesson] + 1):
+            where = f"{lesson} step {k}"
+            try:
+                r = json.load(open(os.path.join(folder, f"step-{k:02d}.json")))
+            except OSError:
+                bad.append(f"{where}: no layout report")
+                continue
+            focus = r["focus"][0]
+            shown = r["panels"].get(focus, {})
+            if r["mode"] != "lesson" or not shown.get("front"):
+                bad.append(f"{where}: {focus} is not in front ({r['mode']})")
+            elif focus in LARGE and area(shown.get("picture", [0, 0, 0, 0])) < w * h / 3:
+                bad.append(f"{where}: {focus}'s picture is {area(shown.get('picture', [0, 0, 0, 0])) / (w * h):.2f} of the window")
+            band = r["panels"].get("lesson", {})
+            if not band.get("front") or band.get("scrollMaxY", 1) > 0:
+                bad.append(f"{where}: the lesson band needs scrolling ({band.get('scrollMaxY')} px)")
+            if r["labelOverlaps"] or r["brokenNumbers"]:
+                bad.append(f"{where}: {r['labelOverlaps']} overlapping labels, {r['brokenNumbers']} broken numbers {r['notes'][:2]}")
+    expect(f"layout-{size}-font-{font}", not bad, "; ".join(bad[:8]) + (f" (and {len(bad) - 8} more)" if len(bad) > 8 else ""))
+
+# Presentation mode carries the lesson: --present with --lesson writes its screenshot and
+# exits for every lesson, the step's panel over the window's width (its picture at least a
+# quarter of the window) with the step's text under it as a caption, whole.
+import time
+for lesson in LESSONS:
+    shot, layout = os.path.join(work, f"present-{lesson}.png"), os.path.join(work, f"present-{lesson}.json")
+    began = time.monotonic()
+    code, out, err = run_at("1280x800", "--lesson", lesson, "--present", "--font-scale", "2", "--screenshot", shot,
+                            "--layout-report", layout, timeout=60)
+    took = time.monotonic() - began
+    r = json.load(open(layout)) if code == 0 and os.path.exists(layout) else {"panels": {}, "focus": ["?"], "mode": "?"}
+    focus, caption = r["focus"][0], r["panels"].get("lesson", {})
+    picture = r["panels"].get(focus, {}).get("picture", [0, 0, 0, 0])
+    expect(f"present-{lesson}", code == 0 and took < 20 and r["mode"] == "lessonPresentation" and
+           r["panels"].get(focus, {}).get("front") and caption.get("scrollMaxY", 1) == 0 and
+           (focus not in LARGE or area(picture) >= 1280 * 800 / 4),
+           f"exit {code} in {took:.1f} s, {r['mode']}, {focus} {picture}, caption {caption} {err}")
+
+# A presenter's clicker: Page Down and the right arrow step the lesson (the caption's text
+# changes), Page Up steps back to the same picture.
+cmd = (f'"{app}" --lesson tiler --present --font-scale 2 & pid=$!; sleep 2.5; import -window root "{work}/clicker-0.png"; '
+       f'xdotool key Next; sleep 0.8; import -window root "{work}/clicker-1.png"; '
+       f'xdotool key Right; sleep 0.8; import -window root "{work}/clicker-2.png"; '
+       f'xdotool key Prior key Prior; sleep 0.8; import -window root "{work}/clicker-3.png"; kill $pid; wait $pid')
+subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", "bash", "-c", cmd], capture_output=True, timeout=120,
+               env=dict(os.environ, RASTERSTEP_NO_PROGRESS="1"))
+c0, c1, c2, c3 = (pixels(os.path.join(work, f"clicker-{k}.png")) for k in range(4))
+CAPTION = (0, 0.8 * H, W, H)
+expect("clicker-page-down-steps", pixels_differ(c0, c1, CAPTION), "the caption did not change")
+expect("clicker-right-steps", pixels_differ(c1, c2, CAPTION), "the caption did not change")
+expect("clicker-page-up-steps-back", not pixels_differ(c0, c3, CAPTION), "two Page Ups did not return to step 1")
+
+# Every "break it" switch breaks something where the lesson says: the picture of the step's
+# panel differs with the switch on (the camera's: its numbers, after 100,000 rolls).
+for lesson, step, switch, extra in [("tiler", 6, "textbook-fill", []), ("phong", 3, "no-renormalize", []),
+                                    ("stepping", 2, "affine", []), ("shadow-buffer", 3, "zero-bias", []),
+                                    ("texture", 4, "notes-index", []),
+                                    ("camera", 6, "no-reorthonormalize", ["--roll", "100000"])]:
+    shots = []
+    for on in (False, True):
+        shot, layout = os.path.join(work, f"switch-{switch}-{on}.png"), os.path.join(work, f"switch-{switch}-{on}.json")
+        args = ["--lesson", lesson, "--step", str(step), "--screenshot", shot, "--layout-report", layout, "--frames", "4", *extra]
+        code, out, err = run(*args, *(["--switch", switch] if on else []))
+        r = json.load(open(layout)) if code == 0 and os.path.exists(layout) else {"panels": {}, "focus": ["?"]}
+        shown = r["panels"].get(r["focus"][0], {})
+        place = "window" if lesson == "camera" else "picture"  # (the camera's numbers are under its picture)
+        shots.append((pixels(shot), shown.get(place) or [0, 0, 1, 1]))
+    (off, box), (on_image, _) = shots
+    expect(f"switch-{switch}-shows", pixels_differ(off, on_image, box), f"nothing changed in {box}")
 
 # Tiny windows never crash.
 for size in ["1x1", "200x100"]:

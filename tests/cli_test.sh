@@ -270,11 +270,11 @@ expect lesson-list-eleven test "$(wc -l <"$work/out")" = 11
 check lesson-gouraud 0 "$cli" lesson gouraud
 expect lesson-gouraud-answer grep -q "answer: -0.025 0.00423077 0.00576923" "$work/out"
 check lesson-step 0 "$cli" lesson tiler --step 2
-expect lesson-step-one grep -q "step 2 of 5, at scanline 0 20" "$work/out"
+expect lesson-step-one grep -q "step 2 of 6, at scanline 0 20" "$work/out"
 check lesson-unknown 2 "$cli" lesson no-such-lesson
 expect lesson-unknown-line one_line_error 'no lesson "no-such-lesson"'
 check lesson-step-past 2 "$cli" lesson tiler --step 9
-expect lesson-step-past-line one_line_error "has 5 steps"
+expect lesson-step-past-line one_line_error "has 6 steps"
 
 # bench: one JSON object with every renderer's speed and the ratios.
 check bench 0 "$cli" bench "$quad" --frames 2

@@ -17,7 +17,7 @@ std::string printf(const char* f, ...) {
     va_start(args, f);
     std::vsnprintf(buffer, sizeof buffer, f, args);
     va_end(args);
-    return buffer;
+    return noNegativeZero(buffer);
 }
 
 std::string format2(glm::vec2 v) { return printf("(%.4f, %.4f)", v.x, v.y); }
@@ -169,6 +169,18 @@ std::string cornerLabel(const PolygonRecord& p, int i) {
     int cut = 0;  // the corners clipping made, lettered in the order the record keeps them
     for (int k = 0; k < i; ++k) cut += p.corners[k].faceCorner < 0;
     return std::string(1, char('a' + cut % 26));
+}
+
+std::string noNegativeZero(std::string text) {
+    auto digit = [&](std::size_t i) { return i < text.size() && text[i] >= '0' && text[i] <= '9'; };
+    for (std::size_t i = text.find('-'); i != std::string::npos; i = text.find('-', i + 1)) {
+        if (i > 0 && (digit(i - 1) || text[i - 1] == '.' || text[i - 1] == 'e')) continue;  // a minus between numbers, an exponent
+        std::size_t j = i + 1;
+        bool zeros = digit(j);
+        while (digit(j) || text[j] == '.') zeros = zeros && (text[j] == '0' || text[j] == '.'), ++j;
+        if (zeros && !(j < text.size() && (text[j] == 'e' || text[j] == 'E'))) text.erase(i, 1);
+    }
+    return text;
 }
 
 std::string format(glm::vec3 v, int decimals) {

@@ -25,6 +25,8 @@ namespace rs::gui {
 
 using Lines = std::vector<std::string>;
 
+// A number printed as all zeros keeps no minus sign: "-0.00" reads "0.00", "-0" "0".
+std::string noNegativeZero(std::string text);
 std::string format(glm::vec3 v, int decimals = 2);  // "(0.42, 0.13, 0.80)"
 
 // The name of a polygon record's corner i, as the notes number the face's corners: its

@@ -8,6 +8,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdarg>
+#include <cstdio>
 #include <string>
 
 #include "app/gui/panels.h"
@@ -17,6 +19,7 @@ namespace rs::gui {
 namespace {
 
 std::string groupTitle(const Group& g) {
+    if (!g.title.empty()) return g.title;
     if (g.panels.size() == 1) return panelTitle(g.panels[0]);
     auto holds = [&](Panel p) { return std::find(g.panels.begin(), g.panels.end(), p) != g.panels.end(); };
     if (holds(Panel::timeline)) return "Controls";
@@ -42,6 +45,53 @@ const char* tabLabel(Panel p) {
 }
 
 }  // namespace
+
+int wrapLines(const std::string& text, float width, const std::function<void(const std::string&)>& line) {
+    // Words are what lies between spaces: a number, with its sign, decimal point and
+    // digits, is never cut, as ImGui's own wrapping cuts after a '.' or a ','.
+    int broken = 0, count = 0;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
+        std::string paragraph = text.substr(start, end - start), current;
+        std::size_t at = 0;
+        while (at <= paragraph.size()) {
+            std::size_t space = paragraph.find(' ', at);
+            // (A value such as (0.261, 0.783) is one word: its spaces do not break it.)
+            std::size_t close = paragraph[at] == '(' ? paragraph.find(')', at) : std::string::npos;
+            if (close != std::string::npos && close - at < 48 &&
+                paragraph.find_first_not_of("0123456789.,-+e ", at + 1) == close)
+                space = paragraph.find(' ', close);
+            if (space == std::string::npos) space = paragraph.size();
+            std::string word = paragraph.substr(at, space - at);
+            std::string joined = current.empty() ? word : current + " " + word;
+            if (!current.empty() && ImGui::CalcTextSize(joined.c_str()).x > width) {
+                line(current), ++count;
+                current = word;
+            } else {
+                current = joined;
+            }
+            if (!word.empty() && ImGui::CalcTextSize(word.c_str()).x > width) ++broken;
+            at = space + 1;
+        }
+        line(current), ++count;
+        start = end + 1;
+    }
+    frameReport().brokenNumbers += broken;
+    if (broken) frameReport().notes.push_back("a word wider than its line: " + text.substr(0, 60));
+    return count;
+}
+
+void textWrapped(const char* format, ...) {
+    char buffer[4096];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buffer, sizeof buffer, format, args);
+    va_end(args);
+    float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
+    wrapLines(noNegativeZero(buffer), width, [](const std::string& l) { ImGui::TextUnformatted(l.c_str()); });
+}
 
 void sameLineIfFits(float width) {
     float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
@@ -70,20 +120,57 @@ void markCircle(ImDrawList* d, ImVec2 center, float radius) { d->AddCircle(cente
 
 void markLine(ImDrawList* d, ImVec2 from, ImVec2 to) { d->AddLine(from, to, kHighlight, 8.0f); }
 
+bool& presentingLesson() {
+    static bool presenting = false;
+    return presenting;
+}
+
+FrameReport& frameReport() {
+    static FrameReport report;
+    return report;
+}
+
+namespace {
+Panel drawing = Panel::stage;  // the panel being drawn (notePicture's)
+}  // namespace
+
+void notePicture(ImVec2 min, ImVec2 max) {
+    auto it = frameReport().panels.find(drawing);
+    if (it == frameReport().panels.end()) return;
+    std::optional<PanelRect>& p = it->second.picture;  // several pictures: the box around them
+    p = p ? PanelRect{ImVec2(std::min(p->min.x, min.x), std::min(p->min.y, min.y)), ImVec2(std::max(p->max.x, max.x), std::max(p->max.y, max.y))}
+          : PanelRect{min, max};
+}
+
 void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Panel)>& draw,
-                std::optional<Panel>& reveal, const std::set<Panel>& marked, std::map<Panel, PanelRect>* shown) {
+                std::vector<Panel>& reveal, const std::set<Panel>& marked, std::map<Panel, PanelRect>* shown) {
+    FrameReport& report = frameReport();
+    report = FrameReport{};
     // A marked panel: a frame just inside its window (over its contents, on the
     // foreground), and one around its tab.
     auto frame = [&](Panel p) {
         ImVec2 a = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
         if (shown) (*shown)[p] = PanelRect{a, ImVec2(a.x + size.x, a.y + size.y)};
+        FrameReport::Shown& r = report.panels[p];
+        r.window = PanelRect{a, ImVec2(a.x + size.x, a.y + size.y)};
+        r.scrollMaxY = ImGui::GetScrollMaxY();
         if (!marked.count(p)) return;
         markRect(ImGui::GetForegroundDrawList(), ImVec2(a.x + 4, a.y + 4), ImVec2(a.x + size.x - 4, a.y + size.y - 4), 0);
+    };
+    auto drawOne = [&](Panel p) {
+        drawing = p;
+        report.panels[p].front = true;
+        draw(p);
+        frame(p);
     };
     for (const Group& g : l.groups) {
         ImGui::SetNextWindowPos(ImVec2(g.rect.position.x, g.rect.position.y), ImGuiCond_Always);
         ImGui::SetNextWindowSize(ImVec2(g.rect.size.x, g.rect.size.y), ImGuiCond_Always);
-        bool revealHere = reveal && std::find(g.panels.begin(), g.panels.end(), *reveal) != g.panels.end();
+        // The first panel asked for that this group holds has its tab selected.
+        auto wanted = std::find_if(reveal.begin(), reveal.end(), [&](Panel p) {
+            return std::find(g.panels.begin(), g.panels.end(), p) != g.panels.end();
+        });
+        bool revealHere = wanted != reveal.end();
         ImGui::SetNextWindowCollapsed(g.collapsed && !revealHere, ImGuiCond_Always);
         std::string title = groupTitle(g) + "###" + g.id;
         bool open = ImGui::Begin(title.c_str(), nullptr,
@@ -93,24 +180,23 @@ void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Pa
         bool collapsed = ImGui::IsWindowCollapsed();
         if (collapsed != g.collapsed) state.collapsed[g.id] = collapsed;
         if (open && g.panels.size() == 1) {
-            draw(g.panels[0]);
-            frame(g.panels[0]);
+            drawOne(g.panels[0]);
         } else if (open && ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {
             for (Panel p : g.panels) {
-                bool select = revealHere && p == *reveal;
-                bool shown = ImGui::BeginTabItem(tabLabel(p), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
+                bool select = revealHere && p == *wanted;
+                bool shownNow = ImGui::BeginTabItem(tabLabel(p), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
                 if (marked.count(p)) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 0);
-                if (shown) {
-                    draw(p);
-                    frame(p);
+                if (shownNow) {
+                    drawOne(p);
                     ImGui::EndTabItem();
                 }
             }
             ImGui::EndTabBar();
         }
-        if (revealHere) reveal.reset();
         ImGui::End();
     }
+    // (A panel asked for that no group holds, as in presentation mode, is not waited for.)
+    reveal.clear();
 }
 
 void drawSplitters(const Layout& l, LayoutState& state) {

@@ -3,6 +3,7 @@
 #include "app/gui/layout.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace rs::gui {
@@ -57,7 +58,7 @@ struct Builder {
                 std::string gid = id(name, i, g);
                 bool c = isCollapsed(gid);
                 l.groups.push_back(Group{gid, rect(x + gw * float(g), y, gw, c ? std::min(titleHeight, rowHeight) : rowHeight),
-                                         rows[i][g], c});
+                                         rows[i][g], c, ""});
             }
             y += rowHeight;
             // A splitter under this row, when it and the next are both open.
@@ -104,11 +105,102 @@ const Group* Layout::find(Panel p) const {
     return nullptr;
 }
 
-Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state) {
+float bandWidth(float width, float fontSize) {
+    float w = std::max(width, 0.0f);
+    return std::min(std::max(kBandChars * charWidth(std::max(fontSize, 1.0f)), w * 0.30f), w * 0.45f);
+}
+
+const std::vector<Panel>& tabOrder() {
+    static const std::vector<Panel> order{Panel::stage, Panel::values, Panel::final, Panel::opengl, Panel::camera,
+                                          Panel::shading, Panel::texture, Panel::light, Panel::inspector, Panel::chart,
+                                          Panel::timeline, Panel::scene};
+    return order;
+}
+
+namespace {
+
+// A lesson's step: the focus and its companions first, then every other panel, as tabs.
+std::vector<Panel> lessonTabs(const std::vector<Panel>& first) {
+    std::vector<Panel> tabs;
+    auto add = [&](Panel p) {
+        if (p != Panel::lesson && std::find(tabs.begin(), tabs.end(), p) == tabs.end()) tabs.push_back(p);
+    };
+    for (Panel p : first) add(p);
+    for (Panel p : tabOrder()) add(p);
+    return tabs;
+}
+
+// The step's layout: the main area on the left, the band on the right. The focus takes
+// the main area, every other panel a tab beside it. The step's second panel goes where
+// there is room for eight lines of it: under the lesson's text in the band (its contents'
+// height, as drawn last frame), else in a row under the focus when that row can still be
+// as tall as a 4:3 picture of kFocusShare of the window needs (with its title, tab bar and
+// three lines of controls), else among the focus's tabs.
+void lessonLayout(Builder& b, glm::vec2 s, float fontSize, const LessonFocus& focus) {
+    Layout& l = b.l;
+    l.mode = LayoutMode::lesson;
+    float band = bandWidth(s.x, fontSize), main = std::max(s.x - band, 0.0f);
+    float line = fontSize + 4, title = fontSize + 8, chrome = 2 * title + 3 * line + 16;
+    float area = kFocusShare * s.x * s.y;
+    float pictureHeight = std::max(std::sqrt(area * 0.75f), area / std::max(main - 16, 1.0f));
+    float first = std::min(chrome + pictureHeight, s.y);
+    float lessonHeight = focus.bandContent > 0 ? focus.bandContent + title + 8 : s.y;
+    bool two = focus.panels.size() > 1;
+    bool inBand = two && s.y - lessonHeight >= 8 * line + 2 * title;
+    bool underFocus = two && !inBand && s.y - first >= 8 * line + 2 * title;
+    std::vector<float> w = b.columns("lesson.columns", s.x, s.y, {main / std::max(s.x, 1.0f), band / std::max(s.x, 1.0f)});
+    std::vector<Panel> second{two ? focus.panels[1] : Panel::lesson};
+    std::vector<Panel> tabs = lessonTabs(focus.panels);
+    if (inBand || underFocus) tabs.erase(std::find(tabs.begin(), tabs.end(), second[0]));
+    std::string name = panelTitle(focus.panels[0]);
+    if (underFocus) {
+        float share = first / std::max(s.y, 1.0f);
+        b.column("lesson.main", 0, w[0], s.y, {{tabs}, {second}}, {share, 1 - share});
+    } else {
+        b.column("lesson.main", 0, w[0], s.y, {{tabs}}, {1});
+    }
+    l.groups[l.groups.size() - (underFocus ? 2 : 1)].title = name + ": the step's panel (every other panel is a tab)";
+    if (inBand) {
+        float share = std::clamp(lessonHeight / std::max(s.y, 1.0f), 0.05f, 0.95f);
+        b.column("lesson.band", w[0], w[1], s.y, {{{Panel::lesson}}, {second}}, {share, 1 - share});
+    } else {
+        b.column("lesson.band", w[0], w[1], s.y, {{{Panel::lesson}}}, {1});
+    }
+}
+
+// Presenting a lesson: the focus over the whole width, the step's text under it; a picture
+// narrower than the window (the shadow buffer, a square stage) with the text beside it.
+void lessonPresentation(Builder& b, glm::vec2 s, float fontSize, const LessonFocus& focus) {
+    b.l.mode = LayoutMode::lessonPresentation;
+    Panel p = focus.panels[0];
+    if (s.x > 1.25f * focus.aspect * s.y) {
+        float share = std::min(s.y + 2 * fontSize, 0.65f * s.x) / std::max(s.x, 1.0f);
+        std::vector<float> w = b.columns("presentation.lesson.columns", s.x, s.y, {share, 1 - share});
+        b.column("presentation.lesson", 0, w[0], s.y, {{{p}}}, {1});
+        b.column("presentation.caption", w[0], w[1], s.y, {{{Panel::lesson}}}, {1});
+        return;
+    }
+    float caption = std::clamp(focus.captionHeight + 2 * fontSize + 8 + 24, 4 * fontSize, s.y * 0.4f);
+    float share = s.y > 0 ? 1 - caption / s.y : 0.7f;
+    b.column("presentation.lesson", 0, s.x, s.y, {{{focus.panels[0]}}, {{Panel::lesson}}}, {share, 1 - share});
+}
+
+}  // namespace
+
+Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state, const LessonFocus& focus) {
     glm::vec2 s = glm::max(size, glm::vec2(0));
     float cw = charWidth(std::max(fontSize, 1.0f));
     Layout l;
     Builder b{l, state, std::max(fontSize, 1.0f) + 8.0f};  // ImGui's title bar: the font plus its padding
+    bool lesson = !focus.panels.empty() && !state.freeLayout;
+    if (lesson && state.presentation) {
+        lessonPresentation(b, s, std::max(fontSize, 1.0f), focus);
+        return l;
+    }
+    if (lesson) {
+        lessonLayout(b, s, std::max(fontSize, 1.0f), focus);
+        return l;
+    }
     if (state.presentation) {
         l.mode = LayoutMode::presentation;
         std::vector<float> w = b.columns("presentation.columns", s.x, s.y, {0.56f, 0.44f});

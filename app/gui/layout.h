@@ -12,6 +12,12 @@
 //     one window (timeline, scene, texture) over the views as tabs of another (final,
 //     OpenGL, pixel inspector, camera) on the left, and the lesson on the right;
 //   - presentation (one key, F5): the stage view and the values panel only, side by side.
+//   - lesson (a lesson is open): the step decides. The panel the step is about (its
+//     focus) takes the main area, in front, with the panels it names next as tabs beside
+//     it (or, where the window has room, in a row under it) and every other panel a tab
+//     further along; the lesson's text, switches and question are a band down the right
+//     that never needs scrolling. In presentation mode the focus fills the window over
+//     the lesson's text as a caption.
 // A group is one window: one panel, or several as tabs. The user moves the splitters
 // between groups and collapses groups to their title bar; LayoutState keeps what they
 // chose, as shares of the space, so a resize or a font change keeps it.
@@ -41,6 +47,7 @@ struct Group {
     Rect rect;
     std::vector<Panel> panels;
     bool collapsed = false;  // shown as its title bar only
+    std::string title;       // the window's title ("": one made from the panels it holds)
 };
 
 // A bar between two neighbouring groups (or columns) that the user drags.
@@ -52,10 +59,11 @@ struct Splitter {
     float extent = 0;    // pixels that the shares divide (to turn a drag into a share)
 };
 
-enum class LayoutMode { wide, narrow, presentation };
+enum class LayoutMode { wide, narrow, presentation, lesson, lessonPresentation };
 
 struct LayoutState {
     bool presentation = false;
+    bool freeLayout = false;  // with a lesson open: the usual columns instead of the step's layout
     // Shares of a column's height or of the window's width, by name ("wide.columns",
     // "wide.left", ...); a missing entry takes the default for the font.
     std::map<std::string, std::vector<float>> shares;
@@ -70,9 +78,28 @@ struct Layout {
     const Group* find(Panel p) const;  // the group holding p, or null (hidden in presentation)
 };
 
+// What an open lesson asks of the layout: the panels its step is about, the first the
+// focus (none: no lesson, the usual columns), and in presentation the caption's height.
+struct LessonFocus {
+    std::vector<Panel> panels;
+    float captionHeight = 0;  // pixels the step's text takes under the focus when presenting
+    float bandContent = 0;    // pixels the lesson band's contents took last frame (0: not known yet)
+    float aspect = 4.0f / 3;  // the focus's picture, width over height (presenting: text beside a square one)
+};
+
 // The layout for a window of `size` pixels with text `fontSize` pixels high (ImGui's
 // GetFontSize); zero or negative sizes give empty rects, never negative ones.
-Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state = {});
+Layout layoutFor(glm::vec2 size, float fontSize, const LayoutState& state = {}, const LessonFocus& focus = {});
+
+// The lesson band's width for a window `width` pixels wide: at least kBandChars characters
+// of the font, at most 45% of the window.
+constexpr float kBandChars = 34;
+float bandWidth(float width, float fontSize);
+// The picture of a focus panel takes at least this share of the window's area (the layout
+// gives its row the height for it, the panels draw their picture first).
+constexpr float kFocusShare = 0.36f;
+// The panels as the layout orders their tabs: every panel but the lesson.
+const std::vector<Panel>& tabOrder();
 
 // The narrowest each column may be, in characters of the font: below this its lines
 // would be cut, so the layout changes mode instead.

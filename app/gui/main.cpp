@@ -11,12 +11,14 @@
 // app sleeps and a playing one runs at 60 frames a second, not flat out (Xvfb ignores
 // swap intervals).
 #include <CLI/CLI.hpp>
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <ctime>
 #include <iostream>
@@ -29,6 +31,7 @@
 #include "app/gui/panels.h"
 #include "app/gui/soak.h"
 #include "app/gui/window.h"
+#include "core/io/files.h"
 #include "core/io/image_io.h"
 #include "core/io/lesson_json.h"
 #include "core/io/scene_json.h"
@@ -59,10 +62,12 @@ struct Options {
     int lessonStep = 1;          // at this step (1-based)
     std::vector<std::string> switches;  // with --lesson: these "break it" switches on
     std::string panel;           // --screenshot and --export-frames write this panel only, not the window
+    std::string layoutReport;    // with --screenshot: what the frame showed, as JSON (panels, pictures, overlaps)
     std::string steps;           // with --export-frames: only steps A-B (1-based), not all
     std::string exportFrames;    // with --lesson: every step's window as DIR/step-NN.png
     std::string gif;             // and those frames joined into this animated GIF (ImageMagick)
     std::vector<int> pick;       // after the first frame, click this final-image pixel (PNG x, y)
+    int rolls = 0;               // after the first frame, roll the scene's camera this many times (the R key)
     bool chart = false;          // start a quick measurement and show the chart
     int chartPick = -1;          // once measured, open this point as a click would
 };
@@ -102,53 +107,87 @@ struct Views {
     ChartView chart;
     LessonView lesson;
     ShadingView shading;
-    std::optional<Panel> reveal;  // a panel to bring into view next frame
-    std::vector<Panel> revealLater;  // more, one a frame (a lesson's panels)
+    std::vector<Panel> reveal;    // panels to bring into view next frame (each group: the first it holds)
     std::optional<Panel> keepShown;  // an export's panel: its tab stays selected (once the lesson's are shown)
+    std::string focusedFor;       // the lesson step the layout last brought its panels forward for
     std::map<Panel, PanelRect> shown;  // the panels drawn last frame, and where
     int pickShown = -1;           // the session's pick revision last seen
     std::string opened;           // the scene last opened (a textured one shows its texture view)
+    LayoutMode mode = LayoutMode::wide;  // the layout drawn last frame, and its focus (the report's)
+    std::vector<Panel> focus;
 };
+
+// The panels of a lesson's step, as the layout takes them (the first in front).
+LessonFocus lessonFocus(const Views& v, const Session& session, float width) {
+    LessonFocus focus;
+    if (!v.lesson.lesson) return focus;
+    const Lesson& l = *v.lesson.lesson;
+    for (const std::string& name : stepFocus(l, l.steps[std::size_t(v.lesson.step)]))
+        for (const auto& [n, p] : exportablePanels())
+            if (n == name) focus.panels.push_back(p);
+    focus.captionHeight = lessonCaptionHeight(v.lesson, width);
+    focus.bandContent = v.lesson.contentHeight;
+    // The focus's picture's shape: the stage's, the final image's, a square buffer or texture.
+    if (!focus.panels.empty()) {
+        Panel p = focus.panels[0];
+        const Scene& stage = session.stageScene();
+        const Scene& whole = session.finalScene();
+        if (p == Panel::stage) focus.aspect = float(stage.width) / float(std::max(stage.height, 1));
+        if (p == Panel::final || p == Panel::opengl) focus.aspect = float(whole.width) / float(std::max(whole.height, 1));
+        if (p == Panel::light) focus.aspect = 1;
+        if (p == Panel::texture && !stage.textures.empty())
+            focus.aspect = float(stage.textures[0].columns) / float(std::max(stage.textures[0].rows, 1));
+        if (p == Panel::camera || p == Panel::chart) focus.aspect = 2;
+    }
+    return focus;
+}
 
 // One frame's panels, laid out for the window's size and the font's.
 void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
-    timelineKeys(keys, session, v.playback);
+    bool presenting = v.lesson.lesson && v.comfort.layout.presentation && !v.comfort.layout.freeLayout;
+    lessonKeys(keys, session, v.lesson, presenting);
+    KeyPresses timelineKeyPresses;  // (presenting a lesson, the arrows step the lesson, not the timeline)
+    for (const KeyPress& k : keys)
+        if (!presenting || (k.key != GLFW_KEY_LEFT && k.key != GLFW_KEY_RIGHT && k.key != GLFW_KEY_UP && k.key != GLFW_KEY_DOWN))
+            timelineKeyPresses.push_back(k);
+    timelineKeys(timelineKeyPresses, session, v.playback);
     cameraKeys(keys, session, v.camera);
     comfortKeys(keys, session, v.comfort);
     // A new pick shows the inspector (in the narrow layout it is a tab).
     if (session.pickRevision() != v.pickShown) {
-        if (v.pickShown >= 0) v.reveal = Panel::inspector;
+        if (v.pickShown >= 0) v.reveal.push_back(Panel::inspector);
         v.pickShown = session.pickRevision();
     }
+    ImGuiIO& io = ImGui::GetIO();
+    LessonFocus focus = lessonFocus(v, session, io.DisplaySize.x);
     if (session.path() != v.opened) {
         v.opened = session.path();
         v.form.path = shownPath(session.path());
-        if (v.lesson.lesson && session.path().rfind("lesson ", 0) == 0) {
-            // A lesson's step: the panels it names, then its own text, in view.
-            const auto& byName = exportablePanels();
-            v.revealLater.clear();
-            const std::vector<std::string>& named = v.lesson.lesson->panels;  // the first named last, so it stays in front
-            for (auto it = named.rbegin(); it != named.rend(); ++it)
-                for (const auto& [n, p] : byName)
-                    if (n == *it) v.revealLater.push_back(p);
-            v.revealLater.push_back(Panel::lesson);
-        } else if (session.path() == v.chart.opened) {
-            v.reveal = Panel::opengl;  // picked on the chart: show its error, and leave the chart's tab alone
-        } else {
-            if (!session.scene().textures.empty()) v.reveal = Panel::texture;
-            if (session.scene().shadows.method == ShadowMethod::buffer) v.reveal = Panel::light;
+        if (session.path() == v.chart.opened) {
+            v.reveal.push_back(Panel::opengl);  // picked on the chart: show its error, and leave the chart's tab alone
+        } else if (!v.lesson.lesson || session.path().rfind("lesson ", 0) != 0) {
+            if (!session.scene().textures.empty()) v.reveal.push_back(Panel::texture);
+            if (session.scene().shadows.method == ShadowMethod::buffer) v.reveal.insert(v.reveal.begin(), Panel::light);
         }
     }
-    if (!v.reveal && !v.revealLater.empty()) {
-        v.reveal = v.revealLater.front();
-        v.revealLater.erase(v.revealLater.begin());
+    // A lesson's step (or a change of layout): the panels it is about, in front.
+    std::string key = v.lesson.lesson ? v.lesson.lesson->id + " " + std::to_string(v.lesson.step) + " " + session.path() + " " +
+                                            std::to_string(int(v.comfort.layout.presentation)) +
+                                            std::to_string(int(v.comfort.layout.freeLayout))
+                                      : "";
+    if (key != v.focusedFor) {
+        v.focusedFor = key;
+        v.reveal.insert(v.reveal.end(), focus.panels.begin(), focus.panels.end());
+        v.reveal.push_back(Panel::lesson);
     }
-    if (!v.reveal && v.revealLater.empty() && v.keepShown) v.reveal = v.keepShown;
+    if (v.reveal.empty() && v.keepShown) v.reveal.push_back(*v.keepShown);
     std::set<Panel> marked;  // the panels the lesson's step points to
     for (const auto& [n, p] : exportablePanels())
         if (session.highlights.count(n)) marked.insert(p);
-    ImGuiIO& io = ImGui::GetIO();
-    Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout);
+    Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout, focus);
+    presentingLesson() = l.mode == LayoutMode::lessonPresentation;
+    v.mode = l.mode;
+    v.focus = focus.panels;
     drawGroups(l, v.comfort.layout, [&](Panel p) {
         switch (p) {
             case Panel::scene: return scenePanel(session, v.form, v.comfort);
@@ -162,11 +201,54 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
             case Panel::texture: return texturePanel(session, v.texture);
             case Panel::light: return lightPanel(session, v.light);
             case Panel::chart: return chartPanel(session, v.chart);
-            case Panel::lesson: return lessonPanel(session, v.lesson);
+            case Panel::lesson: return lessonPanel(session, v.lesson, v.comfort.layout);
             case Panel::shading: return shadingPanel(session, v.shading);
         }
     }, v.reveal, marked, &v.shown);
     drawSplitters(l, v.comfort.layout);
+}
+
+// The layout report (--layout-report): what the room sees in this frame, as JSON.
+std::string layoutReport(const Views& v, const Session& session) {
+    const FrameReport& r = frameReport();
+    ImGuiIO& io = ImGui::GetIO();
+    static const char* modes[] = {"wide", "narrow", "presentation", "lesson", "lessonPresentation"};
+    auto rect = [](const PanelRect& p) {
+        char b[96];
+        std::snprintf(b, sizeof b, "[%.0f, %.0f, %.0f, %.0f]", p.min.x, p.min.y, p.max.x, p.max.y);
+        return std::string(b);
+    };
+    auto name = [](Panel p) {
+        for (const auto& [n, q] : exportablePanels())
+            if (q == p) return n;
+        return std::string("?");
+    };
+    auto quoted = [](const std::string& text) {
+        std::string out = "\"";
+        for (char c : text) {
+            if (c == '"' || c == '\\') out += '\\';
+            if (static_cast<unsigned char>(c) >= 0x20) out += c;
+        }
+        return out + "\"";
+    };
+    std::string out = "{\"window\": [" + std::to_string(int(io.DisplaySize.x)) + ", " + std::to_string(int(io.DisplaySize.y)) +
+                      "], \"font\": " + std::to_string(ImGui::GetFontSize()) + ", \"mode\": \"" + modes[int(v.mode)] + "\"";
+    out += ", \"lesson\": " + quoted(v.lesson.lesson ? v.lesson.lesson->id : "") + ", \"step\": " + std::to_string(v.lesson.step + 1);
+    out += ", \"scene\": " + quoted(session.path()) + ", \"focus\": [";
+    for (std::size_t i = 0; i < v.focus.size(); ++i) out += (i ? ", " : "") + quoted(name(v.focus[i]));
+    out += "], \"panels\": {";
+    bool first = true;
+    for (const auto& [p, shown] : r.panels) {
+        out += std::string(first ? "" : ", ") + quoted(name(p)) + ": {\"window\": " + rect(shown.window) +
+               ", \"front\": " + (shown.front ? "true" : "false") + ", \"scrollMaxY\": " + std::to_string(shown.scrollMaxY);
+        if (shown.picture) out += ", \"picture\": " + rect(*shown.picture);
+        out += "}";
+        first = false;
+    }
+    out += "}, \"labelOverlaps\": " + std::to_string(r.labelOverlaps) + ", \"brokenNumbers\": " + std::to_string(r.brokenNumbers) +
+           ", \"notes\": [";
+    for (std::size_t i = 0; i < r.notes.size(); ++i) out += (i ? ", " : "") + quoted(r.notes[i]);
+    return out + "]}\n";
 }
 
 // The picture to save: the window, or only the panel asked for (its window's rectangle, in
@@ -275,12 +357,13 @@ bool writeGif(const std::string& dir, int first, int last, const std::string& gi
 bool exportFrame(Session& session, Views& v, const Window& window, bool& failed) {
     LessonExport& e = *v.lesson.exporting;
     v.keepShown = e.panel;
-    if (!v.revealLater.empty() || e.settle-- > 0) return false;
+    if (!v.reveal.empty() || e.settle-- > 0) return false;
     char name[32];
     std::snprintf(name, sizeof name, "/step-%02d.png", e.at + 1);
     std::string why;
     try {
         writePng(e.dir + name, picture(window, v));
+        if (e.report) writeTextFile(e.dir + std::string(name).replace(std::strlen(name) - 4, 4, ".json"), layoutReport(v, session));
     } catch (const std::exception& error) {
         failed = true, why = error.what();
     }
@@ -352,11 +435,10 @@ int run(const Options& o) {
                 if (headless) throw std::runtime_error(why);
                 views.lesson.error = why;
             }
-        views.reveal = Panel::lesson;
     }
     if (o.chart) {
         startMeasure(views.chart, true, 1);
-        views.reveal = Panel::chart;
+        views.reveal.push_back(Panel::chart);
     }
     views.comfort.fontScale = o.fontScale;
     views.comfort.layout.presentation = o.present;
@@ -375,6 +457,7 @@ int run(const Options& o) {
         if (!o.steps.empty()) std::tie(first, last) = parseSteps(o.steps, last);
         e.dir = o.exportFrames, e.panel = views.keepShown, e.first = first - 1, e.last = last - 1, e.at = first - 1;
         e.gif = o.gif, e.framesPerStep = e.settle = o.frames;
+        e.report = !o.layoutReport.empty();
         views.lesson.exporting = e;
         goToLessonStep(session, views.lesson, e.first);
     }
@@ -387,8 +470,8 @@ int run(const Options& o) {
     Clock::time_point last = Clock::now();
     int frame = 0;  // frames counted towards --frames (not while a --chart measurement runs or panels come forward)
     while (!window.shouldClose()) {
-        // (Frames count once the lesson's panels are all in view: each comes forward a frame.)
-        if (!views.chart.job && views.revealLater.empty()) ++frame;
+        // (Frames count once the panels asked for are in view: they come forward in a frame.)
+        if (!views.chart.job && views.reveal.empty()) ++frame;
         Clock::time_point start = Clock::now();
         double cpuStart = processSeconds();
         double dt = o.benchFrames > 0 ? 1.0 / 60 : std::chrono::duration<double>(start - last).count();
@@ -405,7 +488,7 @@ int run(const Options& o) {
             session.pick(o.pick[0], o.pick[1]);
         }
         if (frame == 2 && !o.openLessonLater.empty()) {
-            views.reveal = Panel::lesson;
+            views.reveal.push_back(Panel::lesson);
             std::string file;
             try {
                 file = findLesson(o.openLessonLater);
@@ -414,6 +497,10 @@ int run(const Options& o) {
             }
             if (!file.empty()) openLesson(session, views.lesson, file, o.lessonStep - 1);
             if (!views.lesson.error.empty()) std::cerr << "rasterstep: " << views.lesson.error << "\n";
+        }
+        if (frame == 2 && o.rolls > 0) {
+            rollMany(session.scene().camera, o.rolls);
+            session.changed();
         }
         if (collectMeasure(views.chart) && o.chartPick >= 0) pickMeasured(session, views.chart, o.chartPick);
         session.update();
@@ -431,6 +518,7 @@ int run(const Options& o) {
         if (!o.screenshot.empty() && frame >= o.frames) {
             Image shot = picture(window, views);
             writePng(o.screenshot, shot);
+            if (!o.layoutReport.empty()) writeTextFile(o.layoutReport, layoutReport(views, session));
             std::printf("rasterstep: wrote %s (%d x %d, step %lld of %lld, scene %s)\n", o.screenshot.c_str(),
                         shot.width, shot.height, (long long)session.step(),
                         (long long)session.lastStep(), session.path().c_str());
@@ -488,12 +576,17 @@ int main(int argc, char** argv) {
     app.add_option("--step", o.lessonStep, "with --lesson: at this step (1-based)")->check(CLI::Range(1, 1000));
     app.add_option("--panel", o.panel, "--screenshot and --export-frames write only this panel (stage, values, final, "
                    "opengl, camera, inspector, texture, light, chart, shading, timeline, scene, lesson), not the window");
+    app.add_option("--layout-report", o.layoutReport, "with --screenshot: also write what the frame showed as JSON (each "
+                   "panel's window, whether it is in front, its picture; the lesson's focus; label overlaps, broken numbers); "
+                   "with --export-frames, DIR/step-NN.json beside each step's PNG instead (any value turns it on)");
     app.add_option("--steps", o.steps, "with --export-frames: only steps A-B of the lesson (1-based), for a GIF of a range");
     app.add_option("--export-frames", o.exportFrames, "with --lesson: write each step's window as DIR/step-NN.png, then exit");
     app.add_option("--gif", o.gif, "with --export-frames: also join the frames into this animated GIF (ImageMagick's convert)");
     app.add_option("--pick", o.pick, "after the first frame, click this pixel of the final image (x y, PNG coordinates: "
                    "0 0 the top left), as the inspector and the model view's P do")
         ->expected(2)->check(CLI::Range(0, 1 << 20));
+    app.add_option("--roll", o.rolls, "after the first frame, roll the scene's camera N times by 1 degree, as the notes' R "
+                   "key does (the camera lesson's drift)")->check(CLI::Range(1, 10000000));
     app.add_flag("--chart", o.chart, "start a quick measurement of every method (speed against accuracy) and show the chart");
     app.add_option("--chart-pick", o.chartPick, "with --chart: once measured, open point N as clicking it does")
         ->check(CLI::Range(0, 100000));

@@ -186,10 +186,10 @@ const KeyMove kKeyMoves[] = {
 void viewMatrix(const Camera& cam) {
     std::array<float, 16> m = cam.modelViewArray();
     // One line when it fits, else two, else a line for each (a name stays with its value).
-    std::string line = "eye " + format(cam.eye()) + "  u " + format(cam.u()) + "  v " + format(cam.v()) + "  n " +
-                       format(cam.n());
-    std::string first = "eye " + format(cam.eye()) + "  u " + format(cam.u());
-    std::string second = "  v " + format(cam.v()) + "  n " + format(cam.n());
+    std::string line = "eye " + format(cam.eye(), 3) + "  u " + format(cam.u(), 3) + "  v " + format(cam.v(), 3) + "  n " +
+                       format(cam.n(), 3);
+    std::string first = "eye " + format(cam.eye(), 3) + "  u " + format(cam.u(), 3);
+    std::string second = "  v " + format(cam.v(), 3) + "  n " + format(cam.n(), 3);
     float room = ImGui::GetContentRegionAvail().x;
     if (ImGui::CalcTextSize(line.c_str()).x <= room) {
         ImGui::TextUnformatted(line.c_str());
@@ -197,36 +197,50 @@ void viewMatrix(const Camera& cam) {
         ImGui::TextUnformatted(first.c_str());
         ImGui::TextUnformatted(("   " + second.substr(1)).c_str());
     } else {
-        formulaText({"eye " + format(cam.eye()), "u   " + format(cam.u()), "v   " + format(cam.v()),
-                     "n   " + format(cam.n())});
+        formulaText({"eye " + format(cam.eye(), 3), "u   " + format(cam.u(), 3), "v   " + format(cam.v(), 3),
+                     "n   " + format(cam.n(), 3)});
     }
-    // As many decimals as the panel has room for (3, else 2, else 1).
-    const ImGuiStyle& style = ImGui::GetStyle();
-    int decimals = 3;
-    auto width = [&](int d) {
-        char cell[16];
-        std::snprintf(cell, sizeof cell, "%*.*f", d + 4, d, -0.0);
-        return ImGui::CalcTextSize("V =").x + 4 * ImGui::CalcTextSize(cell).x + 5 * style.CellPadding.x * 2 + 8;
-    };
-    while (decimals > 1 && width(decimals) > ImGui::GetContentRegionAvail().x) --decimals;
+    // Three decimals whatever the font (the values decide, not the room: the panel scrolls).
     if (ImGui::BeginTable("V", 5, ImGuiTableFlags_SizingFixedFit)) {
         for (int row = 0; row < 4; ++row) {
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(row == 1 ? "V =" : "");
             for (int col = 0; col < 4; ++col) {
                 ImGui::TableNextColumn();
-                ImGui::Text("%*.*f", decimals + 4, decimals, m[col * 4 + row]);
+                char cell[32];
+                std::snprintf(cell, sizeof cell, "%7.3f", m[col * 4 + row]);
+                ImGui::TextUnformatted(noNegativeZero(cell).c_str());
             }
         }
         ImGui::EndTable();
     }
 }
 
+// How far u, v, n are from orthonormal: each length and each pair's dot product, which
+// re-orthonormalizing keeps at 1 and 0 to float's precision and the notes' code lets drift.
+void drift(Session& session, const Camera& cam) {
+    glm::vec3 u = cam.u(), v = cam.v(), n = cam.n();
+    float worst = std::max({std::abs(glm::length(u) - 1), std::abs(glm::length(v) - 1), std::abs(glm::length(n) - 1),
+                            std::abs(glm::dot(u, v)), std::abs(glm::dot(v, n)), std::abs(glm::dot(n, u))});
+    char line[200];
+    std::snprintf(line, sizeof line, "|u| = %.6f  |v| = %.6f  |n| = %.6f  u.v = %.1e  v.n = %.1e  n.u = %.1e", glm::length(u),
+                  glm::length(v), glm::length(n), glm::dot(u, v), glm::dot(v, n), glm::dot(n, u));
+    ImVec4 color = worst > 1e-3f ? ImVec4(1, 0.45f, 0.45f, 1) : ImGui::GetStyleColorVec4(ImGuiCol_Text);
+    ImGui::PushStyleColor(ImGuiCol_Text, color);
+    textWrapped("%s%s", line, cam.keepOrthonormal ? "" : "  (not re-orthonormalized: drifting)");
+    ImGui::PopStyleColor();
+    if (ImGui::SmallButton("roll x 100000")) {
+        rollMany(session.scene().camera, 100000);
+        session.changed();
+    }
+    tip("The notes' R key a hundred thousand times: roll(1.0) each, in float");
+}
+
 // The code line of the last key pressed, lit for two seconds, so a student sees what F did.
 void keyLine(const CameraView& view) {
     if (view.keyLine.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        ImGui::TextWrapped("keys F B P Q Y Z R S move the lesson camera, as the notes' myKeyboard does");
+        textWrapped("keys F B P Q Y Z R S move the lesson camera, as the notes' myKeyboard does");
         ImGui::PopStyleColor();
         return;
     }
@@ -303,6 +317,18 @@ Observer orbit(CameraView& view, glm::vec3 center, float radius, ImVec2 p0, ImVe
                     p0, size};
 }
 
+void cameraNumbers(Session& session, const Camera& camera, CameraView& view) {
+    viewMatrix(camera);
+    drift(session, camera);
+    keyLine(view);
+    if (ImGui::SmallButton("reset view")) {
+        view.yaw = CameraView{}.yaw;
+        view.pitch = CameraView{}.pitch;
+        view.distance = 0;
+    }
+    tip("Look at the whole scene and the lesson camera again, from where the view started");
+}
+
 }  // namespace
 
 void cameraPanel(Session& session, CameraView& view) {
@@ -314,18 +340,15 @@ void cameraPanel(Session& session, CameraView& view) {
         view.distance = 0;
         view.framed = session.path();
     }
-    viewMatrix(s.camera);
-    keyLine(view);
-    if (ImGui::SmallButton("reset view")) {
-        view.yaw = CameraView{}.yaw;
-        view.pitch = CameraView{}.pitch;
-        view.distance = 0;
-    }
-    tip("Look at the whole scene and the lesson camera again, from where the view started");
+    // The 3-D view first, at least 68% of the panel's height (all but twelve lines where it
+    // is taller), then the numbers under it: eye, u, v, n, the matrix V, the last key.
     ImVec2 size = ImGui::GetContentRegionAvail();
-    if (size.x < 8 || size.y < 8) return;
+    float line = ImGui::GetTextLineHeightWithSpacing();
+    size.y = std::max(size.y - 12 * line, size.y * 0.68f);
+    if (size.x < 8 || size.y < 8) return cameraNumbers(session, s.camera, view);
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("observer", size);
+    notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
     glm::vec3 center;
     float radius;
     sceneBounds(session.timeline(), s.camera, center, radius);
@@ -345,6 +368,11 @@ void cameraPanel(Session& session, CameraView& view) {
                    "this scene's polygons are in screen coordinates: the camera does not see them", nullptr, wrap);
     d->PopClipRect();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag: orbit the scene; mouse wheel: come nearer");
+    cameraNumbers(session, s.camera, view);
+}
+
+void rollMany(Camera& camera, int times) {
+    for (int k = 0; k < times; ++k) camera.roll(1.0f);
 }
 
 void cameraKeys(const KeyPresses& keys, Session& session, CameraView& view) {

@@ -50,7 +50,7 @@ void controls(ChartView& view) {
         }
         ImGui::ProgressBar(float(job.done) / float(std::max(1, int(job.total))), ImVec2(-1, 0),
                            (std::to_string(job.done) + " / " + std::to_string(job.total)).c_str());
-        ImGui::TextWrapped("measuring %s", what.c_str());
+        textWrapped("measuring %s", what.c_str());
         if (ImGui::SmallButton("stop")) job.cancel = true;
         tip("Stop after the point being measured; the points so far are kept");
         return;
@@ -124,12 +124,12 @@ void chartPanel(Session& session, ChartView& view) {
     std::vector<ChartPanel> panels = chartPanels(view.points);
     auto panel = std::find_if(panels.begin(), panels.end(), [&](const ChartPanel& p) { return p.family == family; });
     if (panel == panels.end()) {
-        ImGui::TextWrapped(view.points.empty() ? "Nothing measured yet: \"measure (quick)\" times every method and "
+        textWrapped(view.points.empty() ? "Nothing measured yet: \"measure (quick)\" times every method and "
                                                  "compares it with an exact reference."
                                                : "This family was not measured.");
         return;
     }
-    if (!view.note.empty()) ImGui::TextWrapped("%s", view.note.c_str());
+    if (!view.note.empty()) textWrapped("%s", view.note.c_str());
     // The legend first (the methods' colors, then the front), so the plot takes what is left;
     // where the panel is too short for both, the plot keeps the room and hovering names a point.
     ImDrawList* d = ImGui::GetWindowDrawList();
@@ -137,7 +137,7 @@ void chartPanel(Session& session, ChartView& view) {
     bool room = ImGui::GetContentRegionAvail().y > 12 * line;
     if (!room) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        ImGui::TextWrapped("hover a point to name it");
+        textWrapped("hover a point to name it");
         ImGui::PopStyleColor();
     }
     for (int m = 0; room && m < int(panel->methods.size()); ++m) {
@@ -160,6 +160,7 @@ void chartPanel(Session& session, ChartView& view) {
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImVec2 size(std::max(avail.x, 60.0f), std::max(avail.y, 5 * line));
     ImGui::InvisibleButton("chart", size);
+    notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
     bool hovering = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
     ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - 8, p0.y + size.y - bottom);
     auto at = [&](double ms, double error) {

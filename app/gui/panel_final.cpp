@@ -30,11 +30,12 @@ void finalPanel(Session& session, FinalView& view) {
         view.texture.upload(image);
         view.shown = session.revision();
     }
-    ImGui::TextWrapped("core, %d x %d: click a pixel to inspect it", image.width, image.height);
+    textWrapped("core, %d x %d: click a pixel to inspect it", image.width, image.height);
     ImVec2 size = fitted(image.width, image.height);
     if (size.x >= 1 && size.y >= 1) {
         ImVec2 p0 = ImGui::GetCursorScreenPos();
         ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), size);
+        notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
         // A click picks the pixel under the pointer, in PNG coordinates.
         if (ImGui::IsItemHovered()) {
             ImVec2 m = ImGui::GetIO().MousePos;
@@ -64,10 +65,10 @@ void stageLinks(Session& session) {
     if (!s) return;
     const Timeline& t = session.timeline();
     if (session.stageAtFinalSize())
-        ImGui::TextWrapped("In the stage view (outlined in magenta), this pixel was written %zu time(s):",
+        textWrapped("In the stage view (outlined in magenta), this pixel was written %zu time(s):",
                            session.pickedSteps().size());
     else
-        ImGui::TextWrapped("The stage is %d x %d, the image %d x %d: stage pixel (%d, %d) covers this pixel (outlined "
+        textWrapped("The stage is %d x %d, the image %d x %d: stage pixel (%d, %d) covers this pixel (outlined "
                            "in magenta), written %zu time(s). \"stage at final size\" over the stage view makes them one.",
                            session.stageScene().width, session.stageScene().height, session.finalScene().width,
                            session.finalScene().height, s->x, s->y, session.pickedSteps().size());
@@ -80,7 +81,7 @@ void stageLinks(Session& session) {
         if (ImGui::SmallButton(label)) session.moveTo(steps[i]);
         tip("Move the timeline to this fragment: the stage view and the values panel show how the tiler found it");
         ImGui::SameLine();
-        ImGui::TextWrapped("polygon %d, %s", info.polygon + 1,
+        textWrapped("polygon %d, %s", info.polygon + 1,
                            px.flags & kPixelWritten ? "written" : "failed the depth test");
     }
     if (steps.size() > 32) ImGui::TextDisabled("(and %zu more)", steps.size() - 32);
@@ -92,7 +93,7 @@ void inspectorPanel(Session& session) {
     if (const auto& e = session.picked()) {
         formulaText(explanationFormulas(session.finalScene(), *e), &session.highlights);
     } else {
-        ImGui::TextWrapped("Click a pixel of the final image to see why it has its color: the polygons that "
+        textWrapped("Click a pixel of the final image to see why it has its color: the polygons that "
                            "reached it, their scan lines and lerps, the depth test and every shading term.");
     }
 }

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include <GLFW/glfw3.h>
+
 #include "app/gui/panels.h"
 #include "core/io/lesson_json.h"
 #include "core/io/load_error.h"
@@ -55,7 +57,7 @@ void lessonChoices(Session& session, LessonView& view) {
     }
 }
 
-void lessonList(Session& session, LessonView& view) {
+void lessonList(Session& session, LessonView& view, LayoutState& layout) {
     if (view.list.empty())
         for (const std::string& file : lessonFiles()) {
             try {
@@ -69,8 +71,18 @@ void lessonList(Session& session, LessonView& view) {
     ImGui::SetNextItemWidth(-1);
     if (ImGui::BeginCombo("##lessons", current)) {
         lessonChoices(session, view);
+        if (view.lesson) {  // the lesson's own commands, at the menu's end
+            ImGui::Separator();
+            if (ImGui::Selectable(layout.freeLayout ? "the step's layout (its panel in front, the lesson beside it)"
+                                                    : "all panels (the usual columns; the step's stay framed in amber)"))
+                layout.freeLayout = !layout.freeLayout;
+            if (ImGui::Selectable(view.showExport ? "hide the export for slides" : "export for slides...")) view.showExport = !view.showExport;
+        }
         ImGui::EndCombo();
     }
+    if (ImGui::IsItemHovered() && view.lesson)
+        ImGui::SetTooltip("%s: %s\nthe menu: every lesson, all panels, export for slides", view.lesson->title.c_str(),
+                          view.lesson->topic.c_str());
 }
 
 }  // namespace
@@ -172,7 +184,7 @@ void exportBox(Session& session, LessonView& view) {
     if (ImGui::SmallButton("this step")) start(view.step, view.step);
     ImGui::SameLine();
     if (ImGui::SmallButton("all steps")) start(0, int(l.steps.size()) - 1);
-    if (!view.exportNote.empty()) ImGui::TextWrapped("%s", view.exportNote.c_str());
+    if (!view.exportNote.empty()) textWrapped("%s", view.exportNote.c_str());
 }
 
 }  // namespace
@@ -188,25 +200,11 @@ bool setLessonSwitch(Session& session, LessonView& view, const std::string& name
     return true;
 }
 
-void lessonPanel(Session& session, LessonView& view) {
-    lessonList(session, view);
-    if (!view.error.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.47f, 0.47f, 1));
-        ImGui::TextWrapped("%s", view.error.c_str());
-        ImGui::PopStyleColor();
-    }
-    if (!view.progress.note.empty()) ImGui::TextDisabled("%s", view.progress.note.c_str());
-    if (!view.lesson) {  // the lesson list
-        ImGui::TextWrapped("A lesson follows one topic of the notes on one scene, step by step, with questions core "
-                           "answers. Choose one:");
-        lessonChoices(session, view);
-        return;
-    }
-    Lesson& l = *view.lesson;
-    ImGui::TextWrapped("%s", l.title.c_str());
-    ImGui::TextDisabled("%s", l.topic.c_str());
-    ImGui::Separator();
-    const LessonStep& step = l.steps[std::size_t(view.step)];
+namespace {
+
+// The step's line: where in the lesson, back and next.
+void stepLine(Session& session, LessonView& view) {
+    const Lesson& l = *view.lesson;
     ImGui::Text("step %d of %d", view.step + 1, int(l.steps.size()));
     sameLineIfFits(buttonWidth("back") + buttonWidth("next") + 8);
     ImGui::BeginDisabled(view.step == 0);
@@ -216,64 +214,163 @@ void lessonPanel(Session& session, LessonView& view) {
     ImGui::BeginDisabled(view.step + 1 >= int(l.steps.size()));
     if (ImGui::SmallButton("next")) goToLessonStep(session, view, view.step + 1);
     ImGui::EndDisabled();
-    ImGui::TextWrapped("%s", step.text.c_str());
-    if (!step.highlight.empty()) {
-        std::string look = "look at (framed in amber):";
-        for (const std::string& h : step.highlight) look += " " + h;
-        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.86f, 0.24f, 1));
-        ImGui::TextWrapped("%s", look.c_str());
-        ImGui::PopStyleColor();
-    }
+    tip("Page Down / Page Up step the lesson too (and the arrow keys in presentation mode, F5)");
+}
+
+void lookAt(const LessonStep& step) {
+    if (step.highlight.empty()) return;
+    std::string look = "look at:";
+    for (std::size_t i = 0; i < step.highlight.size(); ++i) look += (i ? ", " : " ") + step.highlight[i];
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.86f, 0.24f, 1));
+    textWrapped("%s", look.c_str());
+    ImGui::PopStyleColor();
+    tip("What the step is about, framed in amber where it is drawn");
+}
+
+void switchesAndParameters(Session& session, LessonView& view) {
+    const Lesson& l = *view.lesson;
     if (!l.switches.empty()) {
         ImGui::Separator();
-        ImGui::TextDisabled("break it");
+        ImGui::TextDisabled("break it:");
         for (const LessonSwitch& sw : l.switches) {
+            sameLineIfFits(radioWidth(sw.name.c_str()));
             bool on = view.switchesOn.count(sw.name) != 0;
             if (ImGui::Checkbox(sw.name.c_str(), &on)) setLessonSwitch(session, view, sw.name, on);
             tip(sw.says.c_str());
-            if (on) ImGui::TextWrapped("%s", sw.says.c_str());
+            if (on) textWrapped("%s", sw.says.c_str());
         }
     }
-    if (!l.parameters.empty()) {
-        ImGui::Separator();
-        ImGui::TextDisabled("change");
+    // (The parameters fold away, so that the band never needs scrolling.)
+    if (!l.parameters.empty() && ImGui::CollapsingHeader(("change (" + std::to_string(l.parameters.size()) + ")").c_str())) {
         for (const LessonParameter& p : l.parameters) {
             float value = float(parameterValue(session.scene(), p.field));
             ImGui::SetNextItemWidth(widthLeavingRoomFor(p.field.c_str()));
-            if (ImGui::SliderFloat(p.field.c_str(), &value, float(p.lo), float(p.hi))) {
+            bool whole = p.field == "resolution" || p.field == "correctEvery";  // counts: no decimals
+            if (ImGui::SliderFloat(p.field.c_str(), &value, float(p.lo), float(p.hi), whole ? "%.0f" : "%.3f")) {
                 setParameter(session.scene(), p, value);
                 session.changed();
             }
         }
     }
+}
+
+// One question at a time: a wrong answer gets a hint and another try; the worked answer
+// comes after a second wrong try, or when asked for.
+void question(LessonView& view) {
+    const Lesson& l = *view.lesson;
+    if (l.questions.empty()) return;
     ImGui::Separator();
-    if (ImGui::CollapsingHeader("export for slides")) exportBox(session, view);
-    if (!l.questions.empty()) {
-        ImGui::Separator();
-        ImGui::TextDisabled("questions");
-        for (const LessonQuestion& q : l.questions) {
-            ImGui::PushID(q.id.c_str());
-            bool right = view.progress.lessons[l.id].answered.count(q.id) != 0;
-            ImGui::TextWrapped("%s%s", q.ask.c_str(), right ? "  (answered)" : "");
-            ImGui::SetNextItemWidth(widthLeavingRoomFor("check"));
-            ImGui::InputText("##answer", &view.typed[q.id]);
-            ImGui::SameLine();
-            if (ImGui::SmallButton("check")) {
-                LessonAnswer a = answer(l, q);
-                bool ok = accepts(q, a, numbers(view.typed[q.id]));
-                view.verdict[q.id] = (ok ? "Right. " : "Not yet. ") + a.worked;  // core's answer, once a check
-                if (ok) view.progress.lessons[l.id].answered.insert(q.id), save(view);
-            }
-            auto v = view.verdict.find(q.id);
-            if (v != view.verdict.end()) {
-                bool rightNow = v->second.rfind("Right", 0) == 0;
-                ImGui::PushStyleColor(ImGuiCol_Text, rightNow ? ImVec4(0.4f, 0.9f, 0.5f, 1) : ImVec4(1, 0.6f, 0.3f, 1));
-                ImGui::TextWrapped("%s", v->second.c_str());
-                ImGui::PopStyleColor();
-            }
-            ImGui::PopID();
+    int n = int(l.questions.size());
+    view.question = std::clamp(view.question, 0, n - 1);
+    const LessonQuestion& q = l.questions[std::size_t(view.question)];
+    ImGui::TextDisabled("question %d of %d", view.question + 1, n);
+    if (n > 1) {
+        ImGui::SameLine();
+        if (ImGui::ArrowButton("##previous", ImGuiDir_Left)) view.question = (view.question + n - 1) % n;
+        ImGui::SameLine();
+        if (ImGui::ArrowButton("##next", ImGuiDir_Right)) view.question = (view.question + 1) % n;
+    }
+    ImGui::PushID(q.id.c_str());
+    bool right = view.progress.lessons[l.id].answered.count(q.id) != 0;
+    textWrapped("%s%s", q.ask.c_str(), right ? "  (answered)" : "");
+    ImGui::SetNextItemWidth(-(buttonWidth("check") + buttonWidth("answer") + 3 * ImGui::GetStyle().ItemSpacing.x));
+    ImGui::InputText("##answer", &view.typed[q.id]);
+    ImGui::SameLine();
+    int& tries = view.tries[q.id];
+    auto show = [&](const char* lead) {
+        LessonAnswer a = answer(l, q);
+        view.verdict[q.id] = lead + a.worked;  // core's worked answer
+    };
+    if (ImGui::SmallButton("check")) {
+        LessonAnswer a = answer(l, q);
+        bool ok = accepts(q, a, numbers(view.typed[q.id]));
+        if (ok) {
+            view.verdict[q.id] = "Right. " + a.worked;
+            view.progress.lessons[l.id].answered.insert(q.id), save(view);
+        } else if (++tries < 2) {
+            view.verdict[q.id] = "Not yet. Hint: " + questionHint(q) + ". Try again.";
+        } else {
+            view.verdict[q.id] = "Not yet. " + a.worked;
         }
     }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("answer")) show("The answer: ");
+    tip("Show core's worked answer");
+    auto v = view.verdict.find(q.id);
+    if (v != view.verdict.end()) {
+        bool rightNow = v->second.rfind("Right", 0) == 0;
+        ImGui::PushStyleColor(ImGuiCol_Text, rightNow ? ImVec4(0.4f, 0.9f, 0.5f, 1) : ImVec4(1, 0.6f, 0.3f, 1));
+        textWrapped("%s", v->second.c_str());
+        ImGui::PopStyleColor();
+    }
+    ImGui::PopID();
+}
+
+// Presenting: the step's text under its panel, as a caption.
+std::string captionHead(const LessonView& view) {
+    const Lesson& l = *view.lesson;
+    return l.title + ", step " + std::to_string(view.step + 1) + " of " + std::to_string(l.steps.size()) +
+           "  (Page Down / Page Up, arrows: next and back; F5: all panels)";
+}
+
+void caption(const LessonView& view) {
+    const LessonStep& step = view.lesson->steps[std::size_t(view.step)];
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    textWrapped("%s", captionHead(view).c_str());
+    ImGui::PopStyleColor();
+    textWrapped("%s", step.text.c_str());
+    lookAt(step);
+}
+
+}  // namespace
+
+float lessonCaptionHeight(const LessonView& view, float width) {
+    if (!view.lesson) return 0;
+    const LessonStep& step = view.lesson->steps[std::size_t(view.step)];
+    float w = std::max(width - 2 * ImGui::GetStyle().WindowPadding.x - 8, 1.0f);
+    auto none = [](const std::string&) {};
+    int lines = wrapLines(captionHead(view), w, none) + wrapLines(step.text, w, none) + (step.highlight.empty() ? 0 : 1);
+    return float(lines) * ImGui::GetTextLineHeightWithSpacing();
+}
+
+void lessonKeys(const KeyPresses& keys, Session& session, LessonView& view, bool presenting) {
+    if (!view.lesson || ImGui::GetIO().WantTextInput) return;
+    int next = presses(keys, GLFW_KEY_PAGE_DOWN), back = presses(keys, GLFW_KEY_PAGE_UP);
+    if (presenting) {
+        next += presses(keys, GLFW_KEY_RIGHT) + presses(keys, GLFW_KEY_DOWN);
+        back += presses(keys, GLFW_KEY_LEFT) + presses(keys, GLFW_KEY_UP);
+    }
+    if (next != back) goToLessonStep(session, view, view.step + next - back);
+}
+
+void lessonPanel(Session& session, LessonView& view, LayoutState& layout) {
+    if (view.lesson && layout.presentation && !layout.freeLayout) return caption(view);
+    lessonList(session, view, layout);
+    if (!view.error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.47f, 0.47f, 1));
+        textWrapped("%s", view.error.c_str());
+        ImGui::PopStyleColor();
+    }
+    if (!view.progress.note.empty()) textWrapped("%s", view.progress.note.c_str());
+    if (!view.lesson) {  // the lesson list
+        textWrapped("A lesson follows one topic of the notes on one scene, step by step, with questions core "
+                    "answers. Choose one:");
+        lessonChoices(session, view);
+        return;
+    }
+    Lesson& l = *view.lesson;
+    const LessonStep& step = l.steps[std::size_t(view.step)];
+    stepLine(session, view);
+    textWrapped("%s", step.text.c_str());
+    lookAt(step);
+    switchesAndParameters(session, view);
+    question(view);
+    if (view.showExport) {  // (an export from the command line shows nothing here: its pictures are the lesson's)
+        ImGui::Separator();
+        ImGui::TextDisabled("export for slides");
+        exportBox(session, view);
+    }
+    view.contentHeight = ImGui::GetCursorPosY();
 }
 
 }  // namespace rs::gui

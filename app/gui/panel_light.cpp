@@ -44,7 +44,7 @@ void lightPanel(Session& session, LightView& view) {
     const Scene& scene = session.stageScene();
     const Timeline& t = session.timeline();
     if (t.targetCount() < 2 || !session.shadowBuffer()) {
-        ImGui::TextWrapped("This scene has no shadow buffer. Open shadow-buffer from the example scenes (its \"shadows\" "
+        textWrapped("This scene has no shadow buffer. Open shadow-buffer from the example scenes (its \"shadows\" "
                            "say \"method\": \"buffer\").");
         return;
     }
@@ -60,19 +60,26 @@ void lightPanel(Session& session, LightView& view) {
     }
     Camera light = lightCamera(scene);
     int n = scene.shadows.resolution;
-    ImGui::TextWrapped("d[i][j], %d x %d, from the light at (%.2f, %.2f, %.2f): view angle %.1f, near %.2f, far %.2f; "
-                       "bright is near the light, dark blue still 1.0", n, n, light.eye().x, light.eye().y, light.eye().z,
-                       light.viewAngle(), light.nearDist(), light.farDist());
-    // What this step does to the buffer, or asks of it.
-    StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
+    // The picture first, the step's words on the buffer under it.
     std::optional<glm::ivec2> element;
     ImU32 mark = IM_COL32(255, 80, 255, 255);
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    float side = std::max(std::min(avail.x, avail.y - 2.5f * ImGui::GetTextLineHeightWithSpacing()), 16.0f);
+    ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), ImVec2(side, side));
+    notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+    textWrapped("d[i][j], %d x %d: bright near the light, dark blue 1.0", n, n);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the light camera: at (%.2f, %.2f, %.2f), view angle %.1f, near %.2f, far %.2f", light.eye().x,
+                          light.eye().y, light.eye().z, light.viewAngle(), light.nearDist(), light.farDist());
+    // What this step does to the buffer, or asks of it.
+    StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
     if (info.kind == StepKind::pixel && info.pixel >= 0 && info.polygon >= 0) {
         const PolygonRecord& p = t.polygons()[std::size_t(info.polygon)];
         const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
         if (p.depthOnly) {
             element = glm::ivec2(px.x, px.y);
-            ImGui::TextWrapped("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
+            textWrapped("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
                                px.oldDepth() / double(kDepthFar), (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
         } else if (p.shadowTested) {
             ShadowLookup look = shadowTestAt(scene, spanLightClipAt(t.scanlines()[std::size_t(info.scanline)], px.x),
@@ -80,18 +87,14 @@ void lightPanel(Session& session, LightView& view) {
             if (look.inside) {
                 element = glm::ivec2(look.i, look.j);
                 mark = look.shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);
-                ImGui::TextWrapped("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s", px.x,
+                textWrapped("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s", px.x,
                                    px.y, look.P.x, look.P.y, look.P.z, look.i, look.j, look.D, look.d,
                                    look.shadowed ? "in shadow (ambient only)" : "lit");
             } else {
-                ImGui::TextWrapped("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
+                textWrapped("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
             }
         }
     }
-    ImVec2 avail = ImGui::GetContentRegionAvail();
-    float side = std::max(std::min(avail.x, avail.y), 16.0f);
-    ImVec2 p0 = ImGui::GetCursorScreenPos();
-    ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), ImVec2(side, side));
     if (element) {  // the element, at least a few screen pixels wide
         float cell = side / float(n), r = std::max(cell, 4.0f);
         ImVec2 c(p0.x + (element->x + 0.5f) * cell, p0.y + (n - element->y - 0.5f) * cell);

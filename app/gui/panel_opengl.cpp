@@ -29,21 +29,23 @@ void openglPanel(const Session& session, OpenGLView& view) {
         tip("Instead of OpenGL: where core's image differs from the exact reference its method is measured against (the chart's error)");
         if (view.againstReference) {
             bool shadows = session.measuredFamily() == "shadows";
-            ImGui::TextWrapped("%s", shadows ? "Each visible pixel's verdict against rays cast to the light: gray agree "
+            textWrapped("%s", shadows ? "Each visible pixel's verdict against rays cast to the light: gray agree "
                                                "(dark in shadow), red acne (shadowed but lit), blue missed (lit but in shadow)."
                                              : "Core's image against the exact reference (ray-traced): dim where equal, red "
                                                "where not, brighter for more.");
             ImVec2 avail = ImGui::GetContentRegionAvail();
             float scale = std::min(avail.x / std::max(error.width, 1), avail.y / std::max(error.height, 1));
-            if (scale > 0)
+            if (scale > 0) {
                 ImGui::Image((ImTextureID)(intptr_t)view.errorMap.id(), ImVec2(error.width * scale, error.height * scale));
+                notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+            }
             return;
         }
     }
     ImGui::Checkbox("difference heat map", &view.heatMap);
     tip("Show where core's image and OpenGL's differ, brighter where they differ more");
     const Comparison& c = view.comparison;
-    ImGui::TextWrapped("%lld of %lld pixels differ, max %d", (long long)c.differing, (long long)c.pixels, c.max);
+    textWrapped("%lld of %lld pixels differ, max %d", (long long)c.differing, (long long)c.pixels, c.max);
     const Scene& scene = session.finalScene();
     const char* why = nullptr;
     if (scene.shading == ShadingMode::phong)
@@ -56,14 +58,16 @@ void openglPanel(const Session& session, OpenGLView& view) {
               "edge twice), where OpenGL draws by its own.";
     if (why) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        ImGui::TextWrapped("%s", why);
+        textWrapped("%s", why);
         ImGui::PopStyleColor();
     }
     ImVec2 avail = ImGui::GetContentRegionAvail();
     const GlTexture& shown = view.heatMap ? view.heat : view.texture;
     float scale = std::min(avail.x / std::max(shown.width(), 1), avail.y / std::max(shown.height(), 1));
-    if (scale > 0 && shown.width() > 0)
+    if (scale > 0 && shown.width() > 0) {
         ImGui::Image((ImTextureID)(intptr_t)shown.id(), ImVec2(shown.width() * scale, shown.height() * scale));
+        notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+    }
 }
 
 }  // namespace rs::gui

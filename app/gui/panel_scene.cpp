@@ -35,7 +35,7 @@ namespace {
 void errorBox(Session& session) {
     if (session.error().empty()) return;
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-    ImGui::TextWrapped("Error: %s", session.error().c_str());
+    textWrapped("Error: %s", session.error().c_str());
     ImGui::PopStyleColor();
     ImGui::TextDisabled("The scene that was open stays open.");
     if (ImGui::SmallButton("Dismiss")) session.clearError();
@@ -210,7 +210,7 @@ bool lightingControls(Scene& s) {
 void scenePanel(Session& session, SceneForm& form, Comfort& comfort) {
     errorBox(session);
     openControls(session, form);
-    if (!session.description().empty()) ImGui::TextWrapped("%s", session.description().c_str());
+    if (!session.description().empty()) textWrapped("%s", session.description().c_str());
     ImGui::Separator();
     // Every control leaves room for the longest label to its right.
     ImGui::PushItemWidth(widthLeavingRoomFor("global ambient"));

@@ -87,7 +87,7 @@ void shadingPanel(Session& session, ShadingView& view) {
     float f = picked ? pickedF : view.f;
     bool blinnsScene = picked && session.finalScene().convention == Convention::opengl;  // t.r is h, phong is m.h
     if (picked) {
-        ImGui::TextWrapped("%s (light 0; click another pixel, or)", where.c_str());
+        textWrapped("%s (light 0; click another pixel, or)", where.c_str());
         sameLineIfFits(buttonWidth("free point"));
         if (ImGui::SmallButton("free point")) view.fromPixel = false;
         tip("Leave the picked pixel: place the light and the eye around P yourself");
@@ -137,13 +137,17 @@ void shadingPanel(Session& session, ShadingView& view) {
     // The cross-section and the lobe.
     float line = ImGui::GetTextLineHeightWithSpacing();
     ImVec2 avail = ImGui::GetContentRegionAvail();
-    float bars = 5 * line, side = std::max(std::min(avail.x * 0.6f, avail.y - bars), 6 * line);
+    // (The canvas takes 62% of the width, as tall as the panel allows under it six lines of
+    // coefficients; the cross-section keeps its shape, `side` wide.)
+    float cw = std::max(avail.x * 0.62f, 6 * line), ch = std::clamp(avail.y - 6 * line, 4 * line, cw * 0.75f);
+    float side = std::min(cw, ch / 0.6f);
     ImVec2 p0 = ImGui::GetCursorScreenPos();
-    ImGui::InvisibleButton("model", ImVec2(side, side * 0.6f));
+    ImGui::InvisibleButton("model", ImVec2(cw, ch));
+    notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
     ImDrawList* d = ImGui::GetWindowDrawList();
-    ImVec2 P(p0.x + side / 2, p0.y + side * 0.55f);
+    ImVec2 P(p0.x + cw / 2, p0.y + ch - side * 0.05f);
     float L = side * 0.4f;
-    d->AddLine(ImVec2(p0.x + 4, P.y), ImVec2(p0.x + side - 4, P.y), IM_COL32(160, 160, 170, 255), 3);
+    d->AddLine(ImVec2(P.x - side / 2 + 4, P.y), ImVec2(P.x + side / 2 - 4, P.y), IM_COL32(160, 160, 170, 255), 3);
     // The lobe: at each direction u above the surface, max(0, u.r)^f, drawn as a radius
     // (the textbook's r; a scene in OpenGL's convention has no r, only h).
     glm::vec3 r = glm::length(inPlane(t.r)) > 0 ? glm::normalize(inPlane(t.r)) : glm::vec3(0, 1, 0);
@@ -197,7 +201,7 @@ void shadingPanel(Session& session, ShadingView& view) {
     ImGui::ColorEdit3("Ia", &view.light.ambient.x, ImGuiColorEditFlags_Float);
     ImGui::ColorEdit3("Id", &view.light.diffuse.x, ImGuiColorEditFlags_Float);
     ImGui::ColorEdit3("Isp", &view.light.specular.x, ImGuiColorEditFlags_Float);
-    ImGui::TextWrapped("I = Ia rho_a + Id rho_d lambert + Isp rho_s phong^f = (%.3f, %.3f, %.3f), each channel clamped to 1",
+    textWrapped("I = Ia rho_a + Id rho_d lambert + Isp rho_s phong^f = (%.3f, %.3f, %.3f), each channel clamped to 1",
                        sh.color.r, sh.color.g, sh.color.b);
 }
 

@@ -61,45 +61,72 @@ void outlined(ImDrawList* d, ImVec2 p, ImU32 color, const char* text) {
 }
 
 // The overlay's labels, placed once all are known: each at the first of a few places
-// around its anchor that overlaps no label placed before it and no marker (corners, the
-// current pixel); in the order asked, so the most important come first. One with no free
-// place is dropped, and its text kept for the tooltip.
+// around its anchor that keeps half a character clear of every label placed before it and
+// of every marker (corners, the current pixel), and, if it can, of the lines drawn (edges,
+// the scan line); in the order asked, so the most important come first. One with no free
+// place is dropped, and its text kept for the tooltip. What was placed is checked again
+// for overlaps, and any counted in the frame's report.
 struct Labels {
     struct Box { ImVec2 min, max; };
     struct Wanted { ImVec2 anchor; ImU32 color; std::string text; };
-    std::vector<Box> taken;
+    std::vector<Box> taken, lines, placed;
     std::vector<Wanted> wanted;
     std::vector<std::string> dropped;
 
     void marker(ImVec2 center, float radius) {
         taken.push_back({ImVec2(center.x - radius, center.y - radius), ImVec2(center.x + radius, center.y + radius)});
     }
+    // A line from a to b, as small boxes along it (labels keep off it where they can).
+    void line(ImVec2 a, ImVec2 b, float width = 2) {
+        float length = std::hypot(b.x - a.x, b.y - a.y);
+        int n = std::clamp(int(length / 6), 1, 400);
+        for (int k = 0; k <= n; ++k) {
+            ImVec2 p(a.x + (b.x - a.x) * k / n, a.y + (b.y - a.y) * k / n);
+            lines.push_back({ImVec2(p.x - width, p.y - width), ImVec2(p.x + width, p.y + width)});
+        }
+    }
     void add(ImVec2 anchor, ImU32 color, std::string text) { wanted.push_back({anchor, color, std::move(text)}); }
 
-    static bool overlaps(const Box& a, const Box& b) {
-        return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
+    static bool overlaps(const Box& a, const Box& b, float gap = 0) {
+        return a.min.x - gap < b.max.x && b.min.x - gap < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
+    }
+    static bool clear(const Box& b, const std::vector<Box>& of, float gap) {
+        for (const Box& t : of)
+            if (overlaps(b, t, gap)) return false;
+        return true;
     }
     void draw(ImDrawList* d, ImVec2 clipMin, ImVec2 clipMax) {
+        float gap = charWidth(ImGui::GetFontSize()) * 0.5f;  // labels never touch: "ytop 58" and "4" read "ytop 584"
         for (const Wanted& w : wanted) {
             ImVec2 size = ImGui::CalcTextSize(w.text.c_str());
             float g = 7;  // the gap from the anchor
             const ImVec2 places[] = {{g, 2},           {g, -size.y - 2},          {-size.x - g, 2},
                                      {-size.x - g, -size.y - 2}, {-size.x / 2, g + 2}, {-size.x / 2, -size.y - g - 2},
                                      {g, -size.y / 2}, {-size.x - g, -size.y / 2}};
-            bool placed = false;
-            for (ImVec2 o : places) {
-                Box b{ImVec2(w.anchor.x + o.x, w.anchor.y + o.y), ImVec2(w.anchor.x + o.x + size.x, w.anchor.y + o.y + size.y)};
-                if (b.min.x < clipMin.x || b.min.y < clipMin.y || b.max.x > clipMax.x || b.max.y > clipMax.y) continue;
-                bool free = true;
-                for (const Box& t : taken) free = free && !overlaps(b, t);
-                if (!free) continue;
-                taken.push_back(b);
-                outlined(d, b.min, w.color, w.text.c_str());
-                placed = true;
-                break;
+            std::optional<Box> chosen;
+            for (int pass = 0; pass < 2 && !chosen; ++pass)  // off the lines too, then only off labels and markers
+                for (ImVec2 o : places) {
+                    Box b{ImVec2(w.anchor.x + o.x, w.anchor.y + o.y), ImVec2(w.anchor.x + o.x + size.x, w.anchor.y + o.y + size.y)};
+                    if (b.min.x < clipMin.x || b.min.y < clipMin.y || b.max.x > clipMax.x || b.max.y > clipMax.y) continue;
+                    if (!clear(b, taken, gap) || (pass == 0 && !clear(b, lines, 0))) continue;
+                    chosen = b;
+                    break;
+                }
+            if (!chosen) {
+                dropped.push_back(w.text);
+                continue;
             }
-            if (!placed) dropped.push_back(w.text);
+            taken.push_back(*chosen);
+            placed.push_back(*chosen);
+            outlined(d, chosen->min, w.color, w.text.c_str());
         }
+        // (By construction none overlaps; the report says so, or what did.)
+        for (std::size_t i = 0; i < placed.size(); ++i)
+            for (std::size_t j = i + 1; j < placed.size(); ++j)
+                if (overlaps(placed[i], placed[j], gap * 0.99f)) {
+                    ++frameReport().labelOverlaps;
+                    frameReport().notes.push_back("stage labels overlap");
+                }
     }
 };
 
@@ -139,6 +166,7 @@ void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, Shad
     for (int i = 0; i < n; ++i) {
         const CornerRecord &a = p.corners[i], &b = p.corners[(i + 1) % n];
         d->AddLine(c.at(a.screen.x, a.screen.y), c.at(b.screen.x, b.screen.y), kEdge, 2.0f);
+        labels.line(c.at(a.screen.x, a.screen.y), c.at(b.screen.x, b.screen.y));
     }
     for (int i = 0; i < n; ++i) {
         const CornerRecord& k = p.corners[i];
@@ -172,6 +200,8 @@ void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, Sh
                      const std::set<std::string>& marks) {
     d->AddRectFilled(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys)), IM_COL32(255, 255, 255, 40));
     d->AddRect(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys)), IM_COL32(255, 255, 255, 160));
+    labels.line(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys + 1)), 1);
+    labels.line(c.at(0, float(s.ys)), c.at(float(c.size.x), float(s.ys)), 1);
     float yc = s.ys + 0.5f;
     if (s.xright >= s.xleft) {
         d->AddRect(c.pixelMin(s.xleft, s.ys), c.pixelMax(s.xleft, s.ys), kMark, 0, 0, 2.0f);
@@ -548,12 +578,12 @@ void stageControls(Session& session, StageView& view) {
 
 void stagePanel(Session& session, StageView& view) {
     const Scene& stage = session.stageScene();
-    stageControls(session, view);
+    if (!presentingLesson()) stageControls(session, view);  // (presenting: the stage alone, at its largest)
     if (view.edit && !session.editable()) view.edit = false;
     std::vector<ShapeNote> notes;
     if (view.edit) notes = shapeNotes(session);
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.47f, 0.47f, 1));
-    for (const ShapeNote& n : notes) ImGui::TextWrapped("%s", n.text.c_str());
+    for (const ShapeNote& n : notes) textWrapped("%s", n.text.c_str());
     ImGui::PopStyleColor();
 
     // During the light pass (Topic 4) the tiler fills the shadow buffer, not the image: the
@@ -572,7 +602,7 @@ void stagePanel(Session& session, StageView& view) {
             view.lightShown = step;
             view.lightRevision = session.revision();
         }
-        ImGui::TextWrapped("The light pass: the tiler loads the shadow buffer d[i][j], %d x %d, as the light camera sees "
+        textWrapped("The light pass: the tiler loads the shadow buffer d[i][j], %d x %d, as the light camera sees "
                            "the scene (bright: near the light; dark blue: still 1.0).", shape.x, shape.y);
     } else if (view.shown != session.frameRevision()) {
         view.texture.upload(session.stageFrame().color);
@@ -584,7 +614,8 @@ void stagePanel(Session& session, StageView& view) {
     ImGui::InvisibleButton("stage", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     ImVec2 center(p0.x + size.x / 2, p0.y + size.y / 2);
     // The stage leaves a margin for the row labels at its left and right.
-    float margin = ImGui::CalcTextSize("ys 00").x + 4;
+    // (Only where the height limits the stage anyway: else the labels go over the image.)
+    float margin = std::clamp((size.x - size.y * float(shape.x) / float(shape.y)) / 2, 0.0f, ImGui::CalcTextSize("ys 00").x + 4);
     float cell = std::min((size.x - 2 * margin) / shape.x, size.y / shape.y);
     cell = std::max(cell, 1e-3f) * view.zoom;
     Canvas c{ImVec2(center.x - shape.x * cell / 2 + view.pan.x, center.y - shape.y * cell / 2 + view.pan.y), cell, shape};
@@ -594,15 +625,21 @@ void stagePanel(Session& session, StageView& view) {
     d->AddImage((ImTextureID)(intptr_t)(lightPass ? view.lightTexture.id() : view.texture.id()), c.origin,
                 ImVec2(c.origin.x + shape.x * cell, c.origin.y + shape.y * cell));
     if (view.grid) gridLines(d, c);
+    notePicture(c.origin, ImVec2(c.origin.x + shape.x * cell, c.origin.y + shape.y * cell));
     Labels labels;
     bool onHandle = false;
     if (view.edit) {
         shapeMarks(d, c, notes);
         onHandle = editCorners(d, c, session, view);
     }
+    // (The overlay keeps to the image, a few pixels round it: a clipped face's edges run on
+    // far past it, and would cross the panel's controls. The labels may use the margin.)
+    d->PushClipRect(ImVec2(c.origin.x - 12, c.origin.y - 12),
+                    ImVec2(c.origin.x + shape.x * cell + 12, c.origin.y + shape.y * cell + 12), true);
     overlays(d, c, session, view.doubles, labels);
     if (!lightPass && session.highlights.count("profile")) intensityProfile(d, c, session, labels);
     if (!lightPass) pickedPixel(d, c, session, labels);
+    d->PopClipRect();
     labels.draw(d, p0, p1);
     d->PopClipRect();
     zoomAndPan(view, center, onHandle);

@@ -117,7 +117,6 @@ void fgPlot(ImDrawList* d, ImVec2 p0, float side, const ScanlineRecord& s, const
 }  // namespace
 
 void texturePanel(Session& session, TextureView& view) {
-    if (textureControls(session)) session.changed();
     const Scene& scene = session.stageScene();
     const Timeline& t = session.timeline();
     std::int64_t step = session.step();
@@ -128,7 +127,7 @@ void texturePanel(Session& session, TextureView& view) {
     if (p && p->object >= 0 && scene.objects[std::size_t(p->object)].texture.texture >= 0)
         index = scene.objects[std::size_t(p->object)].texture.texture;
     if (index < 0) {
-        ImGui::TextWrapped("This scene has no textures. Open textured-cube or topic3-textures from the example scenes.");
+        textWrapped("This scene has no textures. Open textured-cube or topic3-textures from the example scenes.");
         return;
     }
     const Texture& texture = scene.textures[std::size_t(index)];
@@ -137,23 +136,25 @@ void texturePanel(Session& session, TextureView& view) {
         view.shown = index;
         view.revision = session.revision();
     }
-    ImGui::Text("%s: %d x %d texels", texture.name.c_str(), texture.columns, texture.rows);
-    // The picture, square-ish, with the plot beside or below it.
+    // The picture, with the f-g plot beside or below it on a textured scan line.
+    bool onLine = p && p->textured && info.scanline >= 0 && info.kind != StepKind::polygon;
     ImVec2 avail = ImGui::GetContentRegionAvail();
-    float plot = std::clamp(std::min(avail.x, avail.y) * 0.45f, 60.0f, 220.0f);
+    // (Room under the picture for the line saying where the plot comes and the controls.)
+    avail.y -= 2 * ImGui::GetFrameHeightWithSpacing();
+    float plot = onLine ? std::clamp(std::min(avail.x, avail.y) * 0.45f, 60.0f, 220.0f) : -10.0f;
     bool beside = avail.x > avail.y;
     float room = beside ? avail.x - plot - 10 : avail.x;
     float roomY = beside ? avail.y : avail.y - plot - 10;
     float scale = std::max(std::min(room / texture.columns, roomY / texture.rows), 0.01f);
     ImVec2 p0 = ImGui::GetCursorScreenPos(), size(texture.columns * scale, texture.rows * scale);
     ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), size);
+    notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
     ImDrawList* d = ImGui::GetWindowDrawList();
     // Texture space (s, t) to the screen, wrapped into the picture (repeat shows the fraction).
     auto toScreen = [&](glm::vec2 st) {
         glm::vec2 f(repeatFraction(st.x), repeatFraction(st.y));
         return ImVec2(p0.x + f.x * size.x, p0.y + (1 - f.y) * size.y);
     };
-    bool onLine = p && p->textured && info.scanline >= 0 && info.kind != StepKind::polygon;
     if (onLine) {
         const ScanlineRecord& s = t.scanlines()[std::size_t(info.scanline)];
         d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
@@ -172,11 +173,20 @@ void texturePanel(Session& session, TextureView& view) {
         d->PopClipRect();
         ImVec2 q0 = beside ? ImVec2(p0.x + size.x + 10, p0.y) : ImVec2(p0.x, p0.y + size.y + 10);
         fgPlot(d, q0, plot, s, *p, std::max(last, s.xleft));
+        notePicture(q0, ImVec2(q0.x + plot, q0.y + plot));
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("dots: each pixel's (s, t) on this scan line so far; red: the texel read; line: (sleft, tleft) to (sright, tright)");
     } else {
-        ImGui::TextWrapped("Step into a textured polygon's scan line to see its samples in texture space and its f-g plot.");
+        textWrapped("%s, %d x %d texels; on a textured scan line: its samples, and the f-g plot", texture.name.c_str(),
+                    texture.columns, texture.rows);
     }
+    if (onLine) {  // under the picture and the plot, wherever the plot went
+        float bottom = beside ? std::max(size.y, plot) : size.y + 10 + plot;
+        ImGui::SetCursorScreenPos(ImVec2(p0.x, p0.y + bottom + ImGui::GetStyle().ItemSpacing.y));
+        ImGui::Dummy(ImVec2(1, 1));
+        ImGui::Text("%s, %d x %d texels", texture.name.c_str(), texture.columns, texture.rows);
+    }
+    if (ImGui::CollapsingHeader("stepping, filter, decal or modulate") && textureControls(session)) session.changed();
 }
 
 }  // namespace rs::gui

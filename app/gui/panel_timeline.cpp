@@ -24,7 +24,7 @@ void whereWeAre(const Session& session) {
     ImGui::Text("step %lld of %lld", (long long)step, (long long)session.lastStep());
     if (!session.recordingNote().empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
-        ImGui::TextWrapped("%s", session.recordingNote().c_str());
+        textWrapped("%s", session.recordingNote().c_str());
         ImGui::PopStyleColor();
     }
     if (step < 0) {
@@ -32,7 +32,7 @@ void whereWeAre(const Session& session) {
         return;
     }
     StepInfo info = t.at(step);
-    if (info.stage >= 0) ImGui::TextWrapped("%s", stageTitle(t.stages()[info.stage]));
+    if (info.stage >= 0) textWrapped("%s", stageTitle(t.stages()[info.stage]));
     if (info.vertex >= 0) {
         const VertexRecord& v = t.vertices()[info.vertex];
         ImGui::Text("vertex %d of object %d", v.vertex + 1, v.object);
@@ -55,7 +55,7 @@ void stepRow(Session& session, const char* name, StepKind kind) {
     if (ImGui::Button(">")) stepBy(session, kind, +1);
     tip("On to the next step of this kind: the notes' loop runs until it gets there");
     ImGui::SameLine();
-    ImGui::TextWrapped("%s", name);
+    textWrapped("%s", name);
     ImGui::PopID();
 }
 
@@ -63,7 +63,7 @@ void stepRow(Session& session, const char* name, StepKind kind) {
 
 void timelinePanel(Session& session, Playback& playback) {
     ImGui::PushStyleColor(ImGuiCol_Text, playback.playing ? ImVec4(0.5f, 1, 0.5f, 1) : ImVec4(1, 0.86f, 0.24f, 1));
-    ImGui::TextWrapped(playback.playing ? "playing: space pauses" : "paused: space plays, right arrow steps");
+    textWrapped(playback.playing ? "playing: space pauses" : "paused: space plays, right arrow steps");
     ImGui::PopStyleColor();
     whereWeAre(session);
     ImGui::Separator();
@@ -96,7 +96,7 @@ void timelinePanel(Session& session, Playback& playback) {
     stepRow(session, "polygon (up, down)", StepKind::polygon);
     stepRow(session, "stage (shift + up, down)", StepKind::stage);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("space play/pause, Home/End; camera: F B P Q Y Z R S; M flat/smooth; F5 presentation");
+    textWrapped("space play/pause, Home/End; camera: F B P Q Y Z R S; M flat/smooth; F5 presentation");
     ImGui::PopStyleColor();
 }
 

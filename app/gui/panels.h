@@ -153,6 +153,7 @@ struct LessonExport {
     int settle = 5;              // frames still to draw before its picture
     int framesPerStep = 5;
     std::string gif;             // "": none
+    bool report = false;         // and DIR/step-NN.json, the frame's layout report, beside each picture
     int written() const { return at - first; }
     int count() const { return last - first + 1; }
 };
@@ -163,7 +164,11 @@ struct LessonView {
     int step = 0;                                 // 0-based
     std::string shownScene;                       // the session path of the scene the step shows
     std::map<std::string, std::string> typed;     // question id -> the numbers typed
-    std::map<std::string, std::string> verdict;   // question id -> "Right. " or "Not yet. " and core's worked answer, after Check
+    std::map<std::string, std::string> verdict;   // question id -> "Right. ", a hint, or core's worked answer, after Check
+    std::map<std::string, int> tries;             // question id -> wrong answers so far (the second shows the answer)
+    int question = 0;                             // the question shown (one at a time)
+    float contentHeight = 0;                      // the height its panel's contents took last frame
+    bool showExport = false;                      // the export box shown (from the lesson menu)
     std::set<std::string> switchesOn;
     std::vector<std::pair<std::string, std::string>> list;  // lesson files and titles, read once
     Progress progress;
@@ -206,6 +211,13 @@ void markRect(ImDrawList* d, ImVec2 min, ImVec2 max, float pad = 3);
 void markCircle(ImDrawList* d, ImVec2 center, float radius);
 void markLine(ImDrawList* d, ImVec2 from, ImVec2 to);
 
+// Text wrapped at spaces only (ImGui's TextWrapped also breaks after '.' and ',', inside a
+// number): printf's format. wrapLines gives each line of `text` at `width` pixels to
+// `line` and returns how many; a word wider than the line counts as a broken number in
+// the frame's report.
+void textWrapped(const char* format, ...) IM_FMTARGS(1);
+int wrapLines(const std::string& text, float width, const std::function<void(const std::string&)>& line);
+
 // Flowing controls: the next one goes on the same line as the last if `width` more
 // pixels fit in the window, else on a line of its own (so nothing is cut at a large font).
 void sameLineIfFits(float width);
@@ -233,7 +245,12 @@ void openglPanel(const Session& session, OpenGLView& view);
 void texturePanel(Session& session, TextureView& view);
 void lightPanel(Session& session, LightView& view);
 void chartPanel(Session& session, ChartView& view);
-void lessonPanel(Session& session, LessonView& view);
+void lessonPanel(Session& session, LessonView& view, LayoutState& layout);
+// The lesson's keys: Page Down / Page Up step it, and in presentation mode the arrows too
+// (what a presenter's clicker sends).
+void lessonKeys(const KeyPresses& keys, Session& session, LessonView& view, bool presenting);
+// The height the step's caption takes at `width` pixels (presentation mode).
+float lessonCaptionHeight(const LessonView& view, float width);
 void shadingPanel(Session& session, ShadingView& view);
 
 // The shadow buffer as a picture: unloaded elements (still 1.0) dark blue, loaded ones gray
@@ -243,16 +260,38 @@ Image shadowBufferImage(const Framebuffer& fb, double lo, double hi);
 struct DepthRange { double lo, hi; };
 DepthRange loadedDepthRange(const Framebuffer& fb);  // the loaded elements' smallest and largest d
 
-// The layout's groups as windows; `draw` fills a panel's contents. A panel in `reveal`
-// has its tab selected (and its group opened) this frame, then reveal is cleared.
+// The layout's groups as windows; `draw` fills a panel's contents. Each group holding a
+// panel of `reveal` has the first such panel's tab selected (and the group opened) this
+// frame; then reveal is cleared, a panel no group holds included.
 // A panel in `marked` (a lesson step's highlight names a panel) is framed in kHighlight,
 // its tab too.
 // `shown`, if given, gets each panel drawn this frame and its window's rectangle (screen
 // pixels: min, max), for exporting one panel.
 struct PanelRect { ImVec2 min, max; };
 void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Panel)>& draw,
-                std::optional<Panel>& reveal, const std::set<Panel>& marked = {},
+                std::vector<Panel>& reveal, const std::set<Panel>& marked = {},
                 std::map<Panel, PanelRect>* shown = nullptr);
+
+// What the room sees this frame, as the app reports it (--layout-report): each panel drawn
+// (in front: its window shown, its tab selected), the picture it drew, whether its window
+// needs scrolling; the labels that would have overlapped; the numbers a line broke.
+struct FrameReport {
+    struct Shown {
+        PanelRect window{};
+        bool front = false;
+        std::optional<PanelRect> picture;  // the image or canvas it drew (notePicture)
+        float scrollMaxY = 0;              // > 0: some of it is below the window's bottom
+    };
+    std::map<Panel, Shown> panels;
+    int labelOverlaps = 0;                 // labels placed over another label or a line
+    int brokenNumbers = 0;                 // words (numbers) wider than the line they are on
+    std::vector<std::string> notes;        // what overlapped or broke, for the report
+};
+FrameReport& frameReport();                // this frame's; drawGroups starts it anew
+// Whether this frame presents a lesson (its panels then leave out their controls).
+bool& presentingLesson();
+void notePicture(ImVec2 min, ImVec2 max);  // the panel being drawn drew its picture there
+
 // The bars between groups, which the user drags to share the room differently.
 void drawSplitters(const Layout& l, LayoutState& state);
 
@@ -261,6 +300,8 @@ void drawSplitters(const Layout& l, LayoutState& state);
 // smooth shading, Ctrl +/- for the font, F11 for full screen, F5 for presentation mode.
 void timelineKeys(const KeyPresses& keys, Session& session, Playback& playback);
 void cameraKeys(const KeyPresses& keys, Session& session, CameraView& view);
+// The notes' R key `times` times: roll(1.0) each (the camera view's "roll x 100000", --roll).
+void rollMany(Camera& camera, int times);
 void comfortKeys(const KeyPresses& keys, Session& session, Comfort& comfort);
 
 }  // namespace rs::gui

@@ -32,6 +32,7 @@ LessonQuestion readQuestion(const Json& value, const JsonPlace& place) {
     (void)r.get("kind");  // required
     q.kind = r.choice("kind", "", questionKinds());
     q.tolerance = r.number("tolerance", 0.01, 0, 1000);
+    if (r.has("hint")) q.hint = readString(r.get("hint"), r.place("hint"));
     const std::string& k = q.kind;
     auto need = [&](const char* name) {
         if (!r.has(name)) place.field(name).fail("is needed by a \"" + k + "\" question");
@@ -55,6 +56,11 @@ LessonQuestion readQuestion(const Json& value, const JsonPlace& place) {
     } else if (k == "t" || k == "vprime") {
         need("record");
         q.record = r.integer("record", 0, 0, 1 << 24);
+    } else if (k == "g") {
+        need("fraction"), need("wa"), need("wb");
+        q.fraction = r.number("fraction", 0.5, 0, 1);
+        q.wa = r.number("wa", 1, 1e-6, 1e6);
+        q.wb = r.number("wb", 1, 1e-6, 1e6);
     } else if (k == "axis") {
         need("axis");
         q.axis = r.choice("axis", "n", {"u", "v", "n"});
@@ -125,6 +131,12 @@ Lesson parseLesson(const std::string& text, const std::string& file) {
                 if (std::find(known.begin(), known.end(), step.highlight[h]) == known.end())
                     s.place("highlight").index(h).fail("is not a name the app highlights: \"" + step.highlight[h] +
                                                       "\" (docs/lesson-format.md lists them)");
+        }
+        if (s.has("focus")) {
+            step.focus = readStrings(s.get("focus"), s.place("focus"));
+            for (std::size_t f = 0; f < step.focus.size(); ++f)
+                if (std::find(lessonPanels().begin(), lessonPanels().end(), step.focus[f]) == lessonPanels().end())
+                    s.place("focus").index(f).fail("is not a panel: \"" + step.focus[f] + "\"");
         }
         s.finish();
         lesson.steps.push_back(step);

@@ -64,7 +64,7 @@ Scene broken(const Scene& scene, const std::string& name) {
 
 const std::vector<std::string>& questionKinds() {
     static const std::vector<std::string> kinds{"colorinc", "xleft", "xright", "ybott", "ytop", "pixel",
-                                                "texel", "shadowed", "lambert", "phong", "axis", "t", "vprime"};
+                                                "texel", "shadowed", "lambert", "phong", "axis", "t", "vprime", "g"};
     return kinds;
 }
 
@@ -72,6 +72,36 @@ const std::vector<std::string>& lessonPanels() {
     static const std::vector<std::string> names{"scene", "timeline", "stage", "values", "final", "opengl",
                                                 "camera", "inspector", "texture", "light", "chart", "shading"};
     return names;
+}
+
+std::vector<std::string> stepFocus(const Lesson& lesson, const LessonStep& step) {
+    std::vector<std::string> out;
+    auto add = [&](const std::string& name) {
+        if (name != "lesson" && std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+    };
+    auto isPanel = [](const std::string& name) {
+        return std::find(lessonPanels().begin(), lessonPanels().end(), name) != lessonPanels().end();
+    };
+    auto shows = [&](const char* panel) {
+        return std::find(lesson.panels.begin(), lesson.panels.end(), panel) != lesson.panels.end();
+    };
+    for (const std::string& name : step.focus) add(name);
+    for (const std::string& name : step.highlight)
+        if (isPanel(name)) add(name);
+    // The panel that draws each mark.
+    static const std::vector<std::string> stageMarks{"ybott", "ytop", "xl", "xr", "xleft", "xright", "colorleft",
+                                                     "colorright", "colorinc", "c", "pixel", "corners", "texcoords",
+                                                     "V", "V'", "F'", "profile", "fleft", "fright", "st", "g"};
+    static const std::vector<std::string> modelMarks{"s", "m", "v", "r", "h", "f", "lambert", "phong"};
+    for (const std::string& name : step.highlight) {
+        if (std::find(stageMarks.begin(), stageMarks.end(), name) != stageMarks.end()) add("stage");
+        else if (name == "u" || name == "n" || (name == "v" && shows("camera") && !shows("shading"))) add("camera");
+        else if (std::find(modelMarks.begin(), modelMarks.end(), name) != modelMarks.end()) add(shows("shading") ? "shading" : "values");
+        else if (name == "d" || name == "D" || name == "P" || name == "I") add("values");
+    }
+    for (const std::string& name : lesson.panels) add(name);
+    if (out.empty()) add("stage");
+    return out;
 }
 
 const std::vector<std::string>& lessonHighlights() {
@@ -160,6 +190,13 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
                    format(", V' = S + (V - S) t = (%.4f, %.4f, %.4f)", r.Vp.x, r.Vp.y, r.Vp.z);
         return a;
     }
+    if (k == "g") {  // the notes' R(g) on AB against r(f) on ab
+        double f = q.fraction, num = f * q.wa, den = (1 - f) * q.wb + f * q.wa;
+        a.values = {num / den};
+        a.worked = format("g = f wa / ((1 - f) wb + f wa) = %.4f x %.4f / ", f, q.wa) +
+                   format("(%.4f x %.4f + %.4f)", 1 - f, q.wb, num) + format(" = %.4f / %.4f = %.4f", num, den, num / den);
+        return a;
+    }
     if (k == "axis") {
         const Camera& c = scene.camera;
         glm::vec3 v = q.axis == "u" ? c.u() : q.axis == "v" ? c.v() : c.n();
@@ -244,6 +281,28 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
                       s.colorinc.b) +
                format(" over %.0f pixels", s.xright - s.xleft);
     return a;
+}
+
+std::string questionHint(const LessonQuestion& q) {
+    if (!q.hint.empty()) return q.hint;
+    static const std::vector<std::pair<std::string, std::string>> hints{
+        {"ybott", "ybott is the lowest row whose pixel center (ys + 0.5) is inside: ceil(ymin - 0.5), ymin the lowest corner's y (the values panel lists the corners)"},
+        {"ytop", "ytop is the highest row whose pixel center is inside: floor(ymax - 0.5), ymax the highest corner's y"},
+        {"xleft", "find where the left edge crosses the row's center line (xl in the values panel), then the first pixel center right of it: ceil(xl - 0.5)"},
+        {"xright", "find where the right edge crosses the row's center line (xr), then the last pixel center left of it: floor(xr - 0.5)"},
+        {"colorinc", "colorinc = (colorright - colorleft) / (xright - xleft), per channel: read colorleft, colorright, xleft and xright off the values panel"},
+        {"pixel", "work the pixel's color out from the formula the step shows (the values panel and the pixel inspector give its terms), then times 255, rounded"},
+        {"texel", "the notes' texture(s, t) reads txtr[(int)(s C)][(int)(t R)]: multiply s by the columns C and t by the rows R; past 1, repeat keeps the fractional part"},
+        {"shadowed", "the pixel is in shadow when d[i][j] (the buffer's depth, nearest the light) is less than its own D from the light, less the bias"},
+        {"lambert", "lambert = max(0, s.m / (|s| |m|)): normalize s and m first, then take the dot product"},
+        {"phong", "r = 2 (s.m) m - s with s and m unit length; phong = max(0, r.v)^f, v unit length too"},
+        {"axis", "n = eye - look, u = up x n, v = n x u, each then divided by its length (the scene panel gives eye, look and up)"},
+        {"t", "t = n.(A - S) / n.(V - S): A a point of the floor, n its normal, S the light, V the vertex"},
+        {"vprime", "first t = n.(A - S) / n.(V - S), then V' = S + (V - S) t, per coordinate"},
+        {"g", "the screen point a fraction f along ab is a fraction g along AB with g = f wa / ((1 - f) wb + f wa): the far end (the larger w) gets less of the screen"}};
+    for (const auto& [kind, hint] : hints)
+        if (kind == q.kind) return hint;
+    return "read the step's formula off the values panel";
 }
 
 bool accepts(const LessonQuestion& q, const LessonAnswer& a, const std::vector<double>& given) {

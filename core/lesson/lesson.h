@@ -29,6 +29,7 @@ struct LessonStep {
     std::optional<Scene> scene;          // loaded from it
     std::string text;                    // what to look at, in our own words
     std::vector<std::string> highlight;  // what the app marks ("ybott", "xleft", "colorinc", a panel name, ...)
+    std::vector<std::string> focus;      // the panels the step is about, the first in front ("": from highlight)
 };
 
 // A scene setting a student may change, within a range: "shininess" (every material's f),
@@ -66,6 +67,8 @@ Scene broken(const Scene& scene, const std::string& switchName);  // the scene w
 //   axis A             the scene camera's axis u, v or n as set(eye, look, up) makes it (3 numbers)
 //   t K / vprime K     projection record K's t = n.(A - S) / n.(V - S) (1 number) or its V'
 //                      (3 numbers): Topic 4's projected shadows
+//   g F WA WB          Topic 3's fraction g along AB in 3D for a fraction f along ab on the
+//                      screen, A and B at clip w = wa and wb: g = f wa / ((1 - f) wb + f wa)
 struct LessonQuestion {
     std::string id, ask, kind;
     int polygon = 0, ys = 0, x = 0, y = 0, columns = 0, rows = 0;
@@ -74,8 +77,13 @@ struct LessonQuestion {
     float f = 1;
     std::string axis;  // "u", "v" or "n"
     int record = 0;    // t, vprime: the projection record, counted from 0 as the timeline does
+    double fraction = 0.5, wa = 1, wb = 1;  // g: f along ab on the screen, and the ends' w
     double tolerance = 0.01;  // each number of an answer within this of core's
+    std::string hint;         // after a wrong answer: which formula, which value to read ("": the kind's)
 };
+// What a wrong answer is told before a second try: the question's own hint, else its kind's
+// (the formula to use and where in the app to read its numbers).
+std::string questionHint(const LessonQuestion& question);
 const std::vector<std::string>& questionKinds();
 
 struct Lesson {
@@ -92,6 +100,11 @@ struct Lesson {
 // The scene a step shows: its own, or the lesson's.
 inline const Scene& stepScene(const Lesson& lesson, const LessonStep& step) { return step.scene ? *step.scene : lesson.scene; }
 const std::vector<std::string>& lessonPanels();     // the panel names a lesson may give
+// The panels a step is about, the first the one the app puts in front: the step's focus if
+// it gives one; else the panels its highlight names, and the panels that draw the marks it
+// names (ybott, xleft, V' ... the stage; u, v, n the camera; s, m, lambert ... the shading
+// model in a lesson that shows it, else the values); then the lesson's panels.
+std::vector<std::string> stepFocus(const Lesson& lesson, const LessonStep& step);
 const std::vector<std::string>& lessonParameters(); // the parameter fields it may give
 // The names a step may highlight: a panel (lessonPanels), or what a panel draws: in the
 // stage view ybott, ytop, xl, xr, xleft, xright, colorleft, colorright, colorinc, c, pixel,
