@@ -295,7 +295,7 @@ for lesson in ["shading-model", "tiler", "gouraud", "phong", "texture", "steppin
         if step > 1 and focus in PICTURES:
             picture = report["panels"].get(focus, {}).get("picture", [0, 0, 1, 1])
             colors = busy(image, *picture)
-            expect(f"{name}-focus-not-blank", colors > 8, f"{focus}: {colors} colors in {picture}")
+            expect(f"{name}-focus-not-blank", colors > 2, f"{focus}: {colors} colors in {picture}")  # (blank: one or two)
 plain = amber(pixels(os.path.join(work, "middle.png")))
 expect("no-lesson-no-amber", plain == 0, f"{plain} amber pixels in a scene opened without a lesson")
 code, out, err = run("--lesson", "no-such-lesson", "--screenshot", os.path.join(work, "none.png"))
@@ -463,7 +463,7 @@ cmd = (f'"{app}" --lesson tiler --present --font-scale 2 & pid=$!; sleep 2.5; im
 subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", "bash", "-c", cmd], capture_output=True, timeout=120,
                env=dict(os.environ, RASTERSTEP_NO_PROGRESS="1"))
 c0, c1, c2, c3 = (pixels(os.path.join(work, f"clicker-{k}.png")) for k in range(4))
-CAPTION = (0, 0.8 * H, W, H)
+CAPTION = (0.7 * W, 0, W, H)  # (the tiler's 4:3 stage leaves the caption the window's right side)
 expect("clicker-page-down-steps", pixels_differ(c0, c1, CAPTION), "the caption did not change")
 expect("clicker-right-steps", pixels_differ(c1, c2, CAPTION), "the caption did not change")
 expect("clicker-page-up-steps-back", not pixels_differ(c0, c3, CAPTION), "two Page Ups did not return to step 1")

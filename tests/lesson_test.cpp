@@ -119,6 +119,86 @@ TEST(Lessons, TheProjectionOfTheBoxsTopCornerWorkedByHand) {
     EXPECT_FALSE(accepts(question(l, "t-top"), at, {1.0}));  // V itself: t = 1 only on the plane
 }
 
+// The new calculations, by hand. Stepping: a at w = 1, b at w = 3, half way across the
+// screen: g = 0.5 x 1 / (0.5 x 3 + 0.5 x 1) = 0.25 (the near half of the screen covers a
+// quarter of the face). Phong's term: s = (1, 2, 2)/3, m = (0, 1, 0): r = 2 (2/3) m - s =
+// (-1/3, 2/3, -2/3), r.v = 2/3, (2/3)^5 = 32/243. The shadow buffer's element: x/w =
+// -0.0416/7.2754 = -0.0057179, (x/w + 1)/2 x 128 = 63.63 -> 63; y/w = 0.103197 -> 70.60 -> 70;
+// D = (4.4478/7.2754 + 1)/2 = 0.805668. Topic 6: s = (2, 6, 5)/sqrt(65), m = z: 5/8.0623.
+// Topic 7: s = 2.67 on 64 columns is 170.88, mod 64 = 42.88 -> 42 (the fraction 0.67 x 64);
+// t = 0.5 -> 32.
+TEST(Lessons, TheNewCalculationsWorkedByHand) {
+    Lesson stepping = loadLesson(findLesson("stepping"));
+    EXPECT_NEAR(answer(stepping, question(stepping, "g-half")).values[0], 0.25, 1e-12);
+    LessonQuestion g = question(stepping, "g-half");
+    g.fraction = 0, g.wa = 1, g.wb = 3;
+    EXPECT_NEAR(answer(stepping, g).values[0], 0, 1e-12);  // the ends are the ends
+    g.fraction = 1;
+    EXPECT_NEAR(answer(stepping, g).values[0], 1, 1e-12);
+    g.fraction = 0.3, g.wb = 1;
+    EXPECT_NEAR(answer(stepping, g).values[0], 0.3, 1e-12);  // no perspective: g = f
+    Lesson phong = loadLesson(findLesson("phong"));
+    EXPECT_NEAR(answer(phong, question(phong, "phong-term")).values[0], 32.0 / 243, 1e-6);
+    Lesson buffer = loadLesson(findLesson("shadow-buffer"));
+    LessonAnswer e = answer(buffer, question(buffer, "element"));
+    ASSERT_EQ(e.values.size(), 3u);
+    EXPECT_EQ(e.values[0], 63);
+    EXPECT_EQ(e.values[1], 70);
+    EXPECT_NEAR(e.values[2], (4.4478 / 7.2754 + 1) / 2, 1e-9);
+    EXPECT_TRUE(accepts(question(buffer, "element"), e, {63, 70, 0.8057}));
+    EXPECT_FALSE(accepts(question(buffer, "element"), e, {64, 71, 0.8057}));  // rounded, not floored
+    Lesson objects = loadLesson(findLesson("shaded-objects"));
+    EXPECT_NEAR(answer(objects, question(objects, "lambert-corner")).values[0], 5 / std::sqrt(65.0), 1e-6);
+    Lesson cube = loadLesson(findLesson("rendering-textures"));
+    EXPECT_EQ(answer(cube, question(cube, "repeat-texel")).values, (std::vector<double>{42, 32}));
+}
+
+// Every lesson asks at least one question worked by a calculation on its topic, not a
+// look-up of the final image.
+TEST(Lessons, EveryLessonAsksACalculation) {
+    for (const std::string& file : lessonFiles()) {
+        Lesson l = loadLesson(file);
+        int calculations = 0;
+        for (const LessonQuestion& q : l.questions) calculations += q.kind != "pixel" && q.kind != "shadowed";
+        EXPECT_GE(calculations, 1) << l.id;
+    }
+}
+
+// A step's focus: its own, else the panels it highlights, else the panels that draw its
+// marks, then the lesson's panels.
+TEST(Lessons, AStepsFocusComesFromItsFocusThenItsHighlights) {
+    Lesson l;
+    l.panels = {"values", "camera", "final"};
+    LessonStep own, marks, panels, axes, none;
+    own.focus = {"light"}, own.highlight = {"final"};
+    marks.highlight = {"xleft"};
+    panels.highlight = {"opengl", "xleft"};
+    axes.highlight = {"u"};
+    EXPECT_EQ(stepFocus(l, own), (std::vector<std::string>{"light", "final", "values", "camera"}));
+    EXPECT_EQ(stepFocus(l, marks), (std::vector<std::string>{"stage", "values", "camera", "final"}));
+    EXPECT_EQ(stepFocus(l, panels)[0], "opengl");
+    EXPECT_EQ(stepFocus(l, panels)[1], "stage");
+    EXPECT_EQ(stepFocus(l, axes)[0], "camera");
+    EXPECT_EQ(stepFocus(l, none), (std::vector<std::string>{"values", "camera", "final"}));
+    EXPECT_EQ(stepFocus(Lesson{}, none), (std::vector<std::string>{"stage"}));
+}
+
+// A wrong answer's hint: the question's own, else its kind's formula.
+TEST(Lessons, AWrongAnswerIsToldWhichFormulaToUse) {
+    LessonQuestion q;
+    q.kind = "colorinc";
+    EXPECT_NE(questionHint(q).find("(colorright - colorleft) / (xright - xleft)"), std::string::npos);
+    q.kind = "g";
+    EXPECT_NE(questionHint(q).find("f wa / ((1 - f) wb + f wa)"), std::string::npos);
+    q.hint = "read xl off the values panel";
+    EXPECT_EQ(questionHint(q), "read xl off the values panel");
+    for (const std::string& kind : questionKinds()) {
+        LessonQuestion k;
+        k.kind = kind;
+        EXPECT_NE(questionHint(k), "read the step's formula off the values panel") << kind << " has no hint of its own";
+    }
+}
+
 // A tiler question's answer (streamed, stopped at its record) is the record the stage view
 // shows at that place: the same polygon and scan line in the app's whole recording.
 TEST(Lessons, TilerAnswersAreTheStageRecordingsRecords) {

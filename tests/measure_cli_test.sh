@@ -39,13 +39,24 @@ assert out["budget"] == 2 and any(c["point"] for c in out["cheapest"])
 # The chart: well-formed, a circle per point, one panel title per family, axes with units.
 svg = ET.parse(sys.argv[2]).getroot()
 ns = "{http://www.w3.org/2000/svg}"
-assert len(svg.findall(f".//{ns}circle")) == len(points)
+# (a circle per point on its family's error panel, and again on its failure panel)
+assert len(svg.findall(f".//{ns}circle")) == len(points) + sum(1 for p in points if p["failure"])
 texts = [t.text for t in svg.iter(f"{ns}text")]
 for family in methods:
     assert family in texts, family
+for title in ("shading: highlight peak lost", "stepping: (s, t) RMSE, texels", "filtering: pixels off by more than 2"):
+    assert title in texts, title
+# The points' labels never stack: no two of them (9 px, about 5.5 px a character) overlap.
+boxes = [(float(t.get("x")), float(t.get("y")) - 9, float(t.get("x")) + 5.5 * len(t.text), float(t.get("y")))
+         for t in svg.iter(f"{ns}text") if t.get("font-size") == "9"]
+for i, a in enumerate(boxes):
+    for b in boxes[i + 1:]:
+        assert a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1], ("labels overlap", a, b)
 assert "time per frame (ms, log)" in texts and "RMSE (0..255, log)" in texts
 rows = list(csv.DictReader(open(sys.argv[3])))
 assert len(rows) == len(points) and rows[0]["family"] == points[0]["family"]
+# Each row says the image it measured: a quick run's sphere is 320 x 240, not the full run's 640 x 480.
+assert all(r["image"] == "320x240" for r in rows if r["family"] == "shading"), {r["image"] for r in rows}
 print(f"measure --quick: {len(points)} points, chart and table complete")
 PY
 # Bad input: one line naming it, exit 2, no chart written.

@@ -61,7 +61,8 @@ int wrapLines(const std::string& text, float width, const std::function<void(con
             // (A value such as (0.261, 0.783) is one word: its spaces do not break it.)
             std::size_t close = paragraph[at] == '(' ? paragraph.find(')', at) : std::string::npos;
             if (close != std::string::npos && close - at < 48 &&
-                paragraph.find_first_not_of("0123456789.,-+e ", at + 1) == close)
+                paragraph.find_first_not_of("0123456789.,-+e ", at + 1) == close &&
+                ImGui::CalcTextSize(paragraph.substr(at, close + 1 - at).c_str()).x <= width)  // (else between its numbers)
                 space = paragraph.find(' ', close);
             if (space == std::string::npos) space = paragraph.size();
             std::string word = paragraph.substr(at, space - at);

@@ -173,7 +173,7 @@ void lessonLayout(Builder& b, glm::vec2 s, float fontSize, const LessonFocus& fo
 void lessonPresentation(Builder& b, glm::vec2 s, float fontSize, const LessonFocus& focus) {
     b.l.mode = LayoutMode::lessonPresentation;
     Panel p = focus.panels[0];
-    if (s.x > 1.25f * focus.aspect * s.y) {
+    if (s.x > 1.1f * focus.aspect * s.y) {
         float share = std::min(s.y + 2 * fontSize, 0.65f * s.x) / std::max(s.x, 1.0f);
         std::vector<float> w = b.columns("presentation.lesson.columns", s.x, s.y, {share, 1 - share});
         b.column("presentation.lesson", 0, w[0], s.y, {{{p}}}, {1});

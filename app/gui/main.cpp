@@ -177,6 +177,11 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
                                       : "";
     if (key != v.focusedFor) {
         v.focusedFor = key;
+        // A step about the chart measures (quickly) if nothing is measured yet, on shading.
+        if (!focus.panels.empty() && focus.panels[0] == Panel::chart && v.chart.points.empty() && !v.chart.job) {
+            startMeasure(v.chart, true, 1);
+            v.chart.family = 0;
+        }
         v.reveal.insert(v.reveal.end(), focus.panels.begin(), focus.panels.end());
         v.reveal.push_back(Panel::lesson);
     }
@@ -357,7 +362,7 @@ bool writeGif(const std::string& dir, int first, int last, const std::string& gi
 bool exportFrame(Session& session, Views& v, const Window& window, bool& failed) {
     LessonExport& e = *v.lesson.exporting;
     v.keepShown = e.panel;
-    if (!v.reveal.empty() || e.settle-- > 0) return false;
+    if (!v.reveal.empty() || v.chart.job || e.settle-- > 0) return false;  // (a step's chart measures first)
     char name[32];
     std::snprintf(name, sizeof name, "/step-%02d.png", e.at + 1);
     std::string why;

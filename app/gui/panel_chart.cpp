@@ -65,6 +65,16 @@ void controls(ChartView& view) {
         if (i > 0) sameLineIfFits(radioWidth(families[std::size_t(i)].c_str()));
         ImGui::RadioButton(families[std::size_t(i)].c_str(), &view.family, i);
     }
+    // The family's own failure, which RMSE alone can hide (Gouraud's RMSE near Phong's, its
+    // highlight lost), plotted up instead of the error.
+    std::string failure;
+    for (const MeasurePoint& q : view.points)
+        if (q.family == families[std::size_t(view.family)] && !q.failure.empty()) failure = q.failure;
+    if (!failure.empty()) {
+        sameLineIfFits(radioWidth(("plot " + failure).c_str()));
+        ImGui::Checkbox(("plot " + failure).c_str(), &view.failure);
+        tip("Up: the method's own failure instead of its RMSE, with that front");
+    }
 }
 
 }  // namespace
@@ -122,14 +132,18 @@ void chartPanel(Session& session, ChartView& view) {
     controls(view);
     const std::string& family = measureFamilies()[std::size_t(view.family)];
     std::vector<ChartPanel> panels = chartPanels(view.points);
-    auto panel = std::find_if(panels.begin(), panels.end(), [&](const ChartPanel& p) { return p.family == family; });
+    auto panel = std::find_if(panels.begin(), panels.end(), [&](const ChartPanel& p) { return p.family == family && p.failure == view.failure; });
+    if (panel == panels.end())  // (a family with no failure of its own: its error)
+        panel = std::find_if(panels.begin(), panels.end(), [&](const ChartPanel& p) { return p.family == family; });
     if (panel == panels.end()) {
         textWrapped(view.points.empty() ? "Nothing measured yet: \"measure (quick)\" times every method and "
                                                  "compares it with an exact reference."
                                                : "This family was not measured.");
         return;
     }
-    if (!view.note.empty()) textWrapped("%s", view.note.c_str());
+    // (What the last run said: under the pointer, over the plot, unless it is a failure.)
+    bool measured = view.note.find("points measured") != std::string::npos;
+    if (!view.note.empty() && !measured) textWrapped("%s", view.note.c_str());
     // The legend first (the methods' colors, then the front), so the plot takes what is left;
     // where the panel is too short for both, the plot keeps the room and hovering names a point.
     ImDrawList* d = ImGui::GetWindowDrawList();
@@ -153,16 +167,18 @@ void chartPanel(Session& session, ChartView& view) {
         sameLineIfFits(ImGui::CalcTextSize("- - Pareto front").x + 8);
         ImGui::TextUnformatted("- - Pareto front");
     }
-    ImGui::TextUnformatted(panel->error.label.c_str());  // the error axis, above it
+
     // The plot: room for the error ticks at the left, the time ticks and label below.
     ImVec2 avail = ImGui::GetContentRegionAvail();
-    float left = ImGui::CalcTextSize("0.0001").x + 6, bottom = 2 * line + 4;
+    float left = 6, bottom = 2 * line + 4;  // (room for the widest error tick, whole)
+    for (double e : panel->error.ticks) left = std::max(left, ImGui::CalcTextSize(tick(e).c_str()).x + 10);
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImVec2 size(std::max(avail.x, 60.0f), std::max(avail.y, 5 * line));
     ImGui::InvisibleButton("chart", size);
     notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
     bool hovering = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
-    ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - 8, p0.y + size.y - bottom);
+    float right = std::max(8.0f, ImGui::CalcTextSize(tick(panel->time.hi).c_str()).x / 2 + 4);  // (the last tick, whole)
+    ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - right, p0.y + size.y - bottom);
     auto at = [&](double ms, double error) {
         return ImVec2(a.x + float(panel->time.at(ms)) * (b.x - a.x), b.y - float(panel->error.at(error)) * (b.y - a.y));
     };
@@ -180,6 +196,8 @@ void chartPanel(Session& session, ChartView& view) {
         std::string label = tick(e);
         d->AddText(ImVec2(a.x - 4 - ImGui::CalcTextSize(label.c_str()).x, q.y - line / 2), text, label.c_str());
     }
+    // The error axis's name inside the plot's top right, where points are rare (slow and wrong).
+    d->AddText(ImVec2(b.x - 6 - ImGui::CalcTextSize(panel->error.label.c_str()).x, a.y + 2), text, panel->error.label.c_str());
     const char* xLabel = panel->time.label.c_str();
     d->AddText(ImVec2((a.x + b.x - ImGui::CalcTextSize(xLabel).x) / 2, b.y + line + 2), text, xLabel);
     if (panel->zeroOnFloor) d->AddText(ImVec2(a.x + 4, b.y - line), IM_COL32(150, 150, 160, 255), "on the floor: error 0");
@@ -193,7 +211,7 @@ void chartPanel(Session& session, ChartView& view) {
         for (int i = 0; i < int(view.points.size()); ++i) {
             const MeasurePoint& q = view.points[std::size_t(i)];
             if (q.family != family || q.method != panel->methods[std::size_t(m)]) continue;
-            ImVec2 c = at(q.ms, q.rmse);
+            ImVec2 c = at(q.ms, plotted(*panel, q));
             if (!first) d->AddLine(last, c, color(m, 0.7f), 1.5f);
             d->AddCircleFilled(c, 4, color(m));
             if (i == view.picked) d->AddCircle(c, 8, IM_COL32(255, 80, 255, 255), 0, 2);
@@ -209,10 +227,11 @@ void chartPanel(Session& session, ChartView& view) {
     for (const std::string& g : groups) {
         std::vector<const MeasurePoint*> front;
         for (const MeasurePoint& q : view.points)
-            if (q.family == family && q.group == g && q.pareto) front.push_back(&q);
+            if (q.family == family && q.group == g && onFront(*panel, q, view.points)) front.push_back(&q);
         std::sort(front.begin(), front.end(), [](auto* x, auto* y) { return x->ms < y->ms; });
         for (std::size_t i = 1; i < front.size(); ++i)
-            dashed(d, at(front[i - 1]->ms, front[i - 1]->rmse), at(front[i]->ms, front[i]->rmse), IM_COL32(240, 240, 240, 255), 2);
+            dashed(d, at(front[i - 1]->ms, plotted(*panel, *front[i - 1])), at(front[i]->ms, plotted(*panel, *front[i])),
+                   IM_COL32(240, 240, 240, 255), 2);
     }
     if (nearest >= 0) {
         const MeasurePoint& q = view.points[std::size_t(nearest)];

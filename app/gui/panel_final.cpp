@@ -30,7 +30,7 @@ void finalPanel(Session& session, FinalView& view) {
         view.texture.upload(image);
         view.shown = session.revision();
     }
-    textWrapped("core, %d x %d: click a pixel to inspect it", image.width, image.height);
+    if (!presentingLesson()) textWrapped("core, %d x %d: click a pixel to inspect it", image.width, image.height);
     ImVec2 size = fitted(image.width, image.height);
     if (size.x >= 1 && size.y >= 1) {
         ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -81,7 +81,8 @@ void stageLinks(Session& session) {
         if (ImGui::SmallButton(label)) session.moveTo(steps[i]);
         tip("Move the timeline to this fragment: the stage view and the values panel show how the tiler found it");
         ImGui::SameLine();
-        textWrapped("polygon %d, %s", info.polygon + 1,
+        // (Records are counted from 0, as a lesson's places and the formulas' faces are.)
+        textWrapped("polygon record %d, %s", info.polygon,
                            px.flags & kPixelWritten ? "written" : "failed the depth test");
     }
     if (steps.size() > 32) ImGui::TextDisabled("(and %zu more)", steps.size() - 32);

@@ -76,13 +76,14 @@ struct Labels {
     void marker(ImVec2 center, float radius) {
         taken.push_back({ImVec2(center.x - radius, center.y - radius), ImVec2(center.x + radius, center.y + radius)});
     }
-    // A line from a to b, as small boxes along it (labels keep off it where they can).
-    void line(ImVec2 a, ImVec2 b, float width = 2) {
+    // A line from a to b, as small boxes along it: labels keep off it where they can, or
+    // always when it is `hard` (what the step is about, F').
+    void line(ImVec2 a, ImVec2 b, float width = 2, bool hard = false) {
         float length = std::hypot(b.x - a.x, b.y - a.y);
         int n = std::clamp(int(length / 6), 1, 400);
         for (int k = 0; k <= n; ++k) {
             ImVec2 p(a.x + (b.x - a.x) * k / n, a.y + (b.y - a.y) * k / n);
-            lines.push_back({ImVec2(p.x - width, p.y - width), ImVec2(p.x + width, p.y + width)});
+            (hard ? taken : lines).push_back({ImVec2(p.x - width, p.y - width), ImVec2(p.x + width, p.y + width)});
         }
     }
     void add(ImVec2 anchor, ImU32 color, std::string text) { wanted.push_back({anchor, color, std::move(text)}); }
@@ -298,7 +299,7 @@ void projectionOverlay(ImDrawList* d, const Canvas& c, const Session& session, i
             for (std::size_t i = 0; i < face.size(); ++i) {
                 auto a = at(mesh.positions[std::size_t(face[i])]), b = at(mesh.positions[std::size_t(face[(i + 1) % face.size()])]);
                 if (a && b && marks.count("F'")) markLine(d, *a, *b);
-                if (a && b) d->AddLine(*a, *b, hit, 2.5f);
+                if (a && b) d->AddLine(*a, *b, hit, 2.5f), labels.line(*a, *b, 4, true);
             }
             continue;
         }

@@ -37,7 +37,7 @@ void whereWeAre(const Session& session) {
         const VertexRecord& v = t.vertices()[info.vertex];
         ImGui::Text("vertex %d of object %d", v.vertex + 1, v.object);
     }
-    if (info.polygon >= 0) ImGui::Text("polygon %d of %zu", info.polygon + 1, t.polygons().size());
+    if (info.polygon >= 0) ImGui::Text("polygon record %d (of %zu, from 0)", info.polygon, t.polygons().size());
     if (info.scanline >= 0 && info.kind != StepKind::polygon)  // (a polygon's own step has none yet)
         ImGui::Text("scan line ys = %d", t.scanlines()[info.scanline].ys);
     if (info.pixel >= 0) {

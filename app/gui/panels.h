@@ -115,6 +115,7 @@ struct MeasureJob {
 struct ChartView {
     std::vector<MeasurePoint> points;
     int family = 0;                    // index into measureFamilies()
+    bool failure = false;              // plot the family's own failure up, not its RMSE
     int picked = -1;                   // the point whose scene is open (index into points)
     std::unique_ptr<MeasureJob> job;   // null: none running
     std::string note;                  // what the last run or pick said

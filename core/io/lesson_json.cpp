@@ -56,6 +56,14 @@ LessonQuestion readQuestion(const Json& value, const JsonPlace& place) {
     } else if (k == "t" || k == "vprime") {
         need("record");
         q.record = r.integer("record", 0, 0, 1 << 24);
+    } else if (k == "element") {
+        need("clip"), need("resolution");
+        std::vector<double> c = readNumbers(r.get("clip"), r.place("clip"), 4);
+        for (double v : c)
+            if (!(std::abs(v) <= 1e7)) place.field("clip").fail("each number must be within 1e7");
+        if (!(c[3] > 1e-9)) place.field("clip").fail("w (the fourth number) must be positive: the point is in front of the light");
+        q.clip = glm::dvec4(c[0], c[1], c[2], c[3]);
+        q.columns = r.integer("resolution", 64, 1, 8192);
     } else if (k == "g") {
         need("fraction"), need("wa"), need("wb");
         q.fraction = r.number("fraction", 0.5, 0, 1);

@@ -64,7 +64,7 @@ Scene broken(const Scene& scene, const std::string& name) {
 
 const std::vector<std::string>& questionKinds() {
     static const std::vector<std::string> kinds{"colorinc", "xleft", "xright", "ybott", "ytop", "pixel",
-                                                "texel", "shadowed", "lambert", "phong", "axis", "t", "vprime", "g"};
+                                                "texel", "shadowed", "lambert", "phong", "axis", "t", "vprime", "g", "element"};
     return kinds;
 }
 
@@ -190,6 +190,15 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
                    format(", V' = S + (V - S) t = (%.4f, %.4f, %.4f)", r.Vp.x, r.Vp.y, r.Vp.z);
         return a;
     }
+    if (k == "element") {  // the notes' d[i][j] for a point P, as the light camera sees it
+        glm::dvec3 ndc = glm::dvec3(q.clip) / q.clip.w;
+        double n = q.columns, i = std::floor((ndc.x + 1) / 2 * n), j = std::floor((ndc.y + 1) / 2 * n), D = (ndc.z + 1) / 2;
+        a.values = {i, j, D};
+        a.worked = format("x/w = %.5f, y/w = %.5f, z/w = %.5f", ndc.x, ndc.y, ndc.z) +
+                   format(": i = floor((x/w + 1)/2 x %.0f) = %.0f", n, i) + format(", j = %.0f", j) +
+                   format(", D = (z/w + 1)/2 = %.5f", D);
+        return a;
+    }
     if (k == "g") {  // the notes' R(g) on AB against r(f) on ab
         double f = q.fraction, num = f * q.wa, den = (1 - f) * q.wb + f * q.wa;
         a.values = {num / den};
@@ -299,6 +308,7 @@ std::string questionHint(const LessonQuestion& q) {
         {"axis", "n = eye - look, u = up x n, v = n x u, each then divided by its length (the scene panel gives eye, look and up)"},
         {"t", "t = n.(A - S) / n.(V - S): A a point of the floor, n its normal, S the light, V the vertex"},
         {"vprime", "first t = n.(A - S) / n.(V - S), then V' = S + (V - S) t, per coordinate"},
+        {"element", "divide by w first; x/w, y/w and z/w run from -1 to 1, so i = (x/w + 1)/2 times N, rounded down, and the same for j; D = (z/w + 1)/2"},
         {"g", "the screen point a fraction f along ab is a fraction g along AB with g = f wa / ((1 - f) wb + f wa): the far end (the larger w) gets less of the screen"}};
     for (const auto& [kind, hint] : hints)
         if (kind == q.kind) return hint;

@@ -67,6 +67,9 @@ Scene broken(const Scene& scene, const std::string& switchName);  // the scene w
 //   axis A             the scene camera's axis u, v or n as set(eye, look, up) makes it (3 numbers)
 //   t K / vprime K     projection record K's t = n.(A - S) / n.(V - S) (1 number) or its V'
 //                      (3 numbers): Topic 4's projected shadows
+//   element C N        Topic 4's shadow-buffer lookup: the element [i][j] and pseudodepth D of
+//                      light clip coordinates C = (x, y, z, w) in an N x N buffer:
+//                      i = floor((x/w + 1)/2 N), j = floor((y/w + 1)/2 N), D = (z/w + 1)/2
 //   g F WA WB          Topic 3's fraction g along AB in 3D for a fraction f along ab on the
 //                      screen, A and B at clip w = wa and wb: g = f wa / ((1 - f) wb + f wa)
 struct LessonQuestion {
@@ -78,6 +81,7 @@ struct LessonQuestion {
     std::string axis;  // "u", "v" or "n"
     int record = 0;    // t, vprime: the projection record, counted from 0 as the timeline does
     double fraction = 0.5, wa = 1, wb = 1;  // g: f along ab on the screen, and the ends' w
+    glm::dvec4 clip{0, 0, 0, 1};             // element: light clip coordinates (columns: the resolution N)
     double tolerance = 0.01;  // each number of an answer within this of core's
     std::string hint;         // after a wrong answer: which formula, which value to read ("": the kind's)
 };
