@@ -42,7 +42,16 @@ struct Observer {
         if (pa && pb) d->AddLine(*pa, *pb, color, width);
     }
     void text(ImDrawList* d, glm::vec3 p, ImU32 color, const char* s) const {
-        if (auto q = at(p)) d->AddText(ImVec2(q->x + 4, q->y - 14), color, s);
+        if (auto q = at(p)) d->AddText(ImVec2(q->x + 4, q->y - ImGui::GetFontSize() - 2), color, s);
+    }
+    // A label centered a little past the screen point `p`, away from `from` along the line
+    // between them (an axis's name beyond its tip, clear of the axis itself).
+    void textBeyond(ImDrawList* d, ImVec2 from, ImVec2 p, ImU32 color, const char* s) const {
+        float dx = p.x - from.x, dy = p.y - from.y, length = std::sqrt(dx * dx + dy * dy);
+        if (length < 1e-3f) dx = 1, dy = 0, length = 1;
+        ImVec2 size = ImGui::CalcTextSize(s);
+        float away = 0.5f * std::sqrt(size.x * size.x + size.y * size.y) + 4;
+        d->AddText(ImVec2(p.x + dx / length * away - size.x / 2, p.y + dy / length * away - size.y / 2), color, s);
     }
 };
 
@@ -109,13 +118,22 @@ void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axi
         {cam.u(), IM_COL32(255, 80, 80, 255), "u"},
         {cam.v(), IM_COL32(80, 255, 80, 255), "v"},
         {cam.n(), IM_COL32(90, 140, 255, 255), "n"}};
+    std::optional<ImVec2> eye = o.at(e);
+    ImVec2 away(0, 0);  // the axes' mean screen direction: "eye" goes the other way
     for (const auto& a : axes) {
         if (marks.count(a.name)) o.line(d, e, e + a.dir * axis, kHighlight, 9.0f);  // a lesson points to it
         o.line(d, e, e + a.dir * axis, a.color, 3.0f);
-        o.text(d, e + a.dir * axis, a.color, a.name);
+        std::optional<ImVec2> tip = o.at(e + a.dir * axis);
+        if (eye && tip) {
+            o.textBeyond(d, *eye, *tip, a.color, a.name);
+            float dx = tip->x - eye->x, dy = tip->y - eye->y, l = std::max(std::sqrt(dx * dx + dy * dy), 1e-3f);
+            away.x -= dx / l, away.y -= dy / l;
+        }
     }
-    if (auto p = o.at(e)) d->AddCircleFilled(*p, 4, IM_COL32(255, 255, 255, 255));
-    o.text(d, e, IM_COL32(255, 255, 255, 255), "eye");
+    if (eye) {
+        d->AddCircleFilled(*eye, 4, IM_COL32(255, 255, 255, 255));
+        o.textBeyond(d, ImVec2(eye->x - away.x, eye->y - away.y), *eye, IM_COL32(255, 255, 255, 255), "eye");
+    }
 }
 
 // The shadow buffer's light camera (Topic 4): its view volume in yellow, from the light
@@ -358,7 +376,7 @@ void cameraPanel(Session& session, CameraView& view) {
     d->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
     objects(d, o, session.stageScene(), session.timeline());
     lights(d, o, s, center, radius);
-    lessonCamera(d, o, s.camera, radius * 0.25f, glm::length(s.camera.eye() - center) * 1.3f, session.highlights);
+    lessonCamera(d, o, s.camera, radius * 0.4f, glm::length(s.camera.eye() - center) * 1.3f, session.highlights);
     currentVertex(d, o, session);
     projectionRays(d, o, session);
     lightCameraVolume(d, o, session, radius * 2.5f);
