@@ -311,7 +311,24 @@ TEST(Progress, RoundTripsAndABrokenFileStartsAfresh) {
         EXPECT_NE(afresh.note.find("starting with no progress"), std::string::npos) << broken;
     }
     EXPECT_FALSE(saveProgress("/proc/no-such-folder/progress.json", p));
+    // A step far past int (1e300) is held to the last step kept, not cast past int's range.
+    std::ofstream(path) << "{\"lessons\": {\"tiler\": {\"step\": 1e300}, \"gouraud\": {\"step\": -5}}}";
+    Progress far = loadProgress(path);
+    EXPECT_EQ(far.lessons["tiler"].step, 10000);
+    EXPECT_EQ(far.lessons["gouraud"].step, 0);
     std::filesystem::remove_all(dir);
+}
+
+// Finishing "texture" does not finish "rendering-textures", and no id is a prefix of all.
+TEST(Progress, LessonsAreMatchedByTheirIdExactly) {
+    Progress p;
+    p.lessons["texture"].done = true;
+    p.lessons["e"].done = true;
+    p.lessons[""].done = true;
+    EXPECT_TRUE(lessonDone(p, "texture"));
+    EXPECT_FALSE(lessonDone(p, "rendering-textures"));
+    EXPECT_FALSE(lessonDone(p, "shading-model"));
+    EXPECT_FALSE(lessonDone(p, ""));
 }
 
 TEST(Session, ABadSceneKeepsTheOneThatWasOpen) {

@@ -10,6 +10,7 @@
 #include "core/pipeline/pipeline.h"
 #include "core/scene/stage_size.h"
 #include "core/shadow/shadow_reference.h"
+#include "core/texture/texture.h"
 
 namespace rs {
 namespace {
@@ -299,6 +300,41 @@ TEST(Lessons, ABadLessonIsOneLineNamingTheFieldPath) {
                   "scene: no scene file");
     EXPECT_THROW(findLesson(std::string(5000, 'b') + ".json"), LoadError);
     EXPECT_THROW(findLesson("no-such-lesson"), LoadError);
+}
+
+// What the hostile-input attack found (issue 27), each refused in one line naming the field:
+// a slider range past its field's own limits (dragging a resolution slider to 1e7 took
+// 23 GB), a scene nested 70,000 deep (its dump() overflowed the stack), text too long for
+// a panel to draw (ImGui's 16-bit indices), raw control characters.
+TEST(Lessons, HostileLessonsAreRefusedBeforeTheyCostAnything) {
+    const std::string head = R"({"id": "x", "title": "t", "topic": "Topic 2", "scene": "tiler-quad.json", )";
+    expectRefused(head + R"("steps": [{"text": "a"}], "parameters": [{"field": "resolution", "min": 64, "max": 10000000}]})",
+                  "parameters[0].max: must lie within resolution's own limits, 64 to 4096, got 10000000");
+    expectRefused(head + R"("steps": [{"text": "a"}], "parameters": [{"field": "correctEvery", "min": 0, "max": 8}]})",
+                  "parameters[0].min");
+    expectRefused(head + R"("steps": [{"text": "a"}], "parameters": [{"field": "shininess", "min": 1, "max": 200.0001}]})",
+                  "got 200.0001");
+    std::string deep = std::string(70000, '[') + std::string(70000, ']');
+    expectRefused(R"({"id": "x", "title": "t", "topic": "T", "scene": {"objects": )" + deep + R"(}, "steps": [{"text": "a"}]})",
+                  "scene: nests more than 32 levels deep");
+    expectRefused(head + R"("steps": [{"text": ")" + std::string(17000, 'a') + R"("}]})",
+                  "steps[0].text: is 17000 characters long; at most 1200 here");
+    expectRefused(R"({"id": "x", "title": ")" + std::string(20000, 't') + R"(", "topic": "T", "scene": "tiler-quad.json", "steps": [{"text": "a"}]})",
+                  "title: is 20000 characters long");
+    std::string many = "[";
+    for (int i = 0; i < 10000; ++i) many += std::string(i ? ", " : "") + "\"xleft\"";
+    expectRefused(head + R"("steps": [{"text": "a", "highlight": )" + many + "]}]}", "steps[0].highlight: has 10000 entries; at most 64");
+    expectRefused(R"({"id": "x", "title": "t\u001b[31m", "topic": "T", "scene": "tiler-quad.json", "steps": [{"text": "a"}]})",
+                  "title: holds a control character (code 27) at character 2");
+}
+
+// The notes' (int)(s * C) is undefined in C past int's range: s = 600,000 on 4,096 columns
+// is 2.46e9. Core holds it at 2^30 (past the array either way), with no UB (UBSan checks).
+TEST(Lessons, TheNotesIndexPastIntsRangeIsHeld) {
+    EXPECT_EQ(notesTexel(600000.0f, 0.5f, 4096, 2), glm::ivec2(1 << 30, 1));
+    EXPECT_EQ(notesTexel(-600000.0f, 0.5f, 4096, 2), glm::ivec2(-(1 << 30), 1));
+    EXPECT_EQ(notesTexel(0.261f, 0.783f, 600, 400), glm::ivec2(156, 313));  // the notes' example, unchanged
+    EXPECT_EQ(notesTexel(std::nanf(""), 1.0f, 600, 400), glm::ivec2(0, 400));
 }
 
 TEST(Lessons, BreakItSwitchesSetTheClassicBug) {

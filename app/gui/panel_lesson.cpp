@@ -49,9 +49,8 @@ void save(LessonView& view) {
 void lessonChoices(Session& session, LessonView& view) {
     for (std::size_t i = 0; i < view.list.size(); ++i) {
         const auto& [file, title] = view.list[i];
-        bool done = false;
-        for (const auto& [id, p] : view.progress.lessons)
-            if (p.done && file.find(id) != std::string::npos) done = true;
+        // (Done by the lesson's own id, exactly: "texture" is not "rendering-textures".)
+        bool done = i < view.ids.size() && lessonDone(view.progress, view.ids[i]);
         std::string label = std::to_string(i + 1) + ". " + title + (done ? "  (done)" : "");
         if (ImGui::Selectable(label.c_str())) openLesson(session, view, file);
     }
@@ -63,8 +62,10 @@ void lessonList(Session& session, LessonView& view, LayoutState& layout) {
             try {
                 Lesson l = loadLesson(file);
                 view.list.emplace_back(file, l.title + " (" + l.topic + ")");
+                view.ids.push_back(l.id);
             } catch (const std::exception& e) {
-                view.list.emplace_back(file, std::string("(cannot open: ") + e.what() + ")");
+                view.list.emplace_back(file, std::string("(cannot open: ") + std::string(e.what()).substr(0, 200) + ")");
+                view.ids.push_back("");
             }
         }
     const char* current = view.lesson ? view.lesson->title.c_str() : "choose a lesson...";

@@ -172,6 +172,7 @@ struct LessonView {
     bool showExport = false;                      // the export box shown (from the lesson menu)
     std::set<std::string> switchesOn;
     std::vector<std::pair<std::string, std::string>> list;  // lesson files and titles, read once
+    std::vector<std::string> ids;                 // and each one's id ("": it did not load)
     Progress progress;
     std::string progressFile;                     // "" : progress is not kept
     std::string error;                            // a lesson that failed to open, in one line

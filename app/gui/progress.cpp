@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 
 #include "core/io/files.h"
@@ -24,7 +25,9 @@ Progress loadProgress(const std::string& path) {
         nlohmann::json j = nlohmann::json::parse(readTextFile(path, "progress"));
         for (const auto& [id, l] : j.at("lessons").items()) {
             LessonProgress lp;
-            lp.step = std::max(0, std::min(l.value("step", 0), 10000));
+            if (l.contains("step") && !l.at("step").is_number()) throw std::runtime_error(id + ": step is not a number");
+            double step = l.contains("step") ? l.at("step").get<double>() : 0;
+            lp.step = step >= 0 && step <= 10000 ? int(step) : (step > 10000 ? 10000 : 0);  // (1e300 or NaN: no cast past int)
             lp.done = l.value("done", false);
             if (l.contains("answered"))
                 for (const auto& a : l.at("answered")) lp.answered.insert(a.get<std::string>());
@@ -35,6 +38,11 @@ Progress loadProgress(const std::string& path) {
         p.note = path + ": not read (" + std::string(e.what()).substr(0, 120) + "); starting with no progress";
     }
     return p;
+}
+
+bool lessonDone(const Progress& progress, const std::string& id) {
+    auto it = progress.lessons.find(id);
+    return !id.empty() && it != progress.lessons.end() && it->second.done;
 }
 
 bool saveProgress(const std::string& path, const Progress& progress) {

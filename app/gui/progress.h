@@ -27,5 +27,7 @@ struct Progress {
 std::string progressPath();
 Progress loadProgress(const std::string& path);
 bool saveProgress(const std::string& path, const Progress& progress);  // false: not written (the app goes on)
+// Whether lesson `id` is done: its own entry, matched exactly ("" or "e" match nothing).
+bool lessonDone(const Progress& progress, const std::string& id);
 
 }  // namespace rs::gui

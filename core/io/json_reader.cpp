@@ -92,6 +92,32 @@ std::string readString(const Json& value, const JsonPlace& place) {
     return value.get<std::string>();
 }
 
+std::string readText(const Json& value, const JsonPlace& place, std::size_t maxChars) {
+    std::string text = readString(value, place);
+    if (text.size() > maxChars)
+        place.fail("is " + std::to_string(text.size()) + " characters long; at most " + std::to_string(maxChars) + " here");
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        unsigned char c = static_cast<unsigned char>(text[i]);
+        if ((c < 0x20 && c != '\n') || c == 0x7f)
+            place.fail("holds a control character (code " + std::to_string(int(c)) + ") at character " + std::to_string(i + 1));
+    }
+    return text;
+}
+
+int nestingDepth(const Json& value, int limit) {
+    std::vector<std::pair<const Json*, int>> open{{&value, 1}};
+    int deepest = 0;
+    while (!open.empty()) {
+        auto [v, depth] = open.back();
+        open.pop_back();
+        if (!v->is_structured()) continue;
+        deepest = std::max(deepest, depth);
+        if (deepest > limit) return deepest;
+        for (const Json& child : *v) open.push_back({&child, depth + 1});
+    }
+    return deepest;
+}
+
 const Json& readArray(const Json& value, const JsonPlace& place, std::size_t minSize) {
     if (!value.is_array()) place.fail("expected an array, got " + describe(value));
     if (value.size() < minSize)

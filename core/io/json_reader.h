@@ -44,6 +44,13 @@ Json parseJson(const std::string& text, const std::string& file);
 double readNumber(const Json& value, const JsonPlace& place, double lo, double hi);
 int readInteger(const Json& value, const JsonPlace& place, int lo, int hi);
 std::string readString(const Json& value, const JsonPlace& place);
+// A string shown to people (a title, a step's text, a description): at most `maxChars`
+// bytes, and no control characters but the newline, so that nothing echoed or drawn
+// carries raw escape codes or grows past what a panel can draw.
+std::string readText(const Json& value, const JsonPlace& place, std::size_t maxChars);
+// How deep a JSON value nests (arrays and objects), counted without recursion; stops
+// counting past `limit`.
+int nestingDepth(const Json& value, int limit);
 // n numbers within a coordinate's range (or lo..hi); also accepts sizes listed in
 // alsoAccepted (e.g. 4 for RGBA colors).
 std::vector<double> readNumbers(const Json& value, const JsonPlace& place, std::size_t n,

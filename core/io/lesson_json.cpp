@@ -2,6 +2,7 @@
 #include "core/io/lesson_json.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/io/files.h"
@@ -12,11 +13,20 @@ namespace rs {
 
 namespace {
 
+// A list of names (panels, highlights): at most 64, each at most 64 characters.
 std::vector<std::string> readStrings(const Json& value, const JsonPlace& place) {
     std::vector<std::string> out;
     const Json& list = readArray(value, place);
-    for (std::size_t i = 0; i < list.size(); ++i) out.push_back(readString(list[i], place.index(i)));
+    if (list.size() > 64) place.fail("has " + std::to_string(list.size()) + " entries; at most 64 here");
+    for (std::size_t i = 0; i < list.size(); ++i) out.push_back(readText(list[i], place.index(i), 64));
     return out;
+}
+
+// A number as a message shows it: enough digits that 170.0001 is not "170".
+std::string numberText(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", v);
+    return text;
 }
 
 glm::vec3 vec3At(FieldReader& r, const std::string& name) {
@@ -27,12 +37,12 @@ glm::vec3 vec3At(FieldReader& r, const std::string& name) {
 LessonQuestion readQuestion(const Json& value, const JsonPlace& place) {
     FieldReader r(value, place);
     LessonQuestion q;
-    q.id = readString(r.get("id"), r.place("id"));
-    q.ask = readString(r.get("ask"), r.place("ask"));
+    q.id = readText(r.get("id"), r.place("id"), 64);
+    q.ask = readText(r.get("ask"), r.place("ask"), 600);
     (void)r.get("kind");  // required
     q.kind = r.choice("kind", "", questionKinds());
     q.tolerance = r.number("tolerance", 0.01, 0, 1000);
-    if (r.has("hint")) q.hint = readString(r.get("hint"), r.place("hint"));
+    if (r.has("hint")) q.hint = readText(r.get("hint"), r.place("hint"), 600);
     const std::string& k = q.kind;
     auto need = [&](const char* name) {
         if (!r.has(name)) place.field(name).fail("is needed by a \"" + k + "\" question");
@@ -88,6 +98,8 @@ LessonQuestion readQuestion(const Json& value, const JsonPlace& place) {
     return q;
 }
 
+constexpr int kMaxSceneNesting = 32;  // a scene nests five or six levels; 32 leaves room
+
 // A scene: a file's name (beside the lesson, or in assets/scenes), or the scene itself.
 Scene readLessonScene(const Json& scene, const JsonPlace& place, const std::string& file, std::string& sceneFile) {
     if (scene.is_string()) {
@@ -100,6 +112,9 @@ Scene readLessonScene(const Json& scene, const JsonPlace& place, const std::stri
             place.fail("no scene file \"" + name + "\" beside the lesson or in " + (std::filesystem::path(assetsDirectory()) / "scenes").string());
         return loadScene(sceneFile);
     }
+    // (Too deep a scene is refused before it is written out again: dump() recurses.)
+    if (scene.is_object() && nestingDepth(scene, kMaxSceneNesting) > kMaxSceneNesting)
+        place.fail("nests more than " + std::to_string(kMaxSceneNesting) + " levels deep: not a scene");
     if (scene.is_object()) return parseScene(scene.dump(), file + " (" + place.path + ")");
     place.fail("must be a scene file's name or a scene, not " + describe(scene));
 }
@@ -111,9 +126,9 @@ Lesson parseLesson(const std::string& text, const std::string& file) {
     FieldReader r(document, JsonPlace{file, ""});
     Lesson lesson;
     lesson.file = file;
-    lesson.id = readString(r.get("id"), r.place("id"));
-    lesson.title = readString(r.get("title"), r.place("title"));
-    lesson.topic = readString(r.get("topic"), r.place("topic"));
+    lesson.id = readText(r.get("id"), r.place("id"), 64);
+    lesson.title = readText(r.get("title"), r.place("title"), 200);
+    lesson.topic = readText(r.get("topic"), r.place("topic"), 200);
     // The scene: a file's name, or the scene itself.
     lesson.scene = readLessonScene(r.get("scene"), r.place("scene"), file, lesson.sceneFile);
     if (r.has("panels")) {
@@ -130,7 +145,7 @@ Lesson parseLesson(const std::string& text, const std::string& file) {
         step.at = s.has("at") ? readString(s.get("at"), s.place("at")) : "start";
         std::string wrong = checkPlace(step.at);
         if (!wrong.empty()) s.place("at").fail(wrong);
-        step.text = readString(s.get("text"), s.place("text"));
+        step.text = readText(s.get("text"), s.place("text"), 1200);
         if (s.has("scene")) step.scene = readLessonScene(s.get("scene"), s.place("scene"), file, step.sceneFile);
         if (s.has("highlight")) {
             step.highlight = readStrings(s.get("highlight"), s.place("highlight"));
@@ -159,6 +174,14 @@ Lesson parseLesson(const std::string& text, const std::string& file) {
             parameter.lo = p.number("min", 0, -kMaxCoordinate, kMaxCoordinate);
             parameter.hi = p.number("max", 1, -kMaxCoordinate, kMaxCoordinate);
             if (!(parameter.lo < parameter.hi)) p.place("max").fail("must be greater than min");
+            // (Within the field's own limits: a resolution slider to 1e7 would ask for 1e14 elements.)
+            ParameterLimits limits = parameterLimits(parameter.field);
+            auto limit = [&](const char* end, double v) {
+                if (v < limits.lo || v > limits.hi)
+                    p.place(end).fail("must lie within " + parameter.field + "'s own limits, " + numberText(limits.lo) + " to " +
+                                      numberText(limits.hi) + ", got " + numberText(v));
+            };
+            limit("min", parameter.lo), limit("max", parameter.hi);
             p.finish();
             lesson.parameters.push_back(parameter);
         }
@@ -170,7 +193,7 @@ Lesson parseLesson(const std::string& text, const std::string& file) {
             LessonSwitch sw;
             (void)p.get("name");
             sw.name = p.choice("name", "", switchNames());
-            sw.says = readString(p.get("says"), p.place("says"));
+            sw.says = readText(p.get("says"), p.place("says"), 400);
             p.finish();
             lesson.switches.push_back(sw);
         }

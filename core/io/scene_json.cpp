@@ -345,7 +345,7 @@ Scene parseScene(const std::string& text, const std::string& file) {
     Scene scene;
     FieldReader r(document, JsonPlace{file, ""});
     if (r.has("description"))  // free text for the lesson (the app shows it); not rendered
-        scene.description = readString(r.get("description"), r.place("description"));
+        scene.description = readText(r.get("description"), r.place("description"), 4000);
     readImageSettings(r, scene);
     Context context{std::filesystem::path(file).parent_path(), {}, {}, scene.convention};
     readLighting(r, scene, context);

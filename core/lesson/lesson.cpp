@@ -122,6 +122,15 @@ const std::vector<std::string>& lessonParameters() {
     return names;
 }
 
+ParameterLimits parameterLimits(const std::string& field) {
+    if (field == "shininess") return {1e-6, 200};
+    if (field == "resolution") return {64, 4096};
+    if (field == "correctEvery") return {2, 1024};
+    if (field == "bias") return {0, 1};
+    if (field == "xAngle" || field == "yAngle") return {-360, 360};
+    return {-1e7, 1e7};  // lightX, lightY, lightZ: a coordinate
+}
+
 std::string checkPlace(const std::string& at) {
     Place p;
     if (parsePlace(at, p)) return "";

@@ -110,6 +110,11 @@ const std::vector<std::string>& lessonPanels();     // the panel names a lesson 
 // model in a lesson that shows it, else the values); then the lesson's panels.
 std::vector<std::string> stepFocus(const Lesson& lesson, const LessonStep& step);
 const std::vector<std::string>& lessonParameters(); // the parameter fields it may give
+// The range a parameter's slider may span: its field's own limits, as a scene file takes
+// them (shininess 0 < f <= 200, resolution 64..4096, correctEvery 2..1024, bias 0..1,
+// angles -360..360, the light within +-1e7).
+struct ParameterLimits { double lo, hi; };
+ParameterLimits parameterLimits(const std::string& field);
 // The names a step may highlight: a panel (lessonPanels), or what a panel draws: in the
 // stage view ybott, ytop, xl, xr, xleft, xright, colorleft, colorright, colorinc, c, pixel,
 // corners, texcoords, V, V', F', profile (the intensity along the inspected row); in the values panel and the inspector any of these that

@@ -7,7 +7,13 @@
 namespace rs {
 
 glm::ivec2 notesTexel(float s, float t, int columns, int rows) {
-    return glm::ivec2(int(s * float(columns)), int(t * float(rows)));  // (int)(s * C), (int)(t * R)
+    // (int)(s * C), (int)(t * R), truncated toward zero as C does; a product past int's range
+    // (undefined in C) is held at +-2^30, far past the array either way, and NaN reads [0].
+    auto truncated = [](double v) {
+        if (!(v == v)) return 0;
+        return int(std::clamp(std::trunc(v), -1073741824.0, 1073741824.0));
+    };
+    return glm::ivec2(truncated(double(s) * columns), truncated(double(t) * rows));
 }
 
 float repeatFraction(float s) {
