@@ -1,6 +1,9 @@
 // Image files: round trips, the notes' BMP, and writes that never leave half a file.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -48,7 +51,7 @@ std::string readError(const std::string& path) {
     return "";
 }
 
-std::string writeBytes(const std::string& name, const std::string& bytes) {
+std::string tempFile(const std::string& name, const std::string& bytes) {
     std::string path = (std::filesystem::temp_directory_path() / name).string();
     std::ofstream(path, std::ios::binary) << bytes;
     return path;
@@ -61,12 +64,12 @@ TEST(ImageIo, ADamagedPngIsOneLineInWords) {
     std::size_t idat = png.find("IDAT");
     ASSERT_NE(idat, std::string::npos);
     for (std::size_t i = idat + 8; i < idat + 200 && i < png.size(); ++i) png[i] = char(png[i] ^ 0x5a);
-    std::string path = writeBytes("rasterstep_damaged.png", png);
+    std::string path = tempFile("rasterstep_damaged.png", png);
     std::string e = readError(path);
     EXPECT_EQ(e.rfind(path + ": cannot read the PNG image: ", 0), 0u) << e;
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
     // Cut short: the file ends inside its image data.
-    path = writeBytes("rasterstep_truncated.png", png.substr(0, idat + 40));
+    path = tempFile("rasterstep_truncated.png", png.substr(0, idat + 40));
     e = readError(path);
     EXPECT_EQ(e.rfind(path + ": cannot read the PNG image: ", 0), 0u) << e;
     std::filesystem::remove(path);
@@ -81,10 +84,10 @@ TEST(ImageIo, EmptyAndAbsurdSizesAreRefusedBeforeDecoding) {
         for (int i = 0; i < 4; ++i) b[18 + i] = char((w >> (8 * i)) & 0xff), b[22 + i] = char((h >> (8 * i)) & 0xff);
         return b;
     };
-    std::string path = writeBytes("rasterstep_zero.bmp", withWidth(0, 128));
+    std::string path = tempFile("rasterstep_zero.bmp", withWidth(0, 128));
     std::string e = readError(path);
     EXPECT_EQ(e.rfind(path + ": cannot read the BMP image: ", 0), 0u) << e;
-    path = writeBytes("rasterstep_huge.bmp", withWidth(100000, 100000));
+    path = tempFile("rasterstep_huge.bmp", withWidth(100000, 100000));
     e = readError(path);
     EXPECT_EQ(e.rfind(path + ": cannot read the BMP image: ", 0), 0u) << e;
     EXPECT_NE(e.find("declares 100000 x 100000 pixels; an image must be 1 to 8192 pixels a side"), std::string::npos) << e;
@@ -97,7 +100,7 @@ TEST(ImageIo, EmptyAndAbsurdSizesAreRefusedBeforeDecoding) {
 // Only PNG and BMP reach stb: the fuzzer found signed overflow in stb's PNM reader, on a
 // "P5" header with a 70-digit width.
 TEST(ImageIo, OnlyPngAndBmpAreDecoded) {
-    std::string path = writeBytes("rasterstep_pnm.pgm", "P5\n 5\n" + std::string(70, '9') + "\n255\n");
+    std::string path = tempFile("rasterstep_pnm.pgm", "P5\n 5\n" + std::string(70, '9') + "\n255\n");
     std::string e = readError(path);
     EXPECT_EQ(e, path + ": cannot read the image: it is neither a PNG nor a BMP file (its first bytes say which)");
     std::filesystem::remove(path);
@@ -115,7 +118,7 @@ TEST(ImageIo, AChunkLongerThanTheFileIsRefusedBeforeDecoding) {
     e = readError(std::string(RASTERSTEP_SOURCE_DIR) + "/tests/fuzz/corpus/image/bmp-short-header");
     EXPECT_NE(e.find("cannot read the BMP image: the file ends inside its BMP header"), std::string::npos) << e;
     std::string bmp = readTextFile(kAssets + "mandrill.bmp", "image");
-    path = writeBytes("rasterstep_cut.bmp", bmp.substr(0, bmp.size() / 2));
+    path = tempFile("rasterstep_cut.bmp", bmp.substr(0, bmp.size() / 2));
     e = readError(path);
     EXPECT_NE(e.find("cannot read the BMP image: it holds fewer pixels than its size says"), std::string::npos) << e;
     std::filesystem::remove(path);
@@ -126,6 +129,40 @@ TEST(ImageIo, FailedWriteLeavesNothingBehind) {
     std::filesystem::remove_all(folder);
     EXPECT_THROW(writePng(folder + "/out.png", Image(4, 4)), std::runtime_error);
     EXPECT_FALSE(std::filesystem::exists(folder));
+}
+
+// What the attack found (issue 27): a full disk cut a PNG short and render said "wrote";
+// -o onto a pipe, a device or a link replaced it with a file.
+TEST(ImageIo, AWriteAFullDiskCutsShortIsAFailure) {
+    EXPECT_FALSE(writeBytes("/dev/full", std::string(40000, 'x')));  // (ENOSPC at the flush, as a full disk)
+    std::string ok = (std::filesystem::temp_directory_path() / "rasterstep_bytes.bin").string();
+    EXPECT_TRUE(writeBytes(ok, std::string(40000, 'x')));
+    EXPECT_EQ(std::filesystem::file_size(ok), 40000u);
+    std::filesystem::remove(ok);
+}
+
+TEST(ImageIo, OnlyARegularFileIsReplaced) {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / ("rasterstep_not_regular_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::string fifo = (dir / "pipe.png").string(), link = (dir / "link.png").string(), target = (dir / "target.txt").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    writeTextFile(target, "keep");
+    fs::create_symlink(target, link);
+    for (const std::string& path : {fifo, link, dir.string()}) {
+        try {
+            writePng(path, Image(4, 4));
+            ADD_FAILURE() << path << " was replaced";
+        } catch (const std::runtime_error& e) {
+            EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+    EXPECT_EQ(fs::file_size(target), 4u);  // what the link points to, untouched
+    EXPECT_THROW(writePng(dir.string() + "/", Image(4, 4)), std::runtime_error);
+    fs::remove_all(dir);
 }
 
 TEST(ImageIo, WriteReplacesWholeFileAtomically) {

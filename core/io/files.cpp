@@ -35,7 +35,24 @@ std::string readTextFile(const std::string& path, const std::string& what) {
 
 std::string readBinaryFile(const std::string& path, const std::string& what) { return readTextFile(path, what); }
 
+bool writeBytes(const std::string& path, const std::string& bytes) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return false;
+    bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    ok = std::fflush(f) == 0 && ok;
+    ok = std::fclose(f) == 0 && ok;
+    return ok;
+}
+
 void writeAtomically(const std::string& path, const std::function<bool(const std::string&)>& write) {
+    // Only a file is replaced: not a device, a pipe, a folder or a symbolic link (writing
+    // through a rename would put a file where the system's /dev/null was).
+    namespace fs = std::filesystem;
+    std::error_code error;
+    fs::file_status there = fs::symlink_status(path, error);
+    if (fs::exists(there) && !fs::is_regular_file(there))
+        throw std::runtime_error(path + ": is not a regular file (a device, a pipe, a folder or a link): not replaced");
+    if (!path.empty() && path.back() == '/') throw std::runtime_error(path + ": names a folder, not a file");
     // A temporary name beside the target, unique to this process.
     std::string temporary = path + ".tmp-" + std::to_string(::getpid());
     if (!write(temporary)) {
@@ -50,11 +67,7 @@ void writeAtomically(const std::string& path, const std::function<bool(const std
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {
-    writeAtomically(path, [&](const std::string& temporary) {
-        std::ofstream out(temporary, std::ios::binary);
-        out << text;
-        return bool(out.flush());
-    });
+    writeAtomically(path, [&](const std::string& temporary) { return writeBytes(temporary, text); });
 }
 
 }  // namespace rs

@@ -21,6 +21,9 @@ std::string readBinaryFile(const std::string& path, const std::string& what);
 // temporary file to path. Throws std::runtime_error naming path on failure, and
 // removes the temporary file.
 void writeAtomically(const std::string& path, const std::function<bool(const std::string&)>& write);
+// Writes `bytes` to `path` and says whether every one of them reached it: fwrite, fflush and
+// fclose all checked (a full disk fails one of them; /dev/full fails them all).
+bool writeBytes(const std::string& path, const std::string& bytes);
 
 // Writes text atomically (for SVG, CSV, JSON outputs).
 void writeTextFile(const std::string& path, const std::string& text);

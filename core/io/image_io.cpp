@@ -141,9 +141,13 @@ Image decodeImage(const std::string& bytes, const std::string& name) {
 }
 
 void writePng(const std::string& path, const Image& image) {
-    writeAtomically(path, [&](const std::string& temporary) {
-        return stbi_write_png(temporary.c_str(), image.width, image.height, 3, image.rgb.data(), image.width * 3) != 0;
-    });
+    // (Encoded in memory, then written with every byte checked: stbi_write_png's own file
+    // writing reports success for a file a full disk cut short.)
+    std::string png;
+    auto append = [](void* to, void* data, int size) { static_cast<std::string*>(to)->append(static_cast<char*>(data), std::size_t(size)); };
+    if (!stbi_write_png_to_func(append, &png, image.width, image.height, 3, image.rgb.data(), image.width * 3))
+        throw std::runtime_error(path + ": cannot encode the PNG");
+    writeAtomically(path, [&](const std::string& temporary) { return writeBytes(temporary, png); });
 }
 
 }  // namespace rs
