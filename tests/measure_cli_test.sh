@@ -67,4 +67,10 @@ set -e
 [ "$code" = 2 ] || { echo "FAIL: --family colour exited $code"; exit 1; }
 [ "$(wc -l <"$work/err")" = 1 ] && grep -q 'unknown family "colour"' "$work/err" || { echo "FAIL: $(cat "$work/err")"; exit 1; }
 [ ! -e "$work/none.svg" ] || { echo "FAIL: a chart was written for bad input"; exit 1; }
+set +e
+"$cli" measure --budget nan --svg "$work/none.svg" >"$work/out" 2>"$work/err"
+code=$?
+set -e
+[ "$code" = 2 ] && [ "$(wc -l <"$work/err")" = 1 ] && grep -q -- "--budget" "$work/err" || { echo "FAIL: --budget nan exited $code: $(cat "$work/err")"; exit 1; }
+[ ! -e "$work/none.svg" ] || { echo "FAIL: a chart was written for --budget nan"; exit 1; }
 echo "measure: bad input refused"

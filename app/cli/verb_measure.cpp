@@ -75,6 +75,7 @@ Action addMeasureVerb(CLI::App& app) {
         for (const std::string& f : o->families)  // before anything is loaded or a folder made
             if (std::find(measureFamilies().begin(), measureFamilies().end(), f) == measureFamilies().end())
                 throw UsageError("--family: unknown family \"" + f + "\" (shading, stepping, filtering or shadows)");
+        if (o->budget != o->budget) throw UsageError("--budget: expected an RMSE from 0 to 1e6, got nan");  // (NaN passes a range)
         MeasureOptions options;
         options.families = o->families;
         options.quick = o->quick;
