@@ -264,6 +264,17 @@ expect render-notes-one-line one_line_error "16 x 16 would do"
 check render-no-note 0 "$cli" render "$src/assets/scenes/textured-cube.json" -o "$work/full.png"
 expect render-no-note-quiet test ! -s "$work/err"
 
+# render --shading all writes all three or none (issue 27: OUT-flat.png was left behind
+# when OUT-gouraud.png could not be written); a pipe given as -o is refused, left a pipe.
+mkdir -p "$work/all" "$work/all/out-gouraud.png"
+check render-all-or-none 1 "$cli" render "$src/assets/scenes/lit-sphere.json" --shading all -o "$work/all/out.png"
+expect render-all-or-none-line one_line_error "out-gouraud.png"
+expect render-all-or-none-nothing-left test -z "$(ls "$work/all" | grep -v '^out-gouraud.png$')"
+mkfifo "$work/pipe.png"
+check render-onto-pipe 1 "$cli" render "$src/assets/scenes/tiler-quad.json" -o "$work/pipe.png"
+expect render-onto-pipe-line one_line_error "not a regular file"
+expect render-onto-pipe-still-a-pipe test -p "$work/pipe.png"
+
 # lesson: the list, a lesson's steps and answers as core computes them; a bad id is one line.
 check lesson-list 0 "$cli" lesson
 expect lesson-list-eleven test "$(wc -l <"$work/out")" = 11

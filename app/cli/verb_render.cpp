@@ -1,7 +1,11 @@
 // app/cli/verb_render.cpp: `rasterstep-cli render SCENE.json -o OUT.png [--shading M|all]
 // [--convention C] [--size WxH]`: the scene through core's own pipeline (the fast path).
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "app/cli/scene_options.h"
 #include "app/cli/verbs.h"
@@ -41,16 +45,42 @@ Action addRenderVerb(CLI::App& app) {
             std::cerr << line << "\n";
         }
         prepareOutput(options->output);
+        // Every picture under a name of its own first, then all renamed at once: one that
+        // cannot be written leaves none of the others behind (nor replaces what was there).
+        std::vector<std::pair<std::string, std::string>> written;  // partial name, final name
+        std::vector<std::string> said;
+        auto discard = [&] {
+            for (const auto& [partial, path] : written) std::remove(partial.c_str());
+        };
+        for (ShadingMode mode : modes) {  // (a name that is not a file's is refused before anything is written)
+            std::string path = modes.size() > 1 ? withSuffix(options->output, shadingName(mode)) : options->output;
+            std::error_code ec;
+            auto there = std::filesystem::symlink_status(path, ec);
+            if (std::filesystem::exists(there) && !std::filesystem::is_regular_file(there))
+                throw std::runtime_error(path + ": is not a regular file (a device, a pipe, a folder or a link): not replaced");
+        }
         for (ShadingMode mode : modes) {
             scene.shading = mode;
             std::string path = modes.size() > 1 ? withSuffix(options->output, shadingName(mode)) : options->output;
             Image image = render(scene);
-            writePng(path, image);
-            std::cout << "wrote " << path << " (" << image.width << " x " << image.height << ", "
-                      << shadingName(mode) << " shading, "
-                      << (scene.convention == Convention::opengl ? "opengl" : "textbook")
-                      << " convention, core's tiler)\n";
+            std::string partial = modes.size() > 1 ? path + ".partial-" + std::to_string(::getpid()) + ".png" : path;
+            try {
+                writePng(partial, image);
+            } catch (const std::exception&) {
+                discard();
+                throw;
+            }
+            written.emplace_back(partial, path);
+            said.push_back("wrote " + path + " (" + std::to_string(image.width) + " x " + std::to_string(image.height) + ", " +
+                           shadingName(mode) + " shading, " + (scene.convention == Convention::opengl ? "opengl" : "textbook") +
+                           " convention, core's tiler)");
         }
+        for (const auto& [partial, path] : written)
+            if (partial != path && std::rename(partial.c_str(), path.c_str()) != 0) {
+                discard();
+                throw std::runtime_error(path + ": cannot write");
+            }
+        for (const std::string& line : said) std::cout << line << "\n";
         return 0;
     };
 }
