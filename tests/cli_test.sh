@@ -270,6 +270,11 @@ mkdir -p "$work/all" "$work/all/out-gouraud.png"
 check render-all-or-none 1 "$cli" render "$src/assets/scenes/lit-sphere.json" --shading all -o "$work/all/out.png"
 expect render-all-or-none-line one_line_error "out-gouraud.png"
 expect render-all-or-none-nothing-left test -z "$(ls "$work/all" | grep -v '^out-gouraud.png$')"
+# trace's bounds read as whole numbers (a 309-digit bound before), 2^63 refused.
+check trace-from-negative 2 "$cli" trace "$src/assets/scenes/tiler-quad.json" --from -1
+expect trace-from-negative-line one_line_error "not in range 0 to 1125899906842624"
+check trace-count-huge 2 "$cli" trace "$src/assets/scenes/tiler-quad.json" --count 9223372036854775808
+expect trace-count-huge-line one_line_error "--count"
 mkfifo "$work/pipe.png"
 check render-onto-pipe 1 "$cli" render "$src/assets/scenes/tiler-quad.json" -o "$work/pipe.png"
 expect render-onto-pipe-line one_line_error "not a regular file"

@@ -69,8 +69,10 @@ Action addTraceVerb(CLI::App& app) {
     CLI::App* verb = app.add_subcommand("trace", "Print the recorded timeline as JSON lines, one record a line");
     addSceneOptions(verb, options->scene);
     verb->add_option("--stage", options->stage, "Only this stage's records")->check(CLI::IsMember({"projection", "vertex", "raster"}));
-    verb->add_option("--from", options->from, "Skip the first K records (of the chosen stage)")->check(CLI::NonNegativeNumber);
-    verb->add_option("--count", options->count, "Print at most N records")->check(CLI::NonNegativeNumber);
+    verb->add_option("--from", options->from, "Skip the first K records (of the chosen stage)")
+        ->check(CLI::Range(std::int64_t(0), std::int64_t(1) << 50));
+    verb->add_option("--count", options->count, "Print at most N records")
+        ->check(CLI::Range(std::int64_t(0), std::int64_t(1) << 50));
     verb->add_flag("--summary", options->summary, "Print one JSON object of counts (steps, records, double fills)");
     return [options]() {
         Scene scene = loadWithOptions(options->scene);
