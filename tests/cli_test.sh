@@ -283,6 +283,13 @@ expect render-onto-pipe-still-a-pipe test -p "$work/pipe.png"
 # lesson: the list, a lesson's steps and answers as core computes them; a bad id is one line.
 check lesson-list 0 "$cli" lesson
 expect lesson-list-eleven test "$(wc -l <"$work/out")" = 11
+# A folder with one broken lesson: the good ones listed, the bad one named, exit 1.
+mkdir -p "$work/lessons"
+cp "$src/lessons/02-tiler.json" "$src/lessons/03-gouraud.json" "$work/lessons/"
+echo '{"id": "broken", "title": ' >"$work/lessons/04-broken.json"
+check lesson-list-one-broken 1 env RASTERSTEP_LESSONS="$work/lessons" "$cli" lesson
+expect lesson-list-good-ones-listed test "$(wc -l <"$work/out")" = 2
+expect lesson-list-bad-one-named one_line_error "04-broken.json"
 check lesson-gouraud 0 "$cli" lesson gouraud
 expect lesson-gouraud-answer grep -q "answer: -0.025 0.00423077 0.00576923" "$work/out"
 check lesson-step 0 "$cli" lesson tiler --step 2

@@ -24,11 +24,19 @@ Action addLessonVerb(CLI::App& app) {
     verb->add_option("--step", o->step, "Only this step (1-based)")->check(CLI::Range(1, 1000));
     return [o]() {
         if (o->id.empty()) {
+            // Every lesson that loads is listed; one that does not is named on stderr, one line
+            // each, and the list ends in exit 1 (not half a list and exit 2).
+            int bad = 0;
             for (const std::string& file : lessonFiles()) {
-                Lesson l = loadLesson(file);
-                std::cout << l.id << ": " << l.title << " (" << l.topic << ")\n";
+                try {
+                    Lesson l = loadLesson(file);
+                    std::cout << l.id << ": " << l.title << " (" << l.topic << ")\n";
+                } catch (const std::exception& e) {
+                    std::cerr << "rasterstep-cli: " << e.what() << "\n";
+                    ++bad;
+                }
             }
-            return 0;
+            return bad ? 1 : 0;
         }
         Lesson lesson = loadLesson(findLesson(o->id));
         if (o->step > int(lesson.steps.size()))
