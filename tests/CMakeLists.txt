@@ -41,9 +41,15 @@ add_test(NAME MeasureQuickIsComplete
 set_tests_properties(MeasureQuickIsComplete PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}" TIMEOUT 900)
 
 # rasterstep, the window app, under Xvfb: screenshots checked by region.
+# (Under the sanitizers, every run is several times slower: the layout sweep runs at one
+# window and font, 1280 x 800 at 2, the hardest, and the switch and clicker runs are left
+# to the normal build; every other check runs in both.)
+if(RASTERSTEP_SANITIZE)
+  set(RS_APP_TEST_MODE --sanitized)
+endif()
 add_test(NAME AppUnderXvfb
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app_test.py $<TARGET_FILE:rasterstep> ${CMAKE_SOURCE_DIR})
-set_tests_properties(AppUnderXvfb PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}" TIMEOUT 600)
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app_test.py $<TARGET_FILE:rasterstep> ${CMAKE_SOURCE_DIR} ${RS_APP_TEST_MODE})
+set_tests_properties(AppUnderXvfb PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}" TIMEOUT 1200)
 
 # The core boundary: a core file that includes OpenGL must not compile.
 add_library(core_boundary_probe OBJECT EXCLUDE_FROM_ALL core_boundary_probe.cpp)

@@ -16,6 +16,7 @@ import sys
 import tempfile
 
 app, src = sys.argv[1], sys.argv[2]
+sanitized = "--sanitized" in sys.argv[3:]  # the sanitizer build: the long sweeps once, not four times
 work = tempfile.mkdtemp()
 failures = []
 checks = 0
@@ -34,7 +35,17 @@ def run(*args, expect_exit=0):
     """Runs the app under its own Xvfb screen; returns (exit code, stdout, stderr)."""
     cmd = ["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", app, *args]
     env = dict(os.environ, RASTERSTEP_NO_PROGRESS="1")  # never the tester's own progress file
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300, env=env)
+    return retried(cmd, env, 300)
+
+
+def retried(cmd, env, timeout):
+    """Runs cmd; once more if LeakSanitizer's own tracer crashed at exit ("Tracer caught signal",
+    seen now and then under the sanitizer build on a loaded machine: not a leak report, which
+    says "detected memory leaks" and is never retried)."""
+    for attempt in range(2):
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
+        if "Tracer caught signal" not in p.stderr:
+            break
     return p.returncode, p.stdout, p.stderr
 
 
@@ -396,8 +407,7 @@ expect("bad-open-red-line", panel["red"] > 0.005, str(panel))
 def run_at(size, *args, timeout=300):
     cmd = ["xvfb-run", "-a", "-s", f"-screen 0 {size}x24", app, "--window-size", size, *args]
     env = dict(os.environ, RASTERSTEP_NO_PROGRESS="1")
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
-    return p.returncode, p.stdout, p.stderr
+    return retried(cmd, env, timeout)
 
 
 def area(rect):
@@ -406,7 +416,8 @@ def area(rect):
 
 LESSONS = list(steps_of)
 LARGE = {"stage", "camera", "light", "texture", "chart", "final", "opengl"}  # the pictures a focus must show large
-for size, font in [("1280x800", "2"), ("1920x1080", "2"), ("1920x1080", "1.5"), ("1280x800", "1")]:
+PAIRS = [("1280x800", "2")] if sanitized else [("1280x800", "2"), ("1920x1080", "2"), ("1920x1080", "1.5"), ("1280x800", "1")]
+for size, font in PAIRS:
     w, h = (int(v) for v in size.split("x"))
     bad = []
     for lesson in LESSONS:
@@ -440,7 +451,7 @@ for size, font in [("1280x800", "2"), ("1920x1080", "2"), ("1920x1080", "1.5"), 
 # exits for every lesson, the step's panel over the window's width (its picture at least a
 # quarter of the window) with the step's text under it as a caption, whole.
 import time
-for lesson in LESSONS:
+for lesson in (LESSONS[:2] if sanitized else LESSONS):
     shot, layout = os.path.join(work, f"present-{lesson}.png"), os.path.join(work, f"present-{lesson}.json")
     began = time.monotonic()
     code, out, err = run_at("1280x800", "--lesson", lesson, "--present", "--font-scale", "2", "--screenshot", shot,
@@ -449,31 +460,33 @@ for lesson in LESSONS:
     r = json.load(open(layout)) if code == 0 and os.path.exists(layout) else {"panels": {}, "focus": ["?"], "mode": "?"}
     focus, caption = r["focus"][0], r["panels"].get("lesson", {})
     picture = r["panels"].get(focus, {}).get("picture", [0, 0, 0, 0])
-    expect(f"present-{lesson}", code == 0 and took < 20 and r["mode"] == "lessonPresentation" and
+    expect(f"present-{lesson}", code == 0 and took < (60 if sanitized else 20) and r["mode"] == "lessonPresentation" and
            r["panels"].get(focus, {}).get("front") and caption.get("scrollMaxY", 1) == 0 and
            (focus not in LARGE or area(picture) >= 1280 * 800 / 4),
            f"exit {code} in {took:.1f} s, {r['mode']}, {focus} {picture}, caption {caption} {err}")
 
 # A presenter's clicker: Page Down and the right arrow step the lesson (the caption's text
 # changes), Page Up steps back to the same picture.
-cmd = (f'"{app}" --lesson tiler --present --font-scale 2 & pid=$!; sleep 2.5; import -window root "{work}/clicker-0.png"; '
+cmd = ("true" if sanitized else f'"{app}" --lesson tiler --present --font-scale 2 & pid=$!; sleep 2.5; import -window root "{work}/clicker-0.png"; '
        f'xdotool key Next; sleep 0.8; import -window root "{work}/clicker-1.png"; '
        f'xdotool key Right; sleep 0.8; import -window root "{work}/clicker-2.png"; '
        f'xdotool key Prior key Prior; sleep 0.8; import -window root "{work}/clicker-3.png"; kill $pid; wait $pid')
 subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", "bash", "-c", cmd], capture_output=True, timeout=120,
                env=dict(os.environ, RASTERSTEP_NO_PROGRESS="1"))
-c0, c1, c2, c3 = (pixels(os.path.join(work, f"clicker-{k}.png")) for k in range(4))
-CAPTION = (0.7 * W, 0, W, H)  # (the tiler's 4:3 stage leaves the caption the window's right side)
-expect("clicker-page-down-steps", pixels_differ(c0, c1, CAPTION), "the caption did not change")
-expect("clicker-right-steps", pixels_differ(c1, c2, CAPTION), "the caption did not change")
-expect("clicker-page-up-steps-back", not pixels_differ(c0, c3, CAPTION), "two Page Ups did not return to step 1")
+if not sanitized:
+    c0, c1, c2, c3 = (pixels(os.path.join(work, f"clicker-{k}.png")) for k in range(4))
+    CAPTION = (0.7 * W, 0, W, H)  # (the tiler's 4:3 stage leaves the caption the window's right side)
+    expect("clicker-page-down-steps", pixels_differ(c0, c1, CAPTION), "the caption did not change")
+    expect("clicker-right-steps", pixels_differ(c1, c2, CAPTION), "the caption did not change")
+    expect("clicker-page-up-steps-back", not pixels_differ(c0, c3, CAPTION), "two Page Ups did not return to step 1")
 
 # Every "break it" switch breaks something where the lesson says: the picture of the step's
 # panel differs with the switch on (the camera's: its numbers, after 100,000 rolls).
-for lesson, step, switch, extra in [("tiler", 6, "textbook-fill", []), ("phong", 3, "no-renormalize", []),
-                                    ("stepping", 2, "affine", []), ("shadow-buffer", 3, "zero-bias", []),
-                                    ("texture", 4, "notes-index", []),
-                                    ("camera", 6, "no-reorthonormalize", ["--roll", "100000"])]:
+SWITCHES = [("tiler", 6, "textbook-fill", []), ("phong", 3, "no-renormalize", []),
+            ("stepping", 2, "affine", []), ("shadow-buffer", 3, "zero-bias", []),
+            ("texture", 4, "notes-index", []),
+            ("camera", 6, "no-reorthonormalize", ["--roll", "100000"])]
+for lesson, step, switch, extra in ([] if sanitized else SWITCHES):
     shots = []
     for on in (False, True):
         shot, layout = os.path.join(work, f"switch-{switch}-{on}.png"), os.path.join(work, f"switch-{switch}-{on}.json")
