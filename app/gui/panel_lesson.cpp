@@ -40,8 +40,13 @@ Scene sceneFor(const LessonView& view, const LessonStep& step) {
     return s;
 }
 
+// (A save that fails, a read-only or full disk, is said in the band; the lesson goes on.)
 void save(LessonView& view) {
-    if (!view.progressFile.empty()) saveProgress(view.progressFile, view.progress);
+    if (view.progressFile.empty()) return;
+    bool saved = saveProgress(view.progressFile, view.progress);
+    std::string failed = view.progressFile + ": progress not saved (is the folder writable, the disk full?)";
+    if (!saved) view.progress.note = failed;
+    else if (view.progress.note == failed) view.progress.note.clear();
 }
 
 // Every lesson as a line to click ("2. Flat shading and the tiler (Topic 2)  (done)"): the
