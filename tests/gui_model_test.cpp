@@ -581,6 +581,52 @@ TEST(Layout, FollowsTheFontAndTilesTheWindowAtLectureSizes) {
 
 // A collapsed group keeps its title bar and its neighbour takes the room; a splitter
 // dragged moves the boundary by as many pixels, and never past the minimum.
+// A lesson's step decides the layout: its first panel in front in the main area (the
+// first tab of the group on the left), the lesson alone in a band on the right at least
+// 34 characters wide, every panel in exactly one group; the second panel under the band's
+// text when its contents leave eight lines (1920 x 1080 at font 2, 400 px of lesson), else
+// a tab of the focus's group (1280 x 800 at font 2, 560 px of lesson).
+TEST(Layout, ALessonsStepPutsItsPanelInFrontAndTheLessonInABand) {
+    LessonFocus focus{{Panel::stage, Panel::values}, 0, 400, 4.0f / 3};
+    for (glm::vec2 size : {glm::vec2(1280, 800), glm::vec2(1920, 1080)}) {
+        Layout l = layoutFor(size, 26, {}, focus);
+        EXPECT_EQ(l.mode, LayoutMode::lesson);
+        const Group* main = l.find(Panel::stage);
+        ASSERT_NE(main, nullptr);
+        EXPECT_EQ(main->panels.front(), Panel::stage);  // the first tab: in front
+        EXPECT_EQ(main->rect.position.x, 0);
+        const Group* band = l.find(Panel::lesson);
+        ASSERT_NE(band, nullptr);
+        EXPECT_EQ(band->panels, std::vector<Panel>{Panel::lesson});
+        EXPECT_GE(band->rect.size.x, kBandChars * charWidth(26) - 0.5f);
+        EXPECT_NEAR(band->rect.position.x + band->rect.size.x, size.x, 0.5f);
+        for (int p = 0; p < kPanelCount; ++p) {
+            int holders = 0;
+            for (const Group& g : l.groups) holders += int(std::count(g.panels.begin(), g.panels.end(), Panel(p)));
+            EXPECT_EQ(holders, 1) << panelTitle(Panel(p));
+        }
+    }
+    Layout large = layoutFor({1920, 1080}, 26, {}, focus);
+    const Group* wide = large.find(Panel::values);
+    ASSERT_NE(wide, nullptr);
+    EXPECT_EQ(wide->panels, std::vector<Panel>{Panel::values});  // its own group, in the band
+    EXPECT_GT(wide->rect.position.x, 1000);
+    focus.bandContent = 560;
+    Layout narrow = layoutFor({1280, 800}, 26, {}, focus);
+    EXPECT_EQ(narrow.find(Panel::values), narrow.find(Panel::stage));  // a tab beside the stage
+    // "all panels" gives the usual columns back; presenting, the focus and the caption only.
+    LayoutState free;
+    free.freeLayout = true;
+    EXPECT_EQ(layoutFor({1280, 800}, 26, free, focus).mode, LayoutMode::narrow);
+    LayoutState presenting;
+    presenting.presentation = true;
+    Layout p = layoutFor({1280, 800}, 26, presenting, focus);
+    EXPECT_EQ(p.mode, LayoutMode::lessonPresentation);
+    EXPECT_EQ(p.groups.size(), 2u);
+    ASSERT_NE(p.find(Panel::stage), nullptr);
+    EXPECT_EQ(p.find(Panel::values), nullptr);
+}
+
 TEST(Layout, CollapsedGroupsGiveTheirRoomAndSplittersMoveBoundaries) {
     glm::vec2 size(1280, 800);
     LayoutState state;
