@@ -169,6 +169,23 @@ float errorAfterMillionMoves(bool keepOrthonormal) {
     return frameError(cam);
 }
 
+// The camera view's drift readout is core's: |u|, |v|, |n| and the dot products, the
+// worst of them as frameError finds it; after 100,000 of the notes' rolls by 1 degree with
+// nothing after them, |u| is off by over 1e-4, and re-orthonormalized by under 1e-5.
+TEST(Camera, DriftIsTheFramesLengthsAndDots) {
+    for (bool keep : {true, false}) {
+        Camera cam = notesCamera();
+        cam.keepOrthonormal = keep;
+        for (int k = 0; k < 100000; ++k) cam.roll(1.0f);
+        Camera::Drift d = cam.drift();
+        EXPECT_FLOAT_EQ(d.worst, frameError(cam));
+        EXPECT_FLOAT_EQ(d.lengths[0], glm::length(cam.u()));
+        EXPECT_FLOAT_EQ(d.dots[0], glm::dot(cam.u(), cam.v()));
+        if (keep) EXPECT_LT(d.worst, 1e-5f);
+        else EXPECT_GT(std::abs(d.lengths[0] - 1), 1e-4f);
+    }
+}
+
 TEST(Camera, StaysOrthonormalAfterMillionMoves) {
     float error = errorAfterMillionMoves(true);
     std::printf("frame error after 1e6 moves, re-orthonormalized: %g\n", error);

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -137,14 +138,20 @@ LessonFocus lessonFocus(const Views& v, const Session& session, float width) {
         if (p == Panel::light) focus.aspect = 1;
         if (p == Panel::texture && !stage.textures.empty())
             focus.aspect = float(stage.textures[0].columns) / float(std::max(stage.textures[0].rows, 1));
-        if (p == Panel::camera || p == Panel::chart) focus.aspect = 2;
+        // (Wide, or text: the caption under it. The Model view's sliders and bars want the width.)
+        if (p == Panel::camera || p == Panel::chart || p == Panel::shading || p == Panel::values || p == Panel::inspector ||
+            p == Panel::scene || p == Panel::timeline)
+            focus.aspect = 2;
     }
     return focus;
 }
 
 // One frame's panels, laid out for the window's size and the font's.
 void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
+    // (Presenting a lesson: the layout below is lessonPresentation, and the panels leave out
+    // their controls.)
     bool presenting = v.lesson.lesson && v.comfort.layout.presentation && !v.comfort.layout.freeLayout;
+    presentingLesson() = presenting;
     lessonKeys(keys, session, v.lesson, presenting);
     KeyPresses timelineKeyPresses;  // (presenting a lesson, the arrows step the lesson, not the timeline)
     for (const KeyPress& k : keys)
@@ -190,7 +197,6 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     for (const auto& [n, p] : exportablePanels())
         if (session.highlights.count(n)) marked.insert(p);
     Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout, focus);
-    presentingLesson() = l.mode == LayoutMode::lessonPresentation;
     v.mode = l.mode;
     v.focus = focus.panels;
     drawGroups(l, v.comfort.layout, [&](Panel p) {
@@ -218,42 +224,30 @@ std::string layoutReport(const Views& v, const Session& session) {
     const FrameReport& r = frameReport();
     ImGuiIO& io = ImGui::GetIO();
     static const char* modes[] = {"wide", "narrow", "presentation", "lesson", "lessonPresentation"};
-    auto rect = [](const PanelRect& p) {
-        char b[96];
-        std::snprintf(b, sizeof b, "[%.0f, %.0f, %.0f, %.0f]", p.min.x, p.min.y, p.max.x, p.max.y);
-        return std::string(b);
-    };
+    auto rect = [](const PanelRect& p) { return nlohmann::json::array({p.min.x, p.min.y, p.max.x, p.max.y}); };
     auto name = [](Panel p) {
         for (const auto& [n, q] : exportablePanels())
             if (q == p) return n;
         return std::string("?");
     };
-    auto quoted = [](const std::string& text) {
-        std::string out = "\"";
-        for (char c : text) {
-            if (c == '"' || c == '\\') out += '\\';
-            if (static_cast<unsigned char>(c) >= 0x20) out += c;
-        }
-        return out + "\"";
-    };
-    std::string out = "{\"window\": [" + std::to_string(int(io.DisplaySize.x)) + ", " + std::to_string(int(io.DisplaySize.y)) +
-                      "], \"font\": " + std::to_string(ImGui::GetFontSize()) + ", \"mode\": \"" + modes[int(v.mode)] + "\"";
-    out += ", \"lesson\": " + quoted(v.lesson.lesson ? v.lesson.lesson->id : "") + ", \"step\": " + std::to_string(v.lesson.step + 1);
-    out += ", \"scene\": " + quoted(session.path()) + ", \"focus\": [";
-    for (std::size_t i = 0; i < v.focus.size(); ++i) out += (i ? ", " : "") + quoted(name(v.focus[i]));
-    out += "], \"panels\": {";
-    bool first = true;
+    nlohmann::json out = {{"window", {int(io.DisplaySize.x), int(io.DisplaySize.y)}},
+                          {"font", ImGui::GetFontSize()},
+                          {"mode", modes[int(v.mode)]},
+                          {"lesson", v.lesson.lesson ? v.lesson.lesson->id : ""},
+                          {"step", v.lesson.step + 1},
+                          {"scene", session.path()},
+                          {"focus", nlohmann::json::array()},
+                          {"panels", nlohmann::json::object()},
+                          {"labelOverlaps", r.labelOverlaps},
+                          {"brokenNumbers", r.brokenNumbers},
+                          {"notes", r.notes}};
+    for (Panel p : v.focus) out["focus"].push_back(name(p));
     for (const auto& [p, shown] : r.panels) {
-        out += std::string(first ? "" : ", ") + quoted(name(p)) + ": {\"window\": " + rect(shown.window) +
-               ", \"front\": " + (shown.front ? "true" : "false") + ", \"scrollMaxY\": " + std::to_string(shown.scrollMaxY);
-        if (shown.picture) out += ", \"picture\": " + rect(*shown.picture);
-        out += "}";
-        first = false;
+        nlohmann::json& j = out["panels"][name(p)];
+        j = {{"window", rect(shown.window)}, {"front", shown.front}, {"scrollMaxY", shown.scrollMaxY}};
+        if (shown.picture) j["picture"] = rect(*shown.picture);
     }
-    out += "}, \"labelOverlaps\": " + std::to_string(r.labelOverlaps) + ", \"brokenNumbers\": " + std::to_string(r.brokenNumbers) +
-           ", \"notes\": [";
-    for (std::size_t i = 0; i < r.notes.size(); ++i) out += (i ? ", " : "") + quoted(r.notes[i]);
-    return out + "]}\n";
+    return out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 // The picture to save: the window, or only the panel asked for (its window's rectangle, in

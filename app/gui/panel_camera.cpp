@@ -237,13 +237,11 @@ void viewMatrix(const Camera& cam) {
 // How far u, v, n are from orthonormal: each length and each pair's dot product, which
 // re-orthonormalizing keeps at 1 and 0 to float's precision and the notes' code lets drift.
 void drift(Session& session, const Camera& cam) {
-    glm::vec3 u = cam.u(), v = cam.v(), n = cam.n();
-    float worst = std::max({std::abs(glm::length(u) - 1), std::abs(glm::length(v) - 1), std::abs(glm::length(n) - 1),
-                            std::abs(glm::dot(u, v)), std::abs(glm::dot(v, n)), std::abs(glm::dot(n, u))});
+    Camera::Drift drift = cam.drift();  // (core's)
     char line[200];
-    std::snprintf(line, sizeof line, "|u| = %.6f  |v| = %.6f  |n| = %.6f  u.v = %.1e  v.n = %.1e  n.u = %.1e", glm::length(u),
-                  glm::length(v), glm::length(n), glm::dot(u, v), glm::dot(v, n), glm::dot(n, u));
-    ImVec4 color = worst > 1e-3f ? ImVec4(1, 0.45f, 0.45f, 1) : ImGui::GetStyleColorVec4(ImGuiCol_Text);
+    std::snprintf(line, sizeof line, "|u| = %.6f  |v| = %.6f  |n| = %.6f  u.v = %.1e  v.n = %.1e  n.u = %.1e", drift.lengths[0],
+                  drift.lengths[1], drift.lengths[2], drift.dots[0], drift.dots[1], drift.dots[2]);
+    ImVec4 color = drift.worst > 1e-3f ? ImVec4(1, 0.45f, 0.45f, 1) : ImGui::GetStyleColorVec4(ImGuiCol_Text);
     ImGui::PushStyleColor(ImGuiCol_Text, color);
     textWrapped("%s%s", line, cam.keepOrthonormal ? "" : "  (not re-orthonormalized: drifting)");
     ImGui::PopStyleColor();
@@ -362,7 +360,8 @@ void cameraPanel(Session& session, CameraView& view) {
     // is taller), then the numbers under it: eye, u, v, n, the matrix V, the last key.
     ImVec2 size = ImGui::GetContentRegionAvail();
     float line = ImGui::GetTextLineHeightWithSpacing();
-    size.y = std::max(size.y - 12 * line, size.y * 0.68f);
+    size.y = presentingLesson() ? std::max(size.y - 5 * line, size.y * 0.68f)  // (presenting: the view first of all)
+                                : std::max(size.y - 12 * line, size.y * 0.68f);
     if (size.x < 8 || size.y < 8) return cameraNumbers(session, s.camera, view);
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("observer", size);

@@ -139,7 +139,9 @@ void shadingPanel(Session& session, ShadingView& view) {
     ImVec2 avail = ImGui::GetContentRegionAvail();
     // (The canvas takes 62% of the width, as tall as the panel allows under it six lines of
     // coefficients; the cross-section keeps its shape, `side` wide.)
-    float cw = std::max(avail.x * 0.62f, 6 * line), ch = std::clamp(avail.y - 6 * line, 4 * line, cw * 0.75f);
+    // Presenting, the canvas takes the panel's height (the coefficients scroll under it).
+    float cw = std::max(avail.x * 0.62f, 6 * line);
+    float ch = std::clamp(avail.y - (presentingLesson() ? 1 : 6) * line, 4 * line, cw * 0.75f);
     float side = std::min(cw, ch / 0.6f);
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("model", ImVec2(cw, ch));

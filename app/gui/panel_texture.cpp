@@ -186,7 +186,8 @@ void texturePanel(Session& session, TextureView& view) {
         ImGui::Dummy(ImVec2(1, 1));
         ImGui::Text("%s, %d x %d texels", texture.name.c_str(), texture.columns, texture.rows);
     }
-    if (ImGui::CollapsingHeader("stepping, filter, decal or modulate") && textureControls(session)) session.changed();
+    if (!presentingLesson() && ImGui::CollapsingHeader("stepping, filter, decal or modulate") && textureControls(session))
+        session.changed();  // (presenting: the picture alone)
 }
 
 }  // namespace rs::gui

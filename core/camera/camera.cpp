@@ -1,6 +1,7 @@
 // core/camera/camera.cpp: the notes' camera1, member by member (Topic 5).
 #include "core/camera/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -99,6 +100,14 @@ glm::mat4 Camera::projectionMatrix() const {
     P[2][3] = -1.0f;
     P[3][2] = 2 * farDist_ * nearDist_ / (nearDist_ - farDist_);
     return P;
+}
+
+Camera::Drift Camera::drift() const {
+    Drift d;
+    d.lengths = glm::vec3(glm::length(u_), glm::length(v_), glm::length(n_));
+    d.dots = glm::vec3(glm::dot(u_, v_), glm::dot(v_, n_), glm::dot(n_, u_));
+    for (int i = 0; i < 3; ++i) d.worst = std::max({d.worst, std::abs(d.lengths[i] - 1), std::abs(d.dots[i])});
+    return d;
 }
 
 }  // namespace rs

@@ -52,6 +52,16 @@ public:
     float nearDist() const { return nearDist_; }
     float farDist() const { return farDist_; }
 
+    // How far u, v, n are from orthonormal (the drift the notes' code has after many turns
+    // in float): each axis's length and each pair's dot product, and the worst of
+    // | |a| - 1 | and |a . b|.
+    struct Drift {
+        glm::vec3 lengths{1};  // |u|, |v|, |n|
+        glm::vec3 dots{0};     // u.v, v.n, n.u
+        float worst = 0;
+    };
+    Drift drift() const;
+
 private:
     void rotate(glm::vec3& a, glm::vec3& b, float angle);
     void afterRotation();
