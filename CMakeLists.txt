@@ -12,6 +12,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# The browser build (tools/web, docs/web.md): core and the app only, by emscripten.
+if(EMSCRIPTEN)
+  add_subdirectory(app/web)
+  return()
+endif()
+
 option(RASTERSTEP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(RASTERSTEP_FUZZ)
   # The fuzz targets and everything they link: AddressSanitizer, UndefinedBehaviorSanitizer
@@ -42,6 +48,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 set(RASTERSTEP_ASSETS ${CMAKE_SOURCE_DIR}/assets)
+set(RASTERSTEP_LESSONS_DIR ${CMAKE_SOURCE_DIR}/lessons)
 
 add_subdirectory(core)
 add_subdirectory(app)

@@ -8,6 +8,7 @@ add_library(rs_core STATIC
   scene/mesh.cpp
   scene/scene.cpp
   scene/stage_size.cpp
+  scene/fingerprint.cpp
   image/compare.cpp
   raster/edges.cpp
   raster/polygon_shape.cpp
@@ -63,4 +64,4 @@ add_library(rs_core_io STATIC
 target_link_libraries(rs_core_io PUBLIC rs_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB rs_warnings)
 target_compile_options(rs_core_io PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
 target_compile_definitions(rs_core_io PRIVATE RASTERSTEP_ASSETS="${RASTERSTEP_ASSETS}"
-                                           RASTERSTEP_LESSONS="${CMAKE_SOURCE_DIR}/lessons")
+                                           RASTERSTEP_LESSONS="${RASTERSTEP_LESSONS_DIR}")

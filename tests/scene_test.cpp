@@ -1,6 +1,10 @@
 // Scene defaults and resizing (what `--size WxH` does).
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <set>
+
+#include "core/scene/fingerprint.h"
 #include "core/scene/scene.h"
 
 namespace rs {
@@ -32,6 +36,69 @@ TEST(Scene, ResizeKeepsAnAspectTheSceneFixed) {
     scene.aspectFromImage = false;
     resize(scene, 100, 100);
     EXPECT_FLOAT_EQ(scene.camera.aspect(), 2.0f);
+}
+
+}  // namespace
+}  // namespace rs
+
+// The fingerprint names the browser's shipped OpenGL images (docs/web.md): a change to any
+// field the pictures depend on must change it, and equal scenes must share it.
+namespace rs {
+namespace {
+
+Scene fingerprinted() {
+    Scene s;
+    s.lights.push_back(Light{});
+    Object o;
+    o.mesh = makeCube();
+    s.objects.push_back(o);
+    Texture t;
+    t.name = "checks";
+    t.columns = t.rows = 2;
+    t.texels = {{0, 0, 0}, {255, 255, 255}, {255, 255, 255}, {0, 0, 0}};
+    s.textures.push_back(t);
+    s.screenPolygons.push_back(ScreenPolygon{{{0, 0}, {4, 0}, {0, 4}}, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}});
+    return s;
+}
+
+TEST(Fingerprint, EqualScenesShareItAndEveryEditChangesIt) {
+    const Scene base = fingerprinted();
+    const std::uint64_t f = sceneFingerprint(base);
+    EXPECT_EQ(sceneFingerprint(fingerprinted()), f);
+    EXPECT_EQ(fingerprintName(0x1234abcdULL), "000000001234abcd");
+    // Each edit below is one a lesson's slider, switch or the app's editor makes.
+    std::vector<std::pair<const char*, std::function<void(Scene&)>>> edits = {
+        {"width", [](Scene& s) { s.width = 641; }},
+        {"shading", [](Scene& s) { s.shading = ShadingMode::phong; }},
+        {"convention", [](Scene& s) { s.convention = Convention::textbook; }},
+        {"renormalize", [](Scene& s) { s.renormalize = false; }},
+        {"correctEvery", [](Scene& s) { s.correctEvery = 8; }},
+        {"camera roll", [](Scene& s) { s.camera.roll(1); }},
+        {"light", [](Scene& s) { s.lights[0].position.x = 0.5f; }},
+        {"shininess", [](Scene& s) { s.materials[0].shininess = 2; }},
+        {"spin", [](Scene& s) { s.yAngle = 1e-6f; }},
+        {"shadow bias", [](Scene& s) { s.shadows.bias = 0.001f; }},
+        {"resolution", [](Scene& s) { s.shadows.resolution = 512; }},
+        {"one texel", [](Scene& s) { s.textures[0].texels[3].g = 1; }},
+        {"a vertex", [](Scene& s) { s.objects[0].mesh.positions[5].z += 1e-6f; }},
+        {"a face's order", [](Scene& s) { std::swap(s.objects[0].mesh.faces[0][0], s.objects[0].mesh.faces[0][1]); }},
+        {"filter", [](Scene& s) { s.objects[0].texture.filter = TextureFilter::linear; }},
+        {"a corner", [](Scene& s) { s.screenPolygons[0].vertices[1].x = 4.25f; }},
+        {"a color", [](Scene& s) { s.screenPolygons[0].colors[2].b = 0.5f; }},
+        {"another light", [](Scene& s) { s.lights.push_back(Light{}); }},
+    };
+    std::set<std::uint64_t> seen{f};
+    for (const auto& [name, edit] : edits) {
+        Scene s = base;
+        edit(s);
+        std::uint64_t g = sceneFingerprint(s);
+        EXPECT_NE(g, f) << name;
+        EXPECT_TRUE(seen.insert(g).second) << name << " collides with an earlier edit";
+    }
+    // -0 and +0 draw alike, so they fingerprint alike.
+    Scene negative = base;
+    negative.xAngle = -0.0f;
+    EXPECT_EQ(sceneFingerprint(negative), f);
 }
 
 }  // namespace

@@ -1,9 +1,17 @@
 // app/gui/gl_image.cpp: texture upload, and glref into a framebuffer object.
 #include "app/gui/gl_image.h"
 
+#ifdef __EMSCRIPTEN__
+#include <filesystem>
+
+#include "core/io/image_io.h"
+#include "core/io/scene_json.h"
+#include "core/scene/fingerprint.h"
+#else
 #include <GL/glext.h>
 
 #include "app/glref/glref.h"
+#endif
 
 namespace rs::gui {
 
@@ -29,6 +37,29 @@ void GlTexture::upload(const Image& image) {
     width_ = image.width;
     height_ = image.height;
 }
+
+#ifdef __EMSCRIPTEN__
+
+GlrefTarget::~GlrefTarget() = default;
+
+void GlrefTarget::resize(int, int) {}
+
+Image GlrefTarget::draw(const Scene& scene) {
+    lookedFor_ = assetsDirectory() + "/gl/" + fingerprintName(sceneFingerprint(scene)) + ".png";
+    std::error_code ec;
+    shipped_ = std::filesystem::exists(lookedFor_, ec);
+    if (!shipped_) return Image(0, 0);
+    try {
+        Image image = readImage(lookedFor_);
+        shipped_ = image.width == scene.width && image.height == scene.height;
+        return shipped_ ? image : Image(0, 0);
+    } catch (const std::exception&) {
+        shipped_ = false;
+        return Image(0, 0);
+    }
+}
+
+#else
 
 GlrefTarget::~GlrefTarget() {
     if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
@@ -69,5 +100,7 @@ Image GlrefTarget::draw(const Scene& scene) {
     glDisable(GL_DEPTH_TEST);
     return image;
 }
+
+#endif
 
 }  // namespace rs::gui

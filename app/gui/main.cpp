@@ -30,12 +30,17 @@
 #include <vector>
 
 #include "app/gui/panels.h"
+#ifdef __EMSCRIPTEN__
+#include "app/gui/web.h"
+#else
 #include "app/gui/soak.h"
+#endif
 #include "app/gui/window.h"
 #include "core/io/files.h"
 #include "core/io/image_io.h"
 #include "core/io/lesson_json.h"
 #include "core/io/scene_json.h"
+#include "core/scene/fingerprint.h"
 
 namespace rs::gui {
 
@@ -71,6 +76,7 @@ struct Options {
     int rolls = 0;               // after the first frame, roll the scene's camera this many times (the R key)
     bool chart = false;          // start a quick measurement and show the chart
     int chartPick = -1;          // once measured, open this point as a click would
+    std::string glSet;           // write glref's picture of every shipped scene and lesson step here, then exit
 };
 
 // "A-B" (or "A") as the 1-based steps of a lesson of n steps, or a UsageError naming the option.
@@ -240,7 +246,10 @@ std::string layoutReport(const Views& v, const Session& session) {
                           {"panels", nlohmann::json::object()},
                           {"labelOverlaps", r.labelOverlaps},
                           {"brokenNumbers", r.brokenNumbers},
-                          {"notes", r.notes}};
+                          {"notes", r.notes},
+                          {"error", session.error()},
+                          {"lessonError", v.lesson.error},
+                          {"glShipped", v.opengl.target.shipped()}};
     for (Panel p : v.focus) out["focus"].push_back(name(p));
     for (const auto& [p, shown] : r.panels) {
         nlohmann::json& j = out["panels"][name(p)];
@@ -390,6 +399,52 @@ bool exportFrame(Session& session, Views& v, const Window& window, bool& failed)
     return true;
 }
 
+#ifndef __EMSCRIPTEN__
+// --gl-set DIR: glref's picture of every shipped scene and of every lesson's step, each
+// "break it" switch on alone too, as DIR/FINGERPRINT.png (the scene's fingerprint, the one
+// the session's final scene has in the browser's page, which reads them: docs/web.md).
+int writeGlSet(Session& session, Views& v, const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (!std::filesystem::is_directory(dir)) throw std::runtime_error("--gl-set: cannot make the folder " + dir);
+    std::set<std::string> written;
+    long long bytes = 0;
+    auto draw = [&] {
+        session.update();
+        std::string name = fingerprintName(sceneFingerprint(session.finalScene()));
+        if (!written.insert(name).second) return;
+        std::string file = dir + "/" + name + ".png";
+        writePng(file, v.opengl.target.draw(session.finalScene()));
+        bytes += (long long)std::filesystem::file_size(file, ec);
+    };
+    std::vector<std::string> scenes;
+    for (const char* folder : {"/scenes", "/scenes/failures"})
+        for (const auto& e : std::filesystem::directory_iterator(assetsDirectory() + folder))
+            if (e.path().extension() == ".json") scenes.push_back(e.path().string());
+    std::sort(scenes.begin(), scenes.end());
+    for (const std::string& file : scenes) {
+        if (!session.open(file)) throw std::runtime_error("--gl-set: " + session.error());
+        draw();
+    }
+    int steps = 0;
+    for (const std::string& file : lessonFiles()) {
+        if (!openLesson(session, v.lesson, file, 0)) throw std::runtime_error("--gl-set: " + v.lesson.error);
+        for (int k = 0; k < int(v.lesson.lesson->steps.size()); ++k, ++steps) {
+            goToLessonStep(session, v.lesson, k);
+            draw();
+            for (const LessonSwitch& sw : v.lesson.lesson->switches) {
+                setLessonSwitch(session, v.lesson, sw.name, true);
+                draw();
+                setLessonSwitch(session, v.lesson, sw.name, false);
+            }
+        }
+    }
+    std::printf("rasterstep: wrote %zu OpenGL pictures to %s (%zu scenes, %d lesson steps with each switch; %.1f MB)\n",
+                written.size(), dir.c_str(), scenes.size(), steps, double(bytes) / 1e6);
+    return 0;
+}
+#endif
+
 int run(const Options& o) {
     bool headless = !o.screenshot.empty() || o.benchFrames > 0 || o.soakSeconds > 0 || !o.exportFrames.empty();
     if (!o.exportFrames.empty() && o.lesson.empty()) throw std::runtime_error("--export-frames: needs --lesson (its steps are the frames)");
@@ -409,6 +464,7 @@ int run(const Options& o) {
     views.playback.stepsPerSecond = o.rate;
     views.stage.edit = o.edit;
     views.playback.loop = o.benchFrames > 0 || o.soakSeconds > 0;
+#ifndef __EMSCRIPTEN__
     std::optional<Soak> soak;
     if (o.soakSeconds > 0) {
         std::string scenes = assetsDirectory() + "/scenes/";
@@ -416,6 +472,10 @@ int run(const Options& o) {
                                                              scenes + "tiler-quad.json", scenes + "shared-edge.json",
                                                              scenes + "cube-directional.json"});
     }
+#endif
+#ifndef __EMSCRIPTEN__
+    if (!o.glSet.empty()) return writeGlSet(session, views, o.glSet);
+#endif
     views.lesson.progressFile = std::getenv("RASTERSTEP_NO_PROGRESS") ? "" : progressPath();
     if (!views.lesson.progressFile.empty()) views.lesson.progress = loadProgress(views.lesson.progressFile);
     if (!o.lesson.empty()) {
@@ -468,7 +528,8 @@ int run(const Options& o) {
     Pacer pacer;
     Clock::time_point last = Clock::now();
     int frame = 0;  // frames counted towards --frames (not while a --chart measurement runs or panels come forward)
-    while (!window.shouldClose()) {
+    // One frame: input, update, draw, present; an exit code once the program is done.
+    auto oneFrame = [&]() -> std::optional<int> {
         // (Frames count once the panels asked for are in view: they come forward in a frame.)
         if (!views.chart.job && views.reveal.empty()) ++frame;
         Clock::time_point start = Clock::now();
@@ -501,6 +562,9 @@ int run(const Options& o) {
             rollMany(session.scene().camera, o.rolls);
             session.changed();
         }
+#ifdef __EMSCRIPTEN__
+        web::update(session, views.lesson, views.reveal);  // the page's own: files opened, the address, the test hook
+#endif
         if (collectMeasure(views.chart) && o.chartPick >= 0) pickMeasured(session, views.chart, o.chartPick);
         session.update();
         views.playback.advance(session, std::min(dt, 0.1));
@@ -524,19 +588,33 @@ int run(const Options& o) {
             return 0;
         }
         window.present();
+#ifndef __EMSCRIPTEN__
         if (soak && !soak->step(session, window)) return soak->report() ? 0 : 1;
+#endif
 
         // Measure, or wait.
         if (o.benchFrames > 0) {
             cpu.push_back((processSeconds() - cpuStart) * 1e3);
             wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-            if (int(cpu.size()) == o.benchFrames) break;
+            if (int(cpu.size()) == o.benchFrames) {
+                printBench(o, session, window, cpu, wall);
+                return 0;
+            }
             window.waitEvents(0);
         } else {
+#ifndef __EMSCRIPTEN__  // (the browser calls each frame itself: web::runFrames)
             pacer.wait(window, views.playback, start, headless, views.lesson.exporting.has_value());
+#endif
         }
-    }
-    if (o.benchFrames > 0) printBench(o, session, window, cpu, wall);
+        return std::nullopt;
+    };
+#ifdef __EMSCRIPTEN__
+    (void)pacer;
+    web::attach(&window, [&] { return layoutReport(views, session); });
+    web::runFrames([&] { return oneFrame(); }, [&] { return views.playback.playing || views.chart.job || !views.reveal.empty(); });
+#endif
+    while (!window.shouldClose())
+        if (std::optional<int> done = oneFrame()) return *done;
     return 0;
 }
 
@@ -589,6 +667,8 @@ int main(int argc, char** argv) {
     app.add_flag("--chart", o.chart, "start a quick measurement of every method (speed against accuracy) and show the chart");
     app.add_option("--chart-pick", o.chartPick, "with --chart: once measured, open point N as clicking it does")
         ->check(CLI::Range(0, 100000));
+    app.add_option("--gl-set", o.glSet, "write OpenGL's (glref's) picture of every shipped scene and lesson step "
+                   "(each switch on too) to DIR/FINGERPRINT.png, then exit: the browser build's OpenGL view (docs/web.md)");
     app.add_option("--rate", o.rate, "playing rate, steps per second")->check(CLI::Range(rs::gui::kSlowestRate, rs::gui::kFastestRate));
     try {
         app.parse(argc, argv);

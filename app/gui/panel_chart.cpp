@@ -80,6 +80,17 @@ void controls(ChartView& view) {
 }  // namespace
 
 bool collectMeasure(ChartView& view) {
+    if (view.job && view.job->stepping && !view.job->finished) {  // (one thread: a point a frame)
+        Measurement& m = *view.job->stepping;
+        m.step();
+        view.job->done = m.done(), view.job->total = m.total();
+        view.job->what = m.next();
+        if (m.finished() || view.job->cancel) {
+            if (!m.finished()) markPareto(m.points());
+            view.job->result = std::move(m.points());
+            view.job->finished = true;
+        }
+    }
     if (!view.job || !view.job->finished) return false;
     {
         std::lock_guard<std::mutex> lock(view.job->mutex);
@@ -87,7 +98,7 @@ bool collectMeasure(ChartView& view) {
     }
     view.note = std::to_string(view.points.size()) + " points measured";
     view.picked = -1;
-    view.job->thread.join();
+    if (view.job->thread.joinable()) view.job->thread.join();
     view.job.reset();
     return true;
 }
@@ -119,6 +130,12 @@ void startMeasure(ChartView& view, bool quick, int repeats) {
         job->what = what;
     };
     options.cancelled = [job] { return bool(job->cancel); };
+#ifdef __EMSCRIPTEN__
+    job->stepping = std::make_unique<Measurement>(options);
+    job->total = job->stepping->total();
+    job->what = job->stepping->next();
+    return;
+#endif
     job->thread = std::thread([job, options] {
         std::vector<MeasurePoint> points = measure(options);
         markPareto(points);

@@ -15,6 +15,9 @@
 #include <GLFW/glfw3.h>
 
 #include "app/gui/panels.h"
+#ifdef __EMSCRIPTEN__
+#include "app/gui/web.h"
+#endif
 #include "core/io/lesson_json.h"
 #include "core/io/load_error.h"
 
@@ -45,6 +48,9 @@ void save(LessonView& view) {
     if (view.progressFile.empty()) return;
     bool saved = saveProgress(view.progressFile, view.progress);
     std::string failed = view.progressFile + ": progress not saved (is the folder writable, the disk full?)";
+#ifdef __EMSCRIPTEN__
+    if (saved) web::progressSaved();
+#endif
     if (!saved) view.progress.note = failed;
     else if (view.progress.note == failed) view.progress.note.clear();
 }

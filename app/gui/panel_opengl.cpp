@@ -13,6 +13,7 @@ void openglPanel(const Session& session, OpenGLView& view) {
     // Draw once per revision: glref into the framebuffer object, then compare.
     if (view.shown != session.revision()) {
         Image gl = view.target.draw(session.finalScene());
+        if (gl.width == 0) gl = Image(session.finalImage().width, session.finalImage().height);  // (none shipped: web)
         view.comparison = compare(session.finalImage(), gl);
         view.texture.upload(gl);
         view.heat.upload(heatMap(session.finalImage(), gl));
@@ -42,6 +43,21 @@ void openglPanel(const Session& session, OpenGLView& view) {
             return;
         }
     }
+#ifdef __EMSCRIPTEN__
+    // The browser has no OpenGL 1.x: the picture is glref's, made by the desktop build of
+    // this very scene, or there is none (docs/web.md).
+    if (!view.target.shipped()) {
+        textWrapped("No OpenGL picture of this scene: a browser has no OpenGL 1.x fixed function to draw it. The page "
+                    "carries the pictures the desktop build's OpenGL (Mesa, glref) made of every shipped scene and "
+                    "lesson step, and this scene, as it is now, is not one of them (it was edited, or opened from a "
+                    "file). The desktop app draws it: rasterstep --scene FILE.");
+        return;
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    textWrapped("OpenGL's picture as the desktop build drew it (Mesa's llvmpipe, glref) of this same scene; the "
+                "browser compares it with core's.");
+    ImGui::PopStyleColor();
+#endif
     ImGui::Checkbox("difference heat map", &view.heatMap);
     tip("Show where core's image and OpenGL's differ, brighter where they differ more");
     const Comparison& c = view.comparison;

@@ -105,6 +105,7 @@ struct MeasureJob {
     std::mutex mutex;                 // guards what and result
     std::string what;                 // the point being measured
     std::vector<MeasurePoint> result;
+    std::unique_ptr<Measurement> stepping;  // the browser's page: no thread, a point between frames
     ~MeasureJob() {
         cancel = true;  // the point under way finishes, then it stops
         if (thread.joinable()) thread.join();

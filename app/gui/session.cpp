@@ -19,7 +19,7 @@ bool Session::open(const std::string& path) {
     // Parse into a new scene; the open one is replaced only if this one loads whole.
     Scene loaded;
     try {
-        loaded = loadScene(path);
+        loaded = loadSceneOrModel(path);
     } catch (const std::exception& e) {
         error_ = e.what();
         return false;

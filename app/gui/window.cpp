@@ -1,7 +1,11 @@
 // app/gui/window.cpp: GLFW + ImGui set-up and the frame around the panels.
 #include "app/gui/window.h"
 
+#ifdef __EMSCRIPTEN__
+#include <GLES3/gl3.h>
+#else
 #include <GL/gl.h>
+#endif
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -10,24 +14,34 @@
 #include <cfloat>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
+#ifndef __EMSCRIPTEN__
 #include "app/glref/glref.h"
+#endif
 
 namespace rs::gui {
 
 namespace {
 std::string glfwError() {
+#ifdef __EMSCRIPTEN__
+    return "the browser gave no WebGL 2 context";  // (emscripten's GLFW is 3.2: no glfwGetError)
+#else
     const char* text = nullptr;
     glfwGetError(&text);
     return text ? text : "unknown GLFW error";
+#endif
 }
 }  // namespace
 
 Window::Window(int width, int height, const std::string& title) {
     if (!glfwInit()) throw std::runtime_error("cannot open a window: " + glfwError());
+#ifndef __EMSCRIPTEN__
     // OpenGL 3.0, compatibility: ImGui's renderer and glref's fixed function, together.
+    // (In the browser: WebGL 2, as the link options ask; glref's pictures are shipped.)
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+#endif
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!window_) {
@@ -51,7 +65,11 @@ Window::Window(int width, int height, const std::string& title) {
     ImGui::GetIO().IniFilename = nullptr;  // the layout is computed; nothing to save
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
+#ifdef __EMSCRIPTEN__
+    ImGui_ImplOpenGL3_Init("#version 300 es");
+#else
     ImGui_ImplOpenGL3_Init("#version 130");
+#endif
     ImGui_ImplOpenGL3_CreateDeviceObjects();  // now, so that buildFont's atlas is the one kept
 }
 
@@ -114,14 +132,32 @@ void Window::endFrame() {
 void Window::present() { glfwSwapBuffers(window_); }
 
 Image Window::screenshot() const {
+#ifdef __EMSCRIPTEN__
+    // (The page's screenshots are the browser's; this reads the canvas, top row first.)
+    int w = framebufferWidth(), h = framebufferHeight();
+    std::vector<unsigned char> rgba(std::size_t(w) * std::size_t(h) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    Image image(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) image.at(x, h - 1 - y)[c] = rgba[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4 + std::size_t(c)];
+    return image;
+#else
     glReadBuffer(GL_BACK);
     return glref::readPixels(framebufferWidth(), framebufferHeight());
+#endif
 }
 
 void Window::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
 
 void Window::setFullscreen(bool on) {
     if (on == fullscreen_) return;
+#ifdef __EMSCRIPTEN__
+    // A page may go full screen only from a click's own handler: the page's button does.
+    fullscreen_ = on;
+    return;
+#endif
     GLFWmonitor* monitor = glfwGetPrimaryMonitor();
     if (on && monitor) {
         glfwGetWindowPos(window_, &windowedX_, &windowedY_);

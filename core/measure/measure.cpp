@@ -267,28 +267,51 @@ Image errorMap(const std::string& family, const Scene& scene, const Image& rende
     return map;
 }
 
-std::vector<MeasurePoint> measure(const MeasureOptions& options) {
+struct MeasurePlan {
+    std::vector<Plan> plans;
+};
+
+Measurement::Measurement(const MeasureOptions& options) : plan_(std::make_unique<MeasurePlan>()) {
     for (const std::string& f : options.families)
         if (std::find(measureFamilies().begin(), measureFamilies().end(), f) == measureFamilies().end())
             throw std::invalid_argument("unknown family \"" + f + "\" (shading, stepping, filtering or shadows)");
     auto wanted = [&](const char* f) {
         return options.families.empty() || std::find(options.families.begin(), options.families.end(), f) != options.families.end();
     };
-    std::vector<Plan> plans;
+    std::vector<Plan>& plans = plan_->plans;
     if (wanted("shading")) planShading(options, plans);
     if (wanted("stepping")) planStepping(options, plans);
     if (wanted("filtering")) planFiltering(options, plans);
     if (wanted("shadows")) planShadows(options, plans);
-    int repeats = options.repeats > 0 ? options.repeats : (options.quick ? 3 : 7);
-    std::vector<MeasurePoint> points;
-    for (std::size_t i = 0; i < plans.size(); ++i) {
+    repeats_ = options.repeats > 0 ? options.repeats : (options.quick ? 3 : 7);
+}
+
+Measurement::~Measurement() = default;
+
+int Measurement::total() const { return int(plan_->plans.size()); }
+
+std::string Measurement::next() const {
+    if (finished()) return "";
+    const Plan& p = plan_->plans[points_.size()];
+    return p.family + " " + p.method + " " + p.setting;
+}
+
+void Measurement::step() {
+    if (finished()) return;
+    points_.push_back(run(plan_->plans[points_.size()], repeats_));
+    if (finished()) markPareto(points_);
+}
+
+std::vector<MeasurePoint> measure(const MeasureOptions& options) {
+    Measurement m(options);
+    while (!m.finished()) {
         if (options.cancelled && options.cancelled()) break;
-        if (options.progress) options.progress(int(i), int(plans.size()), plans[i].family + " " + plans[i].method + " " + plans[i].setting);
-        points.push_back(run(plans[i], repeats));
+        if (options.progress) options.progress(m.done(), m.total(), m.next());
+        m.step();
     }
-    if (options.progress && points.size() == plans.size()) options.progress(int(plans.size()), int(plans.size()), "done");
-    markPareto(points);
-    return points;
+    if (m.finished() && options.progress) options.progress(m.total(), m.total(), "done");
+    if (!m.finished()) markPareto(m.points());
+    return std::move(m.points());
 }
 
 }  // namespace rs

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "core/image/image.h"
 #include "core/scene/scene.h"
 
@@ -58,6 +60,31 @@ std::string errorUnit(const std::string& family);  // "0..255" or "% of visible 
 // Every point of every family asked for, the Pareto fronts marked. Throws
 // std::invalid_argument naming an unknown family.
 std::vector<MeasurePoint> measure(const MeasureOptions& options);
+
+// The same measurement a point at a time, for a program with one thread (the browser's
+// page measures a point between frames): the points are planned at construction, step()
+// measures the next one, and points() holds those measured so far, the fronts marked once
+// the last is done. measure() is this run to its end.
+struct MeasurePlan;
+class Measurement {
+public:
+    explicit Measurement(const MeasureOptions& options);  // throws as measure() does
+    ~Measurement();
+    Measurement(const Measurement&) = delete;
+    Measurement& operator=(const Measurement&) = delete;
+
+    int total() const;                    // points planned
+    int done() const { return int(points_.size()); }
+    bool finished() const { return done() == total(); }
+    std::string next() const;             // what step() measures next ("" once finished)
+    void step();                          // measures the next point (nothing once finished)
+    std::vector<MeasurePoint>& points() { return points_; }
+
+private:
+    std::unique_ptr<MeasurePlan> plan_;
+    int repeats_;
+    std::vector<MeasurePoint> points_;
+};
 
 // Marks each group's front: a point is on it when no point of its family and group is at
 // least as fast and as accurate and strictly better in one.

@@ -106,6 +106,9 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
     // The raster stage: each face clipped, divided by w and tiled, then the screen polygons.
     sink.stage(StageRecord{StageKind::raster, passIndex, pass.target, pass.pixelSides});
     if (threads <= 0) threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    threads = 1;  // the browser's page (docs/web.md): one thread, no std::thread to start
+#endif
     if (Sink::records || threads == 1) {  // one polygon at a time, as it is made
         TilerScratch scratch;
         eachPolygon(scene, pass, objectSettings, vertices, [&](const RasterPolygon& polygon, const TilerSettings& settings) {

@@ -26,7 +26,15 @@ inline void testDepth(const SpanInput& in, int k0, int n, std::uint32_t* stored,
 
 }  // namespace
 
-__attribute__((target_clones("avx2", "default")))
+// On x86-64 each chunk is compiled twice, for AVX2 and plain, and the CPU picks; wasm
+// (the browser build) has one target.
+#if defined(__x86_64__)
+#define RS_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define RS_CLONES
+#endif
+
+RS_CLONES
 void gouraudChunk(const SpanInput& input, int k0, int n, std::uint32_t* stored, ChunkValues& out) {
     // A copy the compiler knows nothing else writes (out's bytes could alias `input`).
     const SpanInput in = input;
@@ -40,7 +48,7 @@ void gouraudChunk(const SpanInput& input, int k0, int n, std::uint32_t* stored, 
     }
 }
 
-__attribute__((target_clones("avx2", "default")))
+RS_CLONES
 void depthChunk(const SpanInput& input, int k0, int n, std::uint32_t* stored, ChunkValues& out) {
     const SpanInput in = input;
     testDepth(in, k0, n, stored, out);
