@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/scene/fingerprint.h"
+#include "core/scene/portable_math.h"
 #include "core/scene/scene.h"
 
 namespace rs {
@@ -99,6 +100,30 @@ TEST(Fingerprint, EqualScenesShareItAndEveryEditChangesIt) {
     Scene negative = base;
     negative.xAngle = -0.0f;
     EXPECT_EQ(sceneFingerprint(negative), f);
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+// portableRotate is glm::rotate with sines that agree across platforms: the same matrix
+// to a float's rounding, and a quarter turn about z takes x to y exactly as worked by hand.
+TEST(PortableMath, RotateIsGlmsRotation) {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3));
+    for (float degrees : {0.0f, 30.0f, -35.0f, 90.0f, 123.4f})
+        for (glm::vec3 axis : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(1, 2, -2)}) {
+            glm::mat4 ours = portableRotate(m, glm::radians(degrees), axis);
+            glm::mat4 theirs = glm::rotate(m, glm::radians(degrees), axis);
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r) EXPECT_NEAR(ours[c][r], theirs[c][r], 2e-6f) << degrees << " deg, column " << c << " row " << r;
+        }
+    glm::vec4 x = portableRotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 0, 1)) * glm::vec4(1, 0, 0, 1);
+    EXPECT_NEAR(x.x, 0, 1e-7f);
+    EXPECT_FLOAT_EQ(x.y, 1);
+    EXPECT_FLOAT_EQ(portableSin(0), 0);
+    EXPECT_FLOAT_EQ(portableCos(0), 1);
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ struct Options {
     float fontScale = 1.0f;      // the lecture hall's font size
     std::string lesson;          // open this lesson (its id or file name)
     std::string openLessonLater; // after the first frame, open this lesson as the lesson list does
-    int lessonStep = 1;          // at this step (1-based)
+    int lessonStep = 0;          // at this step (1-based; 0: where the student's progress left off, else the first)
     std::vector<std::string> switches;  // with --lesson: these "break it" switches on
     std::string panel;           // --screenshot and --export-frames write this panel only, not the window
     std::string layoutReport;    // with --screenshot: what the frame showed, as JSON (panels, pictures, overlaps)
@@ -225,6 +225,17 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     drawSplitters(l, v.comfort.layout);
 }
 
+// Whether the OpenGL view has OpenGL's picture of this scene: always on the desktop (glref
+// draws it); in the browser, when the desktop build made one of it (--gl-set).
+bool glPictureShipped([[maybe_unused]] const Scene& scene) {
+#ifdef __EMSCRIPTEN__
+    std::error_code ec;
+    return std::filesystem::exists(assetsDirectory() + "/gl/" + fingerprintName(sceneFingerprint(scene)) + ".png", ec);
+#else
+    return true;
+#endif
+}
+
 // The layout report (--layout-report): what the room sees in this frame, as JSON.
 std::string layoutReport(const Views& v, const Session& session) {
     const FrameReport& r = frameReport();
@@ -249,7 +260,10 @@ std::string layoutReport(const Views& v, const Session& session) {
                           {"notes", r.notes},
                           {"error", session.error()},
                           {"lessonError", v.lesson.error},
-                          {"glShipped", v.opengl.target.shipped()}};
+                          {"timelineStep", session.step()},
+                          {"playing", v.playback.playing},
+                          {"fingerprint", fingerprintName(sceneFingerprint(session.finalScene()))},
+                          {"glShipped", glPictureShipped(session.finalScene())}};
     for (Panel p : v.focus) out["focus"].push_back(name(p));
     for (const auto& [p, shown] : r.panels) {
         nlohmann::json& j = out["panels"][name(p)];
@@ -650,7 +664,7 @@ int main(int argc, char** argv) {
     app.add_option("--open-lesson", o.openLessonLater, "after the first frame, open this lesson as the lesson list does "
                    "(a bad one is shown in the lesson panel; the app stays up)");
     app.add_option("--switch", o.switches, "with --lesson: turn on this \"break it\" switch (repeatable)");
-    app.add_option("--step", o.lessonStep, "with --lesson: at this step (1-based)")->check(CLI::Range(1, 1000));
+    app.add_option("--step", o.lessonStep, "with --lesson: at this step (1-based; default: where the student left off, else 1)")->check(CLI::Range(1, 1000));
     app.add_option("--panel", o.panel, "--screenshot and --export-frames write only this panel (stage, values, final, "
                    "opengl, camera, inspector, texture, light, chart, shading, timeline, scene, lesson), not the window");
     app.add_option("--layout-report", o.layoutReport, "with --screenshot: also write what the frame showed as JSON (each "

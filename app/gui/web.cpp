@@ -4,9 +4,12 @@
 #include <emscripten.h>
 #include <emscripten/html5.h>
 
+#include <algorithm>
+#include <chrono>
 #include <deque>
 
 #include "core/io/scene_json.h"
+#include "core/pipeline/pipeline.h"
 
 namespace rs::gui::web {
 
@@ -93,6 +96,27 @@ EMSCRIPTEN_KEEPALIVE void rs_web_open(const char* path) { rs::gui::web::toOpen.e
 EMSCRIPTEN_KEEPALIVE void rs_web_resize(int width, int height) {
     if (rs::gui::web::theWindow) rs::gui::web::theWindow->setSize(width, height);
     rs::gui::web::settle = 4;
+}
+
+// docs/web.md's figure: the median time of core's fast path on a scene at a size, in ms
+// (the same frames `rasterstep-cli bench` times natively); -1 if the scene does not load.
+EMSCRIPTEN_KEEPALIVE double rs_web_bench(const char* path, int width, int height, int frames) {
+    try {
+        rs::Scene scene = rs::loadScene(path);
+        rs::resize(scene, width, height);
+        rs::render(scene, 1);
+        rs::render(scene, 1);  // (warm-up, as the CLI's bench)
+        std::vector<double> ms;
+        for (int i = 0; i < frames; ++i) {
+            auto start = std::chrono::steady_clock::now();
+            rs::render(scene, 1);
+            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::sort(ms.begin(), ms.end());
+        return ms.empty() ? -1 : ms[ms.size() / 2];
+    } catch (const std::exception&) {
+        return -1;
+    }
 }
 
 // The last frame's layout report (app/gui/main.cpp): what the page's tests read.

@@ -66,7 +66,7 @@ set(RS_WEB_DATA "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets@/data/assets"
                 "SHELL:--exclude-file *.md")
 target_link_options(rasterstep PRIVATE -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
                     -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=64MB -sMAXIMUM_MEMORY=2GB
-                    -sEXPORTED_FUNCTIONS=_main,_rs_web_open,_rs_web_resize,_rs_web_state
+                    -sEXPORTED_FUNCTIONS=_main,_rs_web_open,_rs_web_resize,_rs_web_state,_rs_web_bench
                     -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString,FS -lidbfs.js
                     ${RS_WEB_DATA})
 set_target_properties(rasterstep PROPERTIES SUFFIX ".js")

@@ -1,5 +1,6 @@
 // core/camera/camera.cpp: the notes' camera1, member by member (Topic 5).
 #include "core/camera/camera.h"
+#include "core/scene/portable_math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,8 +39,8 @@ void Camera::slide(float delU, float delV, float delN) {
 // angle, and b along with it (the third axis is the one rotated about).
 //     a' = cos * a - sin * b,    b' = sin * a + cos * b
 void Camera::rotate(glm::vec3& a, glm::vec3& b, float angle) {
-    float cs = std::cos(kPi / 180 * angle);
-    float sn = std::sin(kPi / 180 * angle);
+    float cs = portableCos(kPi / 180 * angle);  // (the same float on every platform)
+    float sn = portableSin(kPi / 180 * angle);
     glm::vec3 t = a;  // remember old a
     a = cs * t - sn * b;
     b = sn * t + cs * b;
@@ -92,7 +93,7 @@ glm::mat4 Camera::viewMatrix() const {
 
 glm::mat4 Camera::projectionMatrix() const {
     // gluPerspective: f = cot(viewAngle / 2); depth maps near -> -1, far -> +1.
-    float f = 1.0f / std::tan(kPi / 180 * viewAngle_ / 2);
+    float f = 1.0f / portableTan(kPi / 180 * viewAngle_ / 2);
     glm::mat4 P(0.0f);
     P[0][0] = f / aspect_;
     P[1][1] = f;

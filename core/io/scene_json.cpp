@@ -1,5 +1,6 @@
 // core/io/scene_json.cpp: JSON -> Scene, field by field, with defaults and checks.
 #include "core/io/scene_json.h"
+#include "core/scene/portable_math.h"
 
 #include <cctype>
 #include <cmath>
@@ -126,7 +127,7 @@ glm::mat4 readTransform(FieldReader& r) {
             std::vector<double> a = readNumbers(many ? rotate[i] : rotate, at, 4);  // angle in degrees, axis
             glm::vec3 axis(a[1], a[2], a[3]);
             if (glm::length(axis) == 0) at.fail("expected [angle, x, y, z] with a nonzero axis");
-            M = glm::rotate(M, glm::radians(float(a[0])), axis);
+            M = portableRotate(M, glm::radians(float(a[0])), axis);  // (the same on every platform)
         }
     }
     if (r.has("scale")) {

@@ -1,5 +1,6 @@
 // core/scene/mesh.cpp: the built-in shapes, vertex by vertex.
 #include "core/scene/mesh.h"
+#include "core/scene/portable_math.h"
 
 #include <array>
 #include <cmath>
@@ -57,7 +58,7 @@ Mesh makeSphere(int segments) {
         float phi = -kPi / 2 + kPi * i / rings;  // latitude
         for (int j = 0; j <= around; ++j) {
             float theta = 2 * kPi * j / around;  // longitude
-            glm::vec3 p(std::cos(phi) * std::sin(theta), std::sin(phi), std::cos(phi) * std::cos(theta));
+            glm::vec3 p(portableCos(phi) * portableSin(theta), portableSin(phi), portableCos(phi) * portableCos(theta));
             addVertex(mesh, p, p, {float(j) / around, float(i) / rings});
         }
     }

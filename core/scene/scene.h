@@ -14,6 +14,7 @@
 
 #include "core/camera/camera.h"
 #include "core/scene/mesh.h"
+#include "core/scene/portable_math.h"
 #include "core/shading/light.h"
 #include "core/shading/shading.h"
 #include "core/texture/stepping.h"
@@ -133,8 +134,8 @@ struct Scene {
 inline glm::mat4 modelMatrix(const Scene& scene, const Object& object) {
     if (object.shadowOf >= 0) return glm::mat4(1.0f);  // projected faces: made in world coordinates
     glm::mat4 spin(1.0f);
-    if (scene.xAngle != 0) spin = glm::rotate(spin, glm::radians(scene.xAngle), glm::vec3(1, 0, 0));
-    if (scene.yAngle != 0) spin = glm::rotate(spin, glm::radians(scene.yAngle), glm::vec3(0, 1, 0));
+    if (scene.xAngle != 0) spin = portableRotate(spin, glm::radians(scene.xAngle), glm::vec3(1, 0, 0));
+    if (scene.yAngle != 0) spin = portableRotate(spin, glm::radians(scene.yAngle), glm::vec3(0, 1, 0));
     return spin * object.transform;
 }
 
