@@ -261,6 +261,7 @@ std::string layoutReport(const Views& v, const Session& session) {
                           {"error", session.error()},
                           {"lessonError", v.lesson.error},
                           {"timelineStep", session.step()},
+                          {"stageSize", {session.stageScene().width, session.stageScene().height}},
                           {"playing", v.playback.playing},
                           {"fingerprint", fingerprintName(sceneFingerprint(session.finalScene()))},
                           {"glShipped", glPictureShipped(session.finalScene())}};

@@ -88,7 +88,9 @@ void lessonList(Session& session, LessonView& view, LayoutState& layout) {
             if (ImGui::Selectable(layout.freeLayout ? "the step's layout (its panel in front, the lesson beside it)"
                                                     : "all panels (the usual columns; the step's stay framed in amber)"))
                 layout.freeLayout = !layout.freeLayout;
+#ifndef __EMSCRIPTEN__  // (the browser's page has nowhere to write the PNGs: docs/web.md)
             if (ImGui::Selectable(view.showExport ? "hide the export for slides" : "export for slides...")) view.showExport = !view.showExport;
+#endif
         }
         ImGui::EndCombo();
     }

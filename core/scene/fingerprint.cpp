@@ -1,6 +1,7 @@
 // core/scene/fingerprint.cpp: FNV-1a over a scene's fields.
 #include "core/scene/fingerprint.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <type_traits>
@@ -20,7 +21,12 @@ public:
         static_assert(std::is_arithmetic_v<T> || std::is_enum_v<T>);
         if constexpr (std::is_floating_point_v<T>)
             if (x == 0) x = 0;  // -0 and +0 draw alike
-        bytes(&x, sizeof x);
+        if constexpr (std::is_integral_v<T> && sizeof(T) > 1) {
+            std::int64_t wide = std::int64_t(x);  // (a size is 4 bytes in wasm, 8 on the desktop)
+            bytes(&wide, sizeof wide);
+        } else {
+            bytes(&x, sizeof x);
+        }
     }
     template <int N, class T, glm::qualifier Q>
     void add(const glm::vec<N, T, Q>& v) {

@@ -206,15 +206,28 @@ test("the tiler's stage view is core's same picture as the desktop app's", 120, 
   const raw = (file) => execFileSync("convert", [file, "-crop", `${x1 - x0}x${y1 - y0}+${x0}+${y0}`, "+repage", "-depth", "8", "rgb:-"], { maxBuffer: 1 << 26 });
   const p = raw(web), q = raw(desk);
   check(p.length === q.length, "the crops differ in size");
+  const cw = x1 - x0, ch = y1 - y0;
+  const diff = (i) => Math.max(Math.abs(p[i] - q[i]), Math.abs(p[i + 1] - q[i + 1]), Math.abs(p[i + 2] - q[i + 2]));
   let differ = 0, far = 0;
   for (let i = 0; i < p.length; i += 3) {
-    const m = Math.max(Math.abs(p[i] - q[i]), Math.abs(p[i + 1] - q[i + 1]), Math.abs(p[i + 2] - q[i + 2]));
-    if (m > 0) ++differ;
-    if (m > 48) ++far;
+    if (diff(i) > 0) ++differ;
+    if (diff(i) > 48) ++far;
   }
   const total = p.length / 3;
-  console.log(`    stage view ${x1 - x0} x ${y1 - y0}: ${differ} of ${total} pixels differ (${far} by more than 48 levels)`);
-  fs.writeFileSync(path.join(shots, "stage-compare.json"), JSON.stringify({ total, differ, far }) + "\n");
+  // The big pixels themselves: the screen pixel at each one's center (the overlay's lines,
+  // marks and labels cross a few of them, and ImGui's lines are rasterized by each GL).
+  const [bw, bh] = s.stageSize;
+  let centers = 0, centersDiffer = 0;
+  for (let j = 0; j < bh; ++j)
+    for (let i = 0; i < bw; ++i) {
+      const x = Math.floor((i + 0.5) * cw / bw), y = Math.floor((j + 0.5) * ch / bh);
+      ++centers;
+      if (diff((y * cw + x) * 3) > 8) ++centersDiffer;
+    }
+  console.log(`    stage view ${cw} x ${ch}: ${differ} of ${total} screen pixels differ (${far} by more than 48 levels); ` +
+              `${centersDiffer} of ${centers} big pixels' centers differ`);
+  fs.writeFileSync(path.join(shots, "stage-compare.json"), JSON.stringify({ total, differ, far, centers, centersDiffer }) + "\n");
+  check(centersDiffer <= centers * 0.02, `${centersDiffer} of ${centers} big pixels differ from the desktop's`);
   check(far <= total * 0.01, `${far} of ${total} stage pixels differ by more than 48 levels from the desktop's`);
 });
 
