@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/io/files.h"
 #include "core/io/scene_json.h"
 #include "core/measure/chart.h"
 #include "core/measure/exact.h"
@@ -210,6 +211,58 @@ TEST(Needs, ATextureFarLargerThanItsFaceIsNotedWithWhatWouldDo) {
     EXPECT_NE(big[0].text.find("1024 x 1024 texels for about 1365 pixels"), std::string::npos) << big[0].text;
     EXPECT_NE(big[0].text.find("64 x 64 would do"), std::string::npos) << big[0].text;
     EXPECT_TRUE(modellingNotes(tiltedFace(0, 512, 256, TextureStepping::hyperbolic)).empty());
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+// The committed chart read back (the browser's page shows it before measuring): every row
+// of docs/speed-accuracy.csv is a point of the full plan, with its group and scene again.
+TEST(MeasuredPoints, TheCommittedTableIsThePlansPointsWithTheirGroupsAndScenes) {
+    MeasureOptions options;
+    options.shadowScene = loadScene(std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/shadow-box.json");
+    std::vector<MeasurePoint> points =
+        measuredPoints(readTextFile(std::string(RASTERSTEP_SOURCE_DIR) + "/docs/speed-accuracy.csv", "chart"), options);
+    ASSERT_EQ(points.size(), 104u);  // the table's 105 lines, less the header
+    // Its first row, by hand: shading, flat, 4 segments, 640x480, 0.215371 ms, RMSE 59.3619.
+    EXPECT_EQ(points[0].family, "shading");
+    EXPECT_EQ(points[0].method, "flat");
+    EXPECT_EQ(points[0].group, "opengl");
+    EXPECT_DOUBLE_EQ(points[0].ms, 0.215371);
+    EXPECT_DOUBLE_EQ(points[0].rmse, 59.3619);
+    EXPECT_TRUE(points[0].pareto);
+    EXPECT_EQ(points[0].scene.width, 640);
+    ASSERT_EQ(points[0].scene.objects.size(), 1u);
+    EXPECT_EQ(points[0].scene.objects[0].mesh.faces.size(), 4u * 2u);  // 4 around, 2 rings
+    for (const MeasurePoint& p : points) EXPECT_FALSE(p.scene.objects.empty() && p.scene.screenPolygons.empty()) << p.method;
+    // Written and read again, a point keeps its numbers.
+    std::vector<MeasurePoint> again = measuredPoints(measureCsv(points), options);
+    ASSERT_EQ(again.size(), points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        EXPECT_EQ(again[i].setting, points[i].setting);
+        EXPECT_EQ(again[i].group, points[i].group);
+        EXPECT_NEAR(again[i].rmse, points[i].rmse, 1e-6 * (1 + points[i].rmse));
+    }
+}
+
+TEST(MeasuredPoints, ABadRowIsRefusedWithItsLine) {
+    MeasureOptions options;
+    const std::string header = "family,method,setting,image,ms,rmse,max,unit,failure,failure_count,pareto\n";
+    auto refused = [&](const std::string& row) {
+        try {
+            measuredPoints(header + row + "\n", options);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_EQ(refused("shading,\"flat\",\"4 segments\",640x480,nan,1,2,\"0..255\",\"\",0,1").rfind("line 2: ms:", 0), 0u);
+    EXPECT_EQ(refused("shading,\"flat\",\"5 segments\",640x480,1,1,2,\"0..255\",\"\",0,1").rfind("line 2: no point", 0), 0u);
+    EXPECT_EQ(refused("shading,\"flat\",\"4 segments\",640x480,1").rfind("line 2: expected 11 fields", 0), 0u);
+    EXPECT_EQ(refused("shading,\"flat,\"4 segments\",640x480,1,1,2,\"0..255\",\"\",0,1").rfind("line 2: ", 0), 0u);
 }
 
 }  // namespace

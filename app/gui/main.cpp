@@ -191,8 +191,13 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
     if (key != v.focusedFor) {
         v.focusedFor = key;
         // A step about the chart measures (quickly) if nothing is measured yet, on shading.
+        // (In the browser, where measuring takes a while on one thread: the committed chart.)
         if (!focus.panels.empty() && focus.panels[0] == Panel::chart && v.chart.points.empty() && !v.chart.job) {
+#ifdef __EMSCRIPTEN__
+            showCommittedChart(v.chart, assetsDirectory() + "/speed-accuracy.csv");
+#else
             startMeasure(v.chart, true, 1);
+#endif
             v.chart.family = 0;
         }
         v.reveal.insert(v.reveal.end(), focus.panels.begin(), focus.panels.end());
@@ -262,6 +267,10 @@ std::string layoutReport(const Views& v, const Session& session) {
                           {"lessonError", v.lesson.error},
                           {"timelineStep", session.step()},
                           {"stageSize", {session.stageScene().width, session.stageScene().height}},
+                          {"chart", {{"points", v.chart.points.size()},
+                                     {"measuring", bool(v.chart.job)},
+                                     {"done", v.chart.job ? int(v.chart.job->done) : 0},
+                                     {"total", v.chart.job ? int(v.chart.job->total) : 0}}},
                           {"playing", v.playback.playing},
                           {"fingerprint", fingerprintName(sceneFingerprint(session.finalScene()))},
                           {"glShipped", glPictureShipped(session.finalScene())}};

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "app/gui/panels.h"
+#include "core/io/files.h"
 #include "core/io/scene_json.h"
 #include "core/measure/chart.h"
 
@@ -103,6 +104,20 @@ bool collectMeasure(ChartView& view) {
     return true;
 }
 
+bool showCommittedChart(ChartView& view, const std::string& csvPath) {
+    try {
+        MeasureOptions options;
+        options.shadowScene = loadScene(assetsDirectory() + "/scenes/shadow-box.json");
+        view.points = measuredPoints(readTextFile(csvPath, "chart"), options);
+        view.note = "The committed chart (docs/speed-accuracy.csv), timed natively on a desktop; \"measure\" times "
+                    "this browser.";
+        return true;
+    } catch (const std::exception& e) {
+        view.note = std::string("no committed chart: ") + e.what();
+        return false;
+    }
+}
+
 void pickMeasured(Session& session, ChartView& view, int index) {
     if (index < 0 || index >= int(view.points.size())) return;
     const MeasurePoint& q = view.points[std::size_t(index)];
@@ -146,6 +161,12 @@ void startMeasure(ChartView& view, bool quick, int repeats) {
 }
 
 void chartPanel(Session& session, ChartView& view) {
+#ifdef __EMSCRIPTEN__
+    // The browser's page: the committed chart at once, the first time the chart is shown.
+    static bool committedShown = false;
+    if (!committedShown && view.points.empty() && !view.job) showCommittedChart(view, assetsDirectory() + "/speed-accuracy.csv");
+    committedShown = true;
+#endif
     controls(view);
     const std::string& family = measureFamilies()[std::size_t(view.family)];
     std::vector<ChartPanel> panels = chartPanels(view.points);

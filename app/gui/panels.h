@@ -127,6 +127,10 @@ struct ChartView {
 // collectMeasure takes its points once it has finished (each frame; true when it did).
 void startMeasure(ChartView& view, bool quick, int repeats = 0);
 bool collectMeasure(ChartView& view);
+// The committed measurement (docs/speed-accuracy.csv, as the browser's page ships it),
+// shown before anything is measured here; false, and the reason in the view's note, if
+// the file cannot be read.
+bool showCommittedChart(ChartView& view, const std::string& csvPath);
 // Opens point `index`'s scene, as clicking it does: the final image shows that method and
 // setting, the OpenGL view its error against the exact reference.
 void pickMeasured(Session& session, ChartView& view, int index);

@@ -63,6 +63,7 @@ target_link_libraries(rasterstep PRIVATE rs_core_io rs_imgui nlohmann_json::nloh
 set(RS_WEB_DATA "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets@/data/assets"
                 "SHELL:--preload-file ${RASTERSTEP_GL_SET}@/data/assets/gl"
                 "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/lessons@/data/lessons"
+                "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/docs/speed-accuracy.csv@/data/assets/speed-accuracy.csv"
                 "SHELL:--exclude-file *.md")
 target_link_options(rasterstep PRIVATE -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
                     -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=64MB -sMAXIMUM_MEMORY=2GB

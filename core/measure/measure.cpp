@@ -1,6 +1,8 @@
 // core/measure/measure.cpp: each family's scenes, timed and compared with their references.
 #include "core/measure/measure.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -300,6 +302,71 @@ void Measurement::step() {
     if (finished()) return;
     points_.push_back(run(plan_->plans[points_.size()], repeats_));
     if (finished()) markPareto(points_);
+}
+
+namespace {
+
+// One CSV line's fields: commas apart, "quoted" fields kept whole (as measureCsv quotes).
+std::vector<std::string> csvFields(const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (char c : line) {
+        if (c == '"') quoted = !quoted;
+        else if (c == ',' && !quoted) out.emplace_back();
+        else out.back() += c;
+    }
+    if (quoted) throw std::invalid_argument("an unclosed quote");
+    return out;
+}
+
+double csvNumber(const std::string& text, const char* field) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !std::isfinite(v) || v < 0 || v > 1e9)
+        throw std::invalid_argument(std::string(field) + ": expected a number from 0 to 1e9, got \"" + text + "\"");
+    return v;
+}
+
+}  // namespace
+
+std::vector<MeasurePoint> measuredPoints(const std::string& csv, const MeasureOptions& options) {
+    MeasureOptions full = options;
+    full.quick = false;
+    std::vector<Plan> plans;
+    planShading(full, plans);
+    planStepping(full, plans);
+    planFiltering(full, plans);
+    if (full.shadowScene) planShadows(full, plans);
+    std::vector<MeasurePoint> points;
+    std::size_t start = 0;
+    int line = 0;
+    while (start < csv.size()) {
+        std::size_t end = csv.find('\n', start);
+        if (end == std::string::npos) end = csv.size();
+        std::string text = csv.substr(start, end - start);
+        start = end + 1;
+        if (++line == 1 || text.empty()) continue;  // (the header)
+        try {
+            std::vector<std::string> f = csvFields(text);
+            if (f.size() != 11) throw std::invalid_argument("expected 11 fields, got " + std::to_string(f.size()));
+            auto plan = std::find_if(plans.begin(), plans.end(), [&](const Plan& p) {
+                return p.family == f[0] && p.method == f[1] && p.setting == f[2];
+            });
+            if (plan == plans.end()) throw std::invalid_argument("no point " + f[0] + " " + f[1] + ", " + f[2] + " in the plan");
+            MeasurePoint m{plan->family, plan->method, plan->setting, plan->group, csvNumber(f[4], "ms"),
+                           csvNumber(f[5], "rmse"), csvNumber(f[6], "max"), f[8], csvNumber(f[9], "failure_count"),
+                           f[10] == "1", plan->scene};
+            points.push_back(std::move(m));
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument("line " + std::to_string(line) + ": " + e.what());
+        }
+    }
+    return points;
 }
 
 std::vector<MeasurePoint> measure(const MeasureOptions& options) {

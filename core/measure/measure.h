@@ -86,6 +86,13 @@ private:
     std::vector<MeasurePoint> points_;
 };
 
+// The points of a table measureCsv wrote (core/measure/chart.h), made whole again: each
+// row's group and scene are the full measurement's plan's for its family, method and
+// setting, so the chart can draw its fronts and open a point as after measuring. Throws
+// std::invalid_argument naming the line of a row that is malformed or names a point the
+// plan does not have. (The browser's page shows the committed chart at once this way.)
+std::vector<MeasurePoint> measuredPoints(const std::string& csv, const MeasureOptions& options);
+
 // Marks each group's front: a point is on it when no point of its family and group is at
 // least as fast and as accurate and strictly better in one.
 void markPareto(std::vector<MeasurePoint>& points);

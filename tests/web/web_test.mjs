@@ -231,6 +231,22 @@ test("the tiler's stage view is core's same picture as the desktop app's", 120, 
   check(far <= total * 0.01, `${far} of ${total} stage pixels differ by more than 48 levels from the desktop's`);
 });
 
+test("the chart: the committed one at once on the Phong lesson's chart step; measuring steps between frames", 150, async () => {
+  let page = await open("?lesson=phong&step=5");
+  let s = await until(page, (x) => x.chart.points === 104, "the committed chart's 104 points", 10000);
+  check(s.focus[0] === "chart" && s.panels.chart && s.panels.chart.picture, "the chart is not in front with its plot");
+  await page.screenshot({ path: path.join(shots, "phong-chart-committed.png") });
+  await page.close();
+  page = await open("?scene=teapot&measure=1");
+  s = await until(page, (x) => x.chart.measuring && x.chart.total > 0, "a quick measurement starts");
+  const total = s.chart.total;
+  s = await until(page, (x) => x.chart.done >= 3, "three points measured, a frame apart", 120000);
+  check(s.chart.total === total, "the measurement's plan changed under way");
+  await page.screenshot({ path: path.join(shots, "chart-measuring.png") });
+  check(page.errors.length === 0, "console errors: " + page.errors.join(" | "));
+  await page.close();
+});
+
 test("screenshots at 1280 x 800 and 1920 x 1080, presentation too", 120, async () => {
   for (const [w, h] of [[1280, 800], [1920, 1080]]) {
     for (const q of [`?lesson=tiler&step=3&font=2`, `?lesson=shadow-buffer&step=2&font=1.5`, `?lesson=camera&step=2&font=2&present=1`]) {
