@@ -47,14 +47,36 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-set(RASTERSTEP_ASSETS ${CMAKE_SOURCE_DIR}/assets)
-set(RASTERSTEP_LESSONS_DIR ${CMAKE_SOURCE_DIR}/lessons)
+# The data, as the programs find it (core/io/files.h, dataDirectory): installed, in
+# PREFIX/share/rasterstep beside PREFIX/bin; in a build tree, in BUILD/share/rasterstep,
+# links to the sources made here, so that no binary names the source tree.
+set(RS_BUILD_DATA ${CMAKE_BINARY_DIR}/share/rasterstep)
+file(MAKE_DIRECTORY ${RS_BUILD_DATA})
+file(GLOB RS_ASSET_ENTRIES RELATIVE ${CMAKE_SOURCE_DIR}/assets ${CMAKE_SOURCE_DIR}/assets/*)
+foreach(entry ${RS_ASSET_ENTRIES})
+  if(NOT EXISTS ${RS_BUILD_DATA}/${entry})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/assets/${entry} ${RS_BUILD_DATA}/${entry} SYMBOLIC)
+  endif()
+endforeach()
+if(NOT EXISTS ${RS_BUILD_DATA}/lessons)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/lessons ${RS_BUILD_DATA}/lessons SYMBOLIC)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)
+
+# Installing (docs/install.md): cmake --install build --prefix PREFIX, or the .deb.
+include(GNUInstallDirs)
+install(TARGETS rasterstep rasterstep-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rasterstep)
+install(DIRECTORY lessons/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rasterstep/lessons FILES_MATCHING PATTERN "*.json")
+install(FILES README.md CONVENTIONS.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(FILES lessons/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/lessons)
+add_subdirectory(app/package)
 
 # libFuzzer targets (tools/fuzz builds them with clang into build-fuzz/).
 option(RASTERSTEP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)

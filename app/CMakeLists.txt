@@ -1,3 +1,4 @@
+add_subdirectory(version)
 add_subdirectory(glref)
 add_subdirectory(cli)
 add_subdirectory(gui)

@@ -63,5 +63,4 @@ add_library(rs_core_io STATIC
 )
 target_link_libraries(rs_core_io PUBLIC rs_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB rs_warnings)
 target_compile_options(rs_core_io PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
-target_compile_definitions(rs_core_io PRIVATE RASTERSTEP_ASSETS="${RASTERSTEP_ASSETS}"
-                                           RASTERSTEP_LESSONS="${RASTERSTEP_LESSONS_DIR}")
+# (The data is found from the program's own file: core/io/files.h, dataDirectory.)

@@ -63,3 +63,9 @@ set_tests_properties(CoreCannotIncludeOpenGL PROPERTIES PASS_REGULAR_EXPRESSION 
 add_executable(rasterstep_bench bench/timeline_bench.cpp bench/stepping_bench.cpp bench/shadow_bench.cpp)
 target_link_libraries(rasterstep_bench PRIVATE rs_core_io benchmark::benchmark rs_warnings)
 target_compile_definitions(rasterstep_bench PRIVATE RASTERSTEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# cmake --install into a DESTDIR, moved, and run from / (docs/install.md).
+add_test(NAME InstalledAndRunFromElsewhere
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 $<IF:$<BOOL:${RASTERSTEP_SANITIZE}>,sanitized,plain>)
+set_tests_properties(InstalledAndRunFromElsewhere PROPERTIES ENVIRONMENT "${RS_TEST_ENVIRONMENT}" TIMEOUT 300)

@@ -4,10 +4,12 @@
 #include <map>
 
 #include "app/cli/verbs.h"
+#include "app/version/version.h"
 #include "core/io/load_error.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"rasterstep-cli: render, compare and inspect rasterstep scenes headlessly"};
+    app.set_version_flag("--version", rs::versionLine("rasterstep-cli"), "Print the version and the commit it was built from");
     app.require_subcommand(1);
     std::map<CLI::App*, rs::cli::Action> actions;
     for (auto add : {rs::cli::addRenderVerb, rs::cli::addTraceVerb, rs::cli::addExplainVerb,
@@ -18,6 +20,9 @@ int main(int argc, char** argv) {
 
     try {
         app.parse(argc, argv);
+    } catch (const CLI::CallForVersion& e) {
+        std::cout << e.what() << "\n";
+        return 0;
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();
         return 0;

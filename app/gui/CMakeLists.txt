@@ -26,4 +26,5 @@ add_executable(rasterstep main.cpp window.cpp gl_image.cpp soak.cpp groups.cpp
                panel_stage.cpp panel_values.cpp panel_final.cpp panel_camera.cpp
                panel_opengl.cpp panel_timeline.cpp panel_scene.cpp panel_texture.cpp panel_light.cpp panel_chart.cpp panel_lesson.cpp panel_shading.cpp)
 target_compile_definitions(rasterstep PRIVATE GL_GLEXT_PROTOTYPES)
-target_link_libraries(rasterstep PRIVATE rs_gui_model rs_glref rs_imgui_backends CLI11::CLI11 rs_warnings)
+target_link_libraries(rasterstep PRIVATE rs_gui_model rs_glref rs_imgui_backends CLI11::CLI11 rs_version rs_warnings)
+add_dependencies(rasterstep rs_version_commit)

@@ -36,6 +36,7 @@
 #include "app/gui/soak.h"
 #endif
 #include "app/gui/window.h"
+#include "app/version/version.h"
 #include "core/io/files.h"
 #include "core/io/image_io.h"
 #include "core/io/lesson_json.h"
@@ -649,7 +650,8 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
     rs::gui::Options o;
     CLI::App app{"rasterstep: step through the rendering pipeline, stage by stage"};
-    app.add_option("--scene", o.scene, "scene file (JSON, docs/scene-format.md)");
+    app.set_version_flag("--version", rs::versionLine("rasterstep"), "print the version and the commit it was built from");
+    app.add_option("--scene", o.scene, "scene file (JSON, docs/scene-format.md; or an OBJ model or a PNG/BMP image)");
     app.add_option("--screenshot", o.screenshot, "after --frames frames, write the window to this PNG and exit");
     app.add_option("--frames", o.frames, "frames to draw before the screenshot")->check(CLI::Range(1, 100000));
     app.add_option("--play-to", o.playTo, "start paused at this step (default 0, the first; -1: before it)")

@@ -38,8 +38,6 @@ target_compile_options(rs_warnings INTERFACE -Wall -Wextra -Werror)
 # Everything is built with C++ exceptions on: the loaders' errors are exceptions.
 add_compile_options(-fexceptions)
 add_link_options(-fexceptions)
-set(RASTERSTEP_ASSETS /data/assets)
-set(RASTERSTEP_LESSONS_DIR /data/lessons)
 add_subdirectory(${CMAKE_SOURCE_DIR}/core ${CMAKE_BINARY_DIR}/core)
 
 # Dear ImGui 1.86 and its GLFW and OpenGL3 backends, from Debian's source package imgui.
@@ -50,20 +48,23 @@ add_library(rs_imgui STATIC ${IMGUI}/imgui.cpp ${IMGUI}/imgui_draw.cpp ${IMGUI}/
 target_include_directories(rs_imgui SYSTEM PUBLIC ${IMGUI} ${IMGUI}/backends ${IMGUI}/misc/cpp)
 target_compile_definitions(rs_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
 
+add_subdirectory(${CMAKE_SOURCE_DIR}/app/version ${CMAKE_BINARY_DIR}/version)
 set(GUI ${CMAKE_SOURCE_DIR}/app/gui)
 add_executable(rasterstep ${GUI}/main.cpp ${GUI}/window.cpp ${GUI}/gl_image.cpp ${GUI}/groups.cpp ${GUI}/web.cpp
                ${GUI}/panel_stage.cpp ${GUI}/panel_values.cpp ${GUI}/panel_final.cpp ${GUI}/panel_camera.cpp
                ${GUI}/panel_opengl.cpp ${GUI}/panel_timeline.cpp ${GUI}/panel_scene.cpp ${GUI}/panel_texture.cpp
                ${GUI}/panel_light.cpp ${GUI}/panel_chart.cpp ${GUI}/panel_lesson.cpp ${GUI}/panel_shading.cpp
                ${GUI}/session.cpp ${GUI}/playback.cpp ${GUI}/formulas.cpp ${GUI}/layout.cpp ${GUI}/progress.cpp)
-target_link_libraries(rasterstep PRIVATE rs_core_io rs_imgui nlohmann_json::nlohmann_json CLI11::CLI11 rs_warnings)
-# The data the page preloads: /data/assets (scenes, meshes, textures, and gl/ the desktop
-# build's OpenGL pictures) and /data/lessons.
+target_link_libraries(rasterstep PRIVATE rs_core_io rs_imgui nlohmann_json::nlohmann_json CLI11::CLI11 rs_version rs_warnings)
+add_dependencies(rasterstep rs_version_commit)
+# The data the page preloads, laid out as an installed share/rasterstep/ (core/io/files.h):
+# /data holds the assets (scenes, meshes, textures), lessons/, gl/ (the desktop build's
+# OpenGL pictures) and the committed chart's table.
 # ("SHELL:" keeps CMake from merging the repeated --preload-file.)
-set(RS_WEB_DATA "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets@/data/assets"
-                "SHELL:--preload-file ${RASTERSTEP_GL_SET}@/data/assets/gl"
+set(RS_WEB_DATA "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets@/data"
+                "SHELL:--preload-file ${RASTERSTEP_GL_SET}@/data/gl"
                 "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/lessons@/data/lessons"
-                "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/docs/speed-accuracy.csv@/data/assets/speed-accuracy.csv"
+                "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/docs/speed-accuracy.csv@/data/speed-accuracy.csv"
                 "SHELL:--exclude-file *.md")
 target_link_options(rasterstep PRIVATE -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
                     -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=64MB -sMAXIMUM_MEMORY=2GB

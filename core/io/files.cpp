@@ -70,4 +70,18 @@ void writeTextFile(const std::string& path, const std::string& text) {
     writeAtomically(path, [&](const std::string& temporary) { return writeBytes(temporary, text); });
 }
 
+std::string dataDirectory() {
+#ifdef __EMSCRIPTEN__
+    return "/data";  // (app/web/CMakeLists.txt preloads it there)
+#else
+    std::error_code ec;
+    std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", ec);
+    std::filesystem::path dir = ec ? std::filesystem::current_path(ec) : program.parent_path();
+    std::filesystem::path installed = dir / ".." / "share" / "rasterstep", built = dir / "share" / "rasterstep";
+    for (const std::filesystem::path& p : {installed, built})
+        if (std::filesystem::is_directory(p / "scenes", ec)) return std::filesystem::weakly_canonical(p, ec).string();
+    return installed.lexically_normal().string();  // (not there: the loaders' errors name it)
+#endif
+}
+
 }  // namespace rs

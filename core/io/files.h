@@ -28,4 +28,12 @@ bool writeBytes(const std::string& path, const std::string& bytes);
 // Writes text atomically (for SVG, CSV, JSON outputs).
 void writeTextFile(const std::string& path, const std::string& text);
 
+// The folder of the shipped data (scenes, meshes, textures, lessons/), found from the
+// running program's own file, so that nothing in a binary names where it was built:
+// PROGRAM_DIR/../share/rasterstep when installed (bin/ beside share/), else
+// PROGRAM_DIR/share/rasterstep, the build tree's links to the sources (CMakeLists.txt).
+// The browser's page has it at /data. assetsDirectory() and lessonsDirectory() start here
+// unless $RASTERSTEP_ASSETS or $RASTERSTEP_LESSONS say otherwise.
+std::string dataDirectory();
+
 }  // namespace rs

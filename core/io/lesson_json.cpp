@@ -210,7 +210,7 @@ Lesson loadLesson(const std::string& path) { return parseLesson(readTextFile(pat
 
 std::string lessonsDirectory() {
     const char* fromEnvironment = std::getenv("RASTERSTEP_LESSONS");
-    return fromEnvironment && *fromEnvironment ? fromEnvironment : RASTERSTEP_LESSONS;
+    return fromEnvironment && *fromEnvironment ? fromEnvironment : dataDirectory() + "/lessons";
 }
 
 std::vector<std::string> lessonFiles() {

@@ -16,7 +16,7 @@ namespace rs {
 Lesson loadLesson(const std::string& path);
 Lesson parseLesson(const std::string& text, const std::string& file);
 
-// Where the lessons live (lessons/ of the source tree, or $RASTERSTEP_LESSONS), and its
+// Where the lessons live ($RASTERSTEP_LESSONS, else dataDirectory()/lessons), and its
 // lesson files, in order (their names start with the lesson's number).
 std::string lessonsDirectory();
 std::vector<std::string> lessonFiles();

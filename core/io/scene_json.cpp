@@ -264,7 +264,7 @@ void readObject(const Json& value, const JsonPlace& place, Scene& scene, const C
 
 std::string assetsDirectory() {
     const char* fromEnvironment = std::getenv("RASTERSTEP_ASSETS");
-    return fromEnvironment && *fromEnvironment ? fromEnvironment : RASTERSTEP_ASSETS;
+    return fromEnvironment && *fromEnvironment ? fromEnvironment : dataDirectory();
 }
 
 namespace {

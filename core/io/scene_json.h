@@ -29,7 +29,7 @@ Scene parseScene(const std::string& text, const std::string& file);
 // of example scenes. Empty if the file cannot be read or has none.
 std::string sceneDescription(const std::string& path);
 
-// Where the shipped assets live (assets/ of the source tree, or $RASTERSTEP_ASSETS).
+// Where the shipped assets live: $RASTERSTEP_ASSETS, else dataDirectory() (core/io/files.h).
 std::string assetsDirectory();
 
 }  // namespace rs

@@ -301,7 +301,7 @@ async function figures() {
   // Core's fast path in wasm, the teapot at 1024 x 1024 (against `rasterstep-cli bench`).
   const p = await open("?scene=teapot");
   out.wasmTeapot1024Ms = await p.evaluate(() => Module.ccall("rs_web_bench", "number", ["string", "number", "number", "number"],
-                                                            ["/data/assets/scenes/teapot.json", 1024, 1024, 15]));
+                                                            ["/data/scenes/teapot.json", 1024, 1024, 15]));
   await p.close();
   const native = JSON.parse(execFileSync(path.join(root, "build", "rasterstep-cli"),
     ["bench", path.join(root, "assets", "scenes", "teapot.json"), "--size", "1024x1024", "--frames", "15"], { encoding: "utf8" }));
