@@ -290,6 +290,17 @@ echo '{"id": "broken", "title": ' >"$work/lessons/04-broken.json"
 check lesson-list-one-broken 1 env RASTERSTEP_LESSONS="$work/lessons" "$cli" lesson
 expect lesson-list-good-ones-listed test "$(wc -l <"$work/out")" = 2
 expect lesson-list-bad-one-named one_line_error "04-broken.json"
+# measure's shadows family on a scene with nothing to shadow: refused with why, not zeros.
+check measure-shadow-scene-without-shadows 2 "$cli" measure --family shadows --quick --shadow-scene "$src/assets/scenes/teapot.json"
+expect measure-shadow-scene-line one_line_error "no object receives shadows"
+# --version: the version and the commit.
+check version 0 "$cli" --version
+expect version-line grep -Eq '^rasterstep-cli [0-9]+[.][0-9]+ [(]commit [^)]+[)]$' "$work/out"
+# A step's place that points nowhere in its timeline (polygon 99999): the lesson's error.
+sed 's/"at": "polygon 0"/"at": "polygon 99999"/' "$src/lessons/02-tiler.json" >"$work/nowhere.json"
+check lesson-place-nowhere 2 "$cli" lesson "$work/nowhere.json"
+expect lesson-place-nowhere-line one_line_error 'steps[0].at: "polygon 99999" is no place'
+expect lesson-place-nowhere-prints-nothing test ! -s "$work/out"
 check lesson-gouraud 0 "$cli" lesson gouraud
 expect lesson-gouraud-answer grep -q "answer: -0.025 0.00423077 0.00576923" "$work/out"
 check lesson-step 0 "$cli" lesson tiler --step 2

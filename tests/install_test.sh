@@ -33,8 +33,15 @@ unset RASTERSTEP_ASSETS RASTERSTEP_LESSONS
 grep -q "tiler" "$work/list.txt" || fail "the lesson list has no tiler: $(head -3 "$work/list.txt")"
 "$prefix/bin/rasterstep-cli" lesson tiler > "$work/tiler.txt"
 grep -q "ybott" "$work/tiler.txt" || fail "rasterstep-cli lesson tiler printed no step about ybott"
-RASTERSTEP_NO_PROGRESS=1 xvfb-run -a -s "-screen 0 1280x800x24" "$prefix/bin/rasterstep" --lesson tiler --step 3 \
-  --screenshot "$work/app.png" --layout-report "$work/app.json" >/dev/null
+app() {
+  RASTERSTEP_NO_PROGRESS=1 xvfb-run -a -s "-screen 0 1280x800x24" "$prefix/bin/rasterstep" --lesson tiler --step 3 \
+    --screenshot "$work/app.png" --layout-report "$work/app.json" >/dev/null 2>"$work/app.err"
+}
+# (Under the sanitizers, LeakSanitizer's own tracer now and then crashes at exit, a report
+# of no leak: that run is made once more, as tests/app_test.py does.)
+if ! app; then
+  grep -q "Tracer caught signal" "$work/app.err" && app || fail "the installed app: $(tail -3 "$work/app.err")"
+fi
 python3 -c "import json,sys; r=json.load(open(sys.argv[1])); sys.exit(0 if r['lesson']=='tiler' and r['step']==3 and r['lessonError']=='' else 1)" \
   "$work/app.json" || fail "the installed app did not open the tiler at step 3: $(head -c 300 "$work/app.json")"
 # Nothing in an installed binary names the source tree (stripped, as the .deb is). (Under

@@ -267,3 +267,49 @@ TEST(MeasuredPoints, ABadRowIsRefusedWithItsLine) {
 
 }  // namespace
 }  // namespace rs
+
+namespace rs {
+namespace {
+
+// measure --shadow-scene on a scene that cannot show shadows: refused with why, not a chart
+// of zero errors. The shipped shadow box can.
+TEST(Measure, AShadowSceneWithNothingToShadowIsRefused) {
+    Scene box = loadScene(std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/shadow-box.json");
+    EXPECT_EQ(shadowSceneProblem(box), "");
+    Scene noReceiver = box;
+    noReceiver.shadows.receiver = -1;
+    EXPECT_NE(shadowSceneProblem(noReceiver).find("no object receives shadows"), std::string::npos);
+    Scene directional = box;
+    directional.lights[std::size_t(box.shadows.light)].position.w = 0;
+    EXPECT_NE(shadowSceneProblem(directional).find("directional"), std::string::npos);
+    Scene noCaster = box;
+    for (Object& o : noCaster.objects) o.castsShadow = false;
+    EXPECT_EQ(shadowSceneProblem(noCaster), "no object casts a shadow");
+    Scene unlit = box;
+    unlit.lights.clear();
+    EXPECT_NE(shadowSceneProblem(unlit).find("no light"), std::string::npos);
+    MeasureOptions options;
+    options.families = {"shadows"};
+    options.shadowScene = noReceiver;
+    EXPECT_THROW(measure(options), std::invalid_argument);
+}
+
+// A scene with no shadows never builds the light's camera: a vertex far up (where that
+// camera's up would be parallel to its view) does not stop it rendering.
+TEST(Measure, ASceneWithoutShadowsBuildsNoLightCamera) {
+    Scene s;
+    s.width = 16, s.height = 12;
+    Light light;
+    light.position = glm::vec4(0, 5, 0, 1);
+    s.lights.push_back(light);
+    Object o;
+    o.mesh.positions = {{-1, 0, 0}, {1, 0, 0}, {0, 1e30f, 0}};
+    o.mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    o.mesh.colors = {{1, 1, 1}, {1, 1, 1}, {1, 1, 1}};
+    o.mesh.faces = {{0, 1, 2}};
+    s.objects.push_back(o);
+    EXPECT_NO_THROW(render(s));
+}
+
+}  // namespace
+}  // namespace rs

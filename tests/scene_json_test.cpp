@@ -6,6 +6,7 @@
 
 #include "core/io/image_io.h"
 #include "core/io/load_error.h"
+#include "core/io/json_reader.h"
 #include "core/io/scene_json.h"
 #include "core/io/scene_writer.h"
 
@@ -353,6 +354,37 @@ TEST(SceneJson, BrokenOrOversizedTextureFilesAreNamed) {
     message = errorFor(R"({ "textures": { "t": { "file": ")" + wide + R"(" } } })");
     EXPECT_NE(message.find("4097 x 1 texels; a texture has at most 4096 a side"), std::string::npos) << message;
     std::filesystem::remove(wide);
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+// Issue 27's messages: each names its field, and a limit is written as it is.
+TEST(SceneJson, NearAndFarThatAreOneFloatAreRefusedAtFarDist) {
+    expectError(R"({"camera": {"nearDist": 0.50000001, "farDist": 0.50000002}})", "camera.farDist",
+                "expected farDist > nearDist (0.50000001) as a float, got 0.50000002");
+}
+
+TEST(SceneJson, LimitsAreWrittenWithTheDigitsThatTellThemApart) {
+    expectError(R"({"camera": {"viewAngle": 179.9991}})", "camera.viewAngle", "to 179.999, got 179.9991");
+    expectError(R"({"camera": {"eye": [10000001, 0, 0]}})", "camera.eye[0]", "to 1e+07, got 10000001");
+    EXPECT_EQ(formatNumber(0.5), "0.5");
+    EXPECT_EQ(formatNumber(1000001), "1000001");
+    EXPECT_EQ(formatNumber(1e6), "1e+06");
+}
+
+TEST(SceneJson, AScenesFacesAreCappedBeforeAnyMeshIsMade) {
+    // One 512-division plane is 262,144 faces: one loads, two are refused at the second's field.
+    std::string plane = R"({"shape": "plane", "divisions": 512})";
+    EXPECT_EQ(errorFor(R"({"objects": [)" + plane + "]}"), "");
+    expectError(R"({"objects": [)" + plane + ", " + plane + "]}", "objects[1].divisions",
+                "the scene would have 524288 faces, more than the 500000 a scene may have");
+    std::string sphere = R"({"shape": "sphere", "segments": 512})";  // 512 x 256 faces
+    EXPECT_EQ(errorFor(R"({"objects": [)" + plane + ", " + sphere + "]}"), "");
+    expectError(R"({"objects": [)" + plane + ", " + sphere + ", " + sphere + "]}", "objects[2].segments", "524288 faces");
 }
 
 }  // namespace

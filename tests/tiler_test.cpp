@@ -211,3 +211,35 @@ TEST(PolygonShape, ConvexDentedAndDegenerateByHand) {
 
 }  // namespace
 }  // namespace rs
+
+namespace rs {
+namespace {
+
+// A polygon with area whose y-span holds no row's center (screen y 10.53 to 11.15: the
+// centers are 10.5 and 11.5) fills nothing and says why: betweenRows, ybott 11 > ytop 10.
+// One wholly below the image says neither, and one on a line has no area.
+TEST(Tiler, APolygonBetweenTwoRowsCentersIsFlagged) {
+    for (Convention c : {Convention::opengl, Convention::textbook}) {
+        Scene scene = screenScene(32, 24, c, ShadingMode::flat);
+        glm::vec3 red(1, 0, 0);
+        scene.screenPolygons.push_back({{{2.0f, 10.53f}, {20.0f, 10.6f}, {9.0f, 11.15f}}, {red, red, red}});
+        scene.screenPolygons.push_back({{{2.0f, -9.0f}, {20.0f, -9.0f}, {9.0f, -3.0f}}, {red, red, red}});
+        scene.screenPolygons.push_back({{{2.0f, 2.0f}, {4.0f, 4.0f}, {6.0f, 6.0f}}, {red, red, red}});
+        Timeline t = record(scene);
+        ASSERT_EQ(t.polygons().size(), 3u);
+        const PolygonRecord& between = t.polygons()[0];
+        EXPECT_TRUE(between.betweenRows);
+        EXPECT_FALSE(between.noArea);
+        EXPECT_EQ(between.ybott, 11);
+        EXPECT_EQ(between.ytop, 10);
+        EXPECT_FALSE(t.polygons()[1].betweenRows);  // below the image: its rows exist, off it
+        EXPECT_FALSE(t.polygons()[1].noArea);
+        EXPECT_LT(t.polygons()[1].ytop, t.polygons()[1].ybott);
+        EXPECT_TRUE(t.polygons()[2].noArea);
+        EXPECT_FALSE(t.polygons()[2].betweenRows);
+        for (const PixelRecord& p : t.pixels()) EXPECT_FALSE(p.flags & kPixelWritten);
+    }
+}
+
+}  // namespace
+}  // namespace rs

@@ -51,7 +51,7 @@ Json toJson(const PolygonRecord& r) {
                 {"ybott", r.ybott},     {"ytop", r.ytop},     {"corners", corners},
                 {"flatColor", toJson(r.flatColor)}, {"flatCorner", r.flatCorner},
                 {"clipped", r.clipped}, {"perspective", r.perspective}, {"depthTest", r.depthTest},
-                {"lit", r.lit}, {"noArea", r.noArea}, {"textured", r.textured},
+                {"lit", r.lit}, {"noArea", r.noArea}, {"betweenRows", r.betweenRows}, {"textured", r.textured},
                 {"stepping", steppingName(r.stepping)}, {"correctEvery", r.correctEvery}};
     if (r.splitSpecular) j["splitSpecular"] = true, j["flatSpecular"] = toJson(r.flatSpecular);
     if (r.shadowOf >= 0) j["shadowOf"] = r.shadowOf;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli/verbs.h"
+#include "core/io/load_error.h"
 #include "core/io/lesson_json.h"
 #include "core/pipeline/pipeline.h"
 #include "core/scene/stage_size.h"
@@ -45,16 +46,27 @@ Action addLessonVerb(CLI::App& app) {
         Timeline timeline;
         Scene stage = stagedScene(lesson.scene);  // where the app finds the places: its stage
         record(stage, timeline);
+        // Every step's place first: one that points nowhere in its scene's timeline (stage 99,
+        // a polygon past the last) is the lesson's error, before anything is printed.
+        std::vector<std::int64_t> at(lesson.steps.size());
+        for (int i = 0; i < int(lesson.steps.size()); ++i) {
+            const LessonStep& s = lesson.steps[std::size_t(i)];
+            Timeline own;
+            if (s.scene) record(stagedScene(*s.scene), own);
+            at[std::size_t(i)] = resolveStep(s.scene ? own : timeline, s.at);
+            if (at[std::size_t(i)] < -1)
+                throw LoadError(findLesson(o->id) + ": steps[" + std::to_string(i) + "].at: \"" + s.at +
+                                "\" is no place in the step's scene's timeline (" +
+                                std::to_string((s.scene ? own : timeline).stepCount()) + " steps)");
+        }
         std::cout << lesson.title << " (" << lesson.topic << ")\nscene: "
                   << (lesson.sceneFile.empty() ? "inline" : lesson.sceneFile) << ", " << timeline.stepCount() << " steps, staged at "
                   << stage.width << " x " << stage.height << "\n";
         for (int i = 0; i < int(lesson.steps.size()); ++i) {
             if (o->step > 0 && i + 1 != o->step) continue;
             const LessonStep& s = lesson.steps[std::size_t(i)];
-            Timeline own;
-            if (s.scene) record(stagedScene(*s.scene), own);
             std::cout << "\nstep " << i + 1 << " of " << lesson.steps.size() << ", at " << s.at << " (timeline step "
-                      << resolveStep(s.scene ? own : timeline, s.at) << (s.scene ? " of " + s.sceneFile : std::string())
+                      << at[std::size_t(i)] << (s.scene ? " of " + s.sceneFile : std::string())
                       << "):\n  " << s.text << "\n";
             if (!s.highlight.empty()) {
                 std::cout << "  highlights:";

@@ -82,7 +82,12 @@ Action addMeasureVerb(CLI::App& app) {
         options.repeats = o->repeats;
         options.progress = progressBar;
         bool shadows = o->families.empty() || std::find(o->families.begin(), o->families.end(), "shadows") != o->families.end();
-        if (shadows) options.shadowScene = loadScene(o->shadowScene.empty() ? assetsDirectory() + "/scenes/shadow-box.json" : o->shadowScene);
+        if (shadows) {
+            std::string file = o->shadowScene.empty() ? assetsDirectory() + "/scenes/shadow-box.json" : o->shadowScene;
+            options.shadowScene = loadScene(file);
+            if (std::string why = shadowSceneProblem(*options.shadowScene); !why.empty())
+                throw UsageError("--shadow-scene " + file + ": the shadows family cannot be measured on it: " + why);
+        }
         if (!o->csv.empty()) prepareOutput(o->csv);
         if (!o->svg.empty()) prepareOutput(o->svg);
         std::vector<MeasurePoint> points = measure(options);

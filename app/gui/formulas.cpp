@@ -325,6 +325,9 @@ Lines polygonFormulas(const Scene& scene, const PolygonRecord& p) {
                              "edges is passed over, with no step of its own)", p.ybott, p.ytop, p.ytop - p.ybott + 1));
     else if (p.noArea)
         out.push_back("no scan line to fill: the polygon has no area (its corners are on one line, or repeated)");
+    else if (p.betweenRows)
+        out.push_back(printf("no scan line to fill: the polygon lies between two rows' centers, so ybott = %d > ytop = %d "
+                             "(no pixel center y + 0.5 is inside it)", p.ybott, p.ytop));
     else
         out.push_back("no scan line to fill: every row of the polygon is below the image or above it "
                       "(the viewport clips it)");

@@ -133,8 +133,13 @@ void goToLessonStep(Session& session, LessonView& view, int k) {
         view.shownScene = name;
     }
     session.highlights = std::set<std::string>(step.highlight.begin(), step.highlight.end());
+    // (A place that points nowhere in this scene's timeline: the step's start, and why.)
     std::int64_t at = resolveStep(session.timeline(), step.at);
-    session.moveTo(at >= -1 ? at : session.lastStep());
+    if (view.error.find("is no place in this scene's timeline") != std::string::npos) view.error.clear();
+    if (at < -1)
+        view.error = "step " + std::to_string(view.step + 1) + ": \"" + step.at.substr(0, 60) +
+                     "\" is no place in this scene's timeline; shown from its start";
+    session.moveTo(at >= -1 ? at : -1);
     LessonProgress& p = view.progress.lessons[l.id];
     p.step = view.step;
     if (view.step + 1 == int(l.steps.size())) p.done = true;

@@ -4,6 +4,8 @@
 # (each verb's own --help), so every verb is covered. Written gzipped, as Debian ships them.
 set -euo pipefail
 gui=$1 cli=$2 out=$3
+# (A sanitized build's programs: their --help is what is read; no leak report at exit.)
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 mkdir -p "$out"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -2,6 +2,7 @@
 #include "core/io/json_reader.h"
 
 #include <cctype>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -53,13 +54,15 @@ std::string describe(const Json& value) {
     }
 }
 
-namespace {
 std::string formatNumber(double x) {
-    std::ostringstream out;
-    out << x;
-    return out.str();
+    // The fewest digits that read back as x: 170.0001 is not "170", 1000001 not "1e+06".
+    char text[32];
+    for (int digits = 6; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, x);
+        if (std::strtod(text, nullptr) == x) break;
+    }
+    return text;
 }
-}  // namespace
 
 double readNumber(const Json& value, const JsonPlace& place, double lo, double hi) {
     if (!value.is_number()) place.fail("expected a number, got " + describe(value));

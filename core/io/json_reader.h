@@ -41,6 +41,9 @@ std::string quoted(const std::string& text);
 Json parseJson(const std::string& text, const std::string& file);
 
 // Plain readers for a value at a place.
+// A number as a message writes it: the fewest digits that read back as the same double.
+std::string formatNumber(double x);
+
 double readNumber(const Json& value, const JsonPlace& place, double lo, double hi);
 int readInteger(const Json& value, const JsonPlace& place, int lo, int hi);
 std::string readString(const Json& value, const JsonPlace& place);

@@ -100,7 +100,9 @@ Camera readCamera(const Json& value, const JsonPlace& place, const Scene& scene,
     double aspect = r.number("aspect", double(scene.width) / scene.height, 1e-3, 1e3);
     double nearDist = r.number("nearDist", 0.5, 1e-6, 1e9);
     double farDist = r.number("farDist", 50, 1e-6, 1e9);
-    if (!(farDist > nearDist)) r.place("farDist").fail("expected farDist > nearDist");
+    // (As the camera keeps them: floats, where 0.50000001 and 0.50000002 are one number.)
+    if (!(float(farDist) > float(nearDist)))
+        r.place("farDist").fail("expected farDist > nearDist (" + formatNumber(nearDist) + ") as a float, got " + formatNumber(farDist));
     r.finish();
     Camera camera;
     try {
@@ -197,11 +199,29 @@ Mesh readInlinePolygon(FieldReader& r) {
     return mesh;
 }
 
-Mesh readMesh(FieldReader& r, const std::string& shape, const Context& context) {
+// The faces a scene may have in all, counted before a mesh is made: a small file must not
+// ask for unbounded work (ten 512-division planes, 570 bytes, took 4.7 GB to record).
+inline constexpr std::size_t kMaxSceneFaces = 500000;
+
+void checkFaces(FieldReader& r, const char* field, std::size_t faces, std::size_t before) {
+    if (before + faces > kMaxSceneFaces)
+        r.place(field).fail("the scene would have " + std::to_string(before + faces) + " faces, more than the " +
+                            std::to_string(kMaxSceneFaces) + " a scene may have");
+}
+
+Mesh readMesh(FieldReader& r, const std::string& shape, const Context& context, std::size_t facesBefore) {
     if (shape == "quad") return makeQuad();
     if (shape == "cube") return makeCube();
-    if (shape == "sphere") return makeSphere(r.integer("segments", 24, 4, 512) / 2 * 2);
-    if (shape == "plane") return makePlane(r.integer("divisions", 1, 1, 512));
+    if (shape == "sphere") {
+        int segments = r.integer("segments", 24, 4, 512) / 2 * 2;
+        checkFaces(r, "segments", std::size_t(segments) * std::size_t(segments / 2), facesBefore);
+        return makeSphere(segments);
+    }
+    if (shape == "plane") {
+        int divisions = r.integer("divisions", 1, 1, 512);
+        checkFaces(r, "divisions", std::size_t(divisions) * std::size_t(divisions), facesBefore);
+        return makePlane(divisions);
+    }
     if (shape == "polygon") return readInlinePolygon(r);
     std::filesystem::path file = std::filesystem::path(assetsDirectory()) / "teapot.obj";
     if (shape == "obj") {
@@ -209,6 +229,7 @@ Mesh readMesh(FieldReader& r, const std::string& shape, const Context& context) 
         if (file.is_relative()) file = context.folder / file;
     }
     Mesh mesh = loadObj(file.string());
+    checkFaces(r, shape == "obj" ? "file" : "shape", mesh.faces.size(), facesBefore);
     if (mesh.normals.empty()) computeNormals(mesh);
     return mesh;
 }
@@ -234,7 +255,9 @@ void readObject(const Json& value, const JsonPlace& place, Scene& scene, const C
         scene.screenPolygons.push_back(readScreenPolygon(r));
     } else {
         Object object;
-        object.mesh = readMesh(r, shape, context);
+        std::size_t faces = 0;
+        for (const Object& o : scene.objects) faces += o.mesh.faces.size();
+        object.mesh = readMesh(r, shape, context, faces);
         // One color for every vertex (a polygon gives its own "colors"), shown when the
         // scene has no lights; white by default.
         std::size_t n = object.mesh.positions.size();

@@ -124,6 +124,8 @@ void planFiltering(const MeasureOptions& o, std::vector<Plan>& out) {
 
 void planShadows(const MeasureOptions& o, std::vector<Plan>& out) {
     if (!o.shadowScene) return;
+    if (std::string why = shadowSceneProblem(*o.shadowScene); !why.empty())
+        throw std::invalid_argument("the shadows family's scene cannot be measured: " + why);
     Scene base = *o.shadowScene;
     resize(base, 320, 240);
     Scene projected = base;
@@ -267,6 +269,18 @@ Image errorMap(const std::string& family, const Scene& scene, const Image& rende
             p[0] = c.r, p[1] = c.g, p[2] = c.b;
         }
     return map;
+}
+
+// Each shadow method is counted against rays to a point light, on a receiving plane, from
+// objects that cast; without them every method's error would be zero, and the chart say nothing.
+std::string shadowSceneProblem(const Scene& s) {
+    int l = s.shadows.light;
+    if (l < 0 || l >= int(s.lights.size())) return "it has no light " + std::to_string(l) + " (shadows.light) to cast shadows";
+    if (s.lights[std::size_t(l)].position.w == 0) return "its light " + std::to_string(l) + " is directional, and shadows need a point light";
+    if (s.shadows.receiver < 0) return "no object receives shadows (give one \"receivesShadows\": true)";
+    for (std::size_t i = 0; i < s.objects.size(); ++i)
+        if (int(i) != s.shadows.receiver && s.objects[i].castsShadow) return "";
+    return "no object casts a shadow";
 }
 
 struct MeasurePlan {

@@ -53,6 +53,11 @@ struct MeasureOptions {
     std::function<bool()> cancelled;     // optional: checked before each point; true stops (the points so far are returned)
 };
 
+// Why a scene cannot be the shadows family's ("" if it can): it needs a point light (its
+// shadows.light), an object that receives shadows and one that casts them. measure()
+// throws std::invalid_argument with this reason otherwise.
+std::string shadowSceneProblem(const Scene& scene);
+
 // The families measure() knows, in order, and each one's error unit.
 const std::vector<std::string>& measureFamilies();
 std::string errorUnit(const std::string& family);  // "0..255" or "% of visible pixels"

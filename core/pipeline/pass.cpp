@@ -75,7 +75,9 @@ std::vector<Light> eyeSpaceLights(const Scene& scene, const View& view) {
 std::vector<Pass> passes(const Scene& scene) {
     std::vector<Pass> list;
     bool buffered = usesShadowBuffer(scene);
-    Camera light = lightCamera(scene);
+    // (The light's camera only where a shadow buffer needs it: a scene with no shadows is
+    // not refused for a light whose camera could not be built.)
+    Camera light = buffered ? lightCamera(scene) : Camera{};
     if (buffered) {
         // The light pass: the shadow buffer loaded, testing only pseudodepth (no color).
         Pass load;

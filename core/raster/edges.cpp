@@ -197,6 +197,7 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     edges.ybott = edges.row = 0;
     edges.ytop = -1;
     edges.noArea = true;  // until the area says otherwise
+    edges.betweenRows = false;
     if (n < 3) return;
     // A corner at NaN or infinity (only a scene built in code can have one) fills nothing.
     for (const glm::dvec2& q : edges.p)
@@ -226,11 +227,13 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     // ybott and ytop: the first and last rows whose center y + 0.5 can be inside.
     if (opengl) {
         auto [ymin, ymax] = std::minmax_element(edges.Y.begin(), edges.Y.end());
+        edges.betweenRows = ceilDiv(*ymin - kHalf, kSub) > floorDiv(*ymax - kHalf, kSub);
         edges.ybott = int(std::max<std::int64_t>(rowMin, ceilDiv(*ymin - kHalf, kSub)));
         edges.ytop = int(std::min<std::int64_t>(rowMax, floorDiv(*ymax - kHalf, kSub)));
     } else {
         auto [ymin, ymax] = std::minmax_element(edges.p.begin(), edges.p.end(),
                                                 [](auto a, auto b) { return a.y < b.y; });
+        edges.betweenRows = std::ceil(ymin->y - 0.5) > std::floor(ymax->y - 0.5);
         edges.ybott = int(std::max(double(rowMin), std::ceil(ymin->y - 0.5)));
         edges.ytop = int(std::min(double(rowMax), std::floor(ymax->y - 0.5)));
     }

@@ -47,6 +47,7 @@ struct PolygonEdges {
     int ybott = 0;                        // first and last scan line, inside the image
     int ytop = -1;
     bool noArea = false;                  // fewer than 3 corners, a corner not finite, or zero area
+    bool betweenRows = false;             // it has area, but its y-span holds no row's center y + 0.5
     int row = 0;                          // the scan line findSpan works out next
 };
 

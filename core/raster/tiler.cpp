@@ -34,6 +34,7 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
     r.depthTest = s.depthTest;
     r.lit = s.lit;
     r.noArea = edges.noArea;
+    r.betweenRows = edges.betweenRows;
     return r;
 }
 

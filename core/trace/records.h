@@ -138,6 +138,7 @@ struct PolygonRecord {
     bool depthTest = true;   // false: screen polygons, drawn with no depth test
     bool lit = false;        // Phong shading shades each pixel (false: the colors are lerped)
     bool noArea = false;     // it has no area (corners on one line, repeated, or not finite)
+    bool betweenRows = false;  // it has area, but lies between two rows' centers: ytop < ybott, no row to fill
 };
 
 // A scan line begins: find xleft and xright, then colorleft and colorright (or mleft, mright).

@@ -48,9 +48,9 @@ const browser = await puppeteer.launch({
 
 // A page at a size (the canvas is the viewport less the page's 31-pixel bar), with its
 // console errors kept.
-async function open(query, width = 1280, height = 800, { context = null } = {}) {
+async function open(query, width = 1280, height = 800, { context = null, ratio = 1 } = {}) {
   const page = await (context || browser).newPage();
-  await page.setViewport({ width, height: height + 31 });
+  await page.setViewport({ width, height: height + 31, deviceScaleFactor: ratio });
   page.errors = [];
   page.on("console", (m) => { if (m.type() === "error" && !/favicon/.test(m.text()) && !/404/.test(m.text())) page.errors.push(m.text()); });
   page.on("pageerror", (e) => page.errors.push(e.message));
@@ -260,6 +260,14 @@ test("screenshots at 1280 x 800 and 1920 x 1080, presentation too", 120, async (
       await page.close();
     }
   }
+  // A screen of twice the pixels (a laptop's retina display): the canvas has the device's
+  // pixels, and the font is twice as large, times the address's font.
+  const hi = await open("?lesson=tiler&step=3&font=1.25", 1280, 800, { ratio: 2 });
+  const t = await state(hi);
+  check(t.window[0] === 2560 && t.window[1] === 1600, `at a pixel ratio of 2 the app's window is ${t.window}, not 2560 x 1600`);
+  check(t.font === Math.round(13 * 2.5), `at a pixel ratio of 2 and font 1.25 the font is ${t.font} pixels, not ${Math.round(13 * 2.5)}`);
+  await hi.screenshot({ path: path.join(shots, "tiler-3-ratio2.png") });
+  await hi.close();
   // The window follows the browser's: a resize reaches the app.
   const page = await open("?lesson=tiler&step=1", 1280, 800);
   await page.setViewport({ width: 1000, height: 700 + 31 });
