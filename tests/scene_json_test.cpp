@@ -389,3 +389,25 @@ TEST(SceneJson, AScenesFacesAreCappedBeforeAnyMeshIsMade) {
 
 }  // namespace
 }  // namespace rs
+
+namespace rs {
+namespace {
+
+// A file's own text echoed in an error cannot reach the terminal raw: an escape sequence
+// and a NUL in a texture's path come out as \xNN, and a path of 100,000 characters is cut,
+// the message keeping its file and field.
+TEST(SceneJson, EchoedTextIsMadePrintableAndCut) {
+    std::string path = "\\u001b[31mred\\u0000" + std::string(100000, 'a') + ".png";
+    std::string message = errorFor(R"({"textures": {"t": {"file": ")" + path + R"("}}})");
+    ASSERT_FALSE(message.empty());
+    EXPECT_EQ(message.find('\x1b'), std::string::npos);
+    EXPECT_EQ(message.find('\0'), std::string::npos);
+    EXPECT_EQ(message.find('\n'), std::string::npos);
+    EXPECT_NE(message.find("\\x1b[31mred\\x00aaa"), std::string::npos) << message.substr(0, 200);
+    EXPECT_LT(message.size(), kMaxErrorChars + 40);
+    EXPECT_NE(message.find("more characters)"), std::string::npos);
+    EXPECT_EQ(printableLine("plain"), "plain");
+}
+
+}  // namespace
+}  // namespace rs
