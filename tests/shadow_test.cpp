@@ -181,3 +181,66 @@ TEST(ProjectedShadow, FPrimeIsLitByAmbientLightOnly) {
 
 }  // namespace
 }  // namespace rs
+
+namespace rs {
+namespace {
+
+// The notes draw the shadow on the face that receives it. With the light level with the
+// box's top (y = 1) F' runs far off the 8 x 8 floor; cut to it, every corner of F' is on
+// the floor square (|x|, |z| <= 4, as the eye sees it on F's lifted plane), and the cut
+// is recorded. With the light high above,
+// F' lies inside and nothing is cut (its corners are the projections themselves).
+TEST(ProjectedShadow, FPrimeIsCutToTheReceivingFace) {
+    for (glm::vec3 light : {glm::vec3(0.3f, 1.0f, 0.2f), glm::vec3(0.8f, 1.0001f, 0.5f), glm::vec3(2.5f, 1.2f, 0)}) {
+        Projection p = projectShadows(boxOnFloor(light, 0.002f));
+        int cut = 0;
+        for (const ProjectionRecord& r : p.steps)
+            if (r.face && r.clippedToReceiver) {
+                ++cut;
+                EXPECT_NE(r.beforeClip, 0);
+            }
+        EXPECT_GT(cut, 0) << "light at " << light.x << ", " << light.y << ", " << light.z;
+        ASSERT_FALSE(p.shadows.empty());
+        for (const Object& o : p.shadows)
+            for (glm::vec3 v : o.mesh.positions) {
+                // (On the floor's outline moved up 0.002 to F's plane along the eye's rays: out by
+                // at most 0.002 times the eye's slope there, well under 0.01.)
+                EXPECT_LE(std::abs(v.x), 4.01f);
+                EXPECT_LE(std::abs(v.z), 4.01f);
+                EXPECT_NEAR(v.y, 0.002f, 1e-5f);
+            }
+    }
+    Projection high = projectShadows(boxOnFloor({2, 4, 1}, 0.002f));
+    for (const ProjectionRecord& r : high.steps) EXPECT_FALSE(r.face && r.clippedToReceiver);
+}
+
+// In the picture: no pixel off the floor is darkened by a shadow. The floor is drawn
+// without shadows and with; pixels the floor does not cover (the white background) must
+// be the same in both, while the shadow does darken the floor.
+TEST(ProjectedShadow, NoShadowPixelFallsOffTheReceivingFace) {
+    Scene s = boxOnFloor({0.3f, 1.0f, 0.2f}, 0.002f);
+    s.background = glm::vec3(1);
+    Scene without = s;
+    without.shadows.method = ShadowMethod::none;
+    Scene floorOnly = without;
+    floorOnly.objects.resize(1);
+    for (Object& o : floorOnly.objects) o.mesh.colors.assign(o.mesh.positions.size(), glm::vec3(0));
+    floorOnly.lights.clear();  // the floor in black on white: where it covers the image
+    Image shadowed = render(s), plain = render(without), coverage = render(floorOnly);
+    long long off = 0, darkened = 0;
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+            bool onFloor = coverage.at(x, y)[0] == 0;
+            bool differs = !std::equal(shadowed.at(x, y), shadowed.at(x, y) + 3, plain.at(x, y));
+            if (differs && !onFloor) {
+                // (The box itself may differ nowhere: only F' was added.)
+                ++off;
+            }
+            if (differs && onFloor) ++darkened;
+        }
+    EXPECT_EQ(off, 0);
+    EXPECT_GT(darkened, 100);
+}
+
+}  // namespace
+}  // namespace rs

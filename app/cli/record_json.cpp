@@ -27,6 +27,8 @@ Json toJson(const ProjectionRecord& r) {
         j["shadowFace"] = r.shadowFace;
         j["degenerate"] = r.degenerate;
         j["lightBelow"] = r.lightBelow;
+        j["clippedToReceiver"] = r.clippedToReceiver;
+        j["beforeClip"] = r.beforeClip;
         return j;
     }
     j["corner"] = r.corner;

@@ -282,6 +282,8 @@ Lines projectionFormulas(const ProjectionRecord& r) {
         else
             out.push_back(printf("F' has %d corners: drawn as face %d of object %d, after the plane, with ambient light only",
                                  r.corners, r.shadowFace, r.shadowObject));
+        if (r.clippedToReceiver)
+            out.push_back(printf("F' ran off the receiving face: cut to it, %d corners before, %d after", r.beforeClip, r.corners));
         return out;
     }
     std::string corner = r.corner >= 0 ? printf("corner %d", r.corner + 1) : std::string("a corner made by the cut");

@@ -1,6 +1,7 @@
 // core/shadow/projected.cpp: V' = S + (V - S) t for every caster's face, and the faces F'.
 #include "core/shadow/projected.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rs {
@@ -52,6 +53,86 @@ std::vector<Kept> cut(const std::vector<Kept>& in, const ShadowPlane& plane, flo
         }
     }
     return out;
+}
+
+// The receiving face as the notes draw on it: the outline of the receiver's corners that lie
+// in its plane (the convex hull, counter-clockwise about n), in the plane's own 2-D basis.
+struct Outline {
+    glm::dvec3 origin{0}, e1{1, 0, 0}, e2{0, 0, 1};
+    std::vector<glm::dvec2> hull;
+    glm::dvec2 at(glm::vec3 p) const { return {glm::dot(glm::dvec3(p) - origin, e1), glm::dot(glm::dvec3(p) - origin, e2)}; }
+};
+
+// (F' lies on the plane lifted by the offset. The outline is moved up to that plane along
+// the rays from the eye, so that on screen the cut edge falls on the face's own edge, not
+// past it where the lifted plane is seen beyond the face's far side.)
+Outline receiverOutline(const Scene& scene, const ShadowPlane& plane, float offset) {
+    Outline out;
+    glm::dvec3 n(plane.n);
+    out.origin = glm::dvec3(plane.A);
+    glm::dvec3 any = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    out.e1 = glm::normalize(glm::cross(n, any));
+    out.e2 = glm::cross(n, out.e1);  // (e1, e2, n) right-handed: counter-clockwise seen from n
+    const Object& receiver = scene.objects[std::size_t(scene.shadows.receiver)];
+    std::vector<glm::dvec2> points;
+    double size = 0;
+    std::vector<glm::vec3> all;
+    for (const std::vector<int>& face : receiver.mesh.faces)
+        for (glm::vec3 p : worldCorners(scene, receiver, face)) all.push_back(p), size = std::max(size, glm::length(glm::dvec3(p) - out.origin));
+    glm::dvec3 eye(scene.camera.eye());
+    double eyeHeight = glm::dot(eye - out.origin, n);
+    for (glm::vec3 p : all) {
+        if (std::abs(glm::dot(glm::dvec3(p) - out.origin, n)) > 1e-5 * std::max(size, 1.0)) continue;
+        glm::dvec3 q(p);
+        double along = glm::dot(q - eye, n);
+        if (std::abs(along) > 1e-12 && eyeHeight > double(offset)) q = eye + (q - eye) * ((double(offset) - eyeHeight) / along);
+        points.push_back(glm::dvec2(glm::dot(q - out.origin, out.e1), glm::dot(q - out.origin, out.e2)));
+    }
+    // Andrew's monotone chain.
+    std::sort(points.begin(), points.end(), [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    auto cross = [](glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+    std::vector<glm::dvec2> h(2 * points.size() + 1);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        while (k >= 2 && cross(h[k - 2], h[k - 1], points[i]) <= 0) --k;
+        h[k++] = points[i];
+    }
+    for (std::size_t i = points.size() - 1, t = k + 1; i-- > 0;) {
+        while (k >= t && cross(h[k - 2], h[k - 1], points[i]) <= 0) --k;
+        h[k++] = points[i];
+    }
+    h.resize(k > 1 ? k - 1 : 0);
+    out.hull = h;
+    return out;
+}
+
+// F' clipped to the receiving face (Sutherland-Hodgman against each edge of the outline):
+// corners inside are kept exactly as they were, corners made where F' leaves the face are
+// on the lifted plane.
+std::vector<glm::vec3> clipToOutline(const std::vector<glm::vec3>& polygon, const Outline& outline, glm::vec3 lifted, bool& cut) {
+    cut = false;
+    if (outline.hull.size() < 3) return polygon;
+    std::vector<glm::vec3> in = polygon, next;
+    for (std::size_t e = 0; e < outline.hull.size() && !in.empty(); ++e) {
+        glm::dvec2 a = outline.hull[e], b = outline.hull[(e + 1) % outline.hull.size()];
+        auto side = [&](glm::vec3 p) { glm::dvec2 q = outline.at(p); return (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x); };
+        next.clear();
+        for (std::size_t i = 0; i < in.size(); ++i) {
+            glm::vec3 p = in[i], q = in[(i + 1) % in.size()];
+            double sp = side(p), sq = side(q);
+            if (sp >= 0) next.push_back(p);
+            else cut = true;
+            if ((sp >= 0) != (sq >= 0)) {
+                double t = sp / (sp - sq);
+                glm::dvec2 m = outline.at(p) + (outline.at(q) - outline.at(p)) * t;
+                glm::dvec3 back = glm::dvec3(lifted) + outline.e1 * (m.x - glm::dot(glm::dvec3(lifted) - outline.origin, outline.e1)) +
+                                  outline.e2 * (m.y - glm::dot(glm::dvec3(lifted) - outline.origin, outline.e2));
+                next.push_back(glm::vec3(back));
+            }
+        }
+        std::swap(in, next);
+    }
+    return in;
 }
 
 }  // namespace
@@ -108,6 +189,7 @@ Projection projectShadows(const Scene& scene) {
     // Cut just below the light: a corner there projects far, but finitely, and forwards.
     float top = lightHeight - std::max(1e-3f * lightHeight, 1e-4f);
     int receiverMaterial = scene.objects[std::size_t(settings.receiver)].material;
+    Outline outline = receiverOutline(scene, plane, settings.offset);
     glm::vec3 lifted = plane.A + plane.n * settings.offset;  // F' lies on the plane lifted so (glref's too)
 
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
@@ -163,6 +245,9 @@ Projection projectShadows(const Scene& scene) {
                 out.steps.push_back(r);
                 projected.push_back(r.Vp);
             }
+            // The notes draw the shadow on the face that receives it: F' is cut to that face.
+            face.beforeClip = int(projected.size());
+            projected = clipToOutline(projected, outline, lifted, face.clippedToReceiver);
             face.corners = int(projected.size());
             double extent = 0;
             for (glm::vec3 p : projected) extent = std::max(extent, double(glm::length(p - projected[0])));

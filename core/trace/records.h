@@ -97,6 +97,8 @@ struct ProjectionRecord {
     int shadowFace = -1;     // its face there
     bool degenerate = false; // F' has no area (the face is edge-on to the light): not drawn
     bool lightBelow = false; // the light is not above the plane: no shadow falls on its front
+    int beforeClip = 0;      // corners of F' before it was cut to the receiving face
+    bool clippedToReceiver = false;  // F' ran off the receiving face and was cut to it
 };
 
 // One corner of a polygon as the tiler sees it.
