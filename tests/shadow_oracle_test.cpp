@@ -27,6 +27,46 @@ TEST(ShadowOracle, TheNotesBoxOnTheFloorMatchesOpenGL) {
     EXPECT_GT(differ(render(s), render(moved), 0).differing, 1000);
 }
 
+// OpenGL decides for itself where a projected shadow falls (glref: the stencil buffer keeps
+// it on the receiver's pixels, a clip plane drops what is under the plane, clipping at
+// w < 0 what is above the light), and core agrees: the box with the light below its top
+// corners, level with them, under the plane, and the box sunk through the plane. In both
+// pictures not one pixel off the floor is darkened (the white background stays white
+// where the floor does not cover it), and at least 99.9% of pixels are identical.
+TEST(ShadowOracle, ShadowsWhereMethodsFailMatchOpenGLsStencilAndClipPlane) {
+    struct Case { const char* name; glm::vec4 light; float sink; };
+    const Case cases[] = {{"light below the top corners", {0.6f, 0.8f, 0.4f, 1}, 0},
+                          {"light level with the top corners", {0.6f, 1.0f, 0.4f, 1}, 0},
+                          {"light under the plane", {2, -1, 1, 1}, 0},
+                          {"box through the plane", {2, 4, 1, 1}, 0.3f}};
+    for (const Case& c : cases) {
+        Scene s = loadScene(kScenes + "shadow-box.json");
+        s.lights[0].position = c.light;
+        s.objects[1].transform = glm::translate(glm::mat4(1.0f), glm::vec3(0, -c.sink, 0)) * s.objects[1].transform;
+        expectAgrees(s, std::string("shadow box, ") + c.name, 0.999, 255, 1.0);
+        // Off the floor, shadows change nothing: each picture against its own without shadows.
+        Scene without = s;
+        without.shadows.method = ShadowMethod::none;
+        Scene floor = without;
+        floor.objects.resize(1);
+        floor.lights.clear();
+        floor.objects[0].mesh.colors.assign(floor.objects[0].mesh.positions.size(), glm::vec3(0));  // black on white
+        Image coverage = render(floor);
+        Image core = render(s), coreWithout = render(without), opengl = gl().render(s), openglWithout = gl().render(without);
+        long long off = 0, onFloor = 0;
+        for (int y = 0; y < s.height; ++y)
+            for (int x = 0; x < s.width; ++x) {
+                bool floorPixel = coverage.at(x, y)[0] == 0;
+                for (auto [with, plain] : {std::pair{&core, &coreWithout}, std::pair{&opengl, &openglWithout}}) {
+                    bool changed = !std::equal(with->at(x, y), with->at(x, y) + 3, plain->at(x, y));
+                    (floorPixel ? onFloor : off) += changed;
+                }
+            }
+        std::printf("  %s: %lld pixels changed by shadows off the floor, %lld on it (both pictures)\n", c.name, off, onFloor);
+        EXPECT_EQ(off, 0) << c.name;
+    }
+}
+
 // Loading: OpenGL loads the same buffer through a framebuffer object with a depth
 // renderbuffer, from the same light camera, with the same glPolygonOffset. llvmpipe
 // interpolates depth in float (about one 24-bit unit of resolution at these depths) where

@@ -143,27 +143,56 @@ void ambientOnly(const Scene& scene, bool only) {
 // shadow matrix M = (P.L) I - L P^T, which projects from the light L = (S, 1) onto the
 // plane P = (n, -n.A) (lifted by the scene's offset, as core's F' is), with the receiver's
 // material under ambient light only (each light's diffuse and specular set to 0 meanwhile).
+// OpenGL decides for itself where a shadow falls, by its own means (not core's checks):
+// - the stencil buffer, 1 wherever the receiver was drawn, keeps F' on the receiving
+//   face's own pixels (the classic planar-shadow recipe);
+// - a clip plane drops what is under the plane: M goes into the projection matrix, so the
+//   clip plane (in eye coordinates) cuts the caster's own geometry before it is projected;
+// - what is above the light projects to w < 0 and OpenGL's clipping removes it; a light
+//   under the plane sees only what is under it, which the clip plane removes.
 void drawProjectedShadows(const Scene& scene, const glm::mat4& V, bool lit) {
     ShadowPlane plane = receiverPlane(scene);
     const ShadowSettings& s = scene.shadows;
     if (!plane.valid || s.light < 0 || s.light >= int(scene.lights.size())) return;
     glm::vec4 L = scene.lights[std::size_t(s.light)].position;
-    if (L.w == 0 || glm::dot(plane.n, glm::vec3(L) / L.w - plane.A) <= 0) return;  // (core draws none then)
+    if (L.w == 0) return;  // (the scene reader refuses a directional light here)
+    L /= L.w;
     glm::vec3 A = plane.A + plane.n * s.offset;
     glm::vec4 P(plane.n, -glm::dot(plane.n, A));
     float d = glm::dot(P, L);
     glm::mat4 M(0.0f);
     for (int col = 0; col < 4; ++col)
         for (int row = 0; row < 4; ++row) M[col][row] = (row == col ? d : 0.0f) - L[row] * P[col];
+    // (Mesa turns an eye-space clip plane into clip space with the projection's inverse, and
+    // M is singular: M + eps n P^T is not, and moves a projected point off the plane by eps
+    // times its caster point's height over w, at most a thousandth of the offset here.)
+    const float eps = 1e-4f;
+    for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 3; ++row) M[col][row] += eps * plane.n[row] * P[col];
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix() * V * M * glm::inverse(V)));
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(glm::value_ptr(V));
+    GLdouble above[4] = {plane.n.x, plane.n.y, plane.n.z, -double(glm::dot(plane.n, plane.A))};
+    glClipPlane(GL_CLIP_PLANE0, above);  // (world coordinates, stored in eye coordinates)
+    glEnable(GL_CLIP_PLANE0);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     if (lit) ambientOnly(scene, true);
     glDisable(GL_TEXTURE_2D);
     for (const Object& caster : scene.objects) {
         if (!caster.castsShadow || caster.shadowOf >= 0 || &caster == &scene.objects[std::size_t(s.receiver)]) continue;
-        glLoadMatrixf(glm::value_ptr(V * M * modelMatrix(scene, caster)));
+        glLoadMatrixf(glm::value_ptr(V * modelMatrix(scene, caster)));
         if (lit) setMaterial(scene.materials[scene.objects[std::size_t(s.receiver)].material]);
         drawMesh(caster.mesh, lit);
     }
     if (lit) ambientOnly(scene, false);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_CLIP_PLANE0);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(glm::value_ptr(scene.camera.projectionMatrix()));
+    glMatrixMode(GL_MODELVIEW);
 }
 
 // How drawObjects draws: the whole scene as it is, or (the shadow buffer's two passes)
@@ -195,8 +224,17 @@ void drawObjects(const Scene& scene, Lighting lighting = Lighting::full) {
         glLoadMatrixf(glm::value_ptr(V * modelMatrix(scene, object)));
         if (lit) setMaterial(scene.materials[object.material]);
         if (lighting != Lighting::litWhereTestPasses) bindTexture(object.texture, names);
+        bool receiver = projected && int(i) == scene.shadows.receiver;
+        if (receiver) {  // (its pixels marked 1 in the stencil: where its shadows may fall)
+            glEnable(GL_STENCIL_TEST);
+            glStencilFunc(GL_ALWAYS, 1, 0xff);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+        }
         drawMesh(object.mesh, lit);
-        if (projected && int(i) == scene.shadows.receiver) drawProjectedShadows(scene, V, lit);
+        if (receiver) {
+            glDisable(GL_STENCIL_TEST);
+            drawProjectedShadows(scene, V, lit);
+        }
     }
     if (lighting != Lighting::litWhereTestPasses) glDisable(GL_TEXTURE_2D);
     if (!names.empty()) glDeleteTextures(GLsizei(names.size()), names.data());
@@ -374,7 +412,8 @@ void draw(const Scene& scene) {
     glShadeModel(scene.shading == ShadingMode::flat ? GL_FLAT : GL_SMOOTH);
     glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
     glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
     if (usesShadowBuffer(scene)) drawWithShadowBuffer(scene);
     else drawObjects(scene);

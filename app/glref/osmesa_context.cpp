@@ -10,8 +10,8 @@
 namespace rs::glref {
 
 OsmesaRenderer::OsmesaRenderer() {
-    // RGBA color, a 24-bit depth buffer, no stencil or accumulation buffer.
-    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    // RGBA color, a 24-bit depth buffer, an 8-bit stencil buffer, no accumulation buffer.
+    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);  // (8 stencil bits: projected shadows)
     if (!context_) throw std::runtime_error("OSMesa: cannot create an OpenGL context");
 }
 
