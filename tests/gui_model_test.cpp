@@ -845,6 +845,10 @@ struct Walk {
                 expect1(l, n[2], r.shadowObject, 0, "the shadow object");
             } else if (l.rfind("F' has ", 0) == 0) {
                 if (!r.degenerate) fail(l, "no area, but the record says it has");
+            } else if (l.rfind("F' ran off the receiving face", 0) == 0) {
+                if (!r.clippedToReceiver) fail(l, "cut to the receiving face, but the record says not");
+                expect1(l, n[0], r.beforeClip, 0, "corners before the cut");
+                expect1(l, n[1], r.corners, 0, "corners after the cut");
             } else if (l.rfind("the light is not above the plane", 0) == 0) {
                 if (!r.lightBelow) fail(l, "the light below, against the record");
             } else if (l.rfind("no part of the face lies between", 0) == 0) {
@@ -871,6 +875,13 @@ struct Walk {
             } else if (l.rfind("no scan line to fill", 0) == 0) {
                 if (p.ytop >= p.ybott) fail(l, "says no scan line, but the record has rows");
                 if ((l.find("no area") != std::string::npos) != p.noArea) fail(l, "no area, or not, against the record");
+                if ((l.find("between two rows' centers") != std::string::npos) != p.betweenRows)
+                    fail(l, "between two rows' centers, or not, against the record");
+                if (p.betweenRows) {
+                    std::vector<double> n = numbersIn(l);
+                    expect1(l, n[0], p.ybott, 0, "ybott");
+                    expect1(l, n[1], p.ytop, 0, "ytop");
+                }
             } else if (std::regex_match(l, m, corner)) {
                 int i = corners++;
                 const CornerRecord& c = p.corners[i];
