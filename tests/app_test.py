@@ -153,9 +153,11 @@ expect("live-animates", live2["saturated"] > live1["saturated"] + 0.02 and live1
 # shrinks; M switches Gouraud to flat, so the final image changes.
 def keys_session(scene, steps):
     """Runs the app paused at -1, then for each (xdotool arguments, name) acts and screenshots."""
-    script = f'"{app}" --scene "{scene}" --play-to -1 & pid=$!; sleep 2; xdotool mousemove 640 300; sleep 0.3; '
+    # (Under the sanitizers each key's re-render is several times slower: a longer wait.)
+    settle = 2.5 if sanitized else 0.7
+    script = f'"{app}" --scene "{scene}" --play-to -1 & pid=$!; sleep {3 if sanitized else 2}; xdotool mousemove 640 300; sleep 0.3; '
     for keys, name in steps:
-        script += f'xdotool {keys}; sleep 0.7; import -window root "{os.path.join(work, name)}"; '
+        script += f'xdotool {keys}; sleep {settle}; import -window root "{os.path.join(work, name)}"; '
     script += "kill $pid; wait $pid"
     subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", "bash", "-c", script], capture_output=True,
                    timeout=120)
