@@ -72,8 +72,9 @@ TEST(ShadowOracle, ShadowsWhereMethodsFailMatchOpenGLsStencilAndClipPlane) {
 // interpolates depth in float (about one 24-bit unit of resolution at these depths) where
 // core does in double and rounds, so the two agree to within 1 unit on all but a few
 // elements; the rest lie on silhouettes, where the two cover an edge element differently
-// and the depths behind it differ by the gap. (The aim, 99.9% equal, is not met:
-// equal elements are printed.)
+// and the depths behind it differ by the gap. Counted over loaded elements only, with the
+// slope bias at 0 and 2 (the aim, 99.9% within one unit, is not met: the figures
+// are printed).
 TEST(ShadowOracle, LoadingTheBufferMatchesOpenGLsFramebufferObject) {
     Scene s = loadScene(kScenes + "shadow-buffer.json");
     s.shadows.resolution = 512;
@@ -83,18 +84,26 @@ TEST(ShadowOracle, LoadingTheBufferMatchesOpenGLsFramebufferObject) {
         gl().render(s);  // (makes the oracle's context current)
         std::vector<std::uint32_t> opengl = glref::loadShadowBuffer(s);
         ASSERT_EQ(core.depth.size(), opengl.size());
-        std::int64_t equal = 0, loaded = 0, worst = 0, within = 0;
+        // Counted over the elements either loaded only: the empty ones (about two thirds of
+        // the buffer, 1.0 in both) would flatter the figures.
+        std::int64_t equal = 0, loaded = 0, worst = 0, within = 0, within3 = 0;
         for (std::size_t i = 0; i < opengl.size(); ++i) {
+            if (core.depth[i] == kDepthFar && opengl[i] == kDepthFar) continue;
             std::int64_t d = std::abs(std::int64_t(core.depth[i]) - std::int64_t(opengl[i]));
+            ++loaded;
             equal += d == 0;
             within += d <= 1;
-            loaded += core.depth[i] != kDepthFar;
-            worst = std::max(worst, d);
+            within3 += d <= 3;
+            if (core.depth[i] != kDepthFar && opengl[i] != kDepthFar) worst = std::max(worst, d);
         }
-        std::printf("loading, slope %.0f: %lld of %zu elements equal, %lld within 1 (%lld loaded), largest difference %lld\n",
-                    double(slope), (long long)equal, opengl.size(), (long long)within, (long long)loaded, (long long)worst);
+        double n = double(std::max<std::int64_t>(loaded, 1));
+        std::printf("loading, slope %.0f, over the %lld loaded elements: %.2f%% equal, %.2f%% within 1 unit, %.2f%% within 3; "
+                    "largest difference where both loaded %lld\n",
+                    double(slope), (long long)loaded, 100 * equal / n, 100 * within / n, 100 * within3 / n, (long long)worst);
         EXPECT_GT(loaded, 10000);
-        EXPECT_GE(double(within) / double(opengl.size()), slope == 0 ? 0.99 : 0.97) << "slope " << slope;
+        // (What core reaches today; the aim is 99.9% within one unit.)
+        EXPECT_GE(within / n, slope == 0 ? 0.98 : 0.93) << "slope " << slope;
+        EXPECT_GE(within3 / n, 0.999) << "slope " << slope;
     }
 }
 
