@@ -55,6 +55,7 @@ add_library(rs_core_io STATIC
   io/scene_textures.cpp
   io/scene_shadows.cpp
   io/scene_json.cpp
+  io/model_scene.cpp
   io/scene_writer.cpp
   io/obj.cpp
   io/files.cpp

@@ -98,3 +98,42 @@ TEST(Obj, NonFiniteCoordinatesAreRefused) {
 
 }  // namespace
 }  // namespace rs
+
+#include "core/io/model_scene.h"
+
+namespace rs {
+namespace {
+
+// The Open box's models and images: the teapot centred and scaled to a radius of 1 (its
+// farthest vertex from the box's centre at distance 1 after the transform), lit by one
+// light; the mandrill a decal square of its shape; a missing file named in the error.
+TEST(ModelScene, AnObjIsFittedAndAnImageIsADecalSquare) {
+    const std::string assets = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/";
+    Scene teapot = loadSceneOrModel(assets + "teapot.obj");
+    ASSERT_EQ(teapot.objects.size(), 1u);
+    EXPECT_EQ(teapot.lights.size(), 1u);
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    std::vector<glm::vec3> placed;
+    for (glm::vec3 p : teapot.objects[0].mesh.positions) placed.push_back(glm::vec3(teapot.objects[0].transform * glm::vec4(p, 1)));
+    for (glm::vec3 p : placed) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    float farthest = 0;
+    for (glm::vec3 p : placed) farthest = std::max(farthest, glm::length(p - (lo + hi) * 0.5f));
+    EXPECT_NEAR(farthest, 1.0f, 1e-4f);
+    EXPECT_NEAR(glm::length((lo + hi) * 0.5f), 0.0f, 1e-4f);
+    Scene mandrill = loadSceneOrModel(assets + "mandrill.png");
+    ASSERT_EQ(mandrill.textures.size(), 1u);
+    ASSERT_EQ(mandrill.objects.size(), 1u);
+    EXPECT_EQ(mandrill.objects[0].texture.mode, TextureMode::decal);
+    const Texture& t = mandrill.textures[0];
+    glm::vec4 corner = mandrill.objects[0].transform * glm::vec4(1, 1, 0, 1);
+    EXPECT_NEAR(corner.x / corner.y, float(t.columns) / float(t.rows), 1e-5f);  // the square has the image's shape
+    try {
+        loadSceneOrModel(assets + "no-such-model.obj");
+        ADD_FAILURE() << "a missing model loaded";
+    } catch (const LoadError& e) {
+        EXPECT_NE(std::string(e.what()).find("no-such-model.obj"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace rs

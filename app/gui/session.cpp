@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "core/io/files.h"
+#include "core/io/model_scene.h"
 #include "core/io/scene_json.h"
 #include "core/io/scene_writer.h"
 #include "core/measure/measure.h"
