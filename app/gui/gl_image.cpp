@@ -44,8 +44,12 @@ GlrefTarget::~GlrefTarget() = default;
 
 void GlrefTarget::resize(int, int) {}
 
+std::string shippedPicturePath(const Scene& scene) {
+    return assetsDirectory() + "/gl/" + fingerprintName(sceneFingerprint(scene)) + ".png";
+}
+
 Image GlrefTarget::draw(const Scene& scene) {
-    lookedFor_ = assetsDirectory() + "/gl/" + fingerprintName(sceneFingerprint(scene)) + ".png";
+    lookedFor_ = shippedPicturePath(scene);
     std::error_code ec;
     shipped_ = std::filesystem::exists(lookedFor_, ec);
     if (!shipped_) return Image(0, 0);

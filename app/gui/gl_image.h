@@ -40,6 +40,12 @@ private:
     int width_ = 0, height_ = 0;
 };
 
+#ifdef __EMSCRIPTEN__
+// Where the page keeps the desktop build's OpenGL picture of a scene (whether or not one is
+// there): the shipped data's gl/FINGERPRINT.png.
+std::string shippedPicturePath(const Scene& scene);
+#endif
+
 class GlrefTarget {
 public:
     GlrefTarget() = default;

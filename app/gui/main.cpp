@@ -236,7 +236,7 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
 bool glPictureShipped([[maybe_unused]] const Scene& scene) {
 #ifdef __EMSCRIPTEN__
     std::error_code ec;
-    return std::filesystem::exists(assetsDirectory() + "/gl/" + fingerprintName(sceneFingerprint(scene)) + ".png", ec);
+    return std::filesystem::exists(shippedPicturePath(scene), ec);
 #else
     return true;
 #endif
