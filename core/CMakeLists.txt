@@ -15,6 +15,7 @@ add_library(rs_core STATIC
   raster/framebuffer.cpp
   raster/tiler.cpp
   raster/span_kernel.cpp
+  raster/depth_plane.cpp
   pipeline/clip.cpp
   pipeline/vertex_stage.cpp
   pipeline/faces.cpp
@@ -40,6 +41,11 @@ target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(rs_core PUBLIC glm::glm Threads::Threads PRIVATE rs_warnings)
 target_compile_options(rs_core PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/boundary.h)
+# Core's float arithmetic is done as written: a * b + c is never fused into one rounding
+# behind its back (as GCC would where the processor has fused multiply-add), since the
+# vertex transform and the light pass's depth round as Mesa's do (vertex_stage.h,
+# depth_plane.h), and the fast path and the recorder must agree to the bit.
+target_compile_options(rs_core PRIVATE -ffp-contract=off)
 # The tiler's chunk loops are written to be vectorized; -O3 lets GCC do it, and
 # -fno-trapping-math lets it turn the clamps of toByte and depthAt (float and double
 # selects) into SIMD blends. Results are unchanged: no fast-math, every operation in the

@@ -8,6 +8,8 @@
 
 #include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
+#include "core/raster/depth_plane.h"
+#include "core/raster/span_kernel.h"
 #include "core/shadow/shadow_buffer.h"
 #include "core/shadow/shadow_cache.h"
 #include "core/shadow/shadow_reference.h"
@@ -46,6 +48,40 @@ Scene planesUnderALight(std::vector<float> heights) {
 // The pseudodepth of a point at distance z in front of a camera with near n and far f, as
 // the window keeps it: (1 + (f + n)/(f - n) - 2 f n / ((f - n) z)) / 2.
 double pseudodepth(double z, double n, double f) { return (1 + (f + n) / (f - n) - 2 * f * n / ((f - n) * z)) / 2; }
+
+// The light pass's depth plane, worked by hand: corners (0.5, 0.5) at depth 0.25, (4.5, 0.5)
+// at 0.75 and (0.5, 4.5) at 0.25 rise by 0.5 / 4 = 0.125 a pixel in x and not at all in y,
+// so at pixel (0, 0), whose center is the first corner, the depth is 0.25. Listed
+// clockwise the triangle starts from its second corner and gives the same plane. The
+// offset is the slope bias times the larger slope, 0.125; the depth at pixel 3 of row 2 is
+// 0.25 + 3 x 0.125 = 0.625, pushed back by 2 x 0.125 to 0.875, and 0.875 (2^24 - 1)
+// = 14680063.125 rounds to 14680063. Past the far plane the depth clamps to 2^24 - 1.
+TEST(ShadowBuffer, TheLightPassDepthPlaneWorkedByHand) {
+    RasterPolygon t;
+    auto corner = [](float x, float y, float z) { RasterVertex v; v.screen = {x, y}; v.depth = z; return v; };
+    t.corners = {corner(0.5f, 0.5f, 0.25f), corner(4.5f, 0.5f, 0.75f), corner(0.5f, 4.5f, 0.25f)};
+    RasterPolygon clockwise = t;
+    std::swap(clockwise.corners[1], clockwise.corners[2]);
+    for (const RasterPolygon* p : {&t, &clockwise}) {
+        DepthPlane plane = depthPlane(*p, 2.0f);
+        ASSERT_TRUE(plane.valid);
+        EXPECT_EQ(plane.dzdx, 0.125f);
+        EXPECT_EQ(plane.dzdy, 0.0f);
+        EXPECT_EQ(plane.z0, 0.25f);
+        EXPECT_EQ(plane.offset, 0.25f);
+        SpanInput in;
+        in.plane = true;
+        in.z0 = plane.z0, in.dzdx = plane.dzdx, in.dzdy = plane.dzdy, in.offset = plane.offset;
+        in.x0 = 1, in.y = 2;
+        EXPECT_EQ(planeDepth(in, 2), 0.875f);
+        EXPECT_EQ(depthAt(in, 2), 14680063);
+        EXPECT_EQ(depthAt(in, 20), 16777215);  // 0.25 + 21 x 0.125 + 0.25: past 1, clamped
+    }
+    // A triangle with its corners in a line has no plane (the tiler keeps its own).
+    RasterPolygon flat = t;
+    flat.corners[2] = corner(8.5f, 0.5f, 0.5f);
+    EXPECT_FALSE(depthPlane(flat, 2.0f).valid);
+}
 
 TEST(ShadowBuffer, LoadingKeepsTheSmallestPseudodepthWorkedByHand) {
     // n = 1, f = 10: the floor at distance 4 has 11/18 + ... = (1 + 11/9 - 20/36) / 2 = 0.8333.

@@ -68,13 +68,12 @@ TEST(ShadowOracle, ShadowsWhereMethodsFailMatchOpenGLsStencilAndClipPlane) {
 }
 
 // Loading: OpenGL loads the same buffer through a framebuffer object with a depth
-// renderbuffer, from the same light camera, with the same glPolygonOffset. llvmpipe
-// interpolates depth in float (about one 24-bit unit of resolution at these depths) where
-// core does in double and rounds, so the two agree to within 1 unit on all but a few
-// elements; the rest lie on silhouettes, where the two cover an edge element differently
-// and the depths behind it differ by the gap. Counted over loaded elements only, with the
-// slope bias at 0 and 2 (the issue's aim, 99.9% within one unit, is not met: the figures
-// are printed).
+// renderbuffer, from the same light camera, with the same glPolygonOffset. Core's light
+// pass sets each triangle's depth up as llvmpipe does (depth_plane.h: float planes, fused
+// multiply-adds, the offset per pixel), from corners rounded as Mesa rounds them, so the
+// two agree to within one 24-bit unit on at least 99.9% of the loaded elements (issue 27's
+// aim), at slope bias 0 and 2; the rest lie on silhouettes, where the two cover an edge
+// element differently and the depths behind it differ by the gap.
 TEST(ShadowOracle, LoadingTheBufferMatchesOpenGLsFramebufferObject) {
     Scene s = loadScene(kScenes + "shadow-buffer.json");
     s.shadows.resolution = 512;
@@ -101,9 +100,9 @@ TEST(ShadowOracle, LoadingTheBufferMatchesOpenGLsFramebufferObject) {
                     "largest difference where both loaded %lld\n",
                     double(slope), (long long)loaded, 100 * equal / n, 100 * within / n, 100 * within3 / n, (long long)worst);
         EXPECT_GT(loaded, 10000);
-        // (What core reaches today; the issue's aim is 99.9% within one unit.)
-        EXPECT_GE(within / n, slope == 0 ? 0.98 : 0.93) << "slope " << slope;
-        EXPECT_GE(within3 / n, 0.999) << "slope " << slope;
+        EXPECT_GE(within / n, 0.999) << "slope " << slope;
+        EXPECT_GE(equal / n, 0.95) << "slope " << slope;
+        EXPECT_GE(within3 / n, 0.9999) << "slope " << slope;
     }
 }
 

@@ -92,6 +92,7 @@ std::vector<Pass> passes(const Scene& scene) {
         s.layout = ValueLayout{};
         s.writeColor = false;
         s.depthSlopeOffset = scene.shadows.slopeBias;
+        s.openglDepth = true;
         s.materials = &scene.materials;
         list.push_back(load);
     }

@@ -1,6 +1,8 @@
 // core/pipeline/vertex_stage.cpp: model -> world -> eye -> clip -> screen, and lighting.
 #include "core/pipeline/vertex_stage.h"
 
+#include <cmath>
+
 namespace rs {
 
 glm::vec3 toWindow(glm::vec4 clip, int width, int height) {
@@ -8,7 +10,14 @@ glm::vec3 toWindow(glm::vec4 clip, int width, int height) {
     float invW = 1.0f / clip.w;
     glm::vec3 ndc = glm::vec3(clip) * invW;
     float halfW = 0.5f * float(width), halfH = 0.5f * float(height);
-    return {ndc.x * halfW + halfW, ndc.y * halfH + halfH, ndc.z * 0.5f + 0.5f};
+    return {std::fma(ndc.x, halfW, halfW), std::fma(ndc.y, halfH, halfH), std::fma(ndc.z, 0.5f, 0.5f)};
+}
+
+glm::vec4 toClip(const glm::mat4& mvp, glm::vec4 p) {
+    glm::vec4 c = mvp[0] * p.x;
+    c = mvp[1] * p.y + c;
+    c = mvp[2] * p.z + c;
+    return mvp[3] * p.w + c;
 }
 
 std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, int object,
@@ -34,7 +43,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
         r.model = mesh.positions[i];
         r.world = glm::vec3(model * p);
         r.eye = glm::vec3(modelView * p);
-        r.clip = mvp * p;
+        r.clip = toClip(mvp, p);
         r.screen = r.clip.w > 0 ? toWindow(r.clip, view.width, view.height) : glm::vec3(0);
         if (lightViewProjection) r.lightClip = *lightViewProjection * glm::vec4(r.world, 1.0f);
         // The normal in eye space, unit length (a mesh without normals faces +z).

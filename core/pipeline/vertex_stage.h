@@ -23,7 +23,13 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
                                           const std::vector<Light>& eyeLights,
                                           const glm::mat4* lightViewProjection = nullptr);
 
-// The window position of a clip-space point, as OpenGL's viewport transform does it.
+// The window position of a clip-space point, as OpenGL's viewport transform does it: the
+// coordinates times 1/w, then scaled and moved with one rounding (llvmpipe's fused
+// multiply-add).
 glm::vec3 toWindow(glm::vec4 clip, int width, int height);
+
+// A point times the modelview-projection matrix as Mesa's vertex program does it:
+// column 0 times x, then columns 1, 2 and 3 added in turn (each product rounded).
+glm::vec4 toClip(const glm::mat4& mvp, glm::vec4 p);
 
 }  // namespace rs

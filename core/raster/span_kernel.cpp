@@ -6,22 +6,35 @@ namespace rs {
 namespace {
 
 // The depth test, GL_LESS, and the depth write where it passes.
-inline void testDepth(const SpanInput& in, int k0, int n, std::uint32_t* stored, ChunkValues& out) {
+// (Each loop for one way of finding depth, so that it vectorizes.)
+template <bool plane>
+inline std::int32_t depthOf(const SpanInput& in, int k) {
+    if constexpr (plane) return planeDepthAt(in, k);
+    else return steppedDepthAt(in, k);
+}
+
+template <bool plane>
+inline void testDepthWith(const SpanInput& in, int k0, int n, std::uint32_t* stored, ChunkValues& out) {
     if (!stored) {
         for (int k = 0; k < n; ++k) {
-            out.depth[k] = depthAt(in, k0 + k);
+            out.depth[k] = depthOf<plane>(in, k0 + k);
             out.passed[k] = 1;
         }
         return;
     }
     for (int k = 0; k < n; ++k) {
-        std::int32_t d = depthAt(in, k0 + k);
+        std::int32_t d = depthOf<plane>(in, k0 + k);
         std::int32_t old = std::int32_t(stored[k]);  // depths are below 2^24: signed compare is fine
         bool pass = d < old;
         out.depth[k] = d;
         out.passed[k] = pass;
         stored[k] = std::uint32_t(pass ? d : old);
     }
+}
+
+inline void testDepth(const SpanInput& in, int k0, int n, std::uint32_t* stored, ChunkValues& out) {
+    if (in.plane) testDepthWith<true>(in, k0, n, stored, out);
+    else testDepthWith<false>(in, k0, n, stored, out);
 }
 
 }  // namespace

@@ -22,20 +22,48 @@ constexpr int kChunk = 64;
 // A span's values at its first pixel and their change per pixel.
 struct SpanInput {
     double depth = 0, depthInc = 0;  // window depth in 24-bit steps (+ 0.5, so truncation rounds)
+    // Or (the light pass) the depth from a float plane as llvmpipe finds it (depth_plane.h):
+    // z0 + dzdx x + dzdy y at the pixel's integer x = x0 + k and row y, plus the offset.
+    bool plane = false;
+    float z0 = 0, dzdx = 0, dzdy = 0, offset = 0, x0 = 0, y = 0;
     float q = 1, qInc = 0;           // 1/w (1 when screen-linear)
     float c[3] = {0, 0, 0};          // the color times q (Gouraud)
     float cInc[3] = {0, 0, 0};
 };
+
+// A plane's depth at pixel k in window units, before it is clamped and rounded. Each
+// product is added with one rounding, as a fused multiply-add does: the product of two
+// floats is exact in double, and the double sum rounded to float is the fused result (but
+// for a double rounding, on about one sum in 2^29).
+inline float planeDepth(const SpanInput& in, int k) {
+    float xz = float(double(in.dzdx) * double(in.x0 + float(k)) + double(in.z0));
+    float z = float(double(in.dzdy) * double(in.y) + double(xz));
+    return z + in.offset;
+}
+
+// That depth clamped to 0..1 and rounded to the nearest 24-bit step (halves to even), in
+// float as llvmpipe does.
+inline std::int32_t planeDepthAt(const SpanInput& in, int k) {
+    float z = planeDepth(in, k);
+    z = z > 0.0f ? z : 0.0f;
+    z = z < 1.0f ? z : 1.0f;
+    return static_cast<std::int32_t>(__builtin_roundevenf(z * 16777215.0f));
+}
 
 // Pixel k's depth, 24 bits, clamped to 0 .. 2^24 - 1. The near and far planes have cut
 // every polygon and every corner is finite (edges.cpp fills nothing otherwise), so a
 // pixel's depth lies within its corners' depths, give or take rounding: far inside the
 // int32 range, and the conversion before the clamp is exact (eight pixels to an AVX2
 // instruction in the integer clamps).
-inline std::int32_t depthAt(const SpanInput& in, int k) {
+inline std::int32_t steppedDepthAt(const SpanInput& in, int k) {
     std::int32_t d = static_cast<std::int32_t>(in.depth + k * in.depthInc);
     d = d < 0 ? 0 : d;
     return d > 16777215 ? 16777215 : d;
+}
+
+// Pixel k's depth, whichever way the span finds it.
+inline std::int32_t depthAt(const SpanInput& in, int k) {
+    return in.plane ? planeDepthAt(in, k) : steppedDepthAt(in, k);
 }
 
 // Pixel k's 1/w, its w, and one channel of its color, (c q at k) * w.

@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/raster/depth_plane.h"
 #include "core/raster/edges.h"
 #include "core/raster/fragment.h"
 #include "core/raster/framebuffer.h"
@@ -114,6 +115,20 @@ inline SpanInput kernelInput(const Values& start, const Values& inc, const Value
     return in;
 }
 
+// The span's depth from a triangle's float plane (the light pass), at row ys from xleft.
+inline void usePlaneDepth(Span& span, const DepthPlane& plane, int ys) {
+    SpanInput& in = span.kernel;
+    in.plane = true;
+    in.z0 = plane.z0, in.dzdx = plane.dzdx, in.dzdy = plane.dzdy, in.offset = plane.offset;
+    in.x0 = float(span.ends.xleft);
+    in.y = float(ys);
+}
+
+// Pixel k's depth in window units before it is rounded to 24 bits (what a record shows).
+inline double depthValueAt(const SpanInput& in, int k) {
+    return in.plane ? double(planeDepth(in, k)) : (in.depth + k * in.depthInc - 0.5) / kDepthFar;
+}
+
 // The texture coordinates at pixel k, stepped as the settings say (texture/stepping.h).
 inline glm::vec2 texcoordAt(const Span& span, int k) { return glm::vec2(span.st.at(k)); }
 
@@ -181,7 +196,7 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
         PixelDetail detail;
         if constexpr (Sink::wantsDetail)
             detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.P,
-                                 (span.kernel.depth + k * span.kernel.depthInc - 0.5) / kDepthFar};
+                                 depthValueAt(span.kernel, k)};
         sink.pixel(r, detail, PixelSide{out.m, in.P});
     }
 }
@@ -335,15 +350,19 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         v.z = corner.depth;
         scratch.values.push_back(v);
     }
-    // The shadow buffer's light pass: glPolygonOffset(factor, 0), every corner pushed back by
-    // factor times the face's largest depth slope, m = max(|dz/dx|, |dz/dy|), from its planes.
-    if (s.depthSlopeOffset != 0 && polygon.corners.size() >= 3) {
+    bool textbook = s.ownership == Convention::textbook;
+    // The shadow buffer's light pass: a triangle's depth as llvmpipe finds it, pushed back
+    // per pixel (depth_plane.h). Otherwise (a triangle cut by clipping, the notes' polygons)
+    // glPolygonOffset(factor, 0) pushes every corner back by factor times the face's largest
+    // depth slope, m = max(|dz/dx|, |dz/dy|), from its planes.
+    DepthPlane zPlane;
+    if (s.openglDepth && !textbook) zPlane = depthPlane(polygon, float(s.depthSlopeOffset));
+    if (!zPlane.valid && s.depthSlopeOffset != 0 && polygon.corners.size() >= 3) {
         ValuePlanes z = facePlanes(scratch, layout);
         double m = z.valid ? std::max(std::abs(z.ddx.z), std::abs(z.ddy.z)) : 0.0;
         for (Values& v : scratch.values) v.z = std::min(1.0, v.z + s.depthSlopeOffset * m);
     }
     if constexpr (Sink::records) sink.polygon(polygonRecord(polygon, edges, s));
-    bool textbook = s.ownership == Convention::textbook;
 
     // opengl: the face is a triangle (or a triangle cut by the near or far plane), so its
     // values are planes (values.h), set up once; textbook lerps along the edges per line.
@@ -378,6 +397,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
                 span.inc = planes.ddx;
             }
             span.kernel = kernelInput(span.start, span.inc, layout);
+            if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
             if (carriesDoubles(layout)) setUpDoubles(span, layout);
             if constexpr (Sink::records) recordScanline(ys, span, left, right, layout, sink);
         } else {
@@ -385,6 +405,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             span.start = planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout);
             span.inc = planes.ddx;
             span.kernel = kernelInput(span.start, span.inc, layout);
+            if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
             if (carriesDoubles(layout)) setUpDoubles(span, layout);
         }
         if (layout.has(Slot::texcoord)) setUpTexcoords(span, s);
