@@ -12,7 +12,7 @@ add_library(rs_core STATIC
   image/compare.cpp
   raster/edges.cpp
   raster/polygon_shape.cpp
-  raster/framebuffer.cpp
+  image/framebuffer.cpp
   raster/tiler.cpp
   raster/span_kernel.cpp
   raster/depth_plane.cpp
@@ -26,11 +26,11 @@ add_library(rs_core STATIC
   trace/fill_counts.cpp
   texture/texture.cpp
   texture/procedural.cpp
-  texture/stepping_error.cpp
+  measure/stepping_error.cpp
   shadow/projected.cpp
   shadow/shadow_buffer.cpp
-  shadow/shadow_reference.cpp
-  shadow/shadow_cache.cpp
+  measure/shadow_reference.cpp
+  pipeline/shadow_cache.cpp
   measure/exact.cpp
   measure/measure.cpp
   measure/chart.cpp
@@ -53,7 +53,7 @@ target_compile_options(rs_core PRIVATE -ffp-contract=off)
 # floating-point exception trap would fire where the source compares).
 # framebuffer.cpp clears the targets (a million depths at 1024 x 1024), a loop that -O2
 # leaves scalar.
-set_source_files_properties(pipeline/pipeline.cpp raster/framebuffer.cpp raster/span_kernel.cpp
+set_source_files_properties(pipeline/pipeline.cpp image/framebuffer.cpp raster/span_kernel.cpp
                             PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
 
 add_library(rs_core_io STATIC

@@ -59,6 +59,9 @@ add_test(NAME CoreCannotIncludeOpenGL
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target core_boundary_probe)
 set_tests_properties(CoreCannotIncludeOpenGL PROPERTIES PASS_REGULAR_EXPRESSION "poisoned")
 
+# core's folders stand in layers, none including a folder above it (docs/architecture.md).
+add_test(NAME CoreFoldersStandInLayers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${CMAKE_SOURCE_DIR})
+
 # Benchmarks: built with the tests, run by hand (docs/performance.md), never timed in ctest.
 add_executable(rasterstep_bench bench/timeline_bench.cpp bench/stepping_bench.cpp bench/shadow_bench.cpp)
 target_link_libraries(rasterstep_bench PRIVATE rs_core_io benchmark::benchmark rs_warnings)

@@ -15,8 +15,8 @@
 #include "core/measure/exact.h"
 #include "core/pipeline/pipeline.h"
 #include "core/shadow/projected.h"
-#include "core/shadow/shadow_reference.h"
-#include "core/texture/stepping_error.h"
+#include "core/measure/shadow_reference.h"
+#include "core/measure/stepping_error.h"
 #include "core/trace/fill_counts.h"
 
 namespace rs {

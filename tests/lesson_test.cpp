@@ -9,7 +9,7 @@
 #include "core/io/load_error.h"
 #include "core/pipeline/pipeline.h"
 #include "core/scene/stage_size.h"
-#include "core/shadow/shadow_reference.h"
+#include "core/measure/shadow_reference.h"
 #include "core/texture/texture.h"
 
 namespace rs {

@@ -12,7 +12,7 @@
 #include "core/measure/needs.h"
 #include "core/pipeline/pipeline.h"
 #include "core/scene/mesh.h"
-#include "core/texture/stepping_error.h"
+#include "core/measure/stepping_error.h"
 
 namespace rs {
 namespace {

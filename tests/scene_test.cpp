@@ -5,7 +5,7 @@
 #include <set>
 
 #include "core/scene/fingerprint.h"
-#include "core/scene/portable_math.h"
+#include "core/math/portable_math.h"
 #include "core/scene/scene.h"
 
 namespace rs {

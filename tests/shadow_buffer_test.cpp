@@ -11,8 +11,8 @@
 #include "core/raster/depth_plane.h"
 #include "core/raster/span_kernel.h"
 #include "core/shadow/shadow_buffer.h"
-#include "core/shadow/shadow_cache.h"
-#include "core/shadow/shadow_reference.h"
+#include "core/pipeline/shadow_cache.h"
+#include "core/measure/shadow_reference.h"
 #include "core/trace/span_values.h"
 #include "core/trace/timeline.h"
 

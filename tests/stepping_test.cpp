@@ -8,7 +8,7 @@
 
 #include "core/pipeline/pipeline.h"
 #include "core/texture/procedural.h"
-#include "core/texture/stepping_error.h"
+#include "core/measure/stepping_error.h"
 #include "core/trace/span_values.h"
 
 namespace rs {

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/shading/shading.h"
-#include "core/trace/records.h"
+#include "core/record/records.h"
 
 namespace rs::cli {
 

@@ -19,7 +19,7 @@
 #include "core/scene/scene.h"
 #include "core/shadow/shadow_buffer.h"
 #include "core/shading/shading.h"
-#include "core/trace/records.h"
+#include "core/record/records.h"
 
 namespace rs::gui {
 

@@ -43,7 +43,7 @@ DepthRange loadedDepthRange(const Framebuffer& fb) {
 void lightPanel(Session& session, LightView& view) {
     const Scene& scene = session.stageScene();
     const Timeline& t = session.timeline();
-    if (t.targetCount() < 2 || !session.shadowBuffer()) {
+    if (t.target(Role::shadowBuffer) < 0 || !session.shadowBuffer()) {
         textWrapped("This scene has no shadow buffer. Open shadow-buffer from the example scenes (its \"shadows\" "
                            "say \"method\": \"buffer\").");
         return;

@@ -592,7 +592,7 @@ void stagePanel(Session& session, StageView& view) {
     const Timeline& t = session.timeline();
     std::int64_t step = session.step();
     int stageIndex = step >= 0 ? t.at(step).stage : -1;
-    bool lightPass = stageIndex >= 0 && t.stages()[std::size_t(stageIndex)].target == 1 && session.shadowBuffer();
+    bool lightPass = stageIndex >= 0 && t.stages()[std::size_t(stageIndex)].role == Role::shadowBuffer && session.shadowBuffer();
     glm::ivec2 shape(stage.width, stage.height);
     if (lightPass) {
         shape = glm::ivec2(session.shadowBuffer()->width(), session.shadowBuffer()->height());

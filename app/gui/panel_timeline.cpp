@@ -10,7 +10,7 @@ namespace rs::gui {
 namespace {
 
 const char* stageTitle(const StageRecord& s) {
-    if (s.target != 0)  // the shadow buffer's light pass (Topic 4)
+    if (s.role == Role::shadowBuffer)  // the shadow buffer's light pass (Topic 4)
         return s.kind == StageKind::vertex ? "vertex stage, from the light" : "loading d[i][j], the shadow buffer";
     return s.kind == StageKind::vertex       ? "vertex stage"
            : s.kind == StageKind::projection ? "projection stage (V -> V')"

@@ -11,7 +11,7 @@
 #include "core/io/scene_writer.h"
 #include "core/measure/measure.h"
 #include "core/shadow/projected.h"
-#include "core/shadow/shadow_cache.h"
+#include "core/pipeline/shadow_cache.h"
 #include "core/pipeline/pipeline.h"
 
 namespace rs::gui {
@@ -64,8 +64,9 @@ void Session::rebuild() {
     stage_ = stagedScene(scene_, stageSizeWanted);
     record(stage_, timeline_);
     stage_ = withShadows(stage_);  // the objects its records name: projected shadows F' too
-    shadowBuffer_ = timeline_.targetCount() > 1 && timeline_.stepCount() > 0 ? timeline_.frameAt(timeline_.stepCount() - 1, 1)
-                                                                          : Framebuffer();
+    int buffer = timeline_.target(Role::shadowBuffer);
+    shadowBuffer_ = buffer >= 0 && timeline_.stepCount() > 0 ? timeline_.frameAt(timeline_.stepCount() - 1, buffer)
+                                                             : Framebuffer();
     recordingNote_ = timeline_.truncated()
                          ? "Only part of this scene is recorded: " + budgetMessage(stage_, timeline_) +
                                ". A smaller stage size records it all."
@@ -121,7 +122,7 @@ void Session::findPickedSteps() {
     pickedStage_ = s;
     auto pixels = timeline_.pixels();
     for (std::int64_t i = 0; i < std::int64_t(pixels.size()); ++i)
-        if (pixels[i].x == s.x && pixels[i].y == s.y && timeline_.stages()[timeline_.stageOfPixel(i)].target == 0)
+        if (pixels[i].x == s.x && pixels[i].y == s.y && timeline_.stages()[timeline_.stageOfPixel(i)].role == Role::image)
             pickedSteps_.push_back(timeline_.stepOfPixel(i));
 }
 

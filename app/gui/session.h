@@ -18,7 +18,7 @@
 #include "core/pipeline/explain.h"
 #include "core/scene/scene.h"
 #include "core/scene/stage_size.h"
-#include "core/shadow/shadow_cache.h"
+#include "core/pipeline/shadow_cache.h"
 #include "core/trace/timeline.h"
 
 namespace rs::gui {

@@ -1,6 +1,6 @@
 // core/camera/camera.cpp: the notes' camera1, member by member (Topic 5).
 #include "core/camera/camera.h"
-#include "core/scene/portable_math.h"
+#include "core/math/portable_math.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // core/io/scene_json.cpp: JSON -> Scene, field by field, with defaults and checks.
 #include "core/io/scene_json.h"
-#include "core/scene/portable_math.h"
+#include "core/math/portable_math.h"
 
 #include <cctype>
 #include <cmath>

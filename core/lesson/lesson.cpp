@@ -152,7 +152,7 @@ std::int64_t resolveStep(const Timeline& t, const std::string& at) {
             t.scanlines()[std::size_t(info.scanline)].ys == p.numbers[1])
             return step;
         if (p.word == "pixel" && info.kind == StepKind::pixel && info.stage >= 0 &&
-            t.stages()[std::size_t(info.stage)].target == 0) {
+            t.stages()[std::size_t(info.stage)].role == Role::image) {
             const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
             if (px.x == p.numbers[0] && px.y == p.numbers[1]) return step;
         }

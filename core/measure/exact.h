@@ -5,7 +5,7 @@
 // normal go into the shading model there, in the scene's convention (shading.h).
 // Textures: coordinates from an exact ray-plane intersection at each pixel center (or at
 // n x n points across the pixel, averaged: the supersampled reference for filtering).
-// Shadows: core/shadow/shadow_reference.h (a ray from each visible point to the light).
+// Shadows: core/measure/shadow_reference.h (a ray from each visible point to the light).
 // Each returns the picture and which pixels it covers, so an error is counted only where
 // the surface is (background is no one's error).
 #pragma once

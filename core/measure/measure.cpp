@@ -11,9 +11,9 @@
 #include "core/measure/exact.h"
 #include "core/pipeline/pipeline.h"
 #include "core/scene/mesh.h"
-#include "core/shadow/shadow_reference.h"
+#include "core/measure/shadow_reference.h"
 #include "core/texture/procedural.h"
-#include "core/texture/stepping_error.h"
+#include "core/measure/stepping_error.h"
 
 namespace rs {
 

@@ -69,7 +69,8 @@ Explanation explain(const Scene& given, int x, int y) {
     probe.x = x;
     probe.y = scene.height - 1 - y;
     runPipeline(scene, targets, probe);
-    const Framebuffer& fb = targets[0];
+    const Framebuffer& fb = targets[std::size_t(targetOf(Role::image))];
+    const std::size_t buffer = std::size_t(targetOf(Role::shadowBuffer));
 
     Explanation e;
     e.x = x;
@@ -77,8 +78,8 @@ Explanation explain(const Scene& given, int x, int y) {
     e.windowY = probe.y;
     e.fragments = std::move(probe.fragments);
     for (Fragment& f : e.fragments)  // the shadow buffer's test, against the buffer the light pass loaded
-        if (f.polygon.shadowTested && targets.size() > 1)
-            f.shadow = shadowTestAt(scene, spanLightClipAt(f.scanline, f.pixel.x), targets[1]);
+        if (f.polygon.shadowTested && targets.size() > buffer)
+            f.shadow = shadowTestAt(scene, spanLightClipAt(f.scanline, f.pixel.x), targets[buffer]);
     const std::uint8_t* c = fb.color.at(x, y);
     e.color = {c[0], c[1], c[2]};
     for (int i = int(e.fragments.size()) - 1; i >= 0 && e.winner < 0; --i)

@@ -13,7 +13,7 @@
 #include "core/scene/scene.h"
 #include "core/shading/shading.h"
 #include "core/shadow/shadow_buffer.h"
-#include "core/trace/sink.h"
+#include "core/record/sink.h"
 
 namespace rs {
 

@@ -12,7 +12,7 @@
 #include "core/pipeline/clip.h"
 #include "core/pipeline/pass.h"
 #include "core/raster/raster_polygon.h"
-#include "core/trace/records.h"
+#include "core/record/records.h"
 
 namespace rs {
 

@@ -83,7 +83,8 @@ std::vector<Pass> passes(const Scene& scene) {
         Pass load;
         int n = scene.shadows.resolution;
         load.view = View{light.viewMatrix(), light.projectionMatrix(), n, n};
-        load.target = 1;
+        load.role = Role::shadowBuffer;
+        load.target = targetOf(load.role);
         load.screenPolygons = false;
         TilerSettings& s = load.objectSettings;
         s.ownership = scene.convention;
@@ -99,7 +100,8 @@ std::vector<Pass> passes(const Scene& scene) {
     // The eye pass: the scene through its camera, into the image.
     Pass eye;
     eye.view = cameraView(scene);
-    eye.target = 0;
+    eye.role = Role::image;
+    eye.target = targetOf(eye.role);
     eye.eyeLights = eyeSpaceLights(scene, eye.view);
     eye.objectSettings = tilerSettings(scene, eye.eyeLights, false);
     eye.screenSettings = tilerSettings(scene, eye.eyeLights, true);
@@ -118,6 +120,8 @@ std::vector<Pass> passes(const Scene& scene) {
 }
 
 std::vector<Framebuffer> clearedTargets(const Scene& scene) {
+    // In targetOf's order: the image, then (with a shadow buffer) d[i][j].
+    static_assert(targetOf(Role::image) == 0 && targetOf(Role::shadowBuffer) == 1);
     std::vector<Framebuffer> targets;
     targets.emplace_back(scene.width, scene.height, scene.background);
     if (usesShadowBuffer(scene))  // every element starts at 1.0, the largest pseudodepth

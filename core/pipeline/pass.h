@@ -12,9 +12,10 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "core/raster/framebuffer.h"
+#include "core/image/framebuffer.h"
 #include "core/raster/raster_polygon.h"
 #include "core/scene/scene.h"
+#include "core/record/records.h"
 
 namespace rs {
 
@@ -28,7 +29,8 @@ struct View {
 
 struct Pass {
     View view;
-    int target = 0;            // index into the run's targets (clearedTargets)
+    Role role = Role::image;   // what it draws: the picture, or the shadow buffer
+    int target = 0;            // index into the run's targets (clearedTargets): targetOf(role)
     bool objects = true;       // draws the scene's 3D objects (vertex stage, then the tiler)
     bool screenPolygons = true;  // then its screen polygons, with no depth test
     TilerSettings objectSettings;  // how the tiler fills the objects' faces

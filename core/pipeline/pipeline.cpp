@@ -6,7 +6,7 @@
 #include "core/pipeline/vertex_stage.h"
 #include "core/raster/tiler.h"
 #include "core/shadow/projected.h"
-#include "core/shadow/shadow_cache.h"
+#include "core/pipeline/shadow_cache.h"
 #include "core/shadow/shadow_buffer.h"
 #include "core/trace/timeline.h"
 
@@ -92,19 +92,19 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
     TilerSettings objectSettings = pass.objectSettings;
     if (objectSettings.shadowTarget >= 0) objectSettings.shadowBuffer = &targets[std::size_t(objectSettings.shadowTarget)];
     // The vertex stage: every vertex of every object, through every space, lit.
-    sink.stage(StageRecord{StageKind::vertex, passIndex, pass.target, false});
+    sink.stage(StageRecord{StageKind::vertex, passIndex, pass.target, false, pass.role});
     std::vector<std::vector<VertexRecord>> vertices(pass.objects ? scene.objects.size() : 0);
     for (std::size_t o = 0; o < vertices.size(); ++o) {
         vertices[o] = transformObject(scene, pass.view, int(o), pass.eyeLights,
                                       pass.shadowTest ? &pass.lightViewProjection : nullptr);
-        if (pass.target != 0)  // the light pass: positions only (its tiler tests pseudodepth alone)
+        if (pass.role == Role::shadowBuffer)  // the light pass: positions only (its tiler tests pseudodepth alone)
             for (VertexRecord& r : vertices[o]) r.fromLight = true, r.color = r.ambient = r.specular = glm::vec3(0);
         if constexpr (Sink::records)
             for (const VertexRecord& r : vertices[o]) sink.vertex(r);
     }
 
     // The raster stage: each face clipped, divided by w and tiled, then the screen polygons.
-    sink.stage(StageRecord{StageKind::raster, passIndex, pass.target, pass.pixelSides});
+    sink.stage(StageRecord{StageKind::raster, passIndex, pass.target, pass.pixelSides, pass.role});
     if (threads <= 0) threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
     threads = 1;  // the browser's page (docs/web.md): one thread, no std::thread to start
@@ -146,8 +146,8 @@ void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& si
             for (const ProjectionRecord& r : steps) sink.projection(r);
     }
     for (std::size_t p = 0; p < list.size(); ++p) {
-        if (loaded && list[p].target == 1 && targets.size() > 1) {  // the cache's buffer: no loading
-            targets[1] = *loaded;
+        if (loaded && list[p].role == Role::shadowBuffer) {  // the cache's buffer: no loading
+            targets[std::size_t(list[p].target)] = *loaded;
             continue;
         }
         runPass(scene, list[p], int(p), targets, sink, threads);
@@ -171,10 +171,11 @@ Image render(const Scene& scene, ShadowCache& cache, int threads) {
 
 Framebuffer loadedShadowBuffer(const Scene& scene) {
     std::vector<Framebuffer> targets = clearedTargets(scene);
-    if (targets.size() < 2) return Framebuffer();
+    std::size_t buffer = std::size_t(targetOf(Role::shadowBuffer));
+    if (targets.size() <= buffer) return Framebuffer();
     NullSink sink;
     runPipeline(scene, targets, sink, 1);
-    return std::move(targets[1]);
+    return std::move(targets[buffer]);
 }
 
 Image render(const Scene& scene, int threads) {

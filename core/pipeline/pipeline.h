@@ -1,7 +1,7 @@
 // core/pipeline/pipeline.h: a whole scene through its passes (pass.h), each a vertex
 // stage and the tiler.
 //
-// Each pass runs two stages and reports them to one sink (trace/sink.h):
+// Each pass runs two stages and reports them to one sink (record/sink.h):
 //   vertex: every vertex of every object, model -> world -> eye -> clip -> screen, lit;
 //   raster: each face cut by the near and far planes, divided by w, and filled by the
 //           tiler into the pass's target; then the screen polygons, in order, with no
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/pipeline/pass.h"
-#include "core/raster/framebuffer.h"
+#include "core/image/framebuffer.h"
 #include "core/scene/scene.h"
 #include "core/trace/stream.h"
 #include "core/trace/timeline.h"

@@ -12,7 +12,7 @@
 
 #include "core/pipeline/pass.h"
 #include "core/scene/scene.h"
-#include "core/trace/records.h"
+#include "core/record/records.h"
 
 namespace rs {
 

@@ -9,7 +9,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "core/raster/framebuffer.h"
+#include "core/image/framebuffer.h"
 #include "core/raster/values.h"
 #include "core/scene/scene.h"
 #include "core/shading/light.h"

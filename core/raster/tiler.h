@@ -17,7 +17,7 @@
 //   screen space, so colorleft, colorright and colorinc come from planes set up once per
 //   triangle (the same numbers as the lerps along the edges, which a recording shows).
 //
-// fillPolygon is a template over the Sink (trace/sink.h). With a sink that records (the
+// fillPolygon is a template over the Sink (record/sink.h). With a sink that records (the
 // Recorder, explain's PixelProbe) each span runs the notes' inner loop as written,
 // fillSpanStepped, one pixel at a time, reporting each. With the NullSink (the fast path)
 // it runs fillSpanFast, the same arithmetic a chunk of up to 64 pixels at a time
@@ -30,11 +30,11 @@
 #include "core/raster/depth_plane.h"
 #include "core/raster/edges.h"
 #include "core/raster/fragment.h"
-#include "core/raster/framebuffer.h"
+#include "core/image/framebuffer.h"
 #include "core/raster/span_kernel.h"
 #include "core/raster/values.h"
 #include "core/shadow/shadow_buffer.h"
-#include "core/trace/sink.h"
+#include "core/record/sink.h"
 
 namespace rs {
 

@@ -1,6 +1,6 @@
 // core/scene/mesh.cpp: the built-in shapes, vertex by vertex.
 #include "core/scene/mesh.h"
-#include "core/scene/portable_math.h"
+#include "core/math/portable_math.h"
 
 #include <array>
 #include <cmath>

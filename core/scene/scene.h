@@ -1,5 +1,5 @@
-// core/scene/scene.h: what a scene holds, and only that (DESIGN.md, "model no more than
-// a scene needs").
+// core/scene/scene.h: what a scene holds, and only that ("model no more than a scene
+// needs").
 //
 // A tiler lesson may be one polygon in screen coordinates with four vertex colors and
 // no camera or light; a lit lesson adds a camera, lights and materials and 3D meshes.
@@ -14,7 +14,7 @@
 
 #include "core/camera/camera.h"
 #include "core/scene/mesh.h"
-#include "core/scene/portable_math.h"
+#include "core/math/portable_math.h"
 #include "core/shading/light.h"
 #include "core/shading/shading.h"
 #include "core/texture/stepping.h"

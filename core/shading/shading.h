@@ -23,7 +23,7 @@
 
 namespace rs {
 
-// Which of the two conventions of DESIGN.md a computation follows.
+// Which of the two conventions (CONVENTIONS.md) a computation follows.
 enum class Convention { textbook, opengl };
 
 // One light's share of the color at a point, with everything used to compute it.

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "core/scene/scene.h"
-#include "core/trace/records.h"
+#include "core/record/records.h"
 
 namespace rs {
 

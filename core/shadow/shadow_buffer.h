@@ -16,7 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "core/camera/camera.h"
-#include "core/raster/framebuffer.h"
+#include "core/image/framebuffer.h"
 #include "core/scene/scene.h"
 
 namespace rs {

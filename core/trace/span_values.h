@@ -11,7 +11,7 @@
 
 #include "core/raster/span_kernel.h"
 #include "core/raster/values.h"
-#include "core/trace/records.h"
+#include "core/record/records.h"
 
 namespace rs {
 

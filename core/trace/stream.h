@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "core/trace/fill_counts.h"
-#include "core/trace/records.h"
-#include "core/trace/sink.h"
+#include "core/record/records.h"
+#include "core/record/sink.h"
 #include "core/trace/timeline.h"
 
 namespace rs {

@@ -1,6 +1,6 @@
 // core/trace/timeline.h: a recorded run of the pipeline, steppable forward and backward.
 //
-// A Timeline is the steppable state of DESIGN.md: every record the pipeline reported, in
+// A Timeline is the steppable state (docs/architecture.md): every record the pipeline reported, in
 // order, each one a step. Steps are numbered 0, 1, 2, ...; a viewer moves by one step
 // (a pixel), or to the next or previous scan line, polygon or stage begin.
 // frameAt(step) rebuilds the framebuffer as it was just after that step: each pixel
@@ -24,9 +24,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/raster/framebuffer.h"
-#include "core/trace/records.h"
-#include "core/trace/sink.h"
+#include "core/image/framebuffer.h"
+#include "core/record/records.h"
+#include "core/record/sink.h"
 
 namespace rs {
 
@@ -102,6 +102,8 @@ public:
 
     const std::vector<StageRecord>& stages() const { return stages_; }
     int targetCount() const { return int(targets_.size()); }
+    // The target that holds `role`'s picture, or -1 when this recording has none.
+    int target(Role role) const { return targetOf(role) < targetCount() ? targetOf(role) : -1; }
     const std::vector<VertexRecord>& vertices() const { return vertices_; }
     const std::vector<ProjectionRecord>& projections() const { return projections_; }
     const std::vector<PolygonRecord>& polygons() const { return polygons_; }

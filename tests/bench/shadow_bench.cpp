@@ -2,12 +2,12 @@
 //   rasterstep_bench --benchmark_filter=Shadow
 // The fast path's time per frame at 320 x 240 (the shadow buffer loaded every frame), and
 // as counters the share of visible pixels whose verdict differs from rays cast towards the
-// light (core/shadow/shadow_reference.h), with acne and misses apart.
+// light (core/measure/shadow_reference.h), with acne and misses apart.
 #include <benchmark/benchmark.h>
 
 #include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
-#include "core/shadow/shadow_reference.h"
+#include "core/measure/shadow_reference.h"
 
 namespace rs {
 namespace {

@@ -1,12 +1,12 @@
 // Texture-coordinate stepping, speed against accuracy (Google Benchmark; not a test):
 //   rasterstep_bench --benchmark_filter=Stepping
-// The face of core/texture/stepping_error.h turned 0 to 85 degrees, 512 x 512 pixels, a
+// The face of core/measure/stepping_error.h turned 0 to 85 degrees, 512 x 512 pixels, a
 // 256 x 256 texture; each method's fast-path time per frame, and as counters its error
 // in texels against exact ray-plane intersections (rmse, max) and the pixels covered.
 #include <benchmark/benchmark.h>
 
 #include "core/pipeline/pipeline.h"
-#include "core/texture/stepping_error.h"
+#include "core/measure/stepping_error.h"
 
 namespace rs {
 namespace {

@@ -1,4 +1,4 @@
-// core/shadow/shadow_reference.h: the exact answer a shadow method is measured against.
+// core/measure/shadow_reference.h: the exact answer a shadow method is measured against.
 //
 // For each pixel center, a ray from the eye finds the visible point P exactly (the nearest
 // face it hits), and a second ray from P towards the light says whether anything lies in

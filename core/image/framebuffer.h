@@ -1,4 +1,4 @@
-// core/raster/framebuffer.h: the color buffer and the depth buffer the tiler fills.
+// core/image/framebuffer.h: the color buffer and the depth buffer the tiler fills.
 //
 // The tiler thinks in OpenGL window coordinates (y up, row 0 at the bottom); the color
 // buffer is an Image, stored top row first, so put() flips y once, here.

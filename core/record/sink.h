@@ -1,4 +1,4 @@
-// core/trace/sink.h: where the pipeline's steps go (DESIGN.md, "The stepping model").
+// core/record/sink.h: where the pipeline's steps go (docs/architecture.md, "The stepping model").
 //
 // Each algorithm is written once, as a function template over a Sink. The pipeline
 // calls the sink at each step: a stage begins, a vertex is done, a polygon begins, a scan
@@ -8,6 +8,8 @@
 //     the fast path, for final images and speed.
 //   - Recorder (trace/timeline.h) appends every record to a Timeline.
 //   - PixelProbe (pipeline/explain.h) keeps only what happens at one pixel.
+//   - StreamSink (trace/stream.h) hands each step to a function and keeps nothing;
+//     CountSink (the same file) counts the records and the writes to each pixel.
 // A pixel record is written straight into the slot the sink's pixelSlot() gives (the
 // recorder's next place in its timeline), then handed over with pixel(), which also
 // gets a PixelDetail (the same values at full precision, for `explain`) and the
@@ -16,7 +18,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/trace/records.h"
+#include "core/record/records.h"
 
 namespace rs {
 

@@ -1,4 +1,4 @@
-// core/texture/stepping_error.h: how far each stepping method's (s, t) is from the truth.
+// core/measure/stepping_error.h: how far each stepping method's (s, t) is from the truth.
 //
 // The truth at a pixel is where the ray through its center meets the face's plane: that
 // point's (s, t) on the face (an exact ray-plane intersection, in double). A method's

@@ -1,4 +1,4 @@
-// core/shadow/shadow_cache.h: the notes' point that the shadow buffer is loaded once.
+// core/pipeline/shadow_cache.h: the notes' point that the shadow buffer is loaded once.
 //
 // "The shadow buffer calculation is independent of the eye position, so in an animation in
 // which only the eye moves, the shadow buffer is loaded only once. The shadow buffer must
@@ -10,7 +10,7 @@
 
 #include <cstdint>
 
-#include "core/raster/framebuffer.h"
+#include "core/image/framebuffer.h"
 #include "core/scene/scene.h"
 
 namespace rs {

@@ -1,5 +1,5 @@
-// core/shadow/shadow_cache.cpp: the light pass's fingerprint, and loading only on a change.
-#include "core/shadow/shadow_cache.h"
+// core/pipeline/shadow_cache.cpp: the light pass's fingerprint, and loading only on a change.
+#include "core/pipeline/shadow_cache.h"
 
 #include <cstring>
 

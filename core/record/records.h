@@ -1,6 +1,6 @@
-// core/trace/records.h: what the pipeline reports as it runs, as plain copyable values.
+// core/record/records.h: what the pipeline reports as it runs, as plain copyable values.
 //
-// Each record is one step a viewer can show (DESIGN.md, "The stepping model"): a stage
+// Each record is one step a viewer can show (docs/architecture.md, "The stepping model"): a stage
 // begins, a vertex is transformed and lit, a polygon begins (ybott, ytop, its corners),
 // a scan line begins (ys, xleft, xright, the corners of both edges, the fractions f, the
 // left and right values and how the span steps), a pixel is decided (x, y, its value,
@@ -32,12 +32,20 @@ inline const char* stageName(StageKind k) {
     return k == StageKind::vertex ? "vertex" : k == StageKind::raster ? "raster" : "projection";
 }
 
+// What a pass and its target are for: the picture, or (Topic 4) the shadow buffer d[i][j]
+// that the light pass loads and the eye pass tests against.
+enum class Role : std::uint8_t { image, shadowBuffer };
+
+// Where each role's target lies among a run's targets (pass.h: clearedTargets).
+constexpr int targetOf(Role role) { return role == Role::image ? 0 : 1; }
+
 // A stage begins.
 struct StageRecord {
     StageKind kind = StageKind::vertex;
     int pass = 0;          // which pass of the run (pipeline/pass.h)
-    int target = 0;        // which target its pixels go into (0: the image)
+    int target = 0;        // which target its pixels go into: targetOf(role)
     bool pixelSides = false;  // its pixel records carry side data (PixelSide), one each
+    Role role = Role::image;  // what that target is for
 };
 
 // One vertex through model -> world -> eye -> clip -> screen, and its lit color.
@@ -217,7 +225,7 @@ struct PixelRecord {
 };
 static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (this one is 18)");
 
-// What some stages keep of a pixel beyond its 20 bytes, one per pixel record of a stage
+// What some stages keep of a pixel beyond its 18 bytes, one per pixel record of a stage
 // whose StageRecord says pixelSides: lit Phong shading keeps the normal and the point it
 // shaded, at full precision (the values panel and `explain` shade them again with core's
 // shade(), and get the pixel's color).

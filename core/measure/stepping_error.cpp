@@ -1,5 +1,5 @@
-// core/texture/stepping_error.cpp: recorded (s, t) against ray-plane intersections.
-#include "core/texture/stepping_error.h"
+// core/measure/stepping_error.cpp: recorded (s, t) against ray-plane intersections.
+#include "core/measure/stepping_error.h"
 
 #include <cmath>
 

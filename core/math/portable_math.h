@@ -1,4 +1,4 @@
-// core/scene/portable_math.h: sine and cosine that give the same float on every platform.
+// core/math/portable_math.h: sine and cosine that give the same float on every platform.
 //
 // A scene's numbers must be the same wherever core runs: the browser's page (wasm, with
 // emscripten's libc) names the desktop's OpenGL pictures by the scene's fingerprint

@@ -1,6 +1,6 @@
-// core/raster/framebuffer.cpp: clearing a target (compiled -O3: a 1024 x 1024 clear is a
+// core/image/framebuffer.cpp: clearing a target (compiled -O3: a 1024 x 1024 clear is a
 // million depths and three million bytes, every frame of the fast path).
-#include "core/raster/framebuffer.h"
+#include "core/image/framebuffer.h"
 
 namespace rs {
 

@@ -1,5 +1,5 @@
-// core/shadow/shadow_reference.cpp: rays from the eye and towards the light, in double.
-#include "core/shadow/shadow_reference.h"
+// core/measure/shadow_reference.cpp: rays from the eye and towards the light, in double.
+#include "core/measure/shadow_reference.h"
 
 #include <cmath>
 #include <limits>
@@ -111,7 +111,7 @@ std::vector<std::int8_t> shadowReference(const Scene& scene) {
 std::vector<std::int8_t> shadowVerdicts(const Scene& scene) {
     std::vector<std::int8_t> out(std::size_t(scene.width) * std::size_t(scene.height), -1);
     stream(scene, [&](const StreamStep& step) {
-        if (step.kind != StepKind::pixel || step.stage->target != 0 || !step.polygonRecord || step.polygonRecord->object < 0)
+        if (step.kind != StepKind::pixel || step.stage->role != Role::image || !step.polygonRecord || step.polygonRecord->object < 0)
             return true;
         const PixelRecord& px = *step.pixel;
         bool shadowed = (px.flags & kPixelShadowed) || step.polygonRecord->shadowOf >= 0;
