@@ -1064,14 +1064,23 @@ struct Walk {
     void pixel(const PolygonRecord& p, const ScanlineRecord& s, std::int64_t index) {
         pixel(p, s, t.pixels()[index], t.side(index));
     }
-    // The shadow buffer's test at a pixel, by core, against the buffer the recording loaded.
+    // The shadow buffer's test at a pixel, worked out here against the buffer the recording
+    // loaded (the light clip coordinates from the scan line's record, the lookup, P carried
+    // back through the light camera), to hold the pixel's fragment record to.
     std::optional<ShadowLookup> shadowAt(const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px) {
-        if (!p.shadowTested || t.targetCount() < 2) return std::nullopt;
-        if (!buffer) buffer = t.frameAt(t.stepCount() - 1, 1);
-        return shadowTestAt(scene, spanLightClipAt(s, px.x), *buffer);
+        int target = t.target(Role::shadowBuffer);
+        if (!p.shadowTested || target < 0) return std::nullopt;
+        if (!buffer) buffer = t.frameAt(t.stepCount() - 1, target);
+        glm::dvec4 clip = spanLightClipAt(s, px.x);
+        ShadowLookup r = lookUpShadow(clip, *buffer, scene.shadows.bias);
+        r.lightClip = clip;
+        Camera light = lightCamera(scene);
+        glm::dvec4 world = glm::inverse(glm::dmat4(light.projectionMatrix()) * glm::dmat4(light.viewMatrix())) * clip;
+        if (world.w != 0 && std::isfinite(world.w)) r.P = glm::dvec3(world) / world.w, r.located = true;
+        return r;
     }
     std::optional<Framebuffer> buffer;
-    void pixel(const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px, const PixelSide* side,
+    void pixel(const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px, const FragmentRecord* side,
                std::optional<ShadowLookup> given = std::nullopt) {
         where = "pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + ")";
         bool written = px.flags & kPixelWritten;

@@ -9,6 +9,7 @@
 #include "core/raster/values.h"
 #include "core/trace/fill_counts.h"
 #include "core/trace/span_values.h"
+#include "core/trace/timeline.h"
 
 namespace rs {
 namespace {
@@ -119,7 +120,7 @@ TEST(Timeline, StepsThroughASecondTargetAndBack) {
         r.setOldDepth(fb.depthAt(x, y));
         if (fb.hasColor()) std::copy_n(c.data(), 3, fb.pixel(x, y));
         fb.depthAt(x, y) = depth;
-        t.commitPixel(live, PixelSide{});
+        t.commitPixel(live, FragmentRecord{});
     };
     // Stage 0 loads the depth-only target twice over (9,600 records: two checkpoints),
     // every element ending at depth 7; stage 1 paints the image's bottom row.
@@ -241,6 +242,64 @@ TEST(Timeline, ARecordingStopsAtItsBudget) {
     record(scene, t);
     EXPECT_FALSE(t.truncated());
     EXPECT_EQ(t.stepCount(), whole.steps);
+}
+
+}  // namespace
+}  // namespace rs
+
+namespace rs {
+namespace {
+
+std::array<std::uint8_t, 3> bytesOf(glm::vec3 c) { return {toByte(c.r), toByte(c.g), toByte(c.b)}; }
+
+// Each written pixel's fragment record keeps what the fragment step knew, and it is enough
+// to make the pixel again: a decal pixel's bytes are its texel's, read at the texel the
+// record names; a modulated one is texture(s, t) times c (the shaded color the record
+// keeps); a shadow-tested one holds the element [i][j] whose d[i][j] the loaded buffer has
+// there, the verdict the pixel's flag says, and its color is the ambient-only shaded c.
+TEST(FragmentRecords, KeepWhatTheFragmentStepKnew) {
+    const std::string dir = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
+    for (const char* name : {"textured-cube", "textured-cube-modulate"}) {
+        Scene scene = loadScene(dir + name + ".json");
+        Timeline t = record(scene);
+        std::int64_t checked = 0;
+        for (std::int64_t i = 0; i < std::int64_t(t.pixels().size()); ++i) {
+            const PixelRecord& px = t.pixels()[std::size_t(i)];
+            const FragmentRecord* f = t.side(i);
+            ASSERT_NE(f, nullptr) << name << ": a textured scene keeps fragment records";
+            if (!(px.flags & kPixelWritten) || f->texel.x < 0) continue;
+            const PolygonRecord& p = t.polygons()[std::size_t(t.at(t.stepOfPixel(i)).polygon)];
+            const TextureUse& use = scene.objects[std::size_t(p.object)].texture;
+            ASSERT_EQ(f->texture, texelColor(scene.textures[std::size_t(use.texture)], glm::ivec2(f->texel)))
+                << name << " pixel " << i;
+            glm::vec3 c = use.mode == TextureMode::decal ? f->texture : f->texture * f->shaded;
+            if (p.splitSpecular) c = glm::min(c + f->specular, glm::vec3(1));
+            ASSERT_EQ(px.newColor, bytesOf(c)) << name << " pixel " << i;
+            ++checked;
+        }
+        EXPECT_GT(checked, 10000) << name;
+    }
+    Scene scene = loadScene(dir + "shadow-buffer.json");
+    Timeline t = record(scene);
+    Framebuffer buffer = t.frameAt(t.stepCount() - 1, t.target(Role::shadowBuffer));
+    std::int64_t shadowed = 0, lit = 0;
+    for (std::int64_t i = 0; i < std::int64_t(t.pixels().size()); ++i) {
+        if (t.stages()[std::size_t(t.stageOfPixel(i))].role != Role::image) continue;
+        const PixelRecord& px = t.pixels()[std::size_t(i)];
+        const FragmentRecord* f = t.side(i);
+        ASSERT_NE(f, nullptr);
+        if (!(f->shadow & kShadowTested) || !(f->shadow & kShadowInside)) continue;
+        ASSERT_EQ(f->d, buffer.depthAt(f->i, f->j) / double(kDepthFar)) << "pixel " << i;
+        bool inShadow = f->shadow & kShadowed;
+        ASSERT_EQ(inShadow, f->d < f->D - scene.shadows.bias) << "pixel " << i;
+        ASSERT_EQ(inShadow, (px.flags & kPixelShadowed) != 0) << "pixel " << i;
+        if (px.flags & kPixelWritten) {
+            ASSERT_EQ(px.newColor, bytesOf(f->shaded)) << "pixel " << i;
+        }
+        (inShadow ? shadowed : lit) += 1;
+    }
+    EXPECT_GT(shadowed, 1000);
+    EXPECT_GT(lit, 10000);
 }
 
 }  // namespace

@@ -20,9 +20,9 @@ struct ExplainOptions {
 
 Json fragmentBase(const Fragment& f);
 
-// A textured fragment's (s, t), by the polygon's own stepping and by both affine and
-// hyperbolic stepping (from its scan line's record), and the texel nearest filtering
-// reads at each.
+// A textured fragment's (s, t) and the texel it read, as its fragment record keeps them
+// ("used"), and what affine and hyperbolic stepping would give there (from its scan
+// line's record), with the texel nearest filtering would read at each.
 Json texcoordJson(const Scene& scene, const Fragment& f) {
     Json j;
     PolygonRecord p = f.polygon;
@@ -33,9 +33,9 @@ Json texcoordJson(const Scene& scene, const Fragment& f) {
         glm::vec2 st = spanTexcoordAt(p, f.scanline, f.pixel.x);
         glm::ivec2 texel = nearestTexel(texture, st, object.texture.wrap);
         Json one{{"st", toJson(st)}, {"texel", Json::array({texel.x, texel.y})}};
-        if (s == f.polygon.stepping && !j.contains("used")) j["used"] = one;
         j[steppingName(s)] = one;
     }
+    j["used"] = Json{{"st", toJson(f.side.st)}, {"texel", Json::array({f.side.texel.x, f.side.texel.y})}};
     j["texture"] = texture.name;
     return j;
 }
@@ -43,8 +43,8 @@ Json texcoordJson(const Scene& scene, const Fragment& f) {
 Json fragmentJson(const Scene& scene, const Fragment& f) {
     Json j = fragmentBase(f);
     if (f.polygon.textured && f.polygon.object >= 0) j["texture"] = texcoordJson(scene, f);
-    // The specular kept apart and added after the texture: flat, the polygon's; Gouraud,
-    // lerped beside the color (from the scan line); Phong's is pixelShading's "secondary".
+    // The specular kept apart and added after the texture, as the fragment step had it
+    // (its record; Phong's is also pixelShading's "secondary").
     // The shadow buffer's test at this pixel (Topic 4): the element P falls in, its
     // pseudodepth D from the light, the element's d[i][j], the bias and the verdict.
     if (f.polygon.shadowTested)
@@ -55,9 +55,7 @@ Json fragmentJson(const Scene& scene, const Fragment& f) {
                            {"lightClip", Json::array({f.shadow.lightClip.x, f.shadow.lightClip.y, f.shadow.lightClip.z,
                                                       f.shadow.lightClip.w})}};
     if (f.polygon.shadowOf >= 0) j["shadowOf"] = f.polygon.shadowOf;  // a projected shadow F'
-    if (f.polygon.splitSpecular && scene.shading != ShadingMode::phong)
-        j["specular"] = toJson(scene.shading == ShadingMode::flat ? f.polygon.flatSpecular
-                                                                  : spanSpecularAt(f.scanline, f.pixel.x));
+    if (f.polygon.splitSpecular && scene.shading != ShadingMode::phong) j["specular"] = toJson(f.side.specular);
     return j;
 }
 

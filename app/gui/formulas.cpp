@@ -84,43 +84,26 @@ void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, cons
     }
 }
 
-// The shaded c a texture combines with, as the fragment step had it: the flat color,
-// the lerped color (the tiler's own, from the record), or Phong's at the pixel (with the
-// specular kept apart, all but the specular). In the shadow buffer's shadow (the pixel's
-// record says so), the same under ambient light only.
-glm::vec3 shadedColor(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
-                      const PixelSide* side) {
-    if (p.shadowTested && (px.flags & kPixelShadowed)) {
-        if (scene.shading == ShadingMode::flat) return p.flatAmbient;
-        if (scene.shading == ShadingMode::gouraud) return spanAmbientAt(s, px.x);
-        return side && p.object >= 0 ? pixelShading(scene, p, *side).ambientOnly : glm::vec3(0);
-    }
-    if (scene.shading == ShadingMode::flat) return p.flatColor;
-    if (scene.shading == ShadingMode::phong && p.lit && side && p.object >= 0) {
-        Shading shading = pixelShading(scene, p, *side);
-        return p.splitSpecular ? shading.primary : shading.color;
-    }
-    return spanColorAt(s, px.x);
-}
-
-// The specular part kept apart at a pixel: flat, the polygon's; Gouraud, lerped beside the
-// color (from the record); Phong, the pixel's own.
-glm::vec3 specularPart(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
-                       const PixelSide* side) {
-    if (scene.shading == ShadingMode::flat) return p.flatSpecular;
-    if (scene.shading == ShadingMode::phong) return side && p.object >= 0 ? pixelShading(scene, p, *side).secondary : glm::vec3(0);
-    return spanSpecularAt(s, px.x);
+// The shaded c a texture combines with, as the fragment step had it: its fragment record's
+// (a stage keeps one wherever c is more than the flat or the lerped color: lit Phong, a
+// texture, the specular kept apart, a shadow test), else the polygon's flat color or the
+// lerped color of the scan line's record.
+glm::vec3 shadedAt(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
+                   const FragmentRecord* side) {
+    if (side) return side->shaded;
+    return scene.shading == ShadingMode::flat ? p.flatColor : spanColorAt(s, px.x);
 }
 
 // A textured pixel: its (s, t) by the polygon's stepping, the texel read, texture(s, t)
 // and how it combines with c (shaded). Gives back c after the texture.
 glm::vec3 textureLines(Lines& out, const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s,
-                       const PixelRecord& px, glm::vec3 shaded) {
-    if (!p.textured || p.object < 0 || p.object >= int(scene.objects.size())) return shaded;
+                       const PixelRecord& px, const FragmentRecord* side, glm::vec3 shaded) {
+    if (!p.textured || !side || p.object < 0 || p.object >= int(scene.objects.size())) return shaded;
     const TextureUse& use = scene.objects[std::size_t(p.object)].texture;
     if (use.texture < 0 || use.texture >= int(scene.textures.size())) return shaded;
     const Texture& t = scene.textures[std::size_t(use.texture)];
-    glm::vec2 st = spanTexcoordAt(p, s, px.x);
+    glm::vec2 st = side->st;  // what the fragment step read at, stepped as the polygon says
+    glm::ivec2 texel(side->texel);
     int k = px.x - s.xleft, n = s.xright - s.xleft;
     if (p.stepping == TextureStepping::hyperbolic)
         out.push_back(printf("(s, t) = (s/w, t/w) / (1/w) at k = %d = %s  (hyperbolic)", k, format2(st).c_str()));
@@ -134,8 +117,7 @@ glm::vec3 textureLines(Lines& out, const Scene& scene, const PolygonRecord& p, c
                        : use.wrap == TextureWrap::clamp  ? "clamp to 0..1"
                                                          : "as printed: no wrap, txtr[c][r] at element c * R + r";
     if (use.wrap == TextureWrap::notes) {
-        glm::ivec2 as = notesTexel(st.x, st.y, t.columns, t.rows);
-        glm::ivec2 texel = nearestTexel(t, st, use.wrap);
+        glm::ivec2 as = notesTexel(st.x, st.y, t.columns, t.rows);  // the index as printed, before it reads
         if (texel.x < 0)
             out.push_back(printf("texel = [(int)(s * C)][(int)(t * R)] with C = %d, R = %d = [%d][%d]: past the end of the "
                                  "array (undefined in C; drawn magenta)", t.columns, t.rows, as.x, as.y));
@@ -143,14 +125,13 @@ glm::vec3 textureLines(Lines& out, const Scene& scene, const PolygonRecord& p, c
             out.push_back(printf("texel = [(int)(s * C)][(int)(t * R)] with C = %d, R = %d (%s) = [%d][%d], which reads "
                                  "[%d][%d]", t.columns, t.rows, wrap, as.x, as.y, texel.x, texel.y));
     } else if (use.filter == TextureFilter::nearest) {
-        glm::ivec2 texel = nearestTexel(t, st, use.wrap);
         out.push_back(printf("texel = [(int)(s * C)][(int)(t * R)] with C = %d, R = %d (%s) = [%d][%d]", t.columns,
                              t.rows, wrap, texel.x, texel.y));
     } else {
         out.push_back(printf("bilinear: the 4 texels around (s * C - 0.5, t * R - 0.5) with C = %d, R = %d (%s)",
                              t.columns, t.rows, wrap));
     }
-    glm::vec3 read = sampleTexture(t, st, use.filter, use.wrap);
+    glm::vec3 read = side->texture;
     out.push_back("texture(s, t) = " + format(read, 3) + " from " + t.name);
     if (use.mode == TextureMode::decal) {
         out.push_back("decal: c = texture(s, t) = " + format(read, 3));
@@ -404,7 +385,7 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
 }
 
 Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
-                    const PixelSide* side, const ShadowLookup* shadow) {
+                    const FragmentRecord* side, const ShadowLookup* shadow) {
     Lines out;
     out.push_back(printf("pixel (x, ys) = (%d, %d)", px.x, px.y));
     bool passed = px.flags & kPixelWritten;
@@ -432,7 +413,7 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
                                  inShadow ? "yes: P is in shadow, lit by ambient light only" : "no: P is lit"));
     }
     if (inShadow) {  // the color under ambient light only
-        glm::vec3 c = shadedColor(scene, p, s, px, side);
+        glm::vec3 c = shadedAt(scene, p, s, px, side);
         out.push_back("in shadow: c = " + std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
                       "sum(Ia*rho_a) = " + format(c, 3) +
                       (scene.shading == ShadingMode::gouraud ? "  (lerped from the corners' ambient-only colors)" : ""));
@@ -466,9 +447,9 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
                           std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +
                           "sum(Ia*rho_a) = " + format(pixelShading(scene, p, *side).ambientOnly, 3));
     }
-    glm::vec3 c = textureLines(out, scene, p, s, px, shadedColor(scene, p, s, px, side));
-    if (p.splitSpecular && !inShadow) {  // the specular kept apart, added after the texture
-        glm::vec3 specular = specularPart(scene, p, s, px, side);
+    glm::vec3 c = textureLines(out, scene, p, s, px, side, shadedAt(scene, p, s, px, side));
+    if (p.splitSpecular && !inShadow && side) {  // the specular kept apart, added after the texture
+        glm::vec3 specular = side->specular;
         out.push_back("specular = " + format(specular, 3) + "  (kept apart)");
         out.push_back("c = min(1, c + specular) = " + format(glm::min(c + specular, glm::vec3(1)), 3));
     }

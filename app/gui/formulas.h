@@ -60,7 +60,7 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
 // shadow: the shadow buffer's test at this pixel (a polygon whose record says
 // shadowTested), looked up by core from the scan line's record and the loaded buffer.
 Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
-                    const PixelSide* side, const ShadowLookup* shadow = nullptr);
+                    const FragmentRecord* side, const ShadowLookup* shadow = nullptr);
 
 // The shading terms: per light s, m, v, r (or h), lambert, phong, phong^f, and the sum
 // I = emission + global ambient + sum over lights of (ambient + diffuse + specular).

@@ -146,18 +146,17 @@ void lightCameraVolume(ImDrawList* d, const Observer& o, const Session& session,
     glm::vec3 e = cam.eye();
     glm::vec3 label = viewVolume(d, o, cam, reach, IM_COL32(255, 220, 60, 130), IM_COL32(255, 220, 60, 70));
     o.text(d, label, IM_COL32(255, 220, 60, 255), "light camera");
-    // The ray from the light through P (the point of the current eye-pass pixel, from its
-    // light clip coordinates taken back through the light camera).
+    // The ray from the light through P (the point of the current eye-pass pixel, as its
+    // fragment record keeps it).
     const Timeline& tl = session.timeline();
     if (session.step() < 0) return;
     StepInfo info = tl.at(session.step());
     if (info.kind != StepKind::pixel || info.pixel < 0 || info.polygon < 0) return;
     const PolygonRecord& p = tl.polygons()[std::size_t(info.polygon)];
     if (!p.shadowTested) return;
-    glm::dvec4 clip = spanLightClipAt(tl.scanlines()[std::size_t(info.scanline)], tl.pixels()[std::size_t(info.pixel)].x);
-    glm::dvec4 world = glm::inverse(glm::dmat4(cam.projectionMatrix() * cam.viewMatrix())) * clip;
-    if (world.w == 0) return;
-    glm::vec3 P = glm::vec3(glm::dvec3(world) / world.w);
+    const FragmentRecord* fragment = tl.side(info.pixel);
+    if (!fragment || !(fragment->shadow & kShadowLocated)) return;
+    glm::vec3 P = fragment->lightWorld;
     bool shadowed = tl.pixels()[std::size_t(info.pixel)].flags & kPixelShadowed;
     ImU32 ray = shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);
     o.line(d, e, P, ray, 2.0f);

@@ -82,8 +82,8 @@ void lightPanel(Session& session, LightView& view) {
             textWrapped("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
                                px.oldDepth() / double(kDepthFar), (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
         } else if (p.shadowTested) {
-            ShadowLookup look = shadowTestAt(scene, spanLightClipAt(t.scanlines()[std::size_t(info.scanline)], px.x),
-                                             *session.shadowBuffer());
+            const FragmentRecord* fragment = t.side(info.pixel);
+            ShadowLookup look = fragment ? recordedLookup(*fragment, scene.shadows.bias) : ShadowLookup{};
             if (look.inside) {
                 element = glm::ivec2(look.i, look.j);
                 mark = look.shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);

@@ -163,10 +163,14 @@ void texturePanel(Session& session, TextureView& view) {
         bool oneTile = std::floor(s.stleft.x) == std::floor(s.stright.x) && std::floor(s.stleft.y) == std::floor(s.stright.y);
         if (oneTile) d->AddLine(toScreen(s.stleft), toScreen(s.stright), IM_COL32(255, 220, 60, 200), 1.5f);
         int last = info.kind == StepKind::pixel && info.pixel >= 0 ? t.pixels()[std::size_t(info.pixel)].x : s.xleft - 1;
-        for (int x = s.xleft; x <= last; ++x) d->AddCircleFilled(toScreen(spanTexcoordAt(*p, s, x)), 2.5f, IM_COL32(80, 220, 255, 255));
-        if (last >= s.xleft) {
-            const TextureUse& use = scene.objects[std::size_t(p->object)].texture;
-            glm::ivec2 texel = nearestTexel(texture, spanTexcoordAt(*p, s, last), use.wrap);
+        // The span's pixels so far, each as its fragment record keeps it (a span's pixel
+        // records are consecutive, the current one last).
+        auto fragmentAt = [&](int x) { return t.side(info.pixel - (last - x)); };
+        for (int x = s.xleft; x <= last; ++x)
+            if (const FragmentRecord* f = fragmentAt(x)) d->AddCircleFilled(toScreen(f->st), 2.5f, IM_COL32(80, 220, 255, 255));
+        const FragmentRecord* current = last >= s.xleft ? fragmentAt(last) : nullptr;
+        if (current && current->texel.x >= 0) {
+            glm::ivec2 texel(current->texel);
             ImVec2 a(p0.x + texel.x * scale, p0.y + (texture.rows - 1 - texel.y) * scale);
             d->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(a.x + scale + 2, a.y + scale + 2), IM_COL32(255, 60, 60, 255), 0, 0, 2);
         }

@@ -54,7 +54,7 @@ void heading(const std::string& text) { ImGui::TextColored(ImVec4(0.55f, 0.85f, 
 
 // Phong shading: the terms at the current pixel, from the normal and the point its
 // record's side data keeps, by core's shade() (pixelShading), as the tiler shaded them.
-Lines phongTerms(const Scene& scene, const PolygonRecord& polygon, const PixelSide* side) {
+Lines phongTerms(const Scene& scene, const PolygonRecord& polygon, const FragmentRecord* side) {
     Lines out;
     if (!side || polygon.object < 0 || !polygon.lit) return out;
     out.push_back("shaded at P = " + format(side->P, 3) + " with m = " + format(side->m, 3));
@@ -140,10 +140,10 @@ void valuesPanel(const Session& session) {
         const PixelRecord& px = t.pixels()[info.pixel];
         heading("this step: a pixel is filled");
         const ScanlineRecord& line = t.scanlines()[info.scanline];
-        std::optional<ShadowLookup> shadow;  // the shadow buffer's test, by core, against the loaded buffer
-        if (p.shadowTested && session.shadowBuffer())
-            shadow = shadowTestAt(scene, spanLightClipAt(line, px.x), *session.shadowBuffer());
-        formulaText(pixelFormulas(scene, p, line, px, t.side(info.pixel), shadow ? &*shadow : nullptr), &session.highlights);
+        const FragmentRecord* fragment = t.side(info.pixel);
+        std::optional<ShadowLookup> shadow;  // the shadow buffer's test, as the pixel's record keeps it
+        if (p.shadowTested && fragment) shadow = recordedLookup(*fragment, scene.shadows.bias);
+        formulaText(pixelFormulas(scene, p, line, px, fragment, shadow ? &*shadow : nullptr), &session.highlights);
         formulaText(phongTerms(scene, p, t.side(info.pixel)), &session.highlights);
         ImGui::Separator();
     }

@@ -46,7 +46,7 @@ Shading vertexShading(const Scene& scene, const VertexRecord& v) {
                  scene.globalAmbient);
 }
 
-Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const PixelSide& side) {
+Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const FragmentRecord& side) {
     std::vector<Light> eyeLights = eyeSpaceLights(scene, cameraView(scene));
     const Material& material = objectMaterial(scene, polygon.object);
     return shade(scene.convention, side.P, side.m, material, eyeLights.data(), int(eyeLights.size()),
@@ -70,16 +70,14 @@ Explanation explain(const Scene& given, int x, int y) {
     probe.y = scene.height - 1 - y;
     runPipeline(scene, targets, probe);
     const Framebuffer& fb = targets[std::size_t(targetOf(Role::image))];
-    const std::size_t buffer = std::size_t(targetOf(Role::shadowBuffer));
 
     Explanation e;
     e.x = x;
     e.y = y;
     e.windowY = probe.y;
     e.fragments = std::move(probe.fragments);
-    for (Fragment& f : e.fragments)  // the shadow buffer's test, against the buffer the light pass loaded
-        if (f.polygon.shadowTested && targets.size() > buffer)
-            f.shadow = shadowTestAt(scene, spanLightClipAt(f.scanline, f.pixel.x), targets[buffer]);
+    for (Fragment& f : e.fragments)  // the shadow buffer's test, as the fragment step made it
+        if (f.polygon.shadowTested) f.shadow = recordedLookup(f.side, scene.shadows.bias);
     const std::uint8_t* c = fb.color.at(x, y);
     e.color = {c[0], c[1], c[2]};
     for (int i = int(e.fragments.size()) - 1; i >= 0 && e.winner < 0; --i)

@@ -23,7 +23,7 @@ struct Fragment {
     ScanlineRecord scanline;
     PixelRecord pixel;
     PixelDetail detail;
-    PixelSide side;  // Phong: the normal and the point shaded there
+    FragmentRecord side;  // Phong: the normal and the point shaded there
     ShadowLookup shadow;  // the shadow buffer's test there (its polygon's record says shadowTested)
 };
 
@@ -44,7 +44,7 @@ struct PixelProbe {
     void scanline(const ScanlineRecord& r) { scanlineNow = r; }
     PixelRecord slot;
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord& r, const PixelDetail& d, const PixelSide& side) {
+    void pixel(const PixelRecord& r, const PixelDetail& d, const FragmentRecord& side) {
         if (targetNow == 0 && r.x == x && r.y == y) fragments.push_back(Fragment{polygonNow, scanlineNow, r, d, side, ShadowLookup{}});
     }
 };
@@ -76,7 +76,7 @@ Shading vertexShading(const Scene& scene, const VertexRecord& v);
 // data keeps, shaded with its object's material and the scene's lights, as the tiler's
 // fragment step shaded them (the polygon must be an object's, in a lit scene).
 // explain() gives them for the winner; the app for any pixel of a recording.
-Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const PixelSide& side);
+Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const FragmentRecord& side);
 
 // Explains pixel (x, y), y counted from the top. Throws std::out_of_range off the image.
 Explanation explain(const Scene& scene, int x, int y);

@@ -105,13 +105,18 @@ std::vector<Pass> passes(const Scene& scene) {
     eye.eyeLights = eyeSpaceLights(scene, eye.view);
     eye.objectSettings = tilerSettings(scene, eye.eyeLights, false);
     eye.screenSettings = tilerSettings(scene, eye.eyeLights, true);
-    eye.pixelSides = eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit;
+    // Its pixel records keep what the fragment step knew where a pixel's color is more than
+    // the lerped or flat color: lit Phong, a texture, the specular kept apart, a shadow test.
+    const ValueLayout& slots = eye.objectSettings.layout;
+    eye.pixelSides = (eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit) ||
+                     slots.has(Slot::texcoord) || anySplit(scene) || buffered;
     if (buffered) {  // each pixel tested against the buffer: P's light clip coordinates carried
         TilerSettings& s = eye.objectSettings;
         eye.shadowTest = true;
         eye.lightViewProjection = light.projectionMatrix() * light.viewMatrix();
         s.shadowTarget = 1;
         s.shadowBias = scene.shadows.bias;
+        s.lightClipToWorld = glm::inverse(glm::dmat4(light.projectionMatrix()) * glm::dmat4(light.viewMatrix()));
         s.layout.add(Slot::lightClip);
         if (s.shading == ShadingMode::gouraud && s.lit) s.layout.add(Slot::ambient);
     }

@@ -20,6 +20,7 @@
 
 #include "core/raster/raster_polygon.h"
 #include "core/shading/shading.h"
+#include "core/shadow/shadow_buffer.h"
 
 namespace rs {
 
@@ -31,7 +32,8 @@ struct FragmentIn {
     glm::vec2 st{0};          // textured: the interpolated texture coordinates (s, t)
     glm::vec3 specular{0};    // Gouraud with the specular kept apart: its interpolated part
     glm::vec3 ambient{0};     // the shadow buffer, Gouraud: the interpolated ambient-only color
-    bool shadowed = false;    // the shadow buffer's test found P in shadow: ambient light only
+    ShadowLookup shadow;      // the shadow buffer's test at P (shadowed: ambient light only)
+    bool shadowTested = false;  // (the test ran: the pass has a shadow buffer)
     std::uint32_t depth = 0;  // the fragment's depth, 24 bits
     std::uint32_t stored = 0; // what the depth buffer holds there
 };
@@ -40,7 +42,9 @@ struct FragmentIn {
 struct FragmentOut {
     glm::vec3 color{0};  // the pixel's color, before rounding to bytes
     glm::vec3 m{0};      // Phong: the normal it was shaded with (renormalized, or not)
+    glm::vec3 shaded{0};     // c, shaded, before the texture and the specular part
     glm::vec3 specular{0};   // the specular part added after the texture (kept apart; else 0)
+    glm::vec3 texture{0};    // textured: texture(s, t), what the read gave
     glm::i16vec2 texel{-1};  // textured with nearest filtering: the texel [c][r] read
     bool written = true; // the depth test passed (or there is none): the pixel takes the color
 };
@@ -63,7 +67,7 @@ inline glm::vec3 phongColor(const TilerSettings& s, const RasterPolygon& polygon
     const Material& material = (*s.materials)[polygon.material];
     Shading shading = shade(s.lighting, in.P, m, material, s.lights.data(), s.lightCount, s.globalAmbient,
                             s.renormalize);
-    if (polygon.shadowOf >= 0 || in.shadowed) return shading.ambientOnly;  // a shadow: ambient light only
+    if (polygon.shadowOf >= 0 || in.shadow.shadowed) return shading.ambientOnly;  // a shadow: ambient light only
     if (!polygon.splitSpecular) return shading.color;
     specular = shading.secondary;
     return shading.primary;
@@ -75,11 +79,11 @@ inline glm::vec3 shadedColor(const TilerSettings& s, const RasterPolygon& polygo
                              glm::vec3& specular) {
     switch (s.shading) {
         case ShadingMode::flat:
-            if (in.shadowed) return polygon.flatAmbient;  // in the shadow buffer's shadow: ambient only
+            if (in.shadow.shadowed) return polygon.flatAmbient;  // in the shadow buffer's shadow: ambient only
             specular = polygon.flatSpecular;
             return flatColor(polygon);
         case ShadingMode::gouraud:
-            if (in.shadowed) return in.ambient;
+            if (in.shadow.shadowed) return in.ambient;
             specular = in.specular;
             return gouraudColor(in);
         case ShadingMode::phong: return phongColor(s, polygon, in, m, specular);
@@ -87,15 +91,15 @@ inline glm::vec3 shadedColor(const TilerSettings& s, const RasterPolygon& polygo
     return glm::vec3(0);
 }
 
-// A textured face: texture(s, t), then decal (the texture's color) or modulate (it
-// scales c). texel is the texel nearest filtering read ([c][r]), or -1.
+// A textured face: texture(s, t) (into read), then decal (the texture's color) or
+// modulate (it scales c). texel is the texel nearest filtering read ([c][r]), or -1.
 inline glm::vec3 texturedColor(const TilerSettings& s, const RasterPolygon& polygon, glm::vec2 st, glm::vec3 c,
-                               glm::i16vec2& texel) {
+                               glm::i16vec2& texel, glm::vec3& read) {
     const TextureUse& use = polygon.texture;
     if (use.texture < 0 || !s.textures || use.texture >= int(s.textures->size())) return c;
     const Texture& t = (*s.textures)[std::size_t(use.texture)];
-    glm::vec3 read;
-    if (use.filter == TextureFilter::nearest) {  // the one texel, read once
+    if (use.filter == TextureFilter::nearest || use.wrap == TextureWrap::notes) {
+        // the one texel, read once (the notes' wrap reads one whatever the filter)
         glm::ivec2 i = nearestTexel(t, st, use.wrap);
         texel = glm::i16vec2(i);
         read = texelColor(t, i);
@@ -118,8 +122,8 @@ inline const Texture* decalTexture(const TilerSettings& s, const RasterPolygon& 
 // The pixel's color: shaded, textured, and the specular kept apart added last.
 inline glm::vec3 pixelColor(const TilerSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
                             FragmentOut& out) {
-    glm::vec3 c = shadedColor(s, polygon, in, out.m, out.specular);
-    c = texturedColor(s, polygon, in.st, c, out.texel);
+    glm::vec3 c = out.shaded = shadedColor(s, polygon, in, out.m, out.specular);
+    c = texturedColor(s, polygon, in.st, c, out.texel, out.texture);
     if (!polygon.splitSpecular) return c;
     return glm::min(c + out.specular, glm::vec3(1));
 }

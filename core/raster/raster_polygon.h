@@ -65,6 +65,7 @@ struct TilerSettings {
     const Framebuffer* shadowBuffer = nullptr;  // set for the eye pass while it runs
     int shadowTarget = -1;         // which target holds it (-1: no shadow test)
     double shadowBias = 0;         // P is in shadow if d[i][j] < D - shadowBias
+    glm::dmat4 lightClipToWorld{1.0};  // the eye pass: (light P x light V)^-1, for the records
     double depthSlopeOffset = 0;   // the light pass: glPolygonOffset(factor, 0)
     bool openglDepth = false;      // the light pass: a triangle's depth set up as llvmpipe's
                                    // (depth_plane.h), so d[i][j] is OpenGL's to the unit

@@ -151,11 +151,41 @@ inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k, 
     if (layout.has(Slot::texcoord)) in.st = texcoordAt(span, k);
     if (layout.has(Slot::specular)) in.specular = dividedAt(span.spq0, span.spqinc, k);
     if (layout.has(Slot::ambient)) in.ambient = dividedAt(span.amq0, span.amqinc, span.spq0.w, span.spqinc.w, k);
-    if (layout.has(Slot::lightClip) && s.shadowBuffer)  // the shadow test, at P
-        in.shadowed = lookUpShadow(dividedAt(span.lcq0, span.lcqinc, span.spq0.w, span.spqinc.w, k), *s.shadowBuffer,
-                                   s.shadowBias).shadowed;
+    if (layout.has(Slot::lightClip) && s.shadowBuffer) {  // the shadow test, at P
+        glm::dvec4 lightClip = dividedAt(span.lcq0, span.lcqinc, span.spq0.w, span.spqinc.w, k);
+        in.shadow = lookUpShadow(lightClip, *s.shadowBuffer, s.shadowBias);
+        in.shadow.lightClip = lightClip;
+        in.shadowTested = true;
+    }
     in.depth = std::uint32_t(depthAt(span.kernel, k));
     return in;
+}
+
+// What the fragment step knew at a pixel, as its record keeps it (record/records.h).
+inline FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, const FragmentOut& out) {
+    FragmentRecord f;
+    f.m = out.m;
+    f.P = in.P;
+    f.shaded = out.shaded;
+    f.specular = out.specular;
+    f.st = in.st;
+    f.texture = out.texture;
+    f.texel = out.texel;
+    if (in.shadowTested) {
+        const ShadowLookup& look = in.shadow;
+        f.shadow = std::uint8_t(kShadowTested | (look.inside ? kShadowInside : 0) | (look.shadowed ? kShadowed : 0));
+        f.i = std::int16_t(look.i);
+        f.j = std::int16_t(look.j);
+        f.lightClip = glm::vec4(look.lightClip);
+        glm::dvec4 world = s.lightClipToWorld * look.lightClip;
+        if (world.w != 0 && std::isfinite(world.w)) {
+            f.lightWorld = glm::vec3(glm::dvec3(world) / world.w);
+            f.shadow |= kShadowLocated;
+        }
+        f.D = look.D;
+        f.d = look.d;
+    }
+    return f;
 }
 
 // The notes' inner loop, one pixel at a time, each reported to the sink:
@@ -190,14 +220,14 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
         r.oldColor = before;
         r.newColor = after;
         r.flags = std::uint8_t((out.written ? kPixelWritten : 0) | (out.written && depths ? kDepthWritten : 0) |
-                               (in.shadowed ? kPixelShadowed : 0));
+                               (in.shadow.shadowed ? kPixelShadowed : 0));
         r.setDepth(in.depth);
         r.setOldDepth(in.stored);
         PixelDetail detail;
         if constexpr (Sink::wantsDetail)
             detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.P,
                                  depthValueAt(span.kernel, k)};
-        sink.pixel(r, detail, PixelSide{out.m, in.P});
+        sink.pixel(r, detail, fragmentRecord(s, in, out));
     }
 }
 

@@ -4,7 +4,7 @@
 // begins, a vertex is transformed and lit, a polygon begins (ybott, ytop, its corners),
 // a scan line begins (ys, xleft, xright, the corners of both edges, the fractions f, the
 // left and right values and how the span steps), a pixel is decided (x, y, its value,
-// depth test, old and new color; some stages add side data, PixelSide).
+// depth test, old and new color; some stages add side data, FragmentRecord).
 // Records carry every number a formula on screen prints, so the app and `explain` read
 // them and never re-derive geometry. They hold ids and numbers, never pointers into the
 // scene. Coordinates are OpenGL window coordinates (y up), like the notes' ybott < ytop.
@@ -44,7 +44,7 @@ struct StageRecord {
     StageKind kind = StageKind::vertex;
     int pass = 0;          // which pass of the run (pipeline/pass.h)
     int target = 0;        // which target its pixels go into: targetOf(role)
-    bool pixelSides = false;  // its pixel records carry side data (PixelSide), one each
+    bool pixelSides = false;  // its pixel records carry side data (FragmentRecord), one each
     Role role = Role::image;  // what that target is for
 };
 
@@ -225,13 +225,29 @@ struct PixelRecord {
 };
 static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (this one is 18)");
 
-// What some stages keep of a pixel beyond its 18 bytes, one per pixel record of a stage
-// whose StageRecord says pixelSides: lit Phong shading keeps the normal and the point it
-// shaded, at full precision (the values panel and `explain` shade them again with core's
-// shade(), and get the pixel's color).
-struct PixelSide {
-    glm::vec3 m{0};  // the interpolated normal, as shaded (renormalized unless the scene says not)
-    glm::vec3 P{0};  // the interpolated eye-space position
+// What the fragment step knew at a pixel (raster/fragment.h), kept beside its pixel record
+// by a stage whose StageRecord says pixelSides (one with lit Phong shading, a texture, the
+// specular kept apart or the shadow buffer's test): the app's panels, its formulas and
+// `explain` read it and work none of it out again.
+struct FragmentRecord {
+    glm::vec3 m{0};          // Phong: the interpolated normal, as shaded (renormalized unless the scene says not)
+    glm::vec3 P{0};          // Phong: the interpolated eye-space position
+    glm::vec3 shaded{0};     // c, the shaded color before the texture (in shadow: ambient light only)
+    glm::vec3 specular{0};   // the specular part kept apart, added after the texture (0: none)
+    glm::vec2 st{0};         // a textured face: the texture coordinates (s, t) it read at
+    glm::vec3 texture{0};    // texture(s, t): the texel (nearest) or the filtered color read
+    glm::i16vec2 texel{-1};  // nearest filtering: the texel [c][r] read (-1: none read, or bilinear)
+    // The shadow buffer's test (Topic 4), when kShadowTested: P in the light camera's clip
+    // coordinates and in world coordinates, its element [i][j], D and d[i][j].
+    std::uint8_t shadow = 0;  // kShadowTested | kShadowInside | kShadowed | kShadowLocated
+    std::int16_t i = 0, j = 0;
+    glm::vec4 lightClip{0};
+    glm::vec3 lightWorld{0};
+    double D = 0, d = 1;
 };
+constexpr std::uint8_t kShadowTested = 1;  // the pixel was tested against the shadow buffer
+constexpr std::uint8_t kShadowInside = 2;  // P lay in the light camera's view
+constexpr std::uint8_t kShadowed = 4;      // d[i][j] < D - bias: P is in shadow
+constexpr std::uint8_t kShadowLocated = 8; // lightWorld holds P (the light's matrices carried it back)
 
 }  // namespace rs

@@ -13,7 +13,7 @@
 // A pixel record is written straight into the slot the sink's pixelSlot() gives (the
 // recorder's next place in its timeline), then handed over with pixel(), which also
 // gets a PixelDetail (the same values at full precision, for `explain`) and the
-// PixelSide that stages with side data keep.
+// FragmentRecord that stages with side data keep.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -40,7 +40,7 @@ struct NullSink {
     void polygon(const PolygonRecord&) {}
     void scanline(const ScanlineRecord&) {}
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord&, const PixelDetail&, const PixelSide&) {}
+    void pixel(const PixelRecord&, const PixelDetail&, const FragmentRecord&) {}
     PixelRecord slot;
 };
 

@@ -60,16 +60,19 @@ ShadowLookup lookUpShadow(const glm::dvec4& lightClip, const Framebuffer& buffer
     return r;
 }
 
-ShadowLookup shadowTestAt(const Scene& scene, const glm::dvec4& lightClip, const Framebuffer& buffer) {
-    ShadowLookup r = lookUpShadow(lightClip, buffer, scene.shadows.bias);
-    r.lightClip = lightClip;
-    Camera light = lightCamera(scene);
-    glm::dmat4 toClip = glm::dmat4(light.projectionMatrix()) * glm::dmat4(light.viewMatrix());
-    glm::dvec4 world = glm::inverse(toClip) * lightClip;
-    if (world.w != 0 && std::isfinite(world.w)) {
-        r.P = glm::dvec3(world) / world.w;
-        r.located = true;
-    }
+ShadowLookup recordedLookup(const FragmentRecord& fragment, double bias) {
+    ShadowLookup r;
+    if (!(fragment.shadow & kShadowTested)) return r;
+    r.bias = bias;
+    r.inside = fragment.shadow & kShadowInside;
+    r.shadowed = fragment.shadow & kShadowed;
+    r.i = fragment.i;
+    r.j = fragment.j;
+    r.D = fragment.D;
+    r.d = fragment.d;
+    r.lightClip = glm::dvec4(fragment.lightClip);
+    r.P = glm::dvec3(fragment.lightWorld);
+    r.located = fragment.shadow & kShadowLocated;
     return r;
 }
 

@@ -17,6 +17,7 @@
 
 #include "core/camera/camera.h"
 #include "core/image/framebuffer.h"
+#include "core/record/records.h"
 #include "core/scene/scene.h"
 
 namespace rs {
@@ -44,9 +45,8 @@ struct ShadowLookup {
 // The test for P at light clip coordinates lightClip, against the loaded buffer.
 ShadowLookup lookUpShadow(const glm::dvec4& lightClip, const Framebuffer& buffer, double bias);
 
-// The same test as the app and explain print it: lookUpShadow with the scene's bias, and P
-// in world coordinates, (light projection x light view)^-1 applied to its light clip
-// coordinates. For one pixel at a time (it builds the light camera).
-ShadowLookup shadowTestAt(const Scene& scene, const glm::dvec4& lightClip, const Framebuffer& buffer);
+// The test as a pixel's fragment record kept it (record/records.h), with the scene's bias:
+// what the app and explain print.
+ShadowLookup recordedLookup(const FragmentRecord& fragment, double bias);
 
 }  // namespace rs

@@ -37,7 +37,7 @@ inline glm::vec3 spanColorAt(const ScanlineRecord& s, int x) {
 // Phong, the normal m it was shaded with (the side data); flat, the polygon's one color;
 // otherwise the interpolated color.
 inline glm::vec3 pixelValue(bool flat, const PolygonRecord& p, const ScanlineRecord& s, const PixelRecord& px,
-                            const PixelSide* side) {
+                            const FragmentRecord* side) {
     if (side && p.lit) return side->m;
     if (flat) return p.flatColor;
     return spanColorAt(s, px.x);

@@ -34,7 +34,7 @@ struct StreamStep {
     const PolygonRecord* polygonRecord = nullptr;    // the current polygon (polygon, scan line, pixel steps)
     const ScanlineRecord* scanlineRecord = nullptr;  // the current scan line (scan line, pixel steps)
     const PixelRecord* pixel = nullptr;
-    const PixelSide* side = nullptr;     // a pixel's side data, where its stage keeps it
+    const FragmentRecord* side = nullptr;     // a pixel's side data, where its stage keeps it
 };
 
 // Thrown by StreamSink to end the run early (caught by stream()).
@@ -74,7 +74,7 @@ struct StreamSink {
         emit(StepKind::scanline);
     }
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord& r, const PixelDetail&, const PixelSide& side) {
+    void pixel(const PixelRecord& r, const PixelDetail&, const FragmentRecord& side) {
         StreamStep s = step(StepKind::pixel);
         s.pixel = &r;
         s.side = stageNow.pixelSides ? &side : nullptr;
@@ -139,7 +139,7 @@ struct CountSink {
     void polygon(const PolygonRecord&) { ++counts.steps, ++counts.polygons; }
     void scanline(const ScanlineRecord&) { ++counts.steps, ++counts.scanlines; }
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord& r, const PixelDetail&, const PixelSide&) {
+    void pixel(const PixelRecord& r, const PixelDetail&, const FragmentRecord&) {
         ++counts.steps;
         ++counts.fills.pixelRecords;
         counts.sides += sidesNow;

@@ -64,12 +64,12 @@ void Timeline::growPixels() {
 
 void Timeline::growSides() {
     std::size_t more = std::max<std::size_t>(sides_.size(), 1 << 16);
-    ensureRoom(std::int64_t(more * sizeof(PixelSide)));
+    ensureRoom(std::int64_t(more * sizeof(FragmentRecord)));
     sides_.resize(sides_.size() + more);
 }
 
 std::int64_t Timeline::bytes() const {
-    std::int64_t b = std::int64_t(pixels_.size() * sizeof(PixelRecord) + sides_.size() * sizeof(PixelSide) +
+    std::int64_t b = std::int64_t(pixels_.size() * sizeof(PixelRecord) + sides_.size() * sizeof(FragmentRecord) +
                                   events_.capacity() * sizeof(Event) + vertices_.capacity() * sizeof(VertexRecord) +
                                   projections_.capacity() * sizeof(ProjectionRecord) +
                                   polygons_.capacity() * sizeof(PolygonRecord) +
@@ -85,7 +85,7 @@ std::int64_t Timeline::bytesFor(std::int64_t events, std::int64_t vertices, std:
     std::int64_t b = events * std::int64_t(sizeof(Event)) + vertices * std::int64_t(sizeof(VertexRecord)) +
                      projections * std::int64_t(sizeof(ProjectionRecord)) +
                      polygons * std::int64_t(sizeof(PolygonRecord)) + scanlines * std::int64_t(sizeof(ScanlineRecord)) +
-                     pixels * std::int64_t(sizeof(PixelRecord)) + sides * std::int64_t(sizeof(PixelSide));
+                     pixels * std::int64_t(sizeof(PixelRecord)) + sides * std::int64_t(sizeof(FragmentRecord));
     // A checkpoint per image's worth of pixel records (at most: assuming they all hit one target).
     for (const Framebuffer& f : targets) {
         std::int64_t frame = std::int64_t(f.color.rgb.size() + f.depth.size() * 4);
@@ -223,7 +223,7 @@ int Timeline::stageOfPixel(std::int64_t pixel) const {
     return int(it - stageStarts_.begin()) - 1;
 }
 
-const PixelSide* Timeline::side(std::int64_t pixel) const {
+const FragmentRecord* Timeline::side(std::int64_t pixel) const {
     int s = stageOfPixel(pixel);
     if (s < 0 || !stages_[s].pixelSides) return nullptr;
     return &sides_[std::size_t(stageStarts_[s].firstSide + (pixel - stageStarts_[s].firstPixel))];

@@ -15,7 +15,7 @@
 // Storage: pixel records (18 bytes each) sit in one array; every other record is an
 // Event carrying its own step number and the index of the first pixel after it, so a
 // pixel's step needs no extra storage. Stages whose StageRecord says pixelSides keep one
-// PixelSide per pixel record beside it.
+// FragmentRecord per pixel record beside it.
 #pragma once
 
 #include <array>
@@ -77,7 +77,7 @@ public:
         if (pixelCount_ == pixels_.size()) growPixels();
         return pixels_[pixelCount_];
     }
-    void commitPixel(const std::vector<Framebuffer>& targets, const PixelSide& side) {
+    void commitPixel(const std::vector<Framebuffer>& targets, const FragmentRecord& side) {
         if (stageSides_) {
             if (sideCount_ == sides_.size()) growSides();
             sides_[sideCount_++] = side;
@@ -111,7 +111,7 @@ public:
     std::span<const PixelRecord> pixels() const { return {pixels_.data(), pixelCount_}; }
     // The stage a pixel record belongs to, and its side data (null: its stage keeps none).
     int stageOfPixel(std::int64_t pixel) const;
-    const PixelSide* side(std::int64_t pixel) const;
+    const FragmentRecord* side(std::int64_t pixel) const;
 
     // How many pixel records have a step <= step.
     std::int64_t pixelsThrough(std::int64_t step) const;
@@ -188,7 +188,7 @@ private:
     std::vector<ScanlineRecord> scanlines_;
     std::vector<PixelRecord> pixels_;  // the first pixelCount_ are this recording's
     std::size_t pixelCount_ = 0;       // (written by index: much faster than push_back here)
-    std::vector<PixelSide> sides_;     // the first sideCount_ are this recording's
+    std::vector<FragmentRecord> sides_;     // the first sideCount_ are this recording's
     std::size_t sideCount_ = 0;
     std::vector<Target> targets_;
     bool truncated_ = false;
@@ -209,7 +209,7 @@ struct Recorder {
     void polygon(const PolygonRecord& r) { timeline.addPolygon(r); }
     void scanline(const ScanlineRecord& r) { timeline.addScanline(r); }
     PixelRecord& pixelSlot() { return timeline.nextPixel(); }
-    void pixel(const PixelRecord&, const PixelDetail&, const PixelSide& side) { timeline.commitPixel(live, side); }
+    void pixel(const PixelRecord&, const PixelDetail&, const FragmentRecord& side) { timeline.commitPixel(live, side); }
 };
 
 }  // namespace rs
