@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -160,114 +161,128 @@ std::int64_t resolveStep(const Timeline& t, const std::string& at) {
     return -2;
 }
 
-LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
+namespace {
+
+// Each kind of question, answered by its own function (the table below says which).
+
+// Topic 1's terms for the question's s, m and v, worked out by core's shade(): a remote
+// light along s, the eye along v from the point (so P = -v, one unit from the eye at the
+// origin), the notes' model (the textbook convention) with exponent f.
+LightTerms modelTerms(const LessonQuestion& q) {
+    Light light;
+    light.position = glm::vec4(q.s, 0);
+    Material material;
+    material.shininess = q.f;
+    glm::vec3 v = glm::length(q.v) > 0 ? glm::normalize(q.v) : glm::vec3(0, 0, 1);
+    Shading shading = shade(Convention::textbook, -v, q.m, material, &light, 1, glm::vec3(0));
+    return shading.lights[0];
+}
+
+LessonAnswer lambertAnswer(const Lesson&, const LessonQuestion& q) {
+    LightTerms t = modelTerms(q);
+    float sm = glm::dot(t.s, t.m);
+    return LessonAnswer{{double(t.lambert)},
+                        format("s.m / (|s| |m|) = %.4f, so lambert = max(0, %.4f) = %.4f", sm, sm, t.lambert)};
+}
+
+LessonAnswer phongAnswer(const Lesson&, const LessonQuestion& q) {
+    LightTerms t = modelTerms(q);
+    return LessonAnswer{{double(t.phongf)}, format("r = 2 (s.m) m - s; r.v = %.4f; phong^f = ", glm::dot(t.r, t.v)) +
+                                                format("%.4f^%.0f = %.4f", t.phong, q.f, t.phongf)};
+}
+
+LessonAnswer projectionAnswer(const Lesson& lesson, const LessonQuestion& q) {  // streamed, stopped at the record
+    std::optional<ProjectionRecord> found;
+    int seen = 0;
+    stream(stagedScene(lesson.scene), [&](const StreamStep& step) {
+        if (!step.projection) return seen == 0;  // the projection stage comes first, all in one run
+        if (seen++ == q.record) {
+            found = *step.projection;
+            return false;
+        }
+        return true;
+    });
+    if (!found || found->face) return LessonAnswer{{}, "no projected vertex " + std::to_string(q.record), false};
+    const ProjectionRecord& r = *found;
+    if (r.outcome != ProjectionOutcome::hit && r.outcome != ProjectionOutcome::made)
+        return LessonAnswer{{}, "projection record " + std::to_string(q.record) + " meets no plane", false};
     LessonAnswer a;
+    a.values = q.kind == "t" ? std::vector<double>{r.t} : std::vector<double>{r.Vp.x, r.Vp.y, r.Vp.z};
+    a.worked = format("V = (%.3f, %.3f, %.3f)", r.V.x, r.V.y, r.V.z) + format(", S = (%.3f, %.3f, %.3f)", r.S.x, r.S.y, r.S.z) +
+               format(": t = n.(A - S) / n.(V - S) = %.4f / %.4f = %.4f", r.numerator, r.denominator, r.t) +
+               format(", V' = S + (V - S) t = (%.4f, %.4f, %.4f)", r.Vp.x, r.Vp.y, r.Vp.z);
+    return a;
+}
+
+LessonAnswer elementAnswer(const Lesson&, const LessonQuestion& q) {  // the notes' d[i][j] for a point P, as the light camera sees it
+    glm::dvec3 ndc = glm::dvec3(q.clip) / q.clip.w;
+    double n = q.columns, i = std::floor((ndc.x + 1) / 2 * n), j = std::floor((ndc.y + 1) / 2 * n), D = (ndc.z + 1) / 2;
+    return LessonAnswer{{i, j, D}, format("x/w = %.5f, y/w = %.5f, z/w = %.5f", ndc.x, ndc.y, ndc.z) +
+                                       format(": i = floor((x/w + 1)/2 x %.0f) = %.0f", n, i) + format(", j = %.0f", j) +
+                                       format(", D = (z/w + 1)/2 = %.5f", D)};
+}
+
+LessonAnswer gAnswer(const Lesson&, const LessonQuestion& q) {  // the notes' R(g) on AB against r(f) on ab
+    double f = q.fraction, num = f * q.wa, den = (1 - f) * q.wb + f * q.wa;
+    return LessonAnswer{{num / den}, format("g = f wa / ((1 - f) wb + f wa) = %.4f x %.4f / ", f, q.wa) +
+                                         format("(%.4f x %.4f + %.4f)", 1 - f, q.wb, num) +
+                                         format(" = %.4f / %.4f = %.4f", num, den, num / den)};
+}
+
+LessonAnswer axisAnswer(const Lesson& lesson, const LessonQuestion& q) {
+    const Camera& c = lesson.scene.camera;
+    glm::vec3 v = q.axis == "u" ? c.u() : q.axis == "v" ? c.v() : c.n();
+    glm::vec3 e = c.eye();
+    return LessonAnswer{{v.x, v.y, v.z}, format("eye = (%.2f, %.2f, %.2f): n = (eye - look) / |eye - look|", e.x, e.y, e.z) +
+                                             format(" = (%.4f, %.4f, %.4f), u = up x n normalized", c.n().x, c.n().y, c.n().z) +
+                                             format(" = (%.4f, %.4f, %.4f), v = n x u", c.u().x, c.u().y, c.u().z) +
+                                             format(" = (%.4f, %.4f, %.4f)", c.v().x, c.v().y, c.v().z)};
+}
+
+LessonAnswer texelAnswer(const Lesson&, const LessonQuestion& q) {
+    Texture t;
+    t.columns = q.columns, t.rows = q.rows;
+    glm::ivec2 i = nearestTexel(t, q.st, TextureWrap::repeat);
+    glm::ivec2 printed = notesTexel(q.st.x, q.st.y, q.columns, q.rows);
+    LessonAnswer a{{double(i.x), double(i.y)}, format("s C = %.4f x %.0f = %.2f, t R = ", q.st.x, q.columns, double(q.st.x) * q.columns) +
+                                                   format("%.4f x %.0f = %.2f", q.st.y, q.rows, double(q.st.y) * q.rows) +
+                                                   format("; the notes' (int) gives [%.0f][%.0f]", printed.x, printed.y)};
+    if (printed != i)
+        a.worked += format(", past the bitmap: repeat keeps the fraction, floor(s C) mod C, floor(t R) mod R = (%.0f, %.0f)", i.x, i.y);
+    else
+        a.worked += format(": texel (%.0f, %.0f)", i.x, i.y);
+    return a;
+}
+
+LessonAnswer pixelAnswer(const Lesson& lesson, const LessonQuestion& q) {  // "pixel" and "shadowed"
     const Scene& scene = lesson.scene;
+    if (q.x < 0 || q.y < 0 || q.x >= scene.width || q.y >= scene.height) return LessonAnswer{{}, "outside the image", false};
+    Explanation e = explain(scene, q.x, scene.height - 1 - q.y);
+    if (q.kind == "pixel")
+        return LessonAnswer{{double(e.color[0]), double(e.color[1]), double(e.color[2])},
+                            format("pixel (%.0f, %.0f) is (%.0f, %.0f", q.x, q.y, e.color[0], e.color[1]) + format(", %.0f)", e.color[2]) +
+                                (e.winner >= 0 ? format(", written by polygon %.0f", e.fragments[std::size_t(e.winner)].polygon.face)
+                                               : ", the background")};
+    bool shadowed = e.winner >= 0 && (e.fragments[std::size_t(e.winner)].pixel.flags & kPixelShadowed);
+    LessonAnswer a{{shadowed ? 1.0 : 0.0}, shadowed ? "in shadow" : "no shadow test here: lit"};
+    if (e.winner >= 0 && e.fragments[std::size_t(e.winner)].polygon.shadowTested) {
+        const ShadowLookup& l = e.fragments[std::size_t(e.winner)].shadow;
+        a.worked = format("P falls in element [%.0f][%.0f]: D = %.5f, d = %.5f", l.i, l.j, l.D, l.d) +
+                   format(", bias %.4f: ", l.bias) + (shadowed ? "in shadow" : "lit");
+    }
+    return a;
+}
+
+// The tiler's records, as the stage view shows them: polygon P, and its scan line ys,
+// streamed and kept nowhere (the run stops once they are seen), so an answer takes the
+// memory of two records, not of the scene's recording. ("ybott", "ytop", "xleft",
+// "xright", "colorinc".)
+LessonAnswer tilerAnswer(const Lesson& lesson, const LessonQuestion& q) {
     const std::string& k = q.kind;
-    if (k == "lambert" || k == "phong") {
-        glm::dvec3 s = glm::normalize(glm::dvec3(q.s)), m = glm::normalize(glm::dvec3(q.m));
-        double lambert = std::max(0.0, glm::dot(s, m));
-        if (k == "lambert") {
-            a.values = {lambert};
-            a.worked = format("s.m / (|s| |m|) = %.4f, so lambert = max(0, %.4f) = %.4f", glm::dot(s, m), glm::dot(s, m), lambert);
-            return a;
-        }
-        glm::dvec3 v = glm::normalize(glm::dvec3(q.v)), r = 2 * glm::dot(s, m) * m - s;  // the mirror of s about m
-        double rv = std::max(0.0, glm::dot(r, v)), term = glm::dot(s, m) > 0 ? std::pow(rv, double(q.f)) : 0.0;
-        a.values = {term};
-        a.worked = format("r = 2 (s.m) m - s; r.v = %.4f; phong^f = %.4f^%.0f = %.4f", glm::dot(r, v), rv, q.f, term);
-        return a;
-    }
-    if (k == "t" || k == "vprime") {  // streamed, stopped at the record
-        std::optional<ProjectionRecord> found;
-        int seen = 0;
-        stream(stagedScene(scene), [&](const StreamStep& step) {
-            if (!step.projection) return seen == 0;  // the projection stage comes first, all in one run
-            if (seen++ == q.record) {
-                found = *step.projection;
-                return false;
-            }
-            return true;
-        });
-        if (!found || found->face) return LessonAnswer{{}, "no projected vertex " + std::to_string(q.record), false};
-        const ProjectionRecord& r = *found;
-        if (r.outcome != ProjectionOutcome::hit && r.outcome != ProjectionOutcome::made)
-            return LessonAnswer{{}, "projection record " + std::to_string(q.record) + " meets no plane", false};
-        a.values = k == "t" ? std::vector<double>{r.t} : std::vector<double>{r.Vp.x, r.Vp.y, r.Vp.z};
-        a.worked = format("V = (%.3f, %.3f, %.3f)", r.V.x, r.V.y, r.V.z) + format(", S = (%.3f, %.3f, %.3f)", r.S.x, r.S.y, r.S.z) +
-                   format(": t = n.(A - S) / n.(V - S) = %.4f / %.4f = %.4f", r.numerator, r.denominator, r.t) +
-                   format(", V' = S + (V - S) t = (%.4f, %.4f, %.4f)", r.Vp.x, r.Vp.y, r.Vp.z);
-        return a;
-    }
-    if (k == "element") {  // the notes' d[i][j] for a point P, as the light camera sees it
-        glm::dvec3 ndc = glm::dvec3(q.clip) / q.clip.w;
-        double n = q.columns, i = std::floor((ndc.x + 1) / 2 * n), j = std::floor((ndc.y + 1) / 2 * n), D = (ndc.z + 1) / 2;
-        a.values = {i, j, D};
-        a.worked = format("x/w = %.5f, y/w = %.5f, z/w = %.5f", ndc.x, ndc.y, ndc.z) +
-                   format(": i = floor((x/w + 1)/2 x %.0f) = %.0f", n, i) + format(", j = %.0f", j) +
-                   format(", D = (z/w + 1)/2 = %.5f", D);
-        return a;
-    }
-    if (k == "g") {  // the notes' R(g) on AB against r(f) on ab
-        double f = q.fraction, num = f * q.wa, den = (1 - f) * q.wb + f * q.wa;
-        a.values = {num / den};
-        a.worked = format("g = f wa / ((1 - f) wb + f wa) = %.4f x %.4f / ", f, q.wa) +
-                   format("(%.4f x %.4f + %.4f)", 1 - f, q.wb, num) + format(" = %.4f / %.4f = %.4f", num, den, num / den);
-        return a;
-    }
-    if (k == "axis") {
-        const Camera& c = scene.camera;
-        glm::vec3 v = q.axis == "u" ? c.u() : q.axis == "v" ? c.v() : c.n();
-        a.values = {v.x, v.y, v.z};
-        glm::vec3 e = c.eye();
-        a.worked = format("eye = (%.2f, %.2f, %.2f): n = (eye - look) / |eye - look|", e.x, e.y, e.z) +
-                   format(" = (%.4f, %.4f, %.4f), u = up x n normalized", c.n().x, c.n().y, c.n().z) +
-                   format(" = (%.4f, %.4f, %.4f), v = n x u", c.u().x, c.u().y, c.u().z) +
-                   format(" = (%.4f, %.4f, %.4f)", c.v().x, c.v().y, c.v().z);
-        return a;
-    }
-    if (k == "texel") {
-        Texture t;
-        t.columns = q.columns, t.rows = q.rows;
-        glm::ivec2 i = nearestTexel(t, q.st, TextureWrap::repeat);
-        a.values = {double(i.x), double(i.y)};
-        glm::ivec2 printed = notesTexel(q.st.x, q.st.y, q.columns, q.rows);
-        a.worked = format("s C = %.4f x %.0f = %.2f, t R = ", q.st.x, q.columns, double(q.st.x) * q.columns) +
-                   format("%.4f x %.0f = %.2f", q.st.y, q.rows, double(q.st.y) * q.rows) +
-                   format("; the notes' (int) gives [%.0f][%.0f]", printed.x, printed.y);
-        if (printed != i)
-            a.worked += format(", past the bitmap: repeat keeps the fraction, floor(s C) mod C, floor(t R) mod R = (%.0f, %.0f)", i.x, i.y);
-        else
-            a.worked += format(": texel (%.0f, %.0f)", i.x, i.y);
-        return a;
-    }
-    if (k == "pixel" || k == "shadowed") {
-        if (q.x < 0 || q.y < 0 || q.x >= scene.width || q.y >= scene.height) return LessonAnswer{{}, "outside the image", false};
-        Explanation e = explain(scene, q.x, scene.height - 1 - q.y);
-        if (k == "pixel") {
-            a.values = {double(e.color[0]), double(e.color[1]), double(e.color[2])};
-            a.worked = format("pixel (%.0f, %.0f) is (%.0f, %.0f", q.x, q.y, e.color[0], e.color[1]) + format(", %.0f)", e.color[2]) +
-                       (e.winner >= 0 ? format(", written by polygon %.0f", e.fragments[std::size_t(e.winner)].polygon.face) : ", the background");
-            return a;
-        }
-        bool shadowed = e.winner >= 0 && (e.fragments[std::size_t(e.winner)].pixel.flags & kPixelShadowed);
-        a.values = {shadowed ? 1.0 : 0.0};
-        if (e.winner >= 0 && e.fragments[std::size_t(e.winner)].polygon.shadowTested) {
-            const ShadowLookup& l = e.fragments[std::size_t(e.winner)].shadow;
-            a.worked = format("P falls in element [%.0f][%.0f]: D = %.5f, d = %.5f", l.i, l.j, l.D, l.d) +
-                       format(", bias %.4f: ", l.bias) + (shadowed ? "in shadow" : "lit");
-        } else {
-            a.worked = shadowed ? "in shadow" : "no shadow test here: lit";
-        }
-        return a;
-    }
-    // The tiler's records, as the stage view shows them: polygon P, and its scan line ys,
-    // streamed and kept nowhere (the run stops once they are seen), so an answer takes the
-    // memory of two records, not of the scene's recording.
     std::optional<PolygonRecord> polygon;
     std::optional<ScanlineRecord> line;
     bool wantsLine = !(k == "ybott" || k == "ytop");
-    stream(stagedScene(scene), [&](const StreamStep& step) {
+    stream(stagedScene(lesson.scene), [&](const StreamStep& step) {
         if (step.polygon > q.polygon) return false;  // polygon records only come later
         if (step.kind == StepKind::polygon && step.polygon == q.polygon) {
             polygon = *step.polygonRecord;
@@ -281,24 +296,39 @@ LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
     });
     if (!polygon) return LessonAnswer{{}, "no such polygon", false};
     const PolygonRecord& p = *polygon;
-    if (!wantsLine) {
-        a.values = {double(k == "ybott" ? p.ybott : p.ytop)};
-        a.worked = format("ybott = %.0f, ytop = %.0f: the first and last rows whose centers lie in the polygon", p.ybott, p.ytop);
-        return a;
-    }
+    if (!wantsLine)
+        return LessonAnswer{{double(k == "ybott" ? p.ybott : p.ytop)},
+                            format("ybott = %.0f, ytop = %.0f: the first and last rows whose centers lie in the polygon", p.ybott, p.ytop)};
     if (!line) return LessonAnswer{{}, "the polygon has no scan line " + std::to_string(q.ys), false};
     const ScanlineRecord& s = *line;
-    if (k == "xleft" || k == "xright") {
-        a.values = {double(k == "xleft" ? s.xleft : s.xright)};
-        a.worked = format("the edges cross ys + 0.5 at xl = %.3f and xr = %.3f: xleft = %.0f, xright = %.0f", s.xl, s.xr, s.xleft,
-                          s.xright);
-        return a;
-    }
-    a.values = {s.colorinc.r, s.colorinc.g, s.colorinc.b};
-    a.worked = format("colorinc = (colorright - colorleft) / (xright - xleft) = (%.4f, %.4f, %.4f)", s.colorinc.r, s.colorinc.g,
-                      s.colorinc.b) +
-               format(" over %.0f pixels", s.xright - s.xleft);
-    return a;
+    if (k == "xleft" || k == "xright")
+        return LessonAnswer{{double(k == "xleft" ? s.xleft : s.xright)},
+                            format("the edges cross ys + 0.5 at xl = %.3f and xr = %.3f: xleft = %.0f, xright = %.0f", s.xl, s.xr,
+                                   s.xleft, s.xright)};
+    return LessonAnswer{{s.colorinc.r, s.colorinc.g, s.colorinc.b},
+                        format("colorinc = (colorright - colorleft) / (xright - xleft) = (%.4f, %.4f, %.4f)", s.colorinc.r,
+                               s.colorinc.g, s.colorinc.b) +
+                            format(" over %.0f pixels", s.xright - s.xleft)};
+}
+
+using Answerer = LessonAnswer (*)(const Lesson&, const LessonQuestion&);
+
+// Every kind of questionKinds() and the function that answers it.
+const std::map<std::string, Answerer>& answerers() {
+    static const std::map<std::string, Answerer> table{
+        {"lambert", lambertAnswer}, {"phong", phongAnswer},     {"t", projectionAnswer},  {"vprime", projectionAnswer},
+        {"element", elementAnswer}, {"g", gAnswer},             {"axis", axisAnswer},     {"texel", texelAnswer},
+        {"pixel", pixelAnswer},     {"shadowed", pixelAnswer},  {"ybott", tilerAnswer},   {"ytop", tilerAnswer},
+        {"xleft", tilerAnswer},     {"xright", tilerAnswer},    {"colorinc", tilerAnswer}};
+    return table;
+}
+
+}  // namespace
+
+LessonAnswer answer(const Lesson& lesson, const LessonQuestion& q) {
+    auto found = answerers().find(q.kind);
+    if (found == answerers().end()) return LessonAnswer{{}, "no question of kind " + q.kind, false};
+    return found->second(lesson, q);
 }
 
 std::string questionHint(const LessonQuestion& q) {
