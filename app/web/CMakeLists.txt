@@ -54,7 +54,7 @@ add_executable(rasterstep ${GUI}/main.cpp ${GUI}/window.cpp ${GUI}/gl_image.cpp 
                ${GUI}/panel_stage.cpp ${GUI}/panel_values.cpp ${GUI}/panel_final.cpp ${GUI}/panel_camera.cpp
                ${GUI}/panel_opengl.cpp ${GUI}/panel_timeline.cpp ${GUI}/panel_scene.cpp ${GUI}/panel_texture.cpp
                ${GUI}/panel_light.cpp ${GUI}/panel_chart.cpp ${GUI}/panel_lesson.cpp ${GUI}/panel_shading.cpp
-               ${GUI}/session.cpp ${GUI}/playback.cpp ${GUI}/formulas.cpp ${GUI}/layout.cpp ${GUI}/progress.cpp)
+               ${GUI}/session.cpp ${GUI}/playback.cpp ${GUI}/formulas.cpp ${GUI}/formulas_geometry.cpp ${GUI}/formulas_scanline.cpp ${GUI}/formulas_pixel.cpp ${GUI}/layout.cpp ${GUI}/progress.cpp)
 target_link_libraries(rasterstep PRIVATE rs_core_io rs_imgui nlohmann_json::nlohmann_json CLI11::CLI11 rs_version rs_warnings)
 add_dependencies(rasterstep rs_version_commit)
 # The data the page preloads, laid out as an installed share/rasterstep/ (core/io/files.h):
