@@ -78,7 +78,7 @@ TEST(Formulas, ShowTheNotesQuadrilateralOnScanLine20) {
     auto px = std::find_if(t.pixels().begin(), t.pixels().end(),
                            [](const PixelRecord& p) { return p.x == 30 && p.y == 20; });
     ASSERT_NE(px, t.pixels().end());
-    Lines pixel = pixelFormulas(session.stageScene(), t.polygons()[0], *s, *px, t.side(px - t.pixels().begin()));
+    Lines pixel = pixelFormulas(session.stageScene(), t.polygons()[0], *s, *px, orNull(t.side(px - t.pixels().begin())));
     EXPECT_TRUE(contains(pixel, "= (0.500, 0.685, 0.115)")) << joined(pixel);
     EXPECT_TRUE(contains(pixel, "-> (128, 175, 29)")) << joined(pixel);
 }
@@ -183,7 +183,7 @@ TEST(Formulas, PixelLinesCarryTheTilersNumbers) {
             const PixelRecord& px = t.pixels()[info.pixel];
             if (!(px.flags & kPixelWritten)) continue;
             const ScanlineRecord& s = t.scanlines()[info.scanline];
-            Lines lines = pixelFormulas(session.stageScene(), t.polygons()[info.polygon], s, px, t.side(info.pixel));
+            Lines lines = pixelFormulas(session.stageScene(), t.polygons()[info.polygon], s, px, orNull(t.side(info.pixel)));
             float r, g, b;
             bool found = false;
             for (const std::string& line : lines) {
@@ -237,7 +237,7 @@ TEST(Formulas, PhongWithNoLightsSaysItLerpsColors) {
     ASSERT_EQ(info.kind, StepKind::pixel);
     const PixelRecord& px = t.pixels()[info.pixel];
     Lines lines = pixelFormulas(session.stageScene(), t.polygons()[info.polygon], t.scanlines()[info.scanline], px,
-                                t.side(info.pixel));
+                                orNull(t.side(info.pixel)));
     EXPECT_TRUE(contains(lines, "no lights: nothing to shade at this pixel")) << joined(lines);
     EXPECT_FALSE(contains(lines, "m = lerp")) << joined(lines);
     EXPECT_TRUE(contains(lines, "c = " + format(spanColorAt(t.scanlines()[info.scanline], px.x), 3))) << joined(lines);
@@ -1062,7 +1062,7 @@ struct Walk {
     }
 
     void pixel(const PolygonRecord& p, const ScanlineRecord& s, std::int64_t index) {
-        pixel(p, s, t.pixels()[index], t.side(index));
+        pixel(p, s, t.pixels()[index], orNull(t.side(index)));
     }
     // The shadow buffer's test at a pixel, worked out here against the buffer the recording
     // loaded (the light clip coordinates from the scan line's record, the lookup, P carried

@@ -158,7 +158,8 @@ TEST(Phong, ZeroNormalsGiveNoNaN) {
     expectSaneTimeline(scene, t);
     EXPECT_GT(writes(t), 0u);
     for (std::size_t i = 0; i < t.pixels().size(); ++i) {
-        const FragmentRecord* side = t.side(std::int64_t(i));
+        const std::optional<FragmentRecord> sideKept = t.side(std::int64_t(i));
+        const FragmentRecord* side = orNull(sideKept);
         ASSERT_NE(side, nullptr) << "lit Phong keeps m and P per pixel";
         ASSERT_TRUE(finite(side->m) && finite(side->P)) << "pixel record " << i;
         ASSERT_TRUE(finite(pixelShading(scene, t.polygons()[0], *side).color)) << "pixel record " << i;
@@ -269,7 +270,8 @@ TEST(Battery, TenThousandDegeneratePolygonsCrashNothingAndLeaveNoNaN) {
                         ASSERT_TRUE(std::isfinite(p.corners[i].screen.x) && std::isfinite(p.corners[i].screen.y) &&
                                     std::isfinite(p.corners[i].depth) && finite(p.corners[i].color));
                 for (std::size_t i = 0; i < t.pixels().size(); ++i) {
-                    const FragmentRecord* side = t.side(std::int64_t(i));
+                    const std::optional<FragmentRecord> sideKept = t.side(std::int64_t(i));
+                    const FragmentRecord* side = orNull(sideKept);
                     ASSERT_TRUE(!side || (finite(side->m) && finite(side->P)));
                 }
                 polygons += int(t.polygons().size());

@@ -265,7 +265,8 @@ TEST(FragmentRecords, KeepWhatTheFragmentStepKnew) {
         std::int64_t checked = 0;
         for (std::int64_t i = 0; i < std::int64_t(t.pixels().size()); ++i) {
             const PixelRecord& px = t.pixels()[std::size_t(i)];
-            const FragmentRecord* f = t.side(i);
+            const std::optional<FragmentRecord> fKept = t.side(i);
+            const FragmentRecord* f = orNull(fKept);
             ASSERT_NE(f, nullptr) << name << ": a textured scene keeps fragment records";
             if (!(px.flags & kPixelWritten) || f->texel.x < 0) continue;
             const PolygonRecord& p = t.polygons()[std::size_t(t.at(t.stepOfPixel(i)).polygon)];
@@ -286,7 +287,8 @@ TEST(FragmentRecords, KeepWhatTheFragmentStepKnew) {
     for (std::int64_t i = 0; i < std::int64_t(t.pixels().size()); ++i) {
         if (t.stages()[std::size_t(t.stageOfPixel(i))].role != Role::image) continue;
         const PixelRecord& px = t.pixels()[std::size_t(i)];
-        const FragmentRecord* f = t.side(i);
+        const std::optional<FragmentRecord> fKept = t.side(i);
+        const FragmentRecord* f = orNull(fKept);
         ASSERT_NE(f, nullptr);
         if (!(f->shadow & kShadowTested) || !(f->shadow & kShadowInside)) continue;
         ASSERT_EQ(f->d, buffer.depthAt(f->i, f->j) / double(kDepthFar)) << "pixel " << i;

@@ -154,7 +154,8 @@ void lightCameraVolume(ImDrawList* d, const Observer& o, const Session& session,
     if (info.kind != StepKind::pixel || info.pixel < 0 || info.polygon < 0) return;
     const PolygonRecord& p = tl.polygons()[std::size_t(info.polygon)];
     if (!p.shadowTested) return;
-    const FragmentRecord* fragment = tl.side(info.pixel);
+    const std::optional<FragmentRecord> fragmentKept = tl.side(info.pixel);
+    const FragmentRecord* fragment = orNull(fragmentKept);
     if (!fragment || !(fragment->shadow & kShadowLocated)) return;
     glm::vec3 P = fragment->lightWorld;
     bool shadowed = tl.pixels()[std::size_t(info.pixel)].flags & kPixelShadowed;

@@ -82,7 +82,8 @@ void lightPanel(Session& session, LightView& view) {
             textWrapped("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
                                px.oldDepth() / double(kDepthFar), (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
         } else if (p.shadowTested) {
-            const FragmentRecord* fragment = t.side(info.pixel);
+            const std::optional<FragmentRecord> fragmentKept = t.side(info.pixel);
+            const FragmentRecord* fragment = orNull(fragmentKept);
             ShadowLookup look = fragment ? recordedLookup(*fragment, scene.shadows.bias) : ShadowLookup{};
             if (look.inside) {
                 element = glm::ivec2(look.i, look.j);

@@ -236,7 +236,8 @@ void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, const Scanl
     if (mode == ShadingMode::phong && c.cell >= 8) {
         for (std::int64_t i = from; i < to; ++i) {
             const PixelRecord& p = pixels[i];
-            const FragmentRecord* side = t.side(i);
+            const std::optional<FragmentRecord> sideKept = t.side(i);
+            const FragmentRecord* side = orNull(sideKept);
             if (!side) continue;
             ImVec2 q = c.at(p.x + 0.5f, p.y + 0.5f);
             float len = c.cell * 0.45f;

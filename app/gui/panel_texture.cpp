@@ -167,8 +167,8 @@ void texturePanel(Session& session, TextureView& view) {
         // records are consecutive, the current one last).
         auto fragmentAt = [&](int x) { return t.side(info.pixel - (last - x)); };
         for (int x = s.xleft; x <= last; ++x)
-            if (const FragmentRecord* f = fragmentAt(x)) d->AddCircleFilled(toScreen(f->st), 2.5f, IM_COL32(80, 220, 255, 255));
-        const FragmentRecord* current = last >= s.xleft ? fragmentAt(last) : nullptr;
+            if (std::optional<FragmentRecord> f = fragmentAt(x)) d->AddCircleFilled(toScreen(f->st), 2.5f, IM_COL32(80, 220, 255, 255));
+        std::optional<FragmentRecord> current = last >= s.xleft ? fragmentAt(last) : std::nullopt;
         if (current && current->texel.x >= 0) {
             glm::ivec2 texel(current->texel);
             ImVec2 a(p0.x + texel.x * scale, p0.y + (texture.rows - 1 - texel.y) * scale);

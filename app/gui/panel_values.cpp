@@ -140,11 +140,12 @@ void valuesPanel(const Session& session) {
         const PixelRecord& px = t.pixels()[info.pixel];
         heading("this step: a pixel is filled");
         const ScanlineRecord& line = t.scanlines()[info.scanline];
-        const FragmentRecord* fragment = t.side(info.pixel);
+        const std::optional<FragmentRecord> fragmentKept = t.side(info.pixel);
+        const FragmentRecord* fragment = orNull(fragmentKept);
         std::optional<ShadowLookup> shadow;  // the shadow buffer's test, as the pixel's record keeps it
         if (p.shadowTested && fragment) shadow = recordedLookup(*fragment, scene.shadows.bias);
         formulaText(pixelFormulas(scene, p, line, px, fragment, shadow ? &*shadow : nullptr), &session.highlights);
-        formulaText(phongTerms(scene, p, t.side(info.pixel)), &session.highlights);
+        formulaText(phongTerms(scene, p, fragment), &session.highlights);
         ImGui::Separator();
     }
     if (onLine) {

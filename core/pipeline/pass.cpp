@@ -107,14 +107,19 @@ std::vector<Pass> passes(const Scene& scene) {
     eye.screenSettings = tilerSettings(scene, eye.eyeLights, true);
     // Its pixel records keep what the fragment step knew where a pixel's color is more than
     // the lerped or flat color: lit Phong, a texture, the specular kept apart, a shadow test.
+    // (Each part only where it says something: m and P for lit Phong, what the color was
+    // made of wherever it is more than the flat or lerped color, the shadow test.)
     const ValueLayout& slots = eye.objectSettings.layout;
-    eye.pixelSides = (eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit) ||
-                     slots.has(Slot::texcoord) || anySplit(scene) || buffered;
+    bool phongLit = eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit;
+    eye.pixelSides = std::uint8_t((phongLit ? kFragmentShading : 0) |
+                                  (phongLit || slots.has(Slot::texcoord) || anySplit(scene) || buffered ? kFragmentColor : 0) |
+                                  (buffered ? kFragmentShadow : 0));
+    eye.objectSettings.fragmentParts = eye.screenSettings.fragmentParts = eye.pixelSides;
     if (buffered) {  // each pixel tested against the buffer: P's light clip coordinates carried
         TilerSettings& s = eye.objectSettings;
         eye.shadowTest = true;
         eye.lightViewProjection = light.projectionMatrix() * light.viewMatrix();
-        s.shadowTarget = 1;
+        s.shadowTarget = targetOf(Role::shadowBuffer);
         s.shadowBias = scene.shadows.bias;
         s.lightClipToWorld = glm::inverse(glm::dmat4(light.projectionMatrix()) * glm::dmat4(light.viewMatrix()));
         s.layout.add(Slot::lightClip);

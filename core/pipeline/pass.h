@@ -36,7 +36,7 @@ struct Pass {
     TilerSettings objectSettings;  // how the tiler fills the objects' faces
     TilerSettings screenSettings;  // and the screen polygons
     std::vector<Light> eyeLights;  // the scene's lights in the view's eye space (the vertex stage lights with them)
-    bool pixelSides = false;   // its pixel records keep side data (lit Phong: m and P)
+    std::uint8_t pixelSides = 0;  // the parts of a FragmentRecord its pixel records keep (0: none)
     // The shadow buffer's eye pass: the light camera's P * V, so each vertex knows where the
     // light sees it (the objects' settings say which target holds the loaded buffer).
     bool shadowTest = false;

@@ -32,8 +32,7 @@ struct FragmentIn {
     glm::vec2 st{0};          // textured: the interpolated texture coordinates (s, t)
     glm::vec3 specular{0};    // Gouraud with the specular kept apart: its interpolated part
     glm::vec3 ambient{0};     // the shadow buffer, Gouraud: the interpolated ambient-only color
-    ShadowLookup shadow;      // the shadow buffer's test at P (shadowed: ambient light only)
-    bool shadowTested = false;  // (the test ran: the pass has a shadow buffer)
+    bool shadowed = false;    // the shadow buffer's test found P in shadow: ambient light only
     std::uint32_t depth = 0;  // the fragment's depth, 24 bits
     std::uint32_t stored = 0; // what the depth buffer holds there
 };
@@ -67,7 +66,7 @@ inline glm::vec3 phongColor(const TilerSettings& s, const RasterPolygon& polygon
     const Material& material = (*s.materials)[polygon.material];
     Shading shading = shade(s.lighting, in.P, m, material, s.lights.data(), s.lightCount, s.globalAmbient,
                             s.renormalize);
-    if (polygon.shadowOf >= 0 || in.shadow.shadowed) return shading.ambientOnly;  // a shadow: ambient light only
+    if (polygon.shadowOf >= 0 || in.shadowed) return shading.ambientOnly;  // a shadow: ambient light only
     if (!polygon.splitSpecular) return shading.color;
     specular = shading.secondary;
     return shading.primary;
@@ -79,11 +78,11 @@ inline glm::vec3 shadedColor(const TilerSettings& s, const RasterPolygon& polygo
                              glm::vec3& specular) {
     switch (s.shading) {
         case ShadingMode::flat:
-            if (in.shadow.shadowed) return polygon.flatAmbient;  // in the shadow buffer's shadow: ambient only
+            if (in.shadowed) return polygon.flatAmbient;  // in the shadow buffer's shadow: ambient only
             specular = polygon.flatSpecular;
             return flatColor(polygon);
         case ShadingMode::gouraud:
-            if (in.shadow.shadowed) return in.ambient;
+            if (in.shadowed) return in.ambient;
             specular = in.specular;
             return gouraudColor(in);
         case ShadingMode::phong: return phongColor(s, polygon, in, m, specular);

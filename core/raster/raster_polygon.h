@@ -66,6 +66,7 @@ struct TilerSettings {
     int shadowTarget = -1;         // which target holds it (-1: no shadow test)
     double shadowBias = 0;         // P is in shadow if d[i][j] < D - shadowBias
     glm::dmat4 lightClipToWorld{1.0};  // the eye pass: (light P x light V)^-1, for the records
+    std::uint8_t fragmentParts = 0;  // the parts of a FragmentRecord the pass's stage keeps (0: none)
     double depthSlopeOffset = 0;   // the light pass: glPolygonOffset(factor, 0)
     bool openglDepth = false;      // the light pass: a triangle's depth set up as llvmpipe's
                                    // (depth_plane.h), so d[i][j] is OpenGL's to the unit

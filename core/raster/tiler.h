@@ -135,8 +135,9 @@ inline glm::vec2 texcoordAt(const Span& span, int k) { return glm::vec2(span.st.
 // Pixel k's values for the fragment step (k = x - xleft): the color as the kernel finds
 // it, (Phong) the normal and eye position, start + k inc divided by q, and (textured) the
 // texture coordinates. A decal face's color is its texture's, so withColor false leaves
-// the lerped color out.
-inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k, bool withColor = true) {
+// the lerped color out. look (the recorder's): the whole shadow test, where one ran.
+inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k, bool withColor = true,
+                               ShadowLookup* look = nullptr) {
     const ValueLayout& layout = s.layout;
     FragmentIn in;
     if (withColor && layout.has(Slot::color)) {
@@ -153,16 +154,17 @@ inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k, 
     if (layout.has(Slot::ambient)) in.ambient = dividedAt(span.amq0, span.amqinc, span.spq0.w, span.spqinc.w, k);
     if (layout.has(Slot::lightClip) && s.shadowBuffer) {  // the shadow test, at P
         glm::dvec4 lightClip = dividedAt(span.lcq0, span.lcqinc, span.spq0.w, span.spqinc.w, k);
-        in.shadow = lookUpShadow(lightClip, *s.shadowBuffer, s.shadowBias);
-        in.shadow.lightClip = lightClip;
-        in.shadowTested = true;
+        ShadowLookup test = lookUpShadow(lightClip, *s.shadowBuffer, s.shadowBias);
+        in.shadowed = test.shadowed;
+        if (look) *look = test, look->lightClip = lightClip;
     }
     in.depth = std::uint32_t(depthAt(span.kernel, k));
     return in;
 }
 
 // What the fragment step knew at a pixel, as its record keeps it (record/records.h).
-inline FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, const FragmentOut& out) {
+inline FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, const FragmentOut& out,
+                                     const ShadowLookup& look) {
     FragmentRecord f;
     f.m = out.m;
     f.P = in.P;
@@ -171,8 +173,7 @@ inline FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& i
     f.st = in.st;
     f.texture = out.texture;
     f.texel = out.texel;
-    if (in.shadowTested) {
-        const ShadowLookup& look = in.shadow;
+    if (s.shadowBuffer && s.layout.has(Slot::lightClip)) {
         f.shadow = std::uint8_t(kShadowTested | (look.inside ? kShadowInside : 0) | (look.shadowed ? kShadowed : 0));
         f.i = std::int16_t(look.i);
         f.j = std::int16_t(look.j);
@@ -198,10 +199,12 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
     std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
     const bool showNormal = s.shading == ShadingMode::phong && s.lit;
     const bool withColor = !decalTexture(s, polygon);
+    ShadowLookup look;  // the shadow test at each pixel, for its record (one for the span)
+    static const FragmentRecord none;  // (a stage that keeps no fragment records is given this)
     for (int x = span.ends.xleft; x <= span.ends.xright; ++x) {
         // c = colorleft + (x - xleft) * colorinc (and so for every value), then the fragment step.
         int k = x - span.ends.xleft;
-        FragmentIn in = fragmentInAt(span, s, k, withColor);
+        FragmentIn in = fragmentInAt(span, s, k, withColor, &look);
         in.stored = depths ? depths[k] : 0;
         FragmentOut out = fragment(s, polygon, in);
         // Put c into the pixel at (x, ys), and its depth into the depth buffer.
@@ -220,14 +223,15 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
         r.oldColor = before;
         r.newColor = after;
         r.flags = std::uint8_t((out.written ? kPixelWritten : 0) | (out.written && depths ? kDepthWritten : 0) |
-                               (in.shadow.shadowed ? kPixelShadowed : 0));
+                               (in.shadowed ? kPixelShadowed : 0));
         r.setDepth(in.depth);
         r.setOldDepth(in.stored);
         PixelDetail detail;
         if constexpr (Sink::wantsDetail)
             detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.P,
                                  depthValueAt(span.kernel, k)};
-        sink.pixel(r, detail, fragmentRecord(s, in, out));
+        if (s.fragmentParts) sink.pixel(r, detail, fragmentRecord(s, in, out, look));
+        else sink.pixel(r, detail, none);  // (no copy of a record nobody keeps)
     }
 }
 

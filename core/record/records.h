@@ -10,8 +10,11 @@
 // scene. Coordinates are OpenGL window coordinates (y up), like the notes' ybott < ytop.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <glm/glm.hpp>
 #include <glm/gtc/type_precision.hpp>
 
@@ -44,7 +47,7 @@ struct StageRecord {
     StageKind kind = StageKind::vertex;
     int pass = 0;          // which pass of the run (pipeline/pass.h)
     int target = 0;        // which target its pixels go into: targetOf(role)
-    bool pixelSides = false;  // its pixel records carry side data (FragmentRecord), one each
+    std::uint8_t pixelSides = 0;  // the parts of a FragmentRecord its pixel records keep (0: none)
     Role role = Role::image;  // what that target is for
 };
 
@@ -228,17 +231,22 @@ static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (thi
 // What the fragment step knew at a pixel (raster/fragment.h), kept beside its pixel record
 // by a stage whose StageRecord says pixelSides (one with lit Phong shading, a texture, the
 // specular kept apart or the shadow buffer's test): the app's panels, its formulas and
-// `explain` read it and work none of it out again.
+// `explain` read it and work none of it out again. A stage keeps only the parts it has
+// (kFragmentShading, kFragmentColor, kFragmentShadow), packed (packFragment), so a
+// textured stage keeps 48 bytes a pixel and a lit Phong one 72; a part not kept reads
+// as its defaults.
 struct FragmentRecord {
+    // kFragmentShading: lit Phong
     glm::vec3 m{0};          // Phong: the interpolated normal, as shaded (renormalized unless the scene says not)
     glm::vec3 P{0};          // Phong: the interpolated eye-space position
+    // kFragmentColor: what the color was made of
     glm::vec3 shaded{0};     // c, the shaded color before the texture (in shadow: ambient light only)
     glm::vec3 specular{0};   // the specular part kept apart, added after the texture (0: none)
     glm::vec2 st{0};         // a textured face: the texture coordinates (s, t) it read at
     glm::vec3 texture{0};    // texture(s, t): the texel (nearest) or the filtered color read
     glm::i16vec2 texel{-1};  // nearest filtering: the texel [c][r] read (-1: none read, or bilinear)
-    // The shadow buffer's test (Topic 4), when kShadowTested: P in the light camera's clip
-    // coordinates and in world coordinates, its element [i][j], D and d[i][j].
+    // kFragmentShadow: the shadow buffer's test (Topic 4), when kShadowTested: P in the light
+    // camera's clip coordinates and in world coordinates, its element [i][j], D and d[i][j].
     std::uint8_t shadow = 0;  // kShadowTested | kShadowInside | kShadowed | kShadowLocated
     std::int16_t i = 0, j = 0;
     glm::vec4 lightClip{0};
@@ -249,5 +257,44 @@ constexpr std::uint8_t kShadowTested = 1;  // the pixel was tested against the s
 constexpr std::uint8_t kShadowInside = 2;  // P lay in the light camera's view
 constexpr std::uint8_t kShadowed = 4;      // d[i][j] < D - bias: P is in shadow
 constexpr std::uint8_t kShadowLocated = 8; // lightWorld holds P (the light's matrices carried it back)
+
+// The parts of a fragment record a stage keeps (StageRecord::pixelSides).
+constexpr std::uint8_t kFragmentShading = 1;  // m and P
+constexpr std::uint8_t kFragmentColor = 2;    // shaded, specular, (s, t), texture(s, t), the texel
+constexpr std::uint8_t kFragmentShadow = 4;   // the shadow test
+
+// Where each part lies in the record: [begin, end) in bytes.
+struct FragmentPart { std::uint8_t part; std::size_t begin, end; };
+inline constexpr FragmentPart kFragmentParts[3] = {
+    {kFragmentShading, offsetof(FragmentRecord, m), offsetof(FragmentRecord, shaded)},
+    {kFragmentColor, offsetof(FragmentRecord, shaded), offsetof(FragmentRecord, shadow)},
+    {kFragmentShadow, offsetof(FragmentRecord, shadow), sizeof(FragmentRecord)}};
+
+// The bytes a record of these parts packs into.
+constexpr std::size_t fragmentBytes(std::uint8_t parts) {
+    std::size_t n = 0;
+    for (const FragmentPart& p : kFragmentParts) n += (parts & p.part) ? p.end - p.begin : 0;
+    return n;
+}
+
+// The parts of f, packed one after another into out (fragmentBytes(parts) bytes).
+inline void packFragment(const FragmentRecord& f, std::uint8_t parts, std::byte* out) {
+    const std::byte* from = reinterpret_cast<const std::byte*>(&f);
+    for (const FragmentPart& p : kFragmentParts)
+        if (parts & p.part) out = std::copy(from + p.begin, from + p.end, out);
+}
+
+// A record back from its packed parts (those not kept: the defaults).
+inline FragmentRecord unpackFragment(const std::byte* in, std::uint8_t parts) {
+    FragmentRecord f;
+    std::byte* to = reinterpret_cast<std::byte*>(&f);
+    for (const FragmentPart& p : kFragmentParts)
+        if (parts & p.part) {
+            std::copy(in, in + (p.end - p.begin), to + p.begin);
+            in += p.end - p.begin;
+        }
+    return f;
+}
+static_assert(std::is_trivially_copyable_v<FragmentRecord> && std::is_standard_layout_v<FragmentRecord>);
 
 }  // namespace rs

@@ -108,7 +108,7 @@ private:
 
 // What a whole run would record, counted and not kept.
 struct RunCounts {
-    std::int64_t steps = 0, vertices = 0, projections = 0, polygons = 0, scanlines = 0, sides = 0;
+    std::int64_t steps = 0, vertices = 0, projections = 0, polygons = 0, scanlines = 0, sideBytes = 0;  // (sideBytes: the packed fragment records)
     FillCounts fills;  // of the image (target 0)
     // The memory a Timeline of this run takes, in bytes, as timelineBytes() counts it.
     std::int64_t bytes = 0;
@@ -127,12 +127,12 @@ struct CountSink {
     int width = 0;
     std::vector<std::uint8_t> writes;  // window order, width * height
     int targetNow = 0;
-    bool sidesNow = false;
+    std::int64_t sidesNow = 0;  // the bytes of side data the current stage keeps a pixel
 
     void stage(const StageRecord& s) {
         ++counts.steps;
         targetNow = s.target;
-        sidesNow = s.pixelSides;
+        sidesNow = std::int64_t(fragmentBytes(s.pixelSides));
     }
     void vertex(const VertexRecord&) { ++counts.steps, ++counts.vertices; }
     void projection(const ProjectionRecord&) { ++counts.steps, ++counts.projections; }
@@ -142,7 +142,7 @@ struct CountSink {
     void pixel(const PixelRecord& r, const PixelDetail&, const FragmentRecord&) {
         ++counts.steps;
         ++counts.fills.pixelRecords;
-        counts.sides += sidesNow;
+        counts.sideBytes += sidesNow;
         if (targetNow != 0) return;
         if (!(r.flags & kPixelWritten)) { ++counts.fills.depthFailures; return; }
         countWrite(writes[std::size_t(r.y) * width + r.x]);

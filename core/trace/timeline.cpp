@@ -22,7 +22,8 @@ void Timeline::reset(const std::vector<Framebuffer>& cleared) {
     stepCount_ = 0;
     truncated_ = false;
     stageTarget_ = nullptr;
-    stageSides_ = false;
+    stageSides_ = 0;
+    stageSideBytes_ = 0;
     // Each target: checkpoint 0 is the cleared frame, kept as its size and clear color.
     // A checkpoint every image's worth of the target's pixel records (at least 4096), so
     // that rebuilding a frame replays at most that many (about 1 ms at 640 x 480).
@@ -63,13 +64,13 @@ void Timeline::growPixels() {
 }
 
 void Timeline::growSides() {
-    std::size_t more = std::max<std::size_t>(sides_.size(), 1 << 16);
-    ensureRoom(std::int64_t(more * sizeof(FragmentRecord)));
+    std::size_t more = std::max<std::size_t>(sides_.size(), std::size_t(1) << 20);
+    ensureRoom(std::int64_t(more));
     sides_.resize(sides_.size() + more);
 }
 
 std::int64_t Timeline::bytes() const {
-    std::int64_t b = std::int64_t(pixels_.size() * sizeof(PixelRecord) + sides_.size() * sizeof(FragmentRecord) +
+    std::int64_t b = std::int64_t(pixels_.size() * sizeof(PixelRecord) + sides_.size() +
                                   events_.capacity() * sizeof(Event) + vertices_.capacity() * sizeof(VertexRecord) +
                                   projections_.capacity() * sizeof(ProjectionRecord) +
                                   polygons_.capacity() * sizeof(PolygonRecord) +
@@ -80,12 +81,12 @@ std::int64_t Timeline::bytes() const {
 }
 
 std::int64_t Timeline::bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t projections, std::int64_t polygons,
-                                std::int64_t scanlines, std::int64_t pixels, std::int64_t sides,
+                                std::int64_t scanlines, std::int64_t pixels, std::int64_t sideBytes,
                                 const std::vector<Framebuffer>& targets) {
     std::int64_t b = events * std::int64_t(sizeof(Event)) + vertices * std::int64_t(sizeof(VertexRecord)) +
                      projections * std::int64_t(sizeof(ProjectionRecord)) +
                      polygons * std::int64_t(sizeof(PolygonRecord)) + scanlines * std::int64_t(sizeof(ScanlineRecord)) +
-                     pixels * std::int64_t(sizeof(PixelRecord)) + sides * std::int64_t(sizeof(FragmentRecord));
+                     pixels * std::int64_t(sizeof(PixelRecord)) + sideBytes;
     // A checkpoint per image's worth of pixel records (at most: assuming they all hit one target).
     for (const Framebuffer& f : targets) {
         std::int64_t frame = std::int64_t(f.color.rgb.size() + f.depth.size() * 4);
@@ -112,6 +113,7 @@ void Timeline::beginStage(const StageRecord& stage) {
     stageStarts_.push_back(StageStart{std::int64_t(pixelCount_), std::int64_t(sideCount_)});
     stageTarget_ = &targets_[stage.target];
     stageSides_ = stage.pixelSides;
+    stageSideBytes_ = fragmentBytes(stage.pixelSides);
     pushEvent(StepKind::stage, int(stages_.size()) - 1);
 }
 
@@ -223,10 +225,12 @@ int Timeline::stageOfPixel(std::int64_t pixel) const {
     return int(it - stageStarts_.begin()) - 1;
 }
 
-const FragmentRecord* Timeline::side(std::int64_t pixel) const {
+std::optional<FragmentRecord> Timeline::side(std::int64_t pixel) const {
     int s = stageOfPixel(pixel);
-    if (s < 0 || !stages_[s].pixelSides) return nullptr;
-    return &sides_[std::size_t(stageStarts_[s].firstSide + (pixel - stageStarts_[s].firstPixel))];
+    if (s < 0 || !stages_[s].pixelSides) return std::nullopt;
+    std::size_t at = std::size_t(stageStarts_[s].firstSide) +
+                     std::size_t(pixel - stageStarts_[s].firstPixel) * fragmentBytes(stages_[s].pixelSides);
+    return unpackFragment(&sides_[at], stages_[s].pixelSides);
 }
 
 std::size_t Timeline::checkpointCount() const {

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -79,8 +80,9 @@ public:
     }
     void commitPixel(const std::vector<Framebuffer>& targets, const FragmentRecord& side) {
         if (stageSides_) {
-            if (sideCount_ == sides_.size()) growSides();
-            sides_[sideCount_++] = side;
+            if (sideCount_ + stageSideBytes_ > sides_.size()) growSides();
+            packFragment(side, stageSides_, &sides_[sideCount_]);
+            sideCount_ += stageSideBytes_;
         }
         ++pixelCount_;
         ++stepCount_;
@@ -109,9 +111,10 @@ public:
     const std::vector<PolygonRecord>& polygons() const { return polygons_; }
     const std::vector<ScanlineRecord>& scanlines() const { return scanlines_; }
     std::span<const PixelRecord> pixels() const { return {pixels_.data(), pixelCount_}; }
-    // The stage a pixel record belongs to, and its side data (null: its stage keeps none).
+    // The stage a pixel record belongs to, and its side data (none: its stage keeps none;
+    // the parts the stage does not keep read as their defaults).
     int stageOfPixel(std::int64_t pixel) const;
-    const FragmentRecord* side(std::int64_t pixel) const;
+    std::optional<FragmentRecord> side(std::int64_t pixel) const;
 
     // How many pixel records have a step <= step.
     std::int64_t pixelsThrough(std::int64_t step) const;
@@ -129,7 +132,7 @@ public:
     // The bytes a timeline of a run with these counts takes (for a message that says how
     // much a recording would need).
     static std::int64_t bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t projections, std::int64_t polygons,
-                                 std::int64_t scanlines, std::int64_t pixels, std::int64_t sides,
+                                 std::int64_t scanlines, std::int64_t pixels, std::int64_t sideBytes,
                                  const std::vector<Framebuffer>& targets);
 
 private:
@@ -144,7 +147,7 @@ private:
     // Where each stage's pixel records (and side data) start.
     struct StageStart {
         std::int64_t firstPixel = 0;
-        std::int64_t firstSide = 0;
+        std::int64_t firstSide = 0;  // in bytes
     };
     // One target: its cleared frame (kept as its size and clear color, not copied) and
     // its checkpoints, a copy of the frame every `interval` of its own pixel records.
@@ -188,14 +191,18 @@ private:
     std::vector<ScanlineRecord> scanlines_;
     std::vector<PixelRecord> pixels_;  // the first pixelCount_ are this recording's
     std::size_t pixelCount_ = 0;       // (written by index: much faster than push_back here)
-    std::vector<FragmentRecord> sides_;     // the first sideCount_ are this recording's
+    std::vector<std::byte> sides_;   // packed fragment records: the first sideCount_ bytes are this recording's
     std::size_t sideCount_ = 0;
     std::vector<Target> targets_;
     bool truncated_ = false;
     Target* stageTarget_ = nullptr;  // the current stage's target
-    bool stageSides_ = false;        // the current stage keeps side data
+    std::uint8_t stageSides_ = 0;    // the parts of a fragment record the current stage keeps
+    std::size_t stageSideBytes_ = 0; // and their bytes a pixel
     std::int64_t stepCount_ = 0;
 };
+
+// A side record as a pointer, for the length of one call (null: the stage keeps none).
+inline const FragmentRecord* orNull(const std::optional<FragmentRecord>& f) { return f ? &*f : nullptr; }
 
 // The sink that fills a Timeline.
 struct Recorder {
