@@ -47,7 +47,11 @@ inline std::int32_t planeDepthAt(const SpanInput& in, int k) {
     float z = planeDepth(in, k);
     z = z > 0.0f ? z : 0.0f;
     z = z < 1.0f ? z : 1.0f;
-    return static_cast<std::int32_t>(__builtin_roundevenf(z * 16777215.0f));
+    // To the nearest integer, halves to even: below 2^23 by adding and taking away 2^23
+    // (the float sum keeps no fraction); from 2^23 on every float is already an integer.
+    float r = z * 16777215.0f;
+    r = r < 8388608.0f ? (r + 8388608.0f) - 8388608.0f : r;
+    return static_cast<std::int32_t>(r);
 }
 
 // Pixel k's depth, 24 bits, clamped to 0 .. 2^24 - 1. The near and far planes have cut
