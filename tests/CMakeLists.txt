@@ -27,7 +27,7 @@ rs_test(oracle_tests glref_oracle_test.cpp pipeline_oracle_test.cpp texture_orac
 target_link_libraries(oracle_tests PRIVATE rs_glref_osmesa rs_core_io)
 
 # The app's model (session, playback, layout, formulas), with no window.
-rs_test(gui_model_tests gui_model_test.cpp)
+rs_test(gui_model_tests gui_formulas_test.cpp gui_formulas_walk_test.cpp gui_session_test.cpp gui_layout_test.cpp)
 target_link_libraries(gui_model_tests PRIVATE rs_gui_model)
 
 # rasterstep-cli as a user runs it: exit codes, one-line errors, nothing half-written.
