@@ -1,6 +1,7 @@
 // tests/gui_test_helpers.h: what the app-model tests share (gui_*_test.cpp).
 #pragma once
 
+#include <algorithm>
 #include <string>
 
 #include <gtest/gtest.h>
