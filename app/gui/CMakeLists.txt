@@ -17,7 +17,7 @@ if(RASTERSTEP_SANITIZE)
   target_compile_options(rs_imgui_backends PRIVATE -fno-sanitize=all)
 endif()
 
-# The app's model and its text (no GL, no ImGui): tested headless in tests/gui_model_test.
+# The app's model and its text (no GL, no ImGui): tested headless in gui_model_tests (tests/gui_*_test.cpp).
 add_library(rs_gui_model STATIC session.cpp playback.cpp formulas.cpp formulas_geometry.cpp formulas_scanline.cpp formulas_pixel.cpp layout.cpp progress.cpp)
 find_package(nlohmann_json CONFIG REQUIRED)
 target_link_libraries(rs_gui_model PUBLIC rs_core_io PRIVATE nlohmann_json::nlohmann_json rs_warnings)
