@@ -697,7 +697,7 @@ TEST(Formulas, EveryLineOfEveryRecordKindPrintsCoresNumbers) {
                 scene.shading = shading;
                 scene.convention = convention;
                 Timeline t = record(scene);
-                scene = withShadows(scene);  // the objects the records name, as the app keeps them
+                scene = drawnScene(scene);  // the objects the records name, as the app keeps them
                 SCOPED_TRACE(name + std::string(", ") + (convention == Convention::textbook ? "textbook" : "opengl") +
                              ", shading " + std::to_string(int(shading)));
                 Walk walk{scene, t, "", 0, std::nullopt};

@@ -100,6 +100,31 @@ TEST(Passes, OneEyePassIntoTheImage) {
     EXPECT_EQ(list[0].screenSettings.layout.count, 3) << "screen polygons are never lit";
 }
 
+// Projected shadows: the projection is a pass of its own, first, and the passes after it
+// draw the faces F' it makes (drawnScene: the objects the records name). A scene that
+// already holds its F' is not projected again.
+TEST(Passes, ProjectionIsThePassBeforeTheEyePass) {
+    Scene scene = loadScene(std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/shadow-box.json");
+    std::vector<Pass> list = passes(scene);
+    ASSERT_EQ(list.size(), 2u);
+    EXPECT_EQ(list[0].kind, PassKind::project);
+    EXPECT_EQ(list[1].kind, PassKind::draw);
+    EXPECT_EQ(list[1].role, Role::image);
+    Scene drawn = drawnScene(scene);
+    EXPECT_GT(drawn.objects.size(), scene.objects.size()) << "the faces F' are objects of the drawn scene";
+    EXPECT_EQ(passes(drawn).size(), 1u) << "a scene holding its F' is drawn, not projected again";
+    Timeline t = record(scene);
+    ASSERT_GE(t.stages().size(), 3u);
+    EXPECT_EQ(t.stages()[0].kind, StageKind::projection);
+    EXPECT_EQ(t.stages()[0].pass, 0);
+    EXPECT_EQ(t.stages()[1].pass, 1);
+    EXPECT_GT(t.projections().size(), 0u);
+    int shadowPolygons = 0;
+    for (const PolygonRecord& p : t.polygons()) shadowPolygons += p.shadowOf >= 0;
+    EXPECT_GT(shadowPolygons, 0) << "the eye pass draws F'";
+    for (const PolygonRecord& p : t.polygons()) ASSERT_LT(p.object, int(drawn.objects.size()));
+}
+
 // A timeline through two targets: a depth-only buffer (as a shadow buffer loads) and the
 // image, each rebuilt at any step from its own checkpoints, untouched by the other's pixels.
 TEST(Timeline, StepsThroughASecondTargetAndBack) {

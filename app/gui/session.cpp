@@ -63,7 +63,7 @@ void Session::rebuild() {
     // The stage scene, recorded step by step.
     stage_ = stagedScene(scene_, stageSizeWanted);
     record(stage_, timeline_);
-    stage_ = withShadows(stage_);  // the objects its records name: projected shadows F' too
+    stage_ = drawnScene(stage_);  // the objects its records name: projected shadows F' too
     int buffer = timeline_.target(Role::shadowBuffer);
     shadowBuffer_ = buffer >= 0 && timeline_.stepCount() > 0 ? timeline_.frameAt(timeline_.stepCount() - 1, buffer)
                                                              : Framebuffer();
@@ -78,7 +78,7 @@ void Session::rebuild() {
     resize(final_, finalSize.x, finalSize.y);
     finalImage_ = render(final_, shadowCache_);  // (the shadow buffer loaded again only if the light sees a change)
     errorMap_ = measuredFamily_.empty() ? Image() : rs::errorMap(measuredFamily_, final_, finalImage_);
-    final_ = withShadows(final_);
+    final_ = drawnScene(final_);
 
     // Keep the step where it still exists, and the picked pixel if it is still inside.
     step_ = std::clamp<std::int64_t>(step_, -1, lastStep());

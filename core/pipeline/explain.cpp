@@ -54,11 +54,8 @@ Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const Fra
 }
 
 Explanation explain(const Scene& given, int x, int y) {
-    // The objects the pipeline draws: with projected shadows, their faces F' too (a copy of
-    // the scene only then).
-    Scene projected;
-    if (given.shadows.method == ShadowMethod::projected) projected = withShadows(given);
-    const Scene& scene = given.shadows.method == ShadowMethod::projected ? projected : given;
+    // The objects the passes draw: with projected shadows, their faces F' too.
+    const Scene scene = drawnScene(given);
     if (x < 0 || y < 0 || x >= scene.width || y >= scene.height)
         throw std::out_of_range("pixel " + std::to_string(x) + "," + std::to_string(y) +
                                 " is outside the " + std::to_string(scene.width) + " x " +

@@ -74,6 +74,14 @@ std::vector<Light> eyeSpaceLights(const Scene& scene, const View& view) {
 
 std::vector<Pass> passes(const Scene& scene) {
     std::vector<Pass> list;
+    bool projected = scene.shadows.method == ShadowMethod::projected &&
+                     std::none_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return o.shadowOf >= 0; });
+    if (projected) {  // V -> V' first: the faces F' it makes are drawn by the passes after it
+        Pass project;
+        project.kind = PassKind::project;
+        project.objects = project.screenPolygons = false;
+        list.push_back(project);
+    }
     bool buffered = usesShadowBuffer(scene);
     // (The light's camera only where a shadow buffer needs it: a scene with no shadows is
     // not refused for a light whose camera could not be built.)

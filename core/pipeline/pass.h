@@ -27,7 +27,13 @@ struct View {
     int height = 0;
 };
 
+// What a pass does: draws the scene into its target (the vertex stage, then the tiler),
+// or (projected shadows, Topic 4) projects each caster's faces from the light onto the
+// receiving plane, V -> V', making the faces F' the passes after it draw as objects.
+enum class PassKind : std::uint8_t { draw, project };
+
 struct Pass {
+    PassKind kind = PassKind::draw;
     View view;
     Role role = Role::image;   // what it draws: the picture, or the shadow buffer
     int target = 0;            // index into the run's targets (clearedTargets): targetOf(role)
@@ -49,7 +55,9 @@ View cameraView(const Scene& scene);
 // The scene's lights in a view's eye space (glLightfv under the view's modelview matrix).
 std::vector<Light> eyeSpaceLights(const Scene& scene, const View& view);
 
-// The passes of a scene, in the order they run.
+// The passes of a scene, in the order they run: with projected shadows first the projection
+// pass (unless the scene already holds its faces F'), then, with a shadow buffer, the light
+// pass, then the eye pass.
 std::vector<Pass> passes(const Scene& scene);
 
 // The targets those passes draw into, cleared: [0] is the image, the scene's size,

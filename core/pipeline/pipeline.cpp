@@ -132,25 +132,26 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
 
 template <class Sink>
 void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& sink, int threads, const Framebuffer* loaded) {
-    // Projected shadows (Topic 4): the projection stage makes the faces F', which are drawn
-    // as objects of their own (withShadows), right after their receiver.
+    // Each pass in turn. A projection pass (projected shadows, Topic 4) makes the faces F',
+    // which the passes after it draw as objects of their own, right after their receiver.
+    std::vector<Pass> list = passes(given);
     Scene projected;
-    std::vector<ProjectionRecord> steps;
-    bool projecting = given.shadows.method == ShadowMethod::projected;
-    if (projecting) projected = withShadows(given, &steps);
-    const Scene& scene = projecting ? projected : given;
-    std::vector<Pass> list = passes(scene);
-    if (projecting) {
-        sink.stage(StageRecord{StageKind::projection, 0, 0, false});
-        if constexpr (Sink::records)
-            for (const ProjectionRecord& r : steps) sink.projection(r);
-    }
+    const Scene* scene = &given;  // the scene the passes draw
     for (std::size_t p = 0; p < list.size(); ++p) {
+        if (list[p].kind == PassKind::project) {
+            std::vector<ProjectionRecord> steps;
+            projected = withShadows(given, &steps);
+            scene = &projected;
+            sink.stage(StageRecord{StageKind::projection, int(p), list[p].target, 0, list[p].role});
+            if constexpr (Sink::records)
+                for (const ProjectionRecord& r : steps) sink.projection(r);
+            continue;
+        }
         if (loaded && list[p].role == Role::shadowBuffer) {  // the cache's buffer: no loading
             targets[std::size_t(list[p].target)] = *loaded;
             continue;
         }
-        runPass(scene, list[p], int(p), targets, sink, threads);
+        runPass(*scene, list[p], int(p), targets, sink, threads);
     }
 }
 
@@ -167,6 +168,12 @@ Image render(const Scene& scene, ShadowCache& cache, int threads) {
     NullSink sink;
     runPipeline(scene, targets, sink, threads, &loaded);
     return std::move(targets[0].color);
+}
+
+Scene drawnScene(const Scene& scene) {
+    for (const Pass& pass : passes(scene))
+        if (pass.kind == PassKind::project) return withShadows(scene);
+    return scene;
 }
 
 Framebuffer loadedShadowBuffer(const Scene& scene) {

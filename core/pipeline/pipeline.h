@@ -37,6 +37,11 @@ template <class Sink>
 void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& sink, int threads = 1,
                  const Framebuffer* loaded = nullptr);
 
+// The scene a run of its passes draws: the scene itself or, where a projection pass runs
+// first (projected shadows), the scene with the faces F' that pass makes, each an object
+// of its own: the objects a recording's records name.
+Scene drawnScene(const Scene& scene);
+
 // The fast path: the scene's final image.
 // The shadow buffer d[i][j] of a scene drawn with one (its light pass's target), loaded by
 // the fast path; an empty Framebuffer for a scene without.
