@@ -157,7 +157,10 @@ def keys_session(scene, steps):
     settle = 2.5 if sanitized else 0.7
     script = f'"{app}" --scene "{scene}" --play-to -1 & pid=$!; sleep {3 if sanitized else 2}; xdotool mousemove 640 300; sleep 0.3; '
     for keys, name in steps:
-        script += f'xdotool {keys}; sleep {settle}; import -window root "{os.path.join(work, name)}"; '
+        # A run of keys (the F key ten times) re-renders once per key: wait for them all.
+        presses = max(1, len(keys.split()) - 1) if keys.startswith("key ") else 1
+        wait = settle * max(1.0, presses / (1 if sanitized else 4))
+        script += f'xdotool {keys}; sleep {wait}; import -window root "{os.path.join(work, name)}"; '
     script += "kill $pid; wait $pid"
     subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {W}x{H}x24", "bash", "-c", script], capture_output=True,
                    timeout=120)
