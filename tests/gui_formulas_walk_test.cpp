@@ -31,6 +31,13 @@
 namespace rs::gui {
 namespace {
 
+// A scan line's slot at pixel x, as the tiler divided it; and how (s, t) and the specular
+// part step from xleft, with 1/w beside them, as the formulas print them.
+glm::dvec4 slotAt(const ScanlineRecord& s, Slot slot, int x) { return spanValuesAt(s, x).vec4(s.layout, slot); }
+glm::vec3 slot3At(const ScanlineRecord& s, Slot slot, int x) { return glm::vec3(spanValuesAt(s, x).vec3(s.layout, slot)); }
+glm::dvec3 stq(const ScanlineRecord& s, const Values& v) { return glm::dvec3(v.vec2(s.layout, Slot::texcoord), v.q); }
+glm::dvec4 spq(const ScanlineRecord& s, const Values& v) { return glm::dvec4(v.vec3(s.layout, Slot::specular), v.q); }
+
 std::vector<double> numbersIn(const std::string& text) {
     static const std::regex number(R"(-?\d+(\.\d+)?(e[-+]?\d+)?)");
     std::vector<double> out;
@@ -246,8 +253,8 @@ struct Walk {
         };
         auto recorded = [&](const std::string& name, bool isLeft) {
             if (name == "color") return isLeft ? s.colorleft : s.colorright;
-            if (name == "m") return isLeft ? s.mleft : s.mright;
-            return isLeft ? s.specleft : s.specright;
+            const SlotValues& side = isLeft ? s.left : s.right;
+            return side.vec3(s.layout, name == "m" ? Slot::normal : Slot::specular);
         };
         for (const std::string& l : scanlineFormulas(scene, p, s)) {
             std::smatch m;
@@ -310,7 +317,7 @@ struct Walk {
                 const CornerRecord& lo = p.corners[isLeft ? s.leftLower : s.rightLower];
                 const CornerRecord& hi = p.corners[isLeft ? s.leftUpper : s.rightUpper];
                 std::vector<double> n = numbersIn(l.substr(l.find("= lerp(", 12)));
-                glm::vec2 st = isLeft ? s.stleft : s.stright;
+                glm::vec2 st = (isLeft ? s.left : s.right).vec2(s.layout, Slot::texcoord);
                 glm::vec2 printed{float(n[n.size() - 2]), float(n.back())};
                 expect3(l, glm::vec3(printed, 0), glm::vec3(st, 0), 0.000051f, "(s, t) on the edge");
                 if (p.perspective) {  // (a) * qa, (b) * qb, f, q
@@ -332,8 +339,8 @@ struct Walk {
             } else if (l.rfind("(s/w, t/w, 1/w) from xleft: ", 0) == 0) {
                 std::vector<double> n = numbersIn(l.substr(28));
                 for (int i = 0; i < 3; ++i) {
-                    expect1(l, n[std::size_t(i)], s.stq0[i], 0.0000051 + std::abs(s.stq0[i]) * 1e-5, "(s/w, t/w, 1/w) at xleft");
-                    expect1(l, n[std::size_t(3 + i)], s.stqinc[i], 0.00000051 + std::abs(s.stqinc[i]) * 1e-5, "its step");
+                    expect1(l, n[std::size_t(i)], stq(s, s.start)[i], 0.0000051 + std::abs(stq(s, s.start)[i]) * 1e-5, "(s/w, t/w, 1/w) at xleft");
+                    expect1(l, n[std::size_t(3 + i)], stq(s, s.inc)[i], 0.00000051 + std::abs(stq(s, s.inc)[i]) * 1e-5, "its step");
                 }
                 bool says = l.find(p.stepping == TextureStepping::affine ? "affine" : p.stepping == TextureStepping::corrected
                                                                                         ? "corrected" : "hyperbolic") != std::string::npos;
@@ -377,8 +384,8 @@ struct Walk {
                 if (!p.splitSpecular) fail(l, "a specular part on a polygon that keeps none");
                 std::vector<double> n = numbersIn(l.substr(l.find(") = (") + 4));
                 for (int i = 0; i < 4; ++i) {
-                    expect1(l, n[std::size_t(i)], s.spq0[i], 0.0000051 + std::abs(s.spq0[i]) * 1e-5, "(specular/w, 1/w) at xleft");
-                    expect1(l, n[std::size_t(4 + i)], s.spqinc[i], 0.00000051 + std::abs(s.spqinc[i]) * 1e-5, "its step");
+                    expect1(l, n[std::size_t(i)], spq(s, s.start)[i], 0.0000051 + std::abs(spq(s, s.start)[i]) * 1e-5, "(specular/w, 1/w) at xleft");
+                    expect1(l, n[std::size_t(4 + i)], spq(s, s.inc)[i], 0.00000051 + std::abs(spq(s, s.inc)[i]) * 1e-5, "its step");
                 }
             } else {
                 (void)left;
@@ -397,7 +404,7 @@ struct Walk {
         int target = t.target(Role::shadowBuffer);
         if (!p.shadowTested || target < 0) return std::nullopt;
         if (!buffer) buffer = t.frameAt(t.stepCount() - 1, target);
-        glm::dvec4 clip = spanLightClipAt(s, px.x);
+        glm::dvec4 clip = slotAt(s, Slot::lightClip, px.x);
         ShadowLookup r = lookUpShadow(clip, *buffer, scene.shadows.bias);
         r.lightClip = clip;
         Camera light = lightCamera(scene);
@@ -442,7 +449,7 @@ struct Walk {
                 if (!p.splitSpecular) fail(l, "a specular part on a polygon that keeps none");
                 glm::vec3 expected = scene.shading == ShadingMode::flat ? p.flatSpecular
                                      : scene.shading == ShadingMode::gouraud
-                                         ? spanSpecularAt(s, px.x)
+                                         ? slot3At(s, Slot::specular, px.x)
                                          : (side ? pixelShading(scene, p, *side).secondary : glm::vec3(NAN));
                 specular = vec3After(l, 11);
                 expect3(l, *specular, expected, 0.00051f, "the specular part");
@@ -465,7 +472,7 @@ struct Walk {
                 if (!shadow || !shadow->located) fail(l, "P printed where core located none");
                 else {
                     std::vector<double> n = numbersIn(l);  // P.xyz, lightClip.xyzw
-                    glm::dvec4 clip = spanLightClipAt(s, px.x);
+                    glm::dvec4 clip = slotAt(s, Slot::lightClip, px.x);
                     for (int k = 0; k < 3; ++k) expect1(l, n[std::size_t(k)], shadow->P[k], 0.00006, "P");
                     for (int k = 0; k < 4; ++k)
                         expect1(l, n[std::size_t(3 + k)], clip[k], 0.00006 + 1e-5 * std::abs(clip[k]), "the light clip coordinates");
@@ -505,7 +512,7 @@ struct Walk {
             } else if (l.rfind("in shadow: c = ", 0) == 0) {
                 if (!inShadow) fail(l, "in shadow, but the record says lit");
                 glm::vec3 expected = scene.shading == ShadingMode::flat     ? p.flatAmbient
-                                     : scene.shading == ShadingMode::gouraud ? spanAmbientAt(s, px.x)
+                                     : scene.shading == ShadingMode::gouraud ? slot3At(s, Slot::ambient, px.x)
                                      : side ? pixelShading(scene, p, *side).ambientOnly : glm::vec3(NAN);
                 c = vec3After(l, l.find("= ("));
                 expect3(l, *c, expected, 0.00051f, "the ambient-only color");
@@ -535,7 +542,7 @@ struct Walk {
                 if (!side) fail(l, "prints m without the pixel's side data");
                 else {
                     expect3(l, vec3After(l, 29), side->m, 0.00051f, "m");
-                    expect3(l, vec3After(l, l.find("P = ")), side->P, 0.00051f, "P");
+                    expect3(l, vec3After(l, l.find("P = ")), side->vec3(Slot::eye), 0.00051f, "P");
                 }
             } else if (l.rfind("(s, t) = ", 0) == 0) {
                 glm::vec2 st = spanTexcoordAt(p, s, px.x);

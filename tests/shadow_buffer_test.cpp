@@ -128,7 +128,8 @@ TEST(ShadowBuffer, ThePixelTestFindsTheSquaresShadow) {
         const PolygonRecord& p = t.polygons()[std::size_t(info.polygon)];
         if (p.object != 0) continue;  // the floor
         const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
-        ShadowLookup look = lookUpShadow(spanLightClipAt(t.scanlines()[std::size_t(info.scanline)], px.x), buffer, s.shadows.bias);
+        const ScanlineRecord& line = t.scanlines()[std::size_t(info.scanline)];
+        ShadowLookup look = lookUpShadow(spanValuesAt(line, px.x).vec4(line.layout, Slot::lightClip), buffer, s.shadows.bias);
         EXPECT_EQ(look.shadowed, (px.flags & kPixelShadowed) != 0);
         EXPECT_TRUE(p.shadowTested);
         if (look.inside) {

@@ -104,7 +104,7 @@ TEST(Specular, TheRecordsKeepBothParts) {
     for (const ScanlineRecord& line : t.scanlines())
         for (int x = line.xleft; x <= line.xright; ++x, ++checked) {
             EXPECT_NEAR(spanColorAt(line, x).g, 0.8f, 1e-5);
-            EXPECT_NEAR(spanSpecularAt(line, x).g, 0.2f, 1e-5);
+            EXPECT_NEAR(spanValuesAt(line, x).vec3(line.layout, Slot::specular).g, 0.2f, 1e-5);
         }
     EXPECT_GT(checked, 100);
     for (const PixelRecord& px : t.pixels()) EXPECT_EQ(px.newColor[1], 102);

@@ -39,7 +39,7 @@ void expectSaneTimeline(const Scene& scene, const Timeline& t) {
     }
     for (const ScanlineRecord& s : t.scanlines()) {
         ASSERT_TRUE(finite(s.colorleft) && finite(s.colorright) && finite(s.colorinc));
-        ASSERT_TRUE(finite(s.mleft) && finite(s.mright));
+        ASSERT_TRUE(finite(s.left.vec3(s.layout, Slot::normal)) && finite(s.right.vec3(s.layout, Slot::normal)));
         ASSERT_TRUE(std::isfinite(s.xl) && std::isfinite(s.xr));
     }
 }
@@ -161,7 +161,7 @@ TEST(Phong, ZeroNormalsGiveNoNaN) {
         const std::optional<FragmentRecord> sideKept = t.side(std::int64_t(i));
         const FragmentRecord* side = orNull(sideKept);
         ASSERT_NE(side, nullptr) << "lit Phong keeps m and P per pixel";
-        ASSERT_TRUE(finite(side->m) && finite(side->P)) << "pixel record " << i;
+        ASSERT_TRUE(finite(side->m) && finite(side->vec3(Slot::eye))) << "pixel record " << i;
         ASSERT_TRUE(finite(pixelShading(scene, t.polygons()[0], *side).color)) << "pixel record " << i;
     }
 }
@@ -237,7 +237,7 @@ Battery degenerateBattery(int count) {
 }
 
 bool finiteRecord(const ScanlineRecord& s) {
-    return finite(s.colorleft) && finite(s.colorright) && finite(s.colorinc) && finite(s.mleft) && finite(s.mright) &&
+    return finite(s.colorleft) && finite(s.colorright) && finite(s.colorinc) && finite(s.left.vec3(s.layout, Slot::normal)) && finite(s.right.vec3(s.layout, Slot::normal)) &&
            std::isfinite(s.xl) && std::isfinite(s.xr) && std::isfinite(s.fleft) && std::isfinite(s.fright) &&
            std::isfinite(s.q0) && std::isfinite(s.qinc) && finite(s.cq0) && finite(s.cqinc) && std::isfinite(s.g0) &&
            std::isfinite(s.ginc);
@@ -272,7 +272,7 @@ TEST(Battery, TenThousandDegeneratePolygonsCrashNothingAndLeaveNoNaN) {
                 for (std::size_t i = 0; i < t.pixels().size(); ++i) {
                     const std::optional<FragmentRecord> sideKept = t.side(std::int64_t(i));
                     const FragmentRecord* side = orNull(sideKept);
-                    ASSERT_TRUE(!side || (finite(side->m) && finite(side->P)));
+                    ASSERT_TRUE(!side || (finite(side->m) && finite(side->vec3(Slot::eye))));
                 }
                 polygons += int(t.polygons().size());
                 // A stream of a window and the explanation of a few pixels.

@@ -6,7 +6,7 @@
 #include "core/pipeline/pass.h"
 #include "core/pipeline/pipeline.h"
 #include "core/raster/fragment.h"
-#include "core/raster/values.h"
+#include "core/math/values.h"
 #include "core/trace/fill_counts.h"
 #include "core/trace/span_values.h"
 #include "core/trace/timeline.h"
@@ -68,18 +68,17 @@ TEST(FragmentStep, EachModeAndTheDepthTest) {
     RasterPolygon polygon;
     polygon.flatColor = {0.25f, 0.5f, 0.75f};
     FragmentIn in;
+    in.layout = &s.layout;
     in.color = {1, 0, 0};
-    in.depth = 100;
-    in.stored = 200;
     s.shading = ShadingMode::flat;
     EXPECT_EQ(fragment(s, polygon, in).color, polygon.flatColor);
     s.shading = ShadingMode::gouraud;
     EXPECT_EQ(fragment(s, polygon, in).color, in.color);
-    EXPECT_TRUE(fragment(s, polygon, in).written) << "100 < 200: GL_LESS passes";
-    in.stored = 100;
-    EXPECT_FALSE(fragment(s, polygon, in).written) << "100 < 100 fails: the nearer fragment stays";
+    // The depth test is a raster rule, the tiler's: GL_LESS, or none for screen polygons.
+    EXPECT_TRUE(depthPasses(s, 100, 200)) << "100 < 200: GL_LESS passes";
+    EXPECT_FALSE(depthPasses(s, 100, 100)) << "100 < 100 fails: the nearer fragment stays";
     s.depthTest = false;
-    EXPECT_TRUE(fragment(s, polygon, in).written) << "screen polygons have no depth test";
+    EXPECT_TRUE(depthPasses(s, 100, 100)) << "screen polygons have no depth test";
 }
 
 TEST(Passes, OneEyePassIntoTheImage) {
@@ -149,12 +148,12 @@ TEST(Timeline, StepsThroughASecondTargetAndBack) {
     };
     // Stage 0 loads the depth-only target twice over (9,600 records: two checkpoints),
     // every element ending at depth 7; stage 1 paints the image's bottom row.
-    t.beginStage(StageRecord{StageKind::raster, 1, 1, false});
+    t.beginStage(StageRecord{StageKind::raster, 1, 1, 0, Role::shadowBuffer, ValueLayout{}});
     for (int pass = 0; pass < 2; ++pass)
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) put(1, x, y, pass == 0 ? 9u : 7u, {0, 0, 0});
     std::int64_t loaded = t.stepCount() - 1;
-    t.beginStage(StageRecord{StageKind::raster, 0, 0, false});
+    t.beginStage(StageRecord{StageKind::raster, 0, 0, 0, Role::image, ValueLayout{}});
     for (int x = 0; x < W; ++x) put(0, x, 0, 5, {255, 0, 0});
     EXPECT_GE(t.checkpointCount(), 4u) << "two targets' cleared frames and the depth buffer's checkpoints";
 

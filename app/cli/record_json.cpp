@@ -66,22 +66,47 @@ const char* steppingName(TextureStepping s) {
 
 Json toJson(glm::dvec3 v) { return Json::array({v.x, v.y, v.z}); }
 
+// Each slot a layout carries, by its name (math/values.h): one entry per slot, from get.
+template <class Get>
+Json slotsJson(const ValueLayout& layout, const Get& get) {
+    Json j = Json::object();
+    for (int slot = 0; slot < kSlotCount; ++slot)
+        if (layout.has(Slot(slot))) j[kSlots[slot].name] = get(Slot(slot), layout.offset[std::size_t(slot)], kSlots[slot].size);
+    return j;
+}
+
+template <class Array>
+Json numbers(const Array& a, int offset, int size) {
+    Json j = Json::array();
+    for (int i = 0; i < size; ++i) j.push_back(a[std::size_t(offset + i)]);
+    return j;
+}
+
 Json toJson(const ScanlineRecord& r) {
     Json j = scanlineJson(r);
-    // Textured spans: (s, t) on the edges and how (s/w, t/w, 1/w) steps from xleft.
-    if (r.stq0 != glm::dvec3(0, 0, 1) || r.stqinc != glm::dvec3(0)) {
-        j["stleft"] = toJson(r.stleft);
-        j["stright"] = toJson(r.stright);
-        j["stq0"] = toJson(r.stq0);
-        j["stqinc"] = toJson(r.stqinc);
+    // Every slot the span carries: where the line crosses the edges, and how it steps from
+    // xleft (times 1/w, in double, as the tiler steps it; 1/w itself in "q").
+    if (r.layout.count > 0) {
+        j["slots"] = slotsJson(r.layout, [&](Slot, int o, int n) {
+            return Json{{"left", numbers(r.left.a, o, n)}, {"right", numbers(r.right.a, o, n)},
+                        {"start", numbers(r.start.a, o, n)}, {"inc", numbers(r.inc.a, o, n)}};
+        });
+        j["q"] = Json{{"start", r.start.q}, {"inc", r.inc.q}};
     }
-    // The specular kept apart (Gouraud): on the edges, and how (specular/w, 1/w) steps.
-    if (r.spq0 != glm::dvec4(0, 0, 0, 1) || r.spqinc != glm::dvec4(0)) {
-        j["specleft"] = toJson(r.specleft);
-        j["specright"] = toJson(r.specright);
-        j["spq0"] = Json::array({r.spq0.x, r.spq0.y, r.spq0.z, r.spq0.w});
-        j["spqinc"] = Json::array({r.spqinc.x, r.spqinc.y, r.spqinc.z, r.spqinc.w});
-    }
+    return j;
+}
+
+Json toJson(const FragmentRecord& f) {
+    Json j{{"values", slotsJson(f.layout, [&](Slot, int o, int n) { return numbers(f.values.a, o, n); })},
+           {"m", toJson(f.m)},
+           {"shaded", toJson(f.shaded)},
+           {"specular", toJson(f.specular)},
+           {"texture", toJson(f.texture)},
+           {"texel", Json::array({f.texel.x, f.texel.y})}};
+    if (f.shadow & kShadowTested)
+        j["shadow"] = Json{{"inside", (f.shadow & kShadowInside) != 0}, {"shadowed", (f.shadow & kShadowed) != 0},
+                           {"element", Json::array({f.i, f.j})}, {"D", f.D}, {"d", f.d},
+                           {"world", (f.shadow & kShadowLocated) ? toJson(f.lightWorld) : Json()}};
     return j;
 }
 
@@ -100,8 +125,6 @@ Json scanlineJson(const ScanlineRecord& r) {
                 {"colorleft", toJson(r.colorleft)},
                 {"colorright", toJson(r.colorright)},
                 {"colorinc", toJson(r.colorinc)},
-                {"mleft", toJson(r.mleft)},
-                {"mright", toJson(r.mright)},
                 {"qleft", r.qleft},
                 {"qright", r.qright},
                 {"q0", r.q0},

@@ -21,6 +21,7 @@ Json toJson(const ScanlineRecord& r);
 Json scanlineJson(const ScanlineRecord& r);  // the fields every scan line has
 const char* steppingName(TextureStepping s);
 Json toJson(const PixelRecord& r);
+Json toJson(const FragmentRecord& f);  // a pixel's fragment record: its values by slot, and what the fragment step made
 Json toJson(const Shading& s);
 
 }  // namespace rs::cli

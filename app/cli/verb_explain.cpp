@@ -35,7 +35,7 @@ Json texcoordJson(const Scene& scene, const Fragment& f) {
         Json one{{"st", toJson(st)}, {"texel", Json::array({texel.x, texel.y})}};
         j[steppingName(s)] = one;
     }
-    j["used"] = Json{{"st", toJson(f.side.st)}, {"texel", Json::array({f.side.texel.x, f.side.texel.y})}};
+    j["used"] = Json{{"st", toJson(f.side.vec2(Slot::texcoord))}, {"texel", Json::array({f.side.texel.x, f.side.texel.y})}};
     j["texture"] = texture.name;
     return j;
 }

@@ -51,10 +51,7 @@ Json stepJson(const StreamStep& step, bool flat) {
         case StepKind::pixel:
             record = toJson(*step.pixel);
             record["value"] = toJson(pixelValue(flat, *step.polygonRecord, *step.scanlineRecord, *step.pixel, step.side));
-            if (step.side) {
-                record["m"] = toJson(step.side->m);
-                record["P"] = toJson(step.side->P);
-            }
+            if (step.side) record["fragment"] = toJson(*step.side);
             j["polygon"] = step.polygon;
             j["scanline"] = step.scanline;
             break;

@@ -27,7 +27,7 @@ glm::vec3 textureLines(Lines& out, const Scene& scene, const PolygonRecord& p, c
     const TextureUse& use = scene.objects[std::size_t(p.object)].texture;
     if (use.texture < 0 || use.texture >= int(scene.textures.size())) return shaded;
     const Texture& t = scene.textures[std::size_t(use.texture)];
-    glm::vec2 st = side->st;  // what the fragment step read at, stepped as the polygon says
+    glm::vec2 st = side->vec2(Slot::texcoord);  // what the fragment step read at, stepped as the polygon says
     glm::ivec2 texel(side->texel);
     int k = px.x - s.xleft, n = s.xright - s.xleft;
     if (p.stepping == TextureStepping::hyperbolic)
@@ -125,7 +125,7 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
     } else {
         out.push_back(printf("g = (x + 0.5 - xl) / (xr - xl) = %.3f", g));
         if (side)
-            out.push_back("m = lerp(mleft, mright, g) = " + format(side->m, 3) + ", P = " + format(side->P, 3) +
+            out.push_back("m = lerp(mleft, mright, g) = " + format(side->m, 3) + ", P = " + format(side->vec3(Slot::eye), 3) +
                           ", shaded at this pixel");
         if (side && p.shadowOf >= 0 && p.object >= 0)  // a projected shadow: the ambient terms alone
             out.push_back("F' takes ambient light only: c = " +

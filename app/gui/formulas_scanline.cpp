@@ -58,7 +58,7 @@ void edgeLines(Lines& out, const PolygonRecord& p, const ScanlineRecord& s, cons
     if (mode == ShadingMode::gouraud && p.splitSpecular) value("specular", lo.specular, hi.specular, side.specular);
     if (mode == ShadingMode::phong) value("m", lo.normal, hi.normal, side.normal);
     if (p.textured) {  // (s, t) along the edge, lerped as the values are
-        glm::vec2 st = side.name[0] == 'l' ? s.stleft : s.stright;
+        glm::vec2 st = (side.name[0] == 'l' ? s.left : s.right).vec2(s.layout, Slot::texcoord);
         if (!perspective)
             out.push_back(printf("  st%s = lerp(st%s, st%s, f) = lerp(%s, %s, %.3f) = %s", n, a, b, format2(lo.texcoord).c_str(),
                                  format2(hi.texcoord).c_str(), side.f, format2(st).c_str()));
@@ -77,10 +77,14 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
     out.push_back(printf("scan line ys = %d, its center at y = %.1f", s.ys, s.ys + 0.5f));
     ShadingMode lerped = scene.shading == ShadingMode::phong && !p.lit ? ShadingMode::gouraud : scene.shading;
     if (p.depthOnly) lerped = ShadingMode::flat;  // loading the shadow buffer: only pseudodepth, no values
-    edgeLines(out, p, s, Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.mleft, s.qleft, s.specleft},
+    const ValueLayout& l = s.layout;
+    edgeLines(out, p, s,
+              Side{"left", s.leftLower, s.leftUpper, s.fleft, s.xl, s.colorleft, s.left.vec3(l, Slot::normal), s.qleft,
+                   s.left.vec3(l, Slot::specular)},
               lerped, p.perspective);
     edgeLines(out, p, s,
-              Side{"right", s.rightLower, s.rightUpper, s.fright, s.xr, s.colorright, s.mright, s.qright, s.specright},
+              Side{"right", s.rightLower, s.rightUpper, s.fright, s.xr, s.colorright, s.right.vec3(l, Slot::normal),
+                   s.qright, s.right.vec3(l, Slot::specular)},
               lerped, p.perspective);
     if (scene.convention == Convention::textbook)
         out.push_back(printf("xleft = ceil(xl - 0.5) = %d, xright = floor(xr - 0.5) = %d  (centers in the closed polygon)",
@@ -100,19 +104,20 @@ Lines scanlineFormulas(const Scene& scene, const PolygonRecord& p, const Scanlin
                              format(s.colorinc, 4).c_str()));
     if (lerped == ShadingMode::gouraud && !p.perspective && s.xright == s.xleft)
         out.push_back("one pixel: c = colorleft, no colorinc");
+    glm::dvec2 st0 = s.start.vec2(l, Slot::texcoord), stinc = s.inc.vec2(l, Slot::texcoord);
     if (p.textured && s.xright >= s.xleft)
         out.push_back(printf("(s/w, t/w, 1/w) from xleft: (%.5f, %.5f, %.5f) + k * (%.6f, %.6f, %.6f), stepped %s",
-                             s.stq0.x, s.stq0.y, s.stq0.z, s.stqinc.x, s.stqinc.y, s.stqinc.z,
+                             st0.x, st0.y, s.start.q, stinc.x, stinc.y, s.inc.q,
                              p.stepping == TextureStepping::affine      ? "affine: s += sinc between the span's exact ends"
                              : p.stepping == TextureStepping::corrected ? "corrected: exact every few pixels, affine between"
                                                                         : "hyperbolic: divided at each pixel"));
     if (lerped == ShadingMode::gouraud && p.perspective && s.xright >= s.xleft)
         out.push_back(printf("across the span, from xleft: 1/w = %.5f + k * %.6f, color/w = %s + k * %s", s.q0, s.qinc,
                              format(s.cq0, 4).c_str(), format(s.cqinc, 5).c_str()));
+    glm::dvec3 sp0 = s.start.vec3(l, Slot::specular), spinc = s.inc.vec3(l, Slot::specular);
     if (lerped == ShadingMode::gouraud && p.splitSpecular && s.xright >= s.xleft)
         out.push_back(printf("specular beside it, from xleft: (specular/w, 1/w) = (%.5f, %.5f, %.5f, %.5f) + k * (%.6f, "
-                             "%.6f, %.6f, %.6f)", s.spq0.x, s.spq0.y, s.spq0.z, s.spq0.w, s.spqinc.x, s.spqinc.y,
-                             s.spqinc.z, s.spqinc.w));
+                             "%.6f, %.6f, %.6f)", sp0.x, sp0.y, sp0.z, s.start.q, spinc.x, spinc.y, spinc.z, s.inc.q));
     return out;
 }
 }  // namespace rs::gui

@@ -92,7 +92,7 @@ bool textureControls(Session& session) {
 // span's 1/w at its two ends, and the current pixel.
 void fgPlot(ImDrawList* d, ImVec2 p0, float side, const ScanlineRecord& s, const PolygonRecord& p, int x) {
     int n = s.xright - s.xleft;
-    double qL = s.stq0.z, qR = s.stq0.z + double(n) * s.stqinc.z;
+    double qL = s.start.q, qR = s.start.q + double(n) * s.inc.q;
     ImU32 axis = IM_COL32(160, 160, 160, 255);
     d->AddRectFilled(p0, ImVec2(p0.x + side, p0.y + side), IM_COL32(20, 22, 30, 255));
     d->AddRect(p0, ImVec2(p0.x + side, p0.y + side), axis);
@@ -160,14 +160,15 @@ void texturePanel(Session& session, TextureView& view) {
         d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
         // Lt: from (sleft, tleft) to (sright, tright), drawn when it stays inside one copy
         // of the texture (a repeated texture's line crosses several: then only the dots).
-        bool oneTile = std::floor(s.stleft.x) == std::floor(s.stright.x) && std::floor(s.stleft.y) == std::floor(s.stright.y);
-        if (oneTile) d->AddLine(toScreen(s.stleft), toScreen(s.stright), IM_COL32(255, 220, 60, 200), 1.5f);
+        glm::vec2 stleft = s.left.vec2(s.layout, Slot::texcoord), stright = s.right.vec2(s.layout, Slot::texcoord);
+        bool oneTile = std::floor(stleft.x) == std::floor(stright.x) && std::floor(stleft.y) == std::floor(stright.y);
+        if (oneTile) d->AddLine(toScreen(stleft), toScreen(stright), IM_COL32(255, 220, 60, 200), 1.5f);
         int last = info.kind == StepKind::pixel && info.pixel >= 0 ? t.pixels()[std::size_t(info.pixel)].x : s.xleft - 1;
         // The span's pixels so far, each as its fragment record keeps it (a span's pixel
         // records are consecutive, the current one last).
         auto fragmentAt = [&](int x) { return t.side(info.pixel - (last - x)); };
         for (int x = s.xleft; x <= last; ++x)
-            if (std::optional<FragmentRecord> f = fragmentAt(x)) d->AddCircleFilled(toScreen(f->st), 2.5f, IM_COL32(80, 220, 255, 255));
+            if (std::optional<FragmentRecord> f = fragmentAt(x)) d->AddCircleFilled(toScreen(f->vec2(Slot::texcoord)), 2.5f, IM_COL32(80, 220, 255, 255));
         std::optional<FragmentRecord> current = last >= s.xleft ? fragmentAt(last) : std::nullopt;
         if (current && current->texel.x >= 0) {
             glm::ivec2 texel(current->texel);

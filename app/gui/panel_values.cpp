@@ -57,7 +57,7 @@ void heading(const std::string& text) { ImGui::TextColored(ImVec4(0.55f, 0.85f, 
 Lines phongTerms(const Scene& scene, const PolygonRecord& polygon, const FragmentRecord* side) {
     Lines out;
     if (!side || polygon.object < 0 || !polygon.lit) return out;
-    out.push_back("shaded at P = " + format(side->P, 3) + " with m = " + format(side->m, 3));
+    out.push_back("shaded at P = " + format(side->vec3(Slot::eye), 3) + " with m = " + format(side->m, 3));
     for (std::string& line : shadingFormulas(scene.convention, pixelShading(scene, polygon, *side)))
         out.push_back(std::move(line));
     return out;

@@ -11,7 +11,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "core/raster/values.h"
+#include "core/math/values.h"
 
 namespace rs {
 

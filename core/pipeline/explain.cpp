@@ -49,7 +49,7 @@ Shading vertexShading(const Scene& scene, const VertexRecord& v) {
 Shading pixelShading(const Scene& scene, const PolygonRecord& polygon, const FragmentRecord& side) {
     std::vector<Light> eyeLights = eyeSpaceLights(scene, cameraView(scene));
     const Material& material = objectMaterial(scene, polygon.object);
-    return shade(scene.convention, side.P, side.m, material, eyeLights.data(), int(eyeLights.size()),
+    return shade(scene.convention, side.vec3(Slot::eye), side.m, material, eyeLights.data(), int(eyeLights.size()),
                  scene.globalAmbient, scene.renormalize);
 }
 

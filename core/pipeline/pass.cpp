@@ -115,8 +115,9 @@ std::vector<Pass> passes(const Scene& scene) {
     eye.screenSettings = tilerSettings(scene, eye.eyeLights, true);
     // Its pixel records keep what the fragment step knew where a pixel's color is more than
     // the lerped or flat color: lit Phong, a texture, the specular kept apart, a shadow test.
-    // (Each part only where it says something: m and P for lit Phong, what the color was
-    // made of wherever it is more than the flat or lerped color, the shadow test.)
+    // (Each part only where it says something: the pixel's values always, m as shaded for lit
+    // Phong, what the color was made of wherever it is more than the flat or lerped color,
+    // the shadow test.)
     const ValueLayout& slots = eye.objectSettings.layout;
     bool phongLit = eye.objectSettings.shading == ShadingMode::phong && eye.objectSettings.lit;
     eye.pixelSides = std::uint8_t((phongLit ? kFragmentShading : 0) |
@@ -133,6 +134,8 @@ std::vector<Pass> passes(const Scene& scene) {
         s.layout.add(Slot::lightClip);
         if (s.shading == ShadingMode::gouraud && s.lit) s.layout.add(Slot::ambient);
     }
+    // Its fragment records keep every slot its objects carry (a screen polygon's fewer).
+    eye.objectSettings.recordLayout = eye.screenSettings.recordLayout = eye.objectSettings.layout;
     list.push_back(eye);
     return list;
 }

@@ -14,6 +14,7 @@
 
 #include "core/image/framebuffer.h"
 #include "core/raster/raster_polygon.h"
+#include "core/raster/tiler_settings.h"
 #include "core/scene/scene.h"
 #include "core/record/records.h"
 

@@ -92,7 +92,7 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
     TilerSettings objectSettings = pass.objectSettings;
     if (objectSettings.shadowTarget >= 0) objectSettings.shadowBuffer = &targets[std::size_t(objectSettings.shadowTarget)];
     // The vertex stage: every vertex of every object, through every space, lit.
-    sink.stage(StageRecord{StageKind::vertex, passIndex, pass.target, false, pass.role});
+    sink.stage(StageRecord{StageKind::vertex, passIndex, pass.target, 0, pass.role, ValueLayout{}});
     std::vector<std::vector<VertexRecord>> vertices(pass.objects ? scene.objects.size() : 0);
     for (std::size_t o = 0; o < vertices.size(); ++o) {
         vertices[o] = transformObject(scene, pass.view, int(o), pass.eyeLights,
@@ -104,7 +104,7 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
     }
 
     // The raster stage: each face clipped, divided by w and tiled, then the screen polygons.
-    sink.stage(StageRecord{StageKind::raster, passIndex, pass.target, pass.pixelSides, pass.role});
+    sink.stage(StageRecord{StageKind::raster, passIndex, pass.target, pass.pixelSides, pass.role, pass.objectSettings.layout});
     if (threads <= 0) threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
     threads = 1;  // the browser's page (docs/web.md): one thread, no std::thread to start
@@ -142,7 +142,7 @@ void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& si
             std::vector<ProjectionRecord> steps;
             projected = withShadows(given, &steps);
             scene = &projected;
-            sink.stage(StageRecord{StageKind::projection, int(p), list[p].target, 0, list[p].role});
+            sink.stage(StageRecord{StageKind::projection, int(p), list[p].target, 0, list[p].role, ValueLayout{}});
             if constexpr (Sink::records)
                 for (const ProjectionRecord& r : steps) sink.projection(r);
             continue;

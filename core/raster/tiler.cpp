@@ -61,8 +61,6 @@ ScanlineRecord scanlineRecord(int ys, const Span& span, const EdgePoint& left, c
     r.colorright = glm::vec3(rr.vec3(layout, Slot::color));
     if (span.ends.xright > span.ends.xleft)
         r.colorinc = (r.colorright - r.colorleft) / float(span.ends.xright - span.ends.xleft);
-    r.mleft = glm::vec3(l.vec3(layout, Slot::normal));
-    r.mright = glm::vec3(rr.vec3(layout, Slot::normal));
     r.qleft = float(left.value.q);
     r.qright = float(right.value.q);
     r.q0 = span.kernel.q;
@@ -71,47 +69,41 @@ ScanlineRecord scanlineRecord(int ys, const Span& span, const EdgePoint& left, c
     r.cqinc = {span.kernel.cInc[0], span.kernel.cInc[1], span.kernel.cInc[2]};
     r.g0 = float(span.g);
     r.ginc = float(span.dg);
-    if (layout.has(Slot::texcoord)) {
-        r.stleft = glm::vec2(l.vec2(layout, Slot::texcoord));
-        r.stright = glm::vec2(rr.vec2(layout, Slot::texcoord));
-        glm::dvec2 st0 = span.start.vec2(layout, Slot::texcoord), stinc = span.inc.vec2(layout, Slot::texcoord);
-        r.stq0 = glm::dvec3(st0, span.start.q);
-        r.stqinc = glm::dvec3(stinc, span.inc.q);
-    }
-    if (layout.has(Slot::specular)) {
-        r.specleft = glm::vec3(l.vec3(layout, Slot::specular));
-        r.specright = glm::vec3(rr.vec3(layout, Slot::specular));
-        r.spq0 = span.spq0;
-        r.spqinc = span.spqinc;
-    }
-    if (layout.has(Slot::lightClip) || layout.has(Slot::ambient)) {
-        r.lcq0 = span.lcq0;
-        r.lcqinc = span.lcqinc;
-        r.amq0 = span.amq0;
-        r.amqinc = span.amqinc;
-        r.dq0 = span.spq0.w;
-        r.dqinc = span.spqinc.w;
-    }
+    r.layout = layout;
+    r.start = span.start;
+    r.inc = span.inc;
+    r.left = SlotValues(l, layout);
+    r.right = SlotValues(rr, layout);
     return r;
 }
 
 // What the fragment step knew at a pixel, as its record keeps it (record/records.h).
-FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, const FragmentOut& out,
-                              const ShadowLookup& look) {
+FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, const FragmentOut& out) {
     FragmentRecord f;
+    // The pixel's values, in the stage's slots (a screen polygon carries fewer than the
+    // objects of its stage: the others read as zero).
+    f.layout = s.recordLayout;
+    if (s.layout == s.recordLayout) {
+        f.values = SlotValues(in.values, s.layout);
+    } else {
+        for (int slot = 0; slot < kSlotCount; ++slot) {
+            int from = s.layout.offset[std::size_t(slot)], to = f.layout.offset[std::size_t(slot)];
+            if (from < 0 || to < 0) continue;
+            for (int i = 0; i < kSlots[slot].size; ++i)
+                f.values.a[std::size_t(to + i)] = float(in.values.a[std::size_t(from + i)]);
+        }
+    }
     f.m = out.m;
-    f.P = in.P;
     f.shaded = out.shaded;
     f.specular = out.specular;
-    f.st = in.st;
     f.texture = out.texture;
     f.texel = out.texel;
-    if (s.shadowBuffer && s.layout.has(Slot::lightClip)) {
+    if (out.shadowTested) {
+        const ShadowLookup& look = out.shadow;
         f.shadow = std::uint8_t(kShadowTested | (look.inside ? kShadowInside : 0) | (look.shadowed ? kShadowed : 0));
         f.i = std::int16_t(look.i);
         f.j = std::int16_t(look.j);
-        f.lightClip = glm::vec4(look.lightClip);
-        glm::dvec4 world = s.lightClipToWorld * look.lightClip;
+        glm::dvec4 world = s.lightClipToWorld * in.dvec4(Slot::lightClip);
         if (world.w != 0 && std::isfinite(world.w)) {
             f.lightWorld = glm::vec3(glm::dvec3(world) / world.w);
             f.shadow |= kShadowLocated;

@@ -32,7 +32,7 @@
 #include "core/raster/fragment.h"
 #include "core/image/framebuffer.h"
 #include "core/raster/span_kernel.h"
-#include "core/raster/values.h"
+#include "core/math/values.h"
 #include "core/shadow/shadow_buffer.h"
 #include "core/record/sink.h"
 
@@ -70,26 +70,8 @@ struct Span {
     Values start, inc;      // at pixel xleft (its center, opengl) and the change per pixel, times q
     SpanInput kernel;       // the same as the per-pixel arithmetic takes it (span_kernel.h)
     double g = 0, dg = 0;   // the fraction across the span at xleft, and per pixel
-    mutable TexcoordStepper st;  // textured: how (s, t) steps across it (k rising)
-    glm::dvec4 spq0{0, 0, 0, 1}, spqinc{0};  // specular kept apart: (specular/w, 1/w) at xleft, per pixel
-    glm::dvec4 lcq0{0}, lcqinc{0};           // the shadow buffer: light clip coordinates / w
-    glm::dvec3 amq0{0}, amqinc{0};           // and the ambient-only color / w
+    mutable TexcoordStepper st;  // textured, stepped affine or corrected: how (s, t) steps (k rising)
 };
-
-// The span's values kept in double beside the kernel's: the specular part kept apart
-// ((specular/w, 1/w) at xleft and per pixel), the light clip coordinates and the
-// ambient-only color of the shadow buffer's eye pass.
-inline void setUpDoubles(Span& span, const ValueLayout& layout) {
-    span.spq0 = glm::dvec4(span.start.vec3(layout, Slot::specular), span.start.q);
-    span.spqinc = glm::dvec4(span.inc.vec3(layout, Slot::specular), span.inc.q);
-    span.lcq0 = span.start.vec4(layout, Slot::lightClip);
-    span.lcqinc = span.inc.vec4(layout, Slot::lightClip);
-    span.amq0 = span.start.vec3(layout, Slot::ambient);
-    span.amqinc = span.inc.vec3(layout, Slot::ambient);
-}
-inline bool carriesDoubles(const ValueLayout& layout) {
-    return layout.has(Slot::specular) || layout.has(Slot::lightClip) || layout.has(Slot::ambient);
-}
 
 // The span's texture-coordinate stepper: (s/w, t/w, 1/w) at xleft and per pixel.
 inline void setUpTexcoords(Span& span, const TilerSettings& s) {
@@ -132,39 +114,25 @@ inline double depthValueAt(const SpanInput& in, int k) {
 // The texture coordinates at pixel k, stepped as the settings say (texture/stepping.h).
 inline glm::vec2 texcoordAt(const Span& span, int k) { return glm::vec2(span.st.at(k)); }
 
-// Pixel k's values for the fragment step (k = x - xleft): the color as the kernel finds
-// it, (Phong) the normal and eye position, start + k inc divided by q, and (textured) the
-// texture coordinates. A decal face's color is its texture's, so withColor false leaves
-// the lerped color out. look (the recorder's): the whole shadow test, where one ran.
-inline FragmentIn fragmentInAt(const Span& span, const TilerSettings& s, int k, bool withColor = true,
-                               ShadowLookup* look = nullptr) {
+// Pixel k's values for the fragment step (k = x - xleft): every slot the pass carries,
+// start + k inc divided by q (valuesAt, math/values.h), with (s, t) stepped as the
+// settings say where that is not the exact division (affine, corrected: texture/stepping.h),
+// and the color as the span kernel finds it in float. A decal face's color is its
+// texture's, so withColor false leaves the kernel's color out.
+inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, bool withColor = true) {
     const ValueLayout& layout = s.layout;
-    FragmentIn in;
+    in.layout = &layout;
+    valuesAt(span.start, span.inc, k, layout, in.values);
+    if (layout.has(Slot::texcoord) && s.stepping != TextureStepping::hyperbolic)
+        in.values.set2(layout, Slot::texcoord, span.st.at(k));
     if (withColor && layout.has(Slot::color)) {
         float w = wAt(span.kernel, k);
         in.color = {colorAt(span.kernel, 0, k, w), colorAt(span.kernel, 1, k, w), colorAt(span.kernel, 2, k, w)};
     }
-    if (layout.has(Slot::normal)) {
-        Values v = divided(advanced(span.start, span.inc, double(k), layout), layout);
-        in.m = glm::vec3(v.vec3(layout, Slot::normal));
-        in.P = glm::vec3(v.vec3(layout, Slot::eye));
-    }
-    if (layout.has(Slot::texcoord)) in.st = texcoordAt(span, k);
-    if (layout.has(Slot::specular)) in.specular = dividedAt(span.spq0, span.spqinc, k);
-    if (layout.has(Slot::ambient)) in.ambient = dividedAt(span.amq0, span.amqinc, span.spq0.w, span.spqinc.w, k);
-    if (layout.has(Slot::lightClip) && s.shadowBuffer) {  // the shadow test, at P
-        glm::dvec4 lightClip = dividedAt(span.lcq0, span.lcqinc, span.spq0.w, span.spqinc.w, k);
-        ShadowLookup test = lookUpShadow(lightClip, *s.shadowBuffer, s.shadowBias);
-        in.shadowed = test.shadowed;
-        if (look) *look = test, look->lightClip = lightClip;
-    }
-    in.depth = std::uint32_t(depthAt(span.kernel, k));
-    return in;
 }
 
 // What the fragment step knew at a pixel, as its record keeps it (record/records.h).
-FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, const FragmentOut& out,
-                              const ShadowLookup& look);
+FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, const FragmentOut& out);
 
 // The notes' inner loop, one pixel at a time, each reported to the sink:
 //   for (x = xleft; x <= xright; x++) { find c; put c into the pixel at (x, ys) }
@@ -176,38 +144,40 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
     std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
     const bool showNormal = s.shading == ShadingMode::phong && s.lit;
     const bool withColor = !decalTexture(s, polygon);
-    ShadowLookup look;  // the shadow test at each pixel, for its record (one for the span)
     static const FragmentRecord none;  // (a stage that keeps no fragment records is given this)
+    FragmentIn in;
     for (int x = span.ends.xleft; x <= span.ends.xright; ++x) {
         // c = colorleft + (x - xleft) * colorinc (and so for every value), then the fragment step.
         int k = x - span.ends.xleft;
-        FragmentIn in = fragmentInAt(span, s, k, withColor, &look);
-        in.stored = depths ? depths[k] : 0;
-        FragmentOut out = fragment(s, polygon, in);
-        // Put c into the pixel at (x, ys), and its depth into the depth buffer.
+        fragmentInAt(span, s, k, in, withColor);
+        FragmentOut out = s.writeColor ? fragment(s, polygon, in) : FragmentOut{};
+        // The depth test (GL_LESS; screen polygons have none), then c into the pixel at
+        // (x, ys) and its depth into the depth buffer.
+        std::uint32_t depth = std::uint32_t(depthAt(span.kernel, k)), stored = depths ? depths[k] : 0;
+        bool written = depthPasses(s, depth, stored);
         std::uint8_t* pixel = row ? row + 3 * k : nullptr;
         std::array<std::uint8_t, 3> before{}, after{};
         if (pixel) before = after = {pixel[0], pixel[1], pixel[2]};
-        if (out.written && pixel) {
+        if (written && pixel) {
             after = {toByte(out.color.r), toByte(out.color.g), toByte(out.color.b)};
             std::copy_n(after.data(), 3, pixel);
         }
-        if (out.written && depths) depths[k] = in.depth;
+        if (written && depths) depths[k] = depth;
         // The record: written in place in the sink's slot (no copy of the record).
         PixelRecord& r = sink.pixelSlot();
         r.x = std::int16_t(x);
         r.y = std::int16_t(ys);
         r.oldColor = before;
         r.newColor = after;
-        r.flags = std::uint8_t((out.written ? kPixelWritten : 0) | (out.written && depths ? kDepthWritten : 0) |
-                               (in.shadowed ? kPixelShadowed : 0));
-        r.setDepth(in.depth);
-        r.setOldDepth(in.stored);
+        r.flags = std::uint8_t((written ? kPixelWritten : 0) | (written && depths ? kDepthWritten : 0) |
+                               (out.shadow.shadowed ? kPixelShadowed : 0));
+        r.setDepth(depth);
+        r.setOldDepth(stored);
         PixelDetail detail;
         if constexpr (Sink::wantsDetail)
-            detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.P,
+            detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.vec3(Slot::eye),
                                  depthValueAt(span.kernel, k)};
-        if (s.fragmentParts) sink.pixel(r, detail, fragmentRecord(s, in, out, look));
+        if (s.fragmentParts) sink.pixel(r, detail, fragmentRecord(s, in, out));
         else sink.pixel(r, detail, none);  // (no copy of a record nobody keeps)
     }
 }
@@ -223,7 +193,13 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
                                   toByte(polygon.flatColor.b)};
     // Decal with nearest filtering (and no specular kept apart): the pixel is its texel.
     const Texture* decal = decalTexture(s, polygon);
+    // Where the fragment step's answer is not known beforehand, each pixel goes through it;
+    // else the specialisations: flat, its one color; Gouraud (and Phong with no lights), the
+    // kernel's color; a decal face with nearest filtering, its texel.
+    const bool general = polygon.texture.texture >= 0 || polygon.splitSpecular || s.shadowBuffer ||
+                         (s.shading == ShadingMode::phong && s.lit);
     ChunkValues chunk;
+    FragmentIn in;
     for (int k0 = 0; k0 < count; k0 += kChunk) {
         int n = std::min(kChunk, count - k0);
         std::uint32_t* storedHere = stored ? stored + k0 : nullptr;
@@ -237,31 +213,23 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
                 glm::vec3 c = texelColor(*decal, nearestTexel(*decal, texcoordAt(span, k0 + k), polygon.texture.wrap));
                 p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
             }
-        } else if (polygon.texture.texture >= 0 || polygon.splitSpecular || s.shadowBuffer) {
-            // Textured, the specular kept apart, or shadow-tested: each pixel's values, its
-            // texture read, its shadow test, the sum.
-            depthChunk(span.kernel, k0, n, storedHere, chunk);
-            for (int k = 0; k < n; ++k, p += 3) {
-                if (!chunk.passed[k]) continue;
-                FragmentOut out;
-                glm::vec3 c = pixelColor(s, polygon, fragmentInAt(span, s, k0 + k), out);
-                p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
-            }
-        } else if (s.shading == ShadingMode::gouraud) {
+        } else if (s.shading == ShadingMode::gouraud && !general) {
             gouraudChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3)
                 if (chunk.passed[k])
                     p[0] = std::uint8_t(chunk.r[k]), p[1] = std::uint8_t(chunk.g[k]), p[2] = std::uint8_t(chunk.b[k]);
-        } else if (s.shading == ShadingMode::flat) {
+        } else if (s.shading == ShadingMode::flat && !general) {
             depthChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3)
                 if (chunk.passed[k]) p[0] = flat[0], p[1] = flat[1], p[2] = flat[2];
         } else {
+            // Lit Phong, textured, the specular kept apart or shadow-tested: the depth test
+            // for the chunk, then each passing pixel's values and the fragment step.
             depthChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3) {
                 if (!chunk.passed[k]) continue;
-                glm::vec3 m, specular;
-                glm::vec3 c = phongColor(s, polygon, fragmentInAt(span, s, k0 + k), m, specular);
+                fragmentInAt(span, s, k0 + k, in);
+                glm::vec3 c = fragment(s, polygon, in).color;
                 p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
             }
         }
@@ -357,7 +325,6 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             }
             span.kernel = kernelInput(span.start, span.inc, layout);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
-            if (carriesDoubles(layout)) setUpDoubles(span, layout);
             if constexpr (Sink::records) sink.scanline(scanlineRecord(ys, span, left, right, layout));
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
@@ -365,7 +332,6 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             span.inc = planes.ddx;
             span.kernel = kernelInput(span.start, span.inc, layout);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
-            if (carriesDoubles(layout)) setUpDoubles(span, layout);
         }
         if (layout.has(Slot::texcoord)) setUpTexcoords(span, s);
         if constexpr (Sink::records) fillSpanStepped(polygon, s, ys, span, fb, sink);

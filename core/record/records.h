@@ -18,6 +18,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/type_precision.hpp>
 
+#include "core/math/values.h"
 #include "core/texture/stepping.h"
 
 namespace rs {
@@ -49,6 +50,7 @@ struct StageRecord {
     int target = 0;        // which target its pixels go into: targetOf(role)
     std::uint8_t pixelSides = 0;  // the parts of a FragmentRecord its pixel records keep (0: none)
     Role role = Role::image;  // what that target is for
+    ValueLayout layout;       // the slots its fragment records keep (its objects' values)
 };
 
 // One vertex through model -> world -> eye -> clip -> screen, and its lit color.
@@ -170,32 +172,19 @@ struct ScanlineRecord {
     glm::vec3 colorleft{0};  // the color on the left edge, lerp(lower, upper, fleft)
     glm::vec3 colorright{0};
     glm::vec3 colorinc{0};   // (colorright - colorleft) / (xright - xleft); 0 when they are equal
-    glm::vec3 mleft{0};      // Phong shading: the normals on the edges, lerped the same way
-    glm::vec3 mright{0};
-    // How the span steps, exactly as the tiler takes it (spanColorAt() in trace/span_values.h
-    // gives any pixel's color from these): 1/w and the color times 1/w at pixel xleft
-    // (its center, opengl), and their change per pixel. Screen-linear: q0 = 1, qinc = 0,
-    // and cq0, cqinc are colorleft and colorinc.
     float q0 = 1, qinc = 0;
     float qleft = 1, qright = 1;  // 1/w where the line crosses the left and right edges
     glm::vec3 cq0{0}, cqinc{0};
     float g0 = 0, ginc = 0;  // the fraction across the span at xleft, and per pixel
-    // Textured: (s, t) where the line crosses the left and right edges, and how (s, t)
-    // steps, as the tiler takes it (double): (s/w, t/w, 1/w) at pixel xleft and their
-    // change per pixel. spanTexcoordAt() gives (s, t) at any pixel, by the polygon's stepping.
-    glm::vec2 stleft{0}, stright{0};
-    glm::dvec3 stq0{0, 0, 1}, stqinc{0};
-    // Specular kept apart (Gouraud, flat's is the polygon's): the specular part where the
-    // line crosses the edges, and how it steps, as the tiler takes it (double): its
-    // (specular/w, 1/w) at pixel xleft and their change per pixel. spanSpecularAt() gives it.
-    glm::vec3 specleft{0}, specright{0};
-    glm::dvec4 spq0{0, 0, 0, 1}, spqinc{0};
-    // The shadow buffer's eye pass: how the light clip coordinates of P step across the span
-    // (times 1/w, at xleft and per pixel, with 1/w itself in double: dq0, dqinc), and (Gouraud)
-    // the ambient-only color. spanLightClipAt() and spanAmbientAt() give any pixel's.
-    glm::dvec4 lcq0{0}, lcqinc{0};
-    glm::dvec3 amq0{0}, amqinc{0};
-    double dq0 = 1, dqinc = 0;
+    // Every slot the span carries (math/values.h), as the tiler steps it: the values times
+    // 1/w at pixel xleft and their change per pixel, in double (start, inc; z and q with
+    // them), and the values themselves where the line crosses the left and right edges
+    // (left, right, in float). spanValuesAt() (trace/span_values.h) gives any pixel's, to
+    // the last bit of what the fragment step got; the normal mleft, (s, t) stleft, the
+    // specular part, P's light clip coordinates are slots of these.
+    ValueLayout layout;
+    Values start, inc;
+    SlotValues left, right;
 };
 
 constexpr std::uint8_t kPixelWritten = 1;  // the depth test passed (or there was none)
@@ -231,36 +220,42 @@ static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (thi
 // What the fragment step knew at a pixel (raster/fragment.h), kept beside its pixel record
 // by a stage whose StageRecord says pixelSides (one with lit Phong shading, a texture, the
 // specular kept apart or the shadow buffer's test): the app's panels, its formulas and
-// `explain` read it and work none of it out again. A stage keeps only the parts it has
-// (kFragmentShading, kFragmentColor, kFragmentShadow), packed (packFragment), so a
-// textured stage keeps 48 bytes a pixel and a lit Phong one 72; a part not kept reads
-// as its defaults.
+// `explain` read it and work none of it out again. A stage keeps the pixel's values (every
+// slot it carries, as the fragment step got them) and the parts it has (kFragmentShading,
+// kFragmentColor, kFragmentShadow), packed (packFragment): a textured Gouraud stage keeps
+// 60 bytes a pixel, a lit Phong one 76; a part not kept reads as its defaults.
 struct FragmentRecord {
+    ValueLayout layout;       // which slots `values` holds: the stage's (StageRecord::layout)
+    // Always: the pixel's values, divided by 1/w, as the fragment step got them (math/values.h):
+    // the normal and P (Phong), (s, t), P's light clip coordinates, ...
+    SlotValues values;
     // kFragmentShading: lit Phong
-    glm::vec3 m{0};          // Phong: the interpolated normal, as shaded (renormalized unless the scene says not)
-    glm::vec3 P{0};          // Phong: the interpolated eye-space position
+    glm::vec3 m{0};          // the normal as shaded (renormalized unless the scene says not)
     // kFragmentColor: what the color was made of
     glm::vec3 shaded{0};     // c, the shaded color before the texture (in shadow: ambient light only)
     glm::vec3 specular{0};   // the specular part kept apart, added after the texture (0: none)
-    glm::vec2 st{0};         // a textured face: the texture coordinates (s, t) it read at
     glm::vec3 texture{0};    // texture(s, t): the texel (nearest) or the filtered color read
     glm::i16vec2 texel{-1};  // nearest filtering: the texel [c][r] read (-1: none read, or bilinear)
-    // kFragmentShadow: the shadow buffer's test (Topic 4), when kShadowTested: P in the light
-    // camera's clip coordinates and in world coordinates, its element [i][j], D and d[i][j].
+    // kFragmentShadow: the shadow buffer's test (Topic 4), when kShadowTested: P in world
+    // coordinates (from its light clip coordinates, a slot), its element [i][j], D and d[i][j].
     std::uint8_t shadow = 0;  // kShadowTested | kShadowInside | kShadowed | kShadowLocated
     std::int16_t i = 0, j = 0;
-    glm::vec4 lightClip{0};
     glm::vec3 lightWorld{0};
     double D = 0, d = 1;
+
+    // A slot of the pixel's values (zero where the stage carries none).
+    glm::vec2 vec2(Slot s) const { return values.vec2(layout, s); }
+    glm::vec3 vec3(Slot s) const { return values.vec3(layout, s); }
+    glm::vec4 vec4(Slot s) const { return values.vec4(layout, s); }
 };
 constexpr std::uint8_t kShadowTested = 1;  // the pixel was tested against the shadow buffer
 constexpr std::uint8_t kShadowInside = 2;  // P lay in the light camera's view
 constexpr std::uint8_t kShadowed = 4;      // d[i][j] < D - bias: P is in shadow
 constexpr std::uint8_t kShadowLocated = 8; // lightWorld holds P (the light's matrices carried it back)
 
-// The parts of a fragment record a stage keeps (StageRecord::pixelSides).
-constexpr std::uint8_t kFragmentShading = 1;  // m and P
-constexpr std::uint8_t kFragmentColor = 2;    // shaded, specular, (s, t), texture(s, t), the texel
+// The parts of a fragment record a stage keeps beside the values (StageRecord::pixelSides).
+constexpr std::uint8_t kFragmentShading = 1;  // m as shaded
+constexpr std::uint8_t kFragmentColor = 2;    // shaded, specular, texture(s, t), the texel
 constexpr std::uint8_t kFragmentShadow = 4;   // the shadow test
 
 // Where each part lies in the record: [begin, end) in bytes.
@@ -268,25 +263,32 @@ struct FragmentPart { std::uint8_t part; std::size_t begin, end; };
 inline constexpr FragmentPart kFragmentParts[3] = {
     {kFragmentShading, offsetof(FragmentRecord, m), offsetof(FragmentRecord, shaded)},
     {kFragmentColor, offsetof(FragmentRecord, shaded), offsetof(FragmentRecord, shadow)},
-    {kFragmentShadow, offsetof(FragmentRecord, shadow), sizeof(FragmentRecord)}};
+    {kFragmentShadow, offsetof(FragmentRecord, shadow), offsetof(FragmentRecord, D) + 2 * sizeof(double)}};
+static_assert(offsetof(FragmentRecord, d) == offsetof(FragmentRecord, D) + sizeof(double));
 
-// The bytes a record of these parts packs into.
-constexpr std::size_t fragmentBytes(std::uint8_t parts) {
-    std::size_t n = 0;
+// The bytes a record of these parts and slots packs into.
+constexpr std::size_t fragmentBytes(std::uint8_t parts, const ValueLayout& layout) {
+    std::size_t n = parts ? std::size_t(layout.count) * sizeof(float) : 0;
     for (const FragmentPart& p : kFragmentParts) n += (parts & p.part) ? p.end - p.begin : 0;
     return n;
 }
 
-// The parts of f, packed one after another into out (fragmentBytes(parts) bytes).
+// The values and parts of f, packed one after another into out (fragmentBytes bytes).
 inline void packFragment(const FragmentRecord& f, std::uint8_t parts, std::byte* out) {
     const std::byte* from = reinterpret_cast<const std::byte*>(&f);
+    const std::byte* values = reinterpret_cast<const std::byte*>(f.values.a.data());
+    out = std::copy(values, values + std::size_t(f.layout.count) * sizeof(float), out);
     for (const FragmentPart& p : kFragmentParts)
         if (parts & p.part) out = std::copy(from + p.begin, from + p.end, out);
 }
 
-// A record back from its packed parts (those not kept: the defaults).
-inline FragmentRecord unpackFragment(const std::byte* in, std::uint8_t parts) {
+// A record back from its packed values and parts (those not kept: the defaults).
+inline FragmentRecord unpackFragment(const std::byte* in, std::uint8_t parts, const ValueLayout& layout) {
     FragmentRecord f;
+    f.layout = layout;
+    std::size_t n = std::size_t(layout.count) * sizeof(float);
+    std::copy(in, in + n, reinterpret_cast<std::byte*>(f.values.a.data()));
+    in += n;
     std::byte* to = reinterpret_cast<std::byte*>(&f);
     for (const FragmentPart& p : kFragmentParts)
         if (parts & p.part) {

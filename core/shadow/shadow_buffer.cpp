@@ -70,7 +70,7 @@ ShadowLookup recordedLookup(const FragmentRecord& fragment, double bias) {
     r.j = fragment.j;
     r.D = fragment.D;
     r.d = fragment.d;
-    r.lightClip = glm::dvec4(fragment.lightClip);
+    r.lightClip = glm::dvec4(fragment.vec4(Slot::lightClip));
     r.P = glm::dvec3(fragment.lightWorld);
     r.located = fragment.shadow & kShadowLocated;
     return r;

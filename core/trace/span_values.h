@@ -10,7 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "core/raster/span_kernel.h"
-#include "core/raster/values.h"
+#include "core/math/values.h"
 #include "core/record/records.h"
 
 namespace rs {
@@ -43,16 +43,15 @@ inline glm::vec3 pixelValue(bool flat, const PolygonRecord& p, const ScanlineRec
     return spanColorAt(s, px.x);
 }
 
-// Specular kept apart (Gouraud): its interpolated part at pixel x of scan line s, as the
-// tiler divides it: (specular/w at x) / (1/w at x).
-inline glm::vec3 spanSpecularAt(const ScanlineRecord& s, int x) { return dividedAt(s.spq0, s.spqinc, x - s.xleft); }
-
-// The shadow buffer's eye pass: P's light clip coordinates at pixel x, as the tiler divides
-// them, and (Gouraud) its color under ambient light only.
-inline glm::dvec4 spanLightClipAt(const ScanlineRecord& s, int x) {
-    return dividedAt(s.lcq0, s.lcqinc, s.dq0, s.dqinc, x - s.xleft);
+// Every slot's value at pixel x of scan line s, as the tiler divides it: (a/w at x) /
+// (1/w at x), the numbers the fragment step got (for (s, t), stepped hyperbolic: see
+// spanTexcoordAt). The specular part, P's light clip coordinates, the ambient-only
+// color, the normal and P are its slots: spanValuesAt(s, x).vec3(s.layout, Slot::specular).
+inline Values spanValuesAt(const ScanlineRecord& s, int x) {
+    Values v;
+    valuesAt(s.start, s.inc, x - s.xleft, s.layout, v);
+    return v;
 }
-inline glm::vec3 spanAmbientAt(const ScanlineRecord& s, int x) { return dividedAt(s.amq0, s.amqinc, s.dq0, s.dqinc, x - s.xleft); }
 
 // 1/w at pixel x of scan line s, as the tiler steps it: q0 + (x - xleft) qinc (1 when
 // screen-linear).
@@ -64,7 +63,9 @@ inline float spanFractionAt(const ScanlineRecord& s, int x) { return s.g0 + floa
 
 // Textured: the exact (hyperbolic) (s, t) at pixel k = x - xleft of scan line s, as the
 // tiler divides it: (s/w, t/w at k) / (1/w at k).
-inline glm::dvec2 spanExactTexcoordAt(const ScanlineRecord& s, int k) { return exactTexcoord(s.stq0, s.stqinc, k); }
+inline glm::dvec2 spanExactTexcoordAt(const ScanlineRecord& s, int k) {
+    return spanValuesAt(s, s.xleft + k).vec2(s.layout, Slot::texcoord);
+}
 
 // Textured: (s, t) at pixel x, stepped as the polygon's record says (affine, hyperbolic
 // or corrected): the number the fragment step read the texture at, to the last bit.

@@ -132,7 +132,7 @@ struct CountSink {
     void stage(const StageRecord& s) {
         ++counts.steps;
         targetNow = s.target;
-        sidesNow = std::int64_t(fragmentBytes(s.pixelSides));
+        sidesNow = std::int64_t(fragmentBytes(s.pixelSides, s.layout));
     }
     void vertex(const VertexRecord&) { ++counts.steps, ++counts.vertices; }
     void projection(const ProjectionRecord&) { ++counts.steps, ++counts.projections; }

@@ -113,7 +113,7 @@ void Timeline::beginStage(const StageRecord& stage) {
     stageStarts_.push_back(StageStart{std::int64_t(pixelCount_), std::int64_t(sideCount_)});
     stageTarget_ = &targets_[stage.target];
     stageSides_ = stage.pixelSides;
-    stageSideBytes_ = fragmentBytes(stage.pixelSides);
+    stageSideBytes_ = fragmentBytes(stage.pixelSides, stage.layout);
     pushEvent(StepKind::stage, int(stages_.size()) - 1);
 }
 
@@ -229,8 +229,8 @@ std::optional<FragmentRecord> Timeline::side(std::int64_t pixel) const {
     int s = stageOfPixel(pixel);
     if (s < 0 || !stages_[s].pixelSides) return std::nullopt;
     std::size_t at = std::size_t(stageStarts_[s].firstSide) +
-                     std::size_t(pixel - stageStarts_[s].firstPixel) * fragmentBytes(stages_[s].pixelSides);
-    return unpackFragment(&sides_[at], stages_[s].pixelSides);
+                     std::size_t(pixel - stageStarts_[s].firstPixel) * fragmentBytes(stages_[s].pixelSides, stages_[s].layout);
+    return unpackFragment(&sides_[at], stages_[s].pixelSides, stages_[s].layout);
 }
 
 std::size_t Timeline::checkpointCount() const {

@@ -1,4 +1,4 @@
-// core/raster/values.h: the one set of values carried from a vertex to a pixel.
+// core/math/values.h: the one set of values carried from a vertex to a pixel.
 //
 // Topic 2 lerps colors along edges and across spans (Gouraud), and the same lerps carry
 // normals (Phong); textures carry (s, t) and the shadow buffer a light-space position the
@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <initializer_list>
@@ -62,41 +63,58 @@ struct ValueLayout {
         count += kSlots[int(s)].size;
     }
     bool has(Slot s) const { return offset[int(s)] >= 0; }
+    bool operator==(const ValueLayout&) const = default;
 };
+
+// A slot's numbers in an array packed as `layout` says, as a glm vector of N (zero for a
+// slot the layout does not carry), and written back (nothing, for a slot not carried).
+template <int N, class T, std::size_t M>
+glm::vec<N, T> slotOf(const std::array<T, M>& a, const ValueLayout& layout, Slot s) {
+    glm::vec<N, T> v(0);
+    int o = layout.offset[int(s)];
+    if (o >= 0)
+        for (int i = 0; i < N; ++i) v[i] = a[std::size_t(o + i)];
+    return v;
+}
+template <int N, class T, std::size_t M>
+void setSlot(std::array<T, M>& a, const ValueLayout& layout, Slot s, glm::vec<N, double> v) {
+    int o = layout.offset[int(s)];
+    if (o >= 0)
+        for (int i = 0; i < N; ++i) a[std::size_t(o + i)] = T(v[i]);
+}
 
 struct Values {
     double z = 0;  // window depth, 0 at the near plane .. 1 at the far plane
     double q = 1;  // 1/w (perspective-correct), or 1 (screen-linear)
-    std::array<double, kMaxSlotNumbers> a{};  // the slots, packed as the layout says
+    std::array<double, kMaxSlotNumbers> a;  // the slots, packed as the layout says
 
-    // A slot's numbers (zero for a slot the layout does not carry).
-    glm::dvec3 vec3(const ValueLayout& layout, Slot s) const {
-        int o = layout.offset[int(s)];
-        return o < 0 ? glm::dvec3(0) : glm::dvec3(a[o], a[o + 1], a[o + 2]);
+    Values() : a{} {}
+    // Only z and q set: for values about to be written slot by slot (valuesAt), so that a
+    // pixel's values are not first zeroed, number by number, on the fast path.
+    struct Unset {};
+    explicit Values(Unset) {}
+
+    glm::dvec2 vec2(const ValueLayout& layout, Slot s) const { return slotOf<2>(a, layout, s); }
+    glm::dvec3 vec3(const ValueLayout& layout, Slot s) const { return slotOf<3>(a, layout, s); }
+    glm::dvec4 vec4(const ValueLayout& layout, Slot s) const { return slotOf<4>(a, layout, s); }
+    void set2(const ValueLayout& layout, Slot s, glm::dvec2 v) { setSlot<2>(a, layout, s, v); }
+    void set(const ValueLayout& layout, Slot s, glm::dvec3 v) { setSlot<3>(a, layout, s, v); }
+    void set4(const ValueLayout& layout, Slot s, glm::dvec4 v) { setSlot<4>(a, layout, s, v); }
+};
+
+// The slots of a Values in float, as the records keep them (a scan line's values where it
+// crosses the edges, a pixel's values in its fragment record): the same layout, the
+// numbers rounded to float.
+struct SlotValues {
+    std::array<float, kMaxSlotNumbers> a{};
+
+    SlotValues() = default;
+    SlotValues(const Values& v, const ValueLayout& layout) {
+        for (int i = 0; i < layout.count; ++i) a[std::size_t(i)] = float(v.a[std::size_t(i)]);
     }
-    glm::dvec2 vec2(const ValueLayout& layout, Slot s) const {
-        int o = layout.offset[int(s)];
-        return o < 0 ? glm::dvec2(0) : glm::dvec2(a[o], a[o + 1]);
-    }
-    void set(const ValueLayout& layout, Slot s, glm::dvec3 v) {
-        int o = layout.offset[int(s)];
-        if (o < 0) return;
-        a[o] = v.x, a[o + 1] = v.y, a[o + 2] = v.z;
-    }
-    glm::dvec4 vec4(const ValueLayout& layout, Slot s) const {
-        int o = layout.offset[int(s)];
-        return o < 0 ? glm::dvec4(0) : glm::dvec4(a[o], a[o + 1], a[o + 2], a[o + 3]);
-    }
-    void set4(const ValueLayout& layout, Slot s, glm::dvec4 v) {
-        int o = layout.offset[int(s)];
-        if (o < 0) return;
-        a[o] = v.x, a[o + 1] = v.y, a[o + 2] = v.z, a[o + 3] = v.w;
-    }
-    void set2(const ValueLayout& layout, Slot s, glm::dvec2 v) {
-        int o = layout.offset[int(s)];
-        if (o < 0) return;
-        a[o] = v.x, a[o + 1] = v.y;
-    }
+    glm::vec2 vec2(const ValueLayout& layout, Slot s) const { return slotOf<2>(a, layout, s); }
+    glm::vec3 vec3(const ValueLayout& layout, Slot s) const { return slotOf<3>(a, layout, s); }
+    glm::vec4 vec4(const ValueLayout& layout, Slot s) const { return slotOf<4>(a, layout, s); }
 };
 
 // lerp(a, b, f) = a + (b - a) f, every value at once.
@@ -153,20 +171,14 @@ inline Values divided(const Values& v, const ValueLayout& layout) {
     return r;
 }
 
-// A value carried over w, stepped from a span's start: (a/w at k) / (1/w at k), where
-// aq0 and aqinc are (a/w, 1/w) at the span's first pixel and per pixel. The tiler and the
-// records' readers (trace/span_values.h) both take it so, to the last bit.
-inline glm::vec3 dividedAt(const glm::dvec4& aq0, const glm::dvec4& aqinc, int k) {
-    glm::dvec4 v = aq0 + double(k) * aqinc;
-    return glm::vec3(glm::dvec3(v) / v.w);
-}
-
-// The same for four numbers with 1/w kept apart in double: (a/w at k) / (1/w at k).
-inline glm::dvec4 dividedAt(const glm::dvec4& a0, const glm::dvec4& ainc, double q0, double qinc, int k) {
-    return (a0 + double(k) * ainc) / (q0 + double(k) * qinc);
-}
-inline glm::vec3 dividedAt(const glm::dvec3& a0, const glm::dvec3& ainc, double q0, double qinc, int k) {
-    return glm::vec3((a0 + double(k) * ainc) / (q0 + double(k) * qinc));
+// A span's values at pixel k, divided by q: divided(advanced(start, inc, k)), written
+// into v's first layout.count numbers (and z, q) with nothing else touched.
+inline void valuesAt(const Values& start, const Values& inc, int k, const ValueLayout& layout, Values& v) {
+    double dk = double(k);
+    v.z = start.z + dk * inc.z;
+    v.q = start.q + dk * inc.q;
+    double w = 1.0 / v.q;
+    for (int i = 0; i < layout.count; ++i) v.a[i] = (start.a[i] + dk * inc.a[i]) * w;
 }
 
 // A triangle's values as planes in screen space: value(x, y) = at + ddx (x - x0) + ddy (y - y0).
