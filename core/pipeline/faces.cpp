@@ -88,7 +88,8 @@ void assemble(Convention convention, glm::ivec2 size, bool divide, const std::ve
 
 }  // namespace
 
-Values cornerValues(const VertexRecord& v, const ValueLayout& layout) {
+Values cornerValues(const VertexRecord& v, const TilerSettings& settings) {
+    const ValueLayout& layout = settings.layout;
     Values values;
     values.set(layout, Slot::color, v.color);
     values.set(layout, Slot::normal, v.normal);
@@ -100,8 +101,9 @@ Values cornerValues(const VertexRecord& v, const ValueLayout& layout) {
     return values;
 }
 
-void facePolygons(const Scene& scene, const View& view, const ValueLayout& layout, int object, int face,
+void facePolygons(const Scene& scene, const View& view, const TilerSettings& settings, int object, int face,
                   const std::vector<VertexRecord>& vertices, FaceScratch& scratch, std::vector<RasterPolygon>& out) {
+    const ValueLayout& layout = settings.layout;
     const std::vector<int>& indices = scene.objects[object].mesh.faces[face];
     if (indices.size() < 3) { out.clear(); return; }
     // The view volume: near and far planes, and the guard band around the view's picture.
@@ -114,7 +116,7 @@ void facePolygons(const Scene& scene, const View& view, const ValueLayout& layou
     scratch.corners.clear();
     for (std::size_t i = 0; i < indices.size(); ++i) {
         const VertexRecord& r = vertices[indices[i]];
-        scratch.corners.push_back(ClipVertex{r.clip, cornerValues(r, layout), int(i)});
+        scratch.corners.push_back(ClipVertex{r.clip, cornerValues(r, settings), int(i)});
     }
     RasterPolygon proto;
     proto.object = object;
@@ -130,8 +132,9 @@ void facePolygons(const Scene& scene, const View& view, const ValueLayout& layou
     assemble(scene.convention, size, true, scratch.volumePlanes, layout, proto, scratch, out);
 }
 
-void screenPolygons(const Scene& scene, const ValueLayout& layout, int index, FaceScratch& scratch,
+void screenPolygons(const Scene& scene, const TilerSettings& settings, int index, FaceScratch& scratch,
                     std::vector<RasterPolygon>& out) {
+    const ValueLayout& layout = settings.layout;
     const ScreenPolygon& given = scene.screenPolygons[index];
     if (given.vertices.size() < 3) { out.clear(); return; }
     // Window coordinates as clip coordinates with w = 1; the guard band in pixels.
@@ -143,7 +146,7 @@ void screenPolygons(const Scene& scene, const ValueLayout& layout, int index, Fa
         VertexRecord v;
         v.normal = glm::vec3(0, 0, 1);
         v.color = given.colors[i];
-        scratch.corners.push_back(ClipVertex{glm::vec4(given.vertices[i], 0, 1), cornerValues(v, layout), int(i)});
+        scratch.corners.push_back(ClipVertex{glm::vec4(given.vertices[i], 0, 1), cornerValues(v, settings), int(i)});
     }
     RasterPolygon proto;
     proto.object = -1;

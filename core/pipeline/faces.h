@@ -24,17 +24,18 @@ struct FaceScratch {
     glm::ivec2 volumeSize{0, 0};
 };
 
-// A vertex's values, as the layout carries them.
-Values cornerValues(const VertexRecord& v, const ValueLayout& layout);
+// A vertex's values, the slots the pass carries (settings.layout), from what the vertex
+// stage found there and the pass's lights (in its eye space).
+Values cornerValues(const VertexRecord& v, const TilerSettings& settings);
 
 // The polygons of face `face` of object `object` seen through `view`, appended to out
 // (which is cleared first).
-void facePolygons(const Scene& scene, const View& view, const ValueLayout& layout, int object, int face,
+void facePolygons(const Scene& scene, const View& view, const TilerSettings& settings, int object, int face,
                   const std::vector<VertexRecord>& vertices, FaceScratch& scratch, std::vector<RasterPolygon>& out);
 
 // The polygons of screen polygon `index` (given in window coordinates, so never divided
 // by w, and cut only if it reaches past the guard band), appended to out (cleared first).
-void screenPolygons(const Scene& scene, const ValueLayout& layout, int index, FaceScratch& scratch,
+void screenPolygons(const Scene& scene, const TilerSettings& settings, int index, FaceScratch& scratch,
                     std::vector<RasterPolygon>& out);
 
 // The guard band, in pixels beyond each side of the image.

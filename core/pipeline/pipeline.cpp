@@ -30,13 +30,13 @@ void eachPolygon(const Scene& scene, const Pass& pass, const TilerSettings& obje
     if (pass.objects)
         for (int o : drawingOrder(scene))  // (projected shadows right after their receiver)
             for (std::size_t f = 0; f < scene.objects[std::size_t(o)].mesh.faces.size(); ++f) {
-                facePolygons(scene, pass.view, pass.objectSettings.layout, o, int(f), vertices[std::size_t(o)], scratch,
+                facePolygons(scene, pass.view, pass.objectSettings, o, int(f), vertices[std::size_t(o)], scratch,
                              pieces);
                 for (RasterPolygon& polygon : pieces) fill(polygon, objectSettings);
             }
     if (pass.screenPolygons)
         for (std::size_t i = 0; i < scene.screenPolygons.size(); ++i) {
-            screenPolygons(scene, pass.screenSettings.layout, int(i), scratch, pieces);
+            screenPolygons(scene, pass.screenSettings, int(i), scratch, pieces);
             for (RasterPolygon& polygon : pieces) fill(polygon, pass.screenSettings);
         }
 }
