@@ -42,16 +42,29 @@ struct FragmentIn {
     glm::dvec4 dvec4(Slot s) const { return values.vec4(*layout, s); }
 };
 
+// What the shadow test found at the pixel (core/shadow/shadow_buffer.h's ShadowLookup, the
+// parts the fragment step and its record use).
+// (Only tested and shadowed are set where no test ran: the rest is read only where one did.)
+struct FragmentShadow {
+    bool tested = false;    // the shadow buffer's test ran
+    bool shadowed = false;  // d[i][j] < D - bias: ambient light only
+    bool inside;            // P lay in the light camera's view
+    int i, j;               // the element
+    double D, d;            // P's pseudodepth, and d[i][j]
+};
+
 // What it gives back.
 struct FragmentOut {
-    glm::vec3 color{0};      // the pixel's color, before rounding to bytes
-    glm::vec3 m{0};          // Phong: the normal it was shaded with (renormalized, or not)
-    glm::vec3 shaded{0};     // c, shaded, before the texture and the specular part
-    glm::vec3 specular{0};   // the specular part added after the texture (kept apart; else 0)
-    glm::vec3 texture{0};    // textured: texture(s, t), what the read gave
-    glm::i16vec2 texel{-1};  // textured with nearest filtering: the texel [c][r] read
-    bool shadowTested = false;  // the shadow buffer's test ran (shadow says what it found)
-    ShadowLookup shadow;
+    glm::vec3 color;         // the pixel's color, before rounding to bytes
+    glm::vec3 m;             // Phong: the normal it was shaded with (renormalized, or not)
+    glm::vec3 shaded;        // c, shaded, before the texture and the specular part
+    glm::vec3 specular;      // the specular part added after the texture (kept apart; else 0)
+    glm::vec3 texture;       // textured: texture(s, t), what the read gave
+    glm::i16vec2 texel;      // textured with nearest filtering: the texel [c][r] read
+    FragmentShadow shadow;   // the shadow test, where it ran
+
+    // (color and shaded are always set by fragment(); the rest start as none.)
+    FragmentOut() : m(0), specular(0), texture(0), texel(-1) {}
 };
 
 inline glm::vec3 flatColor(const RasterPolygon& polygon) { return polygon.flatColor; }
@@ -80,7 +93,7 @@ inline glm::vec3 phongColor(const FragmentSettings& s, const RasterPolygon& poly
 
 // The shaded color c for this pixel, by the scene's shading mode, and (kept apart) its
 // specular part; in the shadow buffer's shadow, ambient light only.
-inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
+[[gnu::always_inline]] inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
                              bool shadowed, glm::vec3& m, glm::vec3& specular) {
     switch (s.shading) {
         case ShadingMode::flat:
@@ -98,7 +111,7 @@ inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& pol
 
 // A textured face: texture(s, t) (into read), then decal (the texture's color) or
 // modulate (it scales c). texel is the texel nearest filtering read ([c][r]), or -1.
-inline glm::vec3 texturedColor(const FragmentSettings& s, const RasterPolygon& polygon, glm::vec2 st, glm::vec3 c,
+[[gnu::always_inline]] inline glm::vec3 texturedColor(const FragmentSettings& s, const RasterPolygon& polygon, glm::vec2 st, glm::vec3 c,
                                glm::i16vec2& texel, glm::vec3& read) {
     const TextureUse& use = polygon.texture;
     if (use.texture < 0 || !s.textures || use.texture >= int(s.textures->size())) return c;
@@ -128,11 +141,13 @@ inline const Texture* decalTexture(const FragmentSettings& s, const RasterPolygo
 // against the loaded buffer, core/shadow/), the shaded color, the texture read and its
 // blend (Topic 7), and the specular part kept apart added last. The depth test is the
 // tiler's (a raster rule), before or after.
-inline FragmentOut fragment(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in) {
+// (Always inlined: on the fast path only the color is used, and the rest is never stored.)
+[[gnu::always_inline]] inline FragmentOut fragment(const FragmentSettings& s, const RasterPolygon& polygon,
+                                                   const FragmentIn& in) {
     FragmentOut out;
     if (s.shadowBuffer && in.layout->has(Slot::lightClip)) {
-        out.shadowTested = true;
-        out.shadow = lookUpShadow(in.dvec4(Slot::lightClip), *s.shadowBuffer, s.shadowBias);
+        ShadowLookup look = lookUpShadow(in.dvec4(Slot::lightClip), *s.shadowBuffer, s.shadowBias);
+        out.shadow = FragmentShadow{true, look.shadowed, look.inside, look.i, look.j, look.D, look.d};
     }
     glm::vec3 c = out.shaded = shadedColor(s, polygon, in, out.shadow.shadowed, out.m, out.specular);
     c = texturedColor(s, polygon, in.vec2(Slot::texcoord), c, out.texel, out.texture);

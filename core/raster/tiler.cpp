@@ -78,14 +78,15 @@ ScanlineRecord scanlineRecord(int ys, const Span& span, const EdgePoint& left, c
 }
 
 // What the fragment step knew at a pixel, as its record keeps it (record/records.h).
-FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, const FragmentOut& out) {
-    FragmentRecord f;
+void fillFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentIn& in, const FragmentOut& out,
+                        FragmentRecord& f) {
     // The pixel's values, in the stage's slots (a screen polygon carries fewer than the
     // objects of its stage: the others read as zero).
     f.layout = s.recordLayout;
-    if (s.layout == s.recordLayout) {
-        f.values = SlotValues(in.values, s.layout);
+    if (sameLayout) {
+        for (int i = 0; i < s.layout.count; ++i) f.values.a[std::size_t(i)] = float(in.values.a[std::size_t(i)]);
     } else {
+        f.values = SlotValues{};
         for (int slot = 0; slot < kSlotCount; ++slot) {
             int from = s.layout.offset[std::size_t(slot)], to = f.layout.offset[std::size_t(slot)];
             if (from < 0 || to < 0) continue;
@@ -98,20 +99,20 @@ FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, cons
     f.specular = out.specular;
     f.texture = out.texture;
     f.texel = out.texel;
-    if (out.shadowTested) {
-        const ShadowLookup& look = out.shadow;
-        f.shadow = std::uint8_t(kShadowTested | (look.inside ? kShadowInside : 0) | (look.shadowed ? kShadowed : 0));
-        f.i = std::int16_t(look.i);
-        f.j = std::int16_t(look.j);
+    const FragmentShadow& look = out.shadow;
+    f.shadow = look.tested ? std::uint8_t(kShadowTested | (look.inside ? kShadowInside : 0) | (look.shadowed ? kShadowed : 0)) : 0;
+    f.i = std::int16_t(look.tested ? look.i : 0);
+    f.j = std::int16_t(look.tested ? look.j : 0);
+    f.lightWorld = glm::vec3(0);
+    f.D = look.tested ? look.D : 0.0;
+    f.d = look.tested ? look.d : 1.0;
+    if (look.tested) {
         glm::dvec4 world = s.lightClipToWorld * in.dvec4(Slot::lightClip);
         if (world.w != 0 && std::isfinite(world.w)) {
             f.lightWorld = glm::vec3(glm::dvec3(world) / world.w);
             f.shadow |= kShadowLocated;
         }
-        f.D = look.D;
-        f.d = look.d;
     }
-    return f;
 }
 
 }  // namespace rs::tiler

@@ -122,7 +122,9 @@ inline glm::vec2 texcoordAt(const Span& span, int k) { return glm::vec2(span.st.
 inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, bool withColor = true) {
     const ValueLayout& layout = s.layout;
     in.layout = &layout;
-    valuesAt(span.start, span.inc, k, layout, in.values);
+    // (A color alone is the kernel's, below; divided again only where a record keeps it.)
+    if (layout.count > (layout.has(Slot::color) ? 3 : 0) || s.fragmentParts)
+        valuesAt(span.start, span.inc, k, layout, in.values);
     if (layout.has(Slot::texcoord) && s.stepping != TextureStepping::hyperbolic)
         in.values.set2(layout, Slot::texcoord, span.st.at(k));
     if (withColor && layout.has(Slot::color)) {
@@ -132,7 +134,10 @@ inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, Fragme
 }
 
 // What the fragment step knew at a pixel, as its record keeps it (record/records.h).
-FragmentRecord fragmentRecord(const TilerSettings& s, const FragmentIn& in, const FragmentOut& out);
+// Written over f's every field (one record for a span, reused pixel by pixel); sameLayout:
+// the settings' slots are the stage's (s.layout == s.recordLayout).
+void fillFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentIn& in, const FragmentOut& out,
+                        FragmentRecord& f);
 
 // The notes' inner loop, one pixel at a time, each reported to the sink:
 //   for (x = xleft; x <= xright; x++) { find c; put c into the pixel at (x, ys) }
@@ -145,6 +150,8 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
     const bool showNormal = s.shading == ShadingMode::phong && s.lit;
     const bool withColor = !decalTexture(s, polygon);
     static const FragmentRecord none;  // (a stage that keeps no fragment records is given this)
+    FragmentRecord side;               // (one for the span, filled anew at each pixel)
+    const bool sameLayout = s.layout == s.recordLayout;
     FragmentIn in;
     for (int x = span.ends.xleft; x <= span.ends.xright; ++x) {
         // c = colorleft + (x - xleft) * colorinc (and so for every value), then the fragment step.
@@ -177,8 +184,12 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
         if constexpr (Sink::wantsDetail)
             detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.vec3(Slot::eye),
                                  depthValueAt(span.kernel, k)};
-        if (s.fragmentParts) sink.pixel(r, detail, fragmentRecord(s, in, out));
-        else sink.pixel(r, detail, none);  // (no copy of a record nobody keeps)
+        if (s.fragmentParts) {
+            fillFragmentRecord(s, sameLayout, in, out, side);
+            sink.pixel(r, detail, side);
+        } else {
+            sink.pixel(r, detail, none);  // (no copy of a record nobody keeps)
+        }
     }
 }
 

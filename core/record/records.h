@@ -182,8 +182,10 @@ struct ScanlineRecord {
     // (left, right, in float). spanValuesAt() (trace/span_values.h) gives any pixel's, to
     // the last bit of what the fragment step got; the normal mleft, (s, t) stleft, the
     // specular part, P's light clip coordinates are slots of these.
+    // (start and inc hold numbers only for the layout's slots: a record is written per scan
+    // line, and the rest are never read.)
     ValueLayout layout;
-    Values start, inc;
+    Values start{Values::Unset{}}, inc{Values::Unset{}};
     SlotValues left, right;
 };
 
