@@ -544,6 +544,16 @@ struct Walk {
                     expect3(l, vec3After(l, 29), side->m, 0.00051f, "m");
                     expect3(l, vec3After(l, l.find("P = ")), side->vec3(Slot::eye), 0.00051f, "P");
                 }
+            } else if (l.rfind("s lerped from the corners' unit s = ", 0) == 0) {
+                // The record's s, and the scan line's stepping of it to this pixel: the same number.
+                if (!side) fail(l, "prints s without the pixel's fragment record");
+                else {
+                    glm::vec3 lerped = side->vec3(Slot::toLight);
+                    expect3(l, vec3After(l, l.find("= (")), lerped, 0.00051f, "s");
+                    expect3(l, vec3After(l, l.find("= (")), glm::vec3(spanValuesAt(s, px.x).vec3(s.layout, Slot::toLight)),
+                            0.00051f, "s stepped along the scan line");
+                    expect1(l, numbersIn(l.substr(l.find("|s| = ")))[0], glm::length(lerped), 0.00006, "|s|");
+                }
             } else if (l.rfind("(s, t) = ", 0) == 0) {
                 glm::vec2 st = spanTexcoordAt(p, s, px.x);
                 std::size_t open = l.rfind("= (");

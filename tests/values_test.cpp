@@ -94,7 +94,7 @@ TEST(Passes, OneEyePassIntoTheImage) {
     scene.shading = ShadingMode::phong;
     scene.lights.push_back(Light{});
     list = passes(scene);
-    EXPECT_EQ(list[0].objectSettings.layout.count, 6) << "lit Phong carries m and P, not the color";
+    EXPECT_EQ(list[0].objectSettings.layout.count, 9) << "lit Phong carries m, P and the light vector s, not the color";
     EXPECT_TRUE(list[0].pixelSides);
     EXPECT_EQ(list[0].screenSettings.layout.count, 3) << "screen polygons are never lit";
 }
@@ -329,4 +329,39 @@ TEST(FragmentRecords, KeepWhatTheFragmentStepKnew) {
 }
 
 }  // namespace
+// The light vector s, carried as a slot (math/values.h, "toLight"): each corner's unit s
+// towards light 0, lerped like every other value. A remote light has one direction, so
+// every pixel's s is exactly it; a local light's corners point different ways, and the lerp
+// of unit vectors is shorter than 1 and lies between them, close to the s at P itself.
+TEST(Slots, TheLightVectorIsTheCornersUnitSLerped) {
+    for (float w : {0.0f, 1.0f}) {
+        Scene scene = loadScene(std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/lit-sphere.json");
+        scene.shading = ShadingMode::phong;
+        scene.lights[0].position = w == 0 ? glm::vec4(0, 0, 1, 0) : glm::vec4(3, 4, 5, 1);
+        Timeline t = record(scene);
+        // The light in eye space: the camera at (0, 0, 5) looking down -z, so V is a move by -5 in z.
+        glm::vec3 L = w == 0 ? glm::vec3(0, 0, 1) : glm::vec3(3, 4, 0);
+        std::int64_t checked = 0;
+        for (std::int64_t i = 0; i < std::int64_t(t.pixels().size()); ++i) {
+            const std::optional<FragmentRecord> f = t.side(i);
+            ASSERT_TRUE(f.has_value()) << "lit Phong keeps fragment records";
+            ASSERT_TRUE(f->layout.has(Slot::toLight));
+            glm::vec3 s = f->vec3(Slot::toLight);
+            if (w == 0) {
+                ASSERT_NEAR(s.x, 0, 1e-6);
+                ASSERT_NEAR(s.y, 0, 1e-6);
+                ASSERT_NEAR(s.z, 1, 1e-6) << "a remote light: every corner's s is (0, 0, 1), and so is every lerp";
+            } else {
+                glm::vec3 exact = glm::normalize(L - f->vec3(Slot::eye));
+                ASSERT_LE(glm::length(s), 1.0f + 1e-6f) << "a lerp of unit vectors is no longer than 1";
+                ASSERT_GT(glm::length(s), 0.99f) << "the sphere's 32 segments keep a face's corners close";
+                ASSERT_GT(glm::dot(glm::normalize(s), exact), std::cos(glm::radians(2.0f)))
+                    << "within 2 degrees of the s at P";
+            }
+            ++checked;
+        }
+        EXPECT_GT(checked, 5000);
+    }
+}
+
 }  // namespace rs

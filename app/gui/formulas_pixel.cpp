@@ -127,6 +127,11 @@ Lines pixelFormulas(const Scene& scene, const PolygonRecord& p, const ScanlineRe
         if (side)
             out.push_back("m = lerp(mleft, mright, g) = " + format(side->m, 3) + ", P = " + format(side->vec3(Slot::eye), 3) +
                           ", shaded at this pixel");
+        if (side && p.lit && p.object >= 0) {  // s lerped from the corners, beside the s shade() takes at P
+            glm::vec3 s = side->vec3(Slot::toLight);
+            out.push_back("s lerped from the corners' unit s = " + format(s, 3) +
+                          printf(", |s| = %.4f (shading takes s at P itself, below)", glm::length(s)));
+        }
         if (side && p.shadowOf >= 0 && p.object >= 0)  // a projected shadow: the ambient terms alone
             out.push_back("F' takes ambient light only: c = " +
                           std::string(scene.convention == Convention::opengl ? "emission + global + " : "") +

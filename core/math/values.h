@@ -38,8 +38,9 @@ inline constexpr SlotInfo kSlots[] = {
     {"specular", 3},  // a lit color's specular part, kept apart (scene.h, SpecularColor)
     {"lightClip", 4}, // the shadow buffer (Topic 4): P as the light camera sees it, clip coordinates
     {"ambient", 3},   // the shadow buffer, Gouraud: the color under ambient light only (P in shadow)
+    {"toLight", 3},   // lit Phong: s, the unit vector from the corner towards light 0 (Topic 1), lerped
 };
-enum class Slot : std::uint8_t { color, normal, eye, texcoord, specular, lightClip, ambient };  // the rows of kSlots, in order
+enum class Slot : std::uint8_t { color, normal, eye, texcoord, specular, lightClip, ambient, toLight };  // the rows of kSlots, in order
 
 inline constexpr int kSlotCount = int(sizeof kSlots / sizeof kSlots[0]);
 inline constexpr int kMaxSlotNumbers = [] {

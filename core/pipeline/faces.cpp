@@ -98,6 +98,12 @@ Values cornerValues(const VertexRecord& v, const TilerSettings& settings) {
     values.set(layout, Slot::specular, v.specular);
     values.set4(layout, Slot::lightClip, glm::dvec4(v.lightClip));
     values.set(layout, Slot::ambient, v.ambient);
+    if (layout.has(Slot::toLight) && settings.lightCount > 0) {  // s at the corner, unit length
+        const glm::vec4& L = settings.lights[0].position;
+        glm::vec3 s = L.w != 0 ? glm::vec3(L) / L.w - v.eye : glm::vec3(L);
+        float length = glm::length(s);
+        values.set(layout, Slot::toLight, length > 0 ? s / length : s);
+    }
     return values;
 }
 

@@ -15,7 +15,7 @@ namespace {
 // part beside the color where it is kept apart (Gouraud; Phong splits its own per pixel).
 ValueLayout slotsFor(ShadingMode shading, bool lit, bool textured, bool split) {
     bool phong = shading == ShadingMode::phong && lit;
-    ValueLayout layout = phong ? ValueLayout{Slot::normal, Slot::eye} : ValueLayout{Slot::color};
+    ValueLayout layout = phong ? ValueLayout{Slot::normal, Slot::eye, Slot::toLight} : ValueLayout{Slot::color};
     if (textured) layout.add(Slot::texcoord);
     if (split && shading == ShadingMode::gouraud) layout.add(Slot::specular);  // flat: the polygon's own
     return layout;
