@@ -153,27 +153,27 @@ LessonFocus lessonFocus(const Views& v, const Session& session, float width) {
     return focus;
 }
 
-// One frame's panels, laid out for the window's size and the font's.
-void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
-    // (Presenting a lesson: the layout below is lessonPresentation, and the panels leave out
-    // their controls.)
-    bool presenting = v.lesson.lesson && v.comfort.layout.presentation && !v.comfort.layout.freeLayout;
-    presentingLesson() = presenting;
+// The frame's keys, to the lesson, the timeline, the camera and the comfort settings.
+// (Presenting a lesson, the arrows step the lesson, not the timeline.)
+void handleKeys(const KeyPresses& keys, Session& session, Views& v, bool presenting) {
     lessonKeys(keys, session, v.lesson, presenting);
-    KeyPresses timelineKeyPresses;  // (presenting a lesson, the arrows step the lesson, not the timeline)
+    KeyPresses timelineKeyPresses;
     for (const KeyPress& k : keys)
         if (!presenting || (k.key != GLFW_KEY_LEFT && k.key != GLFW_KEY_RIGHT && k.key != GLFW_KEY_UP && k.key != GLFW_KEY_DOWN))
             timelineKeyPresses.push_back(k);
     timelineKeys(timelineKeyPresses, session, v.playback);
     cameraKeys(keys, session, v.camera);
     comfortKeys(keys, session, v.comfort);
-    // A new pick shows the inspector (in the narrow layout it is a tab).
+}
+
+// The panels that come forward by themselves: the inspector after a new pick (in the
+// narrow layout it is a tab); a newly opened scene's texture or light view; a lesson's
+// step's panels (measuring the chart first, quickly, if its step is about it).
+void revealPanels(Session& session, Views& v, const LessonFocus& focus) {
     if (session.pickRevision() != v.pickShown) {
         if (v.pickShown >= 0) v.reveal.push_back(Panel::inspector);
         v.pickShown = session.pickRevision();
     }
-    ImGuiIO& io = ImGui::GetIO();
-    LessonFocus focus = lessonFocus(v, session, io.DisplaySize.x);
     if (session.path() != v.opened) {
         v.opened = session.path();
         v.form.path = shownPath(session.path());
@@ -191,7 +191,6 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
                                       : "";
     if (key != v.focusedFor) {
         v.focusedFor = key;
-        // A step about the chart measures (quickly) if nothing is measured yet, on shading.
         // (In the browser, where measuring takes a while on one thread: the committed chart.)
         if (!focus.panels.empty() && focus.panels[0] == Panel::chart && v.chart.points.empty() && !v.chart.job) {
 #ifdef __EMSCRIPTEN__
@@ -205,29 +204,44 @@ void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
         v.reveal.push_back(Panel::lesson);
     }
     if (v.reveal.empty() && v.keepShown) v.reveal.push_back(*v.keepShown);
+}
+
+// One panel's contents.
+void drawPanel(Panel p, Session& session, Views& v) {
+    switch (p) {
+        case Panel::scene: return scenePanel(session, v.form, v.comfort);
+        case Panel::timeline: return timelinePanel(session, v.playback);
+        case Panel::stage: return stagePanel(session, v.stage);
+        case Panel::values: return valuesPanel(session);
+        case Panel::final: return finalPanel(session, v.final);
+        case Panel::opengl: return openglPanel(session, v.opengl);
+        case Panel::camera: return cameraPanel(session, v.camera);
+        case Panel::inspector: return inspectorPanel(session);
+        case Panel::texture: return texturePanel(session, v.texture);
+        case Panel::light: return lightPanel(session, v.light);
+        case Panel::chart: return chartPanel(session, v.chart);
+        case Panel::lesson: return lessonPanel(session, v.lesson, v.comfort.layout);
+        case Panel::shading: return shadingPanel(session, v.shading);
+    }
+}
+
+// One frame's panels, laid out for the window's size and the font's.
+void drawPanels(const KeyPresses& keys, Session& session, Views& v) {
+    // (Presenting a lesson: the layout below is lessonPresentation, and the panels leave out
+    // their controls.)
+    bool presenting = v.lesson.lesson && v.comfort.layout.presentation && !v.comfort.layout.freeLayout;
+    presentingLesson() = presenting;
+    handleKeys(keys, session, v, presenting);
+    ImGuiIO& io = ImGui::GetIO();
+    LessonFocus focus = lessonFocus(v, session, io.DisplaySize.x);
+    revealPanels(session, v, focus);
     std::set<Panel> marked;  // the panels the lesson's step points to
     for (const auto& [n, p] : exportablePanels())
         if (session.highlights.count(n)) marked.insert(p);
     Layout l = layoutFor({io.DisplaySize.x, io.DisplaySize.y}, ImGui::GetFontSize(), v.comfort.layout, focus);
     v.mode = l.mode;
     v.focus = focus.panels;
-    drawGroups(l, v.comfort.layout, [&](Panel p) {
-        switch (p) {
-            case Panel::scene: return scenePanel(session, v.form, v.comfort);
-            case Panel::timeline: return timelinePanel(session, v.playback);
-            case Panel::stage: return stagePanel(session, v.stage);
-            case Panel::values: return valuesPanel(session);
-            case Panel::final: return finalPanel(session, v.final);
-            case Panel::opengl: return openglPanel(session, v.opengl);
-            case Panel::camera: return cameraPanel(session, v.camera);
-            case Panel::inspector: return inspectorPanel(session);
-            case Panel::texture: return texturePanel(session, v.texture);
-            case Panel::light: return lightPanel(session, v.light);
-            case Panel::chart: return chartPanel(session, v.chart);
-            case Panel::lesson: return lessonPanel(session, v.lesson, v.comfort.layout);
-            case Panel::shading: return shadingPanel(session, v.shading);
-        }
-    }, v.reveal, marked, &v.shown);
+    drawGroups(l, v.comfort.layout, [&](Panel p) { drawPanel(p, session, v); }, v.reveal, marked, &v.shown);
     drawSplitters(l, v.comfort.layout);
 }
 
@@ -470,8 +484,9 @@ int writeGlSet(Session& session, Views& v, const std::string& dir) {
 }
 #endif
 
-int run(const Options& o) {
-    bool headless = !o.screenshot.empty() || o.benchFrames > 0 || o.soakSeconds > 0 || !o.exportFrames.empty();
+// The options that only make sense together, checked before a window opens; the export's
+// folder made.
+void checkOptions(const Options& o) {
     if (!o.exportFrames.empty() && o.lesson.empty()) throw std::runtime_error("--export-frames: needs --lesson (its steps are the frames)");
     if (!o.steps.empty() && o.exportFrames.empty()) throw std::runtime_error("--steps: needs --export-frames DIR (the steps it writes)");
     if (!o.gif.empty() && o.exportFrames.empty()) throw std::runtime_error("--gif: needs --export-frames DIR (the frames it joins)");
@@ -480,53 +495,31 @@ int run(const Options& o) {
         std::filesystem::create_directories(o.exportFrames, ec);
         if (!std::filesystem::is_directory(o.exportFrames)) throw std::runtime_error("--export-frames: cannot make the folder " + o.exportFrames);
     }
-    glm::ivec2 windowSize = parseSize(o.windowSize, "--window-size");
-    Session session;
-    openFirstScene(session, o, headless);
-    Window window(windowSize.x, windowSize.y, "rasterstep");
-    Views views;
-    views.form.path = shownPath(session.path());
-    views.playback.stepsPerSecond = o.rate;
-    views.stage.edit = o.edit;
-    views.playback.loop = o.benchFrames > 0 || o.soakSeconds > 0;
-#ifndef __EMSCRIPTEN__
-    std::optional<Soak> soak;
-    if (o.soakSeconds > 0) {
-        std::string scenes = assetsDirectory() + "/scenes/";
-        soak.emplace(o.soakSeconds, std::vector<std::string>{scenes + "lit-sphere.json", scenes + "teapot.json",
-                                                             scenes + "tiler-quad.json", scenes + "shared-edge.json",
-                                                             scenes + "cube-directional.json"});
+}
+
+// --lesson and its --switch es (headless, a failure ends the run; in the window, the lesson
+// panel says it).
+void openAskedLesson(const Options& o, Session& session, Views& views, bool headless) {
+    std::string file;
+    try {
+        file = findLesson(o.lesson);
+    } catch (const std::exception& e) {
+        if (headless) throw;
+        views.lesson.error = e.what();
     }
-#endif
-#ifndef __EMSCRIPTEN__
-    if (!o.glSet.empty()) return writeGlSet(session, views, o.glSet);
-#endif
-    views.lesson.progressFile = std::getenv("RASTERSTEP_NO_PROGRESS") ? "" : progressPath();
-    if (!views.lesson.progressFile.empty()) views.lesson.progress = loadProgress(views.lesson.progressFile);
-    if (!o.lesson.empty()) {
-        std::string file;
-        try {
-            file = findLesson(o.lesson);
-        } catch (const std::exception& e) {
-            if (headless) throw;
-            views.lesson.error = e.what();
+    if (!file.empty() && !openLesson(session, views.lesson, file, o.lessonStep - 1) && headless)
+        throw std::runtime_error(views.lesson.error);
+    for (const std::string& name : o.switches)
+        if (!setLessonSwitch(session, views.lesson, name, true)) {
+            std::string why = "--switch: lesson " + o.lesson + " has no switch \"" + name + "\"";
+            if (headless) throw std::runtime_error(why);
+            views.lesson.error = why;
         }
-        if (!file.empty() && !openLesson(session, views.lesson, file, o.lessonStep - 1) && headless)
-            throw std::runtime_error(views.lesson.error);
-        for (const std::string& name : o.switches)
-            if (!setLessonSwitch(session, views.lesson, name, true)) {
-                std::string why = "--switch: lesson " + o.lesson + " has no switch \"" + name + "\"";
-                if (headless) throw std::runtime_error(why);
-                views.lesson.error = why;
-            }
-    }
-    if (o.chart) {
-        startMeasure(views.chart, true, 1);
-        views.reveal.push_back(Panel::chart);
-    }
-    views.comfort.fontScale = o.fontScale;
-    views.comfort.layout.presentation = o.present;
-    // One panel, if asked; an export: the steps asked for (all by default), from the first.
+}
+
+// --panel (one panel kept in view) and --export-frames (the steps asked for, all by
+// default, from the first).
+void setUpPanelAndExport(const Options& o, Session& session, Views& views) {
     if (!o.panel.empty()) {
         std::string names;
         for (const auto& [n, p] : exportablePanels()) {
@@ -545,48 +538,79 @@ int run(const Options& o) {
         views.lesson.exporting = e;
         goToLessonStep(session, views.lesson, e.first);
     }
-    // A lecturer's first frame is step 0, paused, unless asked to play.
-    if (!views.lesson.lesson) session.moveTo(o.playTo);  // a lesson starts at its step's place
-    views.playback.playing = o.play || o.benchFrames > 0 || o.soakSeconds > 0;
+}
 
+// The views as the options set them up, and the first frame's step: a lecturer's first
+// frame is step 0, paused, unless asked to play (a lesson starts at its step's place).
+void setUpViews(const Options& o, Session& session, Views& views, bool headless) {
+    views.form.path = shownPath(session.path());
+    views.playback.stepsPerSecond = o.rate;
+    views.stage.edit = o.edit;
+    views.playback.loop = o.benchFrames > 0 || o.soakSeconds > 0;
+    views.lesson.progressFile = std::getenv("RASTERSTEP_NO_PROGRESS") ? "" : progressPath();
+    if (!views.lesson.progressFile.empty()) views.lesson.progress = loadProgress(views.lesson.progressFile);
+    if (!o.lesson.empty()) openAskedLesson(o, session, views, headless);
+    if (o.chart) {
+        startMeasure(views.chart, true, 1);
+        views.reveal.push_back(Panel::chart);
+    }
+    views.comfort.fontScale = o.fontScale;
+    views.comfort.layout.presentation = o.present;
+    setUpPanelAndExport(o, session, views);
+    if (!views.lesson.lesson) session.moveTo(o.playTo);
+    views.playback.playing = o.play || o.benchFrames > 0 || o.soakSeconds > 0;
+}
+
+// What the options ask of the second frame, once the window is up: a scene or a lesson
+// opened then (as a user would), a pixel picked, the camera rolled.
+void secondFrame(const Options& o, Session& session, Views& views) {
+    if (!o.openLater.empty() && !session.open(o.openLater)) std::cerr << "rasterstep: " << session.error() << "\n";
+    if (o.pick.size() == 2) {
+        if (o.pick[0] >= session.finalScene().width || o.pick[1] >= session.finalScene().height)
+            throw std::runtime_error("--pick: (" + std::to_string(o.pick[0]) + ", " + std::to_string(o.pick[1]) +
+                                     ") is outside the final image, " + std::to_string(session.finalScene().width) +
+                                     " x " + std::to_string(session.finalScene().height));
+        session.pick(o.pick[0], o.pick[1]);
+    }
+    if (!o.openLessonLater.empty()) {
+        views.reveal.push_back(Panel::lesson);
+        std::string file;
+        try {
+            file = findLesson(o.openLessonLater);
+        } catch (const std::exception& e) {
+            views.lesson.error = e.what();
+        }
+        if (!file.empty()) openLesson(session, views.lesson, file, o.lessonStep - 1);
+        if (!views.lesson.error.empty()) std::cerr << "rasterstep: " << views.lesson.error << "\n";
+    }
+    if (o.rolls > 0) {
+        rollMany(session.scene().camera, o.rolls);
+        session.changed();
+    }
+}
+
+// A run's frames, one at a time: input, update, draw, present. Each gives an exit code
+// once the program is done (a screenshot written, an export or a bench ended).
+struct Frames {
+    const Options& o;
+    Session& session;
+    Window& window;
+    Views& views;
+    bool headless;
+#ifndef __EMSCRIPTEN__
+    std::optional<Soak> soak;
+#endif
     std::vector<double> cpu, wall;
     Pacer pacer;
     Clock::time_point last = Clock::now();
     int frame = 0;  // frames counted towards --frames (not while a --chart measurement runs or panels come forward)
-    // One frame: input, update, draw, present; an exit code once the program is done.
-    auto oneFrame = [&]() -> std::optional<int> {
-        // (Frames count once the panels asked for are in view: they come forward in a frame.)
-        if (!views.chart.job && views.reveal.empty()) ++frame;
-        Clock::time_point start = Clock::now();
-        double cpuStart = processSeconds();
-        double dt = o.benchFrames > 0 ? 1.0 / 60 : std::chrono::duration<double>(start - last).count();
-        last = start;
 
-        // Update: re-record after edits, then play.
-        if (frame == 2 && !o.openLater.empty() && !session.open(o.openLater))
-            std::cerr << "rasterstep: " << session.error() << "\n";
-        if (frame == 2 && o.pick.size() == 2) {
-            if (o.pick[0] >= session.finalScene().width || o.pick[1] >= session.finalScene().height)
-                throw std::runtime_error("--pick: (" + std::to_string(o.pick[0]) + ", " + std::to_string(o.pick[1]) +
-                                         ") is outside the final image, " + std::to_string(session.finalScene().width) +
-                                         " x " + std::to_string(session.finalScene().height));
-            session.pick(o.pick[0], o.pick[1]);
-        }
-        if (frame == 2 && !o.openLessonLater.empty()) {
-            views.reveal.push_back(Panel::lesson);
-            std::string file;
-            try {
-                file = findLesson(o.openLessonLater);
-            } catch (const std::exception& e) {
-                views.lesson.error = e.what();
-            }
-            if (!file.empty()) openLesson(session, views.lesson, file, o.lessonStep - 1);
-            if (!views.lesson.error.empty()) std::cerr << "rasterstep: " << views.lesson.error << "\n";
-        }
-        if (frame == 2 && o.rolls > 0) {
-            rollMany(session.scene().camera, o.rolls);
-            session.changed();
-        }
+    Frames(const Options& o, Session& session, Window& window, Views& views, bool headless)
+        : o(o), session(session), window(window), views(views), headless(headless) {}
+
+    // Update: the second frame's actions, re-record after edits, then play.
+    void update(double dt) {
+        if (frame == 2) secondFrame(o, session, views);
 #ifdef __EMSCRIPTEN__
         web::update(session, views.lesson, views.reveal);  // the page's own: files opened, the address, the test hook
 #endif
@@ -594,30 +618,25 @@ int run(const Options& o) {
         session.update();
         views.playback.advance(session, std::min(dt, 0.1));
         if (views.comfort.fullscreen != window.fullscreen()) window.setFullscreen(views.comfort.fullscreen);
+    }
 
-        // Draw.
-        // (A screenshot shows no tooltip of wherever Xvfb's pointer happens to be.)
-        window.beginFrame(views.comfort.fontScale, o.screenshot.empty() && !views.lesson.exporting);
-        drawPanels(window.takeKeyPresses(), session, views);
-        window.endFrame();
-        bool failed = false;  // an export (the lesson panel's, or --export-frames): a step at a time
+    // After drawing: an export's step (the lesson panel's, or --export-frames), or the
+    // screenshot once its frames are drawn.
+    std::optional<int> output() {
+        bool failed = false;
         if (views.lesson.exporting && exportFrame(session, views, window, failed) && !o.exportFrames.empty())
             return failed ? 1 : 0;
-        if (!o.screenshot.empty() && frame >= o.frames) {
-            Image shot = picture(window, views);
-            writePng(o.screenshot, shot);
-            if (!o.layoutReport.empty()) writeTextFile(o.layoutReport, layoutReport(views, session));
-            std::printf("rasterstep: wrote %s (%d x %d, step %lld of %lld, scene %s)\n", o.screenshot.c_str(),
-                        shot.width, shot.height, (long long)session.step(),
-                        (long long)session.lastStep(), session.path().c_str());
-            return 0;
-        }
-        window.present();
-#ifndef __EMSCRIPTEN__
-        if (soak && !soak->step(session, window)) return soak->report() ? 0 : 1;
-#endif
+        if (o.screenshot.empty() || frame < o.frames) return std::nullopt;
+        Image shot = picture(window, views);
+        writePng(o.screenshot, shot);
+        if (!o.layoutReport.empty()) writeTextFile(o.layoutReport, layoutReport(views, session));
+        std::printf("rasterstep: wrote %s (%d x %d, step %lld of %lld, scene %s)\n", o.screenshot.c_str(), shot.width,
+                    shot.height, (long long)session.step(), (long long)session.lastStep(), session.path().c_str());
+        return 0;
+    }
 
-        // Measure, or wait.
+    // --bench-frames: the frame's times (and the report after the last); otherwise the wait.
+    std::optional<int> measureOrWait(Clock::time_point start, double cpuStart) {
         if (o.benchFrames > 0) {
             cpu.push_back((processSeconds() - cpuStart) * 1e3);
             wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
@@ -632,24 +651,61 @@ int run(const Options& o) {
 #endif
         }
         return std::nullopt;
-    };
+    }
+
+    std::optional<int> one() {
+        // (Frames count once the panels asked for are in view: they come forward in a frame.)
+        if (!views.chart.job && views.reveal.empty()) ++frame;
+        Clock::time_point start = Clock::now();
+        double cpuStart = processSeconds();
+        double dt = o.benchFrames > 0 ? 1.0 / 60 : std::chrono::duration<double>(start - last).count();
+        last = start;
+        update(dt);
+        // Draw. (A screenshot shows no tooltip of wherever Xvfb's pointer happens to be.)
+        window.beginFrame(views.comfort.fontScale, o.screenshot.empty() && !views.lesson.exporting);
+        drawPanels(window.takeKeyPresses(), session, views);
+        window.endFrame();
+        if (std::optional<int> done = output()) return done;
+        window.present();
+#ifndef __EMSCRIPTEN__
+        if (soak && !soak->step(session, window)) return soak->report() ? 0 : 1;
+#endif
+        return measureOrWait(start, cpuStart);
+    }
+};
+
+int run(const Options& o) {
+    bool headless = !o.screenshot.empty() || o.benchFrames > 0 || o.soakSeconds > 0 || !o.exportFrames.empty();
+    checkOptions(o);
+    glm::ivec2 windowSize = parseSize(o.windowSize, "--window-size");
+    Session session;
+    openFirstScene(session, o, headless);
+    Window window(windowSize.x, windowSize.y, "rasterstep");
+    Views views;
+#ifndef __EMSCRIPTEN__
+    if (!o.glSet.empty()) return writeGlSet(session, views, o.glSet);
+#endif
+    setUpViews(o, session, views, headless);
+    Frames frames(o, session, window, views, headless);
+#ifndef __EMSCRIPTEN__
+    if (o.soakSeconds > 0) {
+        std::string scenes = assetsDirectory() + "/scenes/";
+        frames.soak.emplace(o.soakSeconds, std::vector<std::string>{scenes + "lit-sphere.json", scenes + "teapot.json",
+                                                                    scenes + "tiler-quad.json", scenes + "shared-edge.json",
+                                                                    scenes + "cube-directional.json"});
+    }
+#endif
 #ifdef __EMSCRIPTEN__
-    (void)pacer;
     web::attach(&window, [&] { return layoutReport(views, session); });
-    web::runFrames([&] { return oneFrame(); }, [&] { return views.playback.playing || views.chart.job || !views.reveal.empty(); });
+    web::runFrames([&] { return frames.one(); }, [&] { return views.playback.playing || views.chart.job || !views.reveal.empty(); });
 #endif
     while (!window.shouldClose())
-        if (std::optional<int> done = oneFrame()) return *done;
+        if (std::optional<int> done = frames.one()) return *done;
     return 0;
 }
 
-}  // namespace
-
-}  // namespace rs::gui
-
-int main(int argc, char** argv) {
-    rs::gui::Options o;
-    CLI::App app{"rasterstep: step through the rendering pipeline, stage by stage"};
+// The command line (docs/app.md): each option into o.
+void addOptions(CLI::App& app, Options& o) {
     app.set_version_flag("--version", rs::versionLine("rasterstep"), "print the version and the commit it was built from");
     app.add_option("--scene", o.scene, "scene file (JSON, docs/scene-format.md; or an OBJ model or a PNG/BMP image)");
     app.add_option("--screenshot", o.screenshot, "after --frames frames, write the window to this PNG and exit");
@@ -695,7 +751,17 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 100000));
     app.add_option("--gl-set", o.glSet, "write OpenGL's (glref's) picture of every shipped scene and lesson step "
                    "(each switch on too) to DIR/FINGERPRINT.png, then exit: the browser build's OpenGL view (docs/web.md)");
-    app.add_option("--rate", o.rate, "playing rate, steps per second")->check(CLI::Range(rs::gui::kSlowestRate, rs::gui::kFastestRate));
+    app.add_option("--rate", o.rate, "playing rate, steps per second")->check(CLI::Range(kSlowestRate, kFastestRate));
+}
+
+}  // namespace
+
+}  // namespace rs::gui
+
+int main(int argc, char** argv) {
+    rs::gui::Options o;
+    CLI::App app{"rasterstep: step through the rendering pipeline, stage by stage"};
+    rs::gui::addOptions(app, o);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

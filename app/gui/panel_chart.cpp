@@ -160,6 +160,119 @@ void startMeasure(ChartView& view, bool quick, int repeats) {
     });
 }
 
+namespace {
+
+// The legend (the methods' colors, then the front), where the panel has room for it over
+// the plot; else a line saying hovering names a point.
+void legend(const ChartPanel& panel) {
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    float line = ImGui::GetTextLineHeightWithSpacing();
+    bool room = ImGui::GetContentRegionAvail().y > 12 * line;
+    if (!room) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        textWrapped("hover a point to name it");
+        ImGui::PopStyleColor();
+        return;
+    }
+    for (int m = 0; m < int(panel.methods.size()); ++m) {
+        const char* name = panel.methods[std::size_t(m)].c_str();
+        if (m > 0) sameLineIfFits(ImGui::CalcTextSize(name).x + line * 1.5f);
+        ImVec2 c = ImGui::GetCursorScreenPos();
+        d->AddRectFilled(ImVec2(c.x, c.y + line * 0.2f), ImVec2(c.x + line * 0.6f, c.y + line * 0.8f), color(m));
+        ImGui::Dummy(ImVec2(line * 0.8f, line * 0.6f));
+        ImGui::SameLine(0, 2);
+        ImGui::TextUnformatted(name);
+    }
+    sameLineIfFits(ImGui::CalcTextSize("- - Pareto front").x + 8);
+    ImGui::TextUnformatted("- - Pareto front");
+}
+
+// The plot's frame on screen: a (top left) to b (bottom right), and where a point goes.
+struct PlotFrame {
+    const ChartPanel* panel;
+    ImVec2 a, b;
+    ImVec2 at(double ms, double error) const {
+        return ImVec2(a.x + float(panel->time.at(ms)) * (b.x - a.x), b.y - float(panel->error.at(error)) * (b.y - a.y));
+    }
+};
+
+// The frame, its grid, the ticks and the axes' names.
+void axes(const PlotFrame& f) {
+    const ChartPanel& panel = *f.panel;
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    float line = ImGui::GetTextLineHeightWithSpacing();
+    ImU32 grid = IM_COL32(90, 90, 100, 255), text = ImGui::GetColorU32(ImGuiCol_Text);
+    d->AddRect(f.a, f.b, grid);
+    for (double t : panel.time.ticks) {
+        ImVec2 q = f.at(t, panel.error.lo);
+        d->AddLine(ImVec2(q.x, f.a.y), ImVec2(q.x, f.b.y), IM_COL32(60, 60, 70, 255));
+        std::string label = tick(t);
+        d->AddText(ImVec2(q.x - ImGui::CalcTextSize(label.c_str()).x / 2, f.b.y + 2), text, label.c_str());
+    }
+    for (double e : panel.error.ticks) {
+        ImVec2 q = f.at(panel.time.lo, e);
+        d->AddLine(ImVec2(f.a.x, q.y), ImVec2(f.b.x, q.y), IM_COL32(60, 60, 70, 255));
+        std::string label = tick(e);
+        d->AddText(ImVec2(f.a.x - 4 - ImGui::CalcTextSize(label.c_str()).x, q.y - line / 2), text, label.c_str());
+    }
+    // The error axis's name inside the plot's top right, where points are rare (slow and wrong).
+    d->AddText(ImVec2(f.b.x - 6 - ImGui::CalcTextSize(panel.error.label.c_str()).x, f.a.y + 2), text, panel.error.label.c_str());
+    const char* xLabel = panel.time.label.c_str();
+    d->AddText(ImVec2((f.a.x + f.b.x - ImGui::CalcTextSize(xLabel).x) / 2, f.b.y + line + 2), text, xLabel);
+    if (panel.zeroOnFloor) d->AddText(ImVec2(f.a.x + 4, f.b.y - line), IM_COL32(150, 150, 160, 255), "on the floor: error 0");
+}
+
+// The series, each joined in setting order; the index of the point nearest the pointer
+// (-1: none near, or not hovering).
+int series(const ChartView& view, const std::string& family, const PlotFrame& f, bool hovering) {
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    int nearest = -1;
+    float best = 10 * 10;
+    ImVec2 mouse = ImGui::GetIO().MousePos;
+    for (int m = 0; m < int(f.panel->methods.size()); ++m) {
+        ImVec2 last;
+        bool first = true;
+        for (int i = 0; i < int(view.points.size()); ++i) {
+            const MeasurePoint& q = view.points[std::size_t(i)];
+            if (q.family != family || q.method != f.panel->methods[std::size_t(m)]) continue;
+            ImVec2 c = f.at(q.ms, plotted(*f.panel, q));
+            if (!first) d->AddLine(last, c, color(m, 0.7f), 1.5f);
+            d->AddCircleFilled(c, 4, color(m));
+            if (i == view.picked) d->AddCircle(c, 8, IM_COL32(255, 80, 255, 255), 0, 2);
+            float dx = c.x - mouse.x, dy = c.y - mouse.y;
+            if (hovering && dx * dx + dy * dy < best) best = dx * dx + dy * dy, nearest = i;
+            last = c, first = false;
+        }
+    }
+    return nearest;
+}
+
+// Each scene's Pareto front, fastest first, dashed.
+void fronts(const ChartView& view, const std::string& family, const PlotFrame& f) {
+    std::vector<std::string> groups;
+    for (const MeasurePoint& q : view.points)
+        if (q.family == family && std::find(groups.begin(), groups.end(), q.group) == groups.end()) groups.push_back(q.group);
+    for (const std::string& g : groups) {
+        std::vector<const MeasurePoint*> front;
+        for (const MeasurePoint& q : view.points)
+            if (q.family == family && q.group == g && onFront(*f.panel, q, view.points)) front.push_back(&q);
+        std::sort(front.begin(), front.end(), [](auto* x, auto* y) { return x->ms < y->ms; });
+        for (std::size_t i = 1; i < front.size(); ++i)
+            dashed(ImGui::GetWindowDrawList(), f.at(front[i - 1]->ms, plotted(*f.panel, *front[i - 1])),
+                   f.at(front[i]->ms, plotted(*f.panel, *front[i])), IM_COL32(240, 240, 240, 255), 2);
+    }
+}
+
+// The family's panel the view shows (its failure's, else the family's error), or null.
+const ChartPanel* shownPanel(const std::vector<ChartPanel>& panels, const ChartView& view, const std::string& family) {
+    auto panel = std::find_if(panels.begin(), panels.end(), [&](const ChartPanel& p) { return p.family == family && p.failure == view.failure; });
+    if (panel == panels.end())  // (a family with no failure of its own: its error)
+        panel = std::find_if(panels.begin(), panels.end(), [&](const ChartPanel& p) { return p.family == family; });
+    return panel == panels.end() ? nullptr : &*panel;
+}
+
+}  // namespace
+
 void chartPanel(Session& session, ChartView& view) {
 #ifdef __EMSCRIPTEN__
     // The browser's page: the committed chart at once, the first time the chart is shown.
@@ -170,10 +283,8 @@ void chartPanel(Session& session, ChartView& view) {
     controls(view);
     const std::string& family = measureFamilies()[std::size_t(view.family)];
     std::vector<ChartPanel> panels = chartPanels(view.points);
-    auto panel = std::find_if(panels.begin(), panels.end(), [&](const ChartPanel& p) { return p.family == family && p.failure == view.failure; });
-    if (panel == panels.end())  // (a family with no failure of its own: its error)
-        panel = std::find_if(panels.begin(), panels.end(), [&](const ChartPanel& p) { return p.family == family; });
-    if (panel == panels.end()) {
+    const ChartPanel* panel = shownPanel(panels, view, family);
+    if (!panel) {
         textWrapped(view.points.empty() ? "Nothing measured yet: \"measure (quick)\" times every method and "
                                                  "compares it with an exact reference."
                                                : "This family was not measured.");
@@ -182,31 +293,11 @@ void chartPanel(Session& session, ChartView& view) {
     // (What the last run said: under the pointer, over the plot, unless it is a failure.)
     bool measured = view.note.find("points measured") != std::string::npos;
     if (!view.note.empty() && !measured) textWrapped("%s", view.note.c_str());
-    // The legend first (the methods' colors, then the front), so the plot takes what is left;
-    // where the panel is too short for both, the plot keeps the room and hovering names a point.
-    ImDrawList* d = ImGui::GetWindowDrawList();
-    float line = ImGui::GetTextLineHeightWithSpacing();
-    bool room = ImGui::GetContentRegionAvail().y > 12 * line;
-    if (!room) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        textWrapped("hover a point to name it");
-        ImGui::PopStyleColor();
-    }
-    for (int m = 0; room && m < int(panel->methods.size()); ++m) {
-        const char* name = panel->methods[std::size_t(m)].c_str();
-        if (m > 0) sameLineIfFits(ImGui::CalcTextSize(name).x + line * 1.5f);
-        ImVec2 c = ImGui::GetCursorScreenPos();
-        d->AddRectFilled(ImVec2(c.x, c.y + line * 0.2f), ImVec2(c.x + line * 0.6f, c.y + line * 0.8f), color(m));
-        ImGui::Dummy(ImVec2(line * 0.8f, line * 0.6f));
-        ImGui::SameLine(0, 2);
-        ImGui::TextUnformatted(name);
-    }
-    if (room) {
-        sameLineIfFits(ImGui::CalcTextSize("- - Pareto front").x + 8);
-        ImGui::TextUnformatted("- - Pareto front");
-    }
-
+    // The legend first, so the plot takes what is left; where the panel is too short for
+    // both, the plot keeps the room and hovering names a point.
+    legend(*panel);
     // The plot: room for the error ticks at the left, the time ticks and label below.
+    float line = ImGui::GetTextLineHeightWithSpacing();
     ImVec2 avail = ImGui::GetContentRegionAvail();
     float left = 6, bottom = 2 * line + 4;  // (room for the widest error tick, whole)
     for (double e : panel->error.ticks) left = std::max(left, ImGui::CalcTextSize(tick(e).c_str()).x + 10);
@@ -216,61 +307,10 @@ void chartPanel(Session& session, ChartView& view) {
     notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
     bool hovering = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked();
     float right = std::max(8.0f, ImGui::CalcTextSize(tick(panel->time.hi).c_str()).x / 2 + 4);  // (the last tick, whole)
-    ImVec2 a(p0.x + left, p0.y + 4), b(p0.x + size.x - right, p0.y + size.y - bottom);
-    auto at = [&](double ms, double error) {
-        return ImVec2(a.x + float(panel->time.at(ms)) * (b.x - a.x), b.y - float(panel->error.at(error)) * (b.y - a.y));
-    };
-    ImU32 grid = IM_COL32(90, 90, 100, 255), text = ImGui::GetColorU32(ImGuiCol_Text);
-    d->AddRect(a, b, grid);
-    for (double t : panel->time.ticks) {
-        ImVec2 q = at(t, panel->error.lo);
-        d->AddLine(ImVec2(q.x, a.y), ImVec2(q.x, b.y), IM_COL32(60, 60, 70, 255));
-        std::string label = tick(t);
-        d->AddText(ImVec2(q.x - ImGui::CalcTextSize(label.c_str()).x / 2, b.y + 2), text, label.c_str());
-    }
-    for (double e : panel->error.ticks) {
-        ImVec2 q = at(panel->time.lo, e);
-        d->AddLine(ImVec2(a.x, q.y), ImVec2(b.x, q.y), IM_COL32(60, 60, 70, 255));
-        std::string label = tick(e);
-        d->AddText(ImVec2(a.x - 4 - ImGui::CalcTextSize(label.c_str()).x, q.y - line / 2), text, label.c_str());
-    }
-    // The error axis's name inside the plot's top right, where points are rare (slow and wrong).
-    d->AddText(ImVec2(b.x - 6 - ImGui::CalcTextSize(panel->error.label.c_str()).x, a.y + 2), text, panel->error.label.c_str());
-    const char* xLabel = panel->time.label.c_str();
-    d->AddText(ImVec2((a.x + b.x - ImGui::CalcTextSize(xLabel).x) / 2, b.y + line + 2), text, xLabel);
-    if (panel->zeroOnFloor) d->AddText(ImVec2(a.x + 4, b.y - line), IM_COL32(150, 150, 160, 255), "on the floor: error 0");
-    // The series, each joined in setting order; the point nearest the pointer.
-    int nearest = -1;
-    float best = 10 * 10;
-    ImVec2 mouse = ImGui::GetIO().MousePos;
-    for (int m = 0; m < int(panel->methods.size()); ++m) {
-        ImVec2 last;
-        bool first = true;
-        for (int i = 0; i < int(view.points.size()); ++i) {
-            const MeasurePoint& q = view.points[std::size_t(i)];
-            if (q.family != family || q.method != panel->methods[std::size_t(m)]) continue;
-            ImVec2 c = at(q.ms, plotted(*panel, q));
-            if (!first) d->AddLine(last, c, color(m, 0.7f), 1.5f);
-            d->AddCircleFilled(c, 4, color(m));
-            if (i == view.picked) d->AddCircle(c, 8, IM_COL32(255, 80, 255, 255), 0, 2);
-            float dx = c.x - mouse.x, dy = c.y - mouse.y;
-            if (hovering && dx * dx + dy * dy < best) best = dx * dx + dy * dy, nearest = i;
-            last = c, first = false;
-        }
-    }
-    // Each scene's Pareto front, fastest first.
-    std::vector<std::string> groups;
-    for (const MeasurePoint& q : view.points)
-        if (q.family == family && std::find(groups.begin(), groups.end(), q.group) == groups.end()) groups.push_back(q.group);
-    for (const std::string& g : groups) {
-        std::vector<const MeasurePoint*> front;
-        for (const MeasurePoint& q : view.points)
-            if (q.family == family && q.group == g && onFront(*panel, q, view.points)) front.push_back(&q);
-        std::sort(front.begin(), front.end(), [](auto* x, auto* y) { return x->ms < y->ms; });
-        for (std::size_t i = 1; i < front.size(); ++i)
-            dashed(d, at(front[i - 1]->ms, plotted(*panel, *front[i - 1])), at(front[i]->ms, plotted(*panel, *front[i])),
-                   IM_COL32(240, 240, 240, 255), 2);
-    }
+    PlotFrame f{panel, ImVec2(p0.x + left, p0.y + 4), ImVec2(p0.x + size.x - right, p0.y + size.y - bottom)};
+    axes(f);
+    int nearest = series(view, family, f, hovering);
+    fronts(view, family, f);
     if (nearest >= 0) {
         const MeasurePoint& q = view.points[std::size_t(nearest)];
         ImGui::SetTooltip("%s, %s\n%.3f ms a frame (median)\nerror: RMSE %.4g, max %.4g (%s)\n%s: %.4g%s\nclick: open it in the "

@@ -40,6 +40,42 @@ DepthRange loadedDepthRange(const Framebuffer& fb) {
     return r;
 }
 
+namespace {
+
+// What this step does to the buffer, or asks of it, in words under the picture: the element
+// it loads or looks up (none: the step is neither), and in `mark` the color to outline it.
+std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark) {
+    const Scene& scene = session.stageScene();
+    const Timeline& t = session.timeline();
+    std::int64_t step = session.step();
+    std::optional<glm::ivec2> element;
+    StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
+    if (info.kind != StepKind::pixel || info.pixel < 0 || info.polygon < 0) return element;
+    const PolygonRecord& p = t.polygons()[std::size_t(info.polygon)];
+    const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
+    if (p.depthOnly) {
+        element = glm::ivec2(px.x, px.y);
+        textWrapped("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
+                    px.oldDepth() / double(kDepthFar), (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
+    } else if (p.shadowTested) {
+        const std::optional<FragmentRecord> fragmentKept = t.side(info.pixel);
+        const FragmentRecord* fragment = orNull(fragmentKept);
+        ShadowLookup look = fragment ? recordedLookup(*fragment, scene.shadows.bias) : ShadowLookup{};
+        if (look.inside) {
+            element = glm::ivec2(look.i, look.j);
+            mark = look.shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);
+            textWrapped("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s", px.x, px.y,
+                        look.P.x, look.P.y, look.P.z, look.i, look.j, look.D, look.d,
+                        look.shadowed ? "in shadow (ambient only)" : "lit");
+        } else {
+            textWrapped("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
+        }
+    }
+    return element;
+}
+
+}  // namespace
+
 void lightPanel(Session& session, LightView& view) {
     const Scene& scene = session.stageScene();
     const Timeline& t = session.timeline();
@@ -54,14 +90,13 @@ void lightPanel(Session& session, LightView& view) {
         view.lo = range.lo, view.hi = range.hi;
     }
     if (view.shown != step || view.revision != session.revision()) {
-        view.texture.upload(shadowBufferImage(t.frameAt(step, 1), view.lo, view.hi));
+        view.texture.upload(shadowBufferImage(t.frameAt(step, t.target(Role::shadowBuffer)), view.lo, view.hi));
         view.shown = step;
         view.revision = session.revision();
     }
     Camera light = lightCamera(scene);
     int n = scene.shadows.resolution;
     // The picture first, the step's words on the buffer under it.
-    std::optional<glm::ivec2> element;
     ImU32 mark = IM_COL32(255, 80, 255, 255);
     ImVec2 avail = ImGui::GetContentRegionAvail();
     float side = std::max(std::min(avail.x, avail.y - 2.5f * ImGui::GetTextLineHeightWithSpacing()), 16.0f);
@@ -72,30 +107,7 @@ void lightPanel(Session& session, LightView& view) {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("the light camera: at (%.2f, %.2f, %.2f), view angle %.1f, near %.2f, far %.2f", light.eye().x,
                           light.eye().y, light.eye().z, light.viewAngle(), light.nearDist(), light.farDist());
-    // What this step does to the buffer, or asks of it.
-    StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
-    if (info.kind == StepKind::pixel && info.pixel >= 0 && info.polygon >= 0) {
-        const PolygonRecord& p = t.polygons()[std::size_t(info.polygon)];
-        const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
-        if (p.depthOnly) {
-            element = glm::ivec2(px.x, px.y);
-            textWrapped("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
-                               px.oldDepth() / double(kDepthFar), (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
-        } else if (p.shadowTested) {
-            const std::optional<FragmentRecord> fragmentKept = t.side(info.pixel);
-            const FragmentRecord* fragment = orNull(fragmentKept);
-            ShadowLookup look = fragment ? recordedLookup(*fragment, scene.shadows.bias) : ShadowLookup{};
-            if (look.inside) {
-                element = glm::ivec2(look.i, look.j);
-                mark = look.shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);
-                textWrapped("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s", px.x,
-                                   px.y, look.P.x, look.P.y, look.P.z, look.i, look.j, look.D, look.d,
-                                   look.shadowed ? "in shadow (ambient only)" : "lit");
-            } else {
-                textWrapped("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
-            }
-        }
-    }
+    std::optional<glm::ivec2> element = stepOnBuffer(session, mark);
     if (element) {  // the element, at least a few screen pixels wide
         float cell = side / float(n), r = std::max(cell, 4.0f);
         ImVec2 c(p0.x + (element->x + 0.5f) * cell, p0.y + (n - element->y - 0.5f) * cell);

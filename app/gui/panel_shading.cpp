@@ -75,66 +75,64 @@ void arrow(ImDrawList* d, ImVec2 from, glm::vec3 dir, float length, ImU32 c, con
     d->AddText(ImVec2(to.x + 4, to.y - ImGui::GetFontSize()), c, label);
 }
 
-}  // namespace
-
-void shadingPanel(Session& session, ShadingView& view) {
-    if (session.pickRevision() != view.pickSeen) view.pickSeen = session.pickRevision(), view.fromPixel = true;
-    std::string where;
-    float pickedF = view.f;
-    const Shading* picked = view.fromPixel ? pickedTerms(session, where, pickedF) : nullptr;
-    Shading sh = picked ? *picked : shadeAt(view);
-    const LightTerms& t = sh.lights[0];
-    float f = picked ? pickedF : view.f;
-    bool blinnsScene = picked && session.finalScene().convention == Convention::opengl;  // t.r is h, phong is m.h
-    if (picked) {
-        textWrapped("%s (light 0; click another pixel, or)", where.c_str());
-        sameLineIfFits(buttonWidth("free point"));
-        if (ImGui::SmallButton("free point")) view.fromPixel = false;
-        tip("Leave the picked pixel: place the light and the eye around P yourself");
-    }
-    // The plane drawn: m up, and across it s's part along the surface (else v's); a vector
-    // out of that plane is drawn shorter, as seen from the side.
-    glm::vec3 Y = glm::length(t.m) > 0 ? glm::normalize(t.m) : glm::vec3(0, 1, 0);
-    glm::vec3 X(1, 0, 0);
+// The plane the cross-section draws: m up, and across it s's part along the surface (else
+// v's); a vector out of that plane is drawn shorter, as seen from the side. A free point's
+// plane is the picture's own.
+struct DrawnPlane {
+    glm::vec3 X{1, 0, 0}, Y{0, 1, 0};
+    glm::vec3 in(glm::vec3 w) const { return glm::vec3(glm::dot(w, X), glm::dot(w, Y), 0); }
+};
+DrawnPlane drawnPlane(const LightTerms& t, bool picked) {
+    DrawnPlane p;
+    if (!picked) return p;
+    p.Y = glm::length(t.m) > 0 ? glm::normalize(t.m) : glm::vec3(0, 1, 0);
     for (glm::vec3 w : {t.s, t.v}) {
-        glm::vec3 across = w - glm::dot(w, Y) * Y;
+        glm::vec3 across = w - glm::dot(w, p.Y) * p.Y;
         if (glm::length(across) > 1e-3f) {
-            X = glm::normalize(across);
+            p.X = glm::normalize(across);
             break;
         }
     }
-    if (!picked) X = glm::vec3(1, 0, 0), Y = glm::vec3(0, 1, 0);
-    auto inPlane = [&](glm::vec3 w) { return glm::vec3(glm::dot(w, X), glm::dot(w, Y), 0); };
-    // The controls: where the light and eye are, and f (a picked pixel has the scene's own).
+    return p;
+}
+
+// The controls: where the light and eye are, and f (a picked pixel has the scene's own).
+void pointControls(ShadingView& view, bool picked, float f) {
     if (picked) {
         ImGui::Text("f = %.0f, the material's shininess", f);
-    } else {
-        ImGui::SetNextItemWidth(widthLeavingRoomFor("light angle"));
-        ImGui::SliderFloat("light angle", &view.lightAngle, -89, 89, "%.0f deg");
-        tip("The light's direction from P, measured from the normal m");
-        ImGui::SetNextItemWidth(widthLeavingRoomFor("eye angle"));
-        ImGui::SliderFloat("eye angle", &view.eyeAngle, -89, 89, "%.0f deg");
-        ImGui::SetNextItemWidth(widthLeavingRoomFor("f"));
-        ImGui::SliderFloat("f", &view.f, 1, 200, "%.0f", ImGuiSliderFlags_Logarithmic);
-        tip("The specular exponent: large f, a small sharp highlight (the notes: between 1 and 200)");
+        return;
     }
-    const std::set<std::string>& marks = session.highlights;
-    if (marks.count("f")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
-    // The readout, wrapped between values, never inside a number (formulaText).
-    char readout[320];
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("light angle"));
+    ImGui::SliderFloat("light angle", &view.lightAngle, -89, 89, "%.0f deg");
+    tip("The light's direction from P, measured from the normal m");
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("eye angle"));
+    ImGui::SliderFloat("eye angle", &view.eyeAngle, -89, 89, "%.0f deg");
+    ImGui::SetNextItemWidth(widthLeavingRoomFor("f"));
+    ImGui::SliderFloat("f", &view.f, 1, 200, "%.0f", ImGuiSliderFlags_Logarithmic);
+    tip("The specular exponent: large f, a small sharp highlight (the notes: between 1 and 200)");
+}
+
+// The readout, wrapped between values, never inside a number (formulaText).
+void readout(const LightTerms& t, bool blinnsScene) {
+    char text[320];
     if (blinnsScene)
-        std::snprintf(readout, sizeof readout, "s.m = cos %.1f = %.3f (Lambert), m.h = cos %.1f = %.3f, (m.h)^f = %.4f "
+        std::snprintf(text, sizeof text, "s.m = cos %.1f = %.3f (Lambert), m.h = cos %.1f = %.3f, (m.h)^f = %.4f "
                       "(OpenGL: Blinn's h with the non-local viewer, v = (0, 0, 1))", degrees(t.s, t.m), t.lambert,
                       degrees(t.r, t.m), t.phong, t.phongf);
     else
-        std::snprintf(readout, sizeof readout, "s.m = cos %.1f = %.3f (Lambert), r.v = cos %.1f = %.3f, (r.v)^f = %.4f; "
+        std::snprintf(text, sizeof text, "s.m = cos %.1f = %.3f (Lambert), r.v = cos %.1f = %.3f, (r.v)^f = %.4f; "
                       "h is %.1f deg from m (Blinn's m.h = %.3f)", degrees(t.s, t.m), t.lambert, degrees(t.r, t.v), t.phong,
                       t.phongf, degrees(t.h, t.m), t.blinn);
     ImGui::BeginGroup();
-    formulaText({readout});
+    formulaText({text});
     ImGui::EndGroup();
-    if (marks.count("lambert")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
-    // The cross-section and the lobe.
+}
+
+// The cross-section through P: the surface, the arrows m, s, v, r and h, and the lobe: at
+// each direction u above the surface, max(0, u.r)^f, drawn as a radius (the textbook's r; a
+// scene in OpenGL's convention has no r, only h).
+void crossSection(const LightTerms& t, const DrawnPlane& plane, float f, bool blinnsScene,
+                  const std::set<std::string>& marks) {
     float line = ImGui::GetTextLineHeightWithSpacing();
     ImVec2 avail = ImGui::GetContentRegionAvail();
     // (The canvas takes 62% of the width, as tall as the panel allows under it six lines of
@@ -150,9 +148,7 @@ void shadingPanel(Session& session, ShadingView& view) {
     ImVec2 P(p0.x + cw / 2, p0.y + ch - side * 0.05f);
     float L = side * 0.4f;
     d->AddLine(ImVec2(P.x - side / 2 + 4, P.y), ImVec2(P.x + side / 2 - 4, P.y), IM_COL32(160, 160, 170, 255), 3);
-    // The lobe: at each direction u above the surface, max(0, u.r)^f, drawn as a radius
-    // (the textbook's r; a scene in OpenGL's convention has no r, only h).
-    glm::vec3 r = glm::length(inPlane(t.r)) > 0 ? glm::normalize(inPlane(t.r)) : glm::vec3(0, 1, 0);
+    glm::vec3 r = glm::length(plane.in(t.r)) > 0 ? glm::normalize(plane.in(t.r)) : glm::vec3(0, 1, 0);
     std::vector<ImVec2> lobe;
     for (int k = 0; k <= 90 && !blinnsScene; ++k) {
         float a = glm::radians(-90.0f + 2.0f * k);
@@ -162,15 +158,19 @@ void shadingPanel(Session& session, ShadingView& view) {
     }
     if (marks.count("phong") && !lobe.empty()) d->AddPolyline(lobe.data(), int(lobe.size()), kHighlight, 0, 6.0f);
     if (!lobe.empty()) d->AddPolyline(lobe.data(), int(lobe.size()), IM_COL32(255, 140, 200, 200), 0, 1.5f);
-    arrow(d, P, inPlane(t.m), L, IM_COL32(230, 230, 230, 255), "m", marks);
-    arrow(d, P, inPlane(t.s), L, IM_COL32(255, 220, 60, 255), "s", marks);
-    arrow(d, P, inPlane(t.v), L, IM_COL32(120, 200, 255, 255), "v", marks);
-    if (!blinnsScene) arrow(d, P, inPlane(t.r), L * 0.8f, IM_COL32(255, 140, 200, 255), "r", marks);
-    arrow(d, P, inPlane(blinnsScene ? t.r : t.h), L * 0.6f, IM_COL32(120, 230, 140, 255), "h", marks);
+    arrow(d, P, plane.in(t.m), L, IM_COL32(230, 230, 230, 255), "m", marks);
+    arrow(d, P, plane.in(t.s), L, IM_COL32(255, 220, 60, 255), "s", marks);
+    arrow(d, P, plane.in(t.v), L, IM_COL32(120, 200, 255, 255), "v", marks);
+    if (!blinnsScene) arrow(d, P, plane.in(t.r), L * 0.8f, IM_COL32(255, 140, 200, 255), "r", marks);
+    arrow(d, P, plane.in(blinnsScene ? t.r : t.h), L * 0.6f, IM_COL32(120, 230, 140, 255), "h", marks);
     d->AddCircleFilled(P, 4, IM_COL32(255, 255, 255, 255));
     d->AddText(ImVec2(P.x + 6, P.y + 2), IM_COL32(255, 255, 255, 255), "P");
-    // The sum as bars, per channel: ambient, diffuse, specular stacked, 1.0 the full bar.
-    ImGui::SameLine();
+}
+
+// The sum as bars, per channel: ambient, diffuse, specular stacked, 1.0 the full bar.
+void channelBars(const LightTerms& t, const Shading& sh) {
+    float line = ImGui::GetTextLineHeightWithSpacing();
+    ImDrawList* d = ImGui::GetWindowDrawList();
     ImGui::BeginGroup();
     const char* names[3] = {"R", "G", "B"};
     for (int c = 0; c < 3; ++c) {
@@ -189,8 +189,12 @@ void shadingPanel(Session& session, ShadingView& view) {
     }
     ImGui::TextDisabled("ambient, diffuse, specular");
     ImGui::EndGroup();
-    // The nine coefficients and the light's nine intensities.
-    if (picked) {  // the scene's own material and light: their products, as core found them
+}
+
+// The nine coefficients and the light's nine intensities: a picked pixel's products, as
+// core found them from the scene's own material and light; a free point's, editable.
+void coefficients(Session& session, ShadingView& view, const LightTerms& t, const Shading& sh, bool picked, float f) {
+    if (picked) {
         formulaText({"Ia*rho_a = " + format(t.ambient, 3), "Id*rho_d*lambert = " + format(t.diffuse, 3),
                      "Isp*rho_s*phong^f = " + format(t.specular, 3) + " (f = " + std::to_string(int(std::lround(f))) + ")",
                      "I = " + format(sh.sum, 3) + " (all lights), clamped: " + format(sh.color, 3)},
@@ -204,7 +208,35 @@ void shadingPanel(Session& session, ShadingView& view) {
     ImGui::ColorEdit3("Id", &view.light.diffuse.x, ImGuiColorEditFlags_Float);
     ImGui::ColorEdit3("Isp", &view.light.specular.x, ImGuiColorEditFlags_Float);
     textWrapped("I = Ia rho_a + Id rho_d lambert + Isp rho_s phong^f = (%.3f, %.3f, %.3f), each channel clamped to 1",
-                       sh.color.r, sh.color.g, sh.color.b);
+                sh.color.r, sh.color.g, sh.color.b);
+}
+
+}  // namespace
+
+void shadingPanel(Session& session, ShadingView& view) {
+    if (session.pickRevision() != view.pickSeen) view.pickSeen = session.pickRevision(), view.fromPixel = true;
+    std::string where;
+    float pickedF = view.f;
+    const Shading* picked = view.fromPixel ? pickedTerms(session, where, pickedF) : nullptr;
+    Shading sh = picked ? *picked : shadeAt(view);
+    const LightTerms& t = sh.lights[0];
+    float f = picked ? pickedF : view.f;
+    bool blinnsScene = picked && session.finalScene().convention == Convention::opengl;  // t.r is h, phong is m.h
+    if (picked) {
+        textWrapped("%s (light 0; click another pixel, or)", where.c_str());
+        sameLineIfFits(buttonWidth("free point"));
+        if (ImGui::SmallButton("free point")) view.fromPixel = false;
+        tip("Leave the picked pixel: place the light and the eye around P yourself");
+    }
+    const std::set<std::string>& marks = session.highlights;
+    pointControls(view, picked, f);
+    if (marks.count("f")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
+    readout(t, blinnsScene);
+    if (marks.count("lambert")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
+    crossSection(t, drawnPlane(t, picked != nullptr), f, blinnsScene, marks);
+    ImGui::SameLine();
+    channelBars(t, sh);
+    coefficients(session, view, t, sh, picked != nullptr, f);
 }
 
 }  // namespace rs::gui

@@ -578,28 +578,23 @@ void stageControls(Session& session, StageView& view) {
 
 }  // namespace
 
-void stagePanel(Session& session, StageView& view) {
-    const Scene& stage = session.stageScene();
-    if (!presentingLesson()) stageControls(session, view);  // (presenting: the stage alone, at its largest)
-    if (view.edit && !session.editable()) view.edit = false;
-    std::vector<ShapeNote> notes;
-    if (view.edit) notes = shapeNotes(session);
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.47f, 0.47f, 1));
-    for (const ShapeNote& n : notes) textWrapped("%s", n.text.c_str());
-    ImGui::PopStyleColor();
+namespace {
 
-    // During the light pass (Topic 4) the tiler fills the shadow buffer, not the image: the
-    // stage shows the buffer as it loads, in its own elements [i][j], and the records over it.
+// What the stage shows now, uploaded where it changed: during the light pass (Topic 4) the
+// tiler fills the shadow buffer, not the image, so the stage shows the buffer as it loads,
+// in its own elements [i][j] (lightPass), and the records over it. Its size in cells.
+glm::ivec2 shownFrame(Session& session, StageView& view, bool& lightPass) {
+    const Scene& stage = session.stageScene();
     const Timeline& t = session.timeline();
     std::int64_t step = session.step();
     int stageIndex = step >= 0 ? t.at(step).stage : -1;
-    bool lightPass = stageIndex >= 0 && t.stages()[std::size_t(stageIndex)].role == Role::shadowBuffer && session.shadowBuffer();
+    lightPass = stageIndex >= 0 && t.stages()[std::size_t(stageIndex)].role == Role::shadowBuffer && session.shadowBuffer();
     glm::ivec2 shape(stage.width, stage.height);
     if (lightPass) {
         shape = glm::ivec2(session.shadowBuffer()->width(), session.shadowBuffer()->height());
         if (view.lightShown != step || view.lightRevision != session.revision()) {
             DepthRange range = loadedDepthRange(*session.shadowBuffer());
-            view.lightFrame = t.frameAt(step, 1);
+            view.lightFrame = t.frameAt(step, t.target(Role::shadowBuffer));
             view.lightTexture.upload(shadowBufferImage(view.lightFrame, range.lo, range.hi));
             view.lightShown = step;
             view.lightRevision = session.revision();
@@ -610,6 +605,38 @@ void stagePanel(Session& session, StageView& view) {
         view.texture.upload(session.stageFrame().color);
         view.shown = session.frameRevision();
     }
+    return shape;
+}
+
+// Hovering names the pixel (or element) under the pointer, and any label left out.
+void hoverTip(const Canvas& c, const StageView& view, const Labels& labels, bool lightPass) {
+    ImGuiIO& io = ImGui::GetIO();
+    int x = int(std::floor((io.MousePos.x - c.origin.x) / c.cell));
+    int y = int(std::floor(c.size.y - (io.MousePos.y - c.origin.y) / c.cell));
+    if (x < 0 || y < 0 || x >= c.size.x || y >= c.size.y) return;
+    std::string text = lightPass ? "element [i][j] = [" + std::to_string(x) + "][" + std::to_string(y) + "], d = " +
+                                       std::to_string(view.lightFrame.depthAt(x, y) / double(kDepthFar))
+                                 : "pixel (x, ys) = (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+    if (!labels.dropped.empty()) {
+        text += "\nlabels left out where they would cover another:";
+        for (const std::string& l : labels.dropped) text += " " + l + ";";
+    }
+    ImGui::SetTooltip("%s", text.c_str());
+}
+
+}  // namespace
+
+void stagePanel(Session& session, StageView& view) {
+    if (!presentingLesson()) stageControls(session, view);  // (presenting: the stage alone, at its largest)
+    if (view.edit && !session.editable()) view.edit = false;
+    std::vector<ShapeNote> notes;
+    if (view.edit) notes = shapeNotes(session);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.47f, 0.47f, 1));
+    for (const ShapeNote& n : notes) textWrapped("%s", n.text.c_str());
+    ImGui::PopStyleColor();
+
+    bool lightPass = false;
+    glm::ivec2 shape = shownFrame(session, view, lightPass);
     ImVec2 size = ImGui::GetContentRegionAvail();
     if (size.x < 8 || size.y < 8 || shape.x <= 0 || shape.y <= 0) return;
     ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -646,22 +673,7 @@ void stagePanel(Session& session, StageView& view) {
     d->PopClipRect();
     zoomAndPan(view, center, onHandle);
     view.hiddenLabels = labels.dropped;
-    // Hovering names the pixel under the pointer, and any label left out.
-    ImGuiIO& io = ImGui::GetIO();
-    if (ImGui::IsItemHovered() && !onHandle) {
-        int x = int(std::floor((io.MousePos.x - c.origin.x) / c.cell));
-        int y = int(std::floor(c.size.y - (io.MousePos.y - c.origin.y) / c.cell));
-        if (x >= 0 && y >= 0 && x < c.size.x && y < c.size.y) {
-            std::string text = lightPass ? "element [i][j] = [" + std::to_string(x) + "][" + std::to_string(y) + "], d = " +
-                                               std::to_string(view.lightFrame.depthAt(x, y) / double(kDepthFar))
-                                         : "pixel (x, ys) = (" + std::to_string(x) + ", " + std::to_string(y) + ")";
-            if (!labels.dropped.empty()) {
-                text += "\nlabels left out where they would cover another:";
-                for (const std::string& l : labels.dropped) text += " " + l + ";";
-            }
-            ImGui::SetTooltip("%s", text.c_str());
-        }
-    }
+    if (ImGui::IsItemHovered() && !onHandle) hoverTip(c, view, labels, lightPass);
 }
 
 }  // namespace rs::gui

@@ -116,26 +116,71 @@ void fgPlot(ImDrawList* d, ImVec2 p0, float side, const ScanlineRecord& s, const
 
 }  // namespace
 
-void texturePanel(Session& session, TextureView& view) {
+namespace {
+
+// The texture the panel shows: the current polygon's, else the scene's first (null: none),
+// uploaded where it changed.
+const Texture* shownTexture(const Session& session, TextureView& view, const PolygonRecord* p) {
     const Scene& scene = session.stageScene();
-    const Timeline& t = session.timeline();
-    std::int64_t step = session.step();
-    StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
-    const PolygonRecord* p = info.polygon >= 0 ? &t.polygons()[std::size_t(info.polygon)] : nullptr;
-    // The texture: the current polygon's, else the scene's first.
     int index = scene.textures.empty() ? -1 : 0;
     if (p && p->object >= 0 && scene.objects[std::size_t(p->object)].texture.texture >= 0)
         index = scene.objects[std::size_t(p->object)].texture.texture;
-    if (index < 0) {
-        textWrapped("This scene has no textures. Open textured-cube or topic3-textures from the example scenes.");
-        return;
-    }
+    if (index < 0) return nullptr;
     const Texture& texture = scene.textures[std::size_t(index)];
     if (view.shown != index || view.revision != session.revision()) {
         view.texture.upload(textureImage(texture));
         view.shown = index;
         view.revision = session.revision();
     }
+    return &texture;
+}
+
+// Over the picture (at p0, `scale` screen pixels a texel): the scan line's (s, t) from edge
+// to edge, the span's pixels so far as dots, each where its fragment record read, and the
+// current pixel's texel in red. The last pixel drawn.
+int samplesOnLine(const Timeline& t, const StepInfo& info, const ScanlineRecord& s, const Texture& texture, ImVec2 p0,
+                  float scale) {
+    ImVec2 size(texture.columns * scale, texture.rows * scale);
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    // Texture space (s, t) to the screen, wrapped into the picture (repeat shows the fraction).
+    auto toScreen = [&](glm::vec2 st) {
+        glm::vec2 f(repeatFraction(st.x), repeatFraction(st.y));
+        return ImVec2(p0.x + f.x * size.x, p0.y + (1 - f.y) * size.y);
+    };
+    d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
+    // Lt: from (sleft, tleft) to (sright, tright), drawn when it stays inside one copy
+    // of the texture (a repeated texture's line crosses several: then only the dots).
+    glm::vec2 stleft = s.left.vec2(s.layout, Slot::texcoord), stright = s.right.vec2(s.layout, Slot::texcoord);
+    bool oneTile = std::floor(stleft.x) == std::floor(stright.x) && std::floor(stleft.y) == std::floor(stright.y);
+    if (oneTile) d->AddLine(toScreen(stleft), toScreen(stright), IM_COL32(255, 220, 60, 200), 1.5f);
+    int last = info.kind == StepKind::pixel && info.pixel >= 0 ? t.pixels()[std::size_t(info.pixel)].x : s.xleft - 1;
+    // (A span's pixel records are consecutive, the current one last.)
+    auto fragmentAt = [&](int x) { return t.side(info.pixel - (last - x)); };
+    for (int x = s.xleft; x <= last; ++x)
+        if (std::optional<FragmentRecord> f = fragmentAt(x)) d->AddCircleFilled(toScreen(f->vec2(Slot::texcoord)), 2.5f, IM_COL32(80, 220, 255, 255));
+    std::optional<FragmentRecord> current = last >= s.xleft ? fragmentAt(last) : std::nullopt;
+    if (current && current->texel.x >= 0) {
+        glm::ivec2 texel(current->texel);
+        ImVec2 a(p0.x + texel.x * scale, p0.y + (texture.rows - 1 - texel.y) * scale);
+        d->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(a.x + scale + 2, a.y + scale + 2), IM_COL32(255, 60, 60, 255), 0, 0, 2);
+    }
+    d->PopClipRect();
+    return last;
+}
+
+}  // namespace
+
+void texturePanel(Session& session, TextureView& view) {
+    const Timeline& t = session.timeline();
+    std::int64_t step = session.step();
+    StepInfo info = step >= 0 ? t.at(step) : StepInfo{};
+    const PolygonRecord* p = info.polygon >= 0 ? &t.polygons()[std::size_t(info.polygon)] : nullptr;
+    const Texture* shown = shownTexture(session, view, p);
+    if (!shown) {
+        textWrapped("This scene has no textures. Open textured-cube or topic3-textures from the example scenes.");
+        return;
+    }
+    const Texture& texture = *shown;
     // The picture, with the f-g plot beside or below it on a textured scan line.
     bool onLine = p && p->textured && info.scanline >= 0 && info.kind != StepKind::polygon;
     ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -149,47 +194,22 @@ void texturePanel(Session& session, TextureView& view) {
     ImVec2 p0 = ImGui::GetCursorScreenPos(), size(texture.columns * scale, texture.rows * scale);
     ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), size);
     notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
-    ImDrawList* d = ImGui::GetWindowDrawList();
-    // Texture space (s, t) to the screen, wrapped into the picture (repeat shows the fraction).
-    auto toScreen = [&](glm::vec2 st) {
-        glm::vec2 f(repeatFraction(st.x), repeatFraction(st.y));
-        return ImVec2(p0.x + f.x * size.x, p0.y + (1 - f.y) * size.y);
-    };
     if (onLine) {
         const ScanlineRecord& s = t.scanlines()[std::size_t(info.scanline)];
-        d->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
-        // Lt: from (sleft, tleft) to (sright, tright), drawn when it stays inside one copy
-        // of the texture (a repeated texture's line crosses several: then only the dots).
-        glm::vec2 stleft = s.left.vec2(s.layout, Slot::texcoord), stright = s.right.vec2(s.layout, Slot::texcoord);
-        bool oneTile = std::floor(stleft.x) == std::floor(stright.x) && std::floor(stleft.y) == std::floor(stright.y);
-        if (oneTile) d->AddLine(toScreen(stleft), toScreen(stright), IM_COL32(255, 220, 60, 200), 1.5f);
-        int last = info.kind == StepKind::pixel && info.pixel >= 0 ? t.pixels()[std::size_t(info.pixel)].x : s.xleft - 1;
-        // The span's pixels so far, each as its fragment record keeps it (a span's pixel
-        // records are consecutive, the current one last).
-        auto fragmentAt = [&](int x) { return t.side(info.pixel - (last - x)); };
-        for (int x = s.xleft; x <= last; ++x)
-            if (std::optional<FragmentRecord> f = fragmentAt(x)) d->AddCircleFilled(toScreen(f->vec2(Slot::texcoord)), 2.5f, IM_COL32(80, 220, 255, 255));
-        std::optional<FragmentRecord> current = last >= s.xleft ? fragmentAt(last) : std::nullopt;
-        if (current && current->texel.x >= 0) {
-            glm::ivec2 texel(current->texel);
-            ImVec2 a(p0.x + texel.x * scale, p0.y + (texture.rows - 1 - texel.y) * scale);
-            d->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(a.x + scale + 2, a.y + scale + 2), IM_COL32(255, 60, 60, 255), 0, 0, 2);
-        }
-        d->PopClipRect();
+        int last = samplesOnLine(t, info, s, texture, p0, scale);
         ImVec2 q0 = beside ? ImVec2(p0.x + size.x + 10, p0.y) : ImVec2(p0.x, p0.y + size.y + 10);
-        fgPlot(d, q0, plot, s, *p, std::max(last, s.xleft));
+        fgPlot(ImGui::GetWindowDrawList(), q0, plot, s, *p, std::max(last, s.xleft));
         notePicture(q0, ImVec2(q0.x + plot, q0.y + plot));
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("dots: each pixel's (s, t) on this scan line so far; red: the texel read; line: (sleft, tleft) to (sright, tright)");
-    } else {
-        textWrapped("%s, %d x %d texels; on a textured scan line: its samples, and the f-g plot", texture.name.c_str(),
-                    texture.columns, texture.rows);
-    }
-    if (onLine) {  // under the picture and the plot, wherever the plot went
+        // Under the picture and the plot, wherever the plot went.
         float bottom = beside ? std::max(size.y, plot) : size.y + 10 + plot;
         ImGui::SetCursorScreenPos(ImVec2(p0.x, p0.y + bottom + ImGui::GetStyle().ItemSpacing.y));
         ImGui::Dummy(ImVec2(1, 1));
         ImGui::Text("%s, %d x %d texels", texture.name.c_str(), texture.columns, texture.rows);
+    } else {
+        textWrapped("%s, %d x %d texels; on a textured scan line: its samples, and the f-g plot", texture.name.c_str(),
+                    texture.columns, texture.rows);
     }
     if (!presentingLesson() && ImGui::CollapsingHeader("stepping, filter, decal or modulate") && textureControls(session))
         session.changed();  // (presenting: the picture alone)
