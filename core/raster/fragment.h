@@ -93,7 +93,7 @@ inline glm::vec3 phongColor(const FragmentSettings& s, const RasterPolygon& poly
 
 // The shaded color c for this pixel, by the scene's shading mode, and (kept apart) its
 // specular part; in the shadow buffer's shadow, ambient light only.
-[[gnu::always_inline]] inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
+inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
                              bool shadowed, glm::vec3& m, glm::vec3& specular) {
     switch (s.shading) {
         case ShadingMode::flat:
@@ -111,7 +111,7 @@ inline glm::vec3 phongColor(const FragmentSettings& s, const RasterPolygon& poly
 
 // A textured face: texture(s, t) (into read), then decal (the texture's color) or
 // modulate (it scales c). texel is the texel nearest filtering read ([c][r]), or -1.
-[[gnu::always_inline]] inline glm::vec3 texturedColor(const FragmentSettings& s, const RasterPolygon& polygon, glm::vec2 st, glm::vec3 c,
+inline glm::vec3 texturedColor(const FragmentSettings& s, const RasterPolygon& polygon, glm::vec2 st, glm::vec3 c,
                                glm::i16vec2& texel, glm::vec3& read) {
     const TextureUse& use = polygon.texture;
     if (use.texture < 0 || !s.textures || use.texture >= int(s.textures->size())) return c;
@@ -141,8 +141,8 @@ inline const Texture* decalTexture(const FragmentSettings& s, const RasterPolygo
 // against the loaded buffer, core/shadow/), the shaded color, the texture read and its
 // blend (Topic 7), and the specular part kept apart added last. The depth test is the
 // tiler's (a raster rule), before or after.
-// (Always inlined: on the fast path only the color is used, and the rest is never stored.)
-[[gnu::always_inline]] inline FragmentOut fragment(const FragmentSettings& s, const RasterPolygon& polygon,
+
+inline FragmentOut fragment(const FragmentSettings& s, const RasterPolygon& polygon,
                                                    const FragmentIn& in) {
     FragmentOut out;
     if (s.shadowBuffer && in.layout->has(Slot::lightClip)) {

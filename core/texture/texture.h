@@ -103,7 +103,8 @@ inline glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap
 }
 
 // Texel (c, r)'s color, 0..1 per channel.
-inline glm::vec3 texelColor(const Texture& texture, glm::ivec2 i) {
+// (Always inlined: the fast path reads one per pixel of a decal face.)
+[[gnu::always_inline]] inline glm::vec3 texelColor(const Texture& texture, glm::ivec2 i) {
     if (i.x < 0) return kPastTheArray;
     return glm::vec3(texture.texel(i.x, i.y)) / 255.0f;
 }
