@@ -85,7 +85,7 @@ TEST(Specular, TheTextbookKeepsItApartByDefaultOpenGLDoesNot) {
 }
 
 // The records keep both parts: each vertex's color is the primary, 0.8, and its specular
-// 0.2; the scan line's specular at a pixel (spanSpecularAt) is 0.2, and the pixel's bytes
+// 0.2; the scan line's specular at a pixel (spanValuesAt, its specular slot) is 0.2, and the pixel's bytes
 // are texture * color + specular, as the values panel prints them.
 TEST(Specular, TheRecordsKeepBothParts) {
     Scene s = headOn(Convention::opengl, ShadingMode::gouraud);
