@@ -319,5 +319,24 @@ assert set(b['megapixelsPerSecond']) == {'core','coreThreads','recorder','llvmpi
 assert all(v > 0 for v in b['megapixelsPerSecond'].values())
 assert b['recorder']['bytesPerPixelRecord'] <= 32 and b['recorder']['pixelRecords'] > 0" "$work/out"
 
+# bench --suite: the classes asked for, each timed on core (1 and 2 threads) and llvmpipe.
+check bench-suite 0 "$cli" bench --suite --only slivers full-screen-quad --frames 1
+expect bench-suite-json python3 -c "
+import json,sys
+b=json.load(open(sys.argv[1]))
+assert [r['class'] for r in b['suite']] == ['slivers', 'full-screen-quad'], b['suite']
+for r in b['suite']:
+    assert set(r['medianMilliseconds']) == {'core1','core2','llvmpipe1','llvmpipeDefault'}
+    assert all(v > 0 for v in r['medianMilliseconds'].values())
+    ms, q = r['medianMilliseconds'], r['ratios']
+    assert abs(q['core1OverLlvmpipe1'] - ms['llvmpipe1'] / ms['core1']) < 1e-9
+    assert abs(q['core2OverCore1'] - ms['core1'] / ms['core2']) < 1e-9" "$work/out"
+check bench-suite-markdown 0 "$cli" bench --suite --only teapot --frames 1 --markdown
+expect bench-suite-table test "$(grep -c '^| teapot, Gouraud + depth, 1024 x 1024 | ' "$work/out")" = 1
+check bench-suite-unknown 1 "$cli" bench --suite --only no-such-class
+expect bench-suite-unknown-line one_line_error 'no class "no-such-class"'
+check bench-no-scene 1 "$cli" bench
+expect bench-no-scene-line one_line_error 'give a scene file (or --suite)'
+
 echo "$((checks - failures)) passed, $failures failed"
 [ "$failures" = 0 ]

@@ -2,12 +2,16 @@
 // second of core's fast path (on one thread, and on one per processor), of the
 // recorder, and of glref under OSMesa (llvmpipe) with
 // LP_NUM_THREADS=1 and with its default threads, all on the same scene in one run;
-// medians of N frames, and their ratios. One JSON object.
+// medians of N frames, and their ratios. One JSON object. With --suite, every class of
+// scene the speed work is judged on (docs/performance.md), each on core with one thread
+// and two and on llvmpipe with one and its default, in one table.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <functional>
+#include <cstdio>
 #include <iostream>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -18,6 +22,8 @@
 #include "app/cli/scene_options.h"
 #include "app/cli/verbs.h"
 #include "app/glref/osmesa_context.h"
+#include "core/io/files.h"
+#include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
 
 namespace rs::cli {
@@ -27,6 +33,9 @@ struct BenchOptions {
     SceneOptions scene;
     int frames = 20;  // frames timed per renderer (after 2 untimed warm-up frames)
     int budgetMB = int(kDefaultRecordingBudget >> 20);  // the recorder's memory budget
+    bool suite = false;              // --suite: every class of scene instead of one
+    std::vector<std::string> only;   // with --suite: only these classes
+    bool markdown = false;           // with --suite: a Markdown table instead of JSON
 };
 
 // The median time of one frame, in seconds.
@@ -74,6 +83,145 @@ double glrefSeconds(const Scene& scene, int frames, const char* threads) {
     if (got != sizeof seconds || seconds < 0) throw std::runtime_error("bench: the llvmpipe run failed");
     return seconds;
 }
+// A shipped scene, edited as JSON before it is read (a size, a resolution, segments).
+template <class Edit>
+Scene shipped(const std::string& file, Edit edit) {
+    std::string path = assetsDirectory() + "/scenes/" + file;
+    Json j = Json::parse(readTextFile(path, "scene"));
+    edit(j);
+    return parseScene(j.dump(), path);
+}
+Scene shipped(const std::string& file) {
+    return shipped(file, [](Json&) {});
+}
+
+// Screen polygons, given as triangles: corners (x, y) in pixels, a color each.
+Scene screenTriangles(int width, int height, const std::vector<std::array<double, 6>>& triangles) {
+    Json objects = Json::array();
+    std::size_t i = 0;
+    for (const auto& t : triangles) {
+        double r = double(i % 7) / 6, g = double(i % 5) / 4, b = double(i % 3) / 2;
+        objects.push_back(Json{{"shape", "screen"},
+                               {"vertices", Json::array({Json::array({t[0], t[1]}), Json::array({t[2], t[3]}),
+                                                         Json::array({t[4], t[5]})})},
+                               {"colors", Json::array({Json::array({r, g, b}), Json::array({g, b, r}),
+                                                       Json::array({b, r, g})})}});
+        ++i;
+    }
+    Json j{{"width", width}, {"height", height}, {"shading", "gouraud"}, {"objects", objects}};
+    return parseScene(j.dump(), assetsDirectory() + "/scenes/suite.json");
+}
+
+// 2,000 slivers 1.5 pixels wide and 150 tall, across a 640 x 480 image.
+Scene slivers() {
+    std::vector<std::array<double, 6>> t;
+    for (int i = 0; i < 2000; ++i) {
+        double x = 10 + (i * 37) % 600 + 0.25 * (i % 4), y = 10 + (i * 53) % 310;
+        t.push_back({x, y, x + 1.5, y, x + 0.75, y + 150});
+    }
+    return screenTriangles(640, 480, t);
+}
+
+// 100,000 small triangles (sides up to 6 pixels), at random (a fixed seed) over 1024 x 1024.
+Scene smallTriangles() {
+    std::mt19937 random(26);
+    std::uniform_real_distribution<double> at(0, 1018), side(1, 6);
+    std::vector<std::array<double, 6>> t;
+    for (int i = 0; i < 100000; ++i) {
+        double x = at(random), y = at(random);
+        t.push_back({x, y, x + side(random), y + side(random) * 0.3, x + side(random) * 0.4, y + side(random)});
+    }
+    return screenTriangles(1024, 1024, t);
+}
+
+// A quad seen in perspective, tilted, filling all 1024 x 1024 pixels (two triangles).
+Scene fullScreenQuad() {
+    Json j{{"width", 1024}, {"height", 1024}, {"shading", "gouraud"},
+           {"camera", Json{{"eye", {0, 0, 1}}, {"look", {0, 0, 0}}, {"up", {0, 1, 0}}, {"viewAngle", 90}}},
+           {"objects", Json::array({Json{{"shape", "quad"}, {"scale", 6}, {"rotate", {25, 1, 0, 0}},
+                                         {"color", {0.8, 0.5, 0.2}}}})}};
+    return parseScene(j.dump(), assetsDirectory() + "/scenes/suite.json");
+}
+
+// The classes of scene the speed work is judged on (issue 26), each made when it is timed.
+struct SuiteScene {
+    const char* name;  // for --only
+    const char* what;  // for the table
+    std::function<Scene()> make;
+};
+
+std::vector<SuiteScene> suiteScenes() {
+    auto size = [](int w, int h) { return [w, h](Json& j) { j["width"] = w, j["height"] = h; }; };
+    auto resolution = [](int n) { return [n](Json& j) { j["shadows"]["resolution"] = n; }; };
+    return {
+        {"teapot", "teapot, Gouraud + depth, 1024 x 1024", [=] { return shipped("teapot.json", size(1024, 1024)); }},
+        {"slivers", "2,000 slivers 1.5 px wide, 640 x 480", slivers},
+        {"small-triangles", "100,000 small random triangles, 1024 x 1024", smallTriangles},
+        {"full-screen-quad", "a full-screen perspective quad, 1024 x 1024", fullScreenQuad},
+        {"textured-cube", "textured cube (decal, nearest), 640 x 480", [] { return shipped("textured-cube.json"); }},
+        {"textured-cube-modulate", "textured cube, modulate + specular apart",
+         [] { return shipped("textured-cube-modulate.json"); }},
+        {"topic3", "Topic 3's scene", [] { return shipped("topic3-textures.json"); }},
+        {"sphere-128", "lit sphere, 128 segments, 640 x 480", [] {
+             return shipped("lit-sphere.json", [](Json& j) {
+                 j["width"] = 640, j["height"] = 480;
+                 j["objects"][0]["segments"] = 128;
+             });
+         }},
+        {"shadow-buffer-2048", "shadow buffer scene, buffer 2048", [=] { return shipped("shadow-buffer.json", resolution(2048)); }},
+        {"shadow-buffer-4096", "shadow buffer scene, buffer 4096", [=] { return shipped("shadow-buffer.json", resolution(4096)); }},
+    };
+}
+
+// Each class asked for (all, or --only's), timed: core on one thread and on two, llvmpipe
+// on one and on its default threads; one JSON object, or a Markdown table.
+int runSuite(const BenchOptions& o) {
+    std::vector<SuiteScene> all = suiteScenes(), chosen;
+    for (const std::string& name : o.only) {
+        auto it = std::find_if(all.begin(), all.end(), [&](const SuiteScene& s) { return name == s.name; });
+        if (it == all.end()) {
+            std::string names;
+            for (const SuiteScene& s : all) names += (names.empty() ? "" : ", ") + std::string(s.name);
+            throw std::runtime_error("bench --only: no class \"" + name + "\" (there are: " + names + ")");
+        }
+        chosen.push_back(*it);
+    }
+    if (o.only.empty()) chosen = all;
+    const char* userThreads = std::getenv("LP_NUM_THREADS");
+    std::string keep = userThreads ? userThreads : "";
+    Json rows = Json::array();
+    for (const SuiteScene& c : chosen) {
+        std::fprintf(stderr, "bench --suite: %s\n", c.what);
+        Scene scene = c.make();
+        double one = medianSeconds(o.frames, [&] { render(scene, 1); });
+        double two = medianSeconds(o.frames, [&] { render(scene, 2); });
+        double glOne = glrefSeconds(scene, o.frames, "1");
+        double glDefault = glrefSeconds(scene, o.frames, userThreads ? keep.c_str() : nullptr);
+        rows.push_back(Json{{"class", c.name},
+                            {"what", c.what},
+                            {"size", Json::array({scene.width, scene.height})},
+                            {"medianMilliseconds", Json{{"core1", one * 1e3}, {"core2", two * 1e3},
+                                                        {"llvmpipe1", glOne * 1e3}, {"llvmpipeDefault", glDefault * 1e3}}},
+                            // Speed-ups: above 1, the first is the faster.
+                            {"ratios", Json{{"core1OverLlvmpipe1", glOne / one}, {"core2OverLlvmpipe1", glOne / two},
+                                            {"core2OverLlvmpipeDefault", glDefault / two}, {"core2OverCore1", one / two}}}});
+    }
+    if (!o.markdown) {
+        Json j{{"frames", o.frames}, {"hardwareThreads", std::thread::hardware_concurrency()}, {"suite", rows}};
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    std::printf("| scene | core 1T | core 2T | llvmpipe 1T | llvmpipe default | core 1T / llvmpipe 1T | core 2T / 1T |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (const Json& r : rows) {
+        const Json &ms = r["medianMilliseconds"], &q = r["ratios"];
+        std::printf("| %s | %.2f ms | %.2f ms | %.2f ms | %.2f ms | %.2f | %.2f |\n", r["what"].get<std::string>().c_str(),
+                    ms["core1"].get<double>(), ms["core2"].get<double>(), ms["llvmpipe1"].get<double>(),
+                    ms["llvmpipeDefault"].get<double>(), q["core1OverLlvmpipe1"].get<double>(), q["core2OverCore1"].get<double>());
+    }
+    return 0;
+}
+
 }  // namespace
 
 Action addBenchVerb(CLI::App& app) {
@@ -83,7 +231,20 @@ Action addBenchVerb(CLI::App& app) {
     verb->add_option("--frames", options->frames, "Frames timed per renderer (median reported)")->check(CLI::Range(1, 10000));
     verb->add_option("--budget", options->budgetMB, "Memory the recorder may take, in MB (default 2048)")
         ->check(CLI::Range(1, 1 << 20));
+    verb->get_option("scene")->required(false);
+    verb->add_flag("--suite", options->suite, "Every class of scene (docs/performance.md) instead of one: core on 1 and 2 "
+                   "threads, llvmpipe on 1 and its default, one table");
+    verb->add_option("--only", options->only, "With --suite: only these classes (teapot, slivers, small-triangles, "
+                     "full-screen-quad, textured-cube, textured-cube-modulate, topic3, sphere-128, shadow-buffer-2048, "
+                     "shadow-buffer-4096)");
+    verb->add_flag("--markdown", options->markdown, "With --suite: a Markdown table instead of JSON");
     return [options]() {
+        if (options->suite) {
+            if (!options->scene.scene.empty()) throw std::runtime_error("bench: give a scene file or --suite, not both");
+            return runSuite(*options);
+        }
+        if (!options->only.empty() || options->markdown) throw std::runtime_error("bench: --only and --markdown go with --suite");
+        if (options->scene.scene.empty()) throw std::runtime_error("bench: give a scene file (or --suite)");
         Scene scene = loadWithOptions(options->scene);
         const char* userThreads = std::getenv("LP_NUM_THREADS");
         std::string keep = userThreads ? userThreads : "";
