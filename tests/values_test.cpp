@@ -41,9 +41,10 @@ TEST(Values, PerspectiveDivideByHand) {
     Values mid = divided(lerp(premultiplied(a, 1.0, layout), premultiplied(b, 1.0 / 3.0, layout), 0.5, layout), layout);
     EXPECT_NEAR(mid.q, 2.0 / 3.0, 1e-15);
     EXPECT_NEAR(mid.vec3(layout, Slot::color).x, 0.25, 1e-15);
-    // increment and advanced: 4 steps of (b - a) / 4 from a reach b.
-    Values inc = increment(a, b, 0.25, layout);
-    EXPECT_NEAR(advanced(a, inc, 4, layout).vec3(layout, Slot::color).y, 1.0, 1e-15);
+    // increment and valuesAt: 4 steps of (b - a) / 4 from a reach b.
+    Values inc = increment(a, b, 0.25, layout), at4;
+    valuesAt(a, inc, 4, layout, at4);
+    EXPECT_NEAR(at4.vec3(layout, Slot::color).y, 1.0, 1e-15);
 }
 
 TEST(Values, PlanesThroughThreeCornersGiveTheirValuesBack) {

@@ -83,6 +83,13 @@ double glrefSeconds(const Scene& scene, int frames, const char* threads) {
     if (got != sizeof seconds || seconds < 0) throw std::runtime_error("bench: the llvmpipe run failed");
     return seconds;
 }
+// llvmpipe with its default threads: the user's LP_NUM_THREADS where one is set, else Mesa's own.
+double glrefDefaultSeconds(const Scene& scene, int frames) {
+    const char* user = std::getenv("LP_NUM_THREADS");
+    std::string keep = user ? user : "";
+    return glrefSeconds(scene, frames, user ? keep.c_str() : nullptr);
+}
+
 // A shipped scene, edited as JSON before it is read (a size, a resolution, segments).
 template <class Edit>
 Scene shipped(const std::string& file, Edit edit) {
@@ -187,8 +194,6 @@ int runSuite(const BenchOptions& o) {
         chosen.push_back(*it);
     }
     if (o.only.empty()) chosen = all;
-    const char* userThreads = std::getenv("LP_NUM_THREADS");
-    std::string keep = userThreads ? userThreads : "";
     Json rows = Json::array();
     for (const SuiteScene& c : chosen) {
         std::fprintf(stderr, "bench --suite: %s\n", c.what);
@@ -196,7 +201,7 @@ int runSuite(const BenchOptions& o) {
         double one = medianSeconds(o.frames, [&] { render(scene, 1); });
         double two = medianSeconds(o.frames, [&] { render(scene, 2); });
         double glOne = glrefSeconds(scene, o.frames, "1");
-        double glDefault = glrefSeconds(scene, o.frames, userThreads ? keep.c_str() : nullptr);
+        double glDefault = glrefDefaultSeconds(scene, o.frames);
         rows.push_back(Json{{"class", c.name},
                             {"what", c.what},
                             {"size", Json::array({scene.width, scene.height})},
@@ -246,8 +251,6 @@ Action addBenchVerb(CLI::App& app) {
         if (!options->only.empty() || options->markdown) throw std::runtime_error("bench: --only and --markdown go with --suite");
         if (options->scene.scene.empty()) throw std::runtime_error("bench: give a scene file (or --suite)");
         Scene scene = loadWithOptions(options->scene);
-        const char* userThreads = std::getenv("LP_NUM_THREADS");
-        std::string keep = userThreads ? userThreads : "";
         double megapixels = double(scene.width) * scene.height / 1e6;
         std::size_t pixelRecords = 0, checkpoints = 0;
 
@@ -266,7 +269,7 @@ Action addBenchVerb(CLI::App& app) {
         pixelRecords = timeline.pixels().size();
         checkpoints = timeline.checkpointCount();
         double glOne = glrefSeconds(scene, options->frames, "1");
-        double glDefault = glrefSeconds(scene, options->frames, userThreads ? keep.c_str() : nullptr);
+        double glDefault = glrefDefaultSeconds(scene, options->frames);
 
         auto mps = [&](double seconds) { return megapixels / seconds; };
         Json j{{"scene", options->scene.scene},

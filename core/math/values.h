@@ -146,16 +146,6 @@ inline Values weighted(const Values& a, double s, const Values& b, double t, con
     return r;
 }
 
-// v moved k steps: v + k * inc (the notes' c += colorinc, taken k times at once, so a
-// long span does not drift).
-inline Values advanced(const Values& v, const Values& inc, double k, const ValueLayout& layout) {
-    Values r;
-    r.z = v.z + k * inc.z;
-    r.q = v.q + k * inc.q;
-    for (int i = 0; i < layout.count; ++i) r.a[i] = v.a[i] + k * inc.a[i];
-    return r;
-}
-
 // A corner's values, ready to lerp: each slot times q = 1/w (q = 1: screen-linear).
 inline Values premultiplied(const Values& v, double q, const ValueLayout& layout) {
     Values r = v;
@@ -172,8 +162,9 @@ inline Values divided(const Values& v, const ValueLayout& layout) {
     return r;
 }
 
-// A span's values at pixel k, divided by q: divided(advanced(start, inc, k)), written
-// into v's first layout.count numbers (and z, q) with nothing else touched.
+// A span's values at pixel k: start + k inc (the notes' c += colorinc, taken k times at
+// once, so a long span does not drift), divided by its q, written into v's first
+// layout.count numbers (and z, q) with nothing else touched.
 inline void valuesAt(const Values& start, const Values& inc, int k, const ValueLayout& layout, Values& v) {
     double dk = double(k);
     v.z = start.z + dk * inc.z;
