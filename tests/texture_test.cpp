@@ -3,6 +3,10 @@
 // bilinear reading, and the procedural textures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "core/image/image.h"
 #include "core/texture/procedural.h"
 #include "core/texture/texture.h"
 
@@ -94,6 +98,40 @@ TEST(Texture, LargeCoordinatesKeepFewBitsOfTheirFraction) {
 
 // Bilinear: a black and a white texel; at the first's center black, half way white and
 // black in equal parts; at s = 0 repeat mixes in the last texel, clamp does not.
+// Nearest filtering's index in integers (a mask for a power-of-two side) against its
+// definition, floor(s n) mod n (repeat) or min(floor(s n), n - 1) on s clamped (clamp),
+// worked in double with std::floor and std::fmod: the same texel across s from -40 to 40
+// (texel edges, negatives, both kinds of side) and at the edges of the integer route.
+TEST(Texture, NearestIndexInIntegersIsTheFloorAndWrap) {
+    auto reference = [](float s, int n, TextureWrap wrap) {
+        if (wrap == TextureWrap::clamp) return int(std::min(std::floor(std::clamp(double(s), 0.0, 1.0) * n), double(n - 1)));
+        double m = std::fmod(std::floor(double(s) * n), double(n));
+        return int(m < 0 ? m + n : m);
+    };
+    for (int n : {1, 3, 64, 256, 600})
+        for (TextureWrap wrap : {TextureWrap::repeat, TextureWrap::clamp}) {
+            Texture t = numbered(n, 5);
+            for (int i = -40 * 1024; i <= 40 * 1024; ++i) {
+                float s = float(i) / 1024.0f;
+                for (float v : {s, std::nextafter(s, -100.0f), std::nextafter(s, 100.0f)})
+                    ASSERT_EQ(nearestTexel(t, {v, 0.5f}, wrap).x, reference(v, n, wrap)) << "s = " << v << ", n = " << n;
+            }
+            for (float big : {1e13f, -1e13f, 3e15f, -3e15f, 1e30f, -1e30f})
+                EXPECT_EQ(nearestTexel(t, {big, 0.5f}, wrap).x, reference(big, n, wrap)) << "s = " << big << ", n = " << n;
+        }
+}
+
+// The decal fast path copies a texel's bytes: the bytes toByte makes of texelColor, for
+// every byte, and past the notes' array.
+TEST(Texture, TexelBytesAreTheRoundedTexelColor) {
+    Texture t = numbered(256, 256);
+    for (int c = 0; c < 256; ++c) {
+        glm::vec3 color = texelColor(t, {c, 255 - c});
+        EXPECT_EQ(texelBytes(t, {c, 255 - c}), glm::u8vec3(toByte(color.r), toByte(color.g), toByte(color.b)));
+    }
+    EXPECT_EQ(texelBytes(t, {-1, -1}), glm::u8vec3(toByte(kPastTheArray.r), toByte(kPastTheArray.g), toByte(kPastTheArray.b)));
+}
+
 TEST(Texture, BilinearWeighsTheFourNearestTexels) {
     Texture t;
     t.columns = 2;

@@ -221,8 +221,8 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, i
             depthChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3) {
                 if (!chunk.passed[k]) continue;
-                glm::vec3 c = texelColor(*decal, nearestTexel(*decal, texcoordAt(span, k0 + k), polygon.texture.wrap));
-                p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
+                glm::u8vec3 c = texelBytes(*decal, nearestTexel(*decal, texcoordAt(span, k0 + k), polygon.texture.wrap));
+                p[0] = c.r, p[1] = c.g, p[2] = c.b;
             }
         } else if (s.shading == ShadingMode::gouraud && !general) {
             gouraudChunk(span.kernel, k0, n, storedHere, chunk);

@@ -69,12 +69,15 @@ float repeatFraction(float s);
 // One axis: the index of n that whole number i (a floor, in texels) falls in, wrapped.
 // Repeat is i mod n, in integers where i fits them exactly (the same number fmod gives,
 // at a fraction of its cost: the textured fast path takes it once a pixel).
+// (A side that is a power of two, as most are, wraps with a mask: the same number.)
+inline int wrapInteger(std::int64_t i, int n) {
+    if ((n & (n - 1)) == 0) return int(i & (n - 1));
+    std::int64_t m = i % n;
+    return int(m < 0 ? m + n : m);
+}
 inline int wrapIndex(double i, int n, TextureWrap wrap) {
     if (wrap == TextureWrap::clamp) return int(std::clamp(i, 0.0, double(n - 1)));
-    if (std::abs(i) < 4.5e15) {
-        std::int64_t m = std::int64_t(i) % n;
-        return int(m < 0 ? m + n : m);
-    }
+    if (std::abs(i) < 4.5e15) return wrapInteger(std::int64_t(i), n);
     double m = std::fmod(i, double(n));
     return int(m < 0 ? m + n : m);
 }
@@ -98,8 +101,18 @@ inline glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap
         if (!std::isfinite(f.x) || !std::isfinite(f.y)) return {-1, -1};
         return notesArrayRead(glm::ivec2(int(f.x), int(f.y)), C, R);
     }
-    double c = std::floor(texelCoordinate(st.x, C, wrap)), r = std::floor(texelCoordinate(st.y, R, wrap));
-    return glm::ivec2(wrapIndex(c, C, wrap), wrapIndex(r, R, wrap));
+    double c = texelCoordinate(st.x, C, wrap), r = texelCoordinate(st.y, R, wrap);
+    if (std::abs(c) < 4.5e15 && std::abs(r) < 4.5e15) {
+        // floor in integers (the truncation is exact, one less below zero); clamp's
+        // coordinates are within 0..n, so the index is n - 1 at most.
+        std::int64_t ic = std::int64_t(c), ir = std::int64_t(r);
+        ic -= double(ic) > c;
+        ir -= double(ir) > r;
+        if (wrap == TextureWrap::clamp)
+            return glm::ivec2(int(std::min<std::int64_t>(ic, C - 1)), int(std::min<std::int64_t>(ir, R - 1)));
+        return glm::ivec2(wrapInteger(ic, C), wrapInteger(ir, R));
+    }
+    return glm::ivec2(wrapIndex(std::floor(c), C, wrap), wrapIndex(std::floor(r), R, wrap));
 }
 
 // Texel (c, r)'s color, 0..1 per channel.
@@ -107,6 +120,13 @@ inline glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap
 [[gnu::always_inline]] inline glm::vec3 texelColor(const Texture& texture, glm::ivec2 i) {
     if (i.x < 0) return kPastTheArray;
     return glm::vec3(texture.texel(i.x, i.y)) / 255.0f;
+}
+
+// The same texel as the bytes a pixel gets (toByte of texelColor: a byte over 255 rounds
+// back to itself), for the decal fast path, which copies them.
+[[gnu::always_inline]] inline glm::u8vec3 texelBytes(const Texture& texture, glm::ivec2 i) {
+    if (i.x < 0) return glm::u8vec3(255, 0, 255);  // kPastTheArray
+    return texture.texel(i.x, i.y);
 }
 
 // texture(s, t): the color read at (s, t), 0..1 per channel.
