@@ -145,7 +145,7 @@ TEST(Timeline, StepsThroughASecondTargetAndBack) {
         r.setOldDepth(fb.depthAt(x, y));
         if (fb.hasColor()) std::copy_n(c.data(), 3, fb.pixel(x, y));
         fb.depthAt(x, y) = depth;
-        t.commitPixel(live, FragmentRecord{});
+        t.commitPixel(live);
     };
     // Stage 0 loads the depth-only target twice over (9,600 records: two checkpoints),
     // every element ending at depth 7; stage 1 paints the image's bottom row.

@@ -37,15 +37,20 @@ struct PixelProbe {
     int targetNow = 0;
     PolygonRecord polygonNow;
     ScanlineRecord scanlineNow;
-    void stage(const StageRecord& s) { targetNow = s.target; }
+    StageRecord stageNow;
+    void stage(const StageRecord& s) { targetNow = s.target, stageNow = s; }
     void vertex(const VertexRecord&) {}
     void projection(const ProjectionRecord&) {}
     void polygon(const PolygonRecord& r) { polygonNow = r; }
     void scanline(const ScanlineRecord& r) { scanlineNow = r; }
     PixelRecord slot;
+    std::array<std::byte, kMaxFragmentBytes> side;
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord& r, const PixelDetail& d, const FragmentRecord& side) {
-        if (targetNow == 0 && r.x == x && r.y == y) fragments.push_back(Fragment{polygonNow, scanlineNow, r, d, side, ShadowLookup{}});
+    std::byte* sideSlot() { return side.data(); }
+    void pixel(const PixelRecord& r, const PixelDetail& d) {
+        if (targetNow != 0 || r.x != x || r.y != y) return;
+        FragmentRecord f = stageNow.pixelSides ? unpackFragment(side.data(), stageNow.pixelSides, stageNow.layout) : FragmentRecord{};
+        fragments.push_back(Fragment{polygonNow, scanlineNow, r, d, f, ShadowLookup{}});
     }
 };
 

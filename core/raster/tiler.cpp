@@ -2,6 +2,8 @@
 // scan line's, and what the fragment step knew at a pixel.
 #include "core/raster/tiler.h"
 
+#include <cstring>
+
 namespace rs::tiler {
 
 PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges, const TilerSettings& s) {
@@ -77,29 +79,17 @@ ScanlineRecord scanlineRecord(int ys, const Span& span, const EdgePoint& left, c
     return r;
 }
 
-// What the fragment step knew at a pixel, as its record keeps it (record/records.h).
-void fillFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentIn& in, const FragmentOut& out,
-                        FragmentRecord& f) {
-    // The pixel's values, in the stage's slots (a screen polygon carries fewer than the
-    // objects of its stage: the others read as zero).
-    f.layout = s.recordLayout;
-    if (sameLayout) {
-        for (int i = 0; i < s.layout.count; ++i) f.values.a[std::size_t(i)] = float(in.values.a[std::size_t(i)]);
-    } else {
-        f.values = SlotValues{};
-        for (int slot = 0; slot < kSlotCount; ++slot) {
-            int from = s.layout.offset[std::size_t(slot)], to = f.layout.offset[std::size_t(slot)];
-            if (from < 0 || to < 0) continue;
-            for (int i = 0; i < kSlots[slot].size; ++i)
-                f.values.a[std::size_t(to + i)] = float(in.values.a[std::size_t(from + i)]);
-        }
-    }
-    f.m = out.m;
-    f.shaded = out.shaded;
-    f.specular = out.specular;
-    f.texture = out.texture;
-    f.texel = out.texel;
-    const FragmentShadow& look = out.shadow;
+namespace {
+
+template <class T>
+std::byte* put(std::byte* to, const T& v) {
+    std::memcpy(to, &v, sizeof v);
+    return to + sizeof v;
+}
+
+// The shadow part as FragmentRecord lays it out: its fields set in a record, then copied.
+std::byte* putShadow(const TilerSettings& s, const FragmentIn& in, const FragmentShadow& look, std::byte* to) {
+    FragmentRecord f;
     f.shadow = look.tested ? std::uint8_t(kShadowTested | (look.inside ? kShadowInside : 0) | (look.shadowed ? kShadowed : 0)) : 0;
     f.i = std::int16_t(look.tested ? look.i : 0);
     f.j = std::int16_t(look.tested ? look.j : 0);
@@ -113,6 +103,39 @@ void fillFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentI
             f.shadow |= kShadowLocated;
         }
     }
+    const FragmentPart& part = kFragmentParts[2];
+    std::memcpy(to, reinterpret_cast<const std::byte*>(&f) + part.begin, part.end - part.begin);
+    return to + (part.end - part.begin);
+}
+
+}  // namespace
+
+// What the fragment step knew at a pixel, packed as records.h says.
+void packFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentIn& in, const FragmentOut& out,
+                        std::byte* to) {
+    // The pixel's values, in the stage's slots (a screen polygon carries fewer than the
+    // objects of its stage: the others read as zero).
+    if (sameLayout) {
+        for (int i = 0; i < s.layout.count; ++i) to = put(to, float(in.values.a[std::size_t(i)]));
+    } else {
+        SlotValues v;
+        for (int slot = 0; slot < kSlotCount; ++slot) {
+            int from = s.layout.offset[std::size_t(slot)], at = s.recordLayout.offset[std::size_t(slot)];
+            if (from < 0 || at < 0) continue;
+            for (int i = 0; i < kSlots[slot].size; ++i) v.a[std::size_t(at + i)] = float(in.values.a[std::size_t(from + i)]);
+        }
+        std::memcpy(to, v.a.data(), std::size_t(s.recordLayout.count) * sizeof(float));
+        to += std::size_t(s.recordLayout.count) * sizeof(float);
+    }
+    // The parts, in kFragmentParts' order.
+    if (s.fragmentParts & kFragmentShading) to = put(to, out.m);
+    if (s.fragmentParts & kFragmentColor) {
+        to = put(to, out.shaded);
+        to = put(to, out.specular);
+        to = put(to, out.texture);
+        to = put(to, out.texel);
+    }
+    if (s.fragmentParts & kFragmentShadow) putShadow(s, in, out.shadow, to);
 }
 
 }  // namespace rs::tiler

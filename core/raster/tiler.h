@@ -133,11 +133,11 @@ inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, Fragme
     }
 }
 
-// What the fragment step knew at a pixel, as its record keeps it (record/records.h).
-// Written over f's every field (one record for a span, reused pixel by pixel); sameLayout:
-// the settings' slots are the stage's (s.layout == s.recordLayout).
-void fillFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentIn& in, const FragmentOut& out,
-                        FragmentRecord& f);
+// What the fragment step knew at a pixel, as its record keeps it (record/records.h),
+// packed straight into `to` (fragmentBytes(s.fragmentParts, s.recordLayout) bytes, the
+// stage's); sameLayout: the settings' slots are the stage's (s.layout == s.recordLayout).
+void packFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentIn& in, const FragmentOut& out,
+                        std::byte* to);
 
 // The notes' inner loop, one pixel at a time, each reported to the sink:
 //   for (x = xleft; x <= xright; x++) { find c; put c into the pixel at (x, ys) }
@@ -149,8 +149,6 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
     std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
     const bool showNormal = s.shading == ShadingMode::phong && s.lit;
     const bool withColor = !decalTexture(s, polygon);
-    static const FragmentRecord none;  // (a stage that keeps no fragment records is given this)
-    FragmentRecord side;               // (one for the span, filled anew at each pixel)
     const bool sameLayout = s.layout == s.recordLayout;
     FragmentIn in;
     for (int x = span.ends.xleft; x <= span.ends.xright; ++x) {
@@ -184,12 +182,8 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
         if constexpr (Sink::wantsDetail)
             detail = PixelDetail{span.g + k * span.dg, showNormal ? out.m : out.color, out.color, in.vec3(Slot::eye),
                                  depthValueAt(span.kernel, k)};
-        if (s.fragmentParts) {
-            fillFragmentRecord(s, sameLayout, in, out, side);
-            sink.pixel(r, detail, side);
-        } else {
-            sink.pixel(r, detail, none);  // (no copy of a record nobody keeps)
-        }
+        if (s.fragmentParts) packFragmentRecord(s, sameLayout, in, out, sink.sideSlot());
+        sink.pixel(r, detail);
     }
 }
 

@@ -224,7 +224,7 @@ static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (thi
 // specular kept apart or the shadow buffer's test): the app's panels, its formulas and
 // `explain` read it and work none of it out again. A stage keeps the pixel's values (every
 // slot it carries, as the fragment step got them) and the parts it has (kFragmentShading,
-// kFragmentColor, kFragmentShadow), packed (packFragment): a textured Gouraud stage keeps
+// kFragmentColor, kFragmentShadow), packed (the tiler packs it in place, raster/tiler.cpp): a textured Gouraud stage keeps
 // 60 bytes a pixel, a lit Phong one 76; a part not kept reads as its defaults.
 struct FragmentRecord {
     ValueLayout layout;       // which slots `values` holds: the stage's (StageRecord::layout)
@@ -275,14 +275,19 @@ constexpr std::size_t fragmentBytes(std::uint8_t parts, const ValueLayout& layou
     return n;
 }
 
-// The values and parts of f, packed one after another into out (fragmentBytes bytes).
-inline void packFragment(const FragmentRecord& f, std::uint8_t parts, std::byte* out) {
-    const std::byte* from = reinterpret_cast<const std::byte*>(&f);
-    const std::byte* values = reinterpret_cast<const std::byte*>(f.values.a.data());
-    out = std::copy(values, values + std::size_t(f.layout.count) * sizeof(float), out);
-    for (const FragmentPart& p : kFragmentParts)
-        if (parts & p.part) out = std::copy(from + p.begin, from + p.end, out);
-}
+// The most bytes a packed record takes (every slot, every part).
+inline constexpr std::size_t kMaxFragmentBytes =
+    std::size_t(kMaxSlotNumbers) * sizeof(float) + (kFragmentParts[2].end - kFragmentParts[0].begin);
+
+// The packed form, which the tiler writes straight into the sink's place for it
+// (raster/tiler.cpp) and unpackFragment reads: the values, layout.count floats, then each
+// part kept, in kFragmentParts' order, as FragmentRecord lays its bytes out. The colour
+// part is shaded, specular, texture and texel, one after the other:
+static_assert(offsetof(FragmentRecord, specular) == offsetof(FragmentRecord, shaded) + sizeof(glm::vec3) &&
+              offsetof(FragmentRecord, texture) == offsetof(FragmentRecord, specular) + sizeof(glm::vec3) &&
+              offsetof(FragmentRecord, texel) == offsetof(FragmentRecord, texture) + sizeof(glm::vec3) &&
+              offsetof(FragmentRecord, shadow) == offsetof(FragmentRecord, texel) + sizeof(glm::i16vec2) &&
+              offsetof(FragmentRecord, shaded) == offsetof(FragmentRecord, m) + sizeof(glm::vec3));
 
 // A record back from its packed values and parts (those not kept: the defaults).
 inline FragmentRecord unpackFragment(const std::byte* in, std::uint8_t parts, const ValueLayout& layout) {

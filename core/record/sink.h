@@ -11,9 +11,10 @@
 //   - StreamSink (trace/stream.h) hands each step to a function and keeps nothing;
 //     CountSink (the same file) counts the records and the writes to each pixel.
 // A pixel record is written straight into the slot the sink's pixelSlot() gives (the
-// recorder's next place in its timeline), then handed over with pixel(), which also
-// gets a PixelDetail (the same values at full precision, for `explain`) and the
-// FragmentRecord that stages with side data keep.
+// recorder's next place in its timeline), and, in a stage that keeps fragment records,
+// the record packed into the place sideSlot() gives (records.h, kMaxFragmentBytes at
+// most); then pixel() hands both over, with a PixelDetail (the same values at full
+// precision, for `explain`).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -40,8 +41,10 @@ struct NullSink {
     void polygon(const PolygonRecord&) {}
     void scanline(const ScanlineRecord&) {}
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord&, const PixelDetail&, const FragmentRecord&) {}
+    std::byte* sideSlot() { return side.data(); }
+    void pixel(const PixelRecord&, const PixelDetail&) {}
     PixelRecord slot;
+    std::array<std::byte, kMaxFragmentBytes> side;
 };
 
 }  // namespace rs

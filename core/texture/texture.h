@@ -94,7 +94,7 @@ inline double texelCoordinate(float s, int n, TextureWrap wrap) {
 
 // The texel (c, r) that nearest filtering reads at (s, t), wrapped; always inside the
 // bitmap (TextureWrap::notes: {-1, -1} past the array).
-inline glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap) {
+[[gnu::always_inline]] inline glm::ivec2 nearestTexel(const Texture& texture, glm::vec2 st, TextureWrap wrap) {
     int C = texture.columns, R = texture.rows;
     if (wrap == TextureWrap::notes) {  // as printed, in float, truncated: kept in int's range first
         glm::vec2 f = glm::clamp(st * glm::vec2(C, R), glm::vec2(-1e9f), glm::vec2(1e9f));

@@ -74,10 +74,14 @@ struct StreamSink {
         emit(StepKind::scanline);
     }
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord& r, const PixelDetail&, const FragmentRecord& side) {
+    std::byte* sideSlot() { return sideBytes.data(); }
+    void pixel(const PixelRecord& r, const PixelDetail&) {
         StreamStep s = step(StepKind::pixel);
         s.pixel = &r;
-        s.side = stageNow.pixelSides ? &side : nullptr;
+        if (stageNow.pixelSides) {
+            side = unpackFragment(sideBytes.data(), stageNow.pixelSides, stageNow.layout);
+            s.side = &side;
+        }
         send(s);
     }
 
@@ -87,6 +91,8 @@ struct StreamSink {
     PolygonRecord polygonNow;
     ScanlineRecord scanlineNow;
     PixelRecord slot;
+    std::array<std::byte, kMaxFragmentBytes> sideBytes;
+    FragmentRecord side;
 
 private:
     StreamStep step(StepKind kind) {
@@ -139,7 +145,8 @@ struct CountSink {
     void polygon(const PolygonRecord&) { ++counts.steps, ++counts.polygons; }
     void scanline(const ScanlineRecord&) { ++counts.steps, ++counts.scanlines; }
     PixelRecord& pixelSlot() { return slot; }
-    void pixel(const PixelRecord& r, const PixelDetail&, const FragmentRecord&) {
+    std::byte* sideSlot() { return sideBytes.data(); }
+    void pixel(const PixelRecord& r, const PixelDetail&) {
         ++counts.steps;
         ++counts.fills.pixelRecords;
         counts.sideBytes += sidesNow;
@@ -148,6 +155,7 @@ struct CountSink {
         countWrite(writes[std::size_t(r.y) * width + r.x]);
     }
     PixelRecord slot;
+    std::array<std::byte, kMaxFragmentBytes> sideBytes;
 };
 
 }  // namespace rs

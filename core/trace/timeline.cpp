@@ -22,7 +22,6 @@ void Timeline::reset(const std::vector<Framebuffer>& cleared) {
     stepCount_ = 0;
     truncated_ = false;
     stageTarget_ = nullptr;
-    stageSides_ = 0;
     stageSideBytes_ = 0;
     // Each target: checkpoint 0 is the cleared frame, kept as its size and clear color.
     // A checkpoint every image's worth of the target's pixel records (at least 4096), so
@@ -112,7 +111,6 @@ void Timeline::beginStage(const StageRecord& stage) {
     stages_.push_back(stage);
     stageStarts_.push_back(StageStart{std::int64_t(pixelCount_), std::int64_t(sideCount_)});
     stageTarget_ = &targets_[stage.target];
-    stageSides_ = stage.pixelSides;
     stageSideBytes_ = fragmentBytes(stage.pixelSides, stage.layout);
     pushEvent(StepKind::stage, int(stages_.size()) - 1);
 }

@@ -78,12 +78,13 @@ public:
         if (pixelCount_ == pixels_.size()) growPixels();
         return pixels_[pixelCount_];
     }
-    void commitPixel(const std::vector<Framebuffer>& targets, const FragmentRecord& side) {
-        if (stageSides_) {
-            if (sideCount_ + stageSideBytes_ > sides_.size()) growSides();
-            packFragment(side, stageSides_, &sides_[sideCount_]);
-            sideCount_ += stageSideBytes_;
-        }
+    // The place for its fragment record, packed (records.h), in a stage that keeps them.
+    std::byte* nextSide() {
+        if (sideCount_ + stageSideBytes_ > sides_.size()) growSides();
+        return &sides_[sideCount_];
+    }
+    void commitPixel(const std::vector<Framebuffer>& targets) {
+        sideCount_ += stageSideBytes_;  // (0 in a stage that keeps none)
         ++pixelCount_;
         ++stepCount_;
         if (++stageTarget_->pixels == stageTarget_->nextCheckpoint) takeCheckpoint(targets);
@@ -196,7 +197,6 @@ private:
     std::vector<Target> targets_;
     bool truncated_ = false;
     Target* stageTarget_ = nullptr;  // the current stage's target
-    std::uint8_t stageSides_ = 0;    // the parts of a fragment record the current stage keeps
     std::size_t stageSideBytes_ = 0; // and their bytes a pixel
     std::int64_t stepCount_ = 0;
 };
@@ -216,7 +216,8 @@ struct Recorder {
     void polygon(const PolygonRecord& r) { timeline.addPolygon(r); }
     void scanline(const ScanlineRecord& r) { timeline.addScanline(r); }
     PixelRecord& pixelSlot() { return timeline.nextPixel(); }
-    void pixel(const PixelRecord&, const PixelDetail&, const FragmentRecord& side) { timeline.commitPixel(live, side); }
+    std::byte* sideSlot() { return timeline.nextSide(); }
+    void pixel(const PixelRecord&, const PixelDetail&) { timeline.commitPixel(live); }
 };
 
 }  // namespace rs
