@@ -34,6 +34,37 @@ TEST_P(EveryExample, LastStepIsTheFastPathImage) {
     // And something was drawn: the image is not just the background.
     Framebuffer cleared(scene.width, scene.height, scene.background);
     EXPECT_NE(last.rgb, cleared.color.rgb);
+    // Into targets kept from frame to frame: after a frame of another shading (the same
+    // depths, other colors: a target not cleared would keep them, every pixel failing
+    // GL_LESS), the same image, on one thread and on two.
+    Scene other = scene;
+    other.shading = shading == ShadingMode::flat ? ShadingMode::gouraud : ShadingMode::flat;
+    std::vector<Framebuffer> kept;
+    for (int threads : {1, 2, 1}) {
+        render(other, kept, threads);
+        EXPECT_EQ(render(scene, kept, threads).rgb, fast1.rgb) << threads << " thread(s), kept targets";
+    }
+}
+
+// A kept shadow buffer is cleared and loaded again each frame: after a frame with the
+// light elsewhere, the image with the light back is the one a fresh run gives, on one
+// thread and two; and kept targets of another size are made anew.
+TEST(Render, KeptTargetsAreClearedEveryFrame) {
+    Scene scene = loadScene(kScenes + "shadow-buffer.json");
+    ASSERT_FALSE(scene.lights.empty());
+    Scene moved = scene;
+    moved.lights[0].position += glm::vec4(3, 0, -2, 0);
+    Image fresh = render(scene, 1);
+    ASSERT_NE(render(moved, 1).rgb, fresh.rgb) << "the moved light changes the shadows";
+    std::vector<Framebuffer> kept;
+    for (int threads : {1, 2}) {
+        render(moved, kept, threads);
+        EXPECT_EQ(render(scene, kept, threads).rgb, fresh.rgb) << threads << " thread(s)";
+    }
+    Scene smaller = scene;
+    smaller.width /= 2;
+    EXPECT_EQ(render(smaller, kept, 2).rgb, render(smaller, 1).rgb);
+    EXPECT_EQ(kept[0].width(), smaller.width);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -2,7 +2,8 @@
 // second of core's fast path (on one thread, and on one per processor), of the
 // recorder, and of glref under OSMesa (llvmpipe) with
 // LP_NUM_THREADS=1 and with its default threads, all on the same scene in one run;
-// medians of N frames, and their ratios. One JSON object. With --suite, every class of
+// medians of N frames, and their ratios. Core draws into targets kept from frame to frame,
+// as llvmpipe draws into its kept buffer, and clears them each frame. One JSON object. With --suite, every class of
 // scene the speed work is judged on (docs/performance.md), each on core with one thread
 // and two and on llvmpipe with one and its default, in one table.
 #include <algorithm>
@@ -198,8 +199,9 @@ int runSuite(const BenchOptions& o) {
     for (const SuiteScene& c : chosen) {
         std::fprintf(stderr, "bench --suite: %s\n", c.what);
         Scene scene = c.make();
-        double one = medianSeconds(o.frames, [&] { render(scene, 1); });
-        double two = medianSeconds(o.frames, [&] { render(scene, 2); });
+        std::vector<Framebuffer> kept;  // (as llvmpipe keeps its buffer: reused and cleared each frame)
+        double one = medianSeconds(o.frames, [&] { render(scene, kept, 1); });
+        double two = medianSeconds(o.frames, [&] { render(scene, kept, 2); });
         double glOne = glrefSeconds(scene, o.frames, "1");
         double glDefault = glrefDefaultSeconds(scene, o.frames);
         rows.push_back(Json{{"class", c.name},
@@ -254,9 +256,10 @@ Action addBenchVerb(CLI::App& app) {
         double megapixels = double(scene.width) * scene.height / 1e6;
         std::size_t pixelRecords = 0, checkpoints = 0;
 
-        double fast = medianSeconds(options->frames, [&] { render(scene, 1); });
+        std::vector<Framebuffer> kept;  // (as llvmpipe keeps its buffer: reused and cleared each frame)
+        double fast = medianSeconds(options->frames, [&] { render(scene, kept, 1); });
         int threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
-        double fastThreads = medianSeconds(options->frames, [&] { render(scene, threads); });
+        double fastThreads = medianSeconds(options->frames, [&] { render(scene, kept, threads); });
         // The recorder as a viewer runs it: re-recording into the same timeline, within its budget.
         Timeline timeline;
         timeline.budget = std::int64_t(options->budgetMB) << 20;
@@ -268,6 +271,7 @@ Action addBenchVerb(CLI::App& app) {
         double recorded = medianSeconds(options->frames, [&] { record(scene, timeline); });
         pixelRecords = timeline.pixels().size();
         checkpoints = timeline.checkpointCount();
+        std::size_t polygons = timeline.polygons().size(), scanlines = timeline.scanlines().size();
         double glOne = glrefSeconds(scene, options->frames, "1");
         double glDefault = glrefDefaultSeconds(scene, options->frames);
 
@@ -290,6 +294,8 @@ Action addBenchVerb(CLI::App& app) {
                                {"coreThreadsOverLlvmpipeDefault", glDefault / fastThreads},
                                {"recorderTimeOverCore", recorded / fast}}},
                {"recorder", Json{{"pixelRecords", pixelRecords},
+                                 {"polygons", polygons},
+                                 {"scanlines", scanlines},
                                  {"bytesPerPixelRecord", sizeof(PixelRecord)},
                                  {"checkpoints", checkpoints}}}};
         std::cout << j.dump(2) << "\n";

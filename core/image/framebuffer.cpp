@@ -13,7 +13,7 @@ Framebuffer Framebuffer::depthOnly(int width, int height) {
 }
 
 Framebuffer::Framebuffer(int width, int height, std::array<std::uint8_t, 3> c)
-    : depth(std::size_t(width) * height, kDepthFar), w_(width), h_(height) {
+    : depth(std::size_t(width) * height, kDepthFar), w_(width), h_(height), clearColor_(c) {
     // The clear color in one row, then that row appended down the image (written once,
     // not zeroed first).
     color.width = width;
@@ -22,6 +22,23 @@ Framebuffer::Framebuffer(int width, int height, std::array<std::uint8_t, 3> c)
     for (int x = 0; x < width; ++x) row.insert(row.end(), c.begin(), c.end());
     color.rgb.reserve(row.size() * std::size_t(height));
     for (int y = 0; y < height; ++y) color.rgb.insert(color.rgb.end(), row.begin(), row.end());
+}
+
+void Framebuffer::clearRows(int rowMin, int rowMax) {
+    rowMin = std::max(rowMin, 0);
+    rowMax = std::min(rowMax, h_ - 1);
+    if (rowMin > rowMax) return;
+    std::size_t first = std::size_t(rowMin) * w_, count = std::size_t(rowMax - rowMin + 1) * w_;
+    std::fill_n(depth.begin() + std::ptrdiff_t(first), count, kDepthFar);
+    if (!hasColor()) return;
+    // Window rows rowMin..rowMax are image rows h - 1 - rowMax .. h - 1 - rowMin.
+    std::uint8_t* p = color.at(0, h_ - 1 - rowMax);
+    const std::uint8_t c0 = clearColor_[0], c1 = clearColor_[1], c2 = clearColor_[2];
+    if (c0 == c1 && c1 == c2) {
+        std::fill_n(p, 3 * count, c0);
+    } else {
+        for (std::size_t i = 0; i < count; ++i, p += 3) p[0] = c0, p[1] = c1, p[2] = c2;
+    }
 }
 
 }  // namespace rs

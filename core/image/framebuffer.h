@@ -41,8 +41,15 @@ struct Framebuffer {
     std::uint32_t& depthAt(int x, int y) { return depth[std::size_t(y) * w_ + x]; }
     std::uint32_t depthAt(int x, int y) const { return depth[std::size_t(y) * w_ + x]; }
 
+    // Rows rowMin..rowMax (window order, y up) cleared again, to the color it was made
+    // with and the far plane: a target kept from frame to frame is cleared so, a band of
+    // rows by the thread that then fills them.
+    void clearRows(int rowMin, int rowMax);
+    std::array<std::uint8_t, 3> clearColor() const { return clearColor_; }
+
 private:
     int w_ = 0, h_ = 0;
+    std::array<std::uint8_t, 3> clearColor_{};
 };
 
 }  // namespace rs

@@ -119,8 +119,9 @@ struct SlotValues {
 };
 
 // lerp(a, b, f) = a + (b - a) f, every value at once.
+// (Each of these writes the layout's numbers only: the rest of a result is not set.)
 inline Values lerp(const Values& a, const Values& b, double f, const ValueLayout& layout) {
-    Values r;
+    Values r(Values::Unset{});
     r.z = a.z + (b.z - a.z) * f;
     r.q = a.q + (b.q - a.q) * f;
     for (int i = 0; i < layout.count; ++i) r.a[i] = a.a[i] + (b.a[i] - a.a[i]) * f;
@@ -130,7 +131,7 @@ inline Values lerp(const Values& a, const Values& b, double f, const ValueLayout
 // (b - a) * perStep: the increment that takes a to b in 1 / perStep steps (the notes'
 // colorinc = (colorright - colorleft) / (xright - xleft)).
 inline Values increment(const Values& a, const Values& b, double perStep, const ValueLayout& layout) {
-    Values d;
+    Values d(Values::Unset{});
     d.z = (b.z - a.z) * perStep;
     d.q = (b.q - a.q) * perStep;
     for (int i = 0; i < layout.count; ++i) d.a[i] = (b.a[i] - a.a[i]) * perStep;
@@ -139,7 +140,7 @@ inline Values increment(const Values& a, const Values& b, double perStep, const 
 
 // a s + b t (the planes' set-up).
 inline Values weighted(const Values& a, double s, const Values& b, double t, const ValueLayout& layout) {
-    Values r;
+    Values r(Values::Unset{});
     r.z = a.z * s + b.z * t;
     r.q = a.q * s + b.q * t;
     for (int i = 0; i < layout.count; ++i) r.a[i] = a.a[i] * s + b.a[i] * t;
@@ -179,8 +180,19 @@ inline void valuesAt(const Values& start, const Values& inc, int k, const ValueL
 struct ValuePlanes {
     bool valid = false;  // false for corners on one line
     double x0 = 0, y0 = 0;
-    Values at, ddx, ddy;
+    Values at{Values::Unset{}}, ddx{Values::Unset{}}, ddy{Values::Unset{}};  // (set where valid, the layout's numbers)
 };
+
+namespace detail {
+// One number's planes: d1 = b - a and d2 = c - a (as weighted(b, 1, a, -1) finds them),
+// then ddx = d1 s1 + d2 t1 and ddy = d2 s2 + d1 t2.
+inline void planeNumber(double a, double b, double c, double s1, double t1, double s2, double t2, double& ddx,
+                        double& ddy) {
+    double d1 = b * 1 + a * -1, d2 = c * 1 + a * -1;
+    ddx = d1 * s1 + d2 * t1;
+    ddy = d2 * s2 + d1 * t2;
+}
+}  // namespace detail
 
 // The planes through three corners: positions pa, pb, pc, values a, b, c.
 inline ValuePlanes planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, const Values& a, const Values& b,
@@ -189,24 +201,31 @@ inline ValuePlanes planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, co
     glm::dvec2 e1 = pb - pa, e2 = pc - pa;
     double det = e1.x * e2.y - e2.x * e1.y;
     if (!(det != 0)) return p;
-    // d1 = ddx e1.x + ddy e1.y and d2 = ddx e2.x + ddy e2.y, solved by Cramer's rule.
-    Values d1 = weighted(b, 1, a, -1, layout), d2 = weighted(c, 1, a, -1, layout);
+    // d1 = ddx e1.x + ddy e1.y and d2 = ddx e2.x + ddy e2.y, solved by Cramer's rule, one
+    // number at a time.
+    double s1 = e2.y / det, t1 = -e1.y / det, s2 = e1.x / det, t2 = -e2.x / det;
     p.valid = true;
     p.x0 = pa.x;
     p.y0 = pa.y;
     p.at = a;
-    p.ddx = weighted(d1, e2.y / det, d2, -e1.y / det, layout);
-    p.ddy = weighted(d2, e1.x / det, d1, -e2.x / det, layout);
+    detail::planeNumber(a.z, b.z, c.z, s1, t1, s2, t2, p.ddx.z, p.ddy.z);
+    detail::planeNumber(a.q, b.q, c.q, s1, t1, s2, t2, p.ddx.q, p.ddy.q);
+    for (int i = 0; i < layout.count; ++i)
+        detail::planeNumber(a.a[i], b.a[i], c.a[i], s1, t1, s2, t2, p.ddx.a[i], p.ddy.a[i]);
     return p;
 }
 
-// The values at (x, y).
-inline Values planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout) {
+// The values at (x, y), written into r's first layout.count numbers (and z, q) with
+// nothing else touched (the tiler's span start, once a scan line).
+inline void planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout, Values& r) {
     double dx = x - p.x0, dy = y - p.y0;
-    Values r;
     r.z = p.at.z + p.ddx.z * dx + p.ddy.z * dy;
     r.q = p.at.q + p.ddx.q * dx + p.ddy.q * dy;
     for (int i = 0; i < layout.count; ++i) r.a[i] = p.at.a[i] + p.ddx.a[i] * dx + p.ddy.a[i] * dy;
+}
+inline Values planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout) {
+    Values r;
+    planeAt(p, x, y, layout, r);
     return r;
 }
 

@@ -144,9 +144,13 @@ void screenPolygons(const Scene& scene, const TilerSettings& settings, int index
     const ScreenPolygon& given = scene.screenPolygons[index];
     if (given.vertices.size() < 3) { out.clear(); return; }
     // Window coordinates as clip coordinates with w = 1; the guard band in pixels.
-    float W = float(scene.width), H = float(scene.height);
-    std::vector<ClipPlane> guard = {{1, 0, 0, kGuardPixels}, {-1, 0, 0, W + kGuardPixels},
-                                    {0, 1, 0, kGuardPixels}, {0, -1, 0, H + kGuardPixels}};
+    glm::ivec2 size(scene.width, scene.height);
+    if (scratch.guardSize != size || scratch.guardPlanes.empty()) {
+        float W = float(scene.width), H = float(scene.height);
+        scratch.guardPlanes = {{1, 0, 0, kGuardPixels}, {-1, 0, 0, W + kGuardPixels},
+                               {0, 1, 0, kGuardPixels}, {0, -1, 0, H + kGuardPixels}};
+        scratch.guardSize = size;
+    }
     scratch.corners.clear();
     for (std::size_t i = 0; i < given.vertices.size(); ++i) {
         VertexRecord v;
@@ -159,7 +163,7 @@ void screenPolygons(const Scene& scene, const TilerSettings& settings, int index
     proto.face = index;
     proto.flatCorner = int(flatCorner(given.vertices.size(), scene.convention));
     proto.flatColor = given.colors[proto.flatCorner];
-    assemble(scene.convention, glm::ivec2(scene.width, scene.height), false, guard, layout, proto, scratch, out);
+    assemble(scene.convention, size, false, scratch.guardPlanes, layout, proto, scratch, out);
 }
 
 }  // namespace rs

@@ -22,6 +22,8 @@ struct FaceScratch {
     std::vector<std::vector<int>> pieces;
     std::vector<ClipPlane> volumePlanes;  // for a view of volumeSize
     glm::ivec2 volumeSize{0, 0};
+    std::vector<ClipPlane> guardPlanes;   // screen polygons: the guard band of an image of guardSize
+    glm::ivec2 guardSize{0, 0};
 };
 
 // A vertex's values, the slots the pass carries (settings.layout), from what the vertex

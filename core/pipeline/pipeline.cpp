@@ -19,9 +19,9 @@ namespace rs {
 namespace {
 
 // Every polygon of a pass, in drawing order: each object's faces (clipped, divided by
-// w), then the screen polygons. Each is handed to fill(polygon, settings) as it is made:
-// the recorder fills it at once, the fast path keeps it for its bands. (Fill is whatever
-// function the caller passes; the order lives here, once.)
+// w), then the screen polygons. Each is handed to fill(polygon, settings) as it is made,
+// and filled at once (on threads, into the thread's own bands of rows); none is kept.
+// (Fill is whatever function the caller passes; the order lives here, once.)
 template <class Fill>
 void eachPolygon(const Scene& scene, const Pass& pass, const TilerSettings& objectSettings,
                  const std::vector<std::vector<VertexRecord>>& vertices, Fill&& fill) {
@@ -41,42 +41,45 @@ void eachPolygon(const Scene& scene, const Pass& pass, const TilerSettings& obje
         }
 }
 
-// A polygon ready to fill, with the settings it is filled with and the rows it can reach.
-struct BandPolygon {
-    RasterPolygon polygon;
-    const TilerSettings* settings;
-    int rowLo, rowHi;
-};
+constexpr int kBandRows = 128;  // rows per band: a band's color and depth stay in the cache
 
-constexpr int kBandRows = 32;  // rows per band: a band's color and depth stay in the cache
-
-// The fast path's tiler, a band of rows at a time: every polygon that reaches the band,
-// in the scene's order, fills its scan lines there. Each pixel sees the same polygons in
-// the same order as in one pass over the image, so the image is the same; bands are
-// shared out between threads (band b to thread b mod threads), which write only their
-// own rows.
-void fillInBands(const std::vector<BandPolygon>& all, Framebuffer& fb, int threads) {
-    int bandRows = kBandRows;
-    int bands = (fb.height() + bandRows - 1) / bandRows;
-    threads = std::max(1, std::min(threads, bands));
-    // Each band's polygons, in the scene's order: a band looks at those that reach it only,
-    // not at every polygon of the scene.
-    std::vector<std::vector<int>> inBand(std::size_t(std::max(bands, 0)));
-    for (int i = 0; i < int(all.size()); ++i) {
-        int lo = std::max(all[std::size_t(i)].rowLo, 0) / bandRows, hi = std::min(all[std::size_t(i)].rowHi, fb.height() - 1);
-        if (hi < 0 || lo >= bands) continue;
-        for (int b = lo; b <= hi / bandRows; ++b) inBand[std::size_t(b)].push_back(i);
+// The rows a polygon can reach (a row more each way than its corners say), for the bands.
+inline std::pair<int, int> rowsReached(const RasterPolygon& polygon) {
+    float ymin = polygon.corners.empty() ? 0.0f : polygon.corners[0].screen.y, ymax = ymin;
+    for (const RasterVertex& v : polygon.corners) {
+        ymin = std::min(ymin, v.screen.y);
+        ymax = std::max(ymax, v.screen.y);
     }
-    auto work = [&](int first) {
+    // (A corner off the image's range of rows, or not finite, reaches every row: the
+    // tiler clips it.)
+    if (!(ymin >= -1e6f && ymax <= 1e6f)) return {0, 1 << 30};
+    return {int(std::floor(ymin)) - 1, int(std::ceil(ymax)) + 1};
+}
+
+// The fast path on several threads: the image in bands of kBandRows rows, band b filled
+// by thread b mod threads. Every thread makes every polygon, in the scene's order, and
+// fills only the rows of its own bands that the polygon reaches; so each pixel sees the
+// same polygons in the same order as on one thread, and the image is the same. Making the
+// polygons (clipping, dividing by w) is done once per thread, and nothing is stored: the
+// memory is what one thread takes.
+// clear: the target is cleared first, each band by its own thread.
+void fillOnThreads(const Scene& scene, const Pass& pass, const TilerSettings& objectSettings,
+                   const std::vector<std::vector<VertexRecord>>& vertices, Framebuffer& fb, int threads, bool clear) {
+    int bands = (fb.height() + kBandRows - 1) / kBandRows;
+    threads = std::max(1, std::min(threads, bands));
+    auto work = [&](int mine) {
+        if (clear)
+            for (int b = mine; b < bands; b += threads) fb.clearRows(b * kBandRows, b * kBandRows + kBandRows - 1);
         TilerScratch scratch;
         NullSink sink;
-        for (int b = first; b < bands; b += threads) {
-            int rowMin = b * bandRows, rowMax = rowMin + bandRows - 1;
-            for (int i : inBand[std::size_t(b)]) {
-                const BandPolygon& p = all[std::size_t(i)];
-                fillPolygon(p.polygon, *p.settings, fb, scratch, sink, rowMin, rowMax);
-            }
-        }
+        eachPolygon(scene, pass, objectSettings, vertices, [&](const RasterPolygon& polygon, const TilerSettings& settings) {
+            auto [lo, hi] = rowsReached(polygon);
+            lo = std::max(lo, 0);
+            hi = std::min(hi, fb.height() - 1);
+            for (int b = lo / kBandRows; b <= hi / kBandRows && lo <= hi; ++b)
+                if (b % threads == mine)
+                    fillPolygon(polygon, settings, fb, scratch, sink, b * kBandRows, b * kBandRows + kBandRows - 1);
+        });
     };
     std::vector<std::thread> helpers;
     for (int t = 1; t < threads; ++t) helpers.emplace_back(work, t);
@@ -84,9 +87,10 @@ void fillInBands(const std::vector<BandPolygon>& all, Framebuffer& fb, int threa
     for (std::thread& h : helpers) h.join();
 }
 
+// clear: the pass's target is cleared before it draws (a target reused from an earlier frame).
 template <class Sink>
 void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Framebuffer>& targets, Sink& sink,
-             int threads) {
+             int threads, bool clear) {
     Framebuffer& target = targets[pass.target];
     // The eye pass of a shadow buffer tests against the target the light pass loaded.
     TilerSettings objectSettings = pass.objectSettings;
@@ -110,28 +114,22 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
     threads = 1;  // the browser's page (docs/web.md): one thread, no std::thread to start
 #endif
     if (Sink::records || threads == 1) {  // one polygon at a time, as it is made
+        if (clear) target.clearRows(0, target.height() - 1);
         TilerScratch scratch;
         eachPolygon(scene, pass, objectSettings, vertices, [&](const RasterPolygon& polygon, const TilerSettings& settings) {
             fillPolygon(polygon, settings, target, scratch, sink);
         });
-    } else {  // all made first, then filled a band of rows at a time on several threads
-        std::vector<BandPolygon> all;
-        eachPolygon(scene, pass, objectSettings, vertices, [&](RasterPolygon& polygon, const TilerSettings& settings) {
-            float ymin = polygon.corners[0].screen.y, ymax = ymin;
-            for (const RasterVertex& v : polygon.corners) {
-                ymin = std::min(ymin, v.screen.y);
-                ymax = std::max(ymax, v.screen.y);
-            }
-            all.push_back(BandPolygon{std::move(polygon), &settings, int(std::floor(ymin)) - 1, int(std::ceil(ymax)) + 1});
-        });
-        fillInBands(all, target, threads);
+    } else {  // several threads, each filling its own bands of rows
+        fillOnThreads(scene, pass, objectSettings, vertices, target, threads, clear);
     }
 }
 
 }  // namespace
 
 template <class Sink>
-void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& sink, int threads, const Framebuffer* loaded) {
+void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& sink, int threads, const Framebuffer* loaded,
+                 bool clearFirst) {
+    std::vector<char> toClear(targets.size(), clearFirst ? 1 : 0);  // targets not yet cleared
     // Each pass in turn. A projection pass (projected shadows, Topic 4) makes the faces F',
     // which the passes after it draw as objects of their own, right after their receiver.
     std::vector<Pass> list = passes(given);
@@ -151,15 +149,17 @@ void runPipeline(const Scene& given, std::vector<Framebuffer>& targets, Sink& si
             targets[std::size_t(list[p].target)] = *loaded;
             continue;
         }
-        runPass(*scene, list[p], int(p), targets, sink, threads);
+        bool clear = toClear[std::size_t(list[p].target)] != 0;
+        toClear[std::size_t(list[p].target)] = 0;
+        runPass(*scene, list[p], int(p), targets, sink, threads, clear);
     }
 }
 
-template void runPipeline<NullSink>(const Scene&, std::vector<Framebuffer>&, NullSink&, int, const Framebuffer*);
-template void runPipeline<Recorder>(const Scene&, std::vector<Framebuffer>&, Recorder&, int, const Framebuffer*);
-template void runPipeline<PixelProbe>(const Scene&, std::vector<Framebuffer>&, PixelProbe&, int, const Framebuffer*);
-template void runPipeline<StreamSink>(const Scene&, std::vector<Framebuffer>&, StreamSink&, int, const Framebuffer*);
-template void runPipeline<CountSink>(const Scene&, std::vector<Framebuffer>&, CountSink&, int, const Framebuffer*);
+template void runPipeline<NullSink>(const Scene&, std::vector<Framebuffer>&, NullSink&, int, const Framebuffer*, bool);
+template void runPipeline<Recorder>(const Scene&, std::vector<Framebuffer>&, Recorder&, int, const Framebuffer*, bool);
+template void runPipeline<PixelProbe>(const Scene&, std::vector<Framebuffer>&, PixelProbe&, int, const Framebuffer*, bool);
+template void runPipeline<StreamSink>(const Scene&, std::vector<Framebuffer>&, StreamSink&, int, const Framebuffer*, bool);
+template void runPipeline<CountSink>(const Scene&, std::vector<Framebuffer>&, CountSink&, int, const Framebuffer*, bool);
 
 Image render(const Scene& scene, ShadowCache& cache, int threads) {
     if (!usesShadowBuffer(scene)) return render(scene, threads);
@@ -183,6 +183,33 @@ Framebuffer loadedShadowBuffer(const Scene& scene) {
     NullSink sink;
     runPipeline(scene, targets, sink, 1);
     return std::move(targets[buffer]);
+}
+
+namespace {
+
+// Targets made for this scene before (clearedTargets'): the same sizes, kinds and clear color.
+bool reusable(const Scene& scene, const std::vector<Framebuffer>& targets) {
+    bool shadow = usesShadowBuffer(scene);
+    if (targets.size() != (shadow ? 2u : 1u)) return false;
+    const Framebuffer& image = targets[0];
+    std::array<std::uint8_t, 3> c{toByte(scene.background.r), toByte(scene.background.g), toByte(scene.background.b)};
+    if (image.width() != scene.width || image.height() != scene.height || !image.hasColor() || image.clearColor() != c)
+        return false;
+    int n = scene.shadows.resolution;
+    return !shadow || (!targets[1].hasColor() && targets[1].width() == n && targets[1].height() == n);
+}
+
+}  // namespace
+
+const Image& render(const Scene& scene, std::vector<Framebuffer>& targets, int threads) {
+    NullSink sink;
+    if (reusable(scene, targets)) {
+        runPipeline(scene, targets, sink, threads, nullptr, true);
+    } else {
+        targets = clearedTargets(scene);
+        runPipeline(scene, targets, sink, threads);
+    }
+    return targets[0].color;
 }
 
 Image render(const Scene& scene, int threads) {

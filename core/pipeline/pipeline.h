@@ -33,9 +33,11 @@ namespace rs {
 // Instantiated for NullSink, Recorder and PixelProbe.
 // loaded: a shadow buffer already loaded for this scene (ShadowCache): the light pass is
 // not run again, its target takes this.
+// clearFirst: targets are of the right sizes but hold an earlier frame; each is cleared by
+// the first pass that draws into it (on threads, each band by the thread that fills it).
 template <class Sink>
 void runPipeline(const Scene& scene, std::vector<Framebuffer>& targets, Sink& sink, int threads = 1,
-                 const Framebuffer* loaded = nullptr);
+                 const Framebuffer* loaded = nullptr, bool clearFirst = false);
 
 // The scene a run of its passes draws: the scene itself or, where a projection pass runs
 // first (projected shadows), the scene with the faces F' that pass makes, each an object
@@ -48,6 +50,11 @@ Scene drawnScene(const Scene& scene);
 Framebuffer loadedShadowBuffer(const Scene& scene);
 
 Image render(const Scene& scene, int threads = 0);
+// The same into targets kept from frame to frame (a viewer playing, a benchmark): where
+// they are of the scene's sizes their memory is reused, each cleared in the pass that
+// draws into it, else they are made anew. The image is targets[0].color, the same as
+// render(scene) gives.
+const Image& render(const Scene& scene, std::vector<Framebuffer>& targets, int threads = 0);
 // The same with the shadow buffer from a cache: loaded only when what the light sees changed.
 class ShadowCache;
 Image render(const Scene& scene, ShadowCache& cache, int threads = 0);

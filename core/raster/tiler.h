@@ -187,43 +187,60 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
     }
 }
 
+// How the fast path fills a polygon's spans, decided once for the polygon: where the
+// fragment step's answer is not known beforehand, each pixel goes through it (general);
+// else the specialisations: a depth-only target, the depth test alone; flat, its one
+// color; Gouraud (and Phong with no lights), the kernel's color; a decal face with
+// nearest filtering (and no specular kept apart), its texel.
+struct FastPlan {
+    enum Kind { depthOnly, texel, kernel, oneColor, general } kind = general;
+    std::uint8_t flat[3] = {0, 0, 0};  // flat: the color's bytes
+    const Texture* decal = nullptr;    // decal: the texture
+};
+
+inline FastPlan fastPlan(const RasterPolygon& polygon, const TilerSettings& s) {
+    FastPlan plan;
+    plan.decal = decalTexture(s, polygon);
+    const bool general = polygon.texture.texture >= 0 || polygon.splitSpecular || s.shadowBuffer ||
+                         (s.shading == ShadingMode::phong && s.lit);
+    if (!s.writeColor) plan.kind = FastPlan::depthOnly;
+    else if (plan.decal) plan.kind = FastPlan::texel;
+    else if (s.shading == ShadingMode::gouraud && !general) plan.kind = FastPlan::kernel;
+    else if (s.shading == ShadingMode::flat && !general) plan.kind = FastPlan::oneColor;
+    for (int i = 0; i < 3; ++i) plan.flat[i] = toByte(polygon.flatColor[i]);
+    return plan;
+}
+
 // The same loop on the fast path: the depths, depth tests and (Gouraud) colors of up to
-// kChunk pixels at once, then each pixel's write in order (a loop per shading mode).
-inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, int ys, const Span& span,
-                         Framebuffer& fb) {
+// kChunk pixels at once, then each pixel's write in order (a loop per kind of plan).
+inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, const FastPlan& plan, int ys,
+                         const Span& span, Framebuffer& fb) {
     const int xleft = span.ends.xleft, count = span.ends.xright - xleft + 1;
     std::uint8_t* pixel = s.writeColor ? fb.pixel(xleft, ys) : nullptr;
     std::uint32_t* stored = s.depthTest ? &fb.depthAt(xleft, ys) : nullptr;
-    const std::uint8_t flat[3] = {toByte(polygon.flatColor.r), toByte(polygon.flatColor.g),
-                                  toByte(polygon.flatColor.b)};
-    // Decal with nearest filtering (and no specular kept apart): the pixel is its texel.
-    const Texture* decal = decalTexture(s, polygon);
-    // Where the fragment step's answer is not known beforehand, each pixel goes through it;
-    // else the specialisations: flat, its one color; Gouraud (and Phong with no lights), the
-    // kernel's color; a decal face with nearest filtering, its texel.
-    const bool general = polygon.texture.texture >= 0 || polygon.splitSpecular || s.shadowBuffer ||
-                         (s.shading == ShadingMode::phong && s.lit);
+    const Texture* decal = plan.decal;
+    const std::uint8_t* flat = plan.flat;
     ChunkValues chunk;
     FragmentIn in;
     for (int k0 = 0; k0 < count; k0 += kChunk) {
         int n = std::min(kChunk, count - k0);
         std::uint32_t* storedHere = stored ? stored + k0 : nullptr;
         std::uint8_t* p = pixel ? pixel + 3 * k0 : nullptr;
-        if (!p) {  // a depth-only target: the depth test is all
+        if (plan.kind == FastPlan::depthOnly) {  // a depth-only target: the depth test is all
             depthChunk(span.kernel, k0, n, storedHere, chunk);
-        } else if (decal) {  // decal, nearest: the texel is the color; nothing else to find
+        } else if (plan.kind == FastPlan::texel) {  // decal, nearest: the texel is the color; nothing else to find
             depthChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3) {
                 if (!chunk.passed[k]) continue;
                 glm::u8vec3 c = texelBytes(*decal, nearestTexel(*decal, texcoordAt(span, k0 + k), polygon.texture.wrap));
                 p[0] = c.r, p[1] = c.g, p[2] = c.b;
             }
-        } else if (s.shading == ShadingMode::gouraud && !general) {
+        } else if (plan.kind == FastPlan::kernel) {
             gouraudChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3)
                 if (chunk.passed[k])
                     p[0] = std::uint8_t(chunk.r[k]), p[1] = std::uint8_t(chunk.g[k]), p[2] = std::uint8_t(chunk.b[k]);
-        } else if (s.shading == ShadingMode::flat && !general) {
+        } else if (plan.kind == FastPlan::oneColor) {
             depthChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3)
                 if (chunk.passed[k]) p[0] = flat[0], p[1] = flat[1], p[2] = flat[2];
@@ -302,6 +319,9 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     if (!textbook && polygon.corners.size() >= 3) planes = facePlanes(scratch, layout);
 
     Span span;  // (one for all the lines: set afresh on each)
+    if (planes.valid) span.inc = planes.ddx;  // colorinc, the same on every line
+    FastPlan plan;
+    if constexpr (!Sink::records) plan = fastPlan(polygon, s);
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
         span.ends = findSpan(edges, fb.width());
@@ -325,22 +345,20 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
                 span.start = lerp(left.value, right.value, span.g, layout);
                 span.inc = increment(left.value, right.value, span.dg, layout);
             } else {
-                span.start = planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout);
-                span.inc = planes.ddx;
+                planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
             }
             span.kernel = kernelInput(span.start, span.inc, layout);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
             if constexpr (Sink::records) sink.scanline(scanlineRecord(ys, span, left, right, layout));
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
-            span.start = planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout);
-            span.inc = planes.ddx;
+            planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
             span.kernel = kernelInput(span.start, span.inc, layout);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
         }
         if (layout.has(Slot::texcoord)) setUpTexcoords(span, s);
         if constexpr (Sink::records) fillSpanStepped(polygon, s, ys, span, fb, sink);
-        else fillSpanFast(polygon, s, ys, span, fb);
+        else fillSpanFast(polygon, s, plan, ys, span, fb);
     }
 }
 

@@ -47,7 +47,8 @@ BENCHMARK(StepOnePixel);
 
 void RenderFastPath(benchmark::State& state) {
     Scene scene = teapot(int(state.range(0)), int(state.range(0)));
-    for (auto _ : state) benchmark::DoNotOptimize(render(scene, 1).rgb.data());
+    std::vector<Framebuffer> kept;  // (reused from frame to frame, as a viewer playing keeps it)
+    for (auto _ : state) benchmark::DoNotOptimize(render(scene, kept, 1).rgb.data());
 }
 BENCHMARK(RenderFastPath)->Arg(640)->Arg(1024)->Unit(benchmark::kMillisecond);
 
