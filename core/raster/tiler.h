@@ -220,6 +220,28 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, c
     std::uint32_t* stored = s.depthTest ? &fb.depthAt(xleft, ys) : nullptr;
     const Texture* decal = plan.decal;
     const std::uint8_t* flat = plan.flat;
+    // A short span (a sliver's, a small triangle's): its few pixels one at a time, with the
+    // chunk kernels' arithmetic (span_kernel.h) but not their set-up.
+    constexpr int kShortSpan = 8;
+    if (count <= kShortSpan && plan.kind != FastPlan::texel && plan.kind != FastPlan::general) {
+        const SpanInput& in = span.kernel;
+        for (int k = 0; k < count; ++k) {
+            std::int32_t d = depthAt(in, k);
+            if (stored) {
+                if (!(d < std::int32_t(stored[k]))) continue;  // GL_LESS
+                stored[k] = std::uint32_t(d);
+            }
+            if (!pixel) continue;
+            std::uint8_t* p = pixel + 3 * k;
+            if (plan.kind == FastPlan::kernel) {
+                float w = wAt(in, k);
+                for (int c = 0; c < 3; ++c) p[c] = std::uint8_t(byteValue(colorAt(in, c, k, w)));
+            } else {
+                p[0] = flat[0], p[1] = flat[1], p[2] = flat[2];
+            }
+        }
+        return;
+    }
     ChunkValues chunk;
     FragmentIn in;
     for (int k0 = 0; k0 < count; k0 += kChunk) {
