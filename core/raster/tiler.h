@@ -133,6 +133,29 @@ inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, Fragme
     }
 }
 
+// fragment()'s color at pixel k of a modulated Gouraud face (FastPlan::modulated), with
+// only the numbers it reads: (s, t) and the specular part, divided by q as valuesAt
+// divides them (or (s, t) stepped as the settings say), and the kernel's color.
+inline glm::vec3 modulatedColor(const Span& span, const TilerSettings& s, const RasterPolygon& polygon,
+                                const Texture& t, int k) {
+    const ValueLayout& layout = s.layout;
+    double dk = double(k), w = 1.0 / (span.start.q + dk * span.inc.q);
+    auto divided = [&](Slot slot, int i) {
+        int o = layout.offset[int(slot)] + i;
+        return float((span.start.a[std::size_t(o)] + dk * span.inc.a[std::size_t(o)]) * w);
+    };
+    glm::vec2 st = s.stepping == TextureStepping::hyperbolic ? glm::vec2(divided(Slot::texcoord, 0), divided(Slot::texcoord, 1))
+                                                             : texcoordAt(span, k);
+    float kw = wAt(span.kernel, k);
+    glm::vec3 color(colorAt(span.kernel, 0, k, kw), colorAt(span.kernel, 1, k, kw), colorAt(span.kernel, 2, k, kw));
+    glm::vec3 c = texelColor(t, nearestTexel(t, st, polygon.texture.wrap)) * color;
+    if (!polygon.splitSpecular) return c;
+    glm::vec3 specular(0);
+    if (layout.has(Slot::specular))
+        specular = glm::vec3(divided(Slot::specular, 0), divided(Slot::specular, 1), divided(Slot::specular, 2));
+    return glm::min(c + specular, glm::vec3(1));
+}
+
 // What the fragment step knew at a pixel, as its record keeps it (record/records.h),
 // packed straight into `to` (fragmentBytes(s.fragmentParts, s.recordLayout) bytes, the
 // stage's); sameLayout: the settings' slots are the stage's (s.layout == s.recordLayout).
@@ -191,20 +214,35 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
 // fragment step's answer is not known beforehand, each pixel goes through it (general);
 // else the specialisations: a depth-only target, the depth test alone; flat, its one
 // color; Gouraud (and Phong with no lights), the kernel's color; a decal face with
-// nearest filtering (and no specular kept apart), its texel.
+// nearest filtering (and no specular kept apart), its texel; a Gouraud face modulated by
+// its texture, read nearest, the kernel's color times the texel (plus the specular part,
+// kept apart), as fragment() finds it for such a face.
 struct FastPlan {
-    enum Kind { depthOnly, texel, kernel, oneColor, general } kind = general;
+    enum Kind { depthOnly, texel, kernel, oneColor, modulated, general } kind = general;
     std::uint8_t flat[3] = {0, 0, 0};  // flat: the color's bytes
-    const Texture* decal = nullptr;    // decal: the texture
+    const Texture* decal = nullptr;    // decal, modulated: the texture
 };
+
+// A Gouraud face modulated by a texture read nearest, with no shadow test: its texture.
+inline const Texture* modulatedTexture(const TilerSettings& s, const RasterPolygon& polygon) {
+    const TextureUse& use = polygon.texture;
+    if (s.shading != ShadingMode::gouraud || s.shadowBuffer || !s.layout.has(Slot::texcoord)) return nullptr;
+    if (use.texture < 0 || !s.textures || use.texture >= int(s.textures->size())) return nullptr;
+    if (use.mode != TextureMode::modulate || !(use.filter == TextureFilter::nearest || use.wrap == TextureWrap::notes))
+        return nullptr;
+    const Texture& t = (*s.textures)[std::size_t(use.texture)];
+    return t.columns > 0 && t.rows > 0 ? &t : nullptr;
+}
 
 inline FastPlan fastPlan(const RasterPolygon& polygon, const TilerSettings& s) {
     FastPlan plan;
     plan.decal = decalTexture(s, polygon);
     const bool general = polygon.texture.texture >= 0 || polygon.splitSpecular || s.shadowBuffer ||
                          (s.shading == ShadingMode::phong && s.lit);
+    const Texture* modulated = modulatedTexture(s, polygon);
     if (!s.writeColor) plan.kind = FastPlan::depthOnly;
     else if (plan.decal) plan.kind = FastPlan::texel;
+    else if (modulated) plan.kind = FastPlan::modulated, plan.decal = modulated;
     else if (s.shading == ShadingMode::gouraud && !general) plan.kind = FastPlan::kernel;
     else if (s.shading == ShadingMode::flat && !general) plan.kind = FastPlan::oneColor;
     for (int i = 0; i < 3; ++i) plan.flat[i] = toByte(polygon.flatColor[i]);
@@ -223,7 +261,8 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, c
     // A short span (a sliver's, a small triangle's): its few pixels one at a time, with the
     // chunk kernels' arithmetic (span_kernel.h) but not their set-up.
     constexpr int kShortSpan = 8;
-    if (count <= kShortSpan && plan.kind != FastPlan::texel && plan.kind != FastPlan::general) {
+    if (count <= kShortSpan &&
+        (plan.kind == FastPlan::depthOnly || plan.kind == FastPlan::kernel || plan.kind == FastPlan::oneColor)) {
         const SpanInput& in = span.kernel;
         for (int k = 0; k < count; ++k) {
             std::int32_t d = depthAt(in, k);
@@ -262,6 +301,13 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, c
             for (int k = 0; k < n; ++k, p += 3)
                 if (chunk.passed[k])
                     p[0] = std::uint8_t(chunk.r[k]), p[1] = std::uint8_t(chunk.g[k]), p[2] = std::uint8_t(chunk.b[k]);
+        } else if (plan.kind == FastPlan::modulated) {  // c = texel times the kernel's color (+ specular)
+            depthChunk(span.kernel, k0, n, storedHere, chunk);
+            for (int k = 0; k < n; ++k, p += 3) {
+                if (!chunk.passed[k]) continue;
+                glm::vec3 c = modulatedColor(span, s, polygon, *decal, k0 + k);
+                p[0] = toByte(c.r), p[1] = toByte(c.g), p[2] = toByte(c.b);
+            }
         } else if (plan.kind == FastPlan::oneColor) {
             depthChunk(span.kernel, k0, n, storedHere, chunk);
             for (int k = 0; k < n; ++k, p += 3)
