@@ -195,13 +195,27 @@ int runSuite(const BenchOptions& o) {
         chosen.push_back(*it);
     }
     if (o.only.empty()) chosen = all;
-    Json rows = Json::array();
+    // Core on every class first, then llvmpipe on every class: Mesa's threads and the memory
+    // it keeps after a scene then never share the machine with core's timing.
+    struct Timed {
+        Scene scene;
+        double one = 0, two = 0;
+    };
+    std::vector<Timed> timed;
     for (const SuiteScene& c : chosen) {
-        std::fprintf(stderr, "bench --suite: %s\n", c.what);
-        Scene scene = c.make();
+        std::fprintf(stderr, "bench --suite: core, %s\n", c.what);
+        Timed t{c.make()};
         std::vector<Framebuffer> kept;  // (as llvmpipe keeps its buffer: reused and cleared each frame)
-        double one = medianSeconds(o.frames, [&] { render(scene, kept, 1); });
-        double two = medianSeconds(o.frames, [&] { render(scene, kept, 2); });
+        t.one = medianSeconds(o.frames, [&] { render(t.scene, kept, 1); });
+        t.two = medianSeconds(o.frames, [&] { render(t.scene, kept, 2); });
+        timed.push_back(std::move(t));
+    }
+    Json rows = Json::array();
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+        const SuiteScene& c = chosen[i];
+        const Scene& scene = timed[i].scene;
+        double one = timed[i].one, two = timed[i].two;
+        std::fprintf(stderr, "bench --suite: llvmpipe, %s\n", c.what);
         double glOne = glrefSeconds(scene, o.frames, "1");
         double glDefault = glrefDefaultSeconds(scene, o.frames);
         rows.push_back(Json{{"class", c.name},
