@@ -200,14 +200,16 @@ int runSuite(const BenchOptions& o) {
     struct Timed {
         Scene scene;
         double one = 0, two = 0;
+        RunCounts counts;  // the work: polygons, scan lines and fragments of every pass
     };
     std::vector<Timed> timed;
     for (const SuiteScene& c : chosen) {
         std::fprintf(stderr, "bench --suite: core, %s\n", c.what);
-        Timed t{c.make()};
+        Timed t{c.make(), 0, 0, RunCounts{}};
         std::vector<Framebuffer> kept;  // (as llvmpipe keeps its buffer: reused and cleared each frame)
         t.one = medianSeconds(o.frames, [&] { render(t.scene, kept, 1); });
         t.two = medianSeconds(o.frames, [&] { render(t.scene, kept, 2); });
+        t.counts = countRun(t.scene);
         timed.push_back(std::move(t));
     }
     Json rows = Json::array();
@@ -221,6 +223,9 @@ int runSuite(const BenchOptions& o) {
         rows.push_back(Json{{"class", c.name},
                             {"what", c.what},
                             {"size", Json::array({scene.width, scene.height})},
+                            {"work", Json{{"polygons", timed[i].counts.polygons},
+                                          {"scanlines", timed[i].counts.scanlines},
+                                          {"fragments", timed[i].counts.fills.pixelRecords}}},
                             {"medianMilliseconds", Json{{"core1", one * 1e3}, {"core2", two * 1e3},
                                                         {"llvmpipe1", glOne * 1e3}, {"llvmpipeDefault", glDefault * 1e3}}},
                             // Speed-ups: above 1, the first is the faster.
