@@ -37,7 +37,7 @@ bool toRaster(const std::vector<ClipVertex>& clipped, glm::ivec2 size, bool divi
     out.corners.clear();
     out.corners.reserve(clipped.size());
     for (const ClipVertex& c : clipped) {
-        RasterVertex v;
+        RasterVertex& v = out.corners.emplace_back();  // (made in place: the value set is copied once)
         if (divide) {
             if (!(c.clip.w > 0)) return false;
             glm::vec3 window = toWindow(c.clip, size.x, size.y);
@@ -50,7 +50,6 @@ bool toRaster(const std::vector<ClipVertex>& clipped, glm::ivec2 size, bool divi
         }
         v.values = c.values;
         v.faceCorner = c.faceCorner;
-        out.corners.push_back(v);
     }
     return !out.corners.empty();
 }
@@ -62,9 +61,17 @@ void assemble(Convention convention, glm::ivec2 size, bool divide, const std::ve
               std::vector<RasterPolygon>& out) {
     splitFace(scratch.corners.size(), convention, scratch.pieces);
     std::size_t count = 0;
+    // One piece that is the face itself (a triangle; the textbook's whole polygon) is
+    // clipped where it lies, with no copy of its corners.
+    bool whole = scratch.pieces.size() == 1 && scratch.pieces[0].size() == scratch.corners.size();
+    for (std::size_t k = 0; whole && k < scratch.pieces[0].size(); ++k) whole = scratch.pieces[0][k] == int(k);
     for (std::size_t p = 0; p < scratch.pieces.size(); ++p) {
-        scratch.polygon.clear();
-        for (int k : scratch.pieces[p]) scratch.polygon.push_back(scratch.corners[k]);
+        if (whole) {
+            scratch.polygon.swap(scratch.corners);  // (scratch.corners is made anew for the next face)
+        } else {
+            scratch.polygon.clear();
+            for (int k : scratch.pieces[p]) scratch.polygon.push_back(scratch.corners[k]);
+        }
         bool clipped = clipPolygon(scratch.polygon, planes, layout, scratch.scratch);
         if (out.size() <= count) out.emplace_back();
         RasterPolygon& polygon = out[count];
@@ -152,9 +159,9 @@ void screenPolygons(const Scene& scene, const TilerSettings& settings, int index
         scratch.guardSize = size;
     }
     scratch.corners.clear();
+    VertexRecord v;
+    v.normal = glm::vec3(0, 0, 1);
     for (std::size_t i = 0; i < given.vertices.size(); ++i) {
-        VertexRecord v;
-        v.normal = glm::vec3(0, 0, 1);
         v.color = given.colors[i];
         scratch.corners.push_back(ClipVertex{glm::vec4(given.vertices[i], 0, 1), cornerValues(v, settings), int(i)});
     }
