@@ -166,13 +166,18 @@ inline Values divided(const Values& v, const ValueLayout& layout) {
 // A span's values at pixel k: start + k inc (the notes' c += colorinc, taken k times at
 // once, so a long span does not drift), divided by its q, written into v's first
 // layout.count numbers (and z, q) with nothing else touched.
+// (Number i at pixel k, divided: w is 1 / q there.)
+inline double numberAt(const Values& start, const Values& inc, double dk, double w, int i) {
+    return (start.a[i] + dk * inc.a[i]) * w;
+}
 inline void valuesAt(const Values& start, const Values& inc, int k, const ValueLayout& layout, Values& v) {
     double dk = double(k);
     v.z = start.z + dk * inc.z;
     v.q = start.q + dk * inc.q;
     double w = 1.0 / v.q;
-    for (int i = 0; i < layout.count; ++i) v.a[i] = (start.a[i] + dk * inc.a[i]) * w;
+    for (int i = 0; i < layout.count; ++i) v.a[i] = numberAt(start, inc, dk, w, i);
 }
+
 
 // A triangle's values as planes in screen space: value(x, y) = at + ddx (x - x0) + ddy (y - y0).
 // A triangle's a/w, 1/w and z are linear in window x and y, so in the opengl convention

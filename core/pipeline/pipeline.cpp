@@ -41,7 +41,10 @@ void eachPolygon(const Scene& scene, const Pass& pass, const TilerSettings& obje
         }
 }
 
-constexpr int kBandRows = 128;  // rows per band: a band's color and depth stay in the cache
+// Rows per band. Every thread sets a polygon up again for each of its bands the polygon
+// crosses, so bands are tall: on the teapot at 1024 x 1024 two threads took 2.95 ms with
+// bands of 32 rows, 2.71 with 64 and 2.62 with 128.
+constexpr int kBandRows = 128;
 
 // The rows a polygon can reach (a row more each way than its corners say), for the bands.
 inline std::pair<int, int> rowsReached(const RasterPolygon& polygon) {
@@ -50,9 +53,9 @@ inline std::pair<int, int> rowsReached(const RasterPolygon& polygon) {
         ymin = std::min(ymin, v.screen.y);
         ymax = std::max(ymax, v.screen.y);
     }
-    // (A corner off the image's range of rows, or not finite, reaches every row: the
-    // tiler clips it.)
-    if (!(ymin >= -1e6f && ymax <= 1e6f)) return {0, 1 << 30};
+    // (Corners lie within the guard band, faces.h; one beyond it, or not finite, reaches
+    // every row, and the tiler keeps to the image.)
+    if (!(ymin >= -2 * kGuardPixels && ymax <= 2 * kGuardPixels)) return {0, 1 << 30};
     return {int(std::floor(ymin)) - 1, int(std::ceil(ymax)) + 1};
 }
 

@@ -109,13 +109,20 @@ inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& pol
     return glm::vec3(0);
 }
 
+// The texture a face is drawn with (null: none, or an index the settings do not hold).
+inline const Texture* faceTexture(const FragmentSettings& s, const RasterPolygon& polygon) {
+    int i = polygon.texture.texture;
+    return i < 0 || !s.textures || i >= int(s.textures->size()) ? nullptr : &(*s.textures)[std::size_t(i)];
+}
+
 // A textured face: texture(s, t) (into read), then decal (the texture's color) or
 // modulate (it scales c). texel is the texel nearest filtering read ([c][r]), or -1.
 inline glm::vec3 texturedColor(const FragmentSettings& s, const RasterPolygon& polygon, glm::vec2 st, glm::vec3 c,
                                glm::i16vec2& texel, glm::vec3& read) {
     const TextureUse& use = polygon.texture;
-    if (use.texture < 0 || !s.textures || use.texture >= int(s.textures->size())) return c;
-    const Texture& t = (*s.textures)[std::size_t(use.texture)];
+    const Texture* bound = faceTexture(s, polygon);
+    if (!bound) return c;
+    const Texture& t = *bound;
     if (use.filter == TextureFilter::nearest || use.wrap == TextureWrap::notes) {
         // the one texel, read once (the notes' wrap reads one whatever the filter)
         glm::ivec2 i = nearestTexel(t, st, use.wrap);
@@ -131,10 +138,9 @@ inline glm::vec3 texturedColor(const FragmentSettings& s, const RasterPolygon& p
 // its pixels are their texels, whatever the shading (the fast path's shortcut).
 inline const Texture* decalTexture(const FragmentSettings& s, const RasterPolygon& polygon) {
     const TextureUse& use = polygon.texture;
-    if (use.texture < 0 || !s.textures || use.texture >= int(s.textures->size())) return nullptr;
-    if (use.mode != TextureMode::decal || use.filter != TextureFilter::nearest || polygon.splitSpecular) return nullptr;
-    const Texture& t = (*s.textures)[std::size_t(use.texture)];
-    return t.columns > 0 && t.rows > 0 ? &t : nullptr;
+    const Texture* t = faceTexture(s, polygon);
+    if (!t || use.mode != TextureMode::decal || use.filter != TextureFilter::nearest || polygon.splitSpecular) return nullptr;
+    return t->columns > 0 && t->rows > 0 ? t : nullptr;
 }
 
 // The fragment step, in its order: the shadow test (Topic 4: P's light clip coordinates

@@ -224,8 +224,9 @@ static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (thi
 // specular kept apart or the shadow buffer's test): the app's panels, its formulas and
 // `explain` read it and work none of it out again. A stage keeps the pixel's values (every
 // slot it carries, as the fragment step got them) and the parts it has (kFragmentShading,
-// kFragmentColor, kFragmentShadow), packed (the tiler packs it in place, raster/tiler.cpp): a textured Gouraud stage keeps
-// 60 bytes a pixel, a lit Phong one 76; a part not kept reads as its defaults.
+// kFragmentColor, kFragmentShadow), packed (the tiler packs it in place,
+// raster/tiler.cpp): a textured Gouraud stage keeps 60 bytes a pixel, a lit Phong one 76;
+// a part not kept reads as its defaults.
 struct FragmentRecord {
     ValueLayout layout;       // which slots `values` holds: the stage's (StageRecord::layout)
     // Always: the pixel's values, divided by 1/w, as the fragment step got them (math/values.h):

@@ -41,10 +41,8 @@ struct NullSink {
     void polygon(const PolygonRecord&) {}
     void scanline(const ScanlineRecord&) {}
     PixelRecord& pixelSlot() { return slot; }
-    std::byte* sideSlot() { return side.data(); }
     void pixel(const PixelRecord&, const PixelDetail&) {}
     PixelRecord slot;
-    std::array<std::byte, kMaxFragmentBytes> side;
 };
 
 }  // namespace rs

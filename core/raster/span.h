@@ -1,0 +1,89 @@
+// core/raster/span.h: one scan line's span, from xleft to xright: where its values start,
+// how they step per pixel (the notes' colorleft and colorinc, for every value the pass
+// carries), and any pixel k's values from them, as the fragment step takes them
+// (k = x - xleft). The tiler (tiler.h) sets a span up on each scan line; both of its
+// loops, the notes' (tiler.h) and the fast path's (span_fast.h), read pixels from it.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "core/image/framebuffer.h"
+#include "core/math/values.h"
+#include "core/raster/depth_plane.h"
+#include "core/raster/edges.h"
+#include "core/raster/fragment.h"
+#include "core/raster/span_kernel.h"
+#include "core/texture/stepping.h"
+
+namespace rs::tiler {
+
+// One scan line's run of pixels and the values along it.
+struct Span {
+    SpanEnds ends;          // xleft, xright and the two edges
+    Values start, inc;      // at pixel xleft (its center, opengl) and the change per pixel, times q
+    SpanInput kernel;       // the same as the per-pixel arithmetic takes it (span_kernel.h)
+    double g = 0, dg = 0;   // the fraction across the span at xleft, and per pixel
+    mutable TexcoordStepper st;  // textured, stepped affine or corrected: how (s, t) steps (k rising)
+};
+
+// The span's texture-coordinate stepper: (s/w, t/w, 1/w) at xleft and per pixel.
+inline void setUpTexcoords(Span& span, const TilerSettings& s) {
+    const ValueLayout& layout = s.layout;
+    span.st = TexcoordStepper{};
+    span.st.stq0 = glm::dvec3(span.start.vec2(layout, Slot::texcoord), span.start.q);
+    span.st.stqinc = glm::dvec3(span.inc.vec2(layout, Slot::texcoord), span.inc.q);
+    span.st.n = span.ends.xright - span.ends.xleft + 1;
+    span.st.stepping = s.stepping;
+    span.st.every = s.correctEvery;
+}
+
+// The span's start and step as span_kernel.h takes them: depth in 24-bit steps, and the
+// Gouraud color and 1/w in float.
+inline SpanInput kernelInput(const Values& start, const Values& inc, const ValueLayout& layout) {
+    SpanInput in;
+    in.depth = start.z * kDepthFar + 0.5;
+    in.depthInc = inc.z * kDepthFar;
+    in.q = float(start.q);
+    in.qInc = float(inc.q);
+    glm::dvec3 c = start.vec3(layout, Slot::color), dc = inc.vec3(layout, Slot::color);
+    for (int i = 0; i < 3; ++i) in.c[i] = float(c[i]), in.cInc[i] = float(dc[i]);
+    return in;
+}
+
+// The span's depth from a triangle's float plane (the light pass), at row ys from xleft.
+inline void usePlaneDepth(Span& span, const DepthPlane& plane, int ys) {
+    SpanInput& in = span.kernel;
+    in.plane = true;
+    in.z0 = plane.z0, in.dzdx = plane.dzdx, in.dzdy = plane.dzdy, in.offset = plane.offset;
+    in.x0 = float(span.ends.xleft);
+    in.y = float(ys);
+}
+
+// Pixel k's depth in window units before it is rounded to 24 bits (what a record shows).
+inline double depthValueAt(const SpanInput& in, int k) {
+    return in.plane ? double(planeDepth(in, k)) : (in.depth + k * in.depthInc - 0.5) / kDepthFar;
+}
+
+// The texture coordinates at pixel k, stepped as the settings say (texture/stepping.h).
+inline glm::vec2 texcoordAt(const Span& span, int k) { return glm::vec2(span.st.at(k)); }
+
+// Pixel k's values for the fragment step (k = x - xleft): every slot the pass carries,
+// start + k inc divided by q (valuesAt, math/values.h), with (s, t) stepped as the
+// settings say where that is not the exact division (affine, corrected: texture/stepping.h),
+// and the color as the span kernel finds it in float. A decal face's color is its
+// texture's, so withColor false leaves the kernel's color out.
+inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, bool withColor = true) {
+    const ValueLayout& layout = s.layout;
+    in.layout = &layout;
+    // (A color alone is the kernel's, below; divided again only where a record keeps it.)
+    if (layout.count > (layout.has(Slot::color) ? 3 : 0) || s.fragmentParts)
+        valuesAt(span.start, span.inc, k, layout, in.values);
+    if (layout.has(Slot::texcoord) && s.stepping != TextureStepping::hyperbolic)
+        in.values.set2(layout, Slot::texcoord, span.st.at(k));
+    if (withColor && layout.has(Slot::color)) {
+        float w = wAt(span.kernel, k);
+        in.color = {colorAt(span.kernel, 0, k, w), colorAt(span.kernel, 1, k, w), colorAt(span.kernel, 2, k, w)};
+    }
+}
+
+}  // namespace rs::tiler
