@@ -42,7 +42,10 @@ struct PixelProbe {
     void vertex(const VertexRecord&) {}
     void projection(const ProjectionRecord&) {}
     void polygon(const PolygonRecord& r) { polygonNow = r; }
-    void scanline(const ScanlineRecord& r) { scanlineNow = r; }
+    ScanlineRecord& scanlineSlot() { return scanlineNow; }
+    void scanline(const ScanlineRecord& r) {
+        if (&r != &scanlineNow) scanlineNow = r;
+    }
     PixelRecord slot;
     std::array<std::byte, kMaxFragmentBytes> side;
     PixelRecord& pixelSlot() { return slot; }

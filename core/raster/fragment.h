@@ -93,7 +93,7 @@ inline glm::vec3 phongColor(const FragmentSettings& s, const RasterPolygon& poly
 
 // The shaded color c for this pixel, by the scene's shading mode, and (kept apart) its
 // specular part; in the shadow buffer's shadow, ambient light only.
-inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
+[[gnu::always_inline]] inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
                              bool shadowed, glm::vec3& m, glm::vec3& specular) {
     switch (s.shading) {
         case ShadingMode::flat:
@@ -117,21 +117,25 @@ inline const Texture* faceTexture(const FragmentSettings& s, const RasterPolygon
 
 // A textured face: texture(s, t) (into read), then decal (the texture's color) or
 // modulate (it scales c). texel is the texel nearest filtering read ([c][r]), or -1.
-inline glm::vec3 texturedColor(const FragmentSettings& s, const RasterPolygon& polygon, glm::vec2 st, glm::vec3 c,
-                               glm::i16vec2& texel, glm::vec3& read) {
+// (Always inlined, as fragment() is, and its results made in registers before they are
+// stored: the recording's loop packs them straight from there.)
+[[gnu::always_inline]] inline glm::vec3 texturedColor(const FragmentSettings& s, const RasterPolygon& polygon,
+                                                      glm::vec2 st, glm::vec3 c, glm::i16vec2& texel, glm::vec3& read) {
     const TextureUse& use = polygon.texture;
     const Texture* bound = faceTexture(s, polygon);
     if (!bound) return c;
     const Texture& t = *bound;
+    glm::vec3 r;
     if (use.filter == TextureFilter::nearest || use.wrap == TextureWrap::notes) {
         // the one texel, read once (the notes' wrap reads one whatever the filter)
         glm::ivec2 i = nearestTexel(t, st, use.wrap);
         texel = glm::i16vec2(i);
-        read = texelColor(t, i);
+        r = texelColor(t, i);
     } else {
-        read = sampleTexture(t, st, use.filter, use.wrap);
+        r = sampleTexture(t, st, use.filter, use.wrap);
     }
-    return use.mode == TextureMode::decal ? read : read * c;
+    read = r;
+    return use.mode == TextureMode::decal ? r : r * c;
 }
 
 // The texture a decal face with nearest filtering shows as it is (null for any other face):
@@ -148,16 +152,23 @@ inline const Texture* decalTexture(const FragmentSettings& s, const RasterPolygo
 // blend (Topic 7), and the specular part kept apart added last. The depth test is the
 // tiler's (a raster rule), before or after.
 
-inline FragmentOut fragment(const FragmentSettings& s, const RasterPolygon& polygon,
-                                                   const FragmentIn& in) {
-    FragmentOut out;
+[[gnu::always_inline]] inline void fragment(const FragmentSettings& s, const RasterPolygon& polygon,
+                                            const FragmentIn& in, FragmentOut& out) {
+    out.m = out.specular = out.texture = glm::vec3(0);
+    out.texel = glm::i16vec2(-1);
+    out.shadow.tested = out.shadow.shadowed = false;
     if (s.shadowBuffer && in.layout->has(Slot::lightClip)) {
         ShadowLookup look = lookUpShadow(in.dvec4(Slot::lightClip), *s.shadowBuffer, s.shadowBias);
         out.shadow = FragmentShadow{true, look.shadowed, look.inside, look.i, look.j, look.D, look.d};
     }
     glm::vec3 c = out.shaded = shadedColor(s, polygon, in, out.shadow.shadowed, out.m, out.specular);
-    c = texturedColor(s, polygon, in.vec2(Slot::texcoord), c, out.texel, out.texture);
+    if (polygon.texture.texture >= 0)
+        c = texturedColor(s, polygon, in.vec2(Slot::texcoord), c, out.texel, out.texture);
     out.color = polygon.splitSpecular ? glm::min(c + out.specular, glm::vec3(1)) : c;
+}
+inline FragmentOut fragment(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in) {
+    FragmentOut out;
+    fragment(s, polygon, in, out);
     return out;
 }
 

@@ -67,23 +67,43 @@ inline double depthValueAt(const SpanInput& in, int k) {
 // The texture coordinates at pixel k, stepped as the settings say (texture/stepping.h).
 inline glm::vec2 texcoordAt(const Span& span, int k) { return glm::vec2(span.st.at(k)); }
 
+// Which of a pixel's values the fragment step (and its record) needs, the same all along
+// a span: every slot divided by q (a color alone is the kernel's, divided again only where
+// a record keeps it), (s, t) stepped as the settings say, the kernel's color (not on a
+// decal face, whose color is its texture's).
+struct PixelNeeds {
+    bool values = false, steppedTexcoords = false, color = false;
+};
+inline PixelNeeds pixelNeeds(const TilerSettings& s, bool withColor) {
+    const ValueLayout& layout = s.layout;
+    return {layout.count > (layout.has(Slot::color) ? 3 : 0) || s.fragmentParts,
+            layout.has(Slot::texcoord) && s.stepping != TextureStepping::hyperbolic,
+            withColor && layout.has(Slot::color)};
+}
+
 // Pixel k's values for the fragment step (k = x - xleft): every slot the pass carries,
 // start + k inc divided by q (valuesAt, math/values.h), with (s, t) stepped as the
 // settings say where that is not the exact division (affine, corrected: texture/stepping.h),
-// and the color as the span kernel finds it in float. A decal face's color is its
-// texture's, so withColor false leaves the kernel's color out.
-inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, bool withColor = true) {
+// and the color as the span kernel finds it in float. (in.layout is the settings'.)
+// (The values and the color apart: the notes' loop finds the values a few pixels ahead.)
+inline void valuesInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, PixelNeeds needs) {
     const ValueLayout& layout = s.layout;
-    in.layout = &layout;
-    // (A color alone is the kernel's, below; divided again only where a record keeps it.)
-    if (layout.count > (layout.has(Slot::color) ? 3 : 0) || s.fragmentParts)
-        valuesAt(span.start, span.inc, k, layout, in.values);
-    if (layout.has(Slot::texcoord) && s.stepping != TextureStepping::hyperbolic)
-        in.values.set2(layout, Slot::texcoord, span.st.at(k));
-    if (withColor && layout.has(Slot::color)) {
+    if (needs.values) valuesAt(span.start, span.inc, k, layout, in.values);
+    if (needs.steppedTexcoords) in.values.set2(layout, Slot::texcoord, span.st.at(k));
+}
+inline void colorInAt(const Span& span, int k, FragmentIn& in, PixelNeeds needs) {
+    if (needs.color) {
         float w = wAt(span.kernel, k);
         in.color = {colorAt(span.kernel, 0, k, w), colorAt(span.kernel, 1, k, w), colorAt(span.kernel, 2, k, w)};
     }
+}
+inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, PixelNeeds needs) {
+    valuesInAt(span, s, k, in, needs);
+    colorInAt(span, k, in, needs);
+}
+inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, bool withColor = true) {
+    in.layout = &s.layout;
+    fragmentInAt(span, s, k, in, pixelNeeds(s, withColor));
 }
 
 }  // namespace rs::tiler

@@ -42,9 +42,8 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
 }
 
 
-ScanlineRecord scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right,
-                              const ValueLayout& layout) {
-    ScanlineRecord r;
+void scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
+                    ScanlineRecord& r) {
     r.ys = ys;
     r.xleft = span.ends.xleft;
     r.xright = span.ends.xright;
@@ -61,8 +60,9 @@ ScanlineRecord scanlineRecord(int ys, const Span& span, const EdgePoint& left, c
     Values l = divided(left.value, layout), rr = divided(right.value, layout);
     r.colorleft = glm::vec3(l.vec3(layout, Slot::color));
     r.colorright = glm::vec3(rr.vec3(layout, Slot::color));
-    if (span.ends.xright > span.ends.xleft)
-        r.colorinc = (r.colorright - r.colorleft) / float(span.ends.xright - span.ends.xleft);
+    r.colorinc = span.ends.xright > span.ends.xleft
+                     ? (r.colorright - r.colorleft) / float(span.ends.xright - span.ends.xleft)
+                     : glm::vec3(0);
     r.qleft = float(left.value.q);
     r.qright = float(right.value.q);
     r.q0 = span.kernel.q;
@@ -72,19 +72,24 @@ ScanlineRecord scanlineRecord(int ys, const Span& span, const EdgePoint& left, c
     r.g0 = float(span.g);
     r.ginc = float(span.dg);
     r.layout = layout;
-    r.start = span.start;
-    r.inc = span.inc;
+    // (start and inc: only the layout's numbers, the rest are never read)
+    r.start.z = span.start.z, r.start.q = span.start.q;
+    r.inc.z = span.inc.z, r.inc.q = span.inc.q;
+    std::copy_n(span.start.a.begin(), layout.count, r.start.a.begin());
+    std::copy_n(span.inc.a.begin(), layout.count, r.inc.a.begin());
     r.left = SlotValues(l, layout);
     r.right = SlotValues(rr, layout);
-    return r;
 }
 
-namespace {
-
-template <class T>
-std::byte* put(std::byte* to, const T& v) {
-    std::memcpy(to, &v, sizeof v);
-    return to + sizeof v;
+std::byte* packValuesOfOtherLayout(const TilerSettings& s, const FragmentIn& in, std::byte* to) {
+    SlotValues v;
+    for (int slot = 0; slot < kSlotCount; ++slot) {
+        int from = s.layout.offset[std::size_t(slot)], at = s.recordLayout.offset[std::size_t(slot)];
+        if (from < 0 || at < 0) continue;
+        for (int i = 0; i < kSlots[slot].size; ++i) v.a[std::size_t(at + i)] = float(in.values.a[std::size_t(from + i)]);
+    }
+    std::memcpy(to, v.a.data(), std::size_t(s.recordLayout.count) * sizeof(float));
+    return to + std::size_t(s.recordLayout.count) * sizeof(float);
 }
 
 // The shadow part as FragmentRecord lays it out: its fields set in a record, then copied.
@@ -106,36 +111,6 @@ std::byte* putShadow(const TilerSettings& s, const FragmentIn& in, const Fragmen
     const FragmentPart& part = kFragmentParts[2];
     std::memcpy(to, reinterpret_cast<const std::byte*>(&f) + part.begin, part.end - part.begin);
     return to + (part.end - part.begin);
-}
-
-}  // namespace
-
-// What the fragment step knew at a pixel, packed as records.h says.
-void packFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentIn& in, const FragmentOut& out,
-                        std::byte* to) {
-    // The pixel's values, in the stage's slots (a screen polygon carries fewer than the
-    // objects of its stage: the others read as zero).
-    if (sameLayout) {
-        for (int i = 0; i < s.layout.count; ++i) to = put(to, float(in.values.a[std::size_t(i)]));
-    } else {
-        SlotValues v;
-        for (int slot = 0; slot < kSlotCount; ++slot) {
-            int from = s.layout.offset[std::size_t(slot)], at = s.recordLayout.offset[std::size_t(slot)];
-            if (from < 0 || at < 0) continue;
-            for (int i = 0; i < kSlots[slot].size; ++i) v.a[std::size_t(at + i)] = float(in.values.a[std::size_t(from + i)]);
-        }
-        std::memcpy(to, v.a.data(), std::size_t(s.recordLayout.count) * sizeof(float));
-        to += std::size_t(s.recordLayout.count) * sizeof(float);
-    }
-    // The parts, in kFragmentParts' order.
-    if (s.fragmentParts & kFragmentShading) to = put(to, out.m);
-    if (s.fragmentParts & kFragmentColor) {
-        to = put(to, out.shaded);
-        to = put(to, out.specular);
-        to = put(to, out.texture);
-        to = put(to, out.texel);
-    }
-    if (s.fragmentParts & kFragmentShadow) putShadow(s, in, out.shadow, to);
 }
 
 }  // namespace rs::tiler

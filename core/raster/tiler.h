@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/raster/depth_plane.h"
 #include "core/raster/edges.h"
@@ -67,14 +68,46 @@ inline EdgePoint edgePoint(const RasterPolygon& polygon, const TilerScratch& scr
     return e;
 }
 
+template <class T>
+[[gnu::always_inline]] inline std::byte* put(std::byte* to, const T& v) {
+    std::memcpy(to, &v, sizeof v);
+    return to + sizeof v;
+}
+
+// The parts of the packing that are not in the loop: the values of a polygon whose slots
+// are not its stage's (a screen polygon carries fewer than the objects of its stage: the
+// others read as zero), and the shadow part (tiler.cpp). Each returns the next byte.
+std::byte* packValuesOfOtherLayout(const TilerSettings& s, const FragmentIn& in, std::byte* to);
+std::byte* putShadow(const TilerSettings& s, const FragmentIn& in, const FragmentShadow& look, std::byte* to);
+
 // What the fragment step knew at a pixel, as its record keeps it (record/records.h),
 // packed straight into `to` (fragmentBytes(s.fragmentParts, s.recordLayout) bytes, the
 // stage's); sameLayout: the settings' slots are the stage's (s.layout == s.recordLayout).
-void packFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentIn& in, const FragmentOut& out,
-                        std::byte* to);
+// (Inlined into the notes' loop, so the fragment step's results go from registers to the
+// record, not through a FragmentOut in memory.)
+[[gnu::always_inline]] inline void packFragmentRecord(const TilerSettings& s, bool sameLayout, const FragmentIn& in,
+                                                      const FragmentOut& out, std::byte* to) {
+    // The pixel's values, in the stage's slots.
+    if (sameLayout) {
+        for (int i = 0; i < s.layout.count; ++i) to = put(to, float(in.values.a[std::size_t(i)]));
+    } else {
+        to = packValuesOfOtherLayout(s, in, to);
+    }
+    // The parts, in kFragmentParts' order.
+    if (s.fragmentParts & kFragmentShading) to = put(to, out.m);
+    if (s.fragmentParts & kFragmentColor) {
+        to = put(to, out.shaded);
+        to = put(to, out.specular);
+        to = put(to, out.texture);
+        to = put(to, out.texel);
+    }
+    if (s.fragmentParts & kFragmentShadow) putShadow(s, in, out.shadow, to);
+}
 
 // The notes' inner loop, one pixel at a time, each reported to the sink:
 //   for (x = xleft; x <= xright; x++) { find c; put c into the pixel at (x, ys) }
+// (What does not change along the span is decided before the loop: which values the
+// fragment step needs, whether the pixel has a color or a depth to write.)
 template <class Sink>
 void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int ys, const Span& span,
                      Framebuffer& fb, Sink& sink) {
@@ -82,34 +115,48 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
     std::uint8_t* row = s.writeColor ? fb.pixel(span.ends.xleft, ys) : nullptr;
     std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
     const bool showNormal = s.shading == ShadingMode::phong && s.lit;
-    const bool withColor = !decalTexture(s, polygon);
+    const PixelNeeds needs = pixelNeeds(s, !decalTexture(s, polygon));
     const bool sameLayout = s.layout == s.recordLayout;
-    FragmentIn in;
-    for (int x = span.ends.xleft; x <= span.ends.xright; ++x) {
-        // c = colorleft + (x - xleft) * colorinc (and so for every value), then the fragment step.
-        int k = x - span.ends.xleft;
-        fragmentInAt(span, s, k, in, withColor);
-        FragmentOut out = s.writeColor ? fragment(s, polygon, in) : FragmentOut{};
+    const std::uint8_t depthWritten = depths ? kDepthWritten : 0;
+    // The values of the next few pixels are found before their fragment steps: each
+    // pixel's are its own, c = colorleft + k colorinc, but found together the divisions
+    // by q overlap, instead of each waiting for the pixel before it.
+    constexpr int kAhead = 16;
+    std::array<FragmentIn, kAhead> ahead;
+    for (FragmentIn& in : ahead) in.layout = &s.layout;
+    FragmentOut out;
+    const int n = span.ends.xright - span.ends.xleft + 1;
+    for (int k = 0; k < n; ++k) {
+        // c = colorleft + k * colorinc (and so for every value), then the fragment step.
+        const int j = k % kAhead;
+        if (j == 0 && (needs.values || needs.steppedTexcoords))
+            for (int i = 0; i < kAhead && k + i < n; ++i) valuesInAt(span, s, k + i, ahead[std::size_t(i)], needs);
+        FragmentIn& in = ahead[std::size_t(j)];
+        colorInAt(span, k, in, needs);
+        if (s.writeColor) fragment(s, polygon, in, out);
         // The depth test (GL_LESS; screen polygons have none), then c into the pixel at
         // (x, ys) and its depth into the depth buffer.
         std::uint32_t depth = std::uint32_t(depthAt(span.kernel, k)), stored = depths ? depths[k] : 0;
         bool written = depthPasses(s, depth, stored);
-        std::uint8_t* pixel = row ? row + 3 * k : nullptr;
-        std::array<std::uint8_t, 3> before{}, after{};
-        if (pixel) before = after = {pixel[0], pixel[1], pixel[2]};
-        if (written && pixel) {
-            after = {toByte(out.color.r), toByte(out.color.g), toByte(out.color.b)};
-            std::copy_n(after.data(), 3, pixel);
-        }
-        if (written && depths) depths[k] = depth;
         // The record: written in place in the sink's slot (no copy of the record).
         PixelRecord& r = sink.pixelSlot();
-        r.x = std::int16_t(x);
+        r.x = std::int16_t(span.ends.xleft + k);
         r.y = std::int16_t(ys);
-        r.oldColor = before;
-        r.newColor = after;
-        r.flags = std::uint8_t((written ? kPixelWritten : 0) | (written && depths ? kDepthWritten : 0) |
-                               (out.shadow.shadowed ? kPixelShadowed : 0));
+        if (row) {
+            std::uint8_t* pixel = row + 3 * k;
+            r.oldColor = {pixel[0], pixel[1], pixel[2]};
+            if (written) {
+                std::uint8_t red = toByte(out.color.r), green = toByte(out.color.g), blue = toByte(out.color.b);
+                r.newColor = {red, green, blue};
+                pixel[0] = red, pixel[1] = green, pixel[2] = blue;
+            } else {
+                r.newColor = r.oldColor;
+            }
+        } else {
+            r.oldColor = r.newColor = {};
+        }
+        if (written && depths) depths[k] = depth;
+        r.flags = std::uint8_t((written ? kPixelWritten | depthWritten : 0) | (out.shadow.shadowed ? kPixelShadowed : 0));
         r.setDepth(depth);
         r.setOldDepth(stored);
         PixelDetail detail;
@@ -122,8 +169,9 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
 }
 
 // A scan line's record: where it crosses the edges, the lerps there and how its span steps.
-ScanlineRecord scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right,
-                              const ValueLayout& layout);
+// (Written in place: the sink's slot for it, r.)
+void scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
+                    ScanlineRecord& r);
 
 PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges, const TilerSettings& s);
 
@@ -212,7 +260,11 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             }
             span.kernel = kernelInput(span.start, span.inc, layout);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
-            if constexpr (Sink::records) sink.scanline(scanlineRecord(ys, span, left, right, layout));
+            if constexpr (Sink::records) {
+                ScanlineRecord& r = sink.scanlineSlot();
+                scanlineRecord(ys, span, left, right, layout, r);
+                sink.scanline(r);
+            }
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
             planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);

@@ -39,10 +39,12 @@ struct NullSink {
     void vertex(const VertexRecord&) {}
     void projection(const ProjectionRecord&) {}
     void polygon(const PolygonRecord&) {}
+    ScanlineRecord& scanlineSlot() { return line; }
     void scanline(const ScanlineRecord&) {}
     PixelRecord& pixelSlot() { return slot; }
     void pixel(const PixelRecord&, const PixelDetail&) {}
     PixelRecord slot;
+    ScanlineRecord line;
 };
 
 }  // namespace rs

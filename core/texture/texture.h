@@ -26,6 +26,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -115,11 +116,20 @@ inline double texelCoordinate(float s, int n, TextureWrap wrap) {
     return glm::ivec2(wrapIndex(std::floor(c), C, wrap), wrapIndex(std::floor(r), R, wrap));
 }
 
+// A byte's value 0..255 as 0..1: float(i) / 255 for each, worked out when compiling (the
+// same correctly rounded quotient as at run time).
+inline constexpr std::array<float, 256> kByteToUnit = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) t[std::size_t(i)] = float(i) / 255.0f;
+    return t;
+}();
+
 // Texel (c, r)'s color, 0..1 per channel.
 // (Always inlined: the fast path reads one per pixel of a decal face.)
 [[gnu::always_inline]] inline glm::vec3 texelColor(const Texture& texture, glm::ivec2 i) {
     if (i.x < 0) return kPastTheArray;
-    return glm::vec3(texture.texel(i.x, i.y)) / 255.0f;
+    glm::u8vec3 b = texture.texel(i.x, i.y);
+    return {kByteToUnit[b.r], kByteToUnit[b.g], kByteToUnit[b.b]};
 }
 
 // The same texel as the bytes a pixel gets (toByte of texelColor: a byte over 255 rounds

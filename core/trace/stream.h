@@ -67,8 +67,9 @@ struct StreamSink {
         scanlineIndex = -1;
         emit(StepKind::polygon);
     }
+    ScanlineRecord& scanlineSlot() { return scanlineNow; }
     void scanline(const ScanlineRecord& r) {
-        scanlineNow = r;
+        if (&r != &scanlineNow) scanlineNow = r;
         ++scanlines;
         scanlineIndex = int(scanlines - 1);
         emit(StepKind::scanline);
@@ -143,6 +144,7 @@ struct CountSink {
     void vertex(const VertexRecord&) { ++counts.steps, ++counts.vertices; }
     void projection(const ProjectionRecord&) { ++counts.steps, ++counts.projections; }
     void polygon(const PolygonRecord&) { ++counts.steps, ++counts.polygons; }
+    ScanlineRecord& scanlineSlot() { return line; }
     void scanline(const ScanlineRecord&) { ++counts.steps, ++counts.scanlines; }
     PixelRecord& pixelSlot() { return slot; }
     std::byte* sideSlot() { return sideBytes.data(); }
@@ -155,6 +157,7 @@ struct CountSink {
         countWrite(writes[std::size_t(r.y) * width + r.x]);
     }
     PixelRecord slot;
+    ScanlineRecord line;
     std::array<std::byte, kMaxFragmentBytes> sideBytes;
 };
 

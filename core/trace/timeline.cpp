@@ -134,10 +134,18 @@ void Timeline::addPolygon(const PolygonRecord& r) {
 }
 
 void Timeline::addScanline(const ScanlineRecord& r) {
-    roomForEvent();
-    append(scanlines_, r);
-    pushEvent(StepKind::scanline, int(scanlines_.size()) - 1);
+    nextScanline() = r;
+    commitScanline();
 }
+
+ScanlineRecord& Timeline::nextScanline() {
+    roomForEvent();
+    if (scanlines_.size() == scanlines_.capacity())
+        ensureRoom(std::int64_t(sizeof(ScanlineRecord)) * std::int64_t(scanlines_.size() + 16));
+    return scanlines_.emplace_back();
+}
+
+void Timeline::commitScanline() { pushEvent(StepKind::scanline, int(scanlines_.size()) - 1); }
 
 void Timeline::takeCheckpoint(const std::vector<Framebuffer>& live) {
     // A copy of the stage's target, reusing an earlier recording's checkpoint memory

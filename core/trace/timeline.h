@@ -71,6 +71,9 @@ public:
     void addProjection(const ProjectionRecord& r);
     void addPolygon(const PolygonRecord& r);
     void addScanline(const ScanlineRecord& r);
+    // A scan line's record, written in place (as a pixel's): its slot, then the commit.
+    ScanlineRecord& nextScanline();
+    void commitScanline();
     // A pixel, written in place: the slot for its record, then the commit with its side
     // data (kept if the stage keeps side data). targets are the frames the pipeline draws
     // into, just after this pixel (the tiler's own), for checkpoints.
@@ -214,7 +217,8 @@ struct Recorder {
     void vertex(const VertexRecord& r) { timeline.addVertex(r); }
     void projection(const ProjectionRecord& r) { timeline.addProjection(r); }
     void polygon(const PolygonRecord& r) { timeline.addPolygon(r); }
-    void scanline(const ScanlineRecord& r) { timeline.addScanline(r); }
+    ScanlineRecord& scanlineSlot() { return timeline.nextScanline(); }
+    void scanline(const ScanlineRecord&) { timeline.commitScanline(); }
     PixelRecord& pixelSlot() { return timeline.nextPixel(); }
     std::byte* sideSlot() { return timeline.nextSide(); }
     void pixel(const PixelRecord&, const PixelDetail&) { timeline.commitPixel(live); }
