@@ -37,8 +37,8 @@ struct FragmentIn {
     Values values{Values::Unset{}};       // the values at the pixel (only the layout's are set)
     glm::vec3 color{0};  // the interpolated color (Gouraud; Phong with no lights), by the kernel
 
-    glm::vec2 vec2(Slot s) const { return glm::vec2(values.vec2(*layout, s)); }
-    glm::vec3 vec3(Slot s) const { return glm::vec3(values.vec3(*layout, s)); }
+    [[gnu::always_inline]] glm::vec2 vec2(Slot s) const { return glm::vec2(values.vec2(*layout, s)); }
+    [[gnu::always_inline]] glm::vec3 vec3(Slot s) const { return glm::vec3(values.vec3(*layout, s)); }
     glm::dvec4 dvec4(Slot s) const { return values.vec4(*layout, s); }
 };
 
@@ -102,7 +102,7 @@ inline glm::vec3 phongColor(const FragmentSettings& s, const RasterPolygon& poly
             return flatColor(polygon);
         case ShadingMode::gouraud:
             if (shadowed) return in.vec3(Slot::ambient);
-            specular = in.vec3(Slot::specular);
+            if (polygon.splitSpecular) specular = in.vec3(Slot::specular);  // (else none: 0)
             return gouraudColor(in);
         case ShadingMode::phong: return phongColor(s, polygon, in, shadowed, m, specular);
     }
@@ -154,17 +154,26 @@ inline const Texture* decalTexture(const FragmentSettings& s, const RasterPolygo
 
 [[gnu::always_inline]] inline void fragment(const FragmentSettings& s, const RasterPolygon& polygon,
                                             const FragmentIn& in, FragmentOut& out) {
-    out.m = out.specular = out.texture = glm::vec3(0);
-    out.texel = glm::i16vec2(-1);
-    out.shadow.tested = out.shadow.shadowed = false;
+    // (Each part made in a local, then stored once.)
+    glm::vec3 m(0), specular(0), read(0);
+    glm::i16vec2 texel(-1);
+    bool shadowed = false;
     if (s.shadowBuffer && in.layout->has(Slot::lightClip)) {
         ShadowLookup look = lookUpShadow(in.dvec4(Slot::lightClip), *s.shadowBuffer, s.shadowBias);
         out.shadow = FragmentShadow{true, look.shadowed, look.inside, look.i, look.j, look.D, look.d};
+        shadowed = look.shadowed;
+    } else {
+        out.shadow.tested = out.shadow.shadowed = false;
     }
-    glm::vec3 c = out.shaded = shadedColor(s, polygon, in, out.shadow.shadowed, out.m, out.specular);
-    if (polygon.texture.texture >= 0)
-        c = texturedColor(s, polygon, in.vec2(Slot::texcoord), c, out.texel, out.texture);
-    out.color = polygon.splitSpecular ? glm::min(c + out.specular, glm::vec3(1)) : c;
+    glm::vec3 shaded = shadedColor(s, polygon, in, shadowed, m, specular);
+    glm::vec3 c = shaded;
+    if (polygon.texture.texture >= 0) c = texturedColor(s, polygon, in.vec2(Slot::texcoord), c, texel, read);
+    out.color = polygon.splitSpecular ? glm::min(c + specular, glm::vec3(1)) : c;
+    out.m = m;
+    out.shaded = shaded;
+    out.specular = specular;
+    out.texture = read;
+    out.texel = texel;
 }
 inline FragmentOut fragment(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in) {
     FragmentOut out;

@@ -89,7 +89,12 @@ std::byte* putShadow(const TilerSettings& s, const FragmentIn& in, const Fragmen
                                                       const FragmentOut& out, std::byte* to) {
     // The pixel's values, in the stage's slots.
     if (sameLayout) {
-        for (int i = 0; i < s.layout.count; ++i) to = put(to, float(in.values.a[std::size_t(i)]));
+        // (four at a time, as two conversions of two doubles each, then the rest)
+        const double* a = in.values.a.data();
+        int i = 0;
+        for (; i + 4 <= s.layout.count; i += 4)
+            to = put(to, std::array<float, 4>{float(a[i]), float(a[i + 1]), float(a[i + 2]), float(a[i + 3])});
+        for (; i < s.layout.count; ++i) to = put(to, float(a[i]));
     } else {
         to = packValuesOfOtherLayout(s, in, to);
     }
@@ -118,22 +123,28 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int y
     const PixelNeeds needs = pixelNeeds(s, !decalTexture(s, polygon));
     const bool sameLayout = s.layout == s.recordLayout;
     const std::uint8_t depthWritten = depths ? kDepthWritten : 0;
-    // The values of the next few pixels are found before their fragment steps: each
-    // pixel's are its own, c = colorleft + k colorinc, but found together the divisions
-    // by q overlap, instead of each waiting for the pixel before it.
+    // The next few pixels' values and fragment steps are found before their writes: each
+    // pixel's are its own (c = colorleft + k colorinc, then fragment()), but found 16 at a
+    // time the divisions by q and the texel reads overlap, instead of each waiting for the
+    // pixel before it. Then each pixel in order: the depth test, the write, the record.
     constexpr int kAhead = 16;
     std::array<FragmentIn, kAhead> ahead;
     for (FragmentIn& in : ahead) in.layout = &s.layout;
-    FragmentOut out;
+    std::array<FragmentOut, kAhead> outs;
     const int n = span.ends.xright - span.ends.xleft + 1;
     for (int k = 0; k < n; ++k) {
         // c = colorleft + k * colorinc (and so for every value), then the fragment step.
         const int j = k % kAhead;
-        if (j == 0 && (needs.values || needs.steppedTexcoords))
-            for (int i = 0; i < kAhead && k + i < n; ++i) valuesInAt(span, s, k + i, ahead[std::size_t(i)], needs);
-        FragmentIn& in = ahead[std::size_t(j)];
-        colorInAt(span, k, in, needs);
-        if (s.writeColor) fragment(s, polygon, in, out);
+        if (j == 0) {
+            const int m = std::min(kAhead, n - k);
+            if (needs.values || needs.steppedTexcoords)
+                for (int i = 0; i < m; ++i) valuesInAt(span, s, k + i, ahead[std::size_t(i)], needs);
+            for (int i = 0; i < m; ++i) colorInAt(span, k + i, ahead[std::size_t(i)], needs);
+            if (s.writeColor)
+                for (int i = 0; i < m; ++i) fragment(s, polygon, ahead[std::size_t(i)], outs[std::size_t(i)]);
+        }
+        const FragmentIn& in = ahead[std::size_t(j)];
+        const FragmentOut& out = outs[std::size_t(j)];
         // The depth test (GL_LESS; screen polygons have none), then c into the pixel at
         // (x, ys) and its depth into the depth buffer.
         std::uint32_t depth = std::uint32_t(depthAt(span.kernel, k)), stored = depths ? depths[k] : 0;
@@ -230,7 +241,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     if (!textbook && polygon.corners.size() >= 3) planes = facePlanes(scratch, layout);
 
     Span span;  // (one for all the lines: set afresh on each)
-    if (planes.valid) span.inc = planes.ddx;  // colorinc, the same on every line
+    if (planes.valid) span.inc = planes.ddx, zeroToGroup(span.inc, layout);  // colorinc, the same on every line
     FastPlan plan;
     if constexpr (!Sink::records) plan = fastPlan(polygon, s);
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
@@ -255,9 +266,11 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             if (!planes.valid) {
                 span.start = lerp(left.value, right.value, span.g, layout);
                 span.inc = increment(left.value, right.value, span.dg, layout);
+                zeroToGroup(span.inc, layout);
             } else {
                 planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
             }
+            zeroToGroup(span.start, layout);
             span.kernel = kernelInput(span.start, span.inc, layout);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
             if constexpr (Sink::records) {
@@ -268,6 +281,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
             planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
+            zeroToGroup(span.start, layout);
             span.kernel = kernelInput(span.start, span.inc, layout);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
         }

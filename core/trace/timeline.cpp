@@ -16,7 +16,7 @@ void Timeline::reset(const std::vector<Framebuffer>& cleared) {
     vertices_.clear();
     projections_.clear();
     polygons_.clear();
-    scanlines_.clear();
+    scanlineCount_ = 0;
     pixelCount_ = 0;
     sideCount_ = 0;
     stepCount_ = 0;
@@ -73,7 +73,7 @@ std::int64_t Timeline::bytes() const {
                                   events_.capacity() * sizeof(Event) + vertices_.capacity() * sizeof(VertexRecord) +
                                   projections_.capacity() * sizeof(ProjectionRecord) +
                                   polygons_.capacity() * sizeof(PolygonRecord) +
-                                  scanlines_.capacity() * sizeof(ScanlineRecord));
+                                  scanlines_.size() * sizeof(ScanlineRecord));
     for (const Target& t : targets_)
         for (const Framebuffer& f : t.frames) b += std::int64_t(f.color.rgb.capacity() + f.depth.capacity() * 4);
     return b;
@@ -138,14 +138,19 @@ void Timeline::addScanline(const ScanlineRecord& r) {
     commitScanline();
 }
 
+// (Scan-line records are kept from recording to recording, as pixel records are, and
+// written over: scanlineRecord sets every field a reader reads.)
 ScanlineRecord& Timeline::nextScanline() {
     roomForEvent();
-    if (scanlines_.size() == scanlines_.capacity())
-        ensureRoom(std::int64_t(sizeof(ScanlineRecord)) * std::int64_t(scanlines_.size() + 16));
-    return scanlines_.emplace_back();
+    if (scanlineCount_ == scanlines_.size()) {
+        std::size_t more = std::max<std::size_t>(scanlines_.size(), 1024);
+        ensureRoom(std::int64_t(more * sizeof(ScanlineRecord)));
+        scanlines_.resize(scanlines_.size() + more);
+    }
+    return scanlines_[scanlineCount_];
 }
 
-void Timeline::commitScanline() { pushEvent(StepKind::scanline, int(scanlines_.size()) - 1); }
+void Timeline::commitScanline() { pushEvent(StepKind::scanline, int(scanlineCount_++)); }
 
 void Timeline::takeCheckpoint(const std::vector<Framebuffer>& live) {
     // A copy of the stage's target, reusing an earlier recording's checkpoint memory

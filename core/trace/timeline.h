@@ -113,7 +113,7 @@ public:
     const std::vector<VertexRecord>& vertices() const { return vertices_; }
     const std::vector<ProjectionRecord>& projections() const { return projections_; }
     const std::vector<PolygonRecord>& polygons() const { return polygons_; }
-    const std::vector<ScanlineRecord>& scanlines() const { return scanlines_; }
+    std::span<const ScanlineRecord> scanlines() const { return {scanlines_.data(), scanlineCount_}; }
     std::span<const PixelRecord> pixels() const { return {pixels_.data(), pixelCount_}; }
     // The stage a pixel record belongs to, and its side data (none: its stage keeps none;
     // the parts the stage does not keep read as their defaults).
@@ -192,7 +192,8 @@ private:
     std::vector<VertexRecord> vertices_;
     std::vector<ProjectionRecord> projections_;
     std::vector<PolygonRecord> polygons_;
-    std::vector<ScanlineRecord> scanlines_;
+    std::vector<ScanlineRecord> scanlines_;  // the first scanlineCount_ are this recording's (as pixels_)
+    std::size_t scanlineCount_ = 0;
     std::vector<PixelRecord> pixels_;  // the first pixelCount_ are this recording's
     std::size_t pixelCount_ = 0;       // (written by index: much faster than push_back here)
     std::vector<std::byte> sides_;   // packed fragment records: the first sideCount_ bytes are this recording's
