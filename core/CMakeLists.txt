@@ -21,6 +21,7 @@ add_library(rs_core STATIC
   pipeline/faces.cpp
   pipeline/pass.cpp
   pipeline/pipeline.cpp
+  pipeline/workers.cpp
   pipeline/explain.cpp
   trace/timeline.cpp
   trace/fill_counts.cpp

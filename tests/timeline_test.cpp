@@ -2,10 +2,15 @@
 // stepping back undoes exactly; steps by scan line, polygon and stage land on those records.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <atomic>
 #include <random>
+#include <stdexcept>
+#include <thread>
 
 #include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
+#include "core/pipeline/workers.h"
 
 namespace rs {
 namespace {
@@ -31,6 +36,7 @@ TEST_P(EveryExample, LastStepIsTheFastPathImage) {
     EXPECT_EQ(last.rgb, fast1.rgb);
     EXPECT_EQ(fast1.rgb, fast2.rgb) << "two threads give the same image";
     EXPECT_EQ(fast1.rgb, fast3.rgb) << "three threads give the same image";
+    EXPECT_EQ(fast1.rgb, render(scene, 12).rgb) << "more threads than the helpers run at once: the same image";
     // And something was drawn: the image is not just the background.
     Framebuffer cleared(scene.width, scene.height, scene.background);
     EXPECT_NE(last.rgb, cleared.color.rgb);
@@ -129,6 +135,35 @@ TEST(Timeline, EveryPixelRecordKnowsItsStep) {
     }
     EXPECT_EQ(t.stepOfPixel(-1), -1);
     EXPECT_EQ(t.stepOfPixel(std::int64_t(t.pixels().size())), -1);
+}
+
+
+// The helper threads the fast path keeps: every part runs once, a part's exception comes
+// back to the caller (and the helpers go on working), parts out of range are refused, and
+// two callers at once each get all their parts run (one of them on its own thread).
+TEST(Workers, EveryPartRunsOnceAndErrorsComeBack) {
+    for (int parts = 1; parts <= kMaxParts; ++parts) {
+        std::array<std::atomic<int>, kMaxParts> ran{};
+        runParts(parts, [&](int i) { ++ran[std::size_t(i)]; });
+        for (int i = 0; i < kMaxParts; ++i) EXPECT_EQ(ran[std::size_t(i)].load(), i < parts ? 1 : 0) << parts << " parts";
+    }
+    EXPECT_THROW(runParts(2, [](int i) { if (i == 1) throw std::runtime_error("part 1"); }), std::runtime_error);
+    EXPECT_THROW(runParts(3, [](int i) { if (i == 0) throw std::runtime_error("part 0"); }), std::runtime_error);
+    std::atomic<int> after{0};
+    runParts(2, [&](int) { ++after; });
+    EXPECT_EQ(after.load(), 2);
+    EXPECT_THROW(runParts(0, [](int) {}), std::invalid_argument);
+    EXPECT_THROW(runParts(kMaxParts + 1, [](int) {}), std::invalid_argument);
+
+    std::array<std::atomic<int>, 2> sums{};
+    auto caller = [&](int who) {
+        for (int round = 0; round < 200; ++round) runParts(2, [&](int i) { sums[std::size_t(who)] += i + 1; });
+    };
+    std::thread other(caller, 1);
+    caller(0);
+    other.join();
+    EXPECT_EQ(sums[0].load(), 200 * 3);
+    EXPECT_EQ(sums[1].load(), 200 * 3);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "core/pipeline/explain.h"
 #include "core/pipeline/faces.h"
 #include "core/pipeline/vertex_stage.h"
+#include "core/pipeline/workers.h"
 #include "core/raster/tiler.h"
 #include "core/shadow/projected.h"
 #include "core/pipeline/shadow_cache.h"
@@ -22,14 +23,17 @@ namespace {
 // w), then the screen polygons. Each is handed to fill(polygon, settings) as it is made,
 // and filled at once (on threads, into the thread's own bands of rows); none is kept.
 // (Fill is whatever function the caller passes; the order lives here, once.)
-template <class Fill>
+// wanted(object, face) says whether a face is to be made at all (a thread skips the faces
+// that cannot reach its rows).
+template <class Fill, class Wanted>
 void eachPolygon(const Scene& scene, const Pass& pass, const TilerSettings& objectSettings,
-                 const std::vector<std::vector<VertexRecord>>& vertices, Fill&& fill) {
+                 const std::vector<std::vector<VertexRecord>>& vertices, Fill&& fill, Wanted&& wanted) {
     FaceScratch scratch;
     std::vector<RasterPolygon> pieces;
     if (pass.objects)
         for (int o : drawingOrder(scene))  // (projected shadows right after their receiver)
             for (std::size_t f = 0; f < scene.objects[std::size_t(o)].mesh.faces.size(); ++f) {
+                if (!wanted(o, int(f))) continue;
                 facePolygons(scene, pass.view, pass.objectSettings, o, int(f), vertices[std::size_t(o)], scratch,
                              pieces);
                 for (RasterPolygon& polygon : pieces) fill(polygon, objectSettings);
@@ -45,6 +49,24 @@ void eachPolygon(const Scene& scene, const Pass& pass, const TilerSettings& obje
 // crosses, so bands are tall: on the teapot at 1024 x 1024 two threads took 2.95 ms with
 // bands of 32 rows, 2.71 with 64 and 2.62 with 128.
 constexpr int kBandRows = 128;
+
+// The rows a face can reach, from its vertices before it is clipped, for the bands: where
+// every vertex is in front of the eye (w > 0), whatever clipping makes of the face lies on
+// its edges, so within its vertices' rows (two more each way, for the rounding of the
+// window coordinates the clipped corners get). Otherwise (or beyond the guard band) every row.
+inline std::pair<int, int> faceRowsReached(const Scene& scene, int object, int face,
+                                           const std::vector<VertexRecord>& vertices) {
+    const std::vector<int>& indices = scene.objects[std::size_t(object)].mesh.faces[std::size_t(face)];
+    float ymin = 0, ymax = 0;
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+        const VertexRecord& v = vertices[std::size_t(indices[i])];
+        if (!(v.clip.w > 0)) return {0, 1 << 30};
+        ymin = i == 0 ? v.screen.y : std::min(ymin, v.screen.y);
+        ymax = i == 0 ? v.screen.y : std::max(ymax, v.screen.y);
+    }
+    if (!(ymin >= -2 * kGuardPixels && ymax <= 2 * kGuardPixels)) return {0, 1 << 30};
+    return {int(std::floor(ymin)) - 2, int(std::ceil(ymax)) + 2};
+}
 
 // The rows a polygon can reach (a row more each way than its corners say), for the bands.
 inline std::pair<int, int> rowsReached(const RasterPolygon& polygon) {
@@ -69,26 +91,41 @@ inline std::pair<int, int> rowsReached(const RasterPolygon& polygon) {
 void fillOnThreads(const Scene& scene, const Pass& pass, const TilerSettings& objectSettings,
                    const std::vector<std::vector<VertexRecord>>& vertices, Framebuffer& fb, int threads, bool clear) {
     int bands = (fb.height() + kBandRows - 1) / kBandRows;
-    threads = std::max(1, std::min(threads, bands));
+    threads = std::max(1, std::min({threads, bands, kMaxParts}));
     auto work = [&](int mine) {
         if (clear)
             for (int b = mine; b < bands; b += threads) fb.clearRows(b * kBandRows, b * kBandRows + kBandRows - 1);
         TilerScratch scratch;
         NullSink sink;
-        eachPolygon(scene, pass, objectSettings, vertices, [&](const RasterPolygon& polygon, const TilerSettings& settings) {
-            auto [lo, hi] = rowsReached(polygon);
+        // Whether rows lo..hi cross one of this thread's bands.
+        auto mineIn = [&](int lo, int hi) {
             lo = std::max(lo, 0);
             hi = std::min(hi, fb.height() - 1);
             for (int b = lo / kBandRows; b <= hi / kBandRows && lo <= hi; ++b)
-                if (b % threads == mine)
-                    fillPolygon(polygon, settings, fb, scratch, sink, b * kBandRows, b * kBandRows + kBandRows - 1);
-        });
+                if (b % threads == mine) return true;
+            return false;
+        };
+        eachPolygon(
+            scene, pass, objectSettings, vertices,
+            [&](const RasterPolygon& polygon, const TilerSettings& settings) {
+                auto [lo, hi] = rowsReached(polygon);
+                lo = std::max(lo, 0);
+                hi = std::min(hi, fb.height() - 1);
+                for (int b = lo / kBandRows; b <= hi / kBandRows && lo <= hi; ++b)
+                    if (b % threads == mine)
+                        fillPolygon(polygon, settings, fb, scratch, sink, b * kBandRows, b * kBandRows + kBandRows - 1);
+            },
+            [&](int object, int face) {
+                auto [lo, hi] = faceRowsReached(scene, object, face, vertices[std::size_t(object)]);
+                return mineIn(lo, hi);
+            });
     };
-    std::vector<std::thread> helpers;
-    for (int t = 1; t < threads; ++t) helpers.emplace_back(work, t);
-    work(0);
-    for (std::thread& h : helpers) h.join();
+    runParts(threads, work);
 }
+
+// Objects with at least this many vertices are transformed on the fast path's threads,
+// a part each (fewer are not worth waking the helpers for).
+constexpr std::size_t kVerticesToShare = 1024;
 
 // clear: the pass's target is cleared before it draws (a target reused from an earlier frame).
 template <class Sink>
@@ -100,10 +137,24 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
     if (objectSettings.shadowTarget >= 0) objectSettings.shadowBuffer = &targets[std::size_t(objectSettings.shadowTarget)];
     // The vertex stage: every vertex of every object, through every space, lit.
     sink.stage(StageRecord{StageKind::vertex, passIndex, pass.target, 0, pass.role, ValueLayout{}});
+    if (threads <= 0) threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+    threads = 1;  // the browser's page (docs/web.md): one thread, no std::thread to start
+#endif
     std::vector<std::vector<VertexRecord>> vertices(pass.objects ? scene.objects.size() : 0);
     for (std::size_t o = 0; o < vertices.size(); ++o) {
-        vertices[o] = transformObject(scene, pass.view, int(o), pass.eyeLights,
-                                      pass.shadowTest ? &pass.lightViewProjection : nullptr);
+        const glm::mat4* lightViewProjection = pass.shadowTest ? &pass.lightViewProjection : nullptr;
+        const std::size_t count = scene.objects[o].mesh.positions.size();
+        if (!Sink::records && threads > 1 && count >= kVerticesToShare) {  // the fast path: a part per thread
+            vertices[o].resize(count);
+            runParts(threads, [&](int part) {
+                transformVertices(scene, pass.view, int(o), pass.eyeLights, lightViewProjection,
+                                  count * std::size_t(part) / std::size_t(threads),
+                                  count * std::size_t(part + 1) / std::size_t(threads), vertices[o]);
+            });
+        } else {
+            vertices[o] = transformObject(scene, pass.view, int(o), pass.eyeLights, lightViewProjection);
+        }
         if (pass.role == Role::shadowBuffer)  // the light pass: positions only (its tiler tests pseudodepth alone)
             for (VertexRecord& r : vertices[o]) r.fromLight = true, r.color = r.ambient = r.specular = glm::vec3(0);
         if constexpr (Sink::records)
@@ -112,16 +163,15 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
 
     // The raster stage: each face clipped, divided by w and tiled, then the screen polygons.
     sink.stage(StageRecord{StageKind::raster, passIndex, pass.target, pass.pixelSides, pass.role, pass.objectSettings.layout});
-    if (threads <= 0) threads = int(std::min(8u, std::max(1u, std::thread::hardware_concurrency())));
-#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
-    threads = 1;  // the browser's page (docs/web.md): one thread, no std::thread to start
-#endif
     if (Sink::records || threads == 1) {  // one polygon at a time, as it is made
         if (clear) target.clearRows(0, target.height() - 1);
         TilerScratch scratch;
-        eachPolygon(scene, pass, objectSettings, vertices, [&](const RasterPolygon& polygon, const TilerSettings& settings) {
-            fillPolygon(polygon, settings, target, scratch, sink);
-        });
+        eachPolygon(
+            scene, pass, objectSettings, vertices,
+            [&](const RasterPolygon& polygon, const TilerSettings& settings) {
+                fillPolygon(polygon, settings, target, scratch, sink);
+            },
+            [](int, int) { return true; });
     } else {  // several threads, each filling its own bands of rows
         fillOnThreads(scene, pass, objectSettings, vertices, target, threads, clear);
     }

@@ -22,6 +22,14 @@ glm::vec4 toClip(const glm::mat4& mvp, glm::vec4 p) {
 
 std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, int object,
                                           const std::vector<Light>& eyeLights, const glm::mat4* lightViewProjection) {
+    std::vector<VertexRecord> out(scene.objects[object].mesh.positions.size());
+    transformVertices(scene, view, object, eyeLights, lightViewProjection, 0, out.size(), out);
+    return out;
+}
+
+void transformVertices(const Scene& scene, const View& view, int object, const std::vector<Light>& eyeLights,
+                       const glm::mat4* lightViewProjection, std::size_t begin, std::size_t end,
+                       std::vector<VertexRecord>& out) {
     const Object& o = scene.objects[object];
     const Mesh& mesh = o.mesh;
     // The matrices: modelview MV = V * model, MVP = P * MV, and the normal matrix.
@@ -33,8 +41,7 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
     bool lit = !scene.lights.empty();
     bool split = splitsSpecular(scene, o);
 
-    std::vector<VertexRecord> out(mesh.positions.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
         VertexRecord& r = out[i];
         glm::vec4 p(mesh.positions[i], 1.0f);
         r.object = object;
@@ -64,7 +71,6 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
         } else
             r.color = mesh.colors.empty() ? glm::vec3(1) : glm::clamp(mesh.colors[i], 0.0f, 1.0f);
     }
-    return out;
 }
 
 }  // namespace rs

@@ -23,6 +23,12 @@ std::vector<VertexRecord> transformObject(const Scene& scene, const View& view, 
                                           const std::vector<Light>& eyeLights,
                                           const glm::mat4* lightViewProjection = nullptr);
 
+// The same for the object's vertices begin .. end - 1 only, into out[begin .. end - 1]
+// (out holds a record for every vertex): the fast path's threads each take a part.
+void transformVertices(const Scene& scene, const View& view, int object, const std::vector<Light>& eyeLights,
+                       const glm::mat4* lightViewProjection, std::size_t begin, std::size_t end,
+                       std::vector<VertexRecord>& out);
+
 // The window position of a clip-space point, as OpenGL's viewport transform does it: the
 // coordinates times 1/w, then scaled and moved with one rounding (llvmpipe's fused
 // multiply-add).
