@@ -126,11 +126,14 @@ struct SlotValues {
 
 // lerp(a, b, f) = a + (b - a) f, every value at once.
 // (Each of these writes the layout's numbers only: the rest of a result is not set.)
-inline Values lerp(const Values& a, const Values& b, double f, const ValueLayout& layout) {
-    Values r(Values::Unset{});
+inline void lerp(const Values& a, const Values& b, double f, const ValueLayout& layout, Values& r) {
     r.z = a.z + (b.z - a.z) * f;
     r.q = a.q + (b.q - a.q) * f;
     for (int i = 0; i < layout.count; ++i) r.a[i] = a.a[i] + (b.a[i] - a.a[i]) * f;
+}
+inline Values lerp(const Values& a, const Values& b, double f, const ValueLayout& layout) {
+    Values r(Values::Unset{});
+    lerp(a, b, f, layout, r);
     return r;
 }
 
@@ -163,7 +166,8 @@ inline Values premultiplied(const Values& v, double q, const ValueLayout& layout
 
 // The perspective divide: each slot's a/w divided by 1/w, giving the value itself.
 inline Values divided(const Values& v, const ValueLayout& layout) {
-    Values r = v;
+    Values r(Values::Unset{});
+    r.z = v.z, r.q = v.q;
     double w = 1.0 / v.q;
     for (int i = 0; i < layout.count; ++i) r.a[i] = v.a[i] * w;
     return r;

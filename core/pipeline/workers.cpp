@@ -118,9 +118,9 @@ private:
 void runParts(int parts, const std::function<void(int)>& part) {
     if (parts < 1 || parts > kMaxParts)
         throw std::invalid_argument("runParts: " + std::to_string(parts) + " parts (1 to " + std::to_string(kMaxParts) + ")");
-    if (parts > 1 && kThreads) {
+    if constexpr (kThreads) {
         static Helpers helpers;
-        if (helpers.run(parts, part)) return;
+        if (parts > 1 && helpers.run(parts, part)) return;
     }
     for (int i = 0; i < parts; ++i) part(i);
 }

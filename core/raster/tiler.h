@@ -54,18 +54,17 @@ namespace tiler {
 struct EdgePoint {
     double x = 0;  // the crossing, in pixels
     EdgeCrossing crossing;
-    Values value;  // lerp(lower end, upper end, f)
+    Values value{Values::Unset{}};  // lerp(lower end, upper end, f)
 };
 
-inline EdgePoint edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys,
-                           const ValueLayout& layout) {
-    EdgePoint e;
+// (Into e: its value set is written in place, the layout's numbers only.)
+inline void edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys,
+                      const ValueLayout& layout, EdgePoint& e) {
     e.crossing = crossEdge(scratch.edges, edge, ys);
     double xlower = polygon.corners[e.crossing.lower].screen.x;
     double xupper = polygon.corners[e.crossing.upper].screen.x;
     e.x = xlower + (xupper - xlower) * e.crossing.f;
-    e.value = lerp(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f, layout);
-    return e;
+    lerp(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f, layout, e.value);
 }
 
 template <class T>
@@ -241,6 +240,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     if (!textbook && polygon.corners.size() >= 3) planes = facePlanes(scratch, layout);
 
     Span span;  // (one for all the lines: set afresh on each)
+    EdgePoint left, right;  // (the same)
     if (planes.valid) span.inc = planes.ddx, zeroToGroup(span.inc, layout);  // colorinc, the same on every line
     FastPlan plan;
     if constexpr (!Sink::records) plan = fastPlan(polygon, s);
@@ -252,8 +252,8 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         // The lerps along the edges: what a recording shows, and the values themselves
         // in the textbook convention (or for a polygon whose planes are degenerate).
         if (!planes.valid || Sink::records) {
-            EdgePoint left = edgePoint(polygon, scratch, span.ends.leftEdge, ys, layout);
-            EdgePoint right = edgePoint(polygon, scratch, span.ends.rightEdge, ys, layout);
+            edgePoint(polygon, scratch, span.ends.leftEdge, ys, layout, left);
+            edgePoint(polygon, scratch, span.ends.rightEdge, ys, layout, right);
             // Where c starts and how it steps: textbook, colorleft at xleft and colorinc
             // per pixel; opengl, the values at the center of xleft and the change per pixel.
             if (textbook) {
