@@ -41,8 +41,12 @@ struct BenchOptions {
 
 // The median time of one frame, in seconds.
 double medianSeconds(int frames, const std::function<void()>& frame) {
-    frame();
-    frame();  // warm-up: llvmpipe compiles its shaders on the first draws
+    // Warm-up: llvmpipe compiles its shaders on the first draws, and threads just started
+    // (core's helpers, llvmpipe's) begin on the core of the thread that started them and
+    // are spread over the cores only after some milliseconds: two frames, and frames
+    // for 200 ms.
+    auto warm = std::chrono::steady_clock::now();
+    for (int i = 0; i < 2 || std::chrono::steady_clock::now() - warm < std::chrono::milliseconds(200); ++i) frame();
     std::vector<double> times;
     for (int i = 0; i < frames; ++i) {
         auto start = std::chrono::steady_clock::now();

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -21,8 +22,17 @@ constexpr bool kThreads = false;  // the browser's page (docs/web.md): no std::t
 constexpr bool kThreads = true;
 #endif
 
-// Spins of a waiting thread before it sleeps (about a millisecond).
-constexpr int kSpins = 1 << 16;
+// How long a helper spins for the next job before it sleeps. Long enough to span the gap
+// between two frames' jobs in a benchmark (or a frame's two stages): a sleeping helper is
+// woken onto the waking thread's own core at times, and then the two parts run one after
+// the other (a third of the runs here, before it spun this long).
+constexpr auto kSpinFor = std::chrono::milliseconds(2);
+
+inline void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
 
 class Helpers {
 public:
@@ -60,8 +70,10 @@ public:
         } catch (...) {
             mine = std::current_exception();
         }
-        for (int spins = 0; remaining_.load(std::memory_order_acquire) > 0; ++spins)
-            if (spins > kSpins) std::this_thread::yield();
+        for (int spins = 0; remaining_.load(std::memory_order_acquire) > 0; ++spins) {
+            pause();
+            if (spins % 64 == 63) std::this_thread::yield();
+        }
         if (mine) std::rethrow_exception(mine);
         if (error_) std::rethrow_exception(error_);
         return true;
@@ -71,8 +83,14 @@ private:
     void loop(int index, unsigned seen) {
         for (;;) {
             // Wait for the next job: spin a while, then sleep.
-            int spins = 0;
-            while (generation_.load(std::memory_order_acquire) == seen && ++spins < kSpins) {
+            const auto until = std::chrono::steady_clock::now() + kSpinFor;
+            for (int spins = 0; generation_.load(std::memory_order_acquire) == seen; ++spins) {
+                pause();
+                if (spins % 64 == 63) {
+                    // (a thread woken onto a busy core gives it back at once)
+                    std::this_thread::yield();
+                    if (std::chrono::steady_clock::now() > until) break;
+                }
             }
             if (generation_.load(std::memory_order_acquire) == seen) {
                 std::unique_lock<std::mutex> lock(mutex_);

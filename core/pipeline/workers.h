@@ -4,8 +4,10 @@
 // begins on its parent's core and is moved off it only later, and on this machine that
 // took 0.6 to 2.8 ms a frame (two threads each computing 3 ms took 5.6 to 7.8 ms when one
 // was started per frame, 5.05 ms when it was kept). So the helpers are started once, on
-// first use, and kept; between jobs a helper spins a little (a benchmark's next frame
-// comes at once), then sleeps until the next.
+// first use, and kept; between jobs a helper spins (yielding its core to any other thread
+// that wants it) for 2 ms, since a benchmark's next frame comes at once, then sleeps until
+// the next job. (A process that forks must not call runParts in the child: the helpers
+// are not there.)
 #pragma once
 
 #include <functional>
