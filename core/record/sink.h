@@ -10,11 +10,12 @@
 //   - PixelProbe (pipeline/explain.h) keeps only what happens at one pixel.
 //   - StreamSink (trace/stream.h) hands each step to a function and keeps nothing;
 //     CountSink (the same file) counts the records and the writes to each pixel.
-// A pixel record is written straight into the slot the sink's pixelSlot() gives (the
-// recorder's next place in its timeline), and, in a stage that keeps fragment records,
-// the record packed into the place sideSlot() gives (records.h, kMaxFragmentBytes at
-// most); then pixel() hands both over, with a PixelDetail (the same values at full
-// precision, for `explain`).
+// A scan line's record is written straight into the slot scanlineSlot() gives, then
+// handed over by scanline(). A pixel record is written straight into the slot pixelSlot()
+// gives (the recorder's next place in its timeline), and, in a stage that keeps fragment
+// records, the record packed into the place sideSlot() gives (records.h,
+// kMaxFragmentBytes at most); then pixel() hands both over, with a PixelDetail (the same
+// values at full precision, for `explain`).
 #pragma once
 
 #include <glm/glm.hpp>
