@@ -50,11 +50,6 @@ inline constexpr int kMaxSlotNumbers = [] {
     return n;
 }();
 
-// A layout's numbers rounded up to a group of four: a span's values are kept zeroed up to
-// there, so that a pixel's are found four at a time (valuesInGroups).
-constexpr int groupedCount(int count) { return (count + 1) / 2 * 2; }
-inline constexpr int kValueCapacity = groupedCount(kMaxSlotNumbers);
-
 // Which slots a pass carries, and where each starts in Values::a.
 struct ValueLayout {
     std::array<std::int8_t, kSlotCount> offset{};  // -1: not carried
@@ -93,7 +88,7 @@ void setSlot(std::array<T, M>& a, const ValueLayout& layout, Slot s, glm::vec<N,
 struct Values {
     double z = 0;  // window depth, 0 at the near plane .. 1 at the far plane
     double q = 1;  // 1/w (perspective-correct), or 1 (screen-linear)
-    std::array<double, kValueCapacity> a;  // the slots, packed as the layout says
+    std::array<double, kMaxSlotNumbers> a;  // the slots, packed as the layout says
 
     Values() : a{} {}
     // Only z and q set: for values about to be written slot by slot (valuesAt), so that a
@@ -180,38 +175,25 @@ inline Values divided(const Values& v, const ValueLayout& layout) {
 inline double numberAt(const Values& start, const Values& inc, double dk, double w, int i) {
     return (start.a[i] + dk * inc.a[i]) * w;
 }
+// (Two numbers at a time, with GCC's vector extension: each is found in the same
+// operations as alone, so the numbers are the same.)
 inline void valuesAt(const Values& start, const Values& inc, int k, const ValueLayout& layout, Values& v) {
-    double dk = double(k);
-    v.z = start.z + dk * inc.z;
-    v.q = start.q + dk * inc.q;
-    double w = 1.0 / v.q;
-    for (int i = 0; i < layout.count; ++i) v.a[i] = numberAt(start, inc, dk, w, i);
-}
-
-// The numbers past the layout's, up to its group of four, set to zero.
-inline void zeroToGroup(Values& v, const ValueLayout& layout) {
-    for (int i = layout.count; i < groupedCount(layout.count); ++i) v.a[std::size_t(i)] = 0;
-}
-
-// valuesAt for a start and inc zeroed to their group of four (zeroToGroup), four numbers
-// at a time (the same numbers: each is found alone, in the same operations; the numbers
-// past the layout's come out zero).
-inline void valuesInGroups(const Values& start, const Values& inc, int k, const ValueLayout& layout, Values& v) {
     double dk = double(k);
     v.z = start.z + dk * inc.z;
     v.q = start.q + dk * inc.q;
     double w = 1.0 / v.q;
     typedef double Pair __attribute__((vector_size(16)));
     const Pair dk2 = {dk, dk}, w2 = {w, w};
-    for (int i = 0; i < groupedCount(layout.count); i += 2) {
+    int i = 0;
+    for (; i + 2 <= layout.count; i += 2) {
         Pair s, d;
         std::memcpy(&s, &start.a[std::size_t(i)], sizeof s);
         std::memcpy(&d, &inc.a[std::size_t(i)], sizeof d);
         Pair r = (s + dk2 * d) * w2;
         std::memcpy(&v.a[std::size_t(i)], &r, sizeof r);
     }
+    for (; i < layout.count; ++i) v.a[std::size_t(i)] = numberAt(start, inc, dk, w, i);
 }
-
 
 // A triangle's values as planes in screen space: value(x, y) = at + ddx (x - x0) + ddy (y - y0).
 // A triangle's a/w, 1/w and z are linear in window x and y, so in the opengl convention

@@ -50,10 +50,17 @@ void eachPolygon(const Scene& scene, const Pass& pass, const TilerSettings& obje
 // bands of 32 rows, 2.71 with 64 and 2.62 with 128.
 constexpr int kBandRows = 128;
 
+// Rows ymin .. ymax, margin rows more each way; every row where they go beyond the guard
+// band or are not finite (corners lie within it, faces.h; the tiler keeps to the image).
+inline std::pair<int, int> rowsAround(float ymin, float ymax, int margin) {
+    if (!(ymin >= -2 * kGuardPixels && ymax <= 2 * kGuardPixels)) return {0, 1 << 30};
+    return {int(std::floor(ymin)) - margin, int(std::ceil(ymax)) + margin};
+}
+
 // The rows a face can reach, from its vertices before it is clipped, for the bands: where
 // every vertex is in front of the eye (w > 0), whatever clipping makes of the face lies on
 // its edges, so within its vertices' rows (two more each way, for the rounding of the
-// window coordinates the clipped corners get). Otherwise (or beyond the guard band) every row.
+// window coordinates the clipped corners get). Otherwise every row.
 inline std::pair<int, int> faceRowsReached(const Scene& scene, int object, int face,
                                            const std::vector<VertexRecord>& vertices) {
     const std::vector<int>& indices = scene.objects[std::size_t(object)].mesh.faces[std::size_t(face)];
@@ -64,8 +71,7 @@ inline std::pair<int, int> faceRowsReached(const Scene& scene, int object, int f
         ymin = i == 0 ? v.screen.y : std::min(ymin, v.screen.y);
         ymax = i == 0 ? v.screen.y : std::max(ymax, v.screen.y);
     }
-    if (!(ymin >= -2 * kGuardPixels && ymax <= 2 * kGuardPixels)) return {0, 1 << 30};
-    return {int(std::floor(ymin)) - 2, int(std::ceil(ymax)) + 2};
+    return rowsAround(ymin, ymax, 2);
 }
 
 // The rows a polygon can reach (a row more each way than its corners say), for the bands.
@@ -75,10 +81,7 @@ inline std::pair<int, int> rowsReached(const RasterPolygon& polygon) {
         ymin = std::min(ymin, v.screen.y);
         ymax = std::max(ymax, v.screen.y);
     }
-    // (Corners lie within the guard band, faces.h; one beyond it, or not finite, reaches
-    // every row, and the tiler keeps to the image.)
-    if (!(ymin >= -2 * kGuardPixels && ymax <= 2 * kGuardPixels)) return {0, 1 << 30};
-    return {int(std::floor(ymin)) - 1, int(std::ceil(ymax)) + 1};
+    return rowsAround(ymin, ymax, 1);
 }
 
 // The fast path on several threads: the image in bands of kBandRows rows, band b filled
@@ -97,27 +100,23 @@ void fillOnThreads(const Scene& scene, const Pass& pass, const TilerSettings& ob
             for (int b = mine; b < bands; b += threads) fb.clearRows(b * kBandRows, b * kBandRows + kBandRows - 1);
         TilerScratch scratch;
         NullSink sink;
-        // Whether rows lo..hi cross one of this thread's bands.
-        auto mineIn = [&](int lo, int hi) {
-            lo = std::max(lo, 0);
-            hi = std::min(hi, fb.height() - 1);
+        // This thread's bands among those rows lo..hi cross, each handed to band(b).
+        auto eachOfMine = [&](std::pair<int, int> rows, auto&& band) {
+            int lo = std::max(rows.first, 0), hi = std::min(rows.second, fb.height() - 1);
             for (int b = lo / kBandRows; b <= hi / kBandRows && lo <= hi; ++b)
-                if (b % threads == mine) return true;
-            return false;
+                if (b % threads == mine) band(b);
         };
         eachPolygon(
             scene, pass, objectSettings, vertices,
             [&](const RasterPolygon& polygon, const TilerSettings& settings) {
-                auto [lo, hi] = rowsReached(polygon);
-                lo = std::max(lo, 0);
-                hi = std::min(hi, fb.height() - 1);
-                for (int b = lo / kBandRows; b <= hi / kBandRows && lo <= hi; ++b)
-                    if (b % threads == mine)
-                        fillPolygon(polygon, settings, fb, scratch, sink, b * kBandRows, b * kBandRows + kBandRows - 1);
+                eachOfMine(rowsReached(polygon), [&](int b) {
+                    fillPolygon(polygon, settings, fb, scratch, sink, b * kBandRows, b * kBandRows + kBandRows - 1);
+                });
             },
             [&](int object, int face) {
-                auto [lo, hi] = faceRowsReached(scene, object, face, vertices[std::size_t(object)]);
-                return mineIn(lo, hi);
+                bool reached = false;
+                eachOfMine(faceRowsReached(scene, object, face, vertices[std::size_t(object)]), [&](int) { reached = true; });
+                return reached;
             });
     };
     runParts(threads, work);

@@ -1,7 +1,6 @@
 // core/pipeline/workers.cpp: the kept helper threads (workers.h).
 #include "core/pipeline/workers.h"
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -22,10 +21,10 @@ constexpr bool kThreads = false;  // the browser's page (docs/web.md): no std::t
 constexpr bool kThreads = true;
 #endif
 
-// How long a helper spins for the next job before it sleeps. Long enough to span the gap
-// between two frames' jobs in a benchmark (or a frame's two stages): a sleeping helper is
-// woken onto the waking thread's own core at times, and then the two parts run one after
-// the other (a third of the runs here, before it spun this long).
+// How long a helper spins for the next job before it sleeps: long enough to span the gap
+// between two frames' jobs in a benchmark (or a frame's two stages), so that a helper is
+// seldom woken from sleep (a woken thread can be put on the waking thread's own core, and
+// then the two parts run one after the other).
 constexpr auto kSpinFor = std::chrono::milliseconds(2);
 
 inline void pause() {

@@ -93,8 +93,9 @@ inline glm::vec3 phongColor(const FragmentSettings& s, const RasterPolygon& poly
 
 // The shaded color c for this pixel, by the scene's shading mode, and (kept apart) its
 // specular part; in the shadow buffer's shadow, ambient light only.
-[[gnu::always_inline]] inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& polygon, const FragmentIn& in,
-                             bool shadowed, glm::vec3& m, glm::vec3& specular) {
+[[gnu::always_inline]] inline glm::vec3 shadedColor(const FragmentSettings& s, const RasterPolygon& polygon,
+                                                    const FragmentIn& in, bool shadowed, glm::vec3& m,
+                                                    glm::vec3& specular) {
     switch (s.shading) {
         case ShadingMode::flat:
             if (shadowed) return polygon.flatAmbient;

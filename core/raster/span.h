@@ -21,7 +21,6 @@ namespace rs::tiler {
 struct Span {
     SpanEnds ends;          // xleft, xright and the two edges
     Values start, inc;      // at pixel xleft (its center, opengl) and the change per pixel, times q
-                            // (zero past the layout's numbers, up to a group of four: zeroToGroup)
     SpanInput kernel;       // the same as the per-pixel arithmetic takes it (span_kernel.h)
     double g = 0, dg = 0;   // the fraction across the span at xleft, and per pixel
     mutable TexcoordStepper st;  // textured, stepped affine or corrected: how (s, t) steps (k rising)
@@ -89,7 +88,7 @@ inline PixelNeeds pixelNeeds(const TilerSettings& s, bool withColor) {
 // (The values and the color apart: the notes' loop finds the values a few pixels ahead.)
 inline void valuesInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, PixelNeeds needs) {
     const ValueLayout& layout = s.layout;
-    if (needs.values) valuesInGroups(span.start, span.inc, k, layout, in.values);
+    if (needs.values) valuesAt(span.start, span.inc, k, layout, in.values);
     if (needs.steppedTexcoords) in.values.set2(layout, Slot::texcoord, span.st.at(k));
 }
 inline void colorInAt(const Span& span, int k, FragmentIn& in, PixelNeeds needs) {
@@ -98,13 +97,11 @@ inline void colorInAt(const Span& span, int k, FragmentIn& in, PixelNeeds needs)
         in.color = {colorAt(span.kernel, 0, k, w), colorAt(span.kernel, 1, k, w), colorAt(span.kernel, 2, k, w)};
     }
 }
-inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, PixelNeeds needs) {
+inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, bool withColor = true) {
+    const PixelNeeds needs = pixelNeeds(s, withColor);
+    in.layout = &s.layout;
     valuesInAt(span, s, k, in, needs);
     colorInAt(span, k, in, needs);
-}
-inline void fragmentInAt(const Span& span, const TilerSettings& s, int k, FragmentIn& in, bool withColor = true) {
-    in.layout = &s.layout;
-    fragmentInAt(span, s, k, in, pixelNeeds(s, withColor));
 }
 
 }  // namespace rs::tiler

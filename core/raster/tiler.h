@@ -241,7 +241,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
 
     Span span;  // (one for all the lines: set afresh on each)
     EdgePoint left, right;  // (the same)
-    if (planes.valid) span.inc = planes.ddx, zeroToGroup(span.inc, layout);  // colorinc, the same on every line
+    if (planes.valid) span.inc = planes.ddx;  // colorinc, the same on every line
     FastPlan plan;
     if constexpr (!Sink::records) plan = fastPlan(polygon, s);
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
@@ -266,11 +266,9 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             if (!planes.valid) {
                 span.start = lerp(left.value, right.value, span.g, layout);
                 span.inc = increment(left.value, right.value, span.dg, layout);
-                zeroToGroup(span.inc, layout);
             } else {
                 planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
             }
-            zeroToGroup(span.start, layout);
             span.kernel = kernelInput(span.start, span.inc, layout);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
             if constexpr (Sink::records) {
@@ -281,7 +279,6 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
             planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
-            zeroToGroup(span.start, layout);
             span.kernel = kernelInput(span.start, span.inc, layout);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
         }

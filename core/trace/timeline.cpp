@@ -133,11 +133,6 @@ void Timeline::addPolygon(const PolygonRecord& r) {
     pushEvent(StepKind::polygon, int(polygons_.size()) - 1);
 }
 
-void Timeline::addScanline(const ScanlineRecord& r) {
-    nextScanline() = r;
-    commitScanline();
-}
-
 // (Scan-line records are kept from recording to recording, as pixel records are, and
 // written over: scanlineRecord sets every field a reader reads.)
 ScanlineRecord& Timeline::nextScanline() {

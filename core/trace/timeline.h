@@ -70,7 +70,6 @@ public:
     void addVertex(const VertexRecord& r);
     void addProjection(const ProjectionRecord& r);
     void addPolygon(const PolygonRecord& r);
-    void addScanline(const ScanlineRecord& r);
     // A scan line's record, written in place (as a pixel's): its slot, then the commit.
     ScanlineRecord& nextScanline();
     void commitScanline();
