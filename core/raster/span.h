@@ -50,6 +50,33 @@ inline SpanInput kernelInput(const Values& start, const Values& inc, const Value
     return in;
 }
 
+// The kernel's steps per pixel alone, as kernelInput finds them from colorinc: on a
+// triangle's planes colorinc is the same on every line, so these are set once a polygon.
+inline void kernelSteps(const Values& inc, const ValueLayout& layout, SpanInput& in) {
+    in.depthInc = inc.z * kDepthFar;
+    in.qInc = float(inc.q);
+    int o = layout.offset[int(Slot::color)];
+    for (int i = 0; i < 3; ++i) in.cInc[i] = o >= 0 ? float(inc.a[std::size_t(o + i)]) : 0.0f;
+}
+
+// The kernel's start at (x, y), straight from a triangle's planes: the numbers planeAt
+// finds there (the same expressions), converted as kernelInput converts them. For the
+// fast path's fills that read nothing but the kernel (depth only, one color, Gouraud),
+// which so need no span.start: written as scalars in place, so the kernel's loads of
+// them are not held up behind stores of another width.
+inline void kernelStartAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout, SpanInput& in) {
+    double dx = x - p.x0, dy = y - p.y0;
+    double z = p.at.z + p.ddx.z * dx + p.ddy.z * dy;
+    double q = p.at.q + p.ddx.q * dx + p.ddy.q * dy;
+    in.depth = z * kDepthFar + 0.5;
+    in.q = float(q);
+    int o = layout.offset[int(Slot::color)];
+    for (int i = 0; i < 3; ++i) {
+        std::size_t j = std::size_t(o + i);
+        in.c[i] = o >= 0 ? float(p.at.a[j] + p.ddx.a[j] * dx + p.ddy.a[j] * dy) : 0.0f;
+    }
+}
+
 // The span's depth from a triangle's float plane (the light pass), at row ys from xleft.
 inline void usePlaneDepth(Span& span, const DepthPlane& plane, int ys) {
     SpanInput& in = span.kernel;

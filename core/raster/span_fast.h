@@ -89,9 +89,19 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, c
     std::uint32_t* stored = s.depthTest ? &fb.depthAt(xleft, ys) : nullptr;
     const Texture* texture = plan.texture;
     const std::uint8_t* flat = plan.flat;
+    // Depth only, one color or Gouraud, with a stepped depth: the whole span eight pixels
+    // at a time, where the processor can (span_kernel.h); a span of a pixel or two (a
+    // sliver's) costs less one pixel at a time, below.
+    constexpr int kShortSpan = 8, kFewPixels = 1;
+    if (count > kFewPixels &&
+        (plan.kind == FastPlan::depthOnly || plan.kind == FastPlan::kernel || plan.kind == FastPlan::oneColor)) {
+        SpanFill fill = plan.kind == FastPlan::kernel    ? SpanFill::gouraud
+                        : plan.kind == FastPlan::oneColor ? SpanFill::oneColor
+                                                          : SpanFill::depthOnly;
+        if (spanEightAtATime(fill, span.kernel, count, stored, pixel, flat, fb.width() - 1 - span.ends.xright)) return;
+    }
     // A short span (a sliver's, a small triangle's): its few pixels one at a time, with the
     // chunk kernels' arithmetic (span_kernel.h) but not their set-up.
-    constexpr int kShortSpan = 8;
     if (count <= kShortSpan &&
         (plan.kind == FastPlan::depthOnly || plan.kind == FastPlan::kernel || plan.kind == FastPlan::oneColor)) {
         const SpanInput& in = span.kernel;

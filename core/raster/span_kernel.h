@@ -91,4 +91,22 @@ void gouraudChunk(const SpanInput& in, int k0, int n, std::uint32_t* stored, Chu
 // Depth and the depth test only (flat shading's color is the same in every pixel).
 void depthChunk(const SpanInput& in, int k0, int n, std::uint32_t* stored, ChunkValues& out);
 
+// A whole span of n pixels at once, eight pixels to an instruction (AVX2 intrinsics):
+// each pixel's depth, the depth test and write (stored: the depth buffer at pixel 0, or
+// null for no test), then the bytes of each pixel that passed into pixels (the color
+// buffer at pixel 0, 3 bytes a pixel, or null for a depth-only target): the Gouraud color
+// (SpanFill::gouraud) or the one color flat[0..2] (SpanFill::oneColor). The same
+// arithmetic as depthAt, wAt, colorAt and byteValue, in the same order, so the same
+// numbers as the per-pixel loop, bit for bit (tiler_test.cpp holds it to that). Only
+// for a stepped depth (not in.plane). roomAfter: pixels of the row after the span's last
+// one; where eight pixels fit in the row, their bytes are read and written back whole,
+// unchanged where the test failed (a row is one thread's), else pixel by pixel.
+// Returns false, doing nothing, where the processor has no AVX2 (or the build is not
+// x86-64): the caller then takes the chunk loops.
+enum class SpanFill { depthOnly, oneColor, gouraud };
+bool spanEightAtATime(SpanFill fill, const SpanInput& in, int n, std::uint32_t* stored, std::uint8_t* pixels,
+                      const std::uint8_t* flat, int roomAfter);
+// Whether spanEightAtATime runs here (this processor has AVX2).
+bool hasEightAtATime();
+
 }  // namespace rs

@@ -244,6 +244,15 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     if (planes.valid) span.inc = planes.ddx;  // colorinc, the same on every line
     FastPlan plan;
     if constexpr (!Sink::records) plan = fastPlan(polygon, s);
+    // The fast path's fills that read only the kernel (depth only, one color, Gouraud)
+    // need no span.start: the kernel's start comes straight from the planes, its steps once.
+    const bool kernelOnly = !Sink::records && planes.valid &&
+                            (plan.kind == FastPlan::depthOnly || plan.kind == FastPlan::oneColor ||
+                             plan.kind == FastPlan::kernel);
+    if (kernelOnly) {
+        kernelSteps(span.inc, layout, span.kernel);
+        span.kernel.plane = false;
+    }
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
         span.ends = findSpan(edges, fb.width());
@@ -276,6 +285,11 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
                 scanlineRecord(ys, span, left, right, layout, r);
                 sink.scanline(r);
             }
+        } else if (kernelOnly) {
+            kernelStartAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.kernel);
+            if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
+            fillSpanFast(polygon, s, plan, ys, span, fb);
+            continue;
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
             planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
