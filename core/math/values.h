@@ -152,10 +152,15 @@ inline Values weighted(const Values& a, double s, const Values& b, double t, con
 }
 
 // A corner's values, ready to lerp: each slot times q = 1/w (q = 1: screen-linear).
-inline Values premultiplied(const Values& v, double q, const ValueLayout& layout) {
-    Values r = v;
+// (Into r: z, q and the layout's numbers written, nothing else.)
+inline void premultiplied(const Values& v, double q, const ValueLayout& layout, Values& r) {
+    r.z = v.z;
     r.q = q;
     for (int i = 0; i < layout.count; ++i) r.a[i] = v.a[i] * q;
+}
+inline Values premultiplied(const Values& v, double q, const ValueLayout& layout) {
+    Values r = v;
+    premultiplied(v, q, layout, r);
     return r;
 }
 
@@ -215,24 +220,31 @@ inline void planeNumber(double a, double b, double c, double s1, double t1, doub
 }
 }  // namespace detail
 
-// The planes through three corners: positions pa, pb, pc, values a, b, c.
-inline ValuePlanes planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, const Values& a, const Values& b,
-                                 const Values& c, const ValueLayout& layout) {
-    ValuePlanes p;
+// The planes through three corners: positions pa, pb, pc, values a, b, c. (Into p: its
+// z, q and layout's numbers, where valid.)
+inline void planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, const Values& a, const Values& b,
+                          const Values& c, const ValueLayout& layout, ValuePlanes& p) {
+    p.valid = false;
     glm::dvec2 e1 = pb - pa, e2 = pc - pa;
     double det = e1.x * e2.y - e2.x * e1.y;
-    if (!(det != 0)) return p;
+    if (!(det != 0)) return;
     // d1 = ddx e1.x + ddy e1.y and d2 = ddx e2.x + ddy e2.y, solved by Cramer's rule, one
     // number at a time.
     double s1 = e2.y / det, t1 = -e1.y / det, s2 = e1.x / det, t2 = -e2.x / det;
     p.valid = true;
     p.x0 = pa.x;
     p.y0 = pa.y;
-    p.at = a;
+    p.at.z = a.z, p.at.q = a.q;
+    for (int i = 0; i < layout.count; ++i) p.at.a[i] = a.a[i];
     detail::planeNumber(a.z, b.z, c.z, s1, t1, s2, t2, p.ddx.z, p.ddy.z);
     detail::planeNumber(a.q, b.q, c.q, s1, t1, s2, t2, p.ddx.q, p.ddy.q);
     for (int i = 0; i < layout.count; ++i)
         detail::planeNumber(a.a[i], b.a[i], c.a[i], s1, t1, s2, t2, p.ddx.a[i], p.ddy.a[i]);
+}
+inline ValuePlanes planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, const Values& a, const Values& b,
+                                 const Values& c, const ValueLayout& layout) {
+    ValuePlanes p;
+    planesThrough(pa, pb, pc, a, b, c, layout, p);
     return p;
 }
 

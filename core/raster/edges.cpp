@@ -258,6 +258,32 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     }
 }
 
+bool rowBounds(const PolygonEdges& edges, RowBounds& b) {
+    if (edges.ownership != Convention::opengl || edges.noArea || edges.lefts.empty() || edges.rights.empty() ||
+        edges.lefts.size() > 2 || edges.rights.size() > 2)
+        return false;
+    auto stepper = [&](int i) {
+        const Edge& e = edges.edges[std::size_t(i)];
+        return BoundStepper{e.quotient, e.remainder, e.D, e.stepQuotient, e.stepRemainder};
+    };
+    b.lefts = int(edges.lefts.size());
+    b.rights = int(edges.rights.size());
+    for (int i = 0; i < b.lefts; ++i) b.left[i] = stepper(edges.lefts[std::size_t(i)]);
+    for (int i = 0; i < b.rights; ++i) b.right[i] = stepper(edges.rights[std::size_t(i)]);
+    // findSpan leaves a line with Yc < Ya of a bottom edge, or Yc >= Ya of a top edge
+    // (Yc = 256 ys + 128): the lines before ceil((Ya - 128) / 256), and from it on.
+    std::int64_t first = edges.ybott, last = edges.ytop;
+    for (int i : edges.flats) {
+        const Edge& e = edges.edges[std::size_t(i)];
+        std::int64_t from = ceilDiv(e.Ya - kHalf, kSub);
+        if (e.kind == Edge::bottom) first = std::max(first, from);
+        else last = std::min(last, from - 1);
+    }
+    b.firstRow = int(std::max<std::int64_t>(first, edges.ybott));
+    b.lastRow = int(std::min<std::int64_t>(last, edges.ytop));
+    return true;
+}
+
 SpanEnds findSpan(PolygonEdges& edges, int width) {
     if (edges.ownership == Convention::opengl) return openglSpan(edges, width);
     int ys = edges.row;

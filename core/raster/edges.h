@@ -68,6 +68,53 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
 // next line. Call it for ybott, ybott + 1, ..., ytop in turn.
 SpanEnds findSpan(PolygonEdges& edges, int width);
 
+// The fast path's walk down a polygon's edges (opengl), for a polygon whose values come
+// from planes: only xleft and xright on each line, as findSpan finds them (the same
+// bounds, the max and min over the same left and right edges, stepped the same way), but
+// not which edges they are, which only a recording and the lerps read. A bottom or top
+// edge, which findSpan tests on every line, becomes the first and last line it leaves.
+// Held inline, for up to two left and two right edges (every triangle).
+struct BoundStepper {  // (no initializers: a RowBounds is set up by rowBounds, not zeroed first)
+    std::int64_t quotient, remainder, D, stepQuotient, stepRemainder;
+};
+struct RowBounds {
+    int lefts = 0, rights = 0;
+    BoundStepper left[2], right[2];
+    int firstRow = 0, lastRow = -1;  // within ybott..ytop
+};
+// False (nothing set up) unless opengl, with area, and at most two edges of each kind.
+bool rowBounds(const PolygonEdges& edges, RowBounds& b);
+
+// row(ys, xleft, xright) for each line from ybott to ytop whose span has a pixel
+// (clamped to 0..width - 1, as findSpan clamps), with L left and R right edges.
+template <int L, int R, class Row>
+[[gnu::always_inline]] inline void eachRowSpan(const PolygonEdges& edges, const RowBounds& b, int width, Row&& row) {
+    BoundStepper l[L], r[R];
+    for (int i = 0; i < L; ++i) l[i] = b.left[i];
+    for (int i = 0; i < R; ++i) r[i] = b.right[i];
+    auto step = [](BoundStepper& e) {
+        e.quotient += e.stepQuotient;
+        e.remainder += e.stepRemainder;
+        bool carry = e.remainder >= e.D;
+        e.remainder -= carry ? e.D : 0;
+        e.quotient += carry;
+    };
+    for (int ys = edges.ybott; ys <= b.lastRow; ++ys) {
+        std::int64_t lo = 0, hi = width - 1;
+        for (int i = 0; i < L; ++i) {
+            std::int64_t x = l[i].quotient + (l[i].remainder > 0);  // ceil(N / D)
+            lo = x > lo ? x : lo;
+            step(l[i]);
+        }
+        for (int i = 0; i < R; ++i) {
+            std::int64_t x = r[i].quotient + (r[i].remainder > 0) - 1;  // ceil(N / D) - 1
+            hi = x < hi ? x : hi;
+            step(r[i]);
+        }
+        if (lo <= hi && ys >= b.firstRow) row(ys, int(lo), int(hi));
+    }
+}
+
 // Where edge i crosses the line y = ys + 0.5: f from its lower end to its upper end
 // (clamped to 0..1), and which corners those ends are (indices into the polygon).
 struct EdgeCrossing {

@@ -20,7 +20,9 @@ namespace rs::tiler {
 // One scan line's run of pixels and the values along it.
 struct Span {
     SpanEnds ends;          // xleft, xright and the two edges
-    Values start, inc;      // at pixel xleft (its center, opengl) and the change per pixel, times q
+    // At pixel xleft (its center, opengl) and the change per pixel, times q (the layout's
+    // numbers set on each line, or each polygon; not zeroed first).
+    Values start{Values::Unset{}}, inc{Values::Unset{}};
     SpanInput kernel;       // the same as the per-pixel arithmetic takes it (span_kernel.h)
     double g = 0, dg = 0;   // the fraction across the span at xleft, and per pixel
     mutable TexcoordStepper st;  // textured, stepped affine or corrected: how (s, t) steps (k rising)

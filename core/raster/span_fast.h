@@ -80,6 +80,29 @@ inline FastPlan fastPlan(const RasterPolygon& polygon, const TilerSettings& s) {
     return plan;
 }
 
+// A short span of a depth-only, one-color or Gouraud plan (a sliver's, a small
+// triangle's): its few pixels one at a time, with the kernels' arithmetic (span_kernel.h)
+// but not their set-up. pixel and stored: the color and depth buffers at the span's first
+// pixel (null: none written, no depth test).
+[[gnu::always_inline]] inline void shortSpanFast(const FastPlan& plan, const SpanInput& in, int count,
+                                                 std::uint8_t* pixel, std::uint32_t* stored) {
+    for (int k = 0; k < count; ++k) {
+        std::int32_t d = depthAt(in, k);
+        if (stored) {
+            if (!(d < std::int32_t(stored[k]))) continue;  // GL_LESS
+            stored[k] = std::uint32_t(d);
+        }
+        if (!pixel) continue;
+        std::uint8_t* p = pixel + 3 * k;
+        if (plan.kind == FastPlan::kernel) {
+            float w = wAt(in, k);
+            for (int c = 0; c < 3; ++c) p[c] = std::uint8_t(byteValue(colorAt(in, c, k, w)));
+        } else {
+            p[0] = plan.flat[0], p[1] = plan.flat[1], p[2] = plan.flat[2];
+        }
+    }
+}
+
 // The same loop on the fast path: the depths, depth tests and (Gouraud) colors of up to
 // kChunk pixels at once, then each pixel's write in order (a loop per kind of plan).
 inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, const FastPlan& plan, int ys,
@@ -104,22 +127,7 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, c
     // chunk kernels' arithmetic (span_kernel.h) but not their set-up.
     if (count <= kShortSpan &&
         (plan.kind == FastPlan::depthOnly || plan.kind == FastPlan::kernel || plan.kind == FastPlan::oneColor)) {
-        const SpanInput& in = span.kernel;
-        for (int k = 0; k < count; ++k) {
-            std::int32_t d = depthAt(in, k);
-            if (stored) {
-                if (!(d < std::int32_t(stored[k]))) continue;  // GL_LESS
-                stored[k] = std::uint32_t(d);
-            }
-            if (!pixel) continue;
-            std::uint8_t* p = pixel + 3 * k;
-            if (plan.kind == FastPlan::kernel) {
-                float w = wAt(in, k);
-                for (int c = 0; c < 3; ++c) p[c] = std::uint8_t(byteValue(colorAt(in, c, k, w)));
-            } else {
-                p[0] = flat[0], p[1] = flat[1], p[2] = flat[2];
-            }
-        }
+        shortSpanFast(plan, span.kernel, count, pixel, stored);
         return;
     }
     ChunkValues chunk;

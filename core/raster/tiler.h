@@ -188,7 +188,7 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
 
 // The planes through the polygon's widest triangle of corners (0, i, i + 1): a clipped
 // triangle can have corners nearly in line, and those would make the planes ill-conditioned.
-inline ValuePlanes facePlanes(const TilerScratch& scratch, const ValueLayout& layout) {
+inline void facePlanes(const TilerScratch& scratch, const ValueLayout& layout, ValuePlanes& planes) {
     const PolygonEdges& e = scratch.edges;
     std::size_t best = 1;
     double widest = -1;
@@ -198,8 +198,8 @@ inline ValuePlanes facePlanes(const TilerScratch& scratch, const ValueLayout& la
         if (area > widest) { widest = area; best = i; }
     }
     int a = e.corner[0], b = e.corner[best], c = e.corner[best + 1];
-    return planesThrough(e.p[0], e.p[best], e.p[best + 1], scratch.values[a], scratch.values[b],
-                         scratch.values[c], layout);
+    planesThrough(e.p[0], e.p[best], e.p[best + 1], scratch.values[a], scratch.values[b], scratch.values[c], layout,
+                  planes);
 }
 
 }  // namespace tiler
@@ -214,11 +214,13 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     // ybott and ytop (none for a polygon of zero area or wholly off the image).
     PolygonEdges& edges = scratch.edges;
     setUpEdges(polygon, s.ownership, std::max(rowMin, 0), std::min(rowMax, fb.height() - 1), edges);
-    scratch.values.clear();
-    for (const RasterVertex& corner : polygon.corners) {
-        Values v = premultiplied(corner.values, s.perspective ? double(corner.invW) : 1.0, layout);
+    // (Each written in place: z, q and the layout's numbers.)
+    if (scratch.values.size() < polygon.corners.size()) scratch.values.resize(polygon.corners.size());
+    for (std::size_t i = 0; i < polygon.corners.size(); ++i) {
+        const RasterVertex& corner = polygon.corners[i];
+        Values& v = scratch.values[i];
+        premultiplied(corner.values, s.perspective ? double(corner.invW) : 1.0, layout, v);
         v.z = corner.depth;
-        scratch.values.push_back(v);
     }
     bool textbook = s.ownership == Convention::textbook;
     // The shadow buffer's light pass: a triangle's depth as llvmpipe finds it, pushed back
@@ -228,16 +230,18 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     DepthPlane zPlane;
     if (s.openglDepth && !textbook) zPlane = depthPlane(polygon, float(s.depthSlopeOffset));
     if (!zPlane.valid && s.depthSlopeOffset != 0 && polygon.corners.size() >= 3) {
-        ValuePlanes z = facePlanes(scratch, layout);
+        ValuePlanes z;
+        facePlanes(scratch, layout, z);
         double m = z.valid ? std::max(std::abs(z.ddx.z), std::abs(z.ddy.z)) : 0.0;
-        for (Values& v : scratch.values) v.z = std::min(1.0, v.z + s.depthSlopeOffset * m);
+        for (std::size_t i = 0; i < polygon.corners.size(); ++i)
+            scratch.values[i].z = std::min(1.0, scratch.values[i].z + s.depthSlopeOffset * m);
     }
     if constexpr (Sink::records) sink.polygon(polygonRecord(polygon, edges, s));
 
     // opengl: the face is a triangle (or a triangle cut by the near or far plane), so its
     // values are planes (values.h), set up once; textbook lerps along the edges per line.
     ValuePlanes planes;
-    if (!textbook && polygon.corners.size() >= 3) planes = facePlanes(scratch, layout);
+    if (!textbook && polygon.corners.size() >= 3) facePlanes(scratch, layout, planes);
 
     Span span;  // (one for all the lines: set afresh on each)
     EdgePoint left, right;  // (the same)
@@ -252,6 +256,29 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     if (kernelOnly) {
         kernelSteps(span.inc, layout, span.kernel);
         span.kernel.plane = false;
+    }
+    if constexpr (!Sink::records) {
+        // Such a polygon with two or three edges of each kind: xleft and xright alone, from
+        // edges held inline (edges.h, eachRowSpan), and a span of one pixel straight in.
+        RowBounds bounds;
+        if (kernelOnly && rowBounds(edges, bounds)) {
+            auto row = [&](int ys, int xleft, int xright) {
+                span.ends.xleft = xleft, span.ends.xright = xright;
+                kernelStartAt(planes, xleft + 0.5, ys + 0.5, layout, span.kernel);
+                if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
+                if (xleft == xright)
+                    shortSpanFast(plan, span.kernel, 1, s.writeColor ? fb.pixel(xleft, ys) : nullptr,
+                                  s.depthTest ? &fb.depthAt(xleft, ys) : nullptr);
+                else
+                    fillSpanFast(polygon, s, plan, ys, span, fb);
+            };
+            const int width = fb.width();
+            if (bounds.lefts == 1 && bounds.rights == 1) eachRowSpan<1, 1>(edges, bounds, width, row);
+            else if (bounds.lefts == 1) eachRowSpan<1, 2>(edges, bounds, width, row);
+            else if (bounds.rights == 1) eachRowSpan<2, 1>(edges, bounds, width, row);
+            else eachRowSpan<2, 2>(edges, bounds, width, row);
+            return;
+        }
     }
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
