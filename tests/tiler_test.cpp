@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 
 #include "core/pipeline/pipeline.h"
+#include "core/raster/edges.h"
 #include "core/raster/polygon_shape.h"
 #include "core/scene/mesh.h"
 
@@ -239,6 +241,52 @@ TEST(Tiler, APolygonBetweenTwoRowsCentersIsFlagged) {
         EXPECT_FALSE(t.polygons()[2].betweenRows);
         for (const PixelRecord& p : t.pixels()) EXPECT_FALSE(p.flags & kPixelWritten);
     }
+}
+
+// The fast path's walk down the edges (eachRowSpan) finds the same xleft and xright as
+// findSpan on every line, for triangles of every shape: slivers, corners on the grid
+// and off it, horizontal bottom and top edges (whose lines findSpan tests one by one),
+// both windings, partly off the image, and a band of rows. (Both use the same edges.)
+TEST(Tiler, RowBoundsWalkFindsFindSpansPixels) {
+    std::mt19937 random(26);
+    std::uniform_real_distribution<float> at(-20, 84), near(0, 3);
+    std::uniform_int_distribution<int> grid(-2, 66);
+    int lines = 0, differing = 0, walked = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+        RasterPolygon polygon;
+        polygon.corners.resize(3);
+        for (int i = 0; i < 3; ++i) {
+            glm::vec2& p = polygon.corners[std::size_t(i)].screen;
+            // Every third on whole and half pixels (centers, edges on them), some slivers.
+            p = trial % 3 == 0 ? glm::vec2(grid(random) * 0.5f, grid(random) * 0.5f) : glm::vec2(at(random), at(random));
+            if (trial % 5 == 0 && i == 2) p.x = polygon.corners[0].screen.x + near(random) * 0.25f;
+        }
+        if (trial % 4 == 1) polygon.corners[1].screen.y = polygon.corners[0].screen.y;  // a bottom or top edge
+        const int width = 64, rowMin = trial % 7 == 0 ? 16 : 0, rowMax = trial % 7 == 0 ? 40 : 63;
+        PolygonEdges edges, walk;
+        setUpEdges(polygon, Convention::opengl, rowMin, rowMax, edges);
+        walk = edges;
+        std::map<int, std::pair<int, int>> expected, found;
+        for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
+            SpanEnds span = findSpan(edges, width);
+            if (span.xleft <= span.xright) expected[ys] = {span.xleft, span.xright};
+            ++lines;
+        }
+        RowBounds bounds;
+        if (!rowBounds(walk, bounds)) continue;  // (no area)
+        ++walked;
+        auto row = [&](int ys, int xleft, int xright) { found[ys] = {xleft, xright}; };
+        if (bounds.lefts == 1 && bounds.rights == 1) eachRowSpan<1, 1>(walk, bounds, width, row);
+        else if (bounds.lefts == 1) eachRowSpan<1, 2>(walk, bounds, width, row);
+        else if (bounds.rights == 1) eachRowSpan<2, 1>(walk, bounds, width, row);
+        else eachRowSpan<2, 2>(walk, bounds, width, row);
+        if (found != expected && ++differing <= 5)
+            ADD_FAILURE() << "trial " << trial << ": " << found.size() << " lines walked, " << expected.size()
+                          << " found by findSpan";
+    }
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(walked, 3000);  // most triangles have area
+    EXPECT_GT(lines, 20000);
 }
 
 }  // namespace
