@@ -33,11 +33,14 @@ std::size_t flatCorner(std::size_t n, Convention convention) {
 
 // A clipped piece to the tiler's corners: divide by w and apply the viewport (3D), or
 // keep the window coordinates as given (screen polygons). False if a corner has w <= 0.
-bool toRaster(const std::vector<ClipVertex>& clipped, glm::ivec2 size, bool divide, RasterPolygon& out) {
-    out.corners.clear();
-    out.corners.reserve(clipped.size());
-    for (const ClipVertex& c : clipped) {
-        RasterVertex& v = out.corners.emplace_back();  // (made in place: the value set is copied once)
+// (out's corners are kept from polygon to polygon, and only z, q and the layout's numbers
+// of each value set are copied.)
+bool toRaster(const std::vector<ClipVertex>& clipped, glm::ivec2 size, bool divide, const ValueLayout& layout,
+              RasterPolygon& out) {
+    out.corners.resize(clipped.size());
+    for (std::size_t i = 0; i < clipped.size(); ++i) {
+        const ClipVertex& c = clipped[i];
+        RasterVertex& v = out.corners[i];
         if (divide) {
             if (!(c.clip.w > 0)) return false;
             glm::vec3 window = toWindow(c.clip, size.x, size.y);
@@ -47,8 +50,10 @@ bool toRaster(const std::vector<ClipVertex>& clipped, glm::ivec2 size, bool divi
         } else {
             v.screen = glm::vec2(c.clip);
             v.depth = 0.5f;  // glOrtho(..., -1, 1) puts z = 0 at window depth 0.5
+            v.invW = 1;
         }
-        v.values = c.values;
+        v.values.z = c.values.z, v.values.q = c.values.q;
+        for (int k = 0; k < layout.count; ++k) v.values.a[std::size_t(k)] = c.values.a[std::size_t(k)];
         v.faceCorner = c.faceCorner;
     }
     return !out.corners.empty();
@@ -75,7 +80,7 @@ void assemble(Convention convention, glm::ivec2 size, bool divide, const std::ve
         bool clipped = clipPolygon(scratch.polygon, planes, layout, scratch.scratch);
         if (out.size() <= count) out.emplace_back();
         RasterPolygon& polygon = out[count];
-        if (!toRaster(scratch.polygon, size, divide, polygon)) continue;
+        if (!toRaster(scratch.polygon, size, divide, layout, polygon)) continue;
         polygon.flatColor = proto.flatColor;
         polygon.flatCorner = proto.flatCorner;
         polygon.flatSpecular = proto.flatSpecular;
@@ -95,9 +100,10 @@ void assemble(Convention convention, glm::ivec2 size, bool divide, const std::ve
 
 }  // namespace
 
-Values cornerValues(const VertexRecord& v, const TilerSettings& settings) {
+void cornerValues(const VertexRecord& v, const TilerSettings& settings, Values& values) {
     const ValueLayout& layout = settings.layout;
-    Values values;
+    values.z = 0, values.q = 1;
+    for (int i = 0; i < layout.count; ++i) values.a[std::size_t(i)] = 0;
     values.set(layout, Slot::color, v.color);
     values.set(layout, Slot::normal, v.normal);
     values.set(layout, Slot::eye, v.eye);
@@ -111,6 +117,10 @@ Values cornerValues(const VertexRecord& v, const TilerSettings& settings) {
         float length = glm::length(s);
         values.set(layout, Slot::toLight, length > 0 ? s / length : s);
     }
+}
+Values cornerValues(const VertexRecord& v, const TilerSettings& settings) {
+    Values values;
+    cornerValues(v, settings, values);
     return values;
 }
 
@@ -126,10 +136,13 @@ void facePolygons(const Scene& scene, const View& view, const TilerSettings& set
         scratch.volumePlanes = viewVolumePlanes(gx, gy);
         scratch.volumeSize = size;
     }
-    scratch.corners.clear();
+    scratch.corners.resize(indices.size());  // (kept from face to face: each corner written in place)
     for (std::size_t i = 0; i < indices.size(); ++i) {
         const VertexRecord& r = vertices[indices[i]];
-        scratch.corners.push_back(ClipVertex{r.clip, cornerValues(r, settings), int(i)});
+        ClipVertex& c = scratch.corners[i];
+        c.clip = r.clip;
+        cornerValues(r, settings, c.values);
+        c.faceCorner = int(i);
     }
     RasterPolygon proto;
     proto.object = object;
@@ -158,12 +171,15 @@ void screenPolygons(const Scene& scene, const TilerSettings& settings, int index
                                {0, 1, 0, kGuardPixels}, {0, -1, 0, H + kGuardPixels}};
         scratch.guardSize = size;
     }
-    scratch.corners.clear();
+    scratch.corners.resize(given.vertices.size());
     VertexRecord v;
     v.normal = glm::vec3(0, 0, 1);
     for (std::size_t i = 0; i < given.vertices.size(); ++i) {
         v.color = given.colors[i];
-        scratch.corners.push_back(ClipVertex{glm::vec4(given.vertices[i], 0, 1), cornerValues(v, settings), int(i)});
+        ClipVertex& c = scratch.corners[i];
+        c.clip = glm::vec4(given.vertices[i], 0, 1);
+        cornerValues(v, settings, c.values);
+        c.faceCorner = int(i);
     }
     RasterPolygon proto;
     proto.object = -1;

@@ -29,6 +29,7 @@ struct FaceScratch {
 // A vertex's values, the slots the pass carries (settings.layout), from what the vertex
 // stage found there and the pass's lights (in its eye space).
 Values cornerValues(const VertexRecord& v, const TilerSettings& settings);
+void cornerValues(const VertexRecord& v, const TilerSettings& settings, Values& into);  // (in place)
 
 // The polygons of face `face` of object `object` seen through `view`, appended to out
 // (which is cleared first).

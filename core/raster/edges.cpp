@@ -85,13 +85,12 @@ void setUpEdgeEnds(Edge& e, const PolygonEdges& edges, int i) {
     glm::dvec2 pa = edges.p[a], pb = edges.p[b];
     e.xa = pa.x;
     e.ya = pa.y;
-    e.slope = pb.y != pa.y ? (pb.x - pa.x) / (pb.y - pa.y) : 0.0;
+    if (edges.ownership == Convention::textbook) e.slope = pb.y != pa.y ? (pb.x - pa.x) / (pb.y - pa.y) : 0.0;
     if (pa.y > pb.y) std::swap(a, b);
     e.lower = edges.corner[a];
     e.upper = edges.corner[b];
     e.ylow = std::min(pa.y, pb.y);
     e.yhigh = std::max(pa.y, pb.y);
-    e.invHeight = e.yhigh > e.ylow ? 1.0 / (e.yhigh - e.ylow) : 0.0;
 }
 
 // One line on: N += step, kept as quotient and remainder (0 <= remainder < D).

@@ -33,8 +33,8 @@ struct Edge {
     std::int64_t dx = 0, Ya = 0;        // horizontal edges: their test dx (Yc - Ya) > 0
     // Both conventions: the edge's lower and upper ends, for f and the lerps.
     int lower = 0, upper = 0;           // indices into the polygon's corners
-    double ylow = 0, yhigh = 0, invHeight = 0;
-    double xa = 0, ya = 0, slope = 0;   // textbook: x = xa + (yc - ya) * slope
+    double ylow = 0, yhigh = 0;
+    double xa = 0, ya = 0, slope = 0;   // textbook: x = xa + (yc - ya) * slope (opengl: not set)
 };
 
 struct PolygonEdges {
@@ -124,7 +124,8 @@ struct EdgeCrossing {
 };
 inline EdgeCrossing crossEdge(const PolygonEdges& edges, int i, int ys) {
     const Edge& e = edges.edges[i];
-    double f = (ys + 0.5 - e.ylow) * e.invHeight;
+    double invHeight = e.yhigh > e.ylow ? 1.0 / (e.yhigh - e.ylow) : 0.0;  // (here, not per polygon: the fast path never asks)
+    double f = (ys + 0.5 - e.ylow) * invHeight;
     return EdgeCrossing{f < 0 ? 0.0 : (f > 1 ? 1.0 : f), e.lower, e.upper};
 }
 
