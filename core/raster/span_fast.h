@@ -15,6 +15,7 @@
 #include "core/raster/fragment.h"
 #include "core/raster/span.h"
 #include "core/raster/span_kernel.h"
+#include "core/raster/span_textured.h"
 #include "core/texture/texture.h"
 
 namespace rs::tiler {
@@ -122,6 +123,24 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, c
                         : plan.kind == FastPlan::oneColor ? SpanFill::oneColor
                                                           : SpanFill::depthOnly;
         if (spanEightAtATime(fill, span.kernel, count, stored, pixel, flat, fb.width() - 1 - span.ends.xright)) return;
+    }
+    // A decal or modulated face read nearest: the whole span eight pixels at a time, where
+    // the processor can and the stepping and wrap allow (span_textured.h).
+    if ((plan.kind == FastPlan::texel || plan.kind == FastPlan::modulated) && count > kFewPixels) {
+        TexturedSpan t;
+        t.texture = texture;
+        t.wrap = polygon.texture.wrap;
+        t.stepping = span.st.stepping;
+        t.stq0 = span.st.stq0, t.stqinc = span.st.stqinc;
+        t.modulate = plan.kind == FastPlan::modulated;
+        t.splitSpecular = polygon.splitSpecular;
+        const int o = s.layout.offset[int(Slot::specular)];
+        t.hasSpecular = o >= 0;
+        for (int i = 0; i < 3 && o >= 0; ++i) {
+            t.specular0[i] = span.start.a[std::size_t(o + i)];
+            t.specularInc[i] = span.inc.a[std::size_t(o + i)];
+        }
+        if (texturedEightAtATime(t, span.kernel, count, stored, pixel, fb.width() - 1 - span.ends.xright)) return;
     }
     // A short span (a sliver's, a small triangle's): its few pixels one at a time, with the
     // chunk kernels' arithmetic (span_kernel.h) but not their set-up.
