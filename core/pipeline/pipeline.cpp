@@ -124,7 +124,7 @@ void fillOnThreads(const Scene& scene, const Pass& pass, const TilerSettings& ob
 
 // Objects with at least this many vertices are transformed on the fast path's threads,
 // a part each (fewer are not worth waking the helpers for).
-constexpr std::size_t kVerticesToShare = 1024;
+constexpr std::size_t kVerticesToShare = 256;
 
 // clear: the pass's target is cleared before it draws (a target reused from an earlier frame).
 template <class Sink>
@@ -140,19 +140,25 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
     threads = 1;  // the browser's page (docs/web.md): one thread, no std::thread to start
 #endif
-    std::vector<std::vector<VertexRecord>> vertices(pass.objects ? scene.objects.size() : 0);
+    // (The records' memory is kept from pass to pass on this thread, each record set afresh
+    // to its defaults: new memory for them each frame cost page faults every frame. It is
+    // what the largest scene drawn on the thread needs, 156 bytes a vertex.)
+    static thread_local std::vector<std::vector<VertexRecord>> kept;
+    std::vector<std::vector<VertexRecord>>& vertices = kept;
+    vertices.resize(pass.objects ? scene.objects.size() : 0);
     for (std::size_t o = 0; o < vertices.size(); ++o) {
         const glm::mat4* lightViewProjection = pass.shadowTest ? &pass.lightViewProjection : nullptr;
         const std::size_t count = scene.objects[o].mesh.positions.size();
+        vertices[o].assign(count, VertexRecord{});
         if (!Sink::records && threads > 1 && count >= kVerticesToShare) {  // the fast path: a part per thread
-            vertices[o].resize(count);
-            runParts(threads, [&](int part) {
+            const int parts = std::min(threads, kMaxParts);
+            runParts(parts, [&](int part) {
                 transformVertices(scene, pass.view, int(o), pass.eyeLights, lightViewProjection,
-                                  count * std::size_t(part) / std::size_t(threads),
-                                  count * std::size_t(part + 1) / std::size_t(threads), vertices[o]);
+                                  count * std::size_t(part) / std::size_t(parts),
+                                  count * std::size_t(part + 1) / std::size_t(parts), vertices[o]);
             });
         } else {
-            vertices[o] = transformObject(scene, pass.view, int(o), pass.eyeLights, lightViewProjection);
+            transformVertices(scene, pass.view, int(o), pass.eyeLights, lightViewProjection, 0, count, vertices[o]);
         }
         if (pass.role == Role::shadowBuffer)  // the light pass: positions only (its tiler tests pseudodepth alone)
             for (VertexRecord& r : vertices[o]) r.fromLight = true, r.color = r.ambient = r.specular = glm::vec3(0);
