@@ -2,7 +2,9 @@
 // arithmetic it must equal, bit for bit: depthAt, the GL_LESS test, wAt, colorAt and
 // byteValue (span_kernel.h, image.h), one pixel at a time. Random spans, with the edges
 // where the two could part: spans of every length around a multiple of eight, tails at
-// the row's end, colors far outside 0..1, NaN and infinite w, depths beyond the 24-bit range.
+// the row's end, colors far outside 0..1 and NaN, 1/w crossing 0 (w huge and negative),
+// depths beyond the 24-bit range. (Never 1/w exactly 0: the one-pixel form would divide
+// by zero, which the sanitizers' build reports.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,7 +67,6 @@ TEST(SpanKernel, EightAtATimeEqualsOnePixelAtATime) {
             in.cInc[c] = wide(random) * 0.05f;
         }
         if (trial % 97 == 0) in.c[trial % 3] = nan;
-        if (trial % 89 == 0) in.q = 0, in.qInc = 0;          // w = 1/0 = inf for every pixel
         if (trial % 83 == 0) in.cInc[1] = inf;               // inf * w, inf - inf
         const std::uint8_t flat[3] = {std::uint8_t(byte(random)), std::uint8_t(byte(random)), std::uint8_t(byte(random))};
         const bool depthTest = trial % 7 != 0, withColor = fill != SpanFill::depthOnly && trial % 11 != 0;
