@@ -50,8 +50,7 @@ bool clipPolygon(std::vector<ClipVertex>& polygon, const std::vector<ClipPlane>&
                  const ValueLayout& layout, std::vector<ClipVertex>& scratch) {
     // Most polygons are wholly inside: nothing to cut.
     bool inside = true;
-    for (const ClipPlane& plane : planes)
-        for (const ClipVertex& v : polygon) inside = inside && glm::dot(plane, v.clip) >= 0;
+    for (const ClipVertex& v : polygon) inside &= insideAll(v, planes);
     if (inside) return false;
 
     bool cut = false;

@@ -21,6 +21,10 @@ struct ClipVertex {
     glm::vec4 clip{0, 0, 0, 1};
     Values values;
     int faceCorner = -1;  // which corner of the face (0-based); -1: made where an edge was cut
+    // A vertex's own corner (w > 0): its window coordinates as the vertex stage found them
+    // (toWindow of the same clip position and view), so a face need not divide again.
+    glm::vec3 window{0};
+    bool windowed = false;
 };
 
 // A plane as a . p >= 0 for the points kept.
@@ -28,6 +32,13 @@ using ClipPlane = glm::vec4;
 
 // The near and far planes, and the guard band: |x| <= gx w, |y| <= gy w.
 std::vector<ClipPlane> viewVolumePlanes(float gx, float gy);
+
+// Whether a corner is inside (on the kept side of) every plane.
+inline bool insideAll(const ClipVertex& v, const std::vector<ClipPlane>& planes) {
+    bool inside = true;
+    for (const ClipPlane& plane : planes) inside &= glm::dot(plane, v.clip) >= 0;  // (no branch per test)
+    return inside;
+}
 
 // Cuts polygon (in place) by each plane in turn; true if any plane cut it. A polygon
 // wholly outside comes back empty. scratch is reused between calls.

@@ -35,15 +35,17 @@ std::size_t flatCorner(std::size_t n, Convention convention) {
 // keep the window coordinates as given (screen polygons). False if a corner has w <= 0.
 // (out's corners are kept from polygon to polygon, and only z, q and the layout's numbers
 // of each value set are copied.)
-bool toRaster(const std::vector<ClipVertex>& clipped, glm::ivec2 size, bool divide, const ValueLayout& layout,
-              RasterPolygon& out) {
-    out.corners.resize(clipped.size());
-    for (std::size_t i = 0; i < clipped.size(); ++i) {
-        const ClipVertex& c = clipped[i];
+// pick: which of `clipped` are the polygon's corners, in order (null: all of them).
+bool toRaster(const std::vector<ClipVertex>& clipped, const std::vector<int>* pick, glm::ivec2 size, bool divide,
+              const ValueLayout& layout, RasterPolygon& out) {
+    const std::size_t n = pick ? pick->size() : clipped.size();
+    out.corners.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const ClipVertex& c = clipped[pick ? std::size_t((*pick)[i]) : i];
         RasterVertex& v = out.corners[i];
         if (divide) {
             if (!(c.clip.w > 0)) return false;
-            glm::vec3 window = toWindow(c.clip, size.x, size.y);
+            glm::vec3 window = c.windowed ? c.window : toWindow(c.clip, size.x, size.y);
             v.screen = glm::vec2(window);
             v.depth = window.z;
             v.invW = 1.0f / c.clip.w;
@@ -70,17 +72,31 @@ void assemble(Convention convention, glm::ivec2 size, bool divide, const std::ve
     // clipped where it lies, with no copy of its corners.
     bool whole = scratch.pieces.size() == 1 && scratch.pieces[0].size() == scratch.corners.size();
     for (std::size_t k = 0; whole && k < scratch.pieces[0].size(); ++k) whole = scratch.pieces[0][k] == int(k);
+    // Which corners are inside every plane: a piece made of those alone needs no clipping,
+    // and is converted from the face's corners where they lie.
+    scratch.inside.resize(scratch.corners.size());
+    for (std::size_t k = 0; k < scratch.corners.size(); ++k) scratch.inside[k] = insideAll(scratch.corners[k], planes);
     for (std::size_t p = 0; p < scratch.pieces.size(); ++p) {
-        if (whole) {
-            scratch.polygon.swap(scratch.corners);  // (scratch.corners is made anew for the next face)
+        const std::vector<int>& piece = scratch.pieces[p];
+        bool pieceInside = true;
+        for (int k : piece) pieceInside &= bool(scratch.inside[std::size_t(k)]);
+        bool clipped = false;
+        const std::vector<ClipVertex>* from = &scratch.polygon;
+        const std::vector<int>* pick = nullptr;
+        if (pieceInside) {
+            from = &scratch.corners, pick = whole ? nullptr : &piece;
         } else {
-            scratch.polygon.clear();
-            for (int k : scratch.pieces[p]) scratch.polygon.push_back(scratch.corners[k]);
+            if (whole) {
+                scratch.polygon.swap(scratch.corners);  // (scratch.corners is made anew for the next face)
+            } else {
+                scratch.polygon.clear();
+                for (int k : piece) scratch.polygon.push_back(scratch.corners[std::size_t(k)]);
+            }
+            clipped = clipPolygon(scratch.polygon, planes, layout, scratch.scratch);
         }
-        bool clipped = clipPolygon(scratch.polygon, planes, layout, scratch.scratch);
         if (out.size() <= count) out.emplace_back();
         RasterPolygon& polygon = out[count];
-        if (!toRaster(scratch.polygon, size, divide, layout, polygon)) continue;
+        if (!toRaster(*from, pick, size, divide, layout, polygon)) continue;
         polygon.flatColor = proto.flatColor;
         polygon.flatCorner = proto.flatCorner;
         polygon.flatSpecular = proto.flatSpecular;
@@ -143,6 +159,8 @@ void facePolygons(const Scene& scene, const View& view, const TilerSettings& set
         c.clip = r.clip;
         cornerValues(r, settings, c.values);
         c.faceCorner = int(i);
+        c.window = r.screen;  // (the vertex stage's toWindow(r.clip) for this view, where w > 0)
+        c.windowed = r.clip.w > 0;
     }
     RasterPolygon proto;
     proto.object = object;
@@ -180,6 +198,7 @@ void screenPolygons(const Scene& scene, const TilerSettings& settings, int index
         c.clip = glm::vec4(given.vertices[i], 0, 1);
         cornerValues(v, settings, c.values);
         c.faceCorner = int(i);
+        c.windowed = false;
     }
     RasterPolygon proto;
     proto.object = -1;

@@ -20,6 +20,7 @@ namespace rs {
 struct FaceScratch {
     std::vector<ClipVertex> corners, polygon, scratch;
     std::vector<std::vector<int>> pieces;
+    std::vector<std::uint8_t> inside;     // each corner: inside every plane
     std::vector<ClipPlane> volumePlanes;  // for a view of volumeSize
     glm::ivec2 volumeSize{0, 0};
     std::vector<ClipPlane> guardPlanes;   // screen polygons: the guard band of an image of guardSize

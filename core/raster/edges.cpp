@@ -59,6 +59,7 @@ void setUpSnappedEdge(Edge& e, std::int64_t Xa, std::int64_t Ya, std::int64_t Xb
     e.Ya = Ya;
     if (dy == 0) {
         e.kind = dx > 0 ? Edge::bottom : dx < 0 ? Edge::top : Edge::point;
+        e.quotient = e.remainder = e.stepQuotient = e.stepRemainder = 0, e.D = 1;  // (not stepped)
         return;
     }
     e.kind = dy < 0 ? Edge::left : Edge::right;
@@ -85,7 +86,7 @@ void setUpEdgeEnds(Edge& e, const PolygonEdges& edges, int i) {
     glm::dvec2 pa = edges.p[a], pb = edges.p[b];
     e.xa = pa.x;
     e.ya = pa.y;
-    if (edges.ownership == Convention::textbook) e.slope = pb.y != pa.y ? (pb.x - pa.x) / (pb.y - pa.y) : 0.0;
+    e.slope = edges.ownership == Convention::textbook && pb.y != pa.y ? (pb.x - pa.x) / (pb.y - pa.y) : 0.0;
     if (pa.y > pb.y) std::swap(a, b);
     e.lower = edges.corner[a];
     e.upper = edges.corner[b];
@@ -241,14 +242,16 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     // Each edge, ready for the scan lines.
     edges.edges.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
+        // (Every field is set below, each convention's own: the edge is not zeroed first.)
         Edge& e = edges.edges[i];
-        e = Edge{};
         std::size_t j = (i + 1) % n;
         setUpEdgeEnds(e, edges, int(i));
         if (opengl) {
             setUpSnappedEdge(e, edges.X[i], edges.Y[i], edges.X[j], edges.Y[j], edges.ybott);
         } else {
             double dy = edges.p[j].y - edges.p[i].y, dx = edges.p[j].x - edges.p[i].x;
+            e.dx = e.Ya = 0;  // (opengl's only)
+            e.quotient = e.remainder = e.stepQuotient = e.stepRemainder = 0, e.D = 1;
             e.kind = dy < 0 ? Edge::left : dy > 0 ? Edge::right : dx > 0 ? Edge::bottom : dx < 0 ? Edge::top : Edge::point;
         }
         if (e.kind == Edge::left) edges.lefts.push_back(int(i));

@@ -34,7 +34,7 @@ struct Edge {
     // Both conventions: the edge's lower and upper ends, for f and the lerps.
     int lower = 0, upper = 0;           // indices into the polygon's corners
     double ylow = 0, yhigh = 0;
-    double xa = 0, ya = 0, slope = 0;   // textbook: x = xa + (yc - ya) * slope (opengl: not set)
+    double xa = 0, ya = 0, slope = 0;   // textbook: x = xa + (yc - ya) * slope (opengl: 0)
 };
 
 struct PolygonEdges {
