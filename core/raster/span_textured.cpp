@@ -47,95 +47,127 @@ __attribute__((target("avx2"))) bool texelIndex(__m256 s, int size, TextureWrap 
     return true;
 }
 
+#define RS_AVX2 __attribute__((target("avx2"), always_inline)) inline
+
+// What stays the same along the span, set up once: w's and (s, t)'s start and step, and
+// for affine stepping the exact (s, t) at its two ends (TexcoordStepper's a and b).
+struct Setup {
+    __m256d q0, qInc, s0, sInc, t0, tInc;
+    bool affine;
+    __m256d as, at, bs, bt, last;  // affine: a, b - a, n - 1
+};
+RS_AVX2 Setup setUp(const TexturedSpan& t, int n) {
+    const glm::dvec2 a = exactTexcoord(t.stq0, t.stqinc, 0), b = exactTexcoord(t.stq0, t.stqinc, n - 1);
+    return Setup{_mm256_set1_pd(t.stq0.z), _mm256_set1_pd(t.stqinc.z), _mm256_set1_pd(t.stq0.x),
+                 _mm256_set1_pd(t.stqinc.x), _mm256_set1_pd(t.stq0.y), _mm256_set1_pd(t.stqinc.y),
+                 t.stepping == TextureStepping::affine && n > 1, _mm256_set1_pd(a.x), _mm256_set1_pd(a.y),
+                 _mm256_set1_pd(b.x - a.x), _mm256_set1_pd(b.y - a.y), _mm256_set1_pd(double(n - 1))};
+}
+
+// (s, t) at the eight pixels, in float, as texcoordAt gives them: hyperbolic, (s/w at k)
+// times w; affine, a + (b - a) k / (n - 1).
+RS_AVX2 void texcoords(const Setup& u, const eight::Lanes& l, __m256d wlo, __m256d whi, __m256& s, __m256& t) {
+    if (u.affine) {
+        __m256d flo = _mm256_div_pd(l.lo, u.last), fhi = _mm256_div_pd(l.hi, u.last);
+        s = eight::toFloat(_mm256_add_pd(u.as, _mm256_mul_pd(u.bs, flo)), _mm256_add_pd(u.as, _mm256_mul_pd(u.bs, fhi)));
+        t = eight::toFloat(_mm256_add_pd(u.at, _mm256_mul_pd(u.bt, flo)), _mm256_add_pd(u.at, _mm256_mul_pd(u.bt, fhi)));
+        return;
+    }
+    s = eight::toFloat(_mm256_mul_pd(eight::stepped(u.s0, u.sInc, l.lo), wlo),
+                       _mm256_mul_pd(eight::stepped(u.s0, u.sInc, l.hi), whi));
+    t = eight::toFloat(_mm256_mul_pd(eight::stepped(u.t0, u.tInc, l.lo), wlo),
+                       _mm256_mul_pd(eight::stepped(u.t0, u.tInc, l.hi), whi));
+}
+
+// Each passing pixel's texel, its column and row: eight at once, or (rarely: s not finite,
+// or past the int32 range) nearestTexel one by one.
+RS_AVX2 void texelsAt(const TexturedSpan& t, __m256 s, __m256 tc, __m256i pass, int passed, std::int32_t column[8],
+                      std::int32_t row[8]) {
+    const Texture& texture = *t.texture;
+    __m256i ci, ri;
+    if (texelIndex(s, texture.columns, t.wrap, pass, ci) && texelIndex(tc, texture.rows, t.wrap, pass, ri)) {
+        _mm256_store_si256(reinterpret_cast<__m256i*>(column), ci);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(row), ri);
+    } else {
+        alignas(32) float sl[8], tl[8];
+        _mm256_store_ps(sl, s);
+        _mm256_store_ps(tl, tc);
+        for (int m = passed; m != 0; m &= m - 1) {
+            int i = __builtin_ctz(unsigned(m));
+            glm::ivec2 texel = nearestTexel(texture, glm::vec2(sl[i], tl[i]), t.wrap);
+            column[i] = texel.x, row[i] = texel.y;
+        }
+    }
+}
+
+// The first of texel (column, row)'s three bytes.
+RS_AVX2 const std::uint8_t* texelAt(const Texture& t, std::int32_t column, std::int32_t row) {
+    return reinterpret_cast<const std::uint8_t*>(t.texels.data()) +
+           3 * (std::size_t(row) * std::size_t(t.columns) + std::size_t(column));
+}
+
+// Modulate: texelColor (each byte / 255) times the kernel's color, plus the specular part
+// kept apart (0 where the pass does not carry it) and the sum at most 1 (glm::min(x, 1) is
+// 1 < x ? 1 : x, _mm256_min_ps(1, x)); each channel's byte, packed a pixel to an int32.
+RS_AVX2 __m256i modulated(const TexturedSpan& t, const SpanInput& in, const eight::Lanes& l, __m256d wlo,
+                          __m256d whi, const std::int32_t column[8], const std::int32_t row[8], int passed) {
+    alignas(32) std::int32_t bytes[3][8] = {};
+    for (int m = passed; m != 0; m &= m - 1) {
+        int i = __builtin_ctz(unsigned(m));
+        const std::uint8_t* from = texelAt(*t.texture, column[i], row[i]);
+        for (int c = 0; c < 3; ++c) bytes[c][i] = from[c];
+    }
+    const __m256 kw = eight::kernelW(in, l);
+    __m256i channel[3];
+    for (int c = 0; c < 3; ++c) {
+        __m256 texel = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(bytes[c]))),
+                                     _mm256_set1_ps(255.0f));
+        __m256 color = _mm256_mul_ps(texel, eight::kernelColor(in, l, kw, c));
+        if (t.splitSpecular) {
+            __m256 specular = _mm256_setzero_ps();
+            if (t.hasSpecular) {
+                const __m256d base = _mm256_set1_pd(t.specular0[c]), step = _mm256_set1_pd(t.specularInc[c]);
+                specular = eight::toFloat(_mm256_mul_pd(eight::stepped(base, step, l.lo), wlo),
+                                          _mm256_mul_pd(eight::stepped(base, step, l.hi), whi));
+            }
+            color = _mm256_min_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(color, specular));
+        }
+        channel[c] = eight::bytesOf(color);
+    }
+    return eight::packed(channel[0], channel[1], channel[2]);
+}
+
+// The span, eight pixels at a time: the depth test, w, (s, t), the texels, the colors, the write.
 __attribute__((target("avx2"))) void texturedAvx2(const TexturedSpan& t, const SpanInput& in, int n,
                                                  std::uint32_t* stored, std::uint8_t* pixels, int roomAfter) {
-    const Texture& texture = *t.texture;
-    const std::uint8_t* texels = reinterpret_cast<const std::uint8_t*>(texture.texels.data());
-    const int C = texture.columns, R = texture.rows;
-    const bool affine = t.stepping == TextureStepping::affine && n > 1;
-    // Affine: between the exact (s, t) at the span's two ends (TexcoordStepper's a and b).
-    const glm::dvec2 a = exactTexcoord(t.stq0, t.stqinc, 0), b = exactTexcoord(t.stq0, t.stqinc, n - 1);
-    const __m256d q0 = _mm256_set1_pd(t.stq0.z), qInc = _mm256_set1_pd(t.stqinc.z), oneD = _mm256_set1_pd(1.0);
-    const __m256d s0 = _mm256_set1_pd(t.stq0.x), sInc = _mm256_set1_pd(t.stqinc.x);
-    const __m256d t0 = _mm256_set1_pd(t.stq0.y), tInc = _mm256_set1_pd(t.stqinc.y);
-    const __m256d as = _mm256_set1_pd(a.x), at = _mm256_set1_pd(a.y);
-    const __m256d bs = _mm256_set1_pd(b.x - a.x), bt = _mm256_set1_pd(b.y - a.y), last = _mm256_set1_pd(double(n - 1));
-    const __m256 unit = _mm256_set1_ps(255.0f), oneF = _mm256_set1_ps(1.0f);
+    const Setup u = setUp(t, n);
+    const __m256d one = _mm256_set1_pd(1.0);
     for (int k0 = 0; k0 < n; k0 += 8) {
         const eight::Lanes l = eight::lanes(k0, n);
         const __m256i pass = eight::depthTest(in, l, stored ? stored + k0 : nullptr);
-        if (!pixels) continue;
         const int passed = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
-        if (passed == 0) continue;
+        if (!pixels || passed == 0) continue;
         // w = 1 / (1/w at k), in double, as exactTexcoord and numberAt take it.
-        const __m256d wlo = _mm256_div_pd(oneD, eight::stepped(q0, qInc, l.lo));
-        const __m256d whi = _mm256_div_pd(oneD, eight::stepped(q0, qInc, l.hi));
-        // (s, t) in float, as texcoordAt gives them.
+        const __m256d wlo = _mm256_div_pd(one, eight::stepped(u.q0, u.qInc, l.lo));
+        const __m256d whi = _mm256_div_pd(one, eight::stepped(u.q0, u.qInc, l.hi));
         __m256 s, tc;
-        if (affine) {
-            __m256d flo = _mm256_div_pd(l.lo, last), fhi = _mm256_div_pd(l.hi, last);
-            s = eight::toFloat(_mm256_add_pd(as, _mm256_mul_pd(bs, flo)), _mm256_add_pd(as, _mm256_mul_pd(bs, fhi)));
-            tc = eight::toFloat(_mm256_add_pd(at, _mm256_mul_pd(bt, flo)), _mm256_add_pd(at, _mm256_mul_pd(bt, fhi)));
-        } else {
-            s = eight::toFloat(_mm256_mul_pd(eight::stepped(s0, sInc, l.lo), wlo),
-                               _mm256_mul_pd(eight::stepped(s0, sInc, l.hi), whi));
-            tc = eight::toFloat(_mm256_mul_pd(eight::stepped(t0, tInc, l.lo), wlo),
-                                _mm256_mul_pd(eight::stepped(t0, tInc, l.hi), whi));
-        }
-        // Each passing pixel's texel: its column and row, eight at once or (rarely) one by one.
+        texcoords(u, l, wlo, whi, s, tc);
         alignas(32) std::int32_t column[8], row[8];
-        __m256i ci, ri;
-        if (texelIndex(s, C, t.wrap, pass, ci) && texelIndex(tc, R, t.wrap, pass, ri)) {
-            _mm256_store_si256(reinterpret_cast<__m256i*>(column), ci);
-            _mm256_store_si256(reinterpret_cast<__m256i*>(row), ri);
-        } else {
-            alignas(32) float sl[8], tl[8];
-            _mm256_store_ps(sl, s);
-            _mm256_store_ps(tl, tc);
-            for (int m = passed; m != 0; m &= m - 1) {
-                int i = __builtin_ctz(unsigned(m));
-                glm::ivec2 texel = nearestTexel(texture, glm::vec2(sl[i], tl[i]), t.wrap);
-                column[i] = texel.x, row[i] = texel.y;
-            }
-        }
+        texelsAt(t, s, tc, pass, passed, column, row);
         std::uint8_t* p = pixels + 3 * k0;
-        if (!t.modulate) {  // decal: the texel's bytes are the pixel's
-            for (int m = passed; m != 0; m &= m - 1) {
-                int i = __builtin_ctz(unsigned(m));
-                const std::uint8_t* from = texels + 3 * (std::size_t(row[i]) * std::size_t(C) + std::size_t(column[i]));
-                p[3 * i] = from[0], p[3 * i + 1] = from[1], p[3 * i + 2] = from[2];
-            }
+        if (t.modulate) {
+            eight::writePixels(p, modulated(t, in, l, wlo, whi, column, row, passed), pass, passed, k0, n, roomAfter);
             continue;
         }
-        // Modulate: texelColor (each byte / 255) times the kernel's color ...
-        alignas(32) std::int32_t red[8] = {}, green[8] = {}, blue[8] = {};
-        for (int m = passed; m != 0; m &= m - 1) {
+        for (int m = passed; m != 0; m &= m - 1) {  // decal: the texel's bytes are the pixel's
             int i = __builtin_ctz(unsigned(m));
-            const std::uint8_t* from = texels + 3 * (std::size_t(row[i]) * std::size_t(C) + std::size_t(column[i]));
-            red[i] = from[0], green[i] = from[1], blue[i] = from[2];
+            const std::uint8_t* from = texelAt(*t.texture, column[i], row[i]);
+            p[3 * i] = from[0], p[3 * i + 1] = from[1], p[3 * i + 2] = from[2];
         }
-        const __m256 kw = eight::kernelW(in, l);
-        __m256i channel[3];
-        const std::int32_t* bytes[3] = {red, green, blue};
-        for (int c = 0; c < 3; ++c) {
-            __m256 texel = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(bytes[c]))), unit);
-            __m256 color = _mm256_mul_ps(texel, eight::kernelColor(in, l, kw, c));
-            if (t.splitSpecular) {
-                // ... plus the specular part (0 where the pass does not carry it), at most 1:
-                // glm::min(x, 1) is (1 < x ? 1 : x), _mm256_min_ps(1, x).
-                __m256 specular = _mm256_setzero_ps();
-                if (t.hasSpecular) {
-                    const __m256d base = _mm256_set1_pd(t.specular0[c]), step = _mm256_set1_pd(t.specularInc[c]);
-                    specular = eight::toFloat(_mm256_mul_pd(eight::stepped(base, step, l.lo), wlo),
-                                              _mm256_mul_pd(eight::stepped(base, step, l.hi), whi));
-                }
-                color = _mm256_min_ps(oneF, _mm256_add_ps(color, specular));
-            }
-            channel[c] = eight::bytesOf(color);
-        }
-        eight::writePixels(p, eight::packed(channel[0], channel[1], channel[2]), pass, passed, k0, n, roomAfter);
     }
 }
+
+#undef RS_AVX2
 
 }  // namespace
 
