@@ -202,6 +202,34 @@ inline void facePlanes(const TilerScratch& scratch, const ValueLayout& layout, V
                   planes);
 }
 
+// The fast path's fill of a polygon whose spans read only the kernel (depth only, one
+// color, Gouraud) from its planes, with at most two left and two right edges: xleft and
+// xright alone on each line, from edges held inline (edges.h, eachRowSpan), the kernel's
+// start straight from the planes, and a span of one pixel written straight in. False
+// (nothing filled) for a polygon of more edges: the notes' loop then fills it.
+inline bool fillWalkingEdges(const RasterPolygon& polygon, const TilerSettings& s, const FastPlan& plan,
+                             const ValuePlanes& planes, const DepthPlane& zPlane, const PolygonEdges& edges, Span& span,
+                             Framebuffer& fb) {
+    RowBounds bounds;
+    if (!rowBounds(edges, bounds)) return false;
+    auto row = [&](int ys, int xleft, int xright) {
+        span.ends.xleft = xleft, span.ends.xright = xright;
+        kernelStartAt(planes, xleft + 0.5, ys + 0.5, s.layout, span.kernel);
+        if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
+        if (xleft == xright)
+            shortSpanFast(plan, span.kernel, 1, s.writeColor ? fb.pixel(xleft, ys) : nullptr,
+                          s.depthTest ? &fb.depthAt(xleft, ys) : nullptr);
+        else
+            fillSpanFast(polygon, s, plan, ys, span, fb);
+    };
+    const int width = fb.width();
+    if (bounds.lefts == 1 && bounds.rights == 1) eachRowSpan<1, 1>(edges, bounds, width, row);
+    else if (bounds.lefts == 1) eachRowSpan<1, 2>(edges, bounds, width, row);
+    else if (bounds.rights == 1) eachRowSpan<2, 1>(edges, bounds, width, row);
+    else eachRowSpan<2, 2>(edges, bounds, width, row);
+    return true;
+}
+
 }  // namespace tiler
 
 // Fill one convex polygon into fb: its scan lines from ybott to ytop, or only those
@@ -257,29 +285,8 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         kernelSteps(span.inc, layout, span.kernel);
         span.kernel.plane = false;
     }
-    if constexpr (!Sink::records) {
-        // Such a polygon with two or three edges of each kind: xleft and xright alone, from
-        // edges held inline (edges.h, eachRowSpan), and a span of one pixel straight in.
-        RowBounds bounds;
-        if (kernelOnly && rowBounds(edges, bounds)) {
-            auto row = [&](int ys, int xleft, int xright) {
-                span.ends.xleft = xleft, span.ends.xright = xright;
-                kernelStartAt(planes, xleft + 0.5, ys + 0.5, layout, span.kernel);
-                if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
-                if (xleft == xright)
-                    shortSpanFast(plan, span.kernel, 1, s.writeColor ? fb.pixel(xleft, ys) : nullptr,
-                                  s.depthTest ? &fb.depthAt(xleft, ys) : nullptr);
-                else
-                    fillSpanFast(polygon, s, plan, ys, span, fb);
-            };
-            const int width = fb.width();
-            if (bounds.lefts == 1 && bounds.rights == 1) eachRowSpan<1, 1>(edges, bounds, width, row);
-            else if (bounds.lefts == 1) eachRowSpan<1, 2>(edges, bounds, width, row);
-            else if (bounds.rights == 1) eachRowSpan<2, 1>(edges, bounds, width, row);
-            else eachRowSpan<2, 2>(edges, bounds, width, row);
-            return;
-        }
-    }
+    if constexpr (!Sink::records)
+        if (kernelOnly && fillWalkingEdges(polygon, s, plan, planes, zPlane, edges, span, fb)) return;
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
         span.ends = findSpan(edges, fb.width());
