@@ -26,12 +26,15 @@ inline std::int64_t snap(double x) {
     return std::int64_t(s >= 0 ? s + 0.5 : s - 0.5);
 }
 
+// The corner after corner i of n, going round (i + 1 mod n, with no division).
+inline std::size_t nextCorner(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
+
 // Twice the signed area: > 0 counter-clockwise (y up).
 double twiceArea(const std::vector<glm::dvec2>& p) {
     double a = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const glm::dvec2& q = p[i];
-        const glm::dvec2& r = p[(i + 1) % p.size()];
+        const glm::dvec2& r = p[nextCorner(i, p.size())];
         a += q.x * r.y - r.x * q.y;
     }
     return a;
@@ -40,7 +43,7 @@ double twiceArea(const std::vector<glm::dvec2>& p) {
 std::int64_t twiceAreaSnapped(const std::vector<std::int64_t>& X, const std::vector<std::int64_t>& Y) {
     std::int64_t a = 0;
     for (std::size_t i = 0; i < X.size(); ++i) {
-        std::size_t j = (i + 1) % X.size();
+        std::size_t j = nextCorner(i, X.size());
         a += X[i] * Y[j] - X[j] * Y[i];
     }
     return a;
@@ -82,7 +85,7 @@ void setUpSnappedEdge(Edge& e, std::int64_t Xa, std::int64_t Ya, std::int64_t Xb
 // The notes' geometry of edge i: its lower and upper ends, for f and the lerps.
 void setUpEdgeEnds(Edge& e, const PolygonEdges& edges, int i) {
     std::size_t n = edges.p.size();
-    int a = i, b = int((i + 1) % n);
+    int a = i, b = int(nextCorner(std::size_t(i), n));
     glm::dvec2 pa = edges.p[a], pb = edges.p[b];
     e.xa = pa.x;
     e.ya = pa.y;
@@ -203,8 +206,8 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     for (const glm::dvec2& q : edges.p)
         if (!std::isfinite(q.x) || !std::isfinite(q.y)) return;
 
-    double area = twiceArea(edges.p);
     bool opengl = ownership == Convention::opengl;
+    double area = opengl ? 0.0 : twiceArea(edges.p);  // (opengl: the snapped corners' area, below)
     if (opengl) {
         // Snap to the 1/256 grid; the snapped polygon's area decides (zero: nothing drawn).
         edges.X.resize(n);
@@ -244,7 +247,7 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     for (std::size_t i = 0; i < n; ++i) {
         // (Every field is set below, each convention's own: the edge is not zeroed first.)
         Edge& e = edges.edges[i];
-        std::size_t j = (i + 1) % n;
+        std::size_t j = nextCorner(i, n);
         setUpEdgeEnds(e, edges, int(i));
         if (opengl) {
             setUpSnappedEdge(e, edges.X[i], edges.Y[i], edges.X[j], edges.Y[j], edges.ybott);
