@@ -250,11 +250,13 @@ inline ValuePlanes planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, co
 
 // The values at (x, y), written into r's first layout.count numbers (and z, q) with
 // nothing else touched (the tiler's span start, once a scan line).
+// One number's plane at (x0 + dx, y0 + dy).
+inline double planeValue(double at, double ddx, double ddy, double dx, double dy) { return at + ddx * dx + ddy * dy; }
 inline void planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout, Values& r) {
     double dx = x - p.x0, dy = y - p.y0;
-    r.z = p.at.z + p.ddx.z * dx + p.ddy.z * dy;
-    r.q = p.at.q + p.ddx.q * dx + p.ddy.q * dy;
-    for (int i = 0; i < layout.count; ++i) r.a[i] = p.at.a[i] + p.ddx.a[i] * dx + p.ddy.a[i] * dy;
+    r.z = planeValue(p.at.z, p.ddx.z, p.ddy.z, dx, dy);
+    r.q = planeValue(p.at.q, p.ddx.q, p.ddy.q, dx, dy);
+    for (int i = 0; i < layout.count; ++i) r.a[i] = planeValue(p.at.a[i], p.ddx.a[i], p.ddy.a[i], dx, dy);
 }
 inline Values planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout) {
     Values r;

@@ -126,6 +126,10 @@ void fillOnThreads(const Scene& scene, const Pass& pass, const TilerSettings& ob
 // a part each (fewer are not worth waking the helpers for).
 constexpr std::size_t kVerticesToShare = 256;
 
+// The vertex records kept from pass to pass may have room for twice an object's vertices
+// and this many more (64 KB of 156-byte records) before their memory is let go.
+constexpr std::size_t kSpareVertexRecords = 420;
+
 // clear: the pass's target is cleared before it draws (a target reused from an earlier frame).
 template <class Sink>
 void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Framebuffer>& targets, Sink& sink,
@@ -142,15 +146,15 @@ void runPass(const Scene& scene, const Pass& pass, int passIndex, std::vector<Fr
 #endif
     // (The records' memory is kept from pass to pass on this thread, each record set afresh
     // to its defaults: new memory for them each frame cost page faults every frame. It is
-    // at most twice what this pass's objects need, 156 bytes a vertex, and 64 KB more: an
-    // object's list that has room for far more is let go, and made anew at its size.)
+    // at most twice what this pass's objects need and kSpareVertexRecords more: an object's
+    // list that has room for far more is let go, and made anew at its size.)
     static thread_local std::vector<std::vector<VertexRecord>> kept;
     std::vector<std::vector<VertexRecord>>& vertices = kept;
     vertices.resize(pass.objects ? scene.objects.size() : 0);
     for (std::size_t o = 0; o < vertices.size(); ++o) {
         const glm::mat4* lightViewProjection = pass.shadowTest ? &pass.lightViewProjection : nullptr;
         const std::size_t count = scene.objects[o].mesh.positions.size();
-        if (vertices[o].capacity() > 2 * count + 420) std::vector<VertexRecord>().swap(vertices[o]);
+        if (vertices[o].capacity() > 2 * count + kSpareVertexRecords) std::vector<VertexRecord>().swap(vertices[o]);
         vertices[o].assign(count, VertexRecord{});
         if (!Sink::records && threads > 1 && count >= kVerticesToShare) {  // the fast path: a part per thread
             const int parts = std::min(threads, kMaxParts);

@@ -62,24 +62,25 @@ void setUpSnappedEdge(Edge& e, std::int64_t Xa, std::int64_t Ya, std::int64_t Xb
     e.Ya = Ya;
     if (dy == 0) {
         e.kind = dx > 0 ? Edge::bottom : dx < 0 ? Edge::top : Edge::point;
-        e.quotient = e.remainder = e.stepQuotient = e.stepRemainder = 0, e.D = 1;  // (not stepped)
+        e.bound = BoundStepper{0, 0, 1, 0, 0};  // (not stepped)
         return;
     }
     e.kind = dy < 0 ? Edge::left : Edge::right;
     std::int64_t N, step;
+    BoundStepper& b = e.bound;
     if (dy < 0) {
         N = -dy * (Xa - kHalf) - dx * (Yc - Ya);
         step = -dx * kSub;
-        e.D = -dy * kSub;
+        b.D = -dy * kSub;
     } else {
         N = dx * (Yc - Ya) + dy * (Xa - kHalf);
         step = dx * kSub;
-        e.D = dy * kSub;
+        b.D = dy * kSub;
     }
-    e.quotient = floorDiv(N, e.D);
-    e.remainder = N - e.quotient * e.D;
-    e.stepQuotient = floorDiv(step, e.D);
-    e.stepRemainder = step - e.stepQuotient * e.D;
+    b.quotient = floorDiv(N, b.D);
+    b.remainder = N - b.quotient * b.D;
+    b.stepQuotient = floorDiv(step, b.D);
+    b.stepRemainder = step - b.stepQuotient * b.D;
 }
 
 // The notes' geometry of edge i: its lower and upper ends, for f and the lerps.
@@ -97,15 +98,6 @@ void setUpEdgeEnds(Edge& e, const PolygonEdges& edges, int i) {
     e.yhigh = std::max(pa.y, pb.y);
 }
 
-// One line on: N += step, kept as quotient and remainder (0 <= remainder < D).
-inline void stepEdge(Edge& e) {
-    e.quotient += e.stepQuotient;
-    e.remainder += e.stepRemainder;
-    bool carry = e.remainder >= e.D;
-    e.remainder -= carry ? e.D : 0;
-    e.quotient += carry;
-}
-
 // opengl: the span from the edges' exact bounds, then one line on. (Written without
 // branches that depend on the data: a row of a small triangle costs a few dozen
 // instructions.)
@@ -120,19 +112,19 @@ SpanEnds openglSpan(PolygonEdges& pe, int width) {
     int leftSpanning = -1, rightSpanning = -1;
     for (int i : pe.lefts) {
         Edge& e = pe.edges[i];
-        std::int64_t x = e.quotient + (e.remainder > 0);  // ceil(N / D)
+        std::int64_t x = e.bound.ceiling();
         left = x > lo ? i : left;
         lo = x > lo ? x : lo;
         leftSpanning = leftSpanning < 0 && yc >= e.ylow && yc <= e.yhigh ? i : leftSpanning;
-        stepEdge(e);
+        e.bound.step();
     }
     for (int i : pe.rights) {
         Edge& e = pe.edges[i];
-        std::int64_t x = e.quotient + (e.remainder > 0) - 1;  // ceil(N / D) - 1
+        std::int64_t x = e.bound.ceiling() - 1;
         right = x < hi ? i : right;
         hi = x < hi ? x : hi;
         rightSpanning = rightSpanning < 0 && yc >= e.ylow && yc <= e.yhigh ? i : rightSpanning;
-        stepEdge(e);
+        e.bound.step();
     }
     bool empty = left < 0 || right < 0;
     for (int i : pe.flats) {
@@ -254,7 +246,7 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
         } else {
             double dy = edges.p[j].y - edges.p[i].y, dx = edges.p[j].x - edges.p[i].x;
             e.dx = e.Ya = 0;  // (opengl's only)
-            e.quotient = e.remainder = e.stepQuotient = e.stepRemainder = 0, e.D = 1;
+            e.bound = BoundStepper{0, 0, 1, 0, 0};
             e.kind = dy < 0 ? Edge::left : dy > 0 ? Edge::right : dx > 0 ? Edge::bottom : dx < 0 ? Edge::top : Edge::point;
         }
         if (e.kind == Edge::left) edges.lefts.push_back(int(i));
@@ -267,14 +259,10 @@ bool rowBounds(const PolygonEdges& edges, RowBounds& b) {
     if (edges.ownership != Convention::opengl || edges.noArea || edges.lefts.empty() || edges.rights.empty() ||
         edges.lefts.size() > 2 || edges.rights.size() > 2)
         return false;
-    auto stepper = [&](int i) {
-        const Edge& e = edges.edges[std::size_t(i)];
-        return BoundStepper{e.quotient, e.remainder, e.D, e.stepQuotient, e.stepRemainder};
-    };
     b.lefts = int(edges.lefts.size());
     b.rights = int(edges.rights.size());
-    for (int i = 0; i < b.lefts; ++i) b.left[i] = stepper(edges.lefts[std::size_t(i)]);
-    for (int i = 0; i < b.rights; ++i) b.right[i] = stepper(edges.rights[std::size_t(i)]);
+    for (int i = 0; i < b.lefts; ++i) b.left[i] = edges.edges[std::size_t(edges.lefts[std::size_t(i)])].bound;
+    for (int i = 0; i < b.rights; ++i) b.right[i] = edges.edges[std::size_t(edges.rights[std::size_t(i)])].bound;
     // findSpan leaves a line with Yc < Ya of a bottom edge, or Yc >= Ya of a top edge
     // (Yc = 256 ys + 128): the lines before ceil((Ya - 128) / 256), and from it on.
     std::int64_t first = edges.ybott, last = edges.ytop;

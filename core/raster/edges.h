@@ -22,14 +22,29 @@
 
 namespace rs {
 
+// opengl: an edge's bound on x at the current scan line, ceil(N / D) with
+// N = quotient D + remainder (0 <= remainder < D); each line adds step, also kept as a
+// quotient and a remainder, so the bound stays exact with no division per line.
+// (No initializers: a RowBounds is set up by rowBounds, not zeroed first.)
+struct BoundStepper {
+    std::int64_t quotient, remainder, D, stepQuotient, stepRemainder;
+
+    std::int64_t ceiling() const { return quotient + (remainder > 0); }  // ceil(N / D)
+    void step() {  // one line on: N += step
+        quotient += stepQuotient;
+        remainder += stepRemainder;
+        bool carry = remainder >= D;
+        remainder -= carry ? D : 0;
+        quotient += carry;
+    }
+};
+
 // One edge, from corner i to corner i + 1 (counter-clockwise order), set up once per
 // polygon so that each scan line costs a few additions (the notes' x += 1/slope, done
 // exactly for opengl).
 struct Edge {
     enum Kind { left, right, bottom, top, point } kind = point;  // point: zero length
-    // opengl: this edge's bound on x at the current scan line is floor(N / D) + (carry > 0)
-    // with N = quotient * D + remainder; each line adds step (also as quotient, remainder).
-    std::int64_t quotient = 0, remainder = 0, D = 1, stepQuotient = 0, stepRemainder = 0;
+    BoundStepper bound{0, 0, 1, 0, 0};  // opengl, a left or right edge: its bound on x (a bottom or top edge's is not stepped)
     std::int64_t dx = 0, Ya = 0;        // horizontal edges: their test dx (Yc - Ya) > 0
     // Both conventions: the edge's lower and upper ends, for f and the lerps.
     int lower = 0, upper = 0;           // indices into the polygon's corners
@@ -74,9 +89,6 @@ SpanEnds findSpan(PolygonEdges& edges, int width);
 // not which edges they are, which only a recording and the lerps read. A bottom or top
 // edge, which findSpan tests on every line, becomes the first and last line it leaves.
 // Held inline, for up to two left and two right edges (every triangle).
-struct BoundStepper {  // (no initializers: a RowBounds is set up by rowBounds, not zeroed first)
-    std::int64_t quotient, remainder, D, stepQuotient, stepRemainder;
-};
 struct RowBounds {
     int lefts = 0, rights = 0;
     BoundStepper left[2], right[2];
@@ -92,24 +104,17 @@ template <int L, int R, class Row>
     BoundStepper l[L], r[R];
     for (int i = 0; i < L; ++i) l[i] = b.left[i];
     for (int i = 0; i < R; ++i) r[i] = b.right[i];
-    auto step = [](BoundStepper& e) {
-        e.quotient += e.stepQuotient;
-        e.remainder += e.stepRemainder;
-        bool carry = e.remainder >= e.D;
-        e.remainder -= carry ? e.D : 0;
-        e.quotient += carry;
-    };
     for (int ys = edges.ybott; ys <= b.lastRow; ++ys) {
         std::int64_t lo = 0, hi = width - 1;
         for (int i = 0; i < L; ++i) {
-            std::int64_t x = l[i].quotient + (l[i].remainder > 0);  // ceil(N / D)
+            std::int64_t x = l[i].ceiling();
             lo = x > lo ? x : lo;
-            step(l[i]);
+            l[i].step();
         }
         for (int i = 0; i < R; ++i) {
-            std::int64_t x = r[i].quotient + (r[i].remainder > 0) - 1;  // ceil(N / D) - 1
+            std::int64_t x = r[i].ceiling() - 1;
             hi = x < hi ? x : hi;
-            step(r[i]);
+            r[i].step();
         }
         if (lo <= hi && ys >= b.firstRow) row(ys, int(lo), int(hi));
     }

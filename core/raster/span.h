@@ -41,24 +41,22 @@ inline void setUpTexcoords(Span& span, const TilerSettings& s) {
 
 // The span's start and step as span_kernel.h takes them: depth in 24-bit steps, and the
 // Gouraud color and 1/w in float.
-inline SpanInput kernelInput(const Values& start, const Values& inc, const ValueLayout& layout) {
-    SpanInput in;
-    in.depth = start.z * kDepthFar + 0.5;
-    in.depthInc = inc.z * kDepthFar;
-    in.q = float(start.q);
-    in.qInc = float(inc.q);
-    glm::dvec3 c = start.vec3(layout, Slot::color), dc = inc.vec3(layout, Slot::color);
-    for (int i = 0; i < 3; ++i) in.c[i] = float(c[i]), in.cInc[i] = float(dc[i]);
-    return in;
-}
-
-// The kernel's steps per pixel alone, as kernelInput finds them from colorinc: on a
-// triangle's planes colorinc is the same on every line, so these are set once a polygon.
+// The kernel's steps per pixel, from colorinc (on a triangle's planes colorinc is the
+// same on every line, so the fast path sets these once a polygon).
 inline void kernelSteps(const Values& inc, const ValueLayout& layout, SpanInput& in) {
     in.depthInc = inc.z * kDepthFar;
     in.qInc = float(inc.q);
     int o = layout.offset[int(Slot::color)];
     for (int i = 0; i < 3; ++i) in.cInc[i] = o >= 0 ? float(inc.a[std::size_t(o + i)]) : 0.0f;
+}
+inline SpanInput kernelInput(const Values& start, const Values& inc, const ValueLayout& layout) {
+    SpanInput in;
+    in.depth = start.z * kDepthFar + 0.5;
+    in.q = float(start.q);
+    glm::dvec3 c = start.vec3(layout, Slot::color);
+    for (int i = 0; i < 3; ++i) in.c[i] = float(c[i]);
+    kernelSteps(inc, layout, in);
+    return in;
 }
 
 // The kernel's start at (x, y), straight from a triangle's planes: the numbers planeAt
@@ -68,14 +66,12 @@ inline void kernelSteps(const Values& inc, const ValueLayout& layout, SpanInput&
 // them are not held up behind stores of another width.
 inline void kernelStartAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout, SpanInput& in) {
     double dx = x - p.x0, dy = y - p.y0;
-    double z = p.at.z + p.ddx.z * dx + p.ddy.z * dy;
-    double q = p.at.q + p.ddx.q * dx + p.ddy.q * dy;
-    in.depth = z * kDepthFar + 0.5;
-    in.q = float(q);
+    in.depth = planeValue(p.at.z, p.ddx.z, p.ddy.z, dx, dy) * kDepthFar + 0.5;
+    in.q = float(planeValue(p.at.q, p.ddx.q, p.ddy.q, dx, dy));
     int o = layout.offset[int(Slot::color)];
     for (int i = 0; i < 3; ++i) {
         std::size_t j = std::size_t(o + i);
-        in.c[i] = o >= 0 ? float(p.at.a[j] + p.ddx.a[j] * dx + p.ddy.a[j] * dy) : 0.0f;
+        in.c[i] = o >= 0 ? float(planeValue(p.at.a[j], p.ddx.a[j], p.ddy.a[j], dx, dy)) : 0.0f;
     }
 }
 

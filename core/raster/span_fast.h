@@ -114,8 +114,8 @@ inline void fillSpanFast(const RasterPolygon& polygon, const TilerSettings& s, c
     const Texture* texture = plan.texture;
     const std::uint8_t* flat = plan.flat;
     // Depth only, one color or Gouraud, with a stepped depth: the whole span eight pixels
-    // at a time, where the processor can (span_kernel.h); a span of a pixel or two (a
-    // sliver's) costs less one pixel at a time, below.
+    // at a time, where the processor can (span_kernel.h); a span of one pixel (a sliver's)
+    // costs less alone, below.
     constexpr int kShortSpan = 8, kFewPixels = 1;
     if (count > kFewPixels &&
         (plan.kind == FastPlan::depthOnly || plan.kind == FastPlan::kernel || plan.kind == FastPlan::oneColor)) {

@@ -97,7 +97,7 @@ void depthChunk(const SpanInput& in, int k0, int n, std::uint32_t* stored, Chunk
 // buffer at pixel 0, 3 bytes a pixel, or null for a depth-only target): the Gouraud color
 // (SpanFill::gouraud) or the one color flat[0..2] (SpanFill::oneColor). The same
 // arithmetic as depthAt, wAt, colorAt and byteValue, in the same order, so the same
-// numbers as the per-pixel loop, bit for bit (tiler_test.cpp holds it to that). Only
+// numbers as the per-pixel loop, bit for bit (span_kernel_test.cpp holds it to that). Only
 // for a stepped depth (not in.plane). roomAfter: pixels of the row after the span's last
 // one; where eight pixels fit in the row, their bytes are read and written back whole,
 // unchanged where the test failed (a row is one thread's), else pixel by pixel.
