@@ -15,6 +15,7 @@ add_library(rs_core STATIC
   image/framebuffer.cpp
   raster/tiler.cpp
   raster/span_kernel.cpp
+  raster/span_recorded.cpp
   raster/span_textured.cpp
   raster/depth_plane.cpp
   pipeline/clip.cpp

@@ -17,7 +17,7 @@ target_link_libraries(core_tests PRIVATE rs_core)
 
 rs_test(pipeline_tests tiler_test.cpp stability_test.cpp timeline_test.cpp values_test.cpp stepping_test.cpp
         specular_test.cpp shadow_test.cpp shadow_buffer_test.cpp measure_test.cpp failures_test.cpp
-        lesson_test.cpp span_kernel_test.cpp)
+        lesson_test.cpp span_kernel_test.cpp span_recorded_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE rs_core_io)
 
 rs_test(io_tests scene_json_test.cpp obj_test.cpp image_io_test.cpp)

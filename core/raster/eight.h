@@ -45,19 +45,27 @@ RS_AVX2 __m256 toFloat(__m256d lo, __m256d hi) {
 }
 
 // steppedDepthAt at the eight pixels, then the depth test (GL_LESS) and write where it
-// passes: which of them passed (all that are in the span, with no depth buffer).
-RS_AVX2 __m256i depthTest(const SpanInput& in, const Lanes& l, std::uint32_t* stored) {
-    const __m256d depth = _mm256_set1_pd(in.depth), depthInc = _mm256_set1_pd(in.depthInc);
-    __m128i dlo = _mm256_cvttpd_epi32(stepped(depth, depthInc, l.lo));
-    __m128i dhi = _mm256_cvttpd_epi32(stepped(depth, depthInc, l.hi));
-    __m256i d = _mm256_min_epi32(_mm256_max_epi32(_mm256_set_m128i(dhi, dlo), _mm256_setzero_si256()),
-                                 _mm256_set1_epi32(16777215));
-    if (!stored) return l.valid;
+// passes: which of them passed (all that are in the span, with no depth buffer). Into
+// depth and old: the eight depths, and what the depth buffer held (0 with none).
+RS_AVX2 __m256i depthTest(const SpanInput& in, const Lanes& l, std::uint32_t* stored, __m256i& depth, __m256i& old) {
+    const __m256d start = _mm256_set1_pd(in.depth), step = _mm256_set1_pd(in.depthInc);
+    __m128i dlo = _mm256_cvttpd_epi32(stepped(start, step, l.lo));
+    __m128i dhi = _mm256_cvttpd_epi32(stepped(start, step, l.hi));
+    depth = _mm256_min_epi32(_mm256_max_epi32(_mm256_set_m128i(dhi, dlo), _mm256_setzero_si256()),
+                             _mm256_set1_epi32(16777215));
+    if (!stored) {
+        old = _mm256_setzero_si256();
+        return l.valid;
+    }
     int* at = reinterpret_cast<int*>(stored);
-    __m256i old = l.whole ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at)) : _mm256_maskload_epi32(at, l.valid);
-    __m256i pass = _mm256_and_si256(l.valid, _mm256_cmpgt_epi32(old, d));  // d < old
-    _mm256_maskstore_epi32(at, pass, d);
+    old = l.whole ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at)) : _mm256_maskload_epi32(at, l.valid);
+    __m256i pass = _mm256_and_si256(l.valid, _mm256_cmpgt_epi32(old, depth));  // depth < old
+    _mm256_maskstore_epi32(at, pass, depth);
     return pass;
+}
+RS_AVX2 __m256i depthTest(const SpanInput& in, const Lanes& l, std::uint32_t* stored) {
+    __m256i depth, old;
+    return depthTest(in, l, stored, depth, old);
 }
 
 // The kernel's Gouraud color channel c at the eight pixels: (c q + k cInc) w, w = 1 / (q + k qInc).

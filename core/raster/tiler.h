@@ -36,6 +36,7 @@
 #include "core/raster/span.h"
 #include "core/raster/span_fast.h"
 #include "core/raster/span_kernel.h"
+#include "core/raster/span_recorded.h"
 #include "core/math/values.h"
 #include "core/shadow/shadow_buffer.h"
 #include "core/record/sink.h"
@@ -108,6 +109,32 @@ std::byte* putShadow(const TilerSettings& s, const FragmentIn& in, const Fragmen
     if (s.fragmentParts & kFragmentShadow) putShadow(s, in, out.shadow, to);
 }
 
+// A sink that takes a run of pixels' records at once (record/sink.h: the Recorder).
+template <class Sink>
+concept SinkTakesRuns = Sink::runs;
+
+// The span's records a run at a time, eight pixels at once (span_recorded.h), where that
+// applies (else false, nothing done): runs that end where the sink takes a checkpoint.
+template <class Sink>
+bool recordRuns(const RasterPolygon& polygon, const TilerSettings& s, int ys, const Span& span, Framebuffer& fb,
+                Sink& sink) {
+    RecordedSpan r;
+    if (!recordedSpan(polygon, s, ys, span, r)) return false;
+    std::uint8_t* row = s.writeColor ? fb.pixel(span.ends.xleft, ys) : nullptr;
+    std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
+    const std::size_t sideBytes = s.fragmentParts ? fragmentBytes(s.fragmentParts, s.recordLayout) : 0;
+    const int roomAfter = fb.width() - 1 - span.ends.xright;
+    for (int k = 0; k < r.count;) {
+        const int m = int(std::min<std::int64_t>(r.count - k, sink.pixelsBeforeCheckpoint()));
+        PixelRecord* records = sink.pixelSlots(m);
+        std::byte* sides = sideBytes ? sink.sideSlots(m) : nullptr;
+        recordEightAtATime(r, k, k + m, depths, row, roomAfter, records, sides, sideBytes);
+        sink.pixels(m);
+        k += m;
+    }
+    return true;
+}
+
 // The notes' inner loop, one pixel at a time, each reported to the sink:
 //   for (x = xleft; x <= xright; x++) { find c; put c into the pixel at (x, ys) }
 // (What does not change along the span is decided before the loop: which values the
@@ -115,6 +142,8 @@ std::byte* putShadow(const TilerSettings& s, const FragmentIn& in, const Fragmen
 template <class Sink>
 void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, int ys, const Span& span,
                      Framebuffer& fb, Sink& sink) {
+    if constexpr (SinkTakesRuns<Sink>)
+        if (recordRuns(polygon, s, ys, span, fb, sink)) return;
     // The scan line's pixels and depths, from pixel xleft on.
     std::uint8_t* row = s.writeColor ? fb.pixel(span.ends.xleft, ys) : nullptr;
     std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;

@@ -16,13 +16,27 @@
 // records, the record packed into the place sideSlot() gives (records.h,
 // kMaxFragmentBytes at most); then pixel() hands both over, with a PixelDetail (the same
 // values at full precision, for `explain`).
+//
+// A sink may take a scan line's pixels a run at a time (the Recorder: `runs` true): then
+// the tiler asks how many pixels may come before its next checkpoint
+// (pixelsBeforeCheckpoint), takes the places for up to that many records at once
+// (pixelSlots(n), and sideSlots(n) in a stage that keeps fragment records), writes them
+// (raster/span_recorded.h) and hands them over together (pixels(n)). The places are one
+// after the other, with kRunSlack bytes of room after the last of each: the tiler writes
+// a record with wide stores that may run that far past its end.
 #pragma once
+
+#include <cstddef>
 
 #include <glm/glm.hpp>
 
 #include "core/record/records.h"
 
 namespace rs {
+
+// The bytes after a run's last pixel record, and after its last fragment record, that the
+// tiler may write over (and the next record then writes again).
+inline constexpr std::size_t kRunSlack = 32;
 
 // The unrounded values behind a PixelRecord (for `explain`; not kept in timelines).
 struct PixelDetail {

@@ -91,6 +91,28 @@ public:
         ++stepCount_;
         if (++stageTarget_->pixels == stageTarget_->nextCheckpoint) takeCheckpoint(targets);
     }
+    // A run of n pixels of one scan line at once, written in place as one pixel is: n
+    // slots for their records (and n places for their fragment records, each the stage's
+    // bytes, one after the other), then the commit of all n. A run never passes a
+    // checkpoint: pixelsBeforeCheckpoint() says how many pixels may come before the next
+    // (the checkpoint is taken just after the last of them, as commitPixel takes it).
+    // (Each with room for kRunSlack bytes more, sink.h.)
+    PixelRecord* nextPixels(std::size_t n) {
+        const std::size_t slack = (kRunSlack + sizeof(PixelRecord) - 1) / sizeof(PixelRecord);
+        while (pixelCount_ + n + slack > pixels_.size()) growPixels();
+        return &pixels_[pixelCount_];
+    }
+    std::byte* nextSides(std::size_t n) {
+        while (sideCount_ + n * stageSideBytes_ + kRunSlack > sides_.size()) growSides();
+        return sides_.data() + sideCount_;
+    }
+    std::int64_t pixelsBeforeCheckpoint() const { return stageTarget_->nextCheckpoint - stageTarget_->pixels; }
+    void commitPixels(std::size_t n, const std::vector<Framebuffer>& targets) {
+        sideCount_ += n * stageSideBytes_;
+        pixelCount_ += n;
+        stepCount_ += std::int64_t(n);
+        if ((stageTarget_->pixels += std::int64_t(n)) == stageTarget_->nextCheckpoint) takeCheckpoint(targets);
+    }
 
     std::int64_t stepCount() const { return stepCount_; }
     StepInfo at(std::int64_t step) const;
@@ -222,6 +244,12 @@ struct Recorder {
     PixelRecord& pixelSlot() { return timeline.nextPixel(); }
     std::byte* sideSlot() { return timeline.nextSide(); }
     void pixel(const PixelRecord&, const PixelDetail&) { timeline.commitPixel(live); }
+    // Runs of pixels (sink.h): the tiler writes a scan line's records a run at a time.
+    static constexpr bool runs = true;
+    std::int64_t pixelsBeforeCheckpoint() const { return timeline.pixelsBeforeCheckpoint(); }
+    PixelRecord* pixelSlots(int n) { return timeline.nextPixels(std::size_t(n)); }
+    std::byte* sideSlots(int n) { return timeline.nextSides(std::size_t(n)); }
+    void pixels(int n) { timeline.commitPixels(std::size_t(n), live); }
 };
 
 }  // namespace rs

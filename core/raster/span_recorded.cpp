@@ -1,0 +1,269 @@
+// core/raster/span_recorded.cpp: a recording's run of pixels, eight at a time (span_recorded.h).
+#include "core/raster/span_recorded.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/raster/eight_texels.h"
+#include "core/record/sink.h"
+
+namespace rs {
+
+// A pixel record's bytes, as the per-pixel loop writes its fields (tiler.h): two 8-byte
+// words and two bytes, built in registers.
+static_assert(2 * sizeof(std::uint64_t) + sizeof(std::uint32_t) - sizeof(PixelRecord) <= kRunSlack);
+static_assert(offsetof(PixelRecord, x) == 0 && offsetof(PixelRecord, y) == 2 && offsetof(PixelRecord, oldColor) == 4 &&
+              offsetof(PixelRecord, newColor) == 7 && offsetof(PixelRecord, flags) == 10 &&
+              offsetof(PixelRecord, depth24) == 11 && offsetof(PixelRecord, oldDepth24) == 14 &&
+              sizeof(PixelRecord) == 18);
+
+#if defined(__x86_64__)
+
+namespace {
+
+using namespace eight;
+
+#define RS_AVX2 __attribute__((target("avx2"), always_inline)) inline
+
+// The fragment record's numbers, a column of eight pixels each: the values, then the
+// color part (shaded, specular, texture(s, t), the texel's column and row as two int16).
+constexpr int kColumns = kMaxSlotNumbers + 10;
+constexpr int kBlocks = (kColumns + 7) / 8;
+
+// What one group of eight pixels found, lane by lane, for their records.
+struct Group {
+    alignas(32) std::int32_t depth[8], old[8];  // the fragment's depth, what the buffer held
+    alignas(32) std::int32_t column[8], row[8];  // the texel read (decal, modulated)
+    alignas(32) float side[kBlocks * 8][8];     // the fragment records' columns
+};
+
+// The values at the eight pixels as valuesAt divides them: (start + k inc) w, then to
+// float; (s, t) stepped affine as texcoordAt steps it.
+RS_AVX2 void valuesOf(const RecordedSpan& r, const Lanes& l, __m256d wlo, __m256d whi, __m256 s, __m256 t, Group& g) {
+    for (int i = 0; i < r.numbers; ++i) {
+        const __m256d a = _mm256_set1_pd(r.start[i]), b = _mm256_set1_pd(r.inc[i]);
+        _mm256_store_ps(g.side[i], toFloat(_mm256_mul_pd(stepped(a, b, l.lo), wlo), _mm256_mul_pd(stepped(a, b, l.hi), whi)));
+    }
+    if (r.affine) {
+        _mm256_store_ps(g.side[r.texcoordAt], s);
+        _mm256_store_ps(g.side[r.texcoordAt + 1], t);
+    }
+}
+
+// Eight columns of eight pixels turned into eight pixels of eight numbers each: row i of
+// the result is pixel i's.
+RS_AVX2 void transpose(const float (*column)[8], __m256 row[8]) {
+    __m256 c[8], a[8], b[8];
+    for (int i = 0; i < 8; ++i) c[i] = _mm256_load_ps(column[i]);
+    for (int i = 0; i < 8; i += 2) {
+        a[i] = _mm256_unpacklo_ps(c[i], c[i + 1]);      // c0[0] c1[0] c0[1] c1[1] | c0[4] c1[4] c0[5] c1[5]
+        a[i + 1] = _mm256_unpackhi_ps(c[i], c[i + 1]);  // c0[2] c1[2] c0[3] c1[3] | ...
+    }
+    for (int i = 0; i < 8; i += 4) {
+        b[i] = _mm256_shuffle_ps(a[i], a[i + 2], _MM_SHUFFLE(1, 0, 1, 0));      // pixel 0 (and 4): c0..c3
+        b[i + 1] = _mm256_shuffle_ps(a[i], a[i + 2], _MM_SHUFFLE(3, 2, 3, 2));  // pixel 1 (5)
+        b[i + 2] = _mm256_shuffle_ps(a[i + 1], a[i + 3], _MM_SHUFFLE(1, 0, 1, 0));  // pixel 2 (6)
+        b[i + 3] = _mm256_shuffle_ps(a[i + 1], a[i + 3], _MM_SHUFFLE(3, 2, 3, 2));  // pixel 3 (7)
+    }
+    for (int i = 0; i < 4; ++i) {
+        row[i] = _mm256_permute2f128_ps(b[i], b[i + 4], 0x20);
+        row[i + 4] = _mm256_permute2f128_ps(b[i], b[i + 4], 0x31);
+    }
+}
+
+// The eight pixels' bytes before the write, as one int32 a pixel (r | g << 8 | b << 16):
+// the 24 bytes read in two pieces of 16 where eight pixels fit in the row, else pixel by
+// pixel.
+RS_AVX2 __m256i colorsBefore(const std::uint8_t* p, int m, bool whole) {
+    alignas(16) std::uint8_t bytes[32] = {};
+    const std::uint8_t* from = p;
+    if (!whole) {
+        for (int i = 0; i < 3 * m; ++i) bytes[i] = p[i];
+        from = bytes;
+    }
+    // Pixels 0..3 are bytes 0..11 of the first piece; pixels 4..7 bytes 4..15 of the second (8..23).
+    const __m256i spread = _mm256_setr_epi8(0, 1, 2, -1, 3, 4, 5, -1, 6, 7, 8, -1, 9, 10, 11, -1,  //
+                                            4, 5, 6, -1, 7, 8, 9, -1, 10, 11, 12, -1, 13, 14, 15, -1);
+    const __m256i pieces = _mm256_set_m128i(_mm_loadu_si128(reinterpret_cast<const __m128i*>(from + 8)),
+                                            _mm_loadu_si128(reinterpret_cast<const __m128i*>(from)));
+    return _mm256_shuffle_epi8(pieces, spread);
+}
+
+// The eight pixel records, as the one-pixel loop writes their fields (tiler.h): four int32
+// a pixel built eight at a time (x | y << 16; the old color and the new red; the new green
+// and blue, the flags and the depth's low byte; the rest of the depth and the old depth's
+// low two bytes) and the old depth's last byte, then each pixel's 16 bytes and 2 in order.
+RS_AVX2 void pixelRecords(const RecordedSpan& r, const Lanes& l, __m256i pass, __m256i before, __m256i rgb,
+                          const Group& g, bool depths, int m, PixelRecord* records) {
+    const __m256i byte = _mm256_set1_epi32(0xff), twoBytes = _mm256_set1_epi32(0xffff);
+    const __m256i now = _mm256_blendv_epi8(before, rgb, pass);  // the old color where the test failed
+    const __m256i flags = _mm256_and_si256(pass, _mm256_set1_epi32(kPixelWritten | (depths ? kDepthWritten : 0)));
+    const __m256i depth = _mm256_load_si256(reinterpret_cast<const __m256i*>(g.depth));
+    const __m256i stored = _mm256_load_si256(reinterpret_cast<const __m256i*>(g.old));
+    const __m256i w0 = _mm256_or_si256(_mm256_and_si256(_mm256_add_epi32(_mm256_set1_epi32(r.x0), l.k), twoBytes),
+                                       _mm256_set1_epi32(int(std::uint32_t(std::uint16_t(r.y)) << 16)));
+    const __m256i w1 = _mm256_or_si256(before, _mm256_slli_epi32(now, 24));
+    const __m256i w2 = _mm256_or_si256(_mm256_or_si256(_mm256_srli_epi32(now, 8), _mm256_slli_epi32(flags, 16)),
+                                       _mm256_slli_epi32(_mm256_and_si256(depth, byte), 24));
+    const __m256i w3 = _mm256_or_si256(_mm256_srli_epi32(depth, 8), _mm256_slli_epi32(stored, 16));
+    const __m256i t0 = _mm256_unpacklo_epi32(w0, w1), t1 = _mm256_unpackhi_epi32(w0, w1);
+    const __m256i t2 = _mm256_unpacklo_epi32(w2, w3), t3 = _mm256_unpackhi_epi32(w2, w3);
+    alignas(32) std::uint32_t words[8][4];  // pixel i's four int32: pixels 0, 4 / 1, 5 / 2, 6 / 3, 7 in the halves
+    alignas(32) std::uint32_t last[8];
+    const __m256i p04 = _mm256_unpacklo_epi64(t0, t2), p15 = _mm256_unpackhi_epi64(t0, t2);
+    const __m256i p26 = _mm256_unpacklo_epi64(t1, t3), p37 = _mm256_unpackhi_epi64(t1, t3);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(words[0]), _mm256_permute2x128_si256(p04, p15, 0x20));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(words[2]), _mm256_permute2x128_si256(p26, p37, 0x20));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(words[4]), _mm256_permute2x128_si256(p04, p15, 0x31));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(words[6]), _mm256_permute2x128_si256(p26, p37, 0x31));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(last), _mm256_srli_epi32(stored, 16));
+    auto* to = reinterpret_cast<std::byte*>(records);
+    for (int i = 0; i < m; ++i, to += sizeof(PixelRecord)) {
+        // (the 4-byte store's last two bytes are the next record's first, which it writes again)
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(to), _mm_load_si128(reinterpret_cast<const __m128i*>(words[i])));
+        std::memcpy(to + 16, &last[i], 4);
+    }
+}
+
+// The eight fragment records (sideBytes each), their columns turned to rows and stored 32
+// bytes at a time, the last block first: its store runs past the record's end into the
+// next record's first block, which is written after it (and past the group's last into
+// the next group's first, or the run's slack: kRunSlack, record/sink.h).
+RS_AVX2 void fragmentRecords(Group& g, int m, std::byte* sides, std::size_t sideBytes) {
+    const int blocks = int((sideBytes + 31) / 32);
+    for (int b = blocks - 1; b >= 0; --b) {
+        __m256 rows[8];
+        transpose(g.side + 8 * b, rows);
+        std::byte* to = sides + 32 * b;
+        for (int i = 0; i < m; ++i, to += sideBytes) _mm256_storeu_ps(reinterpret_cast<float*>(to), rows[i]);
+    }
+}
+
+// The color part's columns, after the values: shaded, specular, texture(s, t), the texel.
+RS_AVX2 void colorPart(const RecordedSpan& r, const __m256 kc[3], const __m256i texel[3], Group& g) {
+    const int n = r.numbers;
+    const bool textured = r.kind == RecordedSpan::decal || r.kind == RecordedSpan::modulated;
+    const bool kernelColor = r.kind == RecordedSpan::gouraud || r.kind == RecordedSpan::modulated;
+    const bool flatParts = r.kind == RecordedSpan::oneColor || (r.kind == RecordedSpan::decal && r.flatShading);
+    for (int c = 0; c < 3; ++c) {
+        _mm256_store_ps(g.side[n + c], kernelColor ? kc[c] : _mm256_set1_ps(flatParts ? r.flatColor[c] : 0.0f));
+        __m256 specular = _mm256_set1_ps(flatParts ? r.flatSpecular[c] : 0.0f);
+        if (r.kind == RecordedSpan::modulated && r.splitSpecular && r.specularAt >= 0)
+            specular = _mm256_load_ps(g.side[r.specularAt + c]);
+        _mm256_store_ps(g.side[n + 3 + c], specular);
+        // texelColor: each byte / 255, as kByteToUnit holds it
+        _mm256_store_ps(g.side[n + 6 + c], textured ? _mm256_div_ps(_mm256_cvtepi32_ps(texel[c]), _mm256_set1_ps(255.0f))
+                                                     : _mm256_setzero_ps());
+    }
+    // the texel [c][r] as two int16 (glm::i16vec2), or -1, -1
+    __m256i cr = _mm256_set1_epi32(-1);
+    if (textured) {
+        const __m256i low = _mm256_set1_epi32(0xffff);
+        cr = _mm256_or_si256(_mm256_and_si256(_mm256_load_si256(reinterpret_cast<const __m256i*>(g.column)), low),
+                             _mm256_slli_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(g.row)), 16));
+    }
+    _mm256_store_si256(reinterpret_cast<__m256i*>(g.side[n + 9]), cr);
+}
+
+// The run, eight pixels at a time: the depth test; w, (s, t) and the texels; the colors
+// and the write; the values and the color part; then each pixel's records in order.
+__attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegin, int kEnd, std::uint32_t* stored,
+                                               std::uint8_t* pixels, int roomAfter, PixelRecord* records,
+                                               std::byte* sides, std::size_t sideBytes) {
+    const SpanInput& in = r.kernel;
+    const bool textured = r.kind == RecordedSpan::decal || r.kind == RecordedSpan::modulated;
+    const bool specularCarried = r.kind == RecordedSpan::modulated && r.splitSpecular && r.specularAt >= 0;
+    const bool needValues = sideBytes != 0 || specularCarried;
+    const Setup u = setUp(r.textured, r.count);
+    const __m256d one = _mm256_set1_pd(1.0);
+    const __m256i flat = _mm256_set1_epi32(int(r.flat[0]) | int(r.flat[1]) << 8 | int(r.flat[2]) << 16);
+    Group g;
+    // (The last block's columns past the record's: zeros, written into the slack.)
+    for (std::size_t c = sideBytes / 4; c < (sideBytes + 31) / 32 * 8; ++c) _mm256_store_ps(g.side[c], _mm256_setzero_ps());
+    for (int k0 = kBegin; k0 < kEnd; k0 += 8) {
+        const Lanes l = lanes(k0, kEnd);
+        const int m = std::min(8, kEnd - k0);
+        __m256i depth, old;
+        const __m256i pass = depthTest(in, l, stored ? stored + k0 : nullptr, depth, old);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(g.depth), depth);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(g.old), old);
+        const int passed = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
+        std::uint8_t* p = pixels ? pixels + 3 * k0 : nullptr;
+        __m256i before = _mm256_setzero_si256(), rgb = _mm256_setzero_si256();
+        if (p) {
+            before = colorsBefore(p, m, k0 + 8 <= r.count + roomAfter);
+            // w = 1 / (1/w at k), in double, as valuesAt and exactTexcoord take it.
+            __m256d wlo = one, whi = one;
+            if (textured || needValues) {
+                wlo = _mm256_div_pd(one, stepped(_mm256_set1_pd(r.q0), _mm256_set1_pd(r.qInc), l.lo));
+                whi = _mm256_div_pd(one, stepped(_mm256_set1_pd(r.q0), _mm256_set1_pd(r.qInc), l.hi));
+            }
+            __m256 s = _mm256_setzero_ps(), t = _mm256_setzero_ps();
+            if (textured || r.affine) texcoords(u, l, wlo, whi, s, t);
+            if (needValues) valuesOf(r, l, wlo, whi, s, t, g);
+            // The kernel's color (Gouraud, and modulated: c before the texture).
+            __m256 kc[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
+            if (r.kind == RecordedSpan::gouraud || r.kind == RecordedSpan::modulated) {
+                const __m256 kw = kernelW(in, l);
+                for (int c = 0; c < 3; ++c) kc[c] = kernelColor(in, l, kw, c);
+            }
+            // The texels (every pixel's: the fragment step runs whether or not the depth
+            // test passed), each channel's bytes as int32.
+            __m256i texel[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()};
+            if (textured) {
+                texelsAt(r.textured, s, t, l.valid, (1 << m) - 1, g.column, g.row);
+                alignas(32) std::uint32_t read[8] = {};
+                for (int i = 0; i < m; ++i) {
+                    const std::uint8_t* from = texelAt(*r.textured.texture, g.column[i], g.row[i]);
+                    std::uint16_t low;
+                    std::memcpy(&low, from, 2);
+                    read[i] = low | std::uint32_t(from[2]) << 16;
+                }
+                const __m256i bytes = _mm256_load_si256(reinterpret_cast<const __m256i*>(read));
+                const __m256i byte = _mm256_set1_epi32(0xff);
+                for (int c = 0; c < 3; ++c) texel[c] = _mm256_and_si256(_mm256_srli_epi32(bytes, 8 * c), byte);
+                rgb = bytes;  // decal: the texel's bytes are the pixel's
+            }
+            if (r.kind == RecordedSpan::oneColor) {
+                rgb = flat;
+            } else if (r.kind == RecordedSpan::gouraud) {
+                rgb = packed(bytesOf(kc[0]), bytesOf(kc[1]), bytesOf(kc[2]));
+            } else if (r.kind == RecordedSpan::modulated) {
+                // texelColor (each byte / 255) times the kernel's color, plus the specular
+                // part kept apart, the sum at most 1 (fragment()'s order).
+                __m256i channel[3];
+                for (int c = 0; c < 3; ++c) {
+                    __m256 color = _mm256_mul_ps(_mm256_div_ps(_mm256_cvtepi32_ps(texel[c]), _mm256_set1_ps(255.0f)), kc[c]);
+                    if (r.splitSpecular) {
+                        __m256 specular = specularCarried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
+                        color = _mm256_min_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(color, specular));
+                    }
+                    channel[c] = bytesOf(color);
+                }
+                rgb = packed(channel[0], channel[1], channel[2]);
+            }
+            if (passed) writePixels(p, rgb, pass, passed, k0, r.count, roomAfter);
+            if (sideBytes) colorPart(r, kc, texel, g);
+        }
+        pixelRecords(r, l, pass, before, rgb, g, stored != nullptr, m, records + (k0 - kBegin));
+        if (sideBytes) fragmentRecords(g, m, sides + std::size_t(k0 - kBegin) * sideBytes, sideBytes);
+    }
+}
+
+#undef RS_AVX2
+
+}  // namespace
+
+void recordEightAtATime(const RecordedSpan& r, int kBegin, int kEnd, std::uint32_t* stored, std::uint8_t* pixels,
+                        int roomAfter, PixelRecord* records, std::byte* sides, std::size_t sideBytes) {
+    recordAvx2(r, kBegin, kEnd, stored, pixels, roomAfter, records, sides, sideBytes);
+}
+
+#else
+
+void recordEightAtATime(const RecordedSpan&, int, int, std::uint32_t*, std::uint8_t*, int, PixelRecord*, std::byte*,
+                        std::size_t) {}
+
+#endif
+
+}  // namespace rs
