@@ -50,25 +50,35 @@ RS_AVX2 void valuesOf(const RecordedSpan& r, const Lanes& l, __m256d wlo, __m256
     }
 }
 
-// Eight columns of eight pixels turned into eight pixels of eight numbers each: row i of
-// the result is pixel i's.
-RS_AVX2 void transpose(const float (*column)[8], __m256 row[8]) {
-    __m256 c[8], a[8], b[8];
-    for (int i = 0; i < 8; ++i) c[i] = _mm256_load_ps(column[i]);
-    for (int i = 0; i < 8; i += 2) {
-        a[i] = _mm256_unpacklo_ps(c[i], c[i + 1]);      // c0[0] c1[0] c0[1] c1[1] | c0[4] c1[4] c0[5] c1[5]
-        a[i + 1] = _mm256_unpackhi_ps(c[i], c[i + 1]);  // c0[2] c1[2] c0[3] c1[3] | ...
-    }
-    for (int i = 0; i < 8; i += 4) {
-        b[i] = _mm256_shuffle_ps(a[i], a[i + 2], _MM_SHUFFLE(1, 0, 1, 0));      // pixel 0 (and 4): c0..c3
-        b[i + 1] = _mm256_shuffle_ps(a[i], a[i + 2], _MM_SHUFFLE(3, 2, 3, 2));  // pixel 1 (5)
-        b[i + 2] = _mm256_shuffle_ps(a[i + 1], a[i + 3], _MM_SHUFFLE(1, 0, 1, 0));  // pixel 2 (6)
-        b[i + 3] = _mm256_shuffle_ps(a[i + 1], a[i + 3], _MM_SHUFFLE(3, 2, 3, 2));  // pixel 3 (7)
-    }
-    for (int i = 0; i < 4; ++i) {
-        row[i] = _mm256_permute2f128_ps(b[i], b[i + 4], 0x20);
-        row[i + 4] = _mm256_permute2f128_ps(b[i], b[i + 4], 0x31);
-    }
+RS_AVX2 void putRow(std::byte* to, std::size_t stride, int m, int i, __m256 row) {
+    if (i < m) _mm256_storeu_ps(reinterpret_cast<float*>(to + std::size_t(i) * stride), row);
+}
+
+// Eight columns of eight pixels turned into eight pixels of eight numbers each, and pixel
+// i's stored at to + i stride (the first m pixels). (Each step named, so that it all
+// stays in registers.)
+RS_AVX2 void transposeInto(const float (*column)[8], std::byte* to, std::size_t stride, int m) {
+    const __m256 c0 = _mm256_load_ps(column[0]), c1 = _mm256_load_ps(column[1]), c2 = _mm256_load_ps(column[2]),
+                 c3 = _mm256_load_ps(column[3]), c4 = _mm256_load_ps(column[4]), c5 = _mm256_load_ps(column[5]),
+                 c6 = _mm256_load_ps(column[6]), c7 = _mm256_load_ps(column[7]);
+    // pairs of columns, interleaved: a0 = c0[0] c1[0] c0[1] c1[1] | c0[4] c1[4] c0[5] c1[5], ...
+    const __m256 a0 = _mm256_unpacklo_ps(c0, c1), a1 = _mm256_unpackhi_ps(c0, c1);
+    const __m256 a2 = _mm256_unpacklo_ps(c2, c3), a3 = _mm256_unpackhi_ps(c2, c3);
+    const __m256 a4 = _mm256_unpacklo_ps(c4, c5), a5 = _mm256_unpackhi_ps(c4, c5);
+    const __m256 a6 = _mm256_unpacklo_ps(c6, c7), a7 = _mm256_unpackhi_ps(c6, c7);
+    // four columns of one pixel: b0 = pixel 0's c0..c3 | pixel 4's, b1 pixel 1 (5), ...
+    const __m256 b0 = _mm256_shuffle_ps(a0, a2, _MM_SHUFFLE(1, 0, 1, 0)), b1 = _mm256_shuffle_ps(a0, a2, _MM_SHUFFLE(3, 2, 3, 2));
+    const __m256 b2 = _mm256_shuffle_ps(a1, a3, _MM_SHUFFLE(1, 0, 1, 0)), b3 = _mm256_shuffle_ps(a1, a3, _MM_SHUFFLE(3, 2, 3, 2));
+    const __m256 b4 = _mm256_shuffle_ps(a4, a6, _MM_SHUFFLE(1, 0, 1, 0)), b5 = _mm256_shuffle_ps(a4, a6, _MM_SHUFFLE(3, 2, 3, 2));
+    const __m256 b6 = _mm256_shuffle_ps(a5, a7, _MM_SHUFFLE(1, 0, 1, 0)), b7 = _mm256_shuffle_ps(a5, a7, _MM_SHUFFLE(3, 2, 3, 2));
+    putRow(to, stride, m, 0, _mm256_permute2f128_ps(b0, b4, 0x20));
+    putRow(to, stride, m, 1, _mm256_permute2f128_ps(b1, b5, 0x20));
+    putRow(to, stride, m, 2, _mm256_permute2f128_ps(b2, b6, 0x20));
+    putRow(to, stride, m, 3, _mm256_permute2f128_ps(b3, b7, 0x20));
+    putRow(to, stride, m, 4, _mm256_permute2f128_ps(b0, b4, 0x31));
+    putRow(to, stride, m, 5, _mm256_permute2f128_ps(b1, b5, 0x31));
+    putRow(to, stride, m, 6, _mm256_permute2f128_ps(b2, b6, 0x31));
+    putRow(to, stride, m, 7, _mm256_permute2f128_ps(b3, b7, 0x31));
 }
 
 // The eight pixels' bytes before the write, as one int32 a pixel (r | g << 8 | b << 16):
@@ -129,14 +139,9 @@ RS_AVX2 void pixelRecords(const RecordedSpan& r, const Lanes& l, __m256i pass, _
 // bytes at a time, the last block first: its store runs past the record's end into the
 // next record's first block, which is written after it (and past the group's last into
 // the next group's first, or the run's slack: kRunSlack, record/sink.h).
-RS_AVX2 void fragmentRecords(Group& g, int m, std::byte* sides, std::size_t sideBytes) {
+RS_AVX2 void fragmentRecords(const Group& g, int m, std::byte* sides, std::size_t sideBytes) {
     const int blocks = int((sideBytes + 31) / 32);
-    for (int b = blocks - 1; b >= 0; --b) {
-        __m256 rows[8];
-        transpose(g.side + 8 * b, rows);
-        std::byte* to = sides + 32 * b;
-        for (int i = 0; i < m; ++i, to += sideBytes) _mm256_storeu_ps(reinterpret_cast<float*>(to), rows[i]);
-    }
+    for (int b = blocks - 1; b >= 0; --b) transposeInto(g.side + 8 * b, sides + 32 * b, sideBytes, m);
 }
 
 // The color part's columns, after the values: shaded, specular, texture(s, t), the texel.
@@ -212,14 +217,19 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
             __m256i texel[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()};
             if (textured) {
                 texelsAt(r.textured, s, t, l.valid, (1 << m) - 1, g.column, g.row);
-                alignas(32) std::uint32_t read[8] = {};
-                for (int i = 0; i < m; ++i) {
+                // (each texel's three bytes as one int32, put into the register lane by
+                // lane: a vector load of eight 4-byte stores would wait for them all)
+                std::int32_t read[8];
+                for (int i = 0; i < 8; ++i) {
+                    read[i] = 0;
+                    if (i >= m) continue;
                     const std::uint8_t* from = texelAt(*r.textured.texture, g.column[i], g.row[i]);
                     std::uint16_t low;
                     std::memcpy(&low, from, 2);
-                    read[i] = low | std::uint32_t(from[2]) << 16;
+                    read[i] = std::int32_t(low | std::uint32_t(from[2]) << 16);
                 }
-                const __m256i bytes = _mm256_load_si256(reinterpret_cast<const __m256i*>(read));
+                const __m256i bytes =
+                    _mm256_setr_epi32(read[0], read[1], read[2], read[3], read[4], read[5], read[6], read[7]);
                 const __m256i byte = _mm256_set1_epi32(0xff);
                 for (int c = 0; c < 3; ++c) texel[c] = _mm256_and_si256(_mm256_srli_epi32(bytes, 8 * c), byte);
                 rgb = bytes;  // decal: the texel's bytes are the pixel's
