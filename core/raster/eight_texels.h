@@ -65,10 +65,12 @@ struct Setup {
     __m256d as, at, bs, bt, last;  // affine: a, b - a, n - 1
 };
 RS_AVX2 Setup setUp(const TexturedSpan& t, int n) {
-    const glm::dvec2 a = exactTexcoord(t.stq0, t.stqinc, 0), b = exactTexcoord(t.stq0, t.stqinc, n - 1);
+    const bool affine = t.stepping == TextureStepping::affine && n > 1;
+    glm::dvec2 a(0), b(0);  // (the ends' two divisions only where they are used)
+    if (affine) a = exactTexcoord(t.stq0, t.stqinc, 0), b = exactTexcoord(t.stq0, t.stqinc, n - 1);
     return Setup{_mm256_set1_pd(t.stq0.z), _mm256_set1_pd(t.stqinc.z), _mm256_set1_pd(t.stq0.x),
                  _mm256_set1_pd(t.stqinc.x), _mm256_set1_pd(t.stq0.y), _mm256_set1_pd(t.stqinc.y),
-                 t.stepping == TextureStepping::affine && n > 1, _mm256_set1_pd(a.x), _mm256_set1_pd(a.y),
+                 affine, _mm256_set1_pd(a.x), _mm256_set1_pd(a.y),
                  _mm256_set1_pd(b.x - a.x), _mm256_set1_pd(b.y - a.y), _mm256_set1_pd(double(n - 1))};
 }
 

@@ -67,8 +67,9 @@ namespace tiler {
 // lit Phong shading, the depth is stepped (not a triangle's float plane), the record's
 // slots are the settings' and its parts the color part at most, and (s, t), where the
 // pass carries it, is stepped hyperbolic or affine.
-inline bool recordedSpan(const RasterPolygon& polygon, const TilerSettings& s, int ys, const Span& span,
-                         RecordedSpan& r) {
+// (plan: the polygon's, fastPlan(polygon, s), found once for all its spans.)
+inline bool recordedSpan(const RasterPolygon& polygon, const TilerSettings& s, const FastPlan& plan, int ys,
+                         const Span& span, RecordedSpan& r) {
     if (!hasEightAtATime() || span.kernel.plane || s.shadowBuffer || s.shading == ShadingMode::phong) return false;
     if (!(s.layout == s.recordLayout) || (s.fragmentParts != 0 && s.fragmentParts != kFragmentColor)) return false;
     if (!s.writeColor && s.fragmentParts) return false;
@@ -76,7 +77,6 @@ inline bool recordedSpan(const RasterPolygon& polygon, const TilerSettings& s, i
     r.count = span.ends.xright - span.ends.xleft + 1;
     const bool carriesTexcoords = layout.has(Slot::texcoord);
     if (carriesTexcoords && s.stepping == TextureStepping::corrected && r.count > 1) return false;
-    const FastPlan plan = fastPlan(polygon, s);
     switch (plan.kind) {
         case FastPlan::depthOnly: r.kind = RecordedSpan::depthOnly; break;
         case FastPlan::oneColor: r.kind = RecordedSpan::oneColor; break;

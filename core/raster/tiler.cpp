@@ -77,8 +77,8 @@ void scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgeP
     r.inc.z = span.inc.z, r.inc.q = span.inc.q;
     std::copy_n(span.start.a.begin(), layout.count, r.start.a.begin());
     std::copy_n(span.inc.a.begin(), layout.count, r.inc.a.begin());
-    r.left = SlotValues(l, layout);
-    r.right = SlotValues(rr, layout);
+    r.left.set(l, layout);
+    r.right.set(rr, layout);
 }
 
 std::byte* packValuesOfOtherLayout(const TilerSettings& s, const FragmentIn& in, std::byte* to) {
