@@ -107,7 +107,8 @@ TEST(RecordedRuns, AreTheOnePixelLoopsRecordsForEveryWayOfTexturing) {
 }
 
 // A scene of many full-image quads at 64 x 64: a checkpoint every 4,096 pixel records,
-// each partway along a scan line once the quads are offset, so runs end there. The frame
+// each partway along a scan line once the quads are offset, so runs end there: every one
+// is taken, and the frame
 // at every step near a checkpoint, rebuilt from the checkpoints, is the frame the records
 // themselves draw, one after the other from the cleared image.
 TEST(RecordedRuns, EndAtCheckpoints) {
@@ -124,6 +125,8 @@ TEST(RecordedRuns, EndAtCheckpoints) {
     Framebuffer drawn(scene.width, scene.height, scene.background);
     const auto pixels = t.pixels();
     ASSERT_GT(pixels.size(), 3u * 4096u);
+    // One checkpoint every 4,096 records (a run that passed one would skip it), and the cleared frame.
+    EXPECT_EQ(t.checkpointCount(), 1 + pixels.size() / 4096);
     std::int64_t checked = 0;
     for (std::size_t i = 0; i < pixels.size(); ++i) {
         const PixelRecord& p = pixels[i];

@@ -19,7 +19,9 @@
 //
 // fillPolygon is a template over the Sink (record/sink.h). With a sink that records (the
 // Recorder, explain's PixelProbe) each span runs the notes' inner loop as written,
-// fillSpanStepped, one pixel at a time, reporting each. With the NullSink (the fast path)
+// fillSpanStepped, one pixel at a time, reporting each; a sink that takes runs of pixels
+// (the Recorder) gets a span's records a run at a time where span_recorded.h knows the
+// face, the same records, eight pixels found at once. With the NullSink (the fast path)
 // it runs fillSpanFast (span_fast.h), the same arithmetic a chunk of up to 64 pixels at a
 // time (span_kernel.h), which gives the same image, bit for bit. A scan line's span and
 // its values at each pixel are span.h's.
