@@ -284,7 +284,13 @@ Image render(const Scene& scene, int threads) {
 }
 
 void record(const Scene& scene, Timeline& into) {
-    std::vector<Framebuffer> targets = clearedTargets(scene);
+    // (Into the frames of the last recording, cleared, where they are this scene's sizes.)
+    std::vector<Framebuffer>& targets = into.drawnInto();
+    if (reusable(scene, targets)) {
+        for (Framebuffer& t : targets) t.clearRows(0, t.height() - 1);
+    } else {
+        targets = clearedTargets(scene);
+    }
     into.reset(targets);
     Recorder recorder{into, targets};
     try {

@@ -56,27 +56,22 @@ struct RecordedSpan {
 // pixel 0, 3 bytes a pixel; null: a depth-only target; roomAfter: the row's pixels after
 // the span's last), and the records: records[0 .. kEnd - kBegin - 1] and, where sideBytes
 // is not 0, as many fragment records of sideBytes each at sides (the values, then the color
-// part: records.h, fragmentBytes(kFragmentColor, layout)). Only where recordedSpan said yes.
+// part: records.h, fragmentBytes(kFragmentColor, layout)). Only where recordedFace and
+// recordedSpan said yes.
 void recordEightAtATime(const RecordedSpan& r, int kBegin, int kEnd, std::uint32_t* stored, std::uint8_t* pixels,
                         int roomAfter, PixelRecord* records, std::byte* sides, std::size_t sideBytes);
 
 namespace tiler {
 
-// Whether the span can be recorded a run at a time (into r), or must go pixel by pixel:
-// the processor has AVX2, the fast path knows the face's fill, there is no shadow test or
-// lit Phong shading, the depth is stepped (not a triangle's float plane), the record's
-// slots are the settings' and its parts the color part at most, and (s, t), where the
-// pass carries it, is stepped hyperbolic or affine.
-// (plan: the polygon's, fastPlan(polygon, s), found once for all its spans.)
-inline bool recordedSpan(const RasterPolygon& polygon, const TilerSettings& s, const FastPlan& plan, int ys,
-                         const Span& span, RecordedSpan& r) {
-    if (!hasEightAtATime() || span.kernel.plane || s.shadowBuffer || s.shading == ShadingMode::phong) return false;
+// Whether the polygon's spans can be recorded a run at a time (into r, what is the same
+// for all of them), or must go pixel by pixel: the processor has AVX2, the fast path knows
+// the face's fill (plan: fastPlan(polygon, s)), there is no shadow test or lit Phong
+// shading, the record's slots are the settings' and its parts the color part at most.
+inline bool recordedFace(const RasterPolygon& polygon, const TilerSettings& s, const FastPlan& plan, RecordedSpan& r) {
+    if (!hasEightAtATime() || s.shadowBuffer || s.shading == ShadingMode::phong) return false;
     if (!(s.layout == s.recordLayout) || (s.fragmentParts != 0 && s.fragmentParts != kFragmentColor)) return false;
     if (!s.writeColor && s.fragmentParts) return false;
     const ValueLayout& layout = s.layout;
-    r.count = span.ends.xright - span.ends.xleft + 1;
-    const bool carriesTexcoords = layout.has(Slot::texcoord);
-    if (carriesTexcoords && s.stepping == TextureStepping::corrected && r.count > 1) return false;
     switch (plan.kind) {
         case FastPlan::depthOnly: r.kind = RecordedSpan::depthOnly; break;
         case FastPlan::oneColor: r.kind = RecordedSpan::oneColor; break;
@@ -86,24 +81,34 @@ inline bool recordedSpan(const RasterPolygon& polygon, const TilerSettings& s, c
         case FastPlan::general: return false;
     }
     const bool textured = r.kind == RecordedSpan::decal || r.kind == RecordedSpan::modulated;
-    if (textured && (polygon.texture.wrap == TextureWrap::notes || !carriesTexcoords)) return false;
-    r.kernel = span.kernel;
-    r.x0 = span.ends.xleft, r.y = ys;
+    if (textured && (polygon.texture.wrap == TextureWrap::notes || !layout.has(Slot::texcoord))) return false;
     for (int i = 0; i < 3; ++i) r.flat[i] = plan.flat[i];
     TexturedSpan& t = r.textured;
     t.texture = plan.texture;
     t.wrap = polygon.texture.wrap;
     t.stepping = s.stepping;
-    if (carriesTexcoords) t.stq0 = span.st.stq0, t.stqinc = span.st.stqinc;
-    r.start = span.start.a.data(), r.inc = span.inc.a.data();
-    r.q0 = span.start.q, r.qInc = span.inc.q;
     r.numbers = layout.count;
     r.texcoordAt = layout.offset[int(Slot::texcoord)];
     r.specularAt = layout.offset[int(Slot::specular)];
-    r.affine = carriesTexcoords && s.stepping == TextureStepping::affine && r.count > 1;
     r.flatShading = s.shading == ShadingMode::flat;
     r.flatColor = polygon.flatColor, r.flatSpecular = polygon.flatSpecular;
     r.splitSpecular = polygon.splitSpecular;
+    return true;
+}
+
+// The span's own part (into r, whose face part recordedFace set), or false where this span
+// must go pixel by pixel: its depth from a triangle's float plane (the light pass), or
+// (s, t), where the pass carries it, stepped corrected along more than one pixel.
+inline bool recordedSpan(const TilerSettings& s, int ys, const Span& span, RecordedSpan& r) {
+    r.count = span.ends.xright - span.ends.xleft + 1;
+    const bool carriesTexcoords = r.texcoordAt >= 0;
+    if (span.kernel.plane || (carriesTexcoords && s.stepping == TextureStepping::corrected && r.count > 1)) return false;
+    r.kernel = span.kernel;
+    r.x0 = span.ends.xleft, r.y = ys;
+    if (carriesTexcoords) r.textured.stq0 = span.st.stq0, r.textured.stqinc = span.st.stqinc;
+    r.start = span.start.a.data(), r.inc = span.inc.a.data();
+    r.q0 = span.start.q, r.qInc = span.inc.q;
+    r.affine = carriesTexcoords && s.stepping == TextureStepping::affine && r.count > 1;
     return true;
 }
 

@@ -117,11 +117,10 @@ concept SinkTakesRuns = Sink::runs;
 
 // The span's records a run at a time, eight pixels at once (span_recorded.h), where that
 // applies (else false, nothing done): runs that end where the sink takes a checkpoint.
+// (r: what recordedFace found for the polygon; the span's part is set here.)
 template <class Sink>
-bool recordRuns(const RasterPolygon& polygon, const TilerSettings& s, const FastPlan& plan, int ys, const Span& span,
-                Framebuffer& fb, Sink& sink) {
-    RecordedSpan r;
-    if (!recordedSpan(polygon, s, plan, ys, span, r)) return false;
+bool recordRuns(const TilerSettings& s, RecordedSpan& r, int ys, const Span& span, Framebuffer& fb, Sink& sink) {
+    if (!recordedSpan(s, ys, span, r)) return false;
     std::uint8_t* row = s.writeColor ? fb.pixel(span.ends.xleft, ys) : nullptr;
     std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
     const std::size_t sideBytes = s.fragmentParts ? fragmentBytes(s.fragmentParts, s.recordLayout) : 0;
@@ -141,12 +140,13 @@ bool recordRuns(const RasterPolygon& polygon, const TilerSettings& s, const Fast
 //   for (x = xleft; x <= xright; x++) { find c; put c into the pixel at (x, ys) }
 // (What does not change along the span is decided before the loop: which values the
 // fragment step needs, whether the pixel has a color or a depth to write.)
-// (plan: the polygon's fastPlan, found where the sink takes runs.)
+// (runs: where the sink takes runs and the polygon's spans can be recorded a run at a
+// time, what recordedFace found for it; else null.)
 template <class Sink>
-void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, const FastPlan& plan, int ys,
+void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, RecordedSpan* runs, int ys,
                      const Span& span, Framebuffer& fb, Sink& sink) {
     if constexpr (SinkTakesRuns<Sink>)
-        if (recordRuns(polygon, s, plan, ys, span, fb, sink)) return;
+        if (runs && recordRuns(s, *runs, ys, span, fb, sink)) return;
     // The scan line's pixels and depths, from pixel xleft on.
     std::uint8_t* row = s.writeColor ? fb.pixel(span.ends.xleft, ys) : nullptr;
     std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
@@ -308,6 +308,10 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     if (planes.valid) span.inc = planes.ddx;  // colorinc, the same on every line
     FastPlan plan;
     if constexpr (!Sink::records || SinkTakesRuns<Sink>) plan = fastPlan(polygon, s);
+    // A recording's runs (span_recorded.h): what is the same for every span of the face.
+    RecordedSpan runs;
+    bool takesRuns = false;
+    if constexpr (SinkTakesRuns<Sink>) takesRuns = recordedFace(polygon, s, plan, runs);
     // The fast path's fills that read only the kernel (depth only, one color, Gouraud)
     // need no span.start: the kernel's start comes straight from the planes, its steps once.
     const bool kernelOnly = !Sink::records && planes.valid &&
@@ -363,7 +367,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
         }
         if (layout.has(Slot::texcoord)) setUpTexcoords(span, s);
-        if constexpr (Sink::records) fillSpanStepped(polygon, s, plan, ys, span, fb, sink);
+        if constexpr (Sink::records) fillSpanStepped(polygon, s, takesRuns ? &runs : nullptr, ys, span, fb, sink);
         else fillSpanFast(polygon, s, plan, ys, span, fb);
     }
 }

@@ -64,6 +64,11 @@ public:
     // then writes no new pages).
     void reset(const std::vector<Framebuffer>& cleared);
     void reset(const Framebuffer& cleared) { reset(std::vector<Framebuffer>{cleared}); }
+    // The frames a recording draws into (record(), pipeline.h), kept with the timeline so
+    // that the next recording of a scene of the same sizes reuses their memory instead of
+    // taking new pages: one frame of each target, not counted in bytes(). A recording
+    // clears them first.
+    std::vector<Framebuffer>& drawnInto() { return drawnInto_; }
 
     // Appending, in the pipeline's order (the Recorder does this).
     void beginStage(const StageRecord& stage);
@@ -207,6 +212,7 @@ private:
     void apply(Framebuffer& fb, int target, std::int64_t from, std::int64_t to) const;
     void undo(Framebuffer& fb, int target, std::int64_t from, std::int64_t to) const;
 
+    std::vector<Framebuffer> drawnInto_;
     std::vector<Event> events_;
     std::vector<StageRecord> stages_;
     std::vector<StageStart> stageStarts_;
