@@ -11,7 +11,6 @@ namespace rs {
 
 // A pixel record's bytes, as the per-pixel loop writes its fields (tiler.h): two 8-byte
 // words and two bytes, built in registers.
-static_assert(2 * sizeof(std::uint64_t) + sizeof(std::uint32_t) - sizeof(PixelRecord) <= kRunSlack);
 static_assert(offsetof(PixelRecord, x) == 0 && offsetof(PixelRecord, y) == 2 && offsetof(PixelRecord, oldColor) == 4 &&
               offsetof(PixelRecord, newColor) == 7 && offsetof(PixelRecord, flags) == 10 &&
               offsetof(PixelRecord, depth24) == 11 && offsetof(PixelRecord, oldDepth24) == 14 &&
@@ -99,6 +98,14 @@ RS_AVX2 __m256i colorsBefore(const std::uint8_t* p, int m, bool whole) {
     return _mm256_shuffle_epi8(pieces, spread);
 }
 
+// One pixel record: its first 16 bytes, then its last two.
+RS_AVX2 void putRecord(std::byte* to, __m128i body, int last) {
+    static_assert(sizeof(PixelRecord) == 18);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(to), body);
+    const std::uint16_t two = std::uint16_t(last);
+    std::memcpy(to + 16, &two, 2);
+}
+
 // The eight pixel records, as the one-pixel loop writes their fields (tiler.h): four int32
 // a pixel built eight at a time (x | y << 16; the old color and the new red; the new green
 // and blue, the flags and the depth's low byte; the rest of the depth and the old depth's
@@ -118,21 +125,33 @@ RS_AVX2 void pixelRecords(const RecordedSpan& r, const Lanes& l, __m256i pass, _
     const __m256i w3 = _mm256_or_si256(_mm256_srli_epi32(depth, 8), _mm256_slli_epi32(stored, 16));
     const __m256i t0 = _mm256_unpacklo_epi32(w0, w1), t1 = _mm256_unpackhi_epi32(w0, w1);
     const __m256i t2 = _mm256_unpacklo_epi32(w2, w3), t3 = _mm256_unpackhi_epi32(w2, w3);
-    alignas(32) std::uint32_t words[8][4];  // pixel i's four int32: pixels 0, 4 / 1, 5 / 2, 6 / 3, 7 in the halves
-    alignas(32) std::uint32_t last[8];
+    // Pixel i's four int32, in the halves: pixels 0 and 4, 1 and 5, 2 and 6, 3 and 7.
     const __m256i p04 = _mm256_unpacklo_epi64(t0, t2), p15 = _mm256_unpackhi_epi64(t0, t2);
     const __m256i p26 = _mm256_unpacklo_epi64(t1, t3), p37 = _mm256_unpackhi_epi64(t1, t3);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(words[0]), _mm256_permute2x128_si256(p04, p15, 0x20));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(words[2]), _mm256_permute2x128_si256(p26, p37, 0x20));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(words[4]), _mm256_permute2x128_si256(p04, p15, 0x31));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(words[6]), _mm256_permute2x128_si256(p26, p37, 0x31));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(last), _mm256_srli_epi32(stored, 16));
+    // And its last two bytes, the old depth's top byte: 16-bit element 2i of each half.
+    const __m256i top = _mm256_srli_epi32(stored, 16);
+    const __m128i topLow = _mm256_castsi256_si128(top), topHigh = _mm256_extracti128_si256(top, 1);
     auto* to = reinterpret_cast<std::byte*>(records);
-    for (int i = 0; i < m; ++i, to += sizeof(PixelRecord)) {
-        // (the 4-byte store's last two bytes are the next record's first, which it writes again)
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(to), _mm_load_si128(reinterpret_cast<const __m128i*>(words[i])));
-        std::memcpy(to + 16, &last[i], 4);
+    const __m128i p0 = _mm256_castsi256_si128(p04), p1 = _mm256_castsi256_si128(p15), p2 = _mm256_castsi256_si128(p26),
+                  p3 = _mm256_castsi256_si128(p37), p4 = _mm256_extracti128_si256(p04, 1),
+                  p5 = _mm256_extracti128_si256(p15, 1), p6 = _mm256_extracti128_si256(p26, 1),
+                  p7 = _mm256_extracti128_si256(p37, 1);
+    if (m == 8) {  // (each store straight from its register)
+        putRecord(to, p0, _mm_extract_epi16(topLow, 0));
+        putRecord(to + 18, p1, _mm_extract_epi16(topLow, 2));
+        putRecord(to + 36, p2, _mm_extract_epi16(topLow, 4));
+        putRecord(to + 54, p3, _mm_extract_epi16(topLow, 6));
+        putRecord(to + 72, p4, _mm_extract_epi16(topHigh, 0));
+        putRecord(to + 90, p5, _mm_extract_epi16(topHigh, 2));
+        putRecord(to + 108, p6, _mm_extract_epi16(topHigh, 4));
+        putRecord(to + 126, p7, _mm_extract_epi16(topHigh, 6));
+        return;
     }
+    const __m128i body[8] = {p0, p1, p2, p3, p4, p5, p6, p7};
+    alignas(16) std::uint16_t tail[16];
+    _mm_store_si128(reinterpret_cast<__m128i*>(tail), topLow);
+    _mm_store_si128(reinterpret_cast<__m128i*>(tail + 8), topHigh);
+    for (int i = 0; i < m; ++i, to += sizeof(PixelRecord)) putRecord(to, body[i], tail[2 * i]);
 }
 
 // The eight fragment records (sideBytes each), their columns turned to rows and stored 32
@@ -145,15 +164,16 @@ RS_AVX2 void fragmentRecords(const Group& g, int m, std::byte* sides, std::size_
 }
 
 // The color part's columns, after the values: shaded, specular, texture(s, t), the texel.
+template <RecordedSpan::Kind K>
 RS_AVX2 void colorPart(const RecordedSpan& r, const __m256 kc[3], const __m256i texel[3], Group& g) {
     const int n = r.numbers;
-    const bool textured = r.kind == RecordedSpan::decal || r.kind == RecordedSpan::modulated;
-    const bool kernelColor = r.kind == RecordedSpan::gouraud || r.kind == RecordedSpan::modulated;
-    const bool flatParts = r.kind == RecordedSpan::oneColor || (r.kind == RecordedSpan::decal && r.flatShading);
+    const bool textured = K == RecordedSpan::decal || K == RecordedSpan::modulated;
+    const bool kernelColor = K == RecordedSpan::gouraud || K == RecordedSpan::modulated;
+    const bool flatParts = K == RecordedSpan::oneColor || (K == RecordedSpan::decal && r.flatShading);
     for (int c = 0; c < 3; ++c) {
         _mm256_store_ps(g.side[n + c], kernelColor ? kc[c] : _mm256_set1_ps(flatParts ? r.flatColor[c] : 0.0f));
         __m256 specular = _mm256_set1_ps(flatParts ? r.flatSpecular[c] : 0.0f);
-        if (r.kind == RecordedSpan::modulated && r.splitSpecular && r.specularAt >= 0)
+        if (K == RecordedSpan::modulated && r.splitSpecular && r.specularAt >= 0)
             specular = _mm256_load_ps(g.side[r.specularAt + c]);
         _mm256_store_ps(g.side[n + 3 + c], specular);
         // texelColor: each byte / 255, as kByteToUnit holds it
@@ -172,13 +192,14 @@ RS_AVX2 void colorPart(const RecordedSpan& r, const __m256 kc[3], const __m256i 
 
 // The run, eight pixels at a time: the depth test; w, (s, t) and the texels; the colors
 // and the write; the values and the color part; then each pixel's records in order.
+template <RecordedSpan::Kind K, bool Sides>
 __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegin, int kEnd, std::uint32_t* stored,
                                                std::uint8_t* pixels, int roomAfter, PixelRecord* records,
                                                std::byte* sides, std::size_t sideBytes) {
     const SpanInput& in = r.kernel;
-    const bool textured = r.kind == RecordedSpan::decal || r.kind == RecordedSpan::modulated;
-    const bool specularCarried = r.kind == RecordedSpan::modulated && r.splitSpecular && r.specularAt >= 0;
-    const bool needValues = sideBytes != 0 || specularCarried;
+    constexpr bool textured = K == RecordedSpan::decal || K == RecordedSpan::modulated;
+    const bool specularCarried = K == RecordedSpan::modulated && r.splitSpecular && r.specularAt >= 0;
+    const bool needValues = Sides || specularCarried;
     const Setup u = setUp(r.textured, r.count);
     const __m256d one = _mm256_set1_pd(1.0);
     const __m256i flat = _mm256_set1_epi32(int(r.flat[0]) | int(r.flat[1]) << 8 | int(r.flat[2]) << 16);
@@ -208,14 +229,14 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
             if (needValues) valuesOf(r, l, wlo, whi, s, t, g);
             // The kernel's color (Gouraud, and modulated: c before the texture).
             __m256 kc[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
-            if (r.kind == RecordedSpan::gouraud || r.kind == RecordedSpan::modulated) {
+            if constexpr (K == RecordedSpan::gouraud || K == RecordedSpan::modulated) {
                 const __m256 kw = kernelW(in, l);
                 for (int c = 0; c < 3; ++c) kc[c] = kernelColor(in, l, kw, c);
             }
             // The texels (every pixel's: the fragment step runs whether or not the depth
             // test passed), each channel's bytes as int32.
             __m256i texel[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()};
-            if (textured) {
+            if constexpr (textured) {
                 texelsAt(r.textured, s, t, l.valid, (1 << m) - 1, g.column, g.row);
                 // (each texel's three bytes as one int32, put into the register lane by
                 // lane: a vector load of eight 4-byte stores would wait for them all)
@@ -234,11 +255,11 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 for (int c = 0; c < 3; ++c) texel[c] = _mm256_and_si256(_mm256_srli_epi32(bytes, 8 * c), byte);
                 rgb = bytes;  // decal: the texel's bytes are the pixel's
             }
-            if (r.kind == RecordedSpan::oneColor) {
+            if constexpr (K == RecordedSpan::oneColor) {
                 rgb = flat;
-            } else if (r.kind == RecordedSpan::gouraud) {
+            } else if constexpr (K == RecordedSpan::gouraud) {
                 rgb = packed(bytesOf(kc[0]), bytesOf(kc[1]), bytesOf(kc[2]));
-            } else if (r.kind == RecordedSpan::modulated) {
+            } else if constexpr (K == RecordedSpan::modulated) {
                 // texelColor (each byte / 255) times the kernel's color, plus the specular
                 // part kept apart, the sum at most 1 (fragment()'s order).
                 __m256i channel[3];
@@ -253,10 +274,10 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 rgb = packed(channel[0], channel[1], channel[2]);
             }
             if (passed) writePixels(p, rgb, pass, passed, k0, r.count, roomAfter);
-            if (sideBytes) colorPart(r, kc, texel, g);
+            if constexpr (Sides) colorPart<K>(r, kc, texel, g);
         }
         pixelRecords(r, l, pass, before, rgb, g, stored != nullptr, m, records + (k0 - kBegin));
-        if (sideBytes) fragmentRecords(g, m, sides + std::size_t(k0 - kBegin) * sideBytes, sideBytes);
+        if constexpr (Sides) fragmentRecords(g, m, sides + std::size_t(k0 - kBegin) * sideBytes, sideBytes);
     }
 }
 
@@ -266,7 +287,18 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
 
 void recordEightAtATime(const RecordedSpan& r, int kBegin, int kEnd, std::uint32_t* stored, std::uint8_t* pixels,
                         int roomAfter, PixelRecord* records, std::byte* sides, std::size_t sideBytes) {
-    recordAvx2(r, kBegin, kEnd, stored, pixels, roomAfter, records, sides, sideBytes);
+    // (One loop for each kind of face, with fragment records or without.)
+    auto run = [&]<RecordedSpan::Kind K>() {
+        if (sideBytes) recordAvx2<K, true>(r, kBegin, kEnd, stored, pixels, roomAfter, records, sides, sideBytes);
+        else recordAvx2<K, false>(r, kBegin, kEnd, stored, pixels, roomAfter, records, sides, sideBytes);
+    };
+    switch (r.kind) {
+        case RecordedSpan::depthOnly: run.template operator()<RecordedSpan::depthOnly>(); break;
+        case RecordedSpan::oneColor: run.template operator()<RecordedSpan::oneColor>(); break;
+        case RecordedSpan::gouraud: run.template operator()<RecordedSpan::gouraud>(); break;
+        case RecordedSpan::decal: run.template operator()<RecordedSpan::decal>(); break;
+        case RecordedSpan::modulated: run.template operator()<RecordedSpan::modulated>(); break;
+    }
 }
 
 #else
