@@ -164,30 +164,47 @@ RS_AVX2 void fragmentRecords(const Group& g, int m, std::byte* sides, std::size_
 }
 
 // The color part's columns, after the values: shaded, specular, texture(s, t), the texel.
+// Those the same at every pixel of the run (a flat face's shaded color and specular part,
+// an untextured face's texture and texel) are written once, before its first group
+// (constantColorPart); the rest for each group (colorPart).
+template <RecordedSpan::Kind K>
+constexpr bool kTextured = K == RecordedSpan::decal || K == RecordedSpan::modulated;
+template <RecordedSpan::Kind K>
+constexpr bool kKernelColor = K == RecordedSpan::gouraud || K == RecordedSpan::modulated;
+
+template <RecordedSpan::Kind K>
+RS_AVX2 bool specularCarried(const RecordedSpan& r) {
+    return K == RecordedSpan::modulated && r.splitSpecular && r.specularAt >= 0;
+}
+
+template <RecordedSpan::Kind K>
+RS_AVX2 void constantColorPart(const RecordedSpan& r, Group& g) {
+    const int n = r.numbers;
+    const bool flatParts = K == RecordedSpan::oneColor || (K == RecordedSpan::decal && r.flatShading);
+    for (int c = 0; c < 3; ++c) {
+        if (!kKernelColor<K>) _mm256_store_ps(g.side[n + c], _mm256_set1_ps(flatParts ? r.flatColor[c] : 0.0f));
+        if (!specularCarried<K>(r)) _mm256_store_ps(g.side[n + 3 + c], _mm256_set1_ps(flatParts ? r.flatSpecular[c] : 0.0f));
+        if (!kTextured<K>) _mm256_store_ps(g.side[n + 6 + c], _mm256_setzero_ps());
+    }
+    // the texel [c][r] as two int16 (glm::i16vec2): -1, -1 where none is read
+    if (!kTextured<K>) _mm256_store_si256(reinterpret_cast<__m256i*>(g.side[n + 9]), _mm256_set1_epi32(-1));
+}
+
 template <RecordedSpan::Kind K>
 RS_AVX2 void colorPart(const RecordedSpan& r, const __m256 kc[3], const __m256i texel[3], Group& g) {
     const int n = r.numbers;
-    const bool textured = K == RecordedSpan::decal || K == RecordedSpan::modulated;
-    const bool kernelColor = K == RecordedSpan::gouraud || K == RecordedSpan::modulated;
-    const bool flatParts = K == RecordedSpan::oneColor || (K == RecordedSpan::decal && r.flatShading);
     for (int c = 0; c < 3; ++c) {
-        _mm256_store_ps(g.side[n + c], kernelColor ? kc[c] : _mm256_set1_ps(flatParts ? r.flatColor[c] : 0.0f));
-        __m256 specular = _mm256_set1_ps(flatParts ? r.flatSpecular[c] : 0.0f);
-        if (K == RecordedSpan::modulated && r.splitSpecular && r.specularAt >= 0)
-            specular = _mm256_load_ps(g.side[r.specularAt + c]);
-        _mm256_store_ps(g.side[n + 3 + c], specular);
+        if (kKernelColor<K>) _mm256_store_ps(g.side[n + c], kc[c]);
+        if (specularCarried<K>(r)) _mm256_store_ps(g.side[n + 3 + c], _mm256_load_ps(g.side[r.specularAt + c]));
         // texelColor: each byte / 255, as kByteToUnit holds it
-        _mm256_store_ps(g.side[n + 6 + c], textured ? _mm256_div_ps(_mm256_cvtepi32_ps(texel[c]), _mm256_set1_ps(255.0f))
-                                                     : _mm256_setzero_ps());
+        if (kTextured<K>) _mm256_store_ps(g.side[n + 6 + c], _mm256_div_ps(_mm256_cvtepi32_ps(texel[c]), _mm256_set1_ps(255.0f)));
     }
-    // the texel [c][r] as two int16 (glm::i16vec2), or -1, -1
-    __m256i cr = _mm256_set1_epi32(-1);
-    if (textured) {
+    if (kTextured<K>) {
         const __m256i low = _mm256_set1_epi32(0xffff);
-        cr = _mm256_or_si256(_mm256_and_si256(_mm256_load_si256(reinterpret_cast<const __m256i*>(g.column)), low),
-                             _mm256_slli_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(g.row)), 16));
+        _mm256_store_si256(reinterpret_cast<__m256i*>(g.side[n + 9]),
+                           _mm256_or_si256(_mm256_and_si256(_mm256_load_si256(reinterpret_cast<const __m256i*>(g.column)), low),
+                                           _mm256_slli_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(g.row)), 16)));
     }
-    _mm256_store_si256(reinterpret_cast<__m256i*>(g.side[n + 9]), cr);
 }
 
 // The run, eight pixels at a time: the depth test; w, (s, t) and the texels; the colors
@@ -197,15 +214,16 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                                                std::uint8_t* pixels, int roomAfter, PixelRecord* records,
                                                std::byte* sides, std::size_t sideBytes) {
     const SpanInput& in = r.kernel;
-    constexpr bool textured = K == RecordedSpan::decal || K == RecordedSpan::modulated;
-    const bool specularCarried = K == RecordedSpan::modulated && r.splitSpecular && r.specularAt >= 0;
-    const bool needValues = Sides || specularCarried;
+    constexpr bool textured = kTextured<K>;
+    const bool carried = specularCarried<K>(r);  // (the specular part kept apart, a slot)
+    const bool needValues = Sides || carried;
     const Setup u = setUp(r.textured, r.count);
     const __m256d one = _mm256_set1_pd(1.0);
     const __m256i flat = _mm256_set1_epi32(int(r.flat[0]) | int(r.flat[1]) << 8 | int(r.flat[2]) << 16);
     Group g;
     // (The last block's columns past the record's: zeros, written into the slack.)
     for (std::size_t c = sideBytes / 4; c < (sideBytes + 31) / 32 * 8; ++c) _mm256_store_ps(g.side[c], _mm256_setzero_ps());
+    if constexpr (Sides) constantColorPart<K>(r, g);
     for (int k0 = kBegin; k0 < kEnd; k0 += 8) {
         const Lanes l = lanes(k0, kEnd);
         const int m = std::min(8, kEnd - k0);
@@ -266,7 +284,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 for (int c = 0; c < 3; ++c) {
                     __m256 color = _mm256_mul_ps(_mm256_div_ps(_mm256_cvtepi32_ps(texel[c]), _mm256_set1_ps(255.0f)), kc[c]);
                     if (r.splitSpecular) {
-                        __m256 specular = specularCarried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
+                        __m256 specular = carried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
                         color = _mm256_min_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(color, specular));
                     }
                     channel[c] = bytesOf(color);
