@@ -49,13 +49,19 @@ inline void kernelSteps(const Values& inc, const ValueLayout& layout, SpanInput&
     int o = layout.offset[int(Slot::color)];
     for (int i = 0; i < 3; ++i) in.cInc[i] = o >= 0 ? float(inc.a[std::size_t(o + i)]) : 0.0f;
 }
-inline SpanInput kernelInput(const Values& start, const Values& inc, const ValueLayout& layout) {
-    SpanInput in;
+// (Written in place, field by field: a SpanInput made in a local and copied whole is read
+// back in wider pieces than it was written, which waits for the stores.)
+inline void kernelInput(const Values& start, const Values& inc, const ValueLayout& layout, SpanInput& in) {
     in.depth = start.z * kDepthFar + 0.5;
+    in.plane = false;
     in.q = float(start.q);
     glm::dvec3 c = start.vec3(layout, Slot::color);
     for (int i = 0; i < 3; ++i) in.c[i] = float(c[i]);
     kernelSteps(inc, layout, in);
+}
+inline SpanInput kernelInput(const Values& start, const Values& inc, const ValueLayout& layout) {
+    SpanInput in;
+    kernelInput(start, inc, layout, in);
     return in;
 }
 

@@ -30,7 +30,7 @@ namespace rs {
 // What a run of a span's pixels needs, the same all along the span.
 struct RecordedSpan {
     enum Kind { depthOnly, oneColor, gouraud, decal, modulated } kind = gouraud;
-    SpanInput kernel;      // the depth and the Gouraud color, as the kernel steps them
+    const SpanInput* kernel = nullptr;  // the depth and the Gouraud color, as the kernel steps them (the span's)
     TexturedSpan textured; // (s, t) (wherever the pass carries it) and, decal and modulated, the texture
     int count = 0;         // the span's pixels, xright - xleft + 1
     int x0 = 0, y = 0;     // pixel k is (x0 + k, y)
@@ -103,7 +103,7 @@ inline bool recordedSpan(const TilerSettings& s, int ys, const Span& span, Recor
     r.count = span.ends.xright - span.ends.xleft + 1;
     const bool carriesTexcoords = r.texcoordAt >= 0;
     if (span.kernel.plane || (carriesTexcoords && s.stepping == TextureStepping::corrected && r.count > 1)) return false;
-    r.kernel = span.kernel;
+    r.kernel = &span.kernel;
     r.x0 = span.ends.xleft, r.y = ys;
     if (carriesTexcoords) r.textured.stq0 = span.st.stq0, r.textured.stqinc = span.st.stqinc;
     r.start = span.start.a.data(), r.inc = span.inc.a.data();

@@ -348,7 +348,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             } else {
                 planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
             }
-            span.kernel = kernelInput(span.start, span.inc, layout);
+            kernelInput(span.start, span.inc, layout, span.kernel);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
             if constexpr (Sink::records) {
                 ScanlineRecord& r = sink.scanlineSlot();
@@ -363,7 +363,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
             planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
-            span.kernel = kernelInput(span.start, span.inc, layout);
+            kernelInput(span.start, span.inc, layout, span.kernel);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
         }
         if (layout.has(Slot::texcoord)) setUpTexcoords(span, s);
