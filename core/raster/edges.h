@@ -127,9 +127,11 @@ struct EdgeCrossing {
     int lower = 0;
     int upper = 0;
 };
-inline EdgeCrossing crossEdge(const PolygonEdges& edges, int i, int ys) {
+// 1 / the edge's height (0 for a flat edge): found once a polygon by the loops that ask
+// (the fast path's walks never do), so that a scan line's crossing waits on no division.
+inline double inverseHeight(const Edge& e) { return e.yhigh > e.ylow ? 1.0 / (e.yhigh - e.ylow) : 0.0; }
+inline EdgeCrossing crossEdge(const PolygonEdges& edges, int i, int ys, double invHeight) {
     const Edge& e = edges.edges[i];
-    double invHeight = e.yhigh > e.ylow ? 1.0 / (e.yhigh - e.ylow) : 0.0;  // (here, not per polygon: the fast path never asks)
     double f = (ys + 0.5 - e.ylow) * invHeight;
     return EdgeCrossing{f < 0 ? 0.0 : (f > 1 ? 1.0 : f), e.lower, e.upper};
 }

@@ -9,8 +9,8 @@
 
 namespace rs {
 
-// A pixel record's bytes, as the per-pixel loop writes its fields (tiler.h): two 8-byte
-// words and two bytes, built in registers.
+// A pixel record's bytes, as the per-pixel loop writes its fields (tiler.h): four int32
+// and two bytes, built in registers (pixelRecords).
 static_assert(offsetof(PixelRecord, x) == 0 && offsetof(PixelRecord, y) == 2 && offsetof(PixelRecord, oldColor) == 4 &&
               offsetof(PixelRecord, newColor) == 7 && offsetof(PixelRecord, flags) == 10 &&
               offsetof(PixelRecord, depth24) == 11 && offsetof(PixelRecord, oldDepth24) == 14 &&
@@ -31,7 +31,6 @@ constexpr int kBlocks = (kColumns + 7) / 8;
 
 // What one group of eight pixels found, lane by lane, for their records.
 struct Group {
-    alignas(32) std::int32_t depth[8], old[8];  // the fragment's depth, what the buffer held
     alignas(32) std::int32_t column[8], row[8];  // the texel read (decal, modulated)
     alignas(32) float side[kBlocks * 8][8];     // the fragment records' columns
 };
@@ -49,6 +48,7 @@ RS_AVX2 void valuesOf(const RecordedSpan& r, const Lanes& l, __m256d wlo, __m256
     }
 }
 
+// Row i of a transposed block, where pixel i is in the group (i < m).
 RS_AVX2 void putRow(std::byte* to, std::size_t stride, int m, int i, __m256 row) {
     if (i < m) _mm256_storeu_ps(reinterpret_cast<float*>(to + std::size_t(i) * stride), row);
 }
@@ -111,12 +111,10 @@ RS_AVX2 void putRecord(std::byte* to, __m128i body, int last) {
 // and blue, the flags and the depth's low byte; the rest of the depth and the old depth's
 // low two bytes) and the old depth's last byte, then each pixel's 16 bytes and 2 in order.
 RS_AVX2 void pixelRecords(const RecordedSpan& r, const Lanes& l, __m256i pass, __m256i before, __m256i rgb,
-                          const Group& g, bool depths, int m, PixelRecord* records) {
+                          __m256i depth, __m256i stored, bool depths, int m, PixelRecord* records) {
     const __m256i byte = _mm256_set1_epi32(0xff), twoBytes = _mm256_set1_epi32(0xffff);
     const __m256i now = _mm256_blendv_epi8(before, rgb, pass);  // the old color where the test failed
     const __m256i flags = _mm256_and_si256(pass, _mm256_set1_epi32(kPixelWritten | (depths ? kDepthWritten : 0)));
-    const __m256i depth = _mm256_load_si256(reinterpret_cast<const __m256i*>(g.depth));
-    const __m256i stored = _mm256_load_si256(reinterpret_cast<const __m256i*>(g.old));
     const __m256i w0 = _mm256_or_si256(_mm256_and_si256(_mm256_add_epi32(_mm256_set1_epi32(r.x0), l.k), twoBytes),
                                        _mm256_set1_epi32(int(std::uint32_t(std::uint16_t(r.y)) << 16)));
     const __m256i w1 = _mm256_or_si256(before, _mm256_slli_epi32(now, 24));
@@ -229,8 +227,6 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
         const int m = std::min(8, kEnd - k0);
         __m256i depth, old;
         const __m256i pass = depthTest(in, l, stored ? stored + k0 : nullptr, depth, old);
-        _mm256_store_si256(reinterpret_cast<__m256i*>(g.depth), depth);
-        _mm256_store_si256(reinterpret_cast<__m256i*>(g.old), old);
         const int passed = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
         std::uint8_t* p = pixels ? pixels + 3 * k0 : nullptr;
         __m256i before = _mm256_setzero_si256(), rgb = _mm256_setzero_si256();
@@ -294,7 +290,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
             if (passed) writePixels(p, rgb, pass, passed, k0, r.count, roomAfter);
             if constexpr (Sides) colorPart<K>(r, kc, texel, g);
         }
-        pixelRecords(r, l, pass, before, rgb, g, stored != nullptr, m, records + (k0 - kBegin));
+        pixelRecords(r, l, pass, before, rgb, depth, old, stored != nullptr, m, records + (k0 - kBegin));
         if constexpr (Sides) fragmentRecords(g, m, sides + std::size_t(k0 - kBegin) * sideBytes, sideBytes);
     }
 }

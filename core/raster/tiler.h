@@ -49,6 +49,7 @@ namespace rs {
 struct TilerScratch {
     PolygonEdges edges;
     std::vector<Values> values;  // each corner's values, ready to lerp (times q)
+    std::vector<double> invHeights;  // each edge's inverseHeight, where the lerps along the edges run
 };
 
 namespace tiler {
@@ -60,10 +61,11 @@ struct EdgePoint {
     Values value{Values::Unset{}};  // lerp(lower end, upper end, f)
 };
 
-// (Into e: its value set is written in place, the layout's numbers only.)
+// (Into e: its value set is written in place, the layout's numbers only; scratch.invHeights
+// holds each edge's inverseHeight.)
 inline void edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys,
                       const ValueLayout& layout, EdgePoint& e) {
-    e.crossing = crossEdge(scratch.edges, edge, ys);
+    e.crossing = crossEdge(scratch.edges, edge, ys, scratch.invHeights[std::size_t(edge)]);
     double xlower = polygon.corners[e.crossing.lower].screen.x;
     double xupper = polygon.corners[e.crossing.upper].screen.x;
     e.x = xlower + (xupper - xlower) * e.crossing.f;
@@ -323,6 +325,10 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     }
     if constexpr (!Sink::records)
         if (kernelOnly && fillWalkingEdges(polygon, s, plan, planes, zPlane, edges, span, fb)) return;
+    if (!planes.valid || Sink::records) {  // (the lerps along the edges run: edgePoint)
+        scratch.invHeights.resize(edges.edges.size());
+        for (std::size_t i = 0; i < edges.edges.size(); ++i) scratch.invHeights[i] = inverseHeight(edges.edges[i]);
+    }
     for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
         // Find xleft and xright, and the values where the edges cross the line.
         span.ends = findSpan(edges, fb.width());

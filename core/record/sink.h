@@ -23,7 +23,7 @@
 // (pixelSlots(n), and sideSlots(n) in a stage that keeps fragment records), writes them
 // (raster/span_recorded.h) and hands them over together (pixels(n)). The places are one
 // after the other, with kRunSlack bytes of room after the last of each: the tiler writes
-// a record with wide stores that may run that far past its end.
+// a fragment record with wide stores that may run that far past its end.
 #pragma once
 
 #include <cstddef>
