@@ -189,13 +189,12 @@ RS_AVX2 void constantColorPart(const RecordedSpan& r, Group& g) {
 }
 
 template <RecordedSpan::Kind K>
-RS_AVX2 void colorPart(const RecordedSpan& r, const __m256 kc[3], const __m256i texel[3], Group& g) {
+RS_AVX2 void colorPart(const RecordedSpan& r, const __m256 kc[3], const __m256 texture[3], Group& g) {
     const int n = r.numbers;
     for (int c = 0; c < 3; ++c) {
         if (kKernelColor<K>) _mm256_store_ps(g.side[n + c], kc[c]);
         if (specularCarried<K>(r)) _mm256_store_ps(g.side[n + 3 + c], _mm256_load_ps(g.side[r.specularAt + c]));
-        // texelColor: each byte / 255, as kByteToUnit holds it
-        if (kTextured<K>) _mm256_store_ps(g.side[n + 6 + c], _mm256_div_ps(_mm256_cvtepi32_ps(texel[c]), _mm256_set1_ps(255.0f)));
+        if (kTextured<K>) _mm256_store_ps(g.side[n + 6 + c], texture[c]);
     }
     if (kTextured<K>) {
         const __m256i low = _mm256_set1_epi32(0xffff);
@@ -250,6 +249,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
             // The texels (every pixel's: the fragment step runs whether or not the depth
             // test passed), each channel's bytes as int32.
             __m256i texel[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()};
+            __m256 texture[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
             if constexpr (textured) {
                 texelsAt(r.textured, s, t, l.valid, (1 << m) - 1, g.column, g.row);
                 // (each texel's three bytes as one int32, put into the register lane by
@@ -268,6 +268,10 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 const __m256i byte = _mm256_set1_epi32(0xff);
                 for (int c = 0; c < 3; ++c) texel[c] = _mm256_and_si256(_mm256_srli_epi32(bytes, 8 * c), byte);
                 rgb = bytes;  // decal: the texel's bytes are the pixel's
+                // texelColor: each byte / 255, as kByteToUnit holds it (divided once, for
+                // the color and the record: the divider is what the group waits on)
+                if (K == RecordedSpan::modulated || Sides)
+                    for (int c = 0; c < 3; ++c) texture[c] = _mm256_div_ps(_mm256_cvtepi32_ps(texel[c]), _mm256_set1_ps(255.0f));
             }
             if constexpr (K == RecordedSpan::oneColor) {
                 rgb = flat;
@@ -278,7 +282,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 // part kept apart, the sum at most 1 (fragment()'s order).
                 __m256i channel[3];
                 for (int c = 0; c < 3; ++c) {
-                    __m256 color = _mm256_mul_ps(_mm256_div_ps(_mm256_cvtepi32_ps(texel[c]), _mm256_set1_ps(255.0f)), kc[c]);
+                    __m256 color = _mm256_mul_ps(texture[c], kc[c]);
                     if (r.splitSpecular) {
                         __m256 specular = carried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
                         color = _mm256_min_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(color, specular));
@@ -288,7 +292,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 rgb = packed(channel[0], channel[1], channel[2]);
             }
             if (passed) writePixels(p, rgb, pass, passed, k0, r.count, roomAfter);
-            if constexpr (Sides) colorPart<K>(r, kc, texel, g);
+            if constexpr (Sides) colorPart<K>(r, kc, texture, g);
         }
         pixelRecords(r, l, pass, before, rgb, depth, old, stored != nullptr, m, records + (k0 - kBegin));
         if constexpr (Sides) fragmentRecords(g, m, sides + std::size_t(k0 - kBegin) * sideBytes, sideBytes);
