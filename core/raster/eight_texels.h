@@ -116,6 +116,18 @@ RS_AVX2 const std::uint8_t* texelAt(const Texture& t, std::int32_t column, std::
            3 * (std::size_t(row) * std::size_t(t.columns) + std::size_t(column));
 }
 
+// texelColor at the eight pixels, one channel: each byte / 255 (kByteToUnit's quotient).
+RS_AVX2 __m256 texelUnit(__m256i bytes) { return _mm256_div_ps(_mm256_cvtepi32_ps(bytes), _mm256_set1_ps(255.0f)); }
+
+// A modulated face's color, one channel, as fragment() finds it: texture(s, t) times the
+// kernel's color c, plus the specular part kept apart (splitSpecular) with the sum at most 1
+// (glm::min(x, 1) is 1 < x ? 1 : x, _mm256_min_ps(1, x)); its bytes.
+RS_AVX2 __m256i modulatedBytes(__m256 texture, __m256 c, bool splitSpecular, __m256 specular) {
+    __m256 color = _mm256_mul_ps(texture, c);
+    if (splitSpecular) color = _mm256_min_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(color, specular));
+    return bytesOf(color);
+}
+
 #undef RS_AVX2
 
 }  // namespace rs::eight

@@ -268,26 +268,19 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 const __m256i byte = _mm256_set1_epi32(0xff);
                 for (int c = 0; c < 3; ++c) texel[c] = _mm256_and_si256(_mm256_srli_epi32(bytes, 8 * c), byte);
                 rgb = bytes;  // decal: the texel's bytes are the pixel's
-                // texelColor: each byte / 255, as kByteToUnit holds it (divided once, for
-                // the color and the record: the divider is what the group waits on)
+                // texelColor (divided once, for the color and the record)
                 if (K == RecordedSpan::modulated || Sides)
-                    for (int c = 0; c < 3; ++c) texture[c] = _mm256_div_ps(_mm256_cvtepi32_ps(texel[c]), _mm256_set1_ps(255.0f));
+                    for (int c = 0; c < 3; ++c) texture[c] = texelUnit(texel[c]);
             }
             if constexpr (K == RecordedSpan::oneColor) {
                 rgb = flat;
             } else if constexpr (K == RecordedSpan::gouraud) {
                 rgb = packed(bytesOf(kc[0]), bytesOf(kc[1]), bytesOf(kc[2]));
             } else if constexpr (K == RecordedSpan::modulated) {
-                // texelColor (each byte / 255) times the kernel's color, plus the specular
-                // part kept apart, the sum at most 1 (fragment()'s order).
                 __m256i channel[3];
                 for (int c = 0; c < 3; ++c) {
-                    __m256 color = _mm256_mul_ps(texture[c], kc[c]);
-                    if (r.splitSpecular) {
-                        __m256 specular = carried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
-                        color = _mm256_min_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(color, specular));
-                    }
-                    channel[c] = bytesOf(color);
+                    const __m256 specular = carried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
+                    channel[c] = modulatedBytes(texture[c], kc[c], r.splitSpecular, specular);
                 }
                 rgb = packed(channel[0], channel[1], channel[2]);
             }

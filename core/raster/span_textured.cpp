@@ -13,9 +13,9 @@ using namespace eight;
 
 #define RS_AVX2 __attribute__((target("avx2"), always_inline)) inline
 
-// Modulate: texelColor (each byte / 255) times the kernel's color, plus the specular part
-// kept apart (0 where the pass does not carry it) and the sum at most 1 (glm::min(x, 1) is
-// 1 < x ? 1 : x, _mm256_min_ps(1, x)); each channel's byte, packed a pixel to an int32.
+// Modulate (modulatedBytes, eight_texels.h): the texel times the kernel's color, plus the
+// specular part kept apart (0 where the pass does not carry it); each channel's byte,
+// packed a pixel to an int32.
 RS_AVX2 __m256i modulated(const TexturedSpan& t, const SpanInput& in, const eight::Lanes& l, __m256d wlo,
                           __m256d whi, const std::int32_t column[8], const std::int32_t row[8], int passed) {
     alignas(32) std::int32_t bytes[3][8] = {};
@@ -27,19 +27,14 @@ RS_AVX2 __m256i modulated(const TexturedSpan& t, const SpanInput& in, const eigh
     const __m256 kw = eight::kernelW(in, l);
     __m256i channel[3];
     for (int c = 0; c < 3; ++c) {
-        __m256 texel = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_load_si256(reinterpret_cast<const __m256i*>(bytes[c]))),
-                                     _mm256_set1_ps(255.0f));
-        __m256 color = _mm256_mul_ps(texel, eight::kernelColor(in, l, kw, c));
-        if (t.splitSpecular) {
-            __m256 specular = _mm256_setzero_ps();
-            if (t.hasSpecular) {
-                const __m256d base = _mm256_set1_pd(t.specular0[c]), step = _mm256_set1_pd(t.specularInc[c]);
-                specular = eight::toFloat(_mm256_mul_pd(eight::stepped(base, step, l.lo), wlo),
-                                          _mm256_mul_pd(eight::stepped(base, step, l.hi), whi));
-            }
-            color = _mm256_min_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(color, specular));
+        __m256 texel = texelUnit(_mm256_load_si256(reinterpret_cast<const __m256i*>(bytes[c])));
+        __m256 specular = _mm256_setzero_ps();
+        if (t.splitSpecular && t.hasSpecular) {
+            const __m256d base = _mm256_set1_pd(t.specular0[c]), step = _mm256_set1_pd(t.specularInc[c]);
+            specular = eight::toFloat(_mm256_mul_pd(eight::stepped(base, step, l.lo), wlo),
+                                      _mm256_mul_pd(eight::stepped(base, step, l.hi), whi));
         }
-        channel[c] = eight::bytesOf(color);
+        channel[c] = modulatedBytes(texel, eight::kernelColor(in, l, kw, c), t.splitSpecular, specular);
     }
     return eight::packed(channel[0], channel[1], channel[2]);
 }

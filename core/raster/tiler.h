@@ -325,7 +325,10 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     }
     if constexpr (!Sink::records)
         if (kernelOnly && fillWalkingEdges(polygon, s, plan, planes, zPlane, edges, span, fb)) return;
-    if (!planes.valid || Sink::records) {  // (the lerps along the edges run: edgePoint)
+    // The lerps along the edges (edgePoint): the values themselves in the textbook
+    // convention (or where the planes are degenerate), and what a recording shows.
+    const bool alongEdges = !planes.valid || Sink::records;
+    if (alongEdges) {
         scratch.invHeights.resize(edges.edges.size());
         for (std::size_t i = 0; i < edges.edges.size(); ++i) scratch.invHeights[i] = inverseHeight(edges.edges[i]);
     }
@@ -334,9 +337,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         span.ends = findSpan(edges, fb.width());
         span.g = span.dg = 0;
         if (span.ends.xleft > span.ends.xright) continue;
-        // The lerps along the edges: what a recording shows, and the values themselves
-        // in the textbook convention (or for a polygon whose planes are degenerate).
-        if (!planes.valid || Sink::records) {
+        if (alongEdges) {
             edgePoint(polygon, scratch, span.ends.leftEdge, ys, layout, left);
             edgePoint(polygon, scratch, span.ends.rightEdge, ys, layout, right);
             // Where c starts and how it steps: textbook, colorleft at xleft and colorinc

@@ -22,8 +22,8 @@
 // (pixelsBeforeCheckpoint), takes the places for up to that many records at once
 // (pixelSlots(n), and sideSlots(n) in a stage that keeps fragment records), writes them
 // (raster/span_recorded.h) and hands them over together (pixels(n)). The places are one
-// after the other, with kRunSlack bytes of room after the last of each: the tiler writes
-// a fragment record with wide stores that may run that far past its end.
+// after the other, and the fragment records' have kRunSlack bytes of room after the last:
+// the tiler writes a fragment record with wide stores that may run that far past its end.
 #pragma once
 
 #include <cstddef>
@@ -34,8 +34,8 @@
 
 namespace rs {
 
-// The bytes after a run's last pixel record, and after its last fragment record, that the
-// tiler may write over (and the next record then writes again).
+// The bytes after a run's last fragment record that the tiler may write over (and the next
+// record then writes again).
 inline constexpr std::size_t kRunSlack = 32;
 
 // The unrounded values behind a PixelRecord (for `explain`; not kept in timelines).

@@ -101,12 +101,11 @@ public:
     // bytes, one after the other), then the commit of all n. A run never passes a
     // checkpoint: pixelsBeforeCheckpoint() says how many pixels may come before the next
     // (the checkpoint is taken just after the last of them, as commitPixel takes it).
-    // (Each with room for kRunSlack bytes more, sink.h.)
     PixelRecord* nextPixels(std::size_t n) {
-        const std::size_t slack = (kRunSlack + sizeof(PixelRecord) - 1) / sizeof(PixelRecord);
-        while (pixelCount_ + n + slack > pixels_.size()) growPixels();
+        while (pixelCount_ + n > pixels_.size()) growPixels();
         return &pixels_[pixelCount_];
     }
+    // (With room for kRunSlack bytes more, sink.h.)
     std::byte* nextSides(std::size_t n) {
         while (sideCount_ + n * stageSideBytes_ + kRunSlack > sides_.size()) growSides();
         return sides_.data() + sideCount_;
