@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "core/pipeline/pipeline.h"
 #include "core/texture/procedural.h"
@@ -76,10 +77,10 @@ TEST(Stepping, TiltedSixtyDegreesHyperbolicFollowsTheFormula) {
     Scene h = tilted(TextureStepping::hyperbolic);
     h.convention = Convention::textbook;
     Timeline t = record(h);
-    const ScanlineRecord* line = nullptr;
+    std::optional<ScanlineRecord> line;
     for (const ScanlineRecord& s : t.scanlines())
-        if (s.ys == 60) line = &s;
-    ASSERT_TRUE(line);
+        if (s.ys == 60) line = s;
+    ASSERT_TRUE(line.has_value());
     const PolygonRecord& p = t.polygons()[0];
     ASSERT_TRUE(p.textured);
     int middle = line->xleft;  // the pixel whose center is nearest f = 1/2

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <optional>
 #include <random>
 
 #include "core/pipeline/pipeline.h"
@@ -32,10 +33,10 @@ std::map<std::pair<int, int>, int> writesPerPixel(const Timeline& t) {
     return writes;
 }
 
-const ScanlineRecord* scanlineAt(const Timeline& t, int ys) {
+std::optional<ScanlineRecord> scanlineAt(const Timeline& t, int ys) {
     for (const ScanlineRecord& s : t.scanlines())
-        if (s.ys == ys) return &s;
-    return nullptr;
+        if (s.ys == ys) return s;
+    return std::nullopt;
 }
 
 // assets/scenes/tiler-quad.json: v0 (12.5, 6.25) red, v1 (52.75, 14.5) green,
@@ -52,8 +53,8 @@ TEST(Tiler, NotesQuadrilateralScanLineByHand) {
     scene.screenPolygons.push_back({{{12.5f, 6.25f}, {52.75f, 14.5f}, {44.25f, 40.5f}, {8.75f, 30.0f}},
                                     {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}}});
     Timeline t = record(scene);
-    const ScanlineRecord* s = scanlineAt(t, 20);
-    ASSERT_NE(s, nullptr);
+    std::optional<ScanlineRecord> s = scanlineAt(t, 20);
+    ASSERT_TRUE(s.has_value());
     EXPECT_NEAR(s->fleft, 0.6f, 1e-6);
     EXPECT_NEAR(s->fright, 6.0f / 26.0f, 1e-6);
     EXPECT_NEAR(s->xl, 10.25f, 1e-5);

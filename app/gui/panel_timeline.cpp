@@ -39,7 +39,7 @@ void whereWeAre(const Session& session) {
     }
     if (info.polygon >= 0) ImGui::Text("polygon record %d (of %zu, from 0)", info.polygon, t.polygons().size());
     if (info.scanline >= 0 && info.kind != StepKind::polygon)  // (a polygon's own step has none yet)
-        ImGui::Text("scan line ys = %d", t.scanlines()[info.scanline].ys);
+        ImGui::Text("scan line ys = %d", t.scanlines().head(std::size_t(info.scanline)).ys);
     if (info.pixel >= 0) {
         const PixelRecord& p = t.pixels()[info.pixel];
         ImGui::Text("pixel (%d, %d)", p.x, p.y);

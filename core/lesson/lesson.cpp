@@ -150,7 +150,7 @@ std::int64_t resolveStep(const Timeline& t, const std::string& at) {
             return step + 1 < t.stepCount() && t.at(step + 1).stage == info.stage ? step + 1 : step;
         if (p.word == "polygon" && info.kind == StepKind::polygon && info.polygon == p.numbers[0]) return step;
         if (p.word == "scanline" && info.kind == StepKind::scanline && info.polygon == p.numbers[0] &&
-            t.scanlines()[std::size_t(info.scanline)].ys == p.numbers[1])
+            t.scanlines().head(std::size_t(info.scanline)).ys == p.numbers[1])
             return step;
         if (p.word == "pixel" && info.kind == StepKind::pixel && info.stage >= 0 &&
             t.stages()[std::size_t(info.stage)].role == Role::image) {

@@ -46,11 +46,14 @@ SteppingError steppingError(const Scene& scene) {
     const Texture& tex = scene.textures[0];
     double sum = 0;
     Timeline t = record(scene);
+    ScanlineRecord line;  // (the current pixel's, unpacked once a line)
+    int lineIndex = -1;
     for (std::int64_t step = 0; step < t.stepCount(); ++step) {
         StepInfo info = t.at(step);
         if (info.kind != StepKind::pixel) continue;
         const PixelRecord& px = t.pixels()[info.pixel];
-        glm::vec2 read = spanTexcoordAt(t.polygons()[info.polygon], t.scanlines()[info.scanline], px.x);
+        if (info.scanline != lineIndex) line = t.scanlines()[std::size_t(lineIndex = info.scanline)];
+        glm::vec2 read = spanTexcoordAt(t.polygons()[info.polygon], line, px.x);
         // The ray through the pixel's center, and where it meets the face's plane.
         double nx = (px.x + 0.5) / scene.width * 2 - 1, ny = (px.y + 0.5) / scene.height * 2 - 1;
         glm::dvec3 d(nx * tanHalf * aspect, ny * tanHalf, -1);

@@ -328,7 +328,8 @@ RunCounts countRun(const Scene& scene) {
     RunCounts c = sink.counts;
     addPixelsWritten(sink.writes, c.fills);
     std::int64_t events = c.steps - c.fills.pixelRecords;
-    c.bytes = Timeline::bytesFor(events, c.vertices, c.projections, c.polygons, c.scanlines, c.fills.pixelRecords, c.sideBytes, targets);
+    c.bytes = Timeline::bytesFor(events, c.vertices, c.projections, c.polygons, c.scanlines, c.scanlineNumberBytes,
+                                 c.fills.pixelRecords, c.sideBytes, targets);
     return c;
 }
 

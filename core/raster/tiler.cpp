@@ -42,8 +42,8 @@ PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& ed
 }
 
 
-void scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
-                    ScanlineRecord& r) {
+void scanlineHead(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
+                  ScanlineHead& r) {
     r.ys = ys;
     r.xleft = span.ends.xleft;
     r.xright = span.ends.xright;
@@ -57,11 +57,21 @@ void scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgeP
     r.rightUpper = right.crossing.upper;
     r.fleft = float(left.crossing.f);
     r.fright = float(right.crossing.f);
-    Values l = divided(left.value, layout), rr = divided(right.value, layout);
-    r.colorleft = glm::vec3(l.vec3(layout, Slot::color));
-    r.colorright = glm::vec3(rr.vec3(layout, Slot::color));
+    // colorleft and colorright: the color's numbers where the line crosses the edges,
+    // divided by their q as divided() divides them (values.h), in locals first (a record's
+    // fields are only written).
+    glm::vec3 colorleft(0), colorright(0);
+    if (const int o = layout.offset[int(Slot::color)]; o >= 0) {
+        const double wl = 1.0 / left.value.q, wr = 1.0 / right.value.q;
+        for (int c = 0; c < 3; ++c) {
+            colorleft[c] = float(left.value.a[std::size_t(o + c)] * wl);
+            colorright[c] = float(right.value.a[std::size_t(o + c)] * wr);
+        }
+    }
+    r.colorleft = colorleft;
+    r.colorright = colorright;
     r.colorinc = span.ends.xright > span.ends.xleft
-                     ? (r.colorright - r.colorleft) / float(span.ends.xright - span.ends.xleft)
+                     ? (colorright - colorleft) / float(span.ends.xright - span.ends.xleft)
                      : glm::vec3(0);
     r.qleft = float(left.value.q);
     r.qright = float(right.value.q);
@@ -72,13 +82,29 @@ void scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgeP
     r.g0 = float(span.g);
     r.ginc = float(span.dg);
     r.layout = layout;
-    // (start and inc: only the layout's numbers, the rest are never read)
-    r.start.z = span.start.z, r.start.q = span.start.q;
-    r.inc.z = span.inc.z, r.inc.q = span.inc.q;
-    std::copy_n(span.start.a.begin(), layout.count, r.start.a.begin());
-    std::copy_n(span.inc.a.begin(), layout.count, r.inc.a.begin());
-    r.left.set(l, layout);
-    r.right.set(rr, layout);
+}
+
+void packScanlineNumbers(const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
+                         std::byte* to) {
+    const int n = layout.count;
+    for (const Values* v : {&span.start, &span.inc}) {
+        to = put(to, v->z);
+        to = put(to, v->q);
+        for (int i = 0; i < n; ++i) to = put(to, v->a[std::size_t(i)]);
+    }
+    // left and right divided by their q, as divided() divides them (values.h)
+    for (const EdgePoint* e : {&left, &right}) {
+        const double w = 1.0 / e->value.q;
+        for (int i = 0; i < n; ++i) to = put(to, float(e->value.a[std::size_t(i)] * w));
+    }
+}
+
+void scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
+                    ScanlineRecord& r) {
+    scanlineHead(ys, span, left, right, layout, r);
+    std::array<std::byte, kMaxScanlineNumberBytes> numbers;
+    packScanlineNumbers(span, left, right, layout, numbers.data());
+    unpackScanlineNumbers(numbers.data(), r);
 }
 
 std::byte* packValuesOfOtherLayout(const TilerSettings& s, const FragmentIn& in, std::byte* to) {

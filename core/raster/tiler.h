@@ -213,9 +213,19 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, Recor
 }
 
 // A scan line's record: where it crosses the edges, the lerps there and how its span steps.
-// (Written in place: the sink's slot for it, r.)
+// Its head (written in place: the sink's slot for it, r), and its value set packed
+// (record/records.h, scanlineNumberBytes(layout) bytes at `to`), as a timeline keeps them;
+// or the whole record, for the sinks that take it whole.
+void scanlineHead(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
+                  ScanlineHead& r);
+void packScanlineNumbers(const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
+                         std::byte* to);
 void scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
                     ScanlineRecord& r);
+
+// A sink that keeps scan line records packed (record/sink.h: the Recorder).
+template <class Sink>
+concept SinkPacksScanlines = Sink::packsScanlines;
 
 PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges, const TilerSettings& s);
 
@@ -357,7 +367,12 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             }
             kernelInput(span.start, span.inc, layout, span.kernel);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
-            if constexpr (Sink::records) {
+            if constexpr (SinkPacksScanlines<Sink>) {
+                const PackedScanline slot = sink.scanlineSlot(scanlineNumberBytes(layout));
+                scanlineHead(ys, span, left, right, layout, *slot.head);
+                packScanlineNumbers(span, left, right, layout, slot.numbers);
+                sink.scanline();
+            } else if constexpr (Sink::records) {
                 ScanlineRecord& r = sink.scanlineSlot();
                 scanlineRecord(ys, span, left, right, layout, r);
                 sink.scanline(r);

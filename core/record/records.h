@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <glm/glm.hpp>
 #include <glm/gtc/type_precision.hpp>
@@ -157,7 +158,8 @@ struct PolygonRecord {
 };
 
 // A scan line begins: find xleft and xright, then colorleft and colorright (or mleft, mright).
-struct ScanlineRecord {
+// Its head is every number but the value set's (ScanlineRecord adds those).
+struct ScanlineHead {
     int ys = 0;              // the scan line (pixel row, window y); its center is ys + 0.5
     int xleft = 0;           // first pixel filled
     int xright = -1;         // last pixel filled (xright < xleft: none)
@@ -176,18 +178,54 @@ struct ScanlineRecord {
     float qleft = 1, qright = 1;  // 1/w where the line crosses the left and right edges
     glm::vec3 cq0{0}, cqinc{0};
     float g0 = 0, ginc = 0;  // the fraction across the span at xleft, and per pixel
-    // Every slot the span carries (math/values.h), as the tiler steps it: the values times
-    // 1/w at pixel xleft and their change per pixel, in double (start, inc; z and q with
-    // them), and the values themselves where the line crosses the left and right edges
-    // (left, right, in float). spanValuesAt() (trace/span_values.h) gives any pixel's, to
-    // the last bit of what the fragment step got; the normal mleft, (s, t) stleft, the
-    // specular part, P's light clip coordinates are slots of these.
-    // (start and inc hold numbers only for the layout's slots: a record is written per scan
-    // line, and the rest are never read.)
-    ValueLayout layout;
-    Values start{Values::Unset{}}, inc{Values::Unset{}};
+    ValueLayout layout;      // the slots the span carries (math/values.h)
+};
+
+struct ScanlineRecord : ScanlineHead {
+    // Every slot the span carries, as the tiler steps it: the values times 1/w at pixel
+    // xleft and their change per pixel, in double (start, inc; z and q with them), and the
+    // values themselves where the line crosses the left and right edges (left, right, in
+    // float). spanValuesAt() (trace/span_values.h) gives any pixel's, to the last bit of
+    // what the fragment step got; the normal mleft, (s, t) stleft, the specular part, P's
+    // light clip coordinates are slots of these. Only the layout's numbers are set (the
+    // rest read as 0).
+    Values start, inc;
     SlotValues left, right;
 };
+
+// A scan line's value set packed to its layout's numbers, as a timeline keeps it (a
+// Gouraud line's 104 bytes, where the whole arrays take 608): start's z, q and numbers,
+// inc's the same (double), then left's numbers and right's (float).
+constexpr std::size_t scanlineNumberBytes(const ValueLayout& layout) {
+    return 2 * (2 + std::size_t(layout.count)) * sizeof(double) + 2 * std::size_t(layout.count) * sizeof(float);
+}
+inline constexpr std::size_t kMaxScanlineNumberBytes = 2 * (2 + std::size_t(kMaxSlotNumbers)) * sizeof(double) +
+                                                       2 * std::size_t(kMaxSlotNumbers) * sizeof(float);
+
+// The packed numbers into a record's value set (the rest of its arrays: 0).
+inline void unpackScanlineNumbers(const std::byte* in, ScanlineRecord& r) {
+    const std::size_t n = std::size_t(r.layout.count), rest = std::size_t(kMaxSlotNumbers) - n;
+    auto take = [&](void* to, std::size_t bytes) {
+        std::memcpy(to, in, bytes);
+        in += bytes;
+    };
+    for (Values* v : {&r.start, &r.inc}) {
+        take(&v->z, sizeof(double)), take(&v->q, sizeof(double)), take(v->a.data(), n * sizeof(double));
+        std::fill_n(v->a.data() + n, rest, 0.0);
+    }
+    for (SlotValues* v : {&r.left, &r.right}) {
+        take(v->a.data(), n * sizeof(float));
+        std::fill_n(v->a.data() + n, rest, 0.0f);
+    }
+}
+
+// The record back from its head and its packed numbers.
+inline ScanlineRecord unpackScanline(const ScanlineHead& head, const std::byte* numbers) {
+    ScanlineRecord r;
+    static_cast<ScanlineHead&>(r) = head;
+    unpackScanlineNumbers(numbers, r);
+    return r;
+}
 
 constexpr std::uint8_t kPixelWritten = 1;  // the depth test passed (or there was none)
 constexpr std::uint8_t kDepthWritten = 2;  // the depth buffer took the fragment's depth

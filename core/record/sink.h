@@ -17,6 +17,11 @@
 // kMaxFragmentBytes at most); then pixel() hands both over, with a PixelDetail (the same
 // values at full precision, for `explain`).
 //
+// A sink may keep scan line records packed (the Recorder: `packsScanlines` true): then
+// scanlineSlot(numberBytes) gives a place for the record's head and one for its value set,
+// packed to the layout's numbers (records.h, scanlineNumberBytes), and scanline() hands
+// them over.
+//
 // A sink may take a scan line's pixels a run at a time (the Recorder: `runs` true): then
 // the tiler asks how many pixels may come before its next checkpoint
 // (pixelsBeforeCheckpoint), takes the places for up to that many records at once
@@ -45,6 +50,12 @@ struct PixelDetail {
     glm::vec3 color{0};    // the pixel's color before rounding
     glm::vec3 eye{0};      // the interpolated eye-space position (Phong)
     double depth = 0;      // window depth 0..1
+};
+
+// Where a packed scan line record goes: its head, and its value set's numbers.
+struct PackedScanline {
+    ScanlineHead* head;
+    std::byte* numbers;
 };
 
 struct NullSink {

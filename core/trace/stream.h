@@ -116,6 +116,7 @@ private:
 // What a whole run would record, counted and not kept.
 struct RunCounts {
     std::int64_t steps = 0, vertices = 0, projections = 0, polygons = 0, scanlines = 0, sideBytes = 0;  // (sideBytes: the packed fragment records)
+    std::int64_t scanlineNumberBytes = 0;  // the scan line records' value sets, packed (records.h)
     FillCounts fills;  // of the image (target 0)
     // The memory a Timeline of this run takes, in bytes, as timelineBytes() counts it.
     std::int64_t bytes = 0;
@@ -145,7 +146,10 @@ struct CountSink {
     void projection(const ProjectionRecord&) { ++counts.steps, ++counts.projections; }
     void polygon(const PolygonRecord&) { ++counts.steps, ++counts.polygons; }
     ScanlineRecord& scanlineSlot() { return line; }
-    void scanline(const ScanlineRecord&) { ++counts.steps, ++counts.scanlines; }
+    void scanline(const ScanlineRecord& r) {
+        ++counts.steps, ++counts.scanlines;
+        counts.scanlineNumberBytes += std::int64_t(scanlineNumberBytes(r.layout));
+    }
     PixelRecord& pixelSlot() { return slot; }
     std::byte* sideSlot() { return sideBytes.data(); }
     void pixel(const PixelRecord& r, const PixelDetail&) {

@@ -17,6 +17,7 @@ void Timeline::reset(const std::vector<Framebuffer>& cleared) {
     projections_.clear();
     polygons_.clear();
     scanlineCount_ = 0;
+    scanlineNumberCount_ = 0;
     pixelCount_ = 0;
     sideCount_ = 0;
     stepCount_ = 0;
@@ -73,18 +74,20 @@ std::int64_t Timeline::bytes() const {
                                   events_.capacity() * sizeof(Event) + vertices_.capacity() * sizeof(VertexRecord) +
                                   projections_.capacity() * sizeof(ProjectionRecord) +
                                   polygons_.capacity() * sizeof(PolygonRecord) +
-                                  scanlines_.size() * sizeof(ScanlineRecord));
+                                  scanlineHeads_.size() * sizeof(ScanlineHead) +
+                                  scanlineNumbersAt_.size() * sizeof(std::size_t) + scanlineNumbers_.size());
     for (const Target& t : targets_)
         for (const Framebuffer& f : t.frames) b += std::int64_t(f.color.rgb.capacity() + f.depth.capacity() * 4);
     return b;
 }
 
 std::int64_t Timeline::bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t projections, std::int64_t polygons,
-                                std::int64_t scanlines, std::int64_t pixels, std::int64_t sideBytes,
-                                const std::vector<Framebuffer>& targets) {
+                                std::int64_t scanlines, std::int64_t scanlineNumberBytes, std::int64_t pixels,
+                                std::int64_t sideBytes, const std::vector<Framebuffer>& targets) {
     std::int64_t b = events * std::int64_t(sizeof(Event)) + vertices * std::int64_t(sizeof(VertexRecord)) +
                      projections * std::int64_t(sizeof(ProjectionRecord)) +
-                     polygons * std::int64_t(sizeof(PolygonRecord)) + scanlines * std::int64_t(sizeof(ScanlineRecord)) +
+                     polygons * std::int64_t(sizeof(PolygonRecord)) +
+                     scanlines * std::int64_t(sizeof(ScanlineHead) + sizeof(std::size_t)) + scanlineNumberBytes +
                      pixels * std::int64_t(sizeof(PixelRecord)) + sideBytes;
     // A checkpoint per image's worth of pixel records (at most: assuming they all hit one target).
     for (const Framebuffer& f : targets) {
@@ -134,18 +137,28 @@ void Timeline::addPolygon(const PolygonRecord& r) {
 }
 
 // (Scan-line records are kept from recording to recording, as pixel records are, and
-// written over: scanlineRecord sets every field a reader reads.)
-ScanlineRecord& Timeline::nextScanline() {
+// written over: scanlineHead and packScanlineNumbers set every number a reader reads.)
+PackedScanline Timeline::nextScanline(std::size_t numberBytes) {
     roomForEvent();
-    if (scanlineCount_ == scanlines_.size()) {
-        std::size_t more = std::max<std::size_t>(scanlines_.size(), 1024);
-        ensureRoom(std::int64_t(more * sizeof(ScanlineRecord)));
-        scanlines_.resize(scanlines_.size() + more);
+    if (scanlineCount_ == scanlineHeads_.size()) {
+        std::size_t more = std::max<std::size_t>(scanlineHeads_.size(), 1024);
+        ensureRoom(std::int64_t(more * (sizeof(ScanlineHead) + sizeof(std::size_t))));
+        scanlineHeads_.resize(scanlineHeads_.size() + more);
+        scanlineNumbersAt_.resize(scanlineHeads_.size());
     }
-    return scanlines_[scanlineCount_];
+    if (scanlineNumberCount_ + numberBytes > scanlineNumbers_.size()) {
+        std::size_t more = std::max({scanlineNumbers_.size(), numberBytes, std::size_t(1) << 16});
+        ensureRoom(std::int64_t(more));
+        scanlineNumbers_.resize(scanlineNumbers_.size() + more);
+    }
+    scanlineNumbersAt_[scanlineCount_] = scanlineNumberCount_;
+    return {&scanlineHeads_[scanlineCount_], scanlineNumbers_.data() + scanlineNumberCount_};
 }
 
-void Timeline::commitScanline() { pushEvent(StepKind::scanline, int(scanlineCount_++)); }
+void Timeline::commitScanline(std::size_t numberBytes) {
+    scanlineNumberCount_ += numberBytes;
+    pushEvent(StepKind::scanline, int(scanlineCount_++));
+}
 
 void Timeline::takeCheckpoint(const std::vector<Framebuffer>& live) {
     // A copy of the stage's target, reusing an earlier recording's checkpoint memory

@@ -14,12 +14,16 @@
 //
 // Storage: pixel records (18 bytes each) sit in one array; every other record is an
 // Event carrying its own step number and the index of the first pixel after it, so a
-// pixel's step needs no extra storage. Stages whose StageRecord says pixelSides keep one
+// pixel's step needs no extra storage. A scan line's record is kept as its head and its
+// value set packed to the layout's numbers (records.h: 260 bytes a Gouraud line, where
+// the whole record takes 760), and unpacked as it is read (scanlines()). Stages whose StageRecord says pixelSides keep one
 // FragmentRecord per pixel record beside it.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -54,6 +58,48 @@ struct StepInfo {
     int pixel = -1;               // index into pixels() (pixel steps)
 };
 
+// A recording's scan line records, as its timeline keeps them (each a head and its value
+// set packed: records.h): read by index or in order, each one unpacked as it is read.
+class ScanlineRecords {
+public:
+    ScanlineRecords(const ScanlineHead* heads, const std::size_t* numbersAt, const std::byte* numbers, std::size_t count)
+        : heads_(heads), numbersAt_(numbersAt), numbers_(numbers), count_(count) {}
+    std::size_t size() const { return count_; }
+    bool empty() const { return count_ == 0; }
+    ScanlineRecord operator[](std::size_t i) const { return unpackScanline(heads_[i], numbers_ + numbersAt_[i]); }
+    const ScanlineHead& head(std::size_t i) const { return heads_[i]; }  // (its head alone, not unpacked)
+
+    // (An iterator holds what the view holds, so it outlives the view it came from.)
+    class iterator {
+    public:
+        using iterator_category = std::input_iterator_tag;
+        using value_type = ScanlineRecord;
+        using difference_type = std::ptrdiff_t;
+        using reference = ScanlineRecord;
+        using pointer = void;
+        iterator() = default;
+        iterator(const ScanlineHead* heads, const std::size_t* numbersAt, const std::byte* numbers, std::size_t i)
+            : heads_(heads), numbersAt_(numbersAt), numbers_(numbers), i_(i) {}
+        ScanlineRecord operator*() const { return unpackScanline(heads_[i_], numbers_ + numbersAt_[i_]); }
+        iterator& operator++() { return ++i_, *this; }
+        iterator operator++(int) { iterator was = *this; ++i_; return was; }
+        bool operator==(const iterator& o) const { return i_ == o.i_; }  // (of one timeline)
+    private:
+        const ScanlineHead* heads_ = nullptr;
+        const std::size_t* numbersAt_ = nullptr;
+        const std::byte* numbers_ = nullptr;
+        std::size_t i_ = 0;
+    };
+    iterator begin() const { return {heads_, numbersAt_, numbers_, 0}; }
+    iterator end() const { return {heads_, numbersAt_, numbers_, count_}; }
+
+private:
+    const ScanlineHead* heads_;
+    const std::size_t* numbersAt_;
+    const std::byte* numbers_;
+    std::size_t count_;
+};
+
 class Timeline {
 public:
     Timeline() = default;
@@ -75,9 +121,10 @@ public:
     void addVertex(const VertexRecord& r);
     void addProjection(const ProjectionRecord& r);
     void addPolygon(const PolygonRecord& r);
-    // A scan line's record, written in place (as a pixel's): its slot, then the commit.
-    ScanlineRecord& nextScanline();
-    void commitScanline();
+    // A scan line's record, written in place (as a pixel's): the slots for its head and its
+    // value set (numberBytes, packed: records.h), then the commit.
+    PackedScanline nextScanline(std::size_t numberBytes);
+    void commitScanline(std::size_t numberBytes);
     // A pixel, written in place: the slot for its record, then the commit with its side
     // data (kept if the stage keeps side data). targets are the frames the pipeline draws
     // into, just after this pixel (the tiler's own), for checkpoints.
@@ -138,7 +185,9 @@ public:
     const std::vector<VertexRecord>& vertices() const { return vertices_; }
     const std::vector<ProjectionRecord>& projections() const { return projections_; }
     const std::vector<PolygonRecord>& polygons() const { return polygons_; }
-    std::span<const ScanlineRecord> scanlines() const { return {scanlines_.data(), scanlineCount_}; }
+    ScanlineRecords scanlines() const {
+        return {scanlineHeads_.data(), scanlineNumbersAt_.data(), scanlineNumbers_.data(), scanlineCount_};
+    }
     std::span<const PixelRecord> pixels() const { return {pixels_.data(), pixelCount_}; }
     // The stage a pixel record belongs to, and its side data (none: its stage keeps none;
     // the parts the stage does not keep read as their defaults).
@@ -161,8 +210,8 @@ public:
     // The bytes a timeline of a run with these counts takes (for a message that says how
     // much a recording would need).
     static std::int64_t bytesFor(std::int64_t events, std::int64_t vertices, std::int64_t projections, std::int64_t polygons,
-                                 std::int64_t scanlines, std::int64_t pixels, std::int64_t sideBytes,
-                                 const std::vector<Framebuffer>& targets);
+                                 std::int64_t scanlines, std::int64_t scanlineNumberBytes, std::int64_t pixels,
+                                 std::int64_t sideBytes, const std::vector<Framebuffer>& targets);
 
 private:
     struct Event {
@@ -218,8 +267,14 @@ private:
     std::vector<VertexRecord> vertices_;
     std::vector<ProjectionRecord> projections_;
     std::vector<PolygonRecord> polygons_;
-    std::vector<ScanlineRecord> scanlines_;  // the first scanlineCount_ are this recording's (as pixels_)
+    // Scan line records: the first scanlineCount_ heads are this recording's (as pixels_),
+    // and each one's value set, packed, lies at its numbersAt in the first
+    // scanlineNumberCount_ bytes of scanlineNumbers_.
+    std::vector<ScanlineHead> scanlineHeads_;
+    std::vector<std::size_t> scanlineNumbersAt_;
+    std::vector<std::byte> scanlineNumbers_;
     std::size_t scanlineCount_ = 0;
+    std::size_t scanlineNumberCount_ = 0;
     std::vector<PixelRecord> pixels_;  // the first pixelCount_ are this recording's
     std::size_t pixelCount_ = 0;       // (written by index: much faster than push_back here)
     std::vector<std::byte> sides_;   // packed fragment records: the first sideCount_ bytes are this recording's
@@ -244,8 +299,13 @@ struct Recorder {
     void vertex(const VertexRecord& r) { timeline.addVertex(r); }
     void projection(const ProjectionRecord& r) { timeline.addProjection(r); }
     void polygon(const PolygonRecord& r) { timeline.addPolygon(r); }
-    ScanlineRecord& scanlineSlot() { return timeline.nextScanline(); }
-    void scanline(const ScanlineRecord&) { timeline.commitScanline(); }
+    // Scan line records packed (sink.h): a head and the layout's numbers.
+    static constexpr bool packsScanlines = true;
+    PackedScanline scanlineSlot(std::size_t numberBytes) {
+        lineNumberBytes = numberBytes;
+        return timeline.nextScanline(numberBytes);
+    }
+    void scanline() { timeline.commitScanline(lineNumberBytes); }
     PixelRecord& pixelSlot() { return timeline.nextPixel(); }
     std::byte* sideSlot() { return timeline.nextSide(); }
     void pixel(const PixelRecord&, const PixelDetail&) { timeline.commitPixel(live); }
@@ -255,6 +315,7 @@ struct Recorder {
     PixelRecord* pixelSlots(int n) { return timeline.nextPixels(std::size_t(n)); }
     std::byte* sideSlots(int n) { return timeline.nextSides(std::size_t(n)); }
     void pixels(int n) { timeline.commitPixels(std::size_t(n), live); }
+    std::size_t lineNumberBytes = 0;  // the packed numbers of the scan line record being written
 };
 
 }  // namespace rs
