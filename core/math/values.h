@@ -124,10 +124,25 @@ struct SlotValues {
 
 // lerp(a, b, f) = a + (b - a) f, every value at once.
 // (Each of these writes the layout's numbers only: the rest of a result is not set.)
+// (Two numbers at a time, as valuesAt finds them: the same operations, so the same numbers.)
 inline void lerp(const Values& a, const Values& b, double f, const ValueLayout& layout, Values& r) {
+    typedef double Pair __attribute__((vector_size(16)));
+    const Pair f2 = {f, f};
+    auto pair = [&](const double* x, const double* y, double* to) {
+        Pair u, v;
+        std::memcpy(&u, x, sizeof u);
+        std::memcpy(&v, y, sizeof v);
+        const Pair w = u + (v - u) * f2;
+        std::memcpy(to, &w, sizeof w);
+    };
     r.z = a.z + (b.z - a.z) * f;
     r.q = a.q + (b.q - a.q) * f;
-    for (int i = 0; i < layout.count; ++i) r.a[i] = a.a[i] + (b.a[i] - a.a[i]) * f;
+    int i = 0;
+    for (; i + 2 <= layout.count; i += 2) pair(&a.a[std::size_t(i)], &b.a[std::size_t(i)], &r.a[std::size_t(i)]);
+    for (; i < layout.count; ++i) {
+        const std::size_t j = std::size_t(i);
+        r.a[j] = a.a[j] + (b.a[j] - a.a[j]) * f;
+    }
 }
 inline Values lerp(const Values& a, const Values& b, double f, const ValueLayout& layout) {
     Values r(Values::Unset{});
