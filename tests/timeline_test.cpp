@@ -2,8 +2,10 @@
 // stepping back undoes exactly; steps by scan line, polygon and stage land on those records.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -11,6 +13,7 @@
 #include "core/io/scene_json.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/workers.h"
+#include "core/trace/stream.h"
 
 namespace rs {
 namespace {
@@ -141,6 +144,64 @@ TEST(Timeline, EveryPixelRecordKnowsItsStep) {
 // The helper threads the fast path keeps: every part runs once, a part's exception comes
 // back to the caller (and the helpers go on working), parts out of range are refused, and
 // two callers at once each get all their parts run (one of them on its own thread).
+// A timeline keeps a scan line as its head and its value set packed to the layout's
+// numbers (records.h); read back, each is the whole record the tiler builds for a sink that
+// takes records whole (stream()), bit for bit: every field of the head, and every number of
+// start, inc, left and right (those the layout does not carry are 0 in both). Scenes of
+// every kind of value set: a Gouraud color, Phong's m, P and s, a texture's (s, t) with
+// the specular part kept apart, and the shadow buffer's light clip coordinates and
+// ambient color; both conventions (the textbook one lerps along the edges, the opengl one
+// takes the start from the planes).
+template <class T>
+bool sameBits(const T& a, const T& b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+bool sameScanline(const ScanlineRecord& a, const ScanlineRecord& b) {
+    return a.ys == b.ys && a.xleft == b.xleft && a.xright == b.xright && sameBits(a.xl, b.xl) && sameBits(a.xr, b.xr) &&
+           a.leftEdge == b.leftEdge && a.rightEdge == b.rightEdge && a.leftLower == b.leftLower &&
+           a.leftUpper == b.leftUpper && a.rightLower == b.rightLower && a.rightUpper == b.rightUpper &&
+           sameBits(a.fleft, b.fleft) && sameBits(a.fright, b.fright) && sameBits(a.colorleft, b.colorleft) &&
+           sameBits(a.colorright, b.colorright) && sameBits(a.colorinc, b.colorinc) && sameBits(a.q0, b.q0) &&
+           sameBits(a.qinc, b.qinc) && sameBits(a.qleft, b.qleft) && sameBits(a.qright, b.qright) &&
+           sameBits(a.cq0, b.cq0) && sameBits(a.cqinc, b.cqinc) && sameBits(a.g0, b.g0) && sameBits(a.ginc, b.ginc) &&
+           a.layout == b.layout && sameBits(a.start.z, b.start.z) && sameBits(a.start.q, b.start.q) &&
+           sameBits(a.inc.z, b.inc.z) && sameBits(a.inc.q, b.inc.q) && sameBits(a.start.a, b.start.a) &&
+           sameBits(a.inc.a, b.inc.a) && sameBits(a.left.a, b.left.a) && sameBits(a.right.a, b.right.a);
+}
+
+TEST(Timeline, KeepsScanLinesPackedAsTheWholeRecords) {
+    struct Case { const char* name; ShadingMode shading; };
+    const Case cases[] = {{"teapot", ShadingMode::gouraud},
+                          {"lit-sphere", ShadingMode::phong},
+                          {"textured-cube-modulate", ShadingMode::gouraud},
+                          {"shadow-buffer", ShadingMode::gouraud}};
+    for (const Case& c : cases)
+        for (Convention convention : {Convention::opengl, Convention::textbook}) {
+            Scene scene = loadScene(kScenes + c.name + ".json");
+            scene.shading = c.shading;
+            scene.convention = convention;
+            scene.shadows.resolution = std::min(scene.shadows.resolution, 256);
+            const std::string what = std::string(c.name) + (convention == Convention::opengl ? ", opengl" : ", textbook");
+            Timeline t = record(scene);
+            const ScanlineRecords kept = t.scanlines();
+            std::size_t i = 0, differing = 0;
+            int mostNumbers = 0;
+            stream(scene, [&](const StreamStep& s) {
+                if (s.kind != StepKind::scanline) return true;
+                if (i < kept.size() && !sameScanline(kept[i], *s.scanlineRecord) && differing++ == 0)
+                    ADD_FAILURE() << what << ": scan line record " << i << " (ys " << s.scanlineRecord->ys
+                                  << ") differs from the whole record";
+                mostNumbers = std::max(mostNumbers, int(s.scanlineRecord->layout.count));
+                ++i;
+                return true;
+            });
+            EXPECT_EQ(i, kept.size()) << what << ": as many scan line records";
+            EXPECT_GT(i, 0u) << what;
+            EXPECT_EQ(differing, 0u) << what;
+            EXPECT_GE(mostNumbers, 3) << what << ": a value set to pack";
+        }
+}
+
 TEST(Workers, EveryPartRunsOnceAndErrorsComeBack) {
     for (int parts = 1; parts <= kMaxParts; ++parts) {
         std::array<std::atomic<int>, kMaxParts> ran{};
