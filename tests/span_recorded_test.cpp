@@ -8,7 +8,6 @@
 // whose runs end at checkpoints partway along a scan line.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <optional>
 #include <string>
 
@@ -16,16 +15,12 @@
 #include "core/pipeline/pipeline.h"
 #include "core/raster/span_kernel.h"
 #include "core/trace/stream.h"
+#include "tests/same_bits.h"
 
 namespace rs {
 namespace {
 
 const std::string kScenes = std::string(RASTERSTEP_SOURCE_DIR) + "/assets/scenes/";
-
-template <class T>
-bool sameBits(const T& a, const T& b) {
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
 
 bool samePixel(const PixelRecord& a, const PixelRecord& b) {
     return a.x == b.x && a.y == b.y && a.oldColor == b.oldColor && a.newColor == b.newColor && a.flags == b.flags &&
@@ -108,9 +103,8 @@ TEST(RecordedRuns, AreTheOnePixelLoopsRecordsForEveryWayOfTexturing) {
 
 // A scene of many full-image quads at 64 x 64: a checkpoint every 4,096 pixel records,
 // each partway along a scan line once the quads are offset, so runs end there: every one
-// is taken, and the frame
-// at every step near a checkpoint, rebuilt from the checkpoints, is the frame the records
-// themselves draw, one after the other from the cleared image.
+// is taken, and the frame at every step near a checkpoint, rebuilt from the checkpoints,
+// is the frame the records themselves draw, one after the other from the cleared image.
 TEST(RecordedRuns, EndAtCheckpoints) {
     Scene scene;
     scene.width = scene.height = 64;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cstring>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -14,6 +13,7 @@
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/workers.h"
 #include "core/trace/stream.h"
+#include "tests/same_bits.h"
 
 namespace rs {
 namespace {
@@ -152,10 +152,6 @@ TEST(Timeline, EveryPixelRecordKnowsItsStep) {
 // the specular part kept apart, and the shadow buffer's light clip coordinates and
 // ambient color; both conventions (the textbook one lerps along the edges, the opengl one
 // takes the start from the planes).
-template <class T>
-bool sameBits(const T& a, const T& b) {
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
 bool sameScanline(const ScanlineRecord& a, const ScanlineRecord& b) {
     return a.ys == b.ys && a.xleft == b.xleft && a.xright == b.xright && sameBits(a.xl, b.xl) && sameBits(a.xr, b.xr) &&
            a.leftEdge == b.leftEdge && a.rightEdge == b.rightEdge && a.leftLower == b.leftLower &&

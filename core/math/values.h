@@ -111,11 +111,8 @@ struct SlotValues {
     std::array<float, kMaxSlotNumbers> a{};
 
     SlotValues() = default;
-    SlotValues(const Values& v, const ValueLayout& layout) { set(v, layout); }
-    // (In place: the layout's numbers from v, the rest 0.)
-    void set(const Values& v, const ValueLayout& layout) {
+    SlotValues(const Values& v, const ValueLayout& layout) {
         for (int i = 0; i < layout.count; ++i) a[std::size_t(i)] = float(v.a[std::size_t(i)]);
-        std::memset(a.data() + layout.count, 0, sizeof(float) * std::size_t(kMaxSlotNumbers - layout.count));
     }
     glm::vec2 vec2(const ValueLayout& layout, Slot s) const { return slotOf<2>(a, layout, s); }
     glm::vec3 vec3(const ValueLayout& layout, Slot s) const { return slotOf<3>(a, layout, s); }

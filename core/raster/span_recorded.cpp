@@ -252,8 +252,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
             __m256 texture[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
             if constexpr (textured) {
                 texelsAt(r.textured, s, t, l.valid, (1 << m) - 1, g.column, g.row);
-                // (each texel's three bytes as one int32, put into the register lane by
-                // lane: a vector load of eight 4-byte stores would wait for them all)
+                // (each texel's three bytes as one int32, then the eight into one register)
                 std::int32_t read[8];
                 for (int i = 0; i < 8; ++i) {
                     read[i] = 0;
