@@ -2,6 +2,7 @@
 // scan line's, and what the fragment step knew at a pixel.
 #include "core/raster/tiler.h"
 
+#include <cstddef>
 #include <cstring>
 
 namespace rs::tiler {
@@ -57,28 +58,8 @@ void scanlineHead(int ys, const Span& span, const EdgePoint& left, const EdgePoi
     r.rightUpper = right.crossing.upper;
     r.fleft = float(left.crossing.f);
     r.fright = float(right.crossing.f);
-    // colorleft and colorright: the color's numbers where the line crosses the edges,
-    // divided by their q as divided() divides them (values.h), in locals first (a record's
-    // fields are only written).
-    glm::vec3 colorleft(0), colorright(0);
-    if (const int o = layout.offset[int(Slot::color)]; o >= 0) {
-        const double wl = 1.0 / left.value.q, wr = 1.0 / right.value.q;
-        for (int c = 0; c < 3; ++c) {
-            colorleft[c] = float(left.value.a[std::size_t(o + c)] * wl);
-            colorright[c] = float(right.value.a[std::size_t(o + c)] * wr);
-        }
-    }
-    r.colorleft = colorleft;
-    r.colorright = colorright;
-    r.colorinc = span.ends.xright > span.ends.xleft
-                     ? (colorright - colorleft) / float(span.ends.xright - span.ends.xleft)
-                     : glm::vec3(0);
     r.qleft = float(left.value.q);
     r.qright = float(right.value.q);
-    r.q0 = span.kernel.q;
-    r.qinc = span.kernel.qInc;
-    r.cq0 = {span.kernel.c[0], span.kernel.c[1], span.kernel.c[2]};
-    r.cqinc = {span.kernel.cInc[0], span.kernel.cInc[1], span.kernel.cInc[2]};
     r.g0 = float(span.g);
     r.ginc = float(span.dg);
     r.layout = layout;
@@ -87,15 +68,23 @@ void scanlineHead(int ys, const Span& span, const EdgePoint& left, const EdgePoi
 void packScanlineNumbers(const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
                          std::byte* to) {
     const int n = layout.count;
+    // start's and inc's z, q and numbers, one after the other in a Values, 16 bytes at a time
+    static_assert(offsetof(Values, q) == sizeof(double) && offsetof(Values, a) == 2 * sizeof(double));
+    const std::size_t bytes = (2 + std::size_t(n)) * sizeof(double);
     for (const Values* v : {&span.start, &span.inc}) {
-        to = put(to, v->z);
-        to = put(to, v->q);
-        for (int i = 0; i < n; ++i) to = put(to, v->a[std::size_t(i)]);
+        const auto* from = reinterpret_cast<const std::byte*>(v);
+        std::size_t b = 0;
+        for (; b + 16 <= bytes; b += 16) std::memcpy(to + b, from + b, 16);
+        if (b < bytes) std::memcpy(to + b, from + b, 8);
+        to += bytes;
     }
-    // left and right divided by their q, as divided() divides them (values.h)
+    // left and right divided by their q, as divided() divides them (values.h), two at a time
     for (const EdgePoint* e : {&left, &right}) {
-        const double w = 1.0 / e->value.q;
-        for (int i = 0; i < n; ++i) to = put(to, float(e->value.a[std::size_t(i)] * w));
+        const double w = e->w;
+        const double* a = e->value.a.data();
+        int i = 0;
+        for (; i + 2 <= n; i += 2) to = put(to, std::array<float, 2>{float(a[i] * w), float(a[i + 1] * w)});
+        if (i < n) to = put(to, float(a[i] * w));
     }
 }
 

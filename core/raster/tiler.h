@@ -59,6 +59,7 @@ struct EdgePoint {
     double x = 0;  // the crossing, in pixels
     EdgeCrossing crossing;
     Values value{Values::Unset{}};  // lerp(lower end, upper end, f)
+    double w = 1;  // 1 / value.q: what divides the values there (divided(), values.h)
 };
 
 // (Into e: its value set is written in place, the layout's numbers only; scratch.invHeights
@@ -70,6 +71,7 @@ inline void edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch,
     double xupper = polygon.corners[e.crossing.upper].screen.x;
     e.x = xlower + (xupper - xlower) * e.crossing.f;
     lerp(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f, layout, e.value);
+    e.w = 1.0 / e.value.q;
 }
 
 template <class T>

@@ -158,7 +158,8 @@ struct PolygonRecord {
 };
 
 // A scan line begins: find xleft and xright, then colorleft and colorright (or mleft, mright).
-// Its head is every number but the value set's (ScanlineRecord adds those).
+// Its head is every number a timeline keeps but the value set (ScanlineRecord adds that,
+// and the numbers that are the value set's own, rounded to float).
 struct ScanlineHead {
     int ys = 0;              // the scan line (pixel row, window y); its center is ys + 0.5
     int xleft = 0;           // first pixel filled
@@ -171,12 +172,7 @@ struct ScanlineHead {
     int leftLower = 0, leftUpper = 0, rightLower = 0, rightUpper = 0;
     float fleft = 0;         // f = (ys + 0.5 - y of the edge's lower end) / (its height)
     float fright = 0;
-    glm::vec3 colorleft{0};  // the color on the left edge, lerp(lower, upper, fleft)
-    glm::vec3 colorright{0};
-    glm::vec3 colorinc{0};   // (colorright - colorleft) / (xright - xleft); 0 when they are equal
-    float q0 = 1, qinc = 0;
     float qleft = 1, qright = 1;  // 1/w where the line crosses the left and right edges
-    glm::vec3 cq0{0}, cqinc{0};
     float g0 = 0, ginc = 0;  // the fraction across the span at xleft, and per pixel
     ValueLayout layout;      // the slots the span carries (math/values.h)
 };
@@ -191,18 +187,29 @@ struct ScanlineRecord : ScanlineHead {
     // rest read as 0).
     Values start, inc;
     SlotValues left, right;
+    // The color's part of those, as the notes' loop and the span's kernel take it (set
+    // from them by unpackScanline; 0 where the layout carries no color):
+    glm::vec3 colorleft{0};  // the color on the left edge, lerp(lower, upper, fleft): left's color
+    glm::vec3 colorright{0};
+    glm::vec3 colorinc{0};   // (colorright - colorleft) / (xright - xleft) in float; 0 when they are equal
+    float q0 = 1, qinc = 0;  // start's q and inc's, in float (the kernel's)
+    glm::vec3 cq0{0}, cqinc{0};  // start's color and inc's, in float (the kernel's)
 };
 
 // A scan line's value set packed to its layout's numbers, as a timeline keeps it (a
 // Gouraud line's 104 bytes, where the whole arrays take 608): start's z, q and numbers,
-// inc's the same (double), then left's numbers and right's (float).
+// inc's the same (double), then left's numbers and right's (float). Whoever packs one may
+// write up to kScanlineNumberSlack bytes past its end (whole blocks): the next line's
+// numbers go over them, and the last line's into room left for them.
 constexpr std::size_t scanlineNumberBytes(const ValueLayout& layout) {
     return 2 * (2 + std::size_t(layout.count)) * sizeof(double) + 2 * std::size_t(layout.count) * sizeof(float);
 }
 inline constexpr std::size_t kMaxScanlineNumberBytes = 2 * (2 + std::size_t(kMaxSlotNumbers)) * sizeof(double) +
                                                        2 * std::size_t(kMaxSlotNumbers) * sizeof(float);
+inline constexpr std::size_t kScanlineNumberSlack = 32;
 
-// The packed numbers into a record's value set (the rest of its arrays: 0).
+// The packed numbers into a record's value set (the rest of its arrays: 0), and the color's
+// part of them as the record gives it.
 inline void unpackScanlineNumbers(const std::byte* in, ScanlineRecord& r) {
     const std::size_t n = std::size_t(r.layout.count), rest = std::size_t(kMaxSlotNumbers) - n;
     auto take = [&](void* to, std::size_t bytes) {
@@ -217,6 +224,19 @@ inline void unpackScanlineNumbers(const std::byte* in, ScanlineRecord& r) {
         take(v->a.data(), n * sizeof(float));
         std::fill_n(v->a.data() + n, rest, 0.0f);
     }
+    r.colorleft = r.colorright = r.cq0 = r.cqinc = glm::vec3(0);
+    if (const int o = r.layout.offset[int(Slot::color)]; o >= 0) {
+        for (int c = 0; c < 3; ++c) {
+            const std::size_t j = std::size_t(o + c);
+            r.colorleft[c] = r.left.a[j];
+            r.colorright[c] = r.right.a[j];
+            r.cq0[c] = float(r.start.a[j]);
+            r.cqinc[c] = float(r.inc.a[j]);
+        }
+    }
+    r.colorinc = r.xright > r.xleft ? (r.colorright - r.colorleft) / float(r.xright - r.xleft) : glm::vec3(0);
+    r.q0 = float(r.start.q);
+    r.qinc = float(r.inc.q);
 }
 
 // The record back from its head and its packed numbers.
