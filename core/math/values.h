@@ -22,6 +22,7 @@
 #include <cstring>
 #include <glm/glm.hpp>
 #include <initializer_list>
+#include <type_traits>
 
 namespace rs {
 
@@ -119,10 +120,18 @@ struct SlotValues {
     glm::vec4 vec4(const ValueLayout& layout, Slot s) const { return slotOf<4>(a, layout, s); }
 };
 
+// How many numbers the loops below run over: a layout's count, known at run time (an
+// int), or at compile time (Fixed<N>, where a scan line's loop is set up once a polygon
+// for its layout: tiler.h), for which they unroll. The same operations either way, so the
+// same numbers.
+template <int N>
+using Fixed = std::integral_constant<int, N>;
+
 // lerp(a, b, f) = a + (b - a) f, every value at once.
 // (Each of these writes the layout's numbers only: the rest of a result is not set.)
 // (Two numbers at a time, as valuesAt finds them: the same operations, so the same numbers.)
-inline void lerp(const Values& a, const Values& b, double f, const ValueLayout& layout, Values& r) {
+template <class Count>
+[[gnu::always_inline]] inline void lerpNumbers(const Values& a, const Values& b, double f, Count count, Values& r) {
     typedef double Pair __attribute__((vector_size(16)));
     const Pair f2 = {f, f};
     auto pair = [&](const double* x, const double* y, double* to) {
@@ -134,12 +143,17 @@ inline void lerp(const Values& a, const Values& b, double f, const ValueLayout& 
     };
     r.z = a.z + (b.z - a.z) * f;
     r.q = a.q + (b.q - a.q) * f;
+    const int n = count;
     int i = 0;
-    for (; i + 2 <= layout.count; i += 2) pair(&a.a[std::size_t(i)], &b.a[std::size_t(i)], &r.a[std::size_t(i)]);
-    for (; i < layout.count; ++i) {
+#pragma GCC unroll 16
+    for (; i + 2 <= n; i += 2) pair(&a.a[std::size_t(i)], &b.a[std::size_t(i)], &r.a[std::size_t(i)]);
+    for (; i < n; ++i) {
         const std::size_t j = std::size_t(i);
         r.a[j] = a.a[j] + (b.a[j] - a.a[j]) * f;
     }
+}
+inline void lerp(const Values& a, const Values& b, double f, const ValueLayout& layout, Values& r) {
+    lerpNumbers(a, b, f, layout.count, r);
 }
 inline Values lerp(const Values& a, const Values& b, double f, const ValueLayout& layout) {
     Values r(Values::Unset{});
@@ -149,11 +163,18 @@ inline Values lerp(const Values& a, const Values& b, double f, const ValueLayout
 
 // (b - a) * perStep: the increment that takes a to b in 1 / perStep steps (the notes'
 // colorinc = (colorright - colorleft) / (xright - xleft)).
-inline Values increment(const Values& a, const Values& b, double perStep, const ValueLayout& layout) {
-    Values d(Values::Unset{});
+template <class Count>
+[[gnu::always_inline]] inline void incrementNumbers(const Values& a, const Values& b, double perStep, Count count,
+                                                    Values& d) {
     d.z = (b.z - a.z) * perStep;
     d.q = (b.q - a.q) * perStep;
-    for (int i = 0; i < layout.count; ++i) d.a[i] = (b.a[i] - a.a[i]) * perStep;
+    const int n = count;
+#pragma GCC unroll 24
+    for (int i = 0; i < n; ++i) d.a[i] = (b.a[i] - a.a[i]) * perStep;
+}
+inline Values increment(const Values& a, const Values& b, double perStep, const ValueLayout& layout) {
+    Values d(Values::Unset{});
+    incrementNumbers(a, b, perStep, layout.count, d);
     return d;
 }
 
@@ -267,11 +288,17 @@ inline ValuePlanes planesThrough(glm::dvec2 pa, glm::dvec2 pb, glm::dvec2 pc, co
 // nothing else touched (the tiler's span start, once a scan line).
 // One number's plane at (x0 + dx, y0 + dy).
 inline double planeValue(double at, double ddx, double ddy, double dx, double dy) { return at + ddx * dx + ddy * dy; }
-inline void planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout, Values& r) {
+template <class Count>
+[[gnu::always_inline]] inline void planeAtNumbers(const ValuePlanes& p, double x, double y, Count count, Values& r) {
     double dx = x - p.x0, dy = y - p.y0;
     r.z = planeValue(p.at.z, p.ddx.z, p.ddy.z, dx, dy);
     r.q = planeValue(p.at.q, p.ddx.q, p.ddy.q, dx, dy);
-    for (int i = 0; i < layout.count; ++i) r.a[i] = planeValue(p.at.a[i], p.ddx.a[i], p.ddy.a[i], dx, dy);
+    const int n = count;
+#pragma GCC unroll 24
+    for (int i = 0; i < n; ++i) r.a[i] = planeValue(p.at.a[i], p.ddx.a[i], p.ddy.a[i], dx, dy);
+}
+inline void planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout, Values& r) {
+    planeAtNumbers(p, x, y, layout.count, r);
 }
 inline Values planeAt(const ValuePlanes& p, double x, double y, const ValueLayout& layout) {
     Values r;

@@ -62,17 +62,60 @@ struct EdgePoint {
     double w = 1;  // 1 / value.q: what divides the values there (divided(), values.h)
 };
 
-// (Into e: its value set is written in place, the layout's numbers only; scratch.invHeights
-// holds each edge's inverseHeight.)
-inline void edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys,
-                      const ValueLayout& layout, EdgePoint& e) {
+// (Into e: its value set is written in place, the layout's numbers only (count of them:
+// values.h, Fixed); scratch.invHeights holds each edge's inverseHeight.)
+template <class Count>
+[[gnu::always_inline]] inline void edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys,
+                                             Count count, EdgePoint& e) {
     e.crossing = crossEdge(scratch.edges, edge, ys, scratch.invHeights[std::size_t(edge)]);
     double xlower = polygon.corners[e.crossing.lower].screen.x;
     double xupper = polygon.corners[e.crossing.upper].screen.x;
     e.x = xlower + (xupper - xlower) * e.crossing.f;
-    lerp(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f, layout, e.value);
+    lerpNumbers(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f, count, e.value);
     e.w = 1.0 / e.value.q;
 }
+
+// What a scan line's set-up reads that is the same on every line of the polygon.
+struct LineSetUp {
+    const RasterPolygon& polygon;
+    const TilerScratch& scratch;
+    const ValuePlanes& planes;  // opengl, a triangle: its values' planes (else not valid)
+    const ValueLayout& layout;
+    bool textbook = false;
+};
+
+// A scan line's crossings, the lerps there, and where its span starts and how it steps
+// (span.g, dg, start, inc and the kernel), for a line whose span (span.ends) is found.
+// Where c starts and how it steps: textbook, colorleft at xleft and colorinc per pixel;
+// opengl, the values at the center of xleft and the change per pixel.
+template <class Count>
+[[gnu::always_inline]] inline void lineAlongEdges(const LineSetUp& l, int ys, Count count, Span& span, EdgePoint& left,
+                                                  EdgePoint& right) {
+    edgePoint(l.polygon, l.scratch, span.ends.leftEdge, ys, count, left);
+    edgePoint(l.polygon, l.scratch, span.ends.rightEdge, ys, count, right);
+    if (l.textbook) {
+        span.dg = span.ends.xright > span.ends.xleft ? 1.0 / (span.ends.xright - span.ends.xleft) : 0.0;
+    } else {
+        double width = right.x - left.x;
+        span.dg = width > 1e-12 ? 1.0 / width : 0.0;
+        span.g = (span.ends.xleft + 0.5 - left.x) * span.dg;
+    }
+    if (!l.planes.valid) {
+        lerpNumbers(left.value, right.value, span.g, count, span.start);
+        incrementNumbers(left.value, right.value, span.dg, count, span.inc);
+    } else {
+        planeAtNumbers(l.planes, span.ends.xleft + 0.5, ys + 0.5, count, span.start);
+    }
+    kernelInput(span.start, span.inc, l.layout, span.kernel);
+}
+
+// A recording's scan line, as a timeline keeps it (its head and its value set packed:
+// record/records.h): lineAlongEdges, the depth from the plane where there is one, then the
+// record written into its places. One for each count of numbers (the layout's), so that
+// every loop over them unrolls: chosen once a polygon (tiler.cpp).
+using PackedLine = void (*)(const LineSetUp& l, int ys, const DepthPlane& zPlane, Span& span, EdgePoint& left,
+                            EdgePoint& right, ScanlineHead& head, std::byte* numbers);
+PackedLine packedLineFor(const ValueLayout& layout);
 
 template <class T>
 [[gnu::always_inline]] inline std::byte* put(std::byte* to, const T& v) {
@@ -340,6 +383,10 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     // The lerps along the edges (edgePoint): the values themselves in the textbook
     // convention (or where the planes are degenerate), and what a recording shows.
     const bool alongEdges = !planes.valid || Sink::records;
+    const LineSetUp line{polygon, scratch, planes, layout, textbook};
+    [[maybe_unused]] PackedLine packedLine = nullptr;
+    [[maybe_unused]] std::size_t lineBytes = 0;
+    if constexpr (SinkPacksScanlines<Sink>) packedLine = packedLineFor(layout), lineBytes = scanlineNumberBytes(layout);
     if (alongEdges) {
         scratch.invHeights.resize(edges.edges.size());
         for (std::size_t i = 0; i < edges.edges.size(); ++i) scratch.invHeights[i] = inverseHeight(edges.edges[i]);
@@ -350,34 +397,18 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         span.g = span.dg = 0;
         if (span.ends.xleft > span.ends.xright) continue;
         if (alongEdges) {
-            edgePoint(polygon, scratch, span.ends.leftEdge, ys, layout, left);
-            edgePoint(polygon, scratch, span.ends.rightEdge, ys, layout, right);
-            // Where c starts and how it steps: textbook, colorleft at xleft and colorinc
-            // per pixel; opengl, the values at the center of xleft and the change per pixel.
-            if (textbook) {
-                span.dg = span.ends.xright > span.ends.xleft ? 1.0 / (span.ends.xright - span.ends.xleft) : 0.0;
-            } else {
-                double width = right.x - left.x;
-                span.dg = width > 1e-12 ? 1.0 / width : 0.0;
-                span.g = (span.ends.xleft + 0.5 - left.x) * span.dg;
-            }
-            if (!planes.valid) {
-                span.start = lerp(left.value, right.value, span.g, layout);
-                span.inc = increment(left.value, right.value, span.dg, layout);
-            } else {
-                planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
-            }
-            kernelInput(span.start, span.inc, layout, span.kernel);
-            if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
             if constexpr (SinkPacksScanlines<Sink>) {
-                const PackedScanline slot = sink.scanlineSlot(scanlineNumberBytes(layout));
-                scanlineHead(ys, span, left, right, layout, *slot.head);
-                packScanlineNumbers(span, left, right, layout, slot.numbers);
+                const PackedScanline slot = sink.scanlineSlot(lineBytes);
+                packedLine(line, ys, zPlane, span, left, right, *slot.head, slot.numbers);
                 sink.scanline();
-            } else if constexpr (Sink::records) {
-                ScanlineRecord& r = sink.scanlineSlot();
-                scanlineRecord(ys, span, left, right, layout, r);
-                sink.scanline(r);
+            } else {
+                lineAlongEdges(line, ys, layout.count, span, left, right);
+                if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
+                if constexpr (Sink::records) {
+                    ScanlineRecord& r = sink.scanlineSlot();
+                    scanlineRecord(ys, span, left, right, layout, r);
+                    sink.scanline(r);
+                }
             }
         } else if (kernelOnly) {
             kernelStartAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.kernel);

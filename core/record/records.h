@@ -198,15 +198,12 @@ struct ScanlineRecord : ScanlineHead {
 
 // A scan line's value set packed to its layout's numbers, as a timeline keeps it (a
 // Gouraud line's 104 bytes, where the whole arrays take 608): start's z, q and numbers,
-// inc's the same (double), then left's numbers and right's (float). Whoever packs one may
-// write up to kScanlineNumberSlack bytes past its end (whole blocks): the next line's
-// numbers go over them, and the last line's into room left for them.
+// inc's the same (double), then left's numbers and right's (float).
 constexpr std::size_t scanlineNumberBytes(const ValueLayout& layout) {
     return 2 * (2 + std::size_t(layout.count)) * sizeof(double) + 2 * std::size_t(layout.count) * sizeof(float);
 }
 inline constexpr std::size_t kMaxScanlineNumberBytes = 2 * (2 + std::size_t(kMaxSlotNumbers)) * sizeof(double) +
                                                        2 * std::size_t(kMaxSlotNumbers) * sizeof(float);
-inline constexpr std::size_t kScanlineNumberSlack = 32;
 
 // The packed numbers into a record's value set (the rest of its arrays: 0), and the color's
 // part of them as the record gives it.
