@@ -93,31 +93,63 @@ struct RowBounds {
     int lefts = 0, rights = 0;
     BoundStepper left[2], right[2];
     int firstRow = 0, lastRow = -1;  // within ybott..ytop
+    // Which edges they are, and the y range of each (for the edges findSpan names).
+    int leftEdge[2], rightEdge[2];
+    double leftLow[2], leftHigh[2], rightLow[2], rightHigh[2];
 };
 // False (nothing set up) unless opengl, with area, and at most two edges of each kind.
 bool rowBounds(const PolygonEdges& edges, RowBounds& b);
 
 // row(ys, xleft, xright) for each line from ybott to ytop whose span has a pixel
 // (clamped to 0..width - 1, as findSpan clamps), with L left and R right edges.
-template <int L, int R, class Row>
+// WithEdges: row(ys, ends), with the edges findSpan names for the line as well (for the
+// lerps along them: the first of each kind whose y range holds the line's center y + 0.5,
+// failing that the one that bounds the pixels), as a recording's lines take them.
+template <int L, int R, bool WithEdges = false, class Row>
 [[gnu::always_inline]] inline void eachRowSpan(const PolygonEdges& edges, const RowBounds& b, int width, Row&& row) {
     BoundStepper l[L], r[R];
     for (int i = 0; i < L; ++i) l[i] = b.left[i];
     for (int i = 0; i < R; ++i) r[i] = b.right[i];
     for (int ys = edges.ybott; ys <= b.lastRow; ++ys) {
         std::int64_t lo = 0, hi = width - 1;
+        [[maybe_unused]] const double yc = ys + 0.5;
+        [[maybe_unused]] int left = b.leftEdge[0], right = b.rightEdge[0], leftSpanning = -1, rightSpanning = -1;
         for (int i = 0; i < L; ++i) {
             std::int64_t x = l[i].ceiling();
+            if constexpr (WithEdges) {
+                left = x > lo ? b.leftEdge[i] : left;
+                leftSpanning = leftSpanning < 0 && yc >= b.leftLow[i] && yc <= b.leftHigh[i] ? b.leftEdge[i] : leftSpanning;
+            }
             lo = x > lo ? x : lo;
             l[i].step();
         }
         for (int i = 0; i < R; ++i) {
             std::int64_t x = r[i].ceiling() - 1;
+            if constexpr (WithEdges) {
+                right = x < hi ? b.rightEdge[i] : right;
+                rightSpanning =
+                    rightSpanning < 0 && yc >= b.rightLow[i] && yc <= b.rightHigh[i] ? b.rightEdge[i] : rightSpanning;
+            }
             hi = x < hi ? x : hi;
             r[i].step();
         }
-        if (lo <= hi && ys >= b.firstRow) row(ys, int(lo), int(hi));
+        if (lo <= hi && ys >= b.firstRow) {
+            if constexpr (WithEdges)
+                row(ys, SpanEnds{int(lo), int(hi), leftSpanning >= 0 ? leftSpanning : left,
+                                 rightSpanning >= 0 ? rightSpanning : right});
+            else
+                row(ys, int(lo), int(hi));
+        }
     }
+}
+
+// eachRowSpan for the polygon's count of left and right edges (rowBounds: at most two each).
+template <bool WithEdges = false, class Row>
+[[gnu::always_inline]] inline void eachRowSpanOf(const PolygonEdges& edges, const RowBounds& b, int width, Row&& row) {
+    if (b.lefts == 1 && b.rights == 1) eachRowSpan<1, 1, WithEdges>(edges, b, width, row);
+    else if (b.lefts == 1) eachRowSpan<1, 2, WithEdges>(edges, b, width, row);
+    else if (b.rights == 1) eachRowSpan<2, 1, WithEdges>(edges, b, width, row);
+    else eachRowSpan<2, 2, WithEdges>(edges, b, width, row);
 }
 
 // Where edge i crosses the line y = ys + 0.5: f from its lower end to its upper end

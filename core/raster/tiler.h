@@ -311,11 +311,7 @@ inline bool fillWalkingEdges(const RasterPolygon& polygon, const TilerSettings& 
         else
             fillSpanFast(polygon, s, plan, ys, span, fb);
     };
-    const int width = fb.width();
-    if (bounds.lefts == 1 && bounds.rights == 1) eachRowSpan<1, 1>(edges, bounds, width, row);
-    else if (bounds.lefts == 1) eachRowSpan<1, 2>(edges, bounds, width, row);
-    else if (bounds.rights == 1) eachRowSpan<2, 1>(edges, bounds, width, row);
-    else eachRowSpan<2, 2>(edges, bounds, width, row);
+    eachRowSpanOf(edges, bounds, fb.width(), row);
     return true;
 }
 
@@ -391,11 +387,10 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         scratch.invHeights.resize(edges.edges.size());
         for (std::size_t i = 0; i < edges.edges.size(); ++i) scratch.invHeights[i] = inverseHeight(edges.edges[i]);
     }
-    for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
-        // Find xleft and xright, and the values where the edges cross the line.
-        span.ends = findSpan(edges, fb.width());
+    // One scan line whose span (span.ends) has a pixel: the values where the edges cross
+    // it, then its span's pixels.
+    auto fillLine = [&](int ys) {
         span.g = span.dg = 0;
-        if (span.ends.xleft > span.ends.xright) continue;
         if (alongEdges) {
             if constexpr (SinkPacksScanlines<Sink>) {
                 const PackedScanline slot = sink.scanlineSlot(lineBytes);
@@ -414,7 +409,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
             kernelStartAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.kernel);
             if (zPlane.valid) usePlaneDepth(span, zPlane, ys);
             fillSpanFast(polygon, s, plan, ys, span, fb);
-            continue;
+            return;
         } else {
             // opengl: the values at the center of xleft, and colorinc, from the planes.
             planeAt(planes, span.ends.xleft + 0.5, ys + 0.5, layout, span.start);
@@ -424,6 +419,23 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
         if (layout.has(Slot::texcoord)) setUpTexcoords(span, s);
         if constexpr (Sink::records) fillSpanStepped(polygon, s, takesRuns ? &runs : nullptr, ys, span, fb, sink);
         else fillSpanFast(polygon, s, plan, ys, span, fb);
+    };
+    // A recording's polygon of at most two left and two right edges (opengl): xleft, xright
+    // and the edges findSpan would name, from edges held inline (edges.h, eachRowSpan).
+    if constexpr (SinkPacksScanlines<Sink>) {
+        RowBounds bounds;
+        if (rowBounds(edges, bounds)) {
+            eachRowSpanOf<true>(edges, bounds, fb.width(), [&](int ys, const SpanEnds& ends) {
+                span.ends = ends;
+                fillLine(ys);
+            });
+            return;
+        }
+    }
+    for (int ys = edges.ybott; ys <= edges.ytop; ++ys) {
+        // Find xleft and xright, then the rest of the line.
+        span.ends = findSpan(edges, fb.width());
+        if (span.ends.xleft <= span.ends.xright) fillLine(ys);
     }
 }
 
