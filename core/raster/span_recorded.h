@@ -49,6 +49,7 @@ struct RecordedSpan {
     bool flatShading = false;
     glm::vec3 flatColor{0}, flatSpecular{0};
     bool splitSpecular = false;  // modulated: the specular part added after the texture
+    std::size_t sideBytes = 0;   // each pixel's fragment record (0: the stage keeps none)
 };
 
 // Pixels kBegin .. kEnd - 1 of the span: the depth test against stored (the depth buffer at
@@ -93,6 +94,7 @@ inline bool recordedFace(const RasterPolygon& polygon, const TilerSettings& s, c
     r.flatShading = s.shading == ShadingMode::flat;
     r.flatColor = polygon.flatColor, r.flatSpecular = polygon.flatSpecular;
     r.splitSpecular = polygon.splitSpecular;
+    r.sideBytes = s.fragmentParts ? fragmentBytes(s.fragmentParts, s.recordLayout) : 0;
     return true;
 }
 

@@ -170,7 +170,7 @@ bool recordRuns(const TilerSettings& s, RecordedSpan& r, int ys, const Span& spa
     if (!recordedSpan(s, ys, span, r)) return false;
     std::uint8_t* row = s.writeColor ? fb.pixel(span.ends.xleft, ys) : nullptr;
     std::uint32_t* depths = s.depthTest ? &fb.depthAt(span.ends.xleft, ys) : nullptr;
-    const std::size_t sideBytes = s.fragmentParts ? fragmentBytes(s.fragmentParts, s.recordLayout) : 0;
+    const std::size_t sideBytes = r.sideBytes;
     const int roomAfter = fb.width() - 1 - span.ends.xright;
     for (int k = 0; k < r.count;) {
         const int m = int(std::min<std::int64_t>(r.count - k, sink.pixelsBeforeCheckpoint()));

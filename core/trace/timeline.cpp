@@ -138,7 +138,7 @@ void Timeline::addPolygon(const PolygonRecord& r) {
 
 // (Scan-line records are kept from recording to recording, as pixel records are, and
 // written over: scanlineHead and packScanlineNumbers set every number a reader reads.)
-PackedScanline Timeline::nextScanline(std::size_t numberBytes) {
+void Timeline::roomForScanline(std::size_t numberBytes) {
     roomForEvent();
     if (scanlineCount_ == scanlineHeads_.size()) {
         std::size_t more = std::max<std::size_t>(scanlineHeads_.size(), 1024);
@@ -151,13 +151,6 @@ PackedScanline Timeline::nextScanline(std::size_t numberBytes) {
         ensureRoom(std::int64_t(more));
         scanlineNumbers_.resize(scanlineNumbers_.size() + more);
     }
-    scanlineNumbersAt_[scanlineCount_] = scanlineNumberCount_;
-    return {&scanlineHeads_[scanlineCount_], scanlineNumbers_.data() + scanlineNumberCount_};
-}
-
-void Timeline::commitScanline(std::size_t numberBytes) {
-    scanlineNumberCount_ += numberBytes;
-    pushEvent(StepKind::scanline, int(scanlineCount_++));
 }
 
 void Timeline::takeCheckpoint(const std::vector<Framebuffer>& live) {

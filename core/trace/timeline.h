@@ -82,8 +82,22 @@ public:
     void addPolygon(const PolygonRecord& r);
     // A scan line's record, written in place (as a pixel's): the slots for its head and its
     // value set (numberBytes, packed: records.h), then the commit.
-    PackedScanline nextScanline(std::size_t numberBytes);
-    void commitScanline(std::size_t numberBytes);
+    // (Inline: a recording takes one for every scan line; the room is found out of line.)
+    PackedScanline nextScanline(std::size_t numberBytes) {
+        if (events_.size() == events_.capacity() || scanlineCount_ == scanlineHeads_.size() ||
+            scanlineNumberCount_ + numberBytes > scanlineNumbers_.size())
+            roomForScanline(numberBytes);
+        scanlineNumbersAt_[scanlineCount_] = scanlineNumberCount_;
+        return {&scanlineHeads_[scanlineCount_], scanlineNumbers_.data() + scanlineNumberCount_};
+    }
+    void commitScanline(std::size_t numberBytes) {
+        scanlineNumberCount_ += numberBytes;
+        // (pushEvent's event for a scan line: the polygon is the one current, as it is at
+        // the event before; nextScanline made room for it.)
+        const int index = int(scanlineCount_++);
+        events_.push_back(Event{StepKind::scanline, int(stages_.size()) - 1, index, events_.empty() ? -1 : events_.back().polygon, index,
+                                stepCount_++, std::int64_t(pixelCount_)});
+    }
     // A pixel, written in place: the slot for its record, then the commit with its side
     // data (kept if the stage keeps side data). targets are the frames the pipeline draws
     // into, just after this pixel (the tiler's own), for checkpoints.
@@ -208,6 +222,7 @@ private:
     // of what it takes now would pass the budget.
     void ensureRoom(std::int64_t more);
     void roomForEvent();
+    void roomForScanline(std::size_t numberBytes);
     template <class T>
     void append(std::vector<T>& records, const T& r) {
         if (records.size() == records.capacity()) ensureRoom(std::int64_t(sizeof(T)) * std::int64_t(records.size() + 16));
