@@ -83,19 +83,32 @@ RS_AVX2 void transposeInto(const float (*column)[8], std::byte* to, std::size_t 
 // The eight pixels' bytes before the write, as one int32 a pixel (r | g << 8 | b << 16):
 // the 24 bytes read in two pieces of 16 where eight pixels fit in the row, else pixel by
 // pixel.
-RS_AVX2 __m256i colorsBefore(const std::uint8_t* p, int m, bool whole) {
-    alignas(16) std::uint8_t bytes[32] = {};
-    const std::uint8_t* from = p;
-    if (!whole) {
-        for (int i = 0; i < 3 * m; ++i) bytes[i] = p[i];
-        from = bytes;
-    }
+RS_AVX2 __m256i spreadColors(const std::uint8_t* from) {
     // Pixels 0..3 are bytes 0..11 of the first piece; pixels 4..7 bytes 4..15 of the second (8..23).
     const __m256i spread = _mm256_setr_epi8(0, 1, 2, -1, 3, 4, 5, -1, 6, 7, 8, -1, 9, 10, 11, -1,  //
                                             4, 5, 6, -1, 7, 8, 9, -1, 10, 11, 12, -1, 13, 14, 15, -1);
     const __m256i pieces = _mm256_set_m128i(_mm_loadu_si128(reinterpret_cast<const __m128i*>(from + 8)),
                                             _mm_loadu_si128(reinterpret_cast<const __m128i*>(from)));
     return _mm256_shuffle_epi8(pieces, spread);
+}
+RS_AVX2 __m256i colorsBefore(const std::uint8_t* p, int m, bool whole) {
+    if (whole) return spreadColors(p);
+    alignas(16) std::uint8_t bytes[32] = {};
+    for (int i = 0; i < 3 * m; ++i) bytes[i] = p[i];
+    return spreadColors(bytes);
+}
+
+// The eight pixels' bytes after the write (now: the new color where the depth test passed,
+// the old elsewhere, as one int32 a pixel), all 24 stored, where eight pixels fit in the
+// row and colorsBefore read all 24 (a row is one thread's): no read again, no blend.
+RS_AVX2 void putColors(std::uint8_t* p, __m256i now) {
+    // Each 128-bit lane's four pixels r g b 0 packed to their 12 bytes, then 4 zeros.
+    const __m256i pack = _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,  //
+                                          0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+    const __m256i bytes = _mm256_shuffle_epi8(now, pack);
+    const __m128i lo = _mm256_castsi256_si128(bytes), hi = _mm256_extracti128_si256(bytes, 1);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_or_si128(lo, _mm_slli_si128(hi, 12)));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(p + 16), _mm_srli_si128(hi, 4));
 }
 
 // One pixel record: its first 16 bytes, then its last two.
@@ -110,10 +123,9 @@ RS_AVX2 void putRecord(std::byte* to, __m128i body, int last) {
 // a pixel built eight at a time (x | y << 16; the old color and the new red; the new green
 // and blue, the flags and the depth's low byte; the rest of the depth and the old depth's
 // low two bytes) and the old depth's last byte, then each pixel's 16 bytes and 2 in order.
-RS_AVX2 void pixelRecords(const RecordedSpan& r, const Lanes& l, __m256i pass, __m256i before, __m256i rgb,
+RS_AVX2 void pixelRecords(const RecordedSpan& r, const Lanes& l, __m256i pass, __m256i before, __m256i now,
                           __m256i depth, __m256i stored, bool depths, int m, PixelRecord* records) {
     const __m256i byte = _mm256_set1_epi32(0xff), twoBytes = _mm256_set1_epi32(0xffff);
-    const __m256i now = _mm256_blendv_epi8(before, rgb, pass);  // the old color where the test failed
     const __m256i flags = _mm256_and_si256(pass, _mm256_set1_epi32(kPixelWritten | (depths ? kDepthWritten : 0)));
     const __m256i w0 = _mm256_or_si256(_mm256_and_si256(_mm256_add_epi32(_mm256_set1_epi32(r.x0), l.k), twoBytes),
                                        _mm256_set1_epi32(int(std::uint32_t(std::uint16_t(r.y)) << 16)));
@@ -228,9 +240,10 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
         const __m256i pass = depthTest(in, l, stored ? stored + k0 : nullptr, depth, old);
         const int passed = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
         std::uint8_t* p = pixels ? pixels + 3 * k0 : nullptr;
-        __m256i before = _mm256_setzero_si256(), rgb = _mm256_setzero_si256();
+        __m256i before = _mm256_setzero_si256(), rgb = _mm256_setzero_si256(), now = _mm256_setzero_si256();
         if (p) {
-            before = colorsBefore(p, m, k0 + 8 <= r.count + roomAfter);
+            const bool whole = k0 + 8 <= r.count + roomAfter;  // eight pixels' bytes in the row
+            before = colorsBefore(p, m, whole);
             // w = 1 / (1/w at k), in double, as valuesAt and exactTexcoord take it.
             __m256d wlo = one, whi = one;
             if (textured || needValues) {
@@ -283,10 +296,15 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 }
                 rgb = packed(channel[0], channel[1], channel[2]);
             }
-            if (passed) writePixels(p, rgb, pass, passed, k0, r.count, roomAfter);
+            now = _mm256_blendv_epi8(before, rgb, pass);  // the old color where the test failed
+            if (whole) {
+                if (passed) putColors(p, now);
+            } else if (passed) {
+                writePixels(p, rgb, pass, passed, k0, r.count, roomAfter);
+            }
             if constexpr (Sides) colorPart<K>(r, kc, texture, g);
         }
-        pixelRecords(r, l, pass, before, rgb, depth, old, stored != nullptr, m, records + (k0 - kBegin));
+        pixelRecords(r, l, pass, before, now, depth, old, stored != nullptr, m, records + (k0 - kBegin));
         if constexpr (Sides) fragmentRecords(g, m, sides + std::size_t(k0 - kBegin) * sideBytes, sideBytes);
     }
 }
