@@ -146,22 +146,17 @@ RS_AVX2 void pixelRecords(const RecordedSpan& r, const Lanes& l, __m256i pass, _
                   p3 = _mm256_castsi256_si128(p37), p4 = _mm256_extracti128_si256(p04, 1),
                   p5 = _mm256_extracti128_si256(p15, 1), p6 = _mm256_extracti128_si256(p26, 1),
                   p7 = _mm256_extracti128_si256(p37, 1);
-    if (m == 8) {  // (each store straight from its register)
-        putRecord(to, p0, _mm_extract_epi16(topLow, 0));
-        putRecord(to + 18, p1, _mm_extract_epi16(topLow, 2));
-        putRecord(to + 36, p2, _mm_extract_epi16(topLow, 4));
-        putRecord(to + 54, p3, _mm_extract_epi16(topLow, 6));
-        putRecord(to + 72, p4, _mm_extract_epi16(topHigh, 0));
-        putRecord(to + 90, p5, _mm_extract_epi16(topHigh, 2));
-        putRecord(to + 108, p6, _mm_extract_epi16(topHigh, 4));
-        putRecord(to + 126, p7, _mm_extract_epi16(topHigh, 6));
-        return;
+    // The first m, each store straight from its register (the last first).
+    switch (m) {
+        case 8: putRecord(to + 126, p7, _mm_extract_epi16(topHigh, 6)); [[fallthrough]];
+        case 7: putRecord(to + 108, p6, _mm_extract_epi16(topHigh, 4)); [[fallthrough]];
+        case 6: putRecord(to + 90, p5, _mm_extract_epi16(topHigh, 2)); [[fallthrough]];
+        case 5: putRecord(to + 72, p4, _mm_extract_epi16(topHigh, 0)); [[fallthrough]];
+        case 4: putRecord(to + 54, p3, _mm_extract_epi16(topLow, 6)); [[fallthrough]];
+        case 3: putRecord(to + 36, p2, _mm_extract_epi16(topLow, 4)); [[fallthrough]];
+        case 2: putRecord(to + 18, p1, _mm_extract_epi16(topLow, 2)); [[fallthrough]];
+        case 1: putRecord(to, p0, _mm_extract_epi16(topLow, 0));
     }
-    const __m128i body[8] = {p0, p1, p2, p3, p4, p5, p6, p7};
-    alignas(16) std::uint16_t tail[16];
-    _mm_store_si128(reinterpret_cast<__m128i*>(tail), topLow);
-    _mm_store_si128(reinterpret_cast<__m128i*>(tail + 8), topHigh);
-    for (int i = 0; i < m; ++i, to += sizeof(PixelRecord)) putRecord(to, body[i], tail[2 * i]);
 }
 
 // The eight fragment records (sideBytes each), their columns turned to rows and stored 32
