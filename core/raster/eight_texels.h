@@ -116,6 +116,32 @@ RS_AVX2 const std::uint8_t* texelAt(const Texture& t, std::int32_t column, std::
            3 * (std::size_t(row) * std::size_t(t.columns) + std::size_t(column));
 }
 
+// The texels (column, row) of the lanes in `lanes` (all ones or all zeros each), each as one
+// int32 of its three bytes, r | g << 8 | b << 16 (0 in the other lanes): a gather of four
+// bytes at each texel's first, the fourth dropped. The array's last texel has no byte after
+// it, so a group that reads it reads its lanes one by one.
+RS_AVX2 __m256i texelWords(const Texture& t, const std::int32_t column[8], const std::int32_t row[8], __m256i lanes) {
+    const __m256i index =
+        _mm256_add_epi32(_mm256_mullo_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(row)),
+                                            _mm256_set1_epi32(t.columns)),
+                         _mm256_load_si256(reinterpret_cast<const __m256i*>(column)));
+    const __m256i last = _mm256_and_si256(lanes, _mm256_cmpeq_epi32(index, _mm256_set1_epi32(t.columns * t.rows - 1)));
+    if (!_mm256_testz_si256(last, last)) {
+        alignas(32) std::int32_t words[8] = {};
+        const int in = _mm256_movemask_ps(_mm256_castsi256_ps(lanes));
+        for (int m = in; m != 0; m &= m - 1) {
+            const int i = __builtin_ctz(unsigned(m));
+            const std::uint8_t* from = texelAt(t, column[i], row[i]);
+            words[i] = std::int32_t(from[0] | std::uint32_t(from[1]) << 8 | std::uint32_t(from[2]) << 16);
+        }
+        return _mm256_load_si256(reinterpret_cast<const __m256i*>(words));
+    }
+    const __m256i offset = _mm256_add_epi32(index, _mm256_add_epi32(index, index));  // 3 bytes a texel
+    const __m256i words = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(t.texels.data()),
+                                                      offset, lanes, 1);
+    return _mm256_and_si256(words, _mm256_set1_epi32(0xffffff));
+}
+
 // texelColor at the eight pixels, one channel: each byte / 255 (kByteToUnit's quotient).
 RS_AVX2 __m256 texelUnit(__m256i bytes) { return _mm256_div_ps(_mm256_cvtepi32_ps(bytes), _mm256_set1_ps(255.0f)); }
 

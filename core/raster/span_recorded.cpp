@@ -186,7 +186,7 @@ template <RecordedSpan::Kind K>
 RS_AVX2 void constantColorPart(const RecordedSpan& r, Group& g) {
     const int n = r.numbers;
     const bool flatParts = K == RecordedSpan::oneColor || (K == RecordedSpan::decal && r.flatShading);
-    #pragma GCC unroll 3
+#pragma GCC unroll 3
     for (int c = 0; c < 3; ++c) {
         if (!kKernelColor<K>) _mm256_store_ps(g.side[n + c], _mm256_set1_ps(flatParts ? r.flatColor[c] : 0.0f));
         if (!specularCarried<K>(r)) _mm256_store_ps(g.side[n + 3 + c], _mm256_set1_ps(flatParts ? r.flatSpecular[c] : 0.0f));
@@ -199,7 +199,7 @@ RS_AVX2 void constantColorPart(const RecordedSpan& r, Group& g) {
 template <RecordedSpan::Kind K>
 RS_AVX2 void colorPart(const RecordedSpan& r, const __m256 kc[3], const __m256 texture[3], Group& g) {
     const int n = r.numbers;
-    #pragma GCC unroll 3
+#pragma GCC unroll 3
     for (int c = 0; c < 3; ++c) {
         if (kKernelColor<K>) _mm256_store_ps(g.side[n + c], kc[c]);
         if (specularCarried<K>(r)) _mm256_store_ps(g.side[n + 3 + c], _mm256_load_ps(g.side[r.specularAt + c]));
@@ -254,7 +254,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
             __m256 kc[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
             if constexpr (K == RecordedSpan::gouraud || K == RecordedSpan::modulated) {
                 const __m256 kw = kernelW(in, l);
-                #pragma GCC unroll 3
+#pragma GCC unroll 3
                 for (int c = 0; c < 3; ++c) kc[c] = kernelColor(in, l, kw, c);
             }
             // The texels (every pixel's: the fragment step runs whether or not the depth
@@ -263,26 +263,17 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
             __m256 texture[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
             if constexpr (textured) {
                 texelsAt(r.textured, s, t, l.valid, (1 << m) - 1, g.column, g.row);
-                // (each texel's three bytes as one int32, then the eight into one register)
-                std::int32_t read[8];
-                for (int i = 0; i < 8; ++i) {
-                    read[i] = 0;
-                    if (i >= m) continue;
-                    const std::uint8_t* from = texelAt(*r.textured.texture, g.column[i], g.row[i]);
-                    std::uint16_t low;
-                    std::memcpy(&low, from, 2);
-                    read[i] = std::int32_t(low | std::uint32_t(from[2]) << 16);
-                }
-                const __m256i bytes =
-                    _mm256_setr_epi32(read[0], read[1], read[2], read[3], read[4], read[5], read[6], read[7]);
+                // (each texel's three bytes as one int32, the eight in one register)
+                const __m256i bytes = texelWords(*r.textured.texture, g.column, g.row, l.valid);
                 const __m256i byte = _mm256_set1_epi32(0xff);
-                #pragma GCC unroll 3
+#pragma GCC unroll 3
                 for (int c = 0; c < 3; ++c) texel[c] = _mm256_and_si256(_mm256_srli_epi32(bytes, 8 * c), byte);
                 rgb = bytes;  // decal: the texel's bytes are the pixel's
                 // texelColor (divided once, for the color and the record)
-                if (K == RecordedSpan::modulated || Sides)
-                    #pragma GCC unroll 3
+                if (K == RecordedSpan::modulated || Sides) {
+#pragma GCC unroll 3
                     for (int c = 0; c < 3; ++c) texture[c] = texelUnit(texel[c]);
+                }
             }
             if constexpr (K == RecordedSpan::oneColor) {
                 rgb = flat;
@@ -290,7 +281,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 rgb = packed(bytesOf(kc[0]), bytesOf(kc[1]), bytesOf(kc[2]));
             } else if constexpr (K == RecordedSpan::modulated) {
                 __m256i channel[3];
-                #pragma GCC unroll 3
+#pragma GCC unroll 3
                 for (int c = 0; c < 3; ++c) {
                     const __m256 specular = carried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
                     channel[c] = modulatedBytes(texture[c], kc[c], r.splitSpecular, specular);

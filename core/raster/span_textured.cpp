@@ -17,17 +17,13 @@ using namespace eight;
 // specular part kept apart (0 where the pass does not carry it); each channel's byte,
 // packed a pixel to an int32.
 RS_AVX2 __m256i modulated(const TexturedSpan& t, const eight::Kernel& in, const eight::Lanes& l, __m256d wlo,
-                          __m256d whi, const std::int32_t column[8], const std::int32_t row[8], int passed) {
-    alignas(32) std::int32_t bytes[3][8] = {};
-    for (int m = passed; m != 0; m &= m - 1) {
-        int i = __builtin_ctz(unsigned(m));
-        const std::uint8_t* from = texelAt(*t.texture, column[i], row[i]);
-        for (int c = 0; c < 3; ++c) bytes[c][i] = from[c];
-    }
+                          __m256d whi, const std::int32_t column[8], const std::int32_t row[8], __m256i pass) {
+    const __m256i words = texelWords(*t.texture, column, row, pass);
     const __m256 kw = eight::kernelW(in, l);
     __m256i channel[3];
+#pragma GCC unroll 3
     for (int c = 0; c < 3; ++c) {
-        __m256 texel = texelUnit(_mm256_load_si256(reinterpret_cast<const __m256i*>(bytes[c])));
+        __m256 texel = texelUnit(_mm256_and_si256(_mm256_srli_epi32(words, 8 * c), _mm256_set1_epi32(0xff)));
         __m256 specular = _mm256_setzero_ps();
         if (t.splitSpecular && t.hasSpecular) {
             const __m256d base = _mm256_set1_pd(t.specular0[c]), step = _mm256_set1_pd(t.specularInc[c]);
@@ -58,15 +54,10 @@ __attribute__((target("avx2"))) void texturedAvx2(const TexturedSpan& t, const S
         alignas(32) std::int32_t column[8], row[8];
         texelsAt(t, s, tc, pass, passed, column, row);
         std::uint8_t* p = pixels + 3 * k0;
-        if (t.modulate) {
-            eight::writePixels(p, modulated(t, kernel, l, wlo, whi, column, row, passed), pass, passed, k0, n, roomAfter);
-            continue;
-        }
-        for (int m = passed; m != 0; m &= m - 1) {  // decal: the texel's bytes are the pixel's
-            int i = __builtin_ctz(unsigned(m));
-            const std::uint8_t* from = texelAt(*t.texture, column[i], row[i]);
-            p[3 * i] = from[0], p[3 * i + 1] = from[1], p[3 * i + 2] = from[2];
-        }
+        // modulated, or decal: the texel's bytes are the pixel's
+        const __m256i rgb = t.modulate ? modulated(t, kernel, l, wlo, whi, column, row, pass)
+                                       : texelWords(*t.texture, column, row, pass);
+        eight::writePixels(p, rgb, pass, passed, k0, n, roomAfter);
     }
 }
 
