@@ -255,21 +255,25 @@ void setUpEdges(const RasterPolygon& polygon, Convention ownership, int rowMin, 
     }
 }
 
-bool rowBounds(const PolygonEdges& edges, RowBounds& b) {
+bool rowBounds(const PolygonEdges& edges, RowBounds& b, bool withEdges) {
     if (edges.ownership != Convention::opengl || edges.noArea || edges.lefts.empty() || edges.rights.empty() ||
         edges.lefts.size() > 2 || edges.rights.size() > 2)
         return false;
     b.lefts = int(edges.lefts.size());
     b.rights = int(edges.rights.size());
-    for (int i = 0; i < b.lefts; ++i) {
-        const int k = edges.lefts[std::size_t(i)];
-        const Edge& e = edges.edges[std::size_t(k)];
-        b.left[i] = e.bound, b.leftEdge[i] = k, b.leftLow[i] = e.ylow, b.leftHigh[i] = e.yhigh;
-    }
-    for (int i = 0; i < b.rights; ++i) {
-        const int k = edges.rights[std::size_t(i)];
-        const Edge& e = edges.edges[std::size_t(k)];
-        b.right[i] = e.bound, b.rightEdge[i] = k, b.rightLow[i] = e.ylow, b.rightHigh[i] = e.yhigh;
+    for (int i = 0; i < b.lefts; ++i) b.left[i] = edges.edges[std::size_t(edges.lefts[std::size_t(i)])].bound;
+    for (int i = 0; i < b.rights; ++i) b.right[i] = edges.edges[std::size_t(edges.rights[std::size_t(i)])].bound;
+    if (withEdges) {
+        for (int i = 0; i < b.lefts; ++i) {
+            const int k = edges.lefts[std::size_t(i)];
+            const Edge& e = edges.edges[std::size_t(k)];
+            b.leftEdge[i] = k, b.leftLow[i] = e.ylow, b.leftHigh[i] = e.yhigh;
+        }
+        for (int i = 0; i < b.rights; ++i) {
+            const int k = edges.rights[std::size_t(i)];
+            const Edge& e = edges.edges[std::size_t(k)];
+            b.rightEdge[i] = k, b.rightLow[i] = e.ylow, b.rightHigh[i] = e.yhigh;
+        }
     }
     // findSpan leaves a line with Yc < Ya of a bottom edge, or Yc >= Ya of a top edge
     // (Yc = 256 ys + 128): the lines before ceil((Ya - 128) / 256), and from it on.

@@ -93,12 +93,14 @@ struct RowBounds {
     int lefts = 0, rights = 0;
     BoundStepper left[2], right[2];
     int firstRow = 0, lastRow = -1;  // within ybott..ytop
-    // Which edges they are, and the y range of each (for the edges findSpan names).
+    // Which edges they are, and the y range of each (for the edges findSpan names; set
+    // only where rowBounds is asked for them).
     int leftEdge[2], rightEdge[2];
     double leftLow[2], leftHigh[2], rightLow[2], rightHigh[2];
 };
 // False (nothing set up) unless opengl, with area, and at most two edges of each kind.
-bool rowBounds(const PolygonEdges& edges, RowBounds& b);
+// withEdges: which edges they are as well (eachRowSpan's WithEdges reads them).
+bool rowBounds(const PolygonEdges& edges, RowBounds& b, bool withEdges = false);
 
 // row(ys, xleft, xright) for each line from ybott to ytop whose span has a pixel
 // (clamped to 0..width - 1, as findSpan clamps), with L left and R right edges.
@@ -113,7 +115,8 @@ template <int L, int R, bool WithEdges = false, class Row>
     for (int ys = edges.ybott; ys <= b.lastRow; ++ys) {
         std::int64_t lo = 0, hi = width - 1;
         [[maybe_unused]] const double yc = ys + 0.5;
-        [[maybe_unused]] int left = b.leftEdge[0], right = b.rightEdge[0], leftSpanning = -1, rightSpanning = -1;
+        [[maybe_unused]] int left = -1, right = -1, leftSpanning = -1, rightSpanning = -1;
+        if constexpr (WithEdges) left = b.leftEdge[0], right = b.rightEdge[0];
         for (int i = 0; i < L; ++i) {
             std::int64_t x = l[i].ceiling();
             if constexpr (WithEdges) {

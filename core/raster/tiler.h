@@ -389,7 +389,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     }
     // One scan line whose span (span.ends) has a pixel: the values where the edges cross
     // it, then its span's pixels.
-    auto fillLine = [&](int ys) {
+    auto fillLine = [&](int ys) __attribute__((always_inline)) {
         span.g = span.dg = 0;
         if (alongEdges) {
             if constexpr (SinkPacksScanlines<Sink>) {
@@ -424,7 +424,7 @@ void fillPolygon(const RasterPolygon& polygon, const TilerSettings& s, Framebuff
     // and the edges findSpan would name, from edges held inline (edges.h, eachRowSpan).
     if constexpr (SinkPacksScanlines<Sink>) {
         RowBounds bounds;
-        if (rowBounds(edges, bounds)) {
+        if (rowBounds(edges, bounds, true)) {
             eachRowSpanOf<true>(edges, bounds, fb.width(), [&](int ys, const SpanEnds& ends) {
                 span.ends = ends;
                 fillLine(ys);
