@@ -44,27 +44,13 @@ RS_AVX2 __m256 toFloat(__m256d lo, __m256d hi) {
     return _mm256_set_m128(_mm256_cvtpd_ps(hi), _mm256_cvtpd_ps(lo));
 }
 
-// The span's kernel (span_kernel.h) in registers, each number in every lane: set up once
-// a span, before its loop (the loop's stores could alias a SpanInput in memory, so its
-// numbers would be read again for every eight pixels).
-struct Kernel {
-    __m256d depth, depthInc;
-    __m256 q, qInc, c[3], cInc[3];
-};
-RS_AVX2 Kernel kernel(const SpanInput& in) {
-    Kernel k;
-    k.depth = _mm256_set1_pd(in.depth), k.depthInc = _mm256_set1_pd(in.depthInc);
-    k.q = _mm256_set1_ps(in.q), k.qInc = _mm256_set1_ps(in.qInc);
-    for (int c = 0; c < 3; ++c) k.c[c] = _mm256_set1_ps(in.c[c]), k.cInc[c] = _mm256_set1_ps(in.cInc[c]);
-    return k;
-}
-
 // steppedDepthAt at the eight pixels, then the depth test (GL_LESS) and write where it
 // passes: which of them passed (all that are in the span, with no depth buffer). Into
 // depth and old: the eight depths, and what the depth buffer held (0 with none).
-RS_AVX2 __m256i depthTest(const Kernel& in, const Lanes& l, std::uint32_t* stored, __m256i& depth, __m256i& old) {
-    __m128i dlo = _mm256_cvttpd_epi32(stepped(in.depth, in.depthInc, l.lo));
-    __m128i dhi = _mm256_cvttpd_epi32(stepped(in.depth, in.depthInc, l.hi));
+RS_AVX2 __m256i depthTest(const SpanInput& in, const Lanes& l, std::uint32_t* stored, __m256i& depth, __m256i& old) {
+    const __m256d start = _mm256_set1_pd(in.depth), step = _mm256_set1_pd(in.depthInc);
+    __m128i dlo = _mm256_cvttpd_epi32(stepped(start, step, l.lo));
+    __m128i dhi = _mm256_cvttpd_epi32(stepped(start, step, l.hi));
     depth = _mm256_min_epi32(_mm256_max_epi32(_mm256_set_m128i(dhi, dlo), _mm256_setzero_si256()),
                              _mm256_set1_epi32(16777215));
     if (!stored) {
@@ -77,17 +63,18 @@ RS_AVX2 __m256i depthTest(const Kernel& in, const Lanes& l, std::uint32_t* store
     _mm256_maskstore_epi32(at, pass, depth);
     return pass;
 }
-RS_AVX2 __m256i depthTest(const Kernel& in, const Lanes& l, std::uint32_t* stored) {
+RS_AVX2 __m256i depthTest(const SpanInput& in, const Lanes& l, std::uint32_t* stored) {
     __m256i depth, old;
     return depthTest(in, l, stored, depth, old);
 }
 
 // The kernel's Gouraud color channel c at the eight pixels: (c q + k cInc) w, w = 1 / (q + k qInc).
-RS_AVX2 __m256 kernelW(const Kernel& in, const Lanes& l) {
-    return _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(in.q, _mm256_mul_ps(l.kf, in.qInc)));
+RS_AVX2 __m256 kernelW(const SpanInput& in, const Lanes& l) {
+    return _mm256_div_ps(_mm256_set1_ps(1.0f),
+                         _mm256_add_ps(_mm256_set1_ps(in.q), _mm256_mul_ps(l.kf, _mm256_set1_ps(in.qInc))));
 }
-RS_AVX2 __m256 kernelColor(const Kernel& in, const Lanes& l, __m256 w, int c) {
-    return _mm256_mul_ps(_mm256_add_ps(in.c[c], _mm256_mul_ps(l.kf, in.cInc[c])), w);
+RS_AVX2 __m256 kernelColor(const SpanInput& in, const Lanes& l, __m256 w, int c) {
+    return _mm256_mul_ps(_mm256_add_ps(_mm256_set1_ps(in.c[c]), _mm256_mul_ps(l.kf, _mm256_set1_ps(in.cInc[c]))), w);
 }
 
 // byteValue: max and min return their second operand for a NaN, as byteValue's selects

@@ -79,19 +79,17 @@ __attribute__((target("avx2"))) void spanAvx2(const SpanInput& in, int n, std::u
     const __m256i flatColor = fill == SpanFill::oneColor
                                   ? _mm256_set1_epi32(int(flat[0]) | int(flat[1]) << 8 | int(flat[2]) << 16)
                                   : _mm256_setzero_si256();
-    const eight::Kernel kernel = eight::kernel(in);
     for (int k0 = 0; k0 < n; k0 += 8) {
         const eight::Lanes l = eight::lanes(k0, n);
-        const __m256i pass = eight::depthTest(kernel, l, stored ? stored + k0 : nullptr);
+        const __m256i pass = eight::depthTest(in, l, stored ? stored + k0 : nullptr);
         if (fill == SpanFill::depthOnly || !pixels) continue;
         const int passed = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
         if (passed == 0) continue;
         __m256i rgb = flatColor;
         if constexpr (fill == SpanFill::gouraud) {
-            __m256 w = eight::kernelW(kernel, l);
-            rgb = eight::packed(eight::bytesOf(eight::kernelColor(kernel, l, w, 0)),
-                                eight::bytesOf(eight::kernelColor(kernel, l, w, 1)),
-                                eight::bytesOf(eight::kernelColor(kernel, l, w, 2)));
+            __m256 w = eight::kernelW(in, l);
+            rgb = eight::packed(eight::bytesOf(eight::kernelColor(in, l, w, 0)), eight::bytesOf(eight::kernelColor(in, l, w, 1)),
+                                eight::bytesOf(eight::kernelColor(in, l, w, 2)));
         }
         eight::writePixels(pixels + 3 * k0, rgb, pass, passed, k0, n, roomAfter);
     }

@@ -219,7 +219,7 @@ template <RecordedSpan::Kind K, bool Sides>
 __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegin, int kEnd, std::uint32_t* stored,
                                                std::uint8_t* pixels, int roomAfter, PixelRecord* records,
                                                std::byte* sides, std::size_t sideBytes) {
-    const Kernel in = kernel(*r.kernel);
+    const SpanInput& in = *r.kernel;
     constexpr bool textured = kTextured<K>;
     const bool carried = specularCarried<K>(r);  // (the specular part kept apart, a slot)
     const bool needValues = Sides || carried;

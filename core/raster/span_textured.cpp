@@ -16,7 +16,7 @@ using namespace eight;
 // Modulate (modulatedBytes, eight_texels.h): the texel times the kernel's color, plus the
 // specular part kept apart (0 where the pass does not carry it); each channel's byte,
 // packed a pixel to an int32.
-RS_AVX2 __m256i modulated(const TexturedSpan& t, const eight::Kernel& in, const eight::Lanes& l, __m256d wlo,
+RS_AVX2 __m256i modulated(const TexturedSpan& t, const SpanInput& in, const eight::Lanes& l, __m256d wlo,
                           __m256d whi, const std::int32_t column[8], const std::int32_t row[8], __m256i pass) {
     const __m256i words = texelWords(*t.texture, column, row, pass);
     const __m256 kw = eight::kernelW(in, l);
@@ -40,10 +40,9 @@ __attribute__((target("avx2"))) void texturedAvx2(const TexturedSpan& t, const S
                                                  std::uint32_t* stored, std::uint8_t* pixels, int roomAfter) {
     const Setup u = setUp(t, n);
     const __m256d one = _mm256_set1_pd(1.0);
-    const eight::Kernel kernel = eight::kernel(in);
     for (int k0 = 0; k0 < n; k0 += 8) {
         const eight::Lanes l = eight::lanes(k0, n);
-        const __m256i pass = eight::depthTest(kernel, l, stored ? stored + k0 : nullptr);
+        const __m256i pass = eight::depthTest(in, l, stored ? stored + k0 : nullptr);
         const int passed = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
         if (!pixels || passed == 0) continue;
         // w = 1 / (1/w at k), in double, as exactTexcoord and numberAt take it.
@@ -55,7 +54,7 @@ __attribute__((target("avx2"))) void texturedAvx2(const TexturedSpan& t, const S
         texelsAt(t, s, tc, pass, passed, column, row);
         std::uint8_t* p = pixels + 3 * k0;
         // modulated, or decal: the texel's bytes are the pixel's
-        const __m256i rgb = t.modulate ? modulated(t, kernel, l, wlo, whi, column, row, pass)
+        const __m256i rgb = t.modulate ? modulated(t, in, l, wlo, whi, column, row, pass)
                                        : texelWords(*t.texture, column, row, pass);
         eight::writePixels(p, rgb, pass, passed, k0, n, roomAfter);
     }
