@@ -8,7 +8,9 @@
 // whose runs end at checkpoints partway along a scan line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "core/io/scene_json.h"
@@ -133,6 +135,44 @@ TEST(RecordedRuns, EndAtCheckpoints) {
         ++checked;
     }
     EXPECT_GT(checked, 12);
+}
+
+// The texels read eight at once (eight_texels.h, texelWords: four bytes gathered at each
+// texel's first) where a texture's last texel has no byte after it: the cube's textures
+// made 1 x 1 (every read is the last texel) and 2 x 2 (a quarter of them), decal, each wrap.
+// Known answers: every pixel the cube covers is one of the texels' bytes, on the fast path
+// and in the recording's last frame alike (the background is white, which no texel is),
+// and the recorded runs are the one-pixel loop's, byte for byte.
+TEST(RecordedRuns, ReadTheLastTexelOfATexture) {
+    const std::vector<glm::u8vec3> texels = {{10, 200, 30}, {250, 5, 5}, {5, 5, 250}, {200, 200, 0}};
+    for (int size : {1, 2})
+        for (TextureWrap wrap : {TextureWrap::repeat, TextureWrap::clamp}) {
+            Scene scene = loadScene(kScenes + "textured-cube.json");
+            for (Texture& t : scene.textures)
+                t = Texture{t.name, size, size, std::vector<glm::u8vec3>(texels.begin(), texels.begin() + size * size)};
+            for (Object& o : scene.objects)
+                if (o.texture.texture >= 0) o.texture.wrap = wrap, o.texture.mode = TextureMode::decal;
+            const std::string what = std::to_string(size) + " x " + std::to_string(size) + ", wrap " +
+                                     std::to_string(int(wrap));
+            const Image fast = render(scene, 1);
+            Timeline t = record(scene);
+            const Framebuffer recorded = t.frameAt(t.stepCount() - 1);
+            ASSERT_EQ(fast.rgb, recorded.color.rgb) << what << ": the fast path and the recording";
+            std::int64_t covered = 0, other = 0;
+            std::vector<int> seen(texels.size(), 0);
+            for (std::size_t i = 0; i + 2 < fast.rgb.size(); i += 3) {
+                const glm::u8vec3 c(fast.rgb[i], fast.rgb[i + 1], fast.rgb[i + 2]);
+                if (c == glm::u8vec3(255)) continue;
+                ++covered;
+                const auto at = std::find(texels.begin(), texels.begin() + size * size, c);
+                if (at == texels.begin() + size * size) ++other;
+                else ++seen[std::size_t(at - texels.begin())];
+            }
+            EXPECT_GT(covered, 50000) << what;
+            EXPECT_EQ(other, 0) << what << ": pixels of no texel's color";
+            for (int i = 0; i < size * size; ++i) EXPECT_GT(seen[std::size_t(i)], 0) << what << ": texel " << i;
+            if (hasEightAtATime()) expectSameRecords(scene, what);
+        }
 }
 
 }  // namespace
