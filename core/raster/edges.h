@@ -121,7 +121,8 @@ template <int L, int R, bool WithEdges = false, class Row>
             std::int64_t x = l[i].ceiling();
             if constexpr (WithEdges) {
                 left = x > lo ? b.leftEdge[i] : left;
-                leftSpanning = leftSpanning < 0 && yc >= b.leftLow[i] && yc <= b.leftHigh[i] ? b.leftEdge[i] : leftSpanning;
+                leftSpanning =
+                    leftSpanning < 0 && yc >= b.leftLow[i] && yc <= b.leftHigh[i] ? b.leftEdge[i] : leftSpanning;
             }
             lo = x > lo ? x : lo;
             l[i].step();

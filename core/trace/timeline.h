@@ -94,9 +94,9 @@ public:
         scanlineNumberCount_ += numberBytes;
         // (pushEvent's event for a scan line: the polygon is the one current, as it is at
         // the event before; nextScanline made room for it.)
-        const int index = int(scanlineCount_++);
-        events_.push_back(Event{StepKind::scanline, int(stages_.size()) - 1, index, events_.empty() ? -1 : events_.back().polygon, index,
-                                stepCount_++, std::int64_t(pixelCount_)});
+        const int index = int(scanlineCount_++), polygon = events_.empty() ? -1 : events_.back().polygon;
+        events_.push_back(Event{StepKind::scanline, int(stages_.size()) - 1, index, polygon, index, stepCount_++,
+                                std::int64_t(pixelCount_)});
     }
     // A pixel, written in place: the slot for its record, then the commit with its side
     // data (kept if the stage keeps side data). targets are the frames the pipeline draws
