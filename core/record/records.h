@@ -187,8 +187,8 @@ struct ScanlineRecord : ScanlineHead {
     // rest read as 0).
     Values start, inc;
     SlotValues left, right;
-    // The color's part of those, as the notes' loop and the span's kernel take it (set
-    // from them by unpackScanline; 0 where the layout carries no color):
+    // The color's part of those and q, as the notes' loop and the span's kernel take them
+    // (set from them by unpackScanline; the colors 0 where the layout carries none):
     glm::vec3 colorleft{0};  // the color on the left edge, lerp(lower, upper, fleft): left's color
     glm::vec3 colorright{0};
     glm::vec3 colorinc{0};   // (colorright - colorleft) / (xright - xleft) in float; 0 when they are equal
