@@ -13,6 +13,7 @@ add_library(rs_core STATIC
   raster/edges.cpp
   raster/polygon_shape.cpp
   image/framebuffer.cpp
+  raster/scan_line.cpp
   raster/tiler.cpp
   raster/span_kernel.cpp
   raster/span_recorded.cpp

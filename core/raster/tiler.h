@@ -24,7 +24,8 @@
 // face, the same records, eight pixels found at once. With the NullSink (the fast path)
 // it runs fillSpanFast (span_fast.h), the same arithmetic a chunk of up to 64 pixels at a
 // time (span_kernel.h), which gives the same image, bit for bit. A scan line's span and
-// its values at each pixel are span.h's.
+// its values at each pixel are span.h's; where it crosses the edges, its set-up and its
+// record, scan_line.h's.
 #pragma once
 
 #include <algorithm>
@@ -34,6 +35,7 @@
 #include "core/raster/depth_plane.h"
 #include "core/raster/edges.h"
 #include "core/raster/fragment.h"
+#include "core/raster/scan_line.h"
 #include "core/image/framebuffer.h"
 #include "core/raster/span.h"
 #include "core/raster/span_fast.h"
@@ -45,77 +47,7 @@
 
 namespace rs {
 
-// Space the tiler reuses from polygon to polygon.
-struct TilerScratch {
-    PolygonEdges edges;
-    std::vector<Values> values;  // each corner's values, ready to lerp (times q)
-    std::vector<double> invHeights;  // each edge's inverseHeight, where the lerps along the edges run
-};
-
 namespace tiler {
-
-// Where one edge crosses the scan line, and the values there.
-struct EdgePoint {
-    double x = 0;  // the crossing, in pixels
-    EdgeCrossing crossing;
-    Values value{Values::Unset{}};  // lerp(lower end, upper end, f)
-    double w = 1;  // 1 / value.q: what divides the values there (divided(), values.h)
-};
-
-// (Into e: its value set is written in place, the layout's numbers only (count of them:
-// values.h, Fixed); scratch.invHeights holds each edge's inverseHeight.)
-template <class Count>
-[[gnu::always_inline]] inline void edgePoint(const RasterPolygon& polygon, const TilerScratch& scratch, int edge, int ys,
-                                             Count count, EdgePoint& e) {
-    e.crossing = crossEdge(scratch.edges, edge, ys, scratch.invHeights[std::size_t(edge)]);
-    double xlower = polygon.corners[e.crossing.lower].screen.x;
-    double xupper = polygon.corners[e.crossing.upper].screen.x;
-    e.x = xlower + (xupper - xlower) * e.crossing.f;
-    lerpNumbers(scratch.values[e.crossing.lower], scratch.values[e.crossing.upper], e.crossing.f, count, e.value);
-    e.w = 1.0 / e.value.q;
-}
-
-// What a scan line's set-up reads that is the same on every line of the polygon.
-struct LineSetUp {
-    const RasterPolygon& polygon;
-    const TilerScratch& scratch;
-    const ValuePlanes& planes;  // opengl, a triangle: its values' planes (else not valid)
-    const ValueLayout& layout;
-    bool textbook = false;
-};
-
-// A scan line's crossings, the lerps there, and where its span starts and how it steps
-// (span.g, dg, start, inc and the kernel), for a line whose span (span.ends) is found.
-// Where c starts and how it steps: textbook, colorleft at xleft and colorinc per pixel;
-// opengl, the values at the center of xleft and the change per pixel.
-template <class Count>
-[[gnu::always_inline]] inline void lineAlongEdges(const LineSetUp& l, int ys, Count count, Span& span, EdgePoint& left,
-                                                  EdgePoint& right) {
-    edgePoint(l.polygon, l.scratch, span.ends.leftEdge, ys, count, left);
-    edgePoint(l.polygon, l.scratch, span.ends.rightEdge, ys, count, right);
-    if (l.textbook) {
-        span.dg = span.ends.xright > span.ends.xleft ? 1.0 / (span.ends.xright - span.ends.xleft) : 0.0;
-    } else {
-        double width = right.x - left.x;
-        span.dg = width > 1e-12 ? 1.0 / width : 0.0;
-        span.g = (span.ends.xleft + 0.5 - left.x) * span.dg;
-    }
-    if (!l.planes.valid) {
-        lerpNumbers(left.value, right.value, span.g, count, span.start);
-        incrementNumbers(left.value, right.value, span.dg, count, span.inc);
-    } else {
-        planeAtNumbers(l.planes, span.ends.xleft + 0.5, ys + 0.5, count, span.start);
-    }
-    kernelInput(span.start, span.inc, l.layout, span.kernel);
-}
-
-// A recording's scan line, as a timeline keeps it (its head and its value set packed:
-// record/records.h): lineAlongEdges, the depth from the plane where there is one, then the
-// record written into its places. One for each count of numbers (the layout's), so that
-// every loop over them unrolls: chosen once a polygon (tiler.cpp).
-using PackedLine = void (*)(const LineSetUp& l, int ys, const DepthPlane& zPlane, Span& span, EdgePoint& left,
-                            EdgePoint& right, ScanlineHead& head, std::byte* numbers);
-PackedLine packedLineFor(const ValueLayout& layout);
 
 template <class T>
 [[gnu::always_inline]] inline std::byte* put(std::byte* to, const T& v) {
@@ -256,21 +188,6 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, Recor
         sink.pixel(r, detail);
     }
 }
-
-// A scan line's record: where it crosses the edges, the lerps there and how its span steps.
-// Its head (written in place: the sink's slot for it, r), and its value set packed
-// (record/records.h, scanlineNumberBytes(layout) bytes at `to`), as a timeline keeps them;
-// or the whole record, for the sinks that take it whole.
-void scanlineHead(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
-                  ScanlineHead& r);
-void packScanlineNumbers(const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
-                         std::byte* to);
-void scanlineRecord(int ys, const Span& span, const EdgePoint& left, const EdgePoint& right, const ValueLayout& layout,
-                    ScanlineRecord& r);
-
-// A sink that keeps scan line records packed (record/sink.h: the Recorder).
-template <class Sink>
-concept SinkPacksScanlines = Sink::packsScanlines;
 
 PolygonRecord polygonRecord(const RasterPolygon& polygon, const PolygonEdges& edges, const TilerSettings& s);
 
