@@ -98,17 +98,6 @@ std::int64_t Timeline::bytesFor(std::int64_t events, std::int64_t vertices, std:
     return b;
 }
 
-std::int64_t Timeline::pushEvent(StepKind kind, int index) {
-    int polygon = events_.empty() ? -1 : events_.back().polygon;
-    int scanline = events_.empty() ? -1 : events_.back().scanline;
-    if (kind == StepKind::stage || kind == StepKind::vertex || kind == StepKind::projection) polygon = scanline = -1;
-    if (kind == StepKind::polygon) { polygon = index; scanline = -1; }
-    if (kind == StepKind::scanline) scanline = index;
-    append(events_, Event{kind, int(stages_.size()) - 1, index, polygon, scanline, stepCount_,
-                          std::int64_t(pixelCount_)});
-    return stepCount_++;
-}
-
 void Timeline::beginStage(const StageRecord& stage) {
     roomForEvent();
     stages_.push_back(stage);
@@ -137,7 +126,8 @@ void Timeline::addPolygon(const PolygonRecord& r) {
 }
 
 // (Scan-line records are kept from recording to recording, as pixel records are, and
-// written over: scanlineHead and packScanlineNumbers set every number a reader reads.)
+// written over: a recording's line (raster/scan_line.h, packedLineFor) sets every number a
+// reader reads.)
 void Timeline::roomForScanline(std::size_t numberBytes) {
     roomForEvent();
     if (scanlineCount_ == scanlineHeads_.size()) {

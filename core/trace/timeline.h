@@ -92,11 +92,7 @@ public:
     }
     void commitScanline(std::size_t numberBytes) {
         scanlineNumberCount_ += numberBytes;
-        // (pushEvent's event for a scan line: the polygon is the one current, as it is at
-        // the event before; nextScanline made room for it.)
-        const int index = int(scanlineCount_++), polygon = events_.empty() ? -1 : events_.back().polygon;
-        events_.push_back(Event{StepKind::scanline, int(stages_.size()) - 1, index, polygon, index, stepCount_++,
-                                std::int64_t(pixelCount_)});
+        pushEvent(StepKind::scanline, int(scanlineCount_++));
     }
     // A pixel, written in place: the slot for its record, then the commit with its side
     // data (kept if the stage keeps side data). targets are the frames the pipeline draws
@@ -214,7 +210,18 @@ private:
         std::size_t checkpointCount = 0;
         Framebuffer cleared() const;
     };
-    std::int64_t pushEvent(StepKind kind, int index);
+    // The event of a step of that kind (index: into the vector of its kind), with the
+    // polygon and scan line current at it. (Inline: a recording adds one for every scan line.)
+    std::int64_t pushEvent(StepKind kind, int index) {
+        int polygon = events_.empty() ? -1 : events_.back().polygon;
+        int scanline = events_.empty() ? -1 : events_.back().scanline;
+        if (kind == StepKind::stage || kind == StepKind::vertex || kind == StepKind::projection) polygon = scanline = -1;
+        if (kind == StepKind::polygon) { polygon = index; scanline = -1; }
+        if (kind == StepKind::scanline) scanline = index;
+        append(events_, Event{kind, int(stages_.size()) - 1, index, polygon, scanline, stepCount_,
+                              std::int64_t(pixelCount_)});
+        return stepCount_++;
+    }
     void takeCheckpoint(const std::vector<Framebuffer>& targets);
     void growPixels();
     void growSides();
