@@ -9,12 +9,12 @@
 
 namespace rs {
 
-// A pixel record's bytes, as the per-pixel loop writes its fields (tiler.h): four int32
-// and two bytes, built in registers (pixelRecords).
-static_assert(offsetof(PixelRecord, x) == 0 && offsetof(PixelRecord, y) == 2 && offsetof(PixelRecord, oldColor) == 4 &&
-              offsetof(PixelRecord, newColor) == 7 && offsetof(PixelRecord, flags) == 10 &&
-              offsetof(PixelRecord, depth24) == 11 && offsetof(PixelRecord, oldDepth24) == 14 &&
-              sizeof(PixelRecord) == 18);
+// A pixel record's bytes, as the per-pixel loop writes its fields (tiler.h): four int32,
+// built in registers (pixelRecords). y and the flags share bytes 2 and 3, y in the low 13
+// bits (GCC lays bit-fields out from the lowest bit on x86-64).
+static_assert(offsetof(PixelRecord, oldColor) == 4 && offsetof(PixelRecord, newColor) == 7 &&
+              offsetof(PixelRecord, depth24) == 10 && offsetof(PixelRecord, oldDepth24) == 13 &&
+              sizeof(PixelRecord) == 16);
 
 #if defined(__x86_64__)
 
@@ -111,52 +111,38 @@ RS_AVX2 void putColors(std::uint8_t* p, __m256i now) {
     _mm_storel_epi64(reinterpret_cast<__m128i*>(p + 16), _mm_srli_si128(hi, 4));
 }
 
-// One pixel record: its first 16 bytes, then its last two.
-RS_AVX2 void putRecord(std::byte* to, __m128i body, int last) {
-    static_assert(sizeof(PixelRecord) == 18);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(to), body);
-    const std::uint16_t two = std::uint16_t(last);
-    std::memcpy(to + 16, &two, 2);
-}
-
 // The eight pixel records, as the one-pixel loop writes their fields (tiler.h): four int32
-// a pixel built eight at a time (x | y << 16; the old color and the new red; the new green
-// and blue, the flags and the depth's low byte; the rest of the depth and the old depth's
-// low two bytes) and the old depth's last byte, then each pixel's 16 bytes and 2 in order.
+// a pixel built eight at a time (x | y << 16 | flags << 29; the old color and the new red;
+// the new green and blue and the depth's low two bytes; the depth's top byte and the old
+// depth), turned into two records a register, and the first m stored in order.
 RS_AVX2 void pixelRecords(const RecordedSpan& r, const Lanes& l, __m256i pass, __m256i before, __m256i now,
                           __m256i depth, __m256i stored, bool depths, int m, PixelRecord* records) {
-    const __m256i byte = _mm256_set1_epi32(0xff), twoBytes = _mm256_set1_epi32(0xffff);
+    const __m256i twoBytes = _mm256_set1_epi32(0xffff);
     const __m256i flags = _mm256_and_si256(pass, _mm256_set1_epi32(kPixelWritten | (depths ? kDepthWritten : 0)));
     const __m256i w0 = _mm256_or_si256(_mm256_and_si256(_mm256_add_epi32(_mm256_set1_epi32(r.x0), l.k), twoBytes),
-                                       _mm256_set1_epi32(int(std::uint32_t(std::uint16_t(r.y)) << 16)));
+                                       _mm256_or_si256(_mm256_set1_epi32(int(std::uint32_t(r.y) << 16)),
+                                                       _mm256_slli_epi32(flags, 29)));
     const __m256i w1 = _mm256_or_si256(before, _mm256_slli_epi32(now, 24));
-    const __m256i w2 = _mm256_or_si256(_mm256_or_si256(_mm256_srli_epi32(now, 8), _mm256_slli_epi32(flags, 16)),
-                                       _mm256_slli_epi32(_mm256_and_si256(depth, byte), 24));
-    const __m256i w3 = _mm256_or_si256(_mm256_srli_epi32(depth, 8), _mm256_slli_epi32(stored, 16));
+    const __m256i w2 = _mm256_or_si256(_mm256_srli_epi32(now, 8), _mm256_slli_epi32(depth, 16));
+    const __m256i w3 = _mm256_or_si256(_mm256_srli_epi32(depth, 16), _mm256_slli_epi32(stored, 8));
     const __m256i t0 = _mm256_unpacklo_epi32(w0, w1), t1 = _mm256_unpackhi_epi32(w0, w1);
     const __m256i t2 = _mm256_unpacklo_epi32(w2, w3), t3 = _mm256_unpackhi_epi32(w2, w3);
     // Pixel i's four int32, in the halves: pixels 0 and 4, 1 and 5, 2 and 6, 3 and 7.
     const __m256i p04 = _mm256_unpacklo_epi64(t0, t2), p15 = _mm256_unpackhi_epi64(t0, t2);
     const __m256i p26 = _mm256_unpacklo_epi64(t1, t3), p37 = _mm256_unpackhi_epi64(t1, t3);
-    // And its last two bytes, the old depth's top byte: 16-bit element 2i of each half.
-    const __m256i top = _mm256_srli_epi32(stored, 16);
-    const __m128i topLow = _mm256_castsi256_si128(top), topHigh = _mm256_extracti128_si256(top, 1);
-    auto* to = reinterpret_cast<std::byte*>(records);
-    const __m128i p0 = _mm256_castsi256_si128(p04), p1 = _mm256_castsi256_si128(p15), p2 = _mm256_castsi256_si128(p26),
-                  p3 = _mm256_castsi256_si128(p37), p4 = _mm256_extracti128_si256(p04, 1),
-                  p5 = _mm256_extracti128_si256(p15, 1), p6 = _mm256_extracti128_si256(p26, 1),
-                  p7 = _mm256_extracti128_si256(p37, 1);
-    // The first m, each store straight from its register (the last first).
-    switch (m) {
-        case 8: putRecord(to + 126, p7, _mm_extract_epi16(topHigh, 6)); [[fallthrough]];
-        case 7: putRecord(to + 108, p6, _mm_extract_epi16(topHigh, 4)); [[fallthrough]];
-        case 6: putRecord(to + 90, p5, _mm_extract_epi16(topHigh, 2)); [[fallthrough]];
-        case 5: putRecord(to + 72, p4, _mm_extract_epi16(topHigh, 0)); [[fallthrough]];
-        case 4: putRecord(to + 54, p3, _mm_extract_epi16(topLow, 6)); [[fallthrough]];
-        case 3: putRecord(to + 36, p2, _mm_extract_epi16(topLow, 4)); [[fallthrough]];
-        case 2: putRecord(to + 18, p1, _mm_extract_epi16(topLow, 2)); [[fallthrough]];
-        case 1: putRecord(to, p0, _mm_extract_epi16(topLow, 0));
+    // Pixels 0 and 1 in one register, 2 and 3, 4 and 5, 6 and 7.
+    const __m256i p01 = _mm256_permute2x128_si256(p04, p15, 0x20), p23 = _mm256_permute2x128_si256(p26, p37, 0x20);
+    const __m256i p45 = _mm256_permute2x128_si256(p04, p15, 0x31), p67 = _mm256_permute2x128_si256(p26, p37, 0x31);
+    auto* to = reinterpret_cast<__m256i*>(records);
+    if (m == 8) {
+        _mm256_storeu_si256(to, p01), _mm256_storeu_si256(to + 1, p23);
+        _mm256_storeu_si256(to + 2, p45), _mm256_storeu_si256(to + 3, p67);
+        return;
     }
+    // The first m: the pairs, then the one left over (its register's low half).
+    const __m256i pairs[4] = {p01, p23, p45, p67};
+    for (int i = 0; i + 2 <= m; i += 2) _mm256_storeu_si256(to + i / 2, pairs[i / 2]);
+    if (m & 1) _mm_storeu_si128(reinterpret_cast<__m128i*>(records + (m - 1)), _mm256_castsi256_si128(pairs[m / 2]));
 }
 
 // The eight fragment records (sideBytes each), their columns turned to rows and stored 32

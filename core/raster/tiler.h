@@ -162,7 +162,7 @@ void fillSpanStepped(const RasterPolygon& polygon, const TilerSettings& s, Recor
         // The record: written in place in the sink's slot (no copy of the record).
         PixelRecord& r = sink.pixelSlot();
         r.x = std::int16_t(span.ends.xleft + k);
-        r.y = std::int16_t(ys);
+        r.y = std::uint16_t(ys);
         if (row) {
             std::uint8_t* pixel = row + 3 * k;
             r.oldColor = {pixel[0], pixel[1], pixel[2]};

@@ -248,15 +248,18 @@ constexpr std::uint8_t kPixelWritten = 1;  // the depth test passed (or there wa
 constexpr std::uint8_t kDepthWritten = 2;  // the depth buffer took the fragment's depth
 constexpr std::uint8_t kPixelShadowed = 4; // the shadow buffer's test found P in shadow (ambient light only)
 
-// A pixel is decided. Packed into 18 bytes (a 1024 x 1024 recording writes a million of
-// them, and the recorder's speed is the speed of writing them). Its interpolated value is
-// not kept here: it follows from its scan line's record at full precision (spanColorAt,
+// A pixel is decided. Packed into 16 bytes (a 1024 x 1024 recording writes a million of
+// them, and the recorder's speed is the speed of writing them): the flags share y's two
+// bytes (a target is at most kMaxImageSide, 8192, pixels a side: y takes 13 bits), so that
+// eight records are four 32-byte stores. Its interpolated value is not kept here: it
+// follows from its scan line's record at full precision (spanColorAt,
 // trace/span_values.h), or, where it does not (lit Phong), from the stage's side data.
 struct PixelRecord {
-    std::int16_t x = 0, y = 0;                // window coordinates (y up)
+    std::int16_t x = 0;                       // window coordinates (y up)
+    std::uint16_t y : 13 = 0;
+    std::uint16_t flags : 3 = 0;              // kPixelWritten | kDepthWritten | kPixelShadowed
     std::array<std::uint8_t, 3> oldColor{};  // what the pixel held before
     std::array<std::uint8_t, 3> newColor{};  // what it holds after (== old if the test failed)
-    std::uint8_t flags = 0;                   // kPixelWritten | kDepthWritten
     std::array<std::uint8_t, 3> depth24{};   // the fragment's depth, 24 bits, low byte first
     std::array<std::uint8_t, 3> oldDepth24{};  // what the depth buffer held before
 
@@ -272,7 +275,8 @@ struct PixelRecord {
         return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16;
     }
 };
-static_assert(sizeof(PixelRecord) <= 32, "at most 32 bytes per pixel record (this one is 18)");
+static_assert(sizeof(PixelRecord) == 16, "a pixel record is 16 bytes");
+inline constexpr int kMaxRecordedRows = 1 << 13;  // y's 13 bits (a scene's image, a shadow buffer: at most 8192)
 
 // What the fragment step knew at a pixel (raster/fragment.h), kept beside its pixel record
 // by a stage whose StageRecord says pixelSides (one with lit Phong shading, a texture, the

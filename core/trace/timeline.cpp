@@ -2,8 +2,13 @@
 #include "core/trace/timeline.h"
 
 #include <algorithm>
+#include <string>
+
+#include "core/scene/scene.h"
 
 namespace rs {
+
+static_assert(kMaxImageSide <= kMaxRecordedRows, "every image a scene can ask for can be recorded");
 
 Framebuffer Timeline::Target::cleared() const {
     return color ? Framebuffer(width, height, clearColor) : Framebuffer::depthOnly(width, height);
@@ -30,6 +35,10 @@ void Timeline::reset(const std::vector<Framebuffer>& cleared) {
     targets_.resize(cleared.size());
     for (std::size_t t = 0; t < cleared.size(); ++t) {
         const Framebuffer& fb = cleared[t];
+        // (A pixel record's y has 13 bits: records.h.)
+        if (fb.height() > kMaxRecordedRows)
+            throw std::invalid_argument("a recording's target is " + std::to_string(fb.height()) + " rows high; at most " +
+                                        std::to_string(kMaxRecordedRows) + " can be recorded");
         Target& target = targets_[t];
         target.width = fb.width();
         target.height = fb.height();
