@@ -141,6 +141,42 @@ TEST(Timeline, EveryPixelRecordKnowsItsStep) {
 }
 
 
+// A pixel record keeps y in 13 bits beside its flags (records.h): the tallest target a
+// scene can ask for, 8192 rows, is recorded to its top row, and a taller one is refused
+// before anything is recorded. A red rectangle over the top two rows of a 13 x 8192
+// image (no depth test; the textbook convention fills it as one polygon, not two
+// triangles), by hand: rows 8190 and 8191, x 0..12 in order (a run of eight and one of
+// five), each written red over black, and nothing else.
+TEST(Timeline, RecordsTheTopRowOfTheTallestTarget) {
+    Scene scene;
+    scene.convention = Convention::textbook;
+    scene.width = 13;
+    scene.height = kMaxImageSide;
+    scene.background = glm::vec3(0);
+    scene.screenPolygons.push_back({{{0, 8190}, {13, 8190}, {13, 8192}, {0, 8192}}, std::vector<glm::vec3>(4, {1, 0, 0})});
+    Timeline t = record(scene);
+    ASSERT_EQ(t.pixels().size(), 26u);
+    for (std::size_t i = 0; i < 26; ++i) {
+        const PixelRecord& p = t.pixels()[i];
+        EXPECT_EQ(p.y, 8190 + int(i / 13)) << i;
+        EXPECT_EQ(p.x, int(i % 13)) << i;
+        EXPECT_EQ(p.flags, kPixelWritten) << i;
+        EXPECT_EQ(p.oldColor, (std::array<std::uint8_t, 3>{0, 0, 0})) << i;
+        EXPECT_EQ(p.newColor, (std::array<std::uint8_t, 3>{255, 0, 0})) << i;
+    }
+    Framebuffer last = t.frameAt(t.stepCount() - 1);
+    EXPECT_EQ(last.pixel(12, 8191)[0], 255);
+    EXPECT_EQ(last.pixel(12, 8189)[0], 0);
+
+    scene.height = kMaxImageSide + 1;
+    try {
+        record(scene);
+        ADD_FAILURE() << "a target of 8193 rows was recorded";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("8193 rows"), std::string::npos) << e.what();
+    }
+}
+
 // The helper threads the fast path keeps: every part runs once, a part's exception comes
 // back to the caller (and the helpers go on working), parts out of range are refused, and
 // two callers at once each get all their parts run (one of them on its own thread).
