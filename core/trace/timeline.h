@@ -12,7 +12,7 @@
 // timeline can step through a pass into a second target and back; frameAt gives the
 // frame of any target at any step, each target with checkpoints of its own.
 //
-// Storage: pixel records (18 bytes each) sit in one array; every other record is an
+// Storage: pixel records (16 bytes each) sit in one array; every other record is an
 // Event carrying its own step number and the index of the first pixel after it, so a
 // pixel's step needs no extra storage. A scan line's record is kept as its head and its
 // value set packed to the layout's numbers (records.h: 260 bytes a Gouraud line, where
