@@ -227,60 +227,67 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
         if (p) {
             const bool whole = k0 + 8 <= r.count + roomAfter;  // eight pixels' bytes in the row
             before = colorsBefore(p, m, whole);
-            // w = 1 / (1/w at k), in double, as valuesAt and exactTexcoord take it.
-            __m256d wlo = one, whi = one;
-            if (textured || needValues) {
-                wlo = _mm256_div_pd(one, stepped(_mm256_set1_pd(r.q0), _mm256_set1_pd(r.qInc), l.lo));
-                whi = _mm256_div_pd(one, stepped(_mm256_set1_pd(r.q0), _mm256_set1_pd(r.qInc), l.hi));
-            }
-            __m256 s = _mm256_setzero_ps(), t = _mm256_setzero_ps();
-            if (textured || r.affine) texcoords(u, l, wlo, whi, s, t);
-            if (needValues) valuesOf(r, l, wlo, whi, s, t, g);
-            // The kernel's color (Gouraud, and modulated: c before the texture).
-            __m256 kc[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
-            if constexpr (K == RecordedSpan::gouraud || K == RecordedSpan::modulated) {
-                const __m256 kw = kernelW(in, l);
-#pragma GCC unroll 3
-                for (int c = 0; c < 3; ++c) kc[c] = kernelColor(in, l, kw, c);
-            }
-            // The texels (every pixel's: the fragment step runs whether or not the depth
-            // test passed), each channel's bytes as int32.
-            __m256i texel[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()};
-            __m256 texture[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
-            if constexpr (textured) {
-                texelsAt(r.textured, s, t, l.valid, (1 << m) - 1, g.column, g.row);
-                // (each texel's three bytes as one int32, the eight in one register)
-                const __m256i bytes = texelWords(*r.textured.texture, g.column, g.row, l.valid);
-                const __m256i byte = _mm256_set1_epi32(0xff);
-#pragma GCC unroll 3
-                for (int c = 0; c < 3; ++c) texel[c] = _mm256_and_si256(_mm256_srli_epi32(bytes, 8 * c), byte);
-                rgb = bytes;  // decal: the texel's bytes are the pixel's
-                // texelColor (divided once, for the color and the record)
-                if (K == RecordedSpan::modulated || Sides) {
-#pragma GCC unroll 3
-                    for (int c = 0; c < 3; ++c) texture[c] = texelUnit(texel[c]);
+            if (!Sides && passed == 0) {
+                // No pixel passed and no fragment record is kept: the colors are not needed
+                // (each record's new color is its old one), as the fast path skips them.
+                now = before;
+            } else {
+                // w = 1 / (1/w at k), in double, as valuesAt and exactTexcoord take it.
+                __m256d wlo = one, whi = one;
+                if (textured || needValues) {
+                    wlo = _mm256_div_pd(one, stepped(_mm256_set1_pd(r.q0), _mm256_set1_pd(r.qInc), l.lo));
+                    whi = _mm256_div_pd(one, stepped(_mm256_set1_pd(r.q0), _mm256_set1_pd(r.qInc), l.hi));
                 }
-            }
-            if constexpr (K == RecordedSpan::oneColor) {
-                rgb = flat;
-            } else if constexpr (K == RecordedSpan::gouraud) {
-                rgb = packed(bytesOf(kc[0]), bytesOf(kc[1]), bytesOf(kc[2]));
-            } else if constexpr (K == RecordedSpan::modulated) {
-                __m256i channel[3];
-#pragma GCC unroll 3
-                for (int c = 0; c < 3; ++c) {
-                    const __m256 specular = carried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
-                    channel[c] = modulatedBytes(texture[c], kc[c], r.splitSpecular, specular);
+                __m256 s = _mm256_setzero_ps(), t = _mm256_setzero_ps();
+                if (textured || r.affine) texcoords(u, l, wlo, whi, s, t);
+                if (needValues) valuesOf(r, l, wlo, whi, s, t, g);
+                // The kernel's color (Gouraud, and modulated: c before the texture).
+                __m256 kc[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
+                if constexpr (K == RecordedSpan::gouraud || K == RecordedSpan::modulated) {
+                    const __m256 kw = kernelW(in, l);
+    #pragma GCC unroll 3
+                    for (int c = 0; c < 3; ++c) kc[c] = kernelColor(in, l, kw, c);
                 }
-                rgb = packed(channel[0], channel[1], channel[2]);
+                // The texels (every pixel's: the fragment step runs whether or not the depth
+                // test passed), each channel's bytes as int32.
+                __m256i texel[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()};
+                __m256 texture[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
+                if constexpr (textured) {
+                    texelsAt(r.textured, s, t, l.valid, (1 << m) - 1, g.column, g.row);
+                    // (each texel's three bytes as one int32, the eight in one register)
+                    const __m256i bytes = texelWords(*r.textured.texture, g.column, g.row, l.valid);
+                    const __m256i byte = _mm256_set1_epi32(0xff);
+    #pragma GCC unroll 3
+                    for (int c = 0; c < 3; ++c) texel[c] = _mm256_and_si256(_mm256_srli_epi32(bytes, 8 * c), byte);
+                    rgb = bytes;  // decal: the texel's bytes are the pixel's
+                    // texelColor (divided once, for the color and the record)
+                    if (K == RecordedSpan::modulated || Sides) {
+    #pragma GCC unroll 3
+                        for (int c = 0; c < 3; ++c) texture[c] = texelUnit(texel[c]);
+                    }
+                }
+                if constexpr (K == RecordedSpan::oneColor) {
+                    rgb = flat;
+                } else if constexpr (K == RecordedSpan::gouraud) {
+                    rgb = packed(bytesOf(kc[0]), bytesOf(kc[1]), bytesOf(kc[2]));
+                } else if constexpr (K == RecordedSpan::modulated) {
+                    __m256i channel[3];
+    #pragma GCC unroll 3
+                    for (int c = 0; c < 3; ++c) {
+                        const __m256 specular =
+                            carried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
+                        channel[c] = modulatedBytes(texture[c], kc[c], r.splitSpecular, specular);
+                    }
+                    rgb = packed(channel[0], channel[1], channel[2]);
+                }
+                now = _mm256_blendv_epi8(before, rgb, pass);  // the old color where the test failed
+                if (whole) {
+                    if (passed) putColors(p, now);
+                } else if (passed) {
+                    writePixels(p, rgb, pass, passed, k0, r.count, roomAfter);
+                }
+                if constexpr (Sides) colorPart<K>(r, kc, texture, g);
             }
-            now = _mm256_blendv_epi8(before, rgb, pass);  // the old color where the test failed
-            if (whole) {
-                if (passed) putColors(p, now);
-            } else if (passed) {
-                writePixels(p, rgb, pass, passed, k0, r.count, roomAfter);
-            }
-            if constexpr (Sides) colorPart<K>(r, kc, texture, g);
         }
         pixelRecords(r, l, pass, before, now, depth, old, stored != nullptr, m, records + (k0 - kBegin));
         if constexpr (Sides) fragmentRecords(g, m, sides + std::size_t(k0 - kBegin) * sideBytes, sideBytes);
