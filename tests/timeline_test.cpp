@@ -143,7 +143,7 @@ TEST(Timeline, EveryPixelRecordKnowsItsStep) {
 
 // A pixel record keeps y in 13 bits beside its flags (records.h): the tallest target a
 // scene can ask for, 8192 rows, is recorded to its top row, and a taller one is refused
-// before anything is recorded. A red rectangle over the top two rows of a 13 x 8192
+// before anything is recorded (or lost). A red rectangle over the top two rows of a 13 x 8192
 // image (no depth test; the textbook convention fills it as one polygon, not two
 // triangles), by hand: rows 8190 and 8191, x 0..12 in order (a run of eight and one of
 // five), each written red over black, and nothing else.
@@ -168,13 +168,20 @@ TEST(Timeline, RecordsTheTopRowOfTheTallestTarget) {
     EXPECT_EQ(last.pixel(12, 8191)[0], 255);
     EXPECT_EQ(last.pixel(12, 8189)[0], 0);
 
+    // Recorded again into the same timeline, 8193 rows high: refused, and the timeline
+    // still holds the recording it had.
+    const std::int64_t steps = t.stepCount();
     scene.height = kMaxImageSide + 1;
     try {
-        record(scene);
+        record(scene, t);
         ADD_FAILURE() << "a target of 8193 rows was recorded";
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("8193 rows"), std::string::npos) << e.what();
     }
+    EXPECT_EQ(t.stepCount(), steps);
+    ASSERT_EQ(t.pixels().size(), 26u);
+    EXPECT_EQ(t.pixels()[25].y, 8191);
+    EXPECT_EQ(t.frameAt(t.stepCount() - 1).pixel(12, 8191)[0], 255);
 }
 
 // The helper threads the fast path keeps: every part runs once, a part's exception comes

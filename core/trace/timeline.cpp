@@ -15,6 +15,11 @@ Framebuffer Timeline::Target::cleared() const {
 }
 
 void Timeline::reset(const std::vector<Framebuffer>& cleared) {
+    // (A pixel record's y has 13 bits: records.h. Refused before anything is changed.)
+    for (const Framebuffer& fb : cleared)
+        if (fb.height() > kMaxRecordedRows)
+            throw std::invalid_argument("a recording's target is " + std::to_string(fb.height()) + " rows high; at most " +
+                                        std::to_string(kMaxRecordedRows) + " can be recorded");
     events_.clear();
     stages_.clear();
     stageStarts_.clear();
@@ -35,10 +40,6 @@ void Timeline::reset(const std::vector<Framebuffer>& cleared) {
     targets_.resize(cleared.size());
     for (std::size_t t = 0; t < cleared.size(); ++t) {
         const Framebuffer& fb = cleared[t];
-        // (A pixel record's y has 13 bits: records.h.)
-        if (fb.height() > kMaxRecordedRows)
-            throw std::invalid_argument("a recording's target is " + std::to_string(fb.height()) + " rows high; at most " +
-                                        std::to_string(kMaxRecordedRows) + " can be recorded");
         Target& target = targets_[t];
         target.width = fb.width();
         target.height = fb.height();
