@@ -5,6 +5,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <string>
 
 #include "app/gui/panels.h"
 #include "core/shadow/shadow_buffer.h"
@@ -42,9 +45,21 @@ DepthRange loadedDepthRange(const Framebuffer& fb) {
 
 namespace {
 
-// What this step does to the buffer, or asks of it, in words under the picture: the element
-// it loads or looks up (none: the step is neither), and in `mark` the color to outline it.
-std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark) {
+// printf's format into a string (the panel sizes its picture to leave room for the words).
+std::string formatted(const char* format, ...) IM_FMTARGS(1);
+std::string formatted(const char* format, ...) {
+    char buffer[1024];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buffer, sizeof buffer, format, args);
+    va_end(args);
+    return buffer;
+}
+
+// What this step does to the buffer, or asks of it, in words under the picture (into
+// `words`; empty when the step is neither): the element it loads or looks up, and in
+// `mark` the color to outline it.
+std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark, std::string& words) {
     const Scene& scene = session.stageScene();
     const Timeline& t = session.timeline();
     std::int64_t step = session.step();
@@ -55,8 +70,9 @@ std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark) {
     const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
     if (p.depthOnly) {
         element = glm::ivec2(px.x, px.y);
-        textWrapped("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
-                    px.oldDepth() / double(kDepthFar), (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
+        words = formatted("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
+                          px.oldDepth() / double(kDepthFar),
+                          (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
     } else if (p.shadowTested) {
         const std::optional<FragmentRecord> fragmentKept = t.side(info.pixel);
         const FragmentRecord* fragment = orNull(fragmentKept);
@@ -64,11 +80,11 @@ std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark) {
         if (look.inside) {
             element = glm::ivec2(look.i, look.j);
             mark = look.shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);
-            textWrapped("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s", px.x, px.y,
-                        look.P.x, look.P.y, look.P.z, look.i, look.j, look.D, look.d,
-                        look.shadowed ? "in shadow (ambient only)" : "lit");
+            words = formatted("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s",
+                              px.x, px.y, look.P.x, look.P.y, look.P.z, look.i, look.j, look.D, look.d,
+                              look.shadowed ? "in shadow (ambient only)" : "lit");
         } else {
-            textWrapped("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
+            words = formatted("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
         }
     }
     return element;
@@ -96,18 +112,39 @@ void lightPanel(Session& session, LightView& view) {
     }
     Camera light = lightCamera(scene);
     int n = scene.shadows.resolution;
-    // The picture first, the step's words on the buffer under it.
+    // The picture, and the step's words on the buffer: under it, or in a column to its
+    // right, whichever leaves the picture larger with every line of the words showing
+    // (wrapped at that width and font).
     ImU32 mark = IM_COL32(255, 80, 255, 255);
-    ImVec2 avail = ImGui::GetContentRegionAvail();
-    float side = std::max(std::min(avail.x, avail.y - 2.5f * ImGui::GetTextLineHeightWithSpacing()), 16.0f);
+    std::string words;
+    std::optional<glm::ivec2> element = stepOnBuffer(session, mark, words);
+    const std::string caption = formatted("d[i][j], %d x %d: bright near the light, dark blue 1.0", n, n);
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 spacing = ImGui::GetStyle().ItemSpacing;
+    const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+    auto lines = [](const std::string& text, float width) {
+        return text.empty() ? 0 : wrapLines(text, std::max(width, 1.0f), [](const std::string&) {});
+    };
+    auto wordsHeight = [&](float width) { return float(lines(caption, width) + lines(words, width)) * lineHeight; };
+    const float under = std::min(avail.x, avail.y - wordsHeight(avail.x) - spacing.y);
+    // (a column at least 12 characters wide, widened a line's height at a time until the words fit)
+    float beside = std::min(avail.y, avail.x - spacing.x - 12 * ImGui::CalcTextSize("0").x);
+    while (beside > 16 && wordsHeight(avail.x - spacing.x - beside) > avail.y) beside -= lineHeight;
+    const bool inColumn = beside > under;
+    const float side = std::max(inColumn ? beside : under, 16.0f);
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), ImVec2(side, side));
     notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
-    textWrapped("d[i][j], %d x %d: bright near the light, dark blue 1.0", n, n);
+    if (inColumn) {
+        ImGui::SameLine();
+        ImGui::BeginGroup();
+    }
+    textWrapped("%s", caption.c_str());
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("the light camera: at (%.2f, %.2f, %.2f), view angle %.1f, near %.2f, far %.2f", light.eye().x,
                           light.eye().y, light.eye().z, light.viewAngle(), light.nearDist(), light.farDist());
-    std::optional<glm::ivec2> element = stepOnBuffer(session, mark);
+    if (!words.empty()) textWrapped("%s", words.c_str());
+    if (inColumn) ImGui::EndGroup();
     if (element) {  // the element, at least a few screen pixels wide
         float cell = side / float(n), r = std::max(cell, 4.0f);
         ImVec2 c(p0.x + (element->x + 0.5f) * cell, p0.y + (n - element->y - 0.5f) * cell);
