@@ -170,16 +170,18 @@ TEST(Lessons, EveryLessonAsksACalculation) {
 TEST(Lessons, AStepsFocusComesFromItsFocusThenItsHighlights) {
     Lesson l;
     l.panels = {"values", "camera", "final"};
-    LessonStep own, marks, panels, axes, none;
+    LessonStep own, marks, panels, axes, drift, none;
     own.focus = {"light"}, own.highlight = {"final"};
     marks.highlight = {"xleft"};
     panels.highlight = {"opengl", "xleft"};
     axes.highlight = {"u"};
+    drift.highlight = {"drift"};
     EXPECT_EQ(stepFocus(l, own), (std::vector<std::string>{"light", "final", "values", "camera"}));
     EXPECT_EQ(stepFocus(l, marks), (std::vector<std::string>{"stage", "values", "camera", "final"}));
     EXPECT_EQ(stepFocus(l, panels)[0], "opengl");
     EXPECT_EQ(stepFocus(l, panels)[1], "stage");
     EXPECT_EQ(stepFocus(l, axes)[0], "camera");
+    EXPECT_EQ(stepFocus(Lesson{}, drift), (std::vector<std::string>{"camera"}));  // u, v, n's lengths: the camera's
     EXPECT_EQ(stepFocus(l, none), (std::vector<std::string>{"values", "camera", "final"}));
     EXPECT_EQ(stepFocus(Lesson{}, none), (std::vector<std::string>{"stage"}));
 }

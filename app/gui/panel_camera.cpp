@@ -334,8 +334,18 @@ Observer orbit(CameraView& view, glm::vec3 center, float radius, ImVec2 p0, ImVe
 }
 
 void cameraNumbers(Session& session, const Camera& camera, CameraView& view) {
-    viewMatrix(camera);
-    drift(session, camera);
+    // A step about the drift (its highlight "drift") has it first, framed, just under the
+    // view, where the room sees it at a lecture hall's font; else it follows V.
+    if (session.highlights.count("drift")) {
+        ImGui::BeginGroup();
+        drift(session, camera);
+        ImGui::EndGroup();
+        markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+        viewMatrix(camera);
+    } else {
+        viewMatrix(camera);
+        drift(session, camera);
+    }
     keyLine(view);
     if (ImGui::SmallButton("reset view")) {
         view.yaw = CameraView{}.yaw;
@@ -357,7 +367,8 @@ void cameraPanel(Session& session, CameraView& view) {
         view.framed = session.path();
     }
     // The 3-D view first, at least 68% of the panel's height (all but twelve lines where it
-    // is taller), then the numbers under it: eye, u, v, n, the matrix V, the last key.
+    // is taller), then the numbers under it: eye, u, v, n, the matrix V, the drift, the last
+    // key (the drift first where the step is about it).
     ImVec2 size = ImGui::GetContentRegionAvail();
     float line = ImGui::GetTextLineHeightWithSpacing();
     size.y = presentingLesson() ? std::max(size.y - 5 * line, size.y * 0.68f)  // (presenting: the view first of all)

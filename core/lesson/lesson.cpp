@@ -96,7 +96,8 @@ std::vector<std::string> stepFocus(const Lesson& lesson, const LessonStep& step)
     static const std::vector<std::string> modelMarks{"s", "m", "v", "r", "h", "f", "lambert", "phong"};
     for (const std::string& name : step.highlight) {
         if (std::find(stageMarks.begin(), stageMarks.end(), name) != stageMarks.end()) add("stage");
-        else if (name == "u" || name == "n" || (name == "v" && shows("camera") && !shows("shading"))) add("camera");
+        else if (name == "u" || name == "n" || name == "drift" || (name == "v" && shows("camera") && !shows("shading")))
+            add("camera");
         else if (std::find(modelMarks.begin(), modelMarks.end(), name) != modelMarks.end()) add(shows("shading") ? "shading" : "values");
         else if (name == "d" || name == "D" || name == "P" || name == "I") add("values");
     }
@@ -110,7 +111,7 @@ const std::vector<std::string>& lessonHighlights() {
         std::vector<std::string> n = lessonPanels();
         for (const char* name : {"ybott", "ytop", "xl", "xr", "xleft", "xright", "colorleft", "colorright", "colorinc", "c",
                                  "pixel", "corners", "texcoords", "V", "V'", "F'", "f", "fleft", "fright", "g", "st", "m", "s", "v", "r", "h",
-                                 "lambert", "phong", "d", "D", "P", "I", "u", "n", "profile"})
+                                 "lambert", "phong", "d", "D", "P", "I", "u", "n", "profile", "drift"})
             n.push_back(name);
         return n;
     }();
