@@ -183,14 +183,42 @@ void texturePanel(Session& session, TextureView& view) {
     const Texture& texture = *shown;
     // The picture, with the f-g plot beside or below it on a textured scan line.
     bool onLine = p && p->textured && info.scanline >= 0 && info.kind != StepKind::polygon;
+    // The words under the picture (saying where the plot comes), and the controls' header
+    // under them: the picture as large as leaves room for every line of the words, wrapped
+    // at this width and font; off a scan line, the words in a column to its right where
+    // that leaves it larger.
+    char caption[512];
+    const char* name = texture.name.c_str();
+    if (onLine)
+        std::snprintf(caption, sizeof caption, "%s, %d x %d texels", name, texture.columns, texture.rows);
+    else
+        std::snprintf(caption, sizeof caption, "%s, %d x %d texels; on a textured scan line: its samples, and the f-g plot",
+                      name, texture.columns, texture.rows);
+    const ImVec2 spacing = ImGui::GetStyle().ItemSpacing;
+    const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+    auto captionHeight = [&](float width) {
+        return float(wrapLines(caption, std::max(width, 1.0f), [](const std::string&) {})) * lineHeight;
+    };
     ImVec2 avail = ImGui::GetContentRegionAvail();
-    // (Room under the picture for the line saying where the plot comes and the controls.)
-    avail.y -= 2 * ImGui::GetFrameHeightWithSpacing();
-    float plot = onLine ? std::clamp(std::min(avail.x, avail.y) * 0.45f, 60.0f, 220.0f) : -10.0f;
-    bool beside = avail.x > avail.y;
-    float room = beside ? avail.x - plot - 10 : avail.x;
-    float roomY = beside ? avail.y : avail.y - plot - 10;
-    float scale = std::max(std::min(room / texture.columns, roomY / texture.rows), 0.01f);
+    avail.y -= presentingLesson() ? 0.0f : ImGui::GetFrameHeightWithSpacing();
+    const float columns = float(texture.columns), rows = float(texture.rows);
+    float plot = -10.0f, scale = 0.01f;
+    bool beside = false, inColumn = false;
+    if (onLine) {
+        avail.y -= captionHeight(avail.x) + 2 * spacing.y + 1;  // (a step under the picture and plot, then the words)
+        plot = std::clamp(std::min(avail.x, avail.y) * 0.45f, 60.0f, 220.0f);
+        beside = avail.x > avail.y;
+        float room = beside ? avail.x - plot - 10 : avail.x;
+        float roomY = beside ? avail.y : avail.y - plot - 10;
+        scale = std::min(room / columns, roomY / rows);
+    } else {
+        const float under = std::min(avail.x / columns, (avail.y - captionHeight(avail.x) - spacing.y) / rows);
+        const float column = 12 * ImGui::CalcTextSize("0").x;  // (at least 12 characters wide)
+        const float right = std::min((avail.x - spacing.x - column) / columns, avail.y / rows);
+        inColumn = right > under && captionHeight(avail.x - spacing.x - right * columns) <= avail.y;
+        scale = inColumn ? right : under;
+    }
+    scale = std::max(scale, 0.01f);
     ImVec2 p0 = ImGui::GetCursorScreenPos(), size(texture.columns * scale, texture.rows * scale);
     ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), size);
     notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
@@ -206,10 +234,14 @@ void texturePanel(Session& session, TextureView& view) {
         float bottom = beside ? std::max(size.y, plot) : size.y + 10 + plot;
         ImGui::SetCursorScreenPos(ImVec2(p0.x, p0.y + bottom + ImGui::GetStyle().ItemSpacing.y));
         ImGui::Dummy(ImVec2(1, 1));
-        ImGui::Text("%s, %d x %d texels", texture.name.c_str(), texture.columns, texture.rows);
+    }
+    if (inColumn) {
+        ImGui::SameLine();
+        ImGui::BeginGroup();
+        textWrapped("%s", caption);
+        ImGui::EndGroup();
     } else {
-        textWrapped("%s, %d x %d texels; on a textured scan line: its samples, and the f-g plot", texture.name.c_str(),
-                    texture.columns, texture.rows);
+        textWrapped("%s", caption);
     }
     if (!presentingLesson() && ImGui::CollapsingHeader("stepping, filter, decal or modulate") && textureControls(session))
         session.changed();  // (presenting: the picture alone)
