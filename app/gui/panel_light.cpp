@@ -5,10 +5,9 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cstdarg>
-#include <cstdio>
 #include <string>
 
+#include "app/gui/formulas_text.h"
 #include "app/gui/panels.h"
 #include "core/shadow/shadow_buffer.h"
 #include "core/trace/span_values.h"
@@ -45,17 +44,6 @@ DepthRange loadedDepthRange(const Framebuffer& fb) {
 
 namespace {
 
-// printf's format into a string (the panel sizes its picture to leave room for the words).
-std::string formatted(const char* format, ...) IM_FMTARGS(1);
-std::string formatted(const char* format, ...) {
-    char buffer[1024];
-    va_list args;
-    va_start(args, format);
-    std::vsnprintf(buffer, sizeof buffer, format, args);
-    va_end(args);
-    return buffer;
-}
-
 // What this step does to the buffer, or asks of it, in words under the picture (into
 // `words`; empty when the step is neither): the element it loads or looks up, and in
 // `mark` the color to outline it.
@@ -70,9 +58,9 @@ std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark, std:
     const PixelRecord& px = t.pixels()[std::size_t(info.pixel)];
     if (p.depthOnly) {
         element = glm::ivec2(px.x, px.y);
-        words = formatted("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
-                          px.oldDepth() / double(kDepthFar),
-                          (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
+        words = printf("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
+                       px.oldDepth() / double(kDepthFar),
+                       (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
     } else if (p.shadowTested) {
         const std::optional<FragmentRecord> fragmentKept = t.side(info.pixel);
         const FragmentRecord* fragment = orNull(fragmentKept);
@@ -80,11 +68,11 @@ std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark, std:
         if (look.inside) {
             element = glm::ivec2(look.i, look.j);
             mark = look.shadowed ? IM_COL32(255, 140, 40, 255) : IM_COL32(80, 230, 120, 255);
-            words = formatted("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s",
-                              px.x, px.y, look.P.x, look.P.y, look.P.z, look.i, look.j, look.D, look.d,
-                              look.shadowed ? "in shadow (ambient only)" : "lit");
+            words = printf("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s",
+                           px.x, px.y, look.P.x, look.P.y, look.P.z, look.i, look.j, look.D, look.d,
+                           look.shadowed ? "in shadow (ambient only)" : "lit");
         } else {
-            words = formatted("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
+            words = printf("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
         }
     }
     return element;
@@ -118,7 +106,7 @@ void lightPanel(Session& session, LightView& view) {
     ImU32 mark = IM_COL32(255, 80, 255, 255);
     std::string words;
     std::optional<glm::ivec2> element = stepOnBuffer(session, mark, words);
-    const std::string caption = formatted("d[i][j], %d x %d: bright near the light, dark blue 1.0", n, n);
+    const std::string caption = printf("d[i][j], %d x %d: bright near the light, dark blue 1.0", n, n);
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const ImVec2 spacing = ImGui::GetStyle().ItemSpacing;
     const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
