@@ -334,6 +334,7 @@ Observer orbit(CameraView& view, glm::vec3 center, float radius, ImVec2 p0, ImVe
 }
 
 void cameraNumbers(Session& session, const Camera& camera, CameraView& view) {
+    const float top = ImGui::GetCursorPosY();
     // A step about the drift (its highlight "drift") has it first, framed, just under the
     // view, where the room sees it at a lecture hall's font; else it follows V.
     if (session.highlights.count("drift")) {
@@ -353,6 +354,7 @@ void cameraNumbers(Session& session, const Camera& camera, CameraView& view) {
         view.distance = 0;
     }
     tip("Look at the whole scene and the lesson camera again, from where the view started");
+    view.numbersHeight = ImGui::GetCursorPosY() - top;
 }
 
 }  // namespace
@@ -366,13 +368,13 @@ void cameraPanel(Session& session, CameraView& view) {
         view.distance = 0;
         view.framed = session.path();
     }
-    // The 3-D view first, at least 68% of the panel's height (all but twelve lines where it
-    // is taller), then the numbers under it: eye, u, v, n, the matrix V, the drift, the last
-    // key (the drift first where the step is about it).
+    // The 3-D view first, then the numbers under it: eye, u, v, n, the matrix V, the drift,
+    // the last key (the drift first where the step is about it). The view leaves room for
+    // all of them, as tall as they were last frame (before that, twelve lines), but takes at
+    // least 68% of the panel's height (presenting, where the panel is short, half of it).
     ImVec2 size = ImGui::GetContentRegionAvail();
-    float line = ImGui::GetTextLineHeightWithSpacing();
-    size.y = presentingLesson() ? std::max(size.y - 5 * line, size.y * 0.68f)  // (presenting: the view first of all)
-                                : std::max(size.y - 12 * line, size.y * 0.68f);
+    const float numbers = view.numbersHeight > 0 ? view.numbersHeight : 12 * ImGui::GetTextLineHeightWithSpacing();
+    size.y = std::max(size.y - numbers, size.y * (presentingLesson() ? 0.5f : 0.68f));
     if (size.x < 8 || size.y < 8) return cameraNumbers(session, s.camera, view);
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("observer", size);

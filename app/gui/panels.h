@@ -84,6 +84,7 @@ struct CameraView {
     // The notes' myKeyboard: the code line of the last camera key pressed, lit for a while.
     std::string keyLine;
     double keyLineUntil = 0;  // ImGui::GetTime() when it stops being lit
+    float numbersHeight = 0;  // how tall the numbers under the view were last frame (0: not yet drawn)
 };
 
 struct OpenGLView {
