@@ -44,9 +44,9 @@ const char* tabLabel(Panel p) {
     }
 }
 
-}  // namespace
-
-int wrapLines(const std::string& text, float width, const std::function<void(const std::string&)>& line) {
+// (report: a word wider than its line counts in the frame's report; not where the lines
+// are only counted, to size a picture.)
+int wrapInto(const std::string& text, float width, const std::function<void(const std::string&)>& line, bool report) {
     // Words are what lies between spaces: a number, with its sign, decimal point and
     // digits, is never cut, as ImGui's own wrapping cuts after a '.' or a ','.
     int broken = 0, count = 0;
@@ -79,9 +79,39 @@ int wrapLines(const std::string& text, float width, const std::function<void(con
         line(current), ++count;
         start = end + 1;
     }
-    frameReport().brokenNumbers += broken;
-    if (broken) frameReport().notes.push_back("a word wider than its line: " + text.substr(0, 60));
+    if (report) {
+        frameReport().brokenNumbers += broken;
+        if (broken) frameReport().notes.push_back("a word wider than its line: " + text.substr(0, 60));
+    }
     return count;
+}
+
+}  // namespace
+
+int wrapLines(const std::string& text, float width, const std::function<void(const std::string&)>& line) {
+    return wrapInto(text, width, line, true);
+}
+
+int wrappedLineCount(const std::string& text, float width) {
+    return text.empty() ? 0 : wrapInto(text, std::max(width, 1.0f), [](const std::string&) {}, false);
+}
+
+PictureFit fitPicture(ImVec2 avail, float w, float h, const std::vector<std::string>& words) {
+    const ImVec2 spacing = ImGui::GetStyle().ItemSpacing;
+    const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+    auto height = [&](float width) {
+        int lines = 0;
+        for (const std::string& text : words) lines += wrappedLineCount(text, width);
+        return float(lines) * lineHeight;
+    };
+    const float under = std::min(avail.x / w, (avail.y - height(avail.x) - spacing.y) / h);
+    // (a column at least 12 characters wide, widened a line's height at a time until the words fit)
+    float right = std::min((avail.x - spacing.x - 12 * ImGui::CalcTextSize("0").x) / w, avail.y / h);
+    while (right * w > 16 && height(avail.x - spacing.x - right * w) > avail.y) right -= lineHeight / w;
+    PictureFit fit;
+    fit.inColumn = right > under;
+    fit.scale = std::max(fit.inColumn ? right : under, 16.0f / std::max(w, h));
+    return fit;
 }
 
 void textWrapped(const char* format, ...) {

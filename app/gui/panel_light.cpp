@@ -107,23 +107,12 @@ void lightPanel(Session& session, LightView& view) {
     std::string words;
     std::optional<glm::ivec2> element = stepOnBuffer(session, mark, words);
     const std::string caption = printf("d[i][j], %d x %d: bright near the light, dark blue 1.0", n, n);
-    const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const ImVec2 spacing = ImGui::GetStyle().ItemSpacing;
-    const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
-    auto lines = [](const std::string& text, float width) {
-        return text.empty() ? 0 : wrapLines(text, std::max(width, 1.0f), [](const std::string&) {});
-    };
-    auto wordsHeight = [&](float width) { return float(lines(caption, width) + lines(words, width)) * lineHeight; };
-    const float under = std::min(avail.x, avail.y - wordsHeight(avail.x) - spacing.y);
-    // (a column at least 12 characters wide, widened a line's height at a time until the words fit)
-    float beside = std::min(avail.y, avail.x - spacing.x - 12 * ImGui::CalcTextSize("0").x);
-    while (beside > 16 && wordsHeight(avail.x - spacing.x - beside) > avail.y) beside -= lineHeight;
-    const bool inColumn = beside > under;
-    const float side = std::max(inColumn ? beside : under, 16.0f);
+    const PictureFit fit = fitPicture(ImGui::GetContentRegionAvail(), 1, 1, {caption, words});
+    const float side = fit.scale;
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::Image((ImTextureID)(intptr_t)view.texture.id(), ImVec2(side, side));
     notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
-    if (inColumn) {
+    if (fit.inColumn) {
         ImGui::SameLine();
         ImGui::BeginGroup();
     }
@@ -132,7 +121,7 @@ void lightPanel(Session& session, LightView& view) {
         ImGui::SetTooltip("the light camera: at (%.2f, %.2f, %.2f), view angle %.1f, near %.2f, far %.2f", light.eye().x,
                           light.eye().y, light.eye().z, light.viewAngle(), light.nearDist(), light.farDist());
     if (!words.empty()) textWrapped("%s", words.c_str());
-    if (inColumn) ImGui::EndGroup();
+    if (fit.inColumn) ImGui::EndGroup();
     if (element) {  // the element, at least a few screen pixels wide
         float cell = side / float(n), r = std::max(cell, 4.0f);
         ImVec2 c(p0.x + (element->x + 0.5f) * cell, p0.y + (n - element->y - 0.5f) * cell);

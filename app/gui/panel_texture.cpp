@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/gui/formulas_text.h"
 #include "app/gui/panels.h"
 #include "core/trace/span_values.h"
 
@@ -187,36 +188,28 @@ void texturePanel(Session& session, TextureView& view) {
     // under them: the picture as large as leaves room for every line of the words, wrapped
     // at this width and font; off a scan line, the words in a column to its right where
     // that leaves it larger.
-    char caption[512];
     const char* name = texture.name.c_str();
-    if (onLine)
-        std::snprintf(caption, sizeof caption, "%s, %d x %d texels", name, texture.columns, texture.rows);
-    else
-        std::snprintf(caption, sizeof caption, "%s, %d x %d texels; on a textured scan line: its samples, and the f-g plot",
-                      name, texture.columns, texture.rows);
-    const ImVec2 spacing = ImGui::GetStyle().ItemSpacing;
-    const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
-    auto captionHeight = [&](float width) {
-        return float(wrapLines(caption, std::max(width, 1.0f), [](const std::string&) {})) * lineHeight;
-    };
+    const std::string caption =
+        onLine ? printf("%s, %d x %d texels", name, texture.columns, texture.rows)
+               : printf("%s, %d x %d texels; on a textured scan line: its samples, and the f-g plot", name, texture.columns,
+                        texture.rows);
     ImVec2 avail = ImGui::GetContentRegionAvail();
     avail.y -= presentingLesson() ? 0.0f : ImGui::GetFrameHeightWithSpacing();
     const float columns = float(texture.columns), rows = float(texture.rows);
     float plot = -10.0f, scale = 0.01f;
     bool beside = false, inColumn = false;
     if (onLine) {
-        avail.y -= captionHeight(avail.x) + 2 * spacing.y + 1;  // (a step under the picture and plot, then the words)
+        // (a step under the picture and the plot, then the words)
+        avail.y -= float(wrappedLineCount(caption, avail.x)) * ImGui::GetTextLineHeightWithSpacing() +
+                   2 * ImGui::GetStyle().ItemSpacing.y + 1;
         plot = std::clamp(std::min(avail.x, avail.y) * 0.45f, 60.0f, 220.0f);
         beside = avail.x > avail.y;
         float room = beside ? avail.x - plot - 10 : avail.x;
         float roomY = beside ? avail.y : avail.y - plot - 10;
         scale = std::min(room / columns, roomY / rows);
     } else {
-        const float under = std::min(avail.x / columns, (avail.y - captionHeight(avail.x) - spacing.y) / rows);
-        const float column = 12 * ImGui::CalcTextSize("0").x;  // (at least 12 characters wide)
-        const float right = std::min((avail.x - spacing.x - column) / columns, avail.y / rows);
-        inColumn = right > under && captionHeight(avail.x - spacing.x - right * columns) <= avail.y;
-        scale = inColumn ? right : under;
+        const PictureFit fit = fitPicture(avail, columns, rows, {caption});
+        scale = fit.scale, inColumn = fit.inColumn;
     }
     scale = std::max(scale, 0.01f);
     ImVec2 p0 = ImGui::GetCursorScreenPos(), size(texture.columns * scale, texture.rows * scale);
@@ -238,10 +231,10 @@ void texturePanel(Session& session, TextureView& view) {
     if (inColumn) {
         ImGui::SameLine();
         ImGui::BeginGroup();
-        textWrapped("%s", caption);
+        textWrapped("%s", caption.c_str());
         ImGui::EndGroup();
     } else {
-        textWrapped("%s", caption);
+        textWrapped("%s", caption.c_str());
     }
     if (!presentingLesson() && ImGui::CollapsingHeader("stepping, filter, decal or modulate") && textureControls(session))
         session.changed();  // (presenting: the picture alone)

@@ -225,6 +225,16 @@ void markLine(ImDrawList* d, ImVec2 from, ImVec2 to);
 // the frame's report.
 void textWrapped(const char* format, ...) IM_FMTARGS(1);
 int wrapLines(const std::string& text, float width, const std::function<void(const std::string&)>& line);
+int wrappedLineCount(const std::string& text, float width);  // (counted only: nothing drawn or reported)
+// A picture of w x h (in its own pixels) and the words that go with it, in `avail`: the
+// scale that leaves every line of the words in sight (wrapped at that width and font),
+// under the picture or in a column at least 12 characters wide to its right (inColumn:
+// SameLine and a group), whichever leaves the picture larger.
+struct PictureFit {
+    float scale = 1;
+    bool inColumn = false;
+};
+PictureFit fitPicture(ImVec2 avail, float w, float h, const std::vector<std::string>& words);
 
 // Flowing controls: the next one goes on the same line as the last if `width` more
 // pixels fit in the window, else on a line of its own (so nothing is cut at a large font).

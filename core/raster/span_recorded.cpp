@@ -245,7 +245,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                 __m256 kc[3] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
                 if constexpr (K == RecordedSpan::gouraud || K == RecordedSpan::modulated) {
                     const __m256 kw = kernelW(in, l);
-    #pragma GCC unroll 3
+#pragma GCC unroll 3
                     for (int c = 0; c < 3; ++c) kc[c] = kernelColor(in, l, kw, c);
                 }
                 // The texels (every pixel's: the fragment step runs whether or not the depth
@@ -257,12 +257,12 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                     // (each texel's three bytes as one int32, the eight in one register)
                     const __m256i bytes = texelWords(*r.textured.texture, g.column, g.row, l.valid);
                     const __m256i byte = _mm256_set1_epi32(0xff);
-    #pragma GCC unroll 3
+#pragma GCC unroll 3
                     for (int c = 0; c < 3; ++c) texel[c] = _mm256_and_si256(_mm256_srli_epi32(bytes, 8 * c), byte);
                     rgb = bytes;  // decal: the texel's bytes are the pixel's
                     // texelColor (divided once, for the color and the record)
                     if (K == RecordedSpan::modulated || Sides) {
-    #pragma GCC unroll 3
+#pragma GCC unroll 3
                         for (int c = 0; c < 3; ++c) texture[c] = texelUnit(texel[c]);
                     }
                 }
@@ -272,7 +272,7 @@ __attribute__((target("avx2"))) void recordAvx2(const RecordedSpan& r, int kBegi
                     rgb = packed(bytesOf(kc[0]), bytesOf(kc[1]), bytesOf(kc[2]));
                 } else if constexpr (K == RecordedSpan::modulated) {
                     __m256i channel[3];
-    #pragma GCC unroll 3
+#pragma GCC unroll 3
                     for (int c = 0; c < 3; ++c) {
                         const __m256 specular =
                             carried ? _mm256_load_ps(g.side[r.specularAt + c]) : _mm256_setzero_ps();
