@@ -420,6 +420,11 @@ def area(rect):
 
 
 LESSONS = list(steps_of)
+# Each lesson's "break it" switch, the step where it shows, and what it needs to show.
+SWITCHES = [("tiler", 6, "textbook-fill", []), ("phong", 3, "no-renormalize", []),
+            ("stepping", 2, "affine", []), ("shadow-buffer", 3, "zero-bias", []),
+            ("texture", 4, "notes-index", []),
+            ("camera", 6, "no-reorthonormalize", ["--roll", "100000"])]
 LARGE = {"stage", "camera", "light", "texture", "chart", "final", "opengl"}  # the pictures a focus must show large
 PAIRS = [("1280x800", "2")] if sanitized else [("1280x800", "2"), ("1920x1080", "2"), ("1920x1080", "1.5"), ("1280x800", "1")]
 for size, font in PAIRS:
@@ -451,6 +456,28 @@ for size, font in PAIRS:
             if r["labelOverlaps"] or r["brokenNumbers"]:
                 bad.append(f"{where}: {r['labelOverlaps']} overlapping labels, {r['brokenNumbers']} broken numbers {r['notes'][:2]}")
     expect(f"layout-{size}-font-{font}", not bad, "; ".join(bad[:8]) + (f" (and {len(bad) - 8} more)" if len(bad) > 8 else ""))
+
+# With its switch on, a lesson's band still needs no scrolling at a lecture hall's font: the
+# switch's words take room, and the question folds to one line where it would not fit
+# (every step, 1280 x 800, font 2, where the band is narrowest).
+bad = []
+for lesson, _, switch, _ in SWITCHES:
+    folder = os.path.join(work, "layout-switched", lesson)
+    code, out, err = run_at("1280x800", "--lesson", lesson, "--font-scale", "2", "--switch", switch,
+                            "--export-frames", folder, "--layout-report", "on", "--frames", "3")
+    if code != 0:
+        bad.append(f"{lesson}: exit {code} {err.strip()}")
+        continue
+    for k in range(1, steps_of[lesson] + 1):
+        try:
+            r = json.load(open(os.path.join(folder, f"step-{k:02d}.json")))
+        except OSError:
+            bad.append(f"{lesson} step {k}: no layout report")
+            continue
+        band = r["panels"].get("lesson", {})
+        if not band.get("front") or band.get("scrollMaxY", 1) > 0:
+            bad.append(f"{lesson} step {k}, {switch} on: the lesson band needs scrolling ({band.get('scrollMaxY')} px)")
+expect("layout-switched-band-whole", not bad, "; ".join(bad[:8]))
 
 # Presentation mode carries the lesson: --present with --lesson writes its screenshot and
 # exits for every lesson, the step's panel over the window's width (its picture at least a
@@ -487,10 +514,6 @@ if not sanitized:
 
 # Every "break it" switch breaks something where the lesson says: the picture of the step's
 # panel differs with the switch on (the camera's: its numbers, after 100,000 rolls).
-SWITCHES = [("tiler", 6, "textbook-fill", []), ("phong", 3, "no-renormalize", []),
-            ("stepping", 2, "affine", []), ("shadow-buffer", 3, "zero-bias", []),
-            ("texture", 4, "notes-index", []),
-            ("camera", 6, "no-reorthonormalize", ["--roll", "100000"])]
 for lesson, step, switch, extra in ([] if sanitized else SWITCHES):
     shots = []
     for on in (False, True):

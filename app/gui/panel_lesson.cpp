@@ -273,25 +273,53 @@ void switchesAndParameters(Session& session, LessonView& view) {
     }
 }
 
+// The question's words as shown ("(answered)" after a right answer), and the height it all
+// takes: its line with the arrows, the words wrapped at the band's width, the answer box and
+// the verdict.
+std::string questionWords(const LessonView& view, const LessonQuestion& q) {
+    auto at = view.progress.lessons.find(view.lesson->id);
+    bool right = at != view.progress.lessons.end() && at->second.answered.count(q.id) != 0;
+    return q.ask + (right ? "  (answered)" : "");
+}
+float questionHeight(const LessonView& view, const LessonQuestion& q) {
+    const float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
+    auto v = view.verdict.find(q.id);
+    const int lines = wrappedLineCount(questionWords(view, q), width) +
+                      (v == view.verdict.end() ? 0 : wrappedLineCount(v->second, width));
+    return ImGui::GetStyle().ItemSpacing.y + 1 + 2 * ImGui::GetFrameHeightWithSpacing() +
+           float(lines) * ImGui::GetTextLineHeightWithSpacing();
+}
+
 // One question at a time: a wrong answer gets a hint and another try; the worked answer
-// comes after a second wrong try, or when asked for.
-void question(LessonView& view) {
+// comes after a second wrong try, or when asked for. Where the band has no room for it
+// under the step (a "break it" switch's words take some, at a lecture hall's font), it
+// folds to one line the student can open, so that the band never needs scrolling: the
+// room is the window's bottom (the band's column's, in the step's layout, whatever panel
+// shares it this frame, so that it does not stay folded once there is room again).
+void question(LessonView& view, const LayoutState& layout) {
     const Lesson& l = *view.lesson;
     if (l.questions.empty()) return;
-    ImGui::Separator();
     int n = int(l.questions.size());
     view.question = std::clamp(view.question, 0, n - 1);
     const LessonQuestion& q = l.questions[std::size_t(view.question)];
-    ImGui::TextDisabled("question %d of %d", view.question + 1, n);
+    const float bottom = layout.freeLayout ? ImGui::GetWindowPos().y + ImGui::GetWindowHeight() : ImGui::GetIO().DisplaySize.y;
+    const bool fits = ImGui::GetCursorScreenPos().y + questionHeight(view, q) + ImGui::GetStyle().WindowPadding.y <= bottom;
+    ImGui::Separator();
+    if (!fits) {
+        const std::string head = "question " + std::to_string(view.question + 1) + " of " + std::to_string(n) + "##folded";
+        const bool open = ImGui::CollapsingHeader(head.c_str());
+        tip("Folded: the band has no room for it under the step. Open it to answer.");
+        if (!open) return;
+    }
+    if (fits) ImGui::TextDisabled("question %d of %d", view.question + 1, n);  // (folded: the header says it)
     if (n > 1) {
-        ImGui::SameLine();
+        if (fits) ImGui::SameLine();
         if (ImGui::ArrowButton("##previous", ImGuiDir_Left)) view.question = (view.question + n - 1) % n;
         ImGui::SameLine();
         if (ImGui::ArrowButton("##next", ImGuiDir_Right)) view.question = (view.question + 1) % n;
     }
     ImGui::PushID(q.id.c_str());
-    bool right = view.progress.lessons[l.id].answered.count(q.id) != 0;
-    textWrapped("%s%s", q.ask.c_str(), right ? "  (answered)" : "");
+    textWrapped("%s", questionWords(view, q).c_str());
     ImGui::SetNextItemWidth(-(buttonWidth("check") + buttonWidth("answer") + 3 * ImGui::GetStyle().ItemSpacing.x));
     ImGui::InputText("##answer", &view.typed[q.id]);
     ImGui::SameLine();
@@ -383,7 +411,7 @@ void lessonPanel(Session& session, LessonView& view, LayoutState& layout) {
     textWrapped("%s", step.text.c_str());
     lookAt(step);
     switchesAndParameters(session, view);
-    question(view);
+    question(view, layout);
     if (view.showExport) {  // (an export from the command line shows nothing here: its pictures are the lesson's)
         ImGui::Separator();
         ImGui::TextDisabled("export for slides");
