@@ -287,11 +287,16 @@ def busy(image, x0, y0, x1, y1):
 LESSON_PANEL = (0, 0.06 * H, 0.22 * W, 0.55 * H)  # (the lesson list's place, with no lesson open)
 PICTURES = {"stage", "final", "opengl", "camera", "light", "texture", "chart", "shading"}
 steps_of = {}
+highlights_of = {}  # (lesson, step) -> the names its "look at" promises are framed in amber
 for lesson in ["shading-model", "tiler", "gouraud", "phong", "texture", "stepping", "projected-shadows",
                "shadow-buffer", "camera", "shaded-objects", "rendering-textures"]:
     listing = subprocess.run([os.path.join(os.path.dirname(app), "rasterstep-cli"), "lesson", lesson],
                              capture_output=True, text=True).stdout
     steps_of[lesson] = listing.count("\nstep ")
+    # each step's highlights, as the CLI lists them ("  highlights: a b c" under "step K of N")
+    for k, block in enumerate(listing.split("\nstep ")[1:], 1):
+        names = next((l.split(":", 1)[1].split() for l in block.splitlines() if l.strip().startswith("highlights:")), [])
+        highlights_of[(lesson, k)] = set(names)
     for step in sorted({1, max(steps_of[lesson], 1)}):
         shot = os.path.join(work, f"lesson-{lesson}-{step}.png")
         layout = os.path.join(work, f"lesson-{lesson}-{step}.json")
@@ -455,6 +460,11 @@ for size, font in PAIRS:
                 bad.append(f"{where}: the lesson band needs scrolling ({band.get('scrollMaxY')} px)")
             if r["labelOverlaps"] or r["brokenNumbers"]:
                 bad.append(f"{where}: {r['labelOverlaps']} overlapping labels, {r['brokenNumbers']} broken numbers {r['notes'][:2]}")
+            # "look at: ..." names what is framed in amber where it is drawn: each name must be
+            # drawn in a panel the room sees (or be a panel, its tab framed)
+            unframed = highlights_of.get((lesson, k), set()) - set(r.get("highlighted", []))
+            if unframed:
+                bad.append(f"{where}: look at {sorted(unframed)}, but nothing on screen is framed for it")
     expect(f"layout-{size}-font-{font}", not bad, "; ".join(bad[:8]) + (f" (and {len(bad) - 8} more)" if len(bad) > 8 else ""))
 
 # With its switch on, a lesson's band still needs no scrolling at a lecture hall's font: the

@@ -161,8 +161,20 @@ FrameReport& frameReport() {
     return report;
 }
 
+bool marking(const std::set<std::string>& marks, const std::string& name) {
+    if (!marks.count(name)) return false;
+    frameReport().highlighted.insert(name);
+    return true;
+}
+
 namespace {
 Panel drawing = Panel::stage;  // the panel being drawn (notePicture's)
+
+// A panel the step's highlights name, framed (its window or its tab): noted by that name.
+void notePanelMarked(Panel p) {
+    for (const auto& [name, q] : exportablePanels())
+        if (q == p) frameReport().highlighted.insert(name);
+}
 }  // namespace
 
 void notePicture(ImVec2 min, ImVec2 max) {
@@ -186,6 +198,7 @@ void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Pa
         r.window = PanelRect{a, ImVec2(a.x + size.x, a.y + size.y)};
         r.scrollMaxY = ImGui::GetScrollMaxY();
         if (!marked.count(p)) return;
+        notePanelMarked(p);
         markRect(ImGui::GetForegroundDrawList(), ImVec2(a.x + 4, a.y + 4), ImVec2(a.x + size.x - 4, a.y + size.y - 4), 0);
     };
     auto drawOne = [&](Panel p) {
@@ -216,7 +229,10 @@ void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Pa
             for (Panel p : g.panels) {
                 bool select = revealHere && p == *wanted;
                 bool shownNow = ImGui::BeginTabItem(tabLabel(p), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
-                if (marked.count(p)) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 0);
+                if (marked.count(p)) {
+                    notePanelMarked(p);
+                    markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 0);
+                }
                 if (shownNow) {
                     drawOne(p);
                     ImGui::EndTabItem();

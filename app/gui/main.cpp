@@ -278,6 +278,7 @@ std::string layoutReport(const Views& v, const Session& session) {
                           {"labelOverlaps", r.labelOverlaps},
                           {"brokenNumbers", r.brokenNumbers},
                           {"notes", r.notes},
+                          {"highlighted", r.highlighted},
                           {"error", session.error()},
                           {"lessonError", v.lesson.error},
                           {"timelineStep", session.step()},

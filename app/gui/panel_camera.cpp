@@ -121,7 +121,7 @@ void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axi
     std::optional<ImVec2> eye = o.at(e);
     ImVec2 away(0, 0);  // the axes' mean screen direction: "eye" goes the other way
     for (const auto& a : axes) {
-        if (marks.count(a.name)) o.line(d, e, e + a.dir * axis, kHighlight, 9.0f);  // a lesson points to it
+        if (marking(marks, a.name)) o.line(d, e, e + a.dir * axis, kHighlight, 9.0f);  // a lesson points to it
         o.line(d, e, e + a.dir * axis, a.color, 3.0f);
         std::optional<ImVec2> tip = o.at(e + a.dir * axis);
         if (eye && tip) {
@@ -288,6 +288,7 @@ void projectionRays(ImDrawList* d, const Observer& o, const Session& session) {
     int first = info.projection;  // the current face's first record
     while (first > 0 && !all[std::size_t(first - 1)].face) --first;
     const ImU32 ray = IM_COL32(255, 220, 60, 200), hit = IM_COL32(255, 140, 40, 255), none = IM_COL32(255, 80, 80, 255);
+    const std::set<std::string>& marks = session.highlights;
     for (int k = first; k <= info.projection; ++k) {
         const ProjectionRecord& r = all[std::size_t(k)];
         if (r.face) {
@@ -295,8 +296,12 @@ void projectionRays(ImDrawList* d, const Observer& o, const Session& session) {
             if (r.shadowObject < 0 || r.shadowObject >= int(stage.objects.size())) continue;
             const Mesh& mesh = stage.objects[std::size_t(r.shadowObject)].mesh;
             const std::vector<int>& face = mesh.faces[std::size_t(r.shadowFace)];
-            for (std::size_t i = 0; i < face.size(); ++i)
-                o.line(d, mesh.positions[std::size_t(face[i])], mesh.positions[std::size_t(face[(i + 1) % face.size()])], hit, 2.5f);
+            const bool marked = marking(marks, "F'");  // a lesson points to it: a wide band under its edges
+            for (std::size_t i = 0; i < face.size(); ++i) {
+                const glm::vec3 a = mesh.positions[std::size_t(face[i])], b = mesh.positions[std::size_t(face[(i + 1) % face.size()])];
+                if (marked) o.line(d, a, b, kHighlight, 9.0f);
+                o.line(d, a, b, hit, 2.5f);
+            }
             continue;
         }
         bool lands = r.outcome == ProjectionOutcome::hit || r.outcome == ProjectionOutcome::made;
@@ -307,6 +312,8 @@ void projectionRays(ImDrawList* d, const Observer& o, const Session& session) {
         }
         if (auto q = o.at(r.V)) d->AddCircle(*q, k == info.projection ? 6.0f : 4.0f, lands ? ray : none, 0, 2);
         if (k == info.projection) {
+            if (auto q = o.at(r.V); q && marking(marks, "V")) markCircle(d, *q, 11);
+            if (auto q = o.at(r.Vp); q && lands && marking(marks, "V'")) markCircle(d, *q, 11);
             o.text(d, r.V, ray, "V");
             if (lands) o.text(d, r.Vp, hit, "V'");
         }
@@ -337,7 +344,7 @@ void cameraNumbers(Session& session, const Camera& camera, CameraView& view) {
     const float top = ImGui::GetCursorPosY();
     // A step about the drift (its highlight "drift") has it first, framed, just under the
     // view, where the room sees it at a lecture hall's font; else it follows V.
-    if (session.highlights.count("drift")) {
+    if (marking(session.highlights, "drift")) {
         ImGui::BeginGroup();
         drift(session, camera);
         ImGui::EndGroup();

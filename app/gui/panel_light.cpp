@@ -120,7 +120,17 @@ void lightPanel(Session& session, LightView& view) {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("the light camera: at (%.2f, %.2f, %.2f), view angle %.1f, near %.2f, far %.2f", light.eye().x,
                           light.eye().y, light.eye().z, light.viewAngle(), light.nearDist(), light.farDist());
-    if (!words.empty()) textWrapped("%s", words.c_str());
+    if (!words.empty()) {
+        ImGui::BeginGroup();
+        textWrapped("%s", words.c_str());
+        ImGui::EndGroup();
+        // (framed where the step's highlights name what the words give: P, D or d)
+        bool marked = false;
+        for (const char* name : {"P", "D", "d"})
+            if (words.find(std::string(name) + " = ") != std::string::npos || words.find(std::string(name) + " was") != std::string::npos)
+                marked |= marking(session.highlights, name);
+        if (marked) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
+    }
     if (fit.inColumn) ImGui::EndGroup();
     if (element) {  // the element, at least a few screen pixels wide
         float cell = side / float(n), r = std::max(cell, 4.0f);

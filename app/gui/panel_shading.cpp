@@ -67,7 +67,7 @@ void arrow(ImDrawList* d, ImVec2 from, glm::vec3 dir, float length, ImU32 c, con
            const std::set<std::string>& marks) {
     if (glm::length(glm::vec2(dir)) < 1e-3f) return;  // seen end on
     ImVec2 to(from.x + dir.x * length, from.y - dir.y * length);
-    if (marks.count(label)) markLine(d, from, to);  // a lesson points to it
+    if (marking(marks, label)) markLine(d, from, to);  // a lesson points to it
     d->AddLine(from, to, c, 2.5f);
     glm::vec2 back = glm::normalize(glm::vec2(-dir.x, dir.y)) * 9.0f;
     glm::vec2 side(-back.y * 0.5f, back.x * 0.5f);
@@ -156,7 +156,7 @@ void crossSection(const LightTerms& t, const DrawnPlane& plane, float f, bool bl
         float rho = std::pow(std::max(0.0f, glm::dot(u, r)), f) * L * 0.9f;
         lobe.push_back(ImVec2(P.x + u.x * rho, P.y - u.y * rho));
     }
-    if (marks.count("phong") && !lobe.empty()) d->AddPolyline(lobe.data(), int(lobe.size()), kHighlight, 0, 6.0f);
+    if (!lobe.empty() && marking(marks, "phong")) d->AddPolyline(lobe.data(), int(lobe.size()), kHighlight, 0, 6.0f);
     if (!lobe.empty()) d->AddPolyline(lobe.data(), int(lobe.size()), IM_COL32(255, 140, 200, 200), 0, 1.5f);
     arrow(d, P, plane.in(t.m), L, IM_COL32(230, 230, 230, 255), "m", marks);
     arrow(d, P, plane.in(t.s), L, IM_COL32(255, 220, 60, 255), "s", marks);
@@ -230,9 +230,9 @@ void shadingPanel(Session& session, ShadingView& view) {
     }
     const std::set<std::string>& marks = session.highlights;
     pointControls(view, picked, f);
-    if (marks.count("f")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
+    if (marking(marks, "f")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
     readout(t, blinnsScene);
-    if (marks.count("lambert")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
+    if (marking(marks, "lambert")) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
     crossSection(t, drawnPlane(t, picked != nullptr), f, blinnsScene, marks);
     ImGui::SameLine();
     channelBars(t, sh);

@@ -174,7 +174,7 @@ void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, Shad
         ImVec2 q = c.at(k.screen.x, k.screen.y);
         d->AddCircleFilled(q, 6, mode == ShadingMode::phong ? kEdge : rgb(k.color));
         d->AddCircle(q, 6, kWhite);
-        if (marks.count("texcoords") || marks.count("corners")) markCircle(d, q, 10);
+        if (marking(marks, "texcoords") | marking(marks, "corners")) markCircle(d, q, 10);
         labels.marker(q, 7);
         if (mode == ShadingMode::phong)
             d->AddLine(q, ImVec2(q.x + k.normal.x * 24, q.y - k.normal.y * 24), kEdge, 2.0f);
@@ -190,15 +190,15 @@ void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, Shad
 void rowLabels(ImDrawList* d, const Canvas& c, const PolygonRecord& p, Labels& labels, const std::set<std::string>& marks) {
     if (p.ytop < p.ybott) return;
     for (const auto& [name, row] : {std::pair<const char*, int>{"ybott", p.ybott}, {"ytop", p.ytop}})
-        if (marks.count(name)) markRect(d, c.at(0, float(row + 1)), c.at(float(c.size.x), float(row)), 1);
+        if (marking(marks, name)) markRect(d, c.at(0, float(row + 1)), c.at(float(c.size.x), float(row)), 1);
     labels.add(c.at(0.2f, float(p.ybott) + 0.5f), kEdge, "ybott " + std::to_string(p.ybott));
     labels.add(c.at(0.2f, float(p.ytop) + 0.5f), kEdge, "ytop " + std::to_string(p.ytop));
 }
 
 // The scan line: its row, the edge crossings xl and xr, the pixels xleft and xright,
 // and (Gouraud) colorleft and colorright at the crossings.
-void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, ShadingMode mode, Labels& labels,
-                     const std::set<std::string>& marks) {
+void scanlineOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, const ScanlineRecord& s, ShadingMode mode,
+                     Labels& labels, const std::set<std::string>& marks) {
     d->AddRectFilled(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys)), IM_COL32(255, 255, 255, 40));
     d->AddRect(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys)), IM_COL32(255, 255, 255, 160));
     labels.line(c.at(0, float(s.ys + 1)), c.at(float(c.size.x), float(s.ys + 1)), 1);
@@ -207,8 +207,8 @@ void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, Sh
     if (s.xright >= s.xleft) {
         d->AddRect(c.pixelMin(s.xleft, s.ys), c.pixelMax(s.xleft, s.ys), kMark, 0, 0, 2.0f);
         d->AddRect(c.pixelMin(s.xright, s.ys), c.pixelMax(s.xright, s.ys), kMark, 0, 0, 2.0f);
-        if (marks.count("xleft")) markRect(d, c.pixelMin(s.xleft, s.ys), c.pixelMax(s.xleft, s.ys), 4);
-        if (marks.count("xright")) markRect(d, c.pixelMin(s.xright, s.ys), c.pixelMax(s.xright, s.ys), 4);
+        if (marking(marks, "xleft")) markRect(d, c.pixelMin(s.xleft, s.ys), c.pixelMax(s.xleft, s.ys), 4);
+        if (marking(marks, "xright")) markRect(d, c.pixelMin(s.xright, s.ys), c.pixelMax(s.xright, s.ys), 4);
     }
     float half = std::clamp(c.cell * 0.35f, 3.0f, 10.0f);
     if (mode == ShadingMode::gouraud) {
@@ -218,8 +218,18 @@ void scanlineOverlay(ImDrawList* d, const Canvas& c, const ScanlineRecord& s, Sh
         d->AddCircleFilled(c.at(s.xl, yc), 3.5f, kMark);
         d->AddCircleFilled(c.at(s.xr, yc), 3.5f, kMark);
     }
-    if (marks.count("colorleft") || marks.count("xl")) markCircle(d, c.at(s.xl, yc), half + 5);
-    if (marks.count("colorright") || marks.count("xr")) markCircle(d, c.at(s.xr, yc), half + 5);
+    // fleft, fright: the part of each edge from its lower end up to the crossing, f of its height
+    auto edgePart = [&](const char* name, int lower, float x) {
+        if (lower < 0 || lower >= std::min(p.cornerCount, kMaxRecordedCorners) || !marking(marks, name)) return;
+        const glm::vec2 from = p.corners[std::size_t(lower)].screen;
+        markLine(d, c.at(from.x, from.y), c.at(x, yc));
+    };
+    edgePart("fleft", s.leftLower, s.xl);
+    edgePart("fright", s.rightLower, s.xr);
+    // st: (s, t) is lerped along the edges to the crossings (stleft at xl, stright at xr)
+    if (marking(marks, "st")) markCircle(d, c.at(s.xl, yc), half + 9), markCircle(d, c.at(s.xr, yc), half + 9);
+    if (marking(marks, "colorleft") | marking(marks, "xl")) markCircle(d, c.at(s.xl, yc), half + 5);
+    if (marking(marks, "colorright") | marking(marks, "xr")) markCircle(d, c.at(s.xr, yc), half + 5);
     labels.marker(c.at(s.xl, yc), half);
     labels.marker(c.at(s.xr, yc), half);
     labels.add(c.at(float(s.xleft) + 0.5f, yc), kMark, "xleft " + std::to_string(s.xleft));
@@ -247,15 +257,31 @@ void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, const Scanl
     }
     if (to <= 0) return;
     const PixelRecord& p = pixels[to - 1];
+    if (mode == ShadingMode::phong) {  // m: the current pixel's normal, where a lesson points to it (at any zoom)
+        const std::optional<FragmentRecord> side = t.side(to - 1);
+        if (side && marking(marks, "m")) {
+            ImVec2 q = c.at(p.x + 0.5f, p.y + 0.5f);
+            float len = std::max(c.cell * 0.45f, 16.0f);
+            ImVec2 tip(q.x + side->m.x * len, q.y - side->m.y * len);
+            markLine(d, q, tip);
+            d->AddLine(q, tip, kEdge, 2.0f);
+        }
+    }
     d->AddRect(c.pixelMin(p.x, p.y), c.pixelMax(p.x, p.y), IM_COL32(255, 60, 60, 255), 0, 0, 3.0f);
-    if (marks.count("pixel") || marks.count("c")) markRect(d, c.pixelMin(p.x, p.y), c.pixelMax(p.x, p.y), 5);
+    if (marking(marks, "pixel") | marking(marks, "c")) markRect(d, c.pixelMin(p.x, p.y), c.pixelMax(p.x, p.y), 5);
+    // g: the fraction of the span so far, a band along the row from where g is 0 (xl in the
+    // opengl convention, xleft's center in the textbook's: g0 = 0 there) to this pixel's center
+    if (s.ginc > 0 && marking(marks, "g")) {
+        const float yc = p.y + 0.5f, start = float(s.xleft) + 0.5f - s.g0 / s.ginc;
+        markLine(d, c.at(start, yc), c.at(p.x + 0.5f, yc));
+    }
     labels.marker(c.at(p.x + 0.5f, p.y + 0.5f), c.cell * 0.5f + 2);
     if (mode == ShadingMode::gouraud) {
         ImVec2 q = c.at(p.x + 0.5f, float(p.y + 1));
         float half = std::clamp(c.cell * 0.35f, 4.0f, 10.0f);
         ImVec2 at(q.x, q.y - half - 4);
         swatch(d, at, half, spanColorAt(s, p.x));
-        if (marks.count("colorinc") || marks.count("c")) markRect(d, ImVec2(at.x - half, at.y - half), ImVec2(at.x + half, at.y + half), 4);
+        if (marking(marks, "colorinc") | marking(marks, "c")) markRect(d, ImVec2(at.x - half, at.y - half), ImVec2(at.x + half, at.y + half), 4);
         labels.marker(at, half + 1);
         labels.add(ImVec2(at.x + half, at.y - half), kWhite, "c");
     }
@@ -299,7 +325,7 @@ void projectionOverlay(ImDrawList* d, const Canvas& c, const Session& session, i
             const std::vector<int>& face = mesh.faces[std::size_t(r.shadowFace)];
             for (std::size_t i = 0; i < face.size(); ++i) {
                 auto a = at(mesh.positions[std::size_t(face[i])]), b = at(mesh.positions[std::size_t(face[(i + 1) % face.size()])]);
-                if (a && b && marks.count("F'")) markLine(d, *a, *b);
+                if (a && b && marking(marks, "F'")) markLine(d, *a, *b);
                 if (a && b) d->AddLine(*a, *b, hit, 2.5f), labels.line(*a, *b, 4, true);
             }
             continue;
@@ -311,8 +337,8 @@ void projectionOverlay(ImDrawList* d, const Canvas& c, const Session& session, i
         if (v) d->AddCircle(*v, 5, vColor, 0, 2);
         if (vp) d->AddCircleFilled(*vp, 4, hit);
         if (k == current) {
-            if (v && marks.count("V")) markCircle(d, *v, 10);
-            if (vp && marks.count("V'")) markCircle(d, *vp, 10);
+            if (v && marking(marks, "V")) markCircle(d, *v, 10);
+            if (vp && marking(marks, "V'")) markCircle(d, *vp, 10);
             if (v) labels.add(*v, vColor, "V");
             if (vp) labels.add(*vp, hit, "V'");
         }
@@ -343,7 +369,7 @@ void overlays(ImDrawList* d, const Canvas& c, const Session& session, bool doubl
     if (info.scanline >= 0 && scanStep >= polygonStep && info.kind != StepKind::polygon) {
         pixelOverlay(d, c, t, t.scanlines()[info.scanline], t.pixelsThrough(scanStep),
                      info.kind == StepKind::pixel ? t.pixelsThrough(step) : 0, mode, labels, marks);
-        scanlineOverlay(d, c, t.scanlines()[info.scanline], mode, labels, marks);
+        scanlineOverlay(d, c, polygon, t.scanlines()[info.scanline], mode, labels, marks);
     }
     rowLabels(d, c, polygon, labels, marks);
 }
@@ -666,7 +692,7 @@ void stagePanel(Session& session, StageView& view) {
     d->PushClipRect(ImVec2(c.origin.x - 12, c.origin.y - 12),
                     ImVec2(c.origin.x + shape.x * cell + 12, c.origin.y + shape.y * cell + 12), true);
     overlays(d, c, session, view.doubles, labels);
-    if (!lightPass && session.highlights.count("profile")) intensityProfile(d, c, session, labels);
+    if (!lightPass && marking(session.highlights, "profile")) intensityProfile(d, c, session, labels);
     if (!lightPass) pickedPixel(d, c, session, labels);
     d->PopClipRect();
     labels.draw(d, p0, p1);

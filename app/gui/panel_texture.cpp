@@ -91,8 +91,10 @@ bool textureControls(Session& session) {
 
 // The f-g plot of one scan line: the diagonal (affine) and the curve (hyperbolic) from the
 // span's 1/w at its two ends, and the current pixel.
-void fgPlot(ImDrawList* d, ImVec2 p0, float side, const ScanlineRecord& s, const PolygonRecord& p, int x) {
+void fgPlot(ImDrawList* d, ImVec2 p0, float side, const ScanlineRecord& s, const PolygonRecord& p, int x,
+            const std::set<std::string>& marks) {
     int n = s.xright - s.xleft;
+    if (marking(marks, "g")) markRect(d, p0, ImVec2(p0.x + side, p0.y + side), 4);  // a lesson points to it
     double qL = s.start.q, qR = s.start.q + double(n) * s.inc.q;
     ImU32 axis = IM_COL32(160, 160, 160, 255);
     d->AddRectFilled(p0, ImVec2(p0.x + side, p0.y + side), IM_COL32(20, 22, 30, 255));
@@ -140,7 +142,7 @@ const Texture* shownTexture(const Session& session, TextureView& view, const Pol
 // to edge, the span's pixels so far as dots, each where its fragment record read, and the
 // current pixel's texel in red. The last pixel drawn.
 int samplesOnLine(const Timeline& t, const StepInfo& info, const ScanlineRecord& s, const Texture& texture, ImVec2 p0,
-                  float scale) {
+                  float scale, const std::set<std::string>& marks) {
     ImVec2 size(texture.columns * scale, texture.rows * scale);
     ImDrawList* d = ImGui::GetWindowDrawList();
     // Texture space (s, t) to the screen, wrapped into the picture (repeat shows the fraction).
@@ -153,6 +155,11 @@ int samplesOnLine(const Timeline& t, const StepInfo& info, const ScanlineRecord&
     // of the texture (a repeated texture's line crosses several: then only the dots).
     glm::vec2 stleft = s.left.vec2(s.layout, Slot::texcoord), stright = s.right.vec2(s.layout, Slot::texcoord);
     bool oneTile = std::floor(stleft.x) == std::floor(stright.x) && std::floor(stleft.y) == std::floor(stright.y);
+    if (marking(marks, "st")) {  // a lesson points to (sleft, tleft) and (sright, tright), and the line between
+        if (oneTile) markLine(d, toScreen(stleft), toScreen(stright));
+        markCircle(d, toScreen(stleft), 7);
+        markCircle(d, toScreen(stright), 7);
+    }
     if (oneTile) d->AddLine(toScreen(stleft), toScreen(stright), IM_COL32(255, 220, 60, 200), 1.5f);
     int last = info.kind == StepKind::pixel && info.pixel >= 0 ? t.pixels()[std::size_t(info.pixel)].x : s.xleft - 1;
     // (A span's pixel records are consecutive, the current one last.)
@@ -217,9 +224,9 @@ void texturePanel(Session& session, TextureView& view) {
     notePicture(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
     if (onLine) {
         const ScanlineRecord& s = t.scanlines()[std::size_t(info.scanline)];
-        int last = samplesOnLine(t, info, s, texture, p0, scale);
+        int last = samplesOnLine(t, info, s, texture, p0, scale, session.highlights);
         ImVec2 q0 = beside ? ImVec2(p0.x + size.x + 10, p0.y) : ImVec2(p0.x, p0.y + size.y + 10);
-        fgPlot(ImGui::GetWindowDrawList(), q0, plot, s, *p, std::max(last, s.xleft));
+        fgPlot(ImGui::GetWindowDrawList(), q0, plot, s, *p, std::max(last, s.xleft), session.highlights);
         notePicture(q0, ImVec2(q0.x + plot, q0.y + plot));
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("dots: each pixel's (s, t) on this scan line so far; red: the texel read; line: (sleft, tleft) to (sright, tright)");

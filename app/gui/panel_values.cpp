@@ -94,6 +94,9 @@ void formulaText(const Lines& lines, const std::set<std::string>* marks) {
     auto measure = [](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; };
     for (const std::string& line : lines) {
         bool marked = marks && !marks->empty() && showsMark(line, *marks);
+        if (marked)  // (each mark this line shows, noted as drawn)
+            for (const std::string& m : *marks)
+                if (showsMark(line, {m})) marking(*marks, m);
         ImVec2 top = ImGui::GetCursorScreenPos();
         for (const std::string& part : wrapFormula(line, width, measure)) ImGui::TextUnformatted(part.c_str());
         if (marked) {  // framed, with a wash behind it

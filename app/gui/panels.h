@@ -304,8 +304,12 @@ struct FrameReport {
     int labelOverlaps = 0;                 // labels placed over another label or a line
     int brokenNumbers = 0;                 // words (numbers) wider than the line they are on
     std::vector<std::string> notes;        // what overlapped or broke, for the report
+    std::set<std::string> highlighted;     // the lesson step's highlights drawn (marking), panels framed among them
 };
 FrameReport& frameReport();                // this frame's; drawGroups starts it anew
+// Whether the lesson step's highlights `marks` name `name` (a panel draws its mark for it
+// then), and if so, noted as drawn this frame (FrameReport::highlighted).
+bool marking(const std::set<std::string>& marks, const std::string& name);
 // Whether this frame presents a lesson (its panels then leave out their controls).
 bool& presentingLesson();
 void notePicture(ImVec2 min, ImVec2 max);  // the panel being drawn drew its picture there
