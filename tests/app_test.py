@@ -507,6 +507,18 @@ for lesson in (LESSONS[:2] if sanitized else LESSONS):
            (focus not in LARGE or area(picture) >= 1280 * 800 / 4),
            f"exit {code} in {took:.1f} s, {r['mode']}, {focus} {picture}, caption {caption} {err}")
 
+# Presenting a step that names two panels ("OpenGL agrees"): both side by side in front,
+# the focus's picture still at least a quarter of the window, the caption whole.
+shot, layout = os.path.join(work, "present-pair.png"), os.path.join(work, "present-pair.json")
+code, out, err = run_at("1920x1080", "--lesson", "shaded-objects", "--step", "2", "--present", "--font-scale", "1.5",
+                        "--screenshot", shot, "--layout-report", layout, timeout=60)
+r = json.load(open(layout)) if code == 0 and os.path.exists(layout) else {"panels": {}, "mode": "?"}
+final, gl, caption = (r["panels"].get(n, {}) for n in ("final", "opengl", "lesson"))
+expect("present-pair", code == 0 and r["mode"] == "lessonPresentation" and final.get("front") and gl.get("front") and
+       area(final.get("picture", [0, 0, 0, 0])) >= 1920 * 1080 / 4 and area(gl.get("picture", [0, 0, 0, 0])) > 0 and
+       final["window"][2] <= gl["window"][0] + 1 and caption.get("scrollMaxY", 1) == 0,
+       f"exit {code}, {r['mode']}, final {final}, opengl {gl}, caption {caption} {err}")
+
 # A presenter's clicker: Page Down and the right arrow step the lesson (the caption's text
 # changes), Page Up steps back to the same picture.
 cmd = ("true" if sanitized else f'"{app}" --lesson tiler --present --font-scale 2 & pid=$!; sleep 2.5; import -window root "{work}/clicker-0.png"; '

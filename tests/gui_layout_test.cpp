@@ -189,6 +189,50 @@ TEST(Layout, ALessonsStepPutsItsPanelInFrontAndTheLessonInABand) {
     EXPECT_EQ(p.find(Panel::values), nullptr);
 }
 
+// Presenting a step whose highlights name its second panel too ("OpenGL agrees"): the two
+// side by side over the window's width, each half of it, the caption under both, where the
+// focus's 4:3 picture keeps a quarter of the window in its half, under its title, tabs and
+// three lines of controls (1920 x 1080 at font 20, a caption of two lines); at 1280 x 800
+// and font 26 with five lines of caption it would not (624 px wide, 380 high: 0.19 of the
+// window), so the focus is presented alone. A focus of words (the inspector) takes its pair
+// at any size.
+TEST(Layout, PresentingAPairPutsTheSecondPanelBesideTheFocus) {
+    LayoutState presenting;
+    presenting.presentation = true;
+    LessonFocus focus{{Panel::final, Panel::opengl}, 60, 0, 4.0f / 3};
+    focus.presentPair = true;
+    Layout large = layoutFor({1920, 1080}, 20, presenting, focus);
+    EXPECT_EQ(large.mode, LayoutMode::lessonPresentation);
+    ASSERT_EQ(large.groups.size(), 3u);
+    const Group *a = large.find(Panel::final), *b = large.find(Panel::opengl), *caption = large.find(Panel::lesson);
+    ASSERT_TRUE(a && b && caption);
+    EXPECT_NE(a, b);
+    EXPECT_EQ(a->rect.position.x, 0);
+    EXPECT_NEAR(b->rect.position.x, 960, 0.5f);
+    EXPECT_NEAR(a->rect.size.x, 960, 0.5f);
+    EXPECT_EQ(a->rect.position.y, b->rect.position.y);
+    EXPECT_NEAR(caption->rect.position.y, a->rect.position.y + a->rect.size.y, 0.5f);
+    EXPECT_NEAR(caption->rect.size.x, 1920, 0.5f);
+    expectTiles(large, {1920, 1080});
+
+    focus.captionHeight = 150;
+    Layout small = layoutFor({1280, 800}, 26, presenting, focus);
+    EXPECT_EQ(small.groups.size(), 2u);
+    EXPECT_EQ(small.find(Panel::opengl), nullptr);
+    ASSERT_NE(small.find(Panel::final), nullptr);
+    EXPECT_GT(small.find(Panel::final)->rect.size.x, 640);  // (more than half: alone, with the caption beside it)
+
+    LessonFocus words{{Panel::inspector, Panel::final}, 60, 0, 2};
+    words.presentPair = true;
+    Layout text = layoutFor({1280, 800}, 26, presenting, words);
+    EXPECT_EQ(text.groups.size(), 3u);
+    ASSERT_NE(text.find(Panel::final), nullptr);
+    EXPECT_NEAR(text.find(Panel::final)->rect.position.x, 640, 0.5f);
+
+    focus.presentPair = false;  // the step does not name the second: the focus alone
+    EXPECT_EQ(layoutFor({1920, 1080}, 20, presenting, focus).find(Panel::opengl), nullptr);
+}
+
 TEST(Layout, CollapsedGroupsGiveTheirRoomAndSplittersMoveBoundaries) {
     glm::vec2 size(1280, 800);
     LayoutState state;

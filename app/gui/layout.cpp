@@ -169,10 +169,27 @@ void lessonLayout(Builder& b, glm::vec2 s, float fontSize, const LessonFocus& fo
 }
 
 // Presenting a lesson: the focus over the whole width, the step's text under it; a picture
-// narrower than the window (the shadow buffer, a square stage) with the text beside it.
+// narrower than the window (the shadow buffer, a square stage) with the text beside it. A
+// step whose highlights name its second panel too: the two side by side, the text under
+// both, where the focus's picture keeps a quarter of the window so.
 void lessonPresentation(Builder& b, glm::vec2 s, float fontSize, const LessonFocus& focus) {
     b.l.mode = LayoutMode::lessonPresentation;
     Panel p = focus.panels[0];
+    float caption = std::clamp(focus.captionHeight + 2 * fontSize + 8 + 24, 4 * fontSize, s.y * 0.4f);
+    float share = s.y > 0 ? 1 - caption / s.y : 0.7f;
+    // (A pair only where the focus's picture, in half the width above the caption, under its
+    // title, tabs and three lines of controls, keeps a quarter of the window; a focus of
+    // words, the values or the inspector, always.)
+    const float line = fontSize + 4, title = fontSize + 8;
+    const float boxW = s.x / 2 - 16, boxH = s.y * share - 2 * title - 3 * line - 16;
+    const float pictureW = std::min(boxW, boxH * focus.aspect), pictureH = pictureW / std::max(focus.aspect, 0.01f);
+    const bool pictured = p == Panel::stage || p == Panel::camera || p == Panel::light || p == Panel::texture ||
+                          p == Panel::chart || p == Panel::final || p == Panel::opengl || p == Panel::shading;
+    const bool roomForTwo = !pictured || (pictureW > 0 && pictureW * pictureH >= s.x * s.y / 4);
+    if (focus.presentPair && focus.panels.size() > 1 && roomForTwo) {
+        b.column("presentation.lesson", 0, s.x, s.y, {{{p}, {focus.panels[1]}}, {{Panel::lesson}}}, {share, 1 - share});
+        return;
+    }
     if (s.x > 1.1f * focus.aspect * s.y) {
         float share = std::min(s.y + 2 * fontSize, 0.65f * s.x) / std::max(s.x, 1.0f);
         std::vector<float> w = b.columns("presentation.lesson.columns", s.x, s.y, {share, 1 - share});
@@ -180,8 +197,6 @@ void lessonPresentation(Builder& b, glm::vec2 s, float fontSize, const LessonFoc
         b.column("presentation.caption", w[0], w[1], s.y, {{{Panel::lesson}}}, {1});
         return;
     }
-    float caption = std::clamp(focus.captionHeight + 2 * fontSize + 8 + 24, 4 * fontSize, s.y * 0.4f);
-    float share = s.y > 0 ? 1 - caption / s.y : 0.7f;
     b.column("presentation.lesson", 0, s.x, s.y, {{{focus.panels[0]}}, {{Panel::lesson}}}, {share, 1 - share});
 }
 

@@ -85,6 +85,9 @@ struct LessonFocus {
     float captionHeight = 0;  // pixels the step's text takes under the focus when presenting
     float bandContent = 0;    // pixels the lesson band's contents took last frame (0: not known yet)
     float aspect = 4.0f / 3;  // the focus's picture, width over height (presenting: text beside a square one)
+    // The step's highlights name its second panel too ("compare with OpenGL"): presenting,
+    // it stands beside the first, each half the width, the caption under the two.
+    bool presentPair = false;
 };
 
 // The layout for a window of `size` pixels with text `fontSize` pixels high (ImGui's

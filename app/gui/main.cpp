@@ -130,9 +130,11 @@ LessonFocus lessonFocus(const Views& v, const Session& session, float width) {
     LessonFocus focus;
     if (!v.lesson.lesson) return focus;
     const Lesson& l = *v.lesson.lesson;
+    std::vector<std::string> names;  // (the focus's panels by name)
     for (const std::string& name : stepFocus(l, l.steps[std::size_t(v.lesson.step)]))
         for (const auto& [n, p] : exportablePanels())
-            if (n == name) focus.panels.push_back(p);
+            if (n == name) focus.panels.push_back(p), names.push_back(n);
+    focus.presentPair = names.size() > 1 && session.highlights.count(names[1]) != 0;
     focus.captionHeight = lessonCaptionHeight(v.lesson, width);
     focus.bandContent = v.lesson.contentHeight;
     // The focus's picture's shape: the stage's, the final image's, a square buffer or texture.
