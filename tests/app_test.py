@@ -507,6 +507,32 @@ for lesson in (LESSONS[:2] if sanitized else LESSONS):
            (focus not in LARGE or area(picture) >= 1280 * 800 / 4),
            f"exit {code} in {took:.1f} s, {r['mode']}, {focus} {picture}, caption {caption} {err}")
 
+# And every step of every lesson, presented at 1280 x 800, font 2: the focus in front, its
+# picture at least a quarter of the window, the caption whole.
+bad = []
+for lesson in (LESSONS[:2] if sanitized else LESSONS):
+    folder = os.path.join(work, "present-steps", lesson)
+    code, out, err = run_at("1280x800", "--lesson", lesson, "--present", "--font-scale", "2", "--export-frames", folder,
+                            "--layout-report", "on", "--frames", "3")
+    if code != 0:
+        bad.append(f"{lesson}: exit {code} {err.strip()}")
+        continue
+    for k in range(1, steps_of[lesson] + 1):
+        try:
+            r = json.load(open(os.path.join(folder, f"step-{k:02d}.json")))
+        except OSError:
+            bad.append(f"{lesson} step {k}: no layout report")
+            continue
+        focus = r["focus"][0]
+        shown, caption = r["panels"].get(focus, {}), r["panels"].get("lesson", {})
+        if r["mode"] != "lessonPresentation" or not shown.get("front"):
+            bad.append(f"{lesson} step {k}: {focus} is not in front ({r['mode']})")
+        elif focus in LARGE and area(shown.get("picture", [0, 0, 0, 0])) < 1280 * 800 / 4:
+            bad.append(f"{lesson} step {k}: {focus}'s picture is {area(shown.get('picture', [0, 0, 0, 0])) / (1280 * 800):.2f} of the window")
+        if caption.get("scrollMaxY", 1) > 0:
+            bad.append(f"{lesson} step {k}: the caption needs scrolling ({caption.get('scrollMaxY')} px)")
+expect("present-every-step", not bad, "; ".join(bad[:8]))
+
 # Presenting a step that names two panels ("OpenGL agrees"): both side by side in front,
 # the focus's picture still at least a quarter of the window, the caption whole.
 shot, layout = os.path.join(work, "present-pair.png"), os.path.join(work, "present-pair.json")
