@@ -420,6 +420,21 @@ def run_at(size, *args, timeout=300):
     return retried(cmd, env, timeout)
 
 
+def exported_steps(size, lesson, folder, bad, *args):
+    """Exports every step of the lesson at this size (its picture and layout report in
+    folder) and yields (step, report) for each; what went wrong is added to bad."""
+    code, out, err = run_at(size, "--lesson", lesson, *args, "--export-frames", folder, "--layout-report", "on",
+                            "--frames", "3")
+    if code != 0:
+        bad.append(f"{lesson}: exit {code} {err.strip()}")
+        return
+    for k in range(1, steps_of[lesson] + 1):
+        try:
+            yield k, json.load(open(os.path.join(folder, f"step-{k:02d}.json")))
+        except OSError:
+            bad.append(f"{lesson} step {k}: no layout report")
+
+
 def area(rect):
     return max(rect[2] - rect[0], 0) * max(rect[3] - rect[1], 0)
 
@@ -437,18 +452,8 @@ for size, font in PAIRS:
     bad = []
     for lesson in LESSONS:
         folder = os.path.join(work, f"layout-{size}-{font}", lesson)
-        code, out, err = run_at(size, "--lesson", lesson, "--font-scale", font, "--export-frames", folder,
-                                "--layout-report", "on", "--frames", "3")
-        if code != 0:
-            bad.append(f"{lesson}: exit {code} {err.strip()}")
-            continue
-        for k in range(1, steps_of[lesson] + 1):
+        for k, r in exported_steps(size, lesson, folder, bad, "--font-scale", font):
             where = f"{lesson} step {k}"
-            try:
-                r = json.load(open(os.path.join(folder, f"step-{k:02d}.json")))
-            except OSError:
-                bad.append(f"{where}: no layout report")
-                continue
             focus = r["focus"][0]
             shown = r["panels"].get(focus, {})
             if r["mode"] != "lesson" or not shown.get("front"):
@@ -473,17 +478,7 @@ for size, font in PAIRS:
 bad = []
 for lesson, _, switch, _ in SWITCHES:
     folder = os.path.join(work, "layout-switched", lesson)
-    code, out, err = run_at("1280x800", "--lesson", lesson, "--font-scale", "2", "--switch", switch,
-                            "--export-frames", folder, "--layout-report", "on", "--frames", "3")
-    if code != 0:
-        bad.append(f"{lesson}: exit {code} {err.strip()}")
-        continue
-    for k in range(1, steps_of[lesson] + 1):
-        try:
-            r = json.load(open(os.path.join(folder, f"step-{k:02d}.json")))
-        except OSError:
-            bad.append(f"{lesson} step {k}: no layout report")
-            continue
+    for k, r in exported_steps("1280x800", lesson, folder, bad, "--font-scale", "2", "--switch", switch):
         band = r["panels"].get("lesson", {})
         if not band.get("front") or band.get("scrollMaxY", 1) > 0:
             bad.append(f"{lesson} step {k}, {switch} on: the lesson band needs scrolling ({band.get('scrollMaxY')} px)")
@@ -512,17 +507,7 @@ for lesson in (LESSONS[:2] if sanitized else LESSONS):
 bad = []
 for lesson in (LESSONS[:2] if sanitized else LESSONS):
     folder = os.path.join(work, "present-steps", lesson)
-    code, out, err = run_at("1280x800", "--lesson", lesson, "--present", "--font-scale", "2", "--export-frames", folder,
-                            "--layout-report", "on", "--frames", "3")
-    if code != 0:
-        bad.append(f"{lesson}: exit {code} {err.strip()}")
-        continue
-    for k in range(1, steps_of[lesson] + 1):
-        try:
-            r = json.load(open(os.path.join(folder, f"step-{k:02d}.json")))
-        except OSError:
-            bad.append(f"{lesson} step {k}: no layout report")
-            continue
+    for k, r in exported_steps("1280x800", lesson, folder, bad, "--present", "--font-scale", "2"):
         focus = r["focus"][0]
         shown, caption = r["panels"].get(focus, {}), r["panels"].get("lesson", {})
         if r["mode"] != "lessonPresentation" or not shown.get("front"):
