@@ -167,6 +167,12 @@ bool marking(const std::set<std::string>& marks, const std::string& name) {
     return true;
 }
 
+bool markingAny(const std::set<std::string>& marks, std::initializer_list<const char*> names) {
+    bool any = false;
+    for (const char* name : names) any = marking(marks, name) || any;
+    return any;
+}
+
 namespace {
 Panel drawing = Panel::stage;  // the panel being drawn (notePicture's)
 

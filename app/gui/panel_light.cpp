@@ -128,7 +128,7 @@ void lightPanel(Session& session, LightView& view) {
         bool marked = false;
         for (const char* name : {"P", "D", "d"})
             if (words.find(std::string(name) + " = ") != std::string::npos || words.find(std::string(name) + " was") != std::string::npos)
-                marked |= marking(session.highlights, name);
+                if (marking(session.highlights, name)) marked = true;
         if (marked) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
     }
     if (fit.inColumn) ImGui::EndGroup();

@@ -174,7 +174,7 @@ void polygonOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, Shad
         ImVec2 q = c.at(k.screen.x, k.screen.y);
         d->AddCircleFilled(q, 6, mode == ShadingMode::phong ? kEdge : rgb(k.color));
         d->AddCircle(q, 6, kWhite);
-        if (marking(marks, "texcoords") | marking(marks, "corners")) markCircle(d, q, 10);
+        if (markingAny(marks, {"texcoords", "corners"})) markCircle(d, q, 10);
         labels.marker(q, 7);
         if (mode == ShadingMode::phong)
             d->AddLine(q, ImVec2(q.x + k.normal.x * 24, q.y - k.normal.y * 24), kEdge, 2.0f);
@@ -228,8 +228,8 @@ void scanlineOverlay(ImDrawList* d, const Canvas& c, const PolygonRecord& p, con
     edgePart("fright", s.rightLower, s.xr);
     // st: (s, t) is lerped along the edges to the crossings (stleft at xl, stright at xr)
     if (marking(marks, "st")) markCircle(d, c.at(s.xl, yc), half + 9), markCircle(d, c.at(s.xr, yc), half + 9);
-    if (marking(marks, "colorleft") | marking(marks, "xl")) markCircle(d, c.at(s.xl, yc), half + 5);
-    if (marking(marks, "colorright") | marking(marks, "xr")) markCircle(d, c.at(s.xr, yc), half + 5);
+    if (markingAny(marks, {"colorleft", "xl"})) markCircle(d, c.at(s.xl, yc), half + 5);
+    if (markingAny(marks, {"colorright", "xr"})) markCircle(d, c.at(s.xr, yc), half + 5);
     labels.marker(c.at(s.xl, yc), half);
     labels.marker(c.at(s.xr, yc), half);
     labels.add(c.at(float(s.xleft) + 0.5f, yc), kMark, "xleft " + std::to_string(s.xleft));
@@ -268,7 +268,7 @@ void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, const Scanl
         }
     }
     d->AddRect(c.pixelMin(p.x, p.y), c.pixelMax(p.x, p.y), IM_COL32(255, 60, 60, 255), 0, 0, 3.0f);
-    if (marking(marks, "pixel") | marking(marks, "c")) markRect(d, c.pixelMin(p.x, p.y), c.pixelMax(p.x, p.y), 5);
+    if (markingAny(marks, {"pixel", "c"})) markRect(d, c.pixelMin(p.x, p.y), c.pixelMax(p.x, p.y), 5);
     // g: the fraction of the span so far, a band along the row from where g is 0 (xl in the
     // opengl convention, xleft's center in the textbook's: g0 = 0 there) to this pixel's center
     if (s.ginc > 0 && marking(marks, "g")) {
@@ -281,7 +281,7 @@ void pixelOverlay(ImDrawList* d, const Canvas& c, const Timeline& t, const Scanl
         float half = std::clamp(c.cell * 0.35f, 4.0f, 10.0f);
         ImVec2 at(q.x, q.y - half - 4);
         swatch(d, at, half, spanColorAt(s, p.x));
-        if (marking(marks, "colorinc") | marking(marks, "c")) markRect(d, ImVec2(at.x - half, at.y - half), ImVec2(at.x + half, at.y + half), 4);
+        if (markingAny(marks, {"colorinc", "c"})) markRect(d, ImVec2(at.x - half, at.y - half), ImVec2(at.x + half, at.y + half), 4);
         labels.marker(at, half + 1);
         labels.add(ImVec2(at.x + half, at.y - half), kWhite, "c");
     }

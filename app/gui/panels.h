@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -310,6 +311,7 @@ FrameReport& frameReport();                // this frame's; drawGroups starts it
 // Whether the lesson step's highlights `marks` name `name` (a panel draws its mark for it
 // then), and if so, noted as drawn this frame (FrameReport::highlighted).
 bool marking(const std::set<std::string>& marks, const std::string& name);
+bool markingAny(const std::set<std::string>& marks, std::initializer_list<const char*> names);  // any of them (each noted)
 // Whether this frame presents a lesson (its panels then leave out their controls).
 bool& presentingLesson();
 void notePicture(ImVec2 min, ImVec2 max);  // the panel being drawn drew its picture there
