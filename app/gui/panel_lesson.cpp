@@ -290,8 +290,39 @@ float questionHeight(const LessonView& view, const LessonQuestion& q) {
            float(lines) * ImGui::GetTextLineHeightWithSpacing();
 }
 
-// One question at a time: a wrong answer gets a hint and another try; the worked answer
-// comes after a second wrong try, or when asked for. Where the band has no room for it
+// The answer typed, checked against core's: a wrong one gets a hint and another try, the
+// worked answer after a second wrong try or when asked for; then the verdict.
+void answerBox(LessonView& view, const LessonQuestion& q) {
+    const Lesson& l = *view.lesson;
+    ImGui::SetNextItemWidth(-(buttonWidth("check") + buttonWidth("answer") + 3 * ImGui::GetStyle().ItemSpacing.x));
+    ImGui::InputText("##answer", &view.typed[q.id]);
+    ImGui::SameLine();
+    int& tries = view.tries[q.id];
+    if (ImGui::SmallButton("check")) {
+        LessonAnswer a = answer(l, q);
+        bool ok = accepts(q, a, numbers(view.typed[q.id]));
+        if (ok) {
+            view.verdict[q.id] = "Right. " + a.worked;
+            view.progress.lessons[l.id].answered.insert(q.id), save(view);
+        } else if (++tries < 2) {
+            view.verdict[q.id] = "Not yet. Hint: " + questionHint(q) + ". Try again.";
+        } else {
+            view.verdict[q.id] = "Not yet. " + a.worked;
+        }
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("answer")) view.verdict[q.id] = "The answer: " + answer(l, q).worked;  // core's worked answer
+    tip("Show core's worked answer");
+    auto v = view.verdict.find(q.id);
+    if (v != view.verdict.end()) {
+        bool rightNow = v->second.rfind("Right", 0) == 0;
+        ImGui::PushStyleColor(ImGuiCol_Text, rightNow ? ImVec4(0.4f, 0.9f, 0.5f, 1) : ImVec4(1, 0.6f, 0.3f, 1));
+        textWrapped("%s", v->second.c_str());
+        ImGui::PopStyleColor();
+    }
+}
+
+// One question at a time, with its answer box (answerBox). Where the band has no room for it
 // under the step (a "break it" switch's words take some, at a lecture hall's font), it
 // folds to one line the student can open, so that the band never needs scrolling: the
 // room is the window's bottom (the band's column's, in the step's layout, whatever panel
@@ -320,36 +351,7 @@ void question(LessonView& view, const LayoutState& layout) {
     }
     ImGui::PushID(q.id.c_str());
     textWrapped("%s", questionWords(view, q).c_str());
-    ImGui::SetNextItemWidth(-(buttonWidth("check") + buttonWidth("answer") + 3 * ImGui::GetStyle().ItemSpacing.x));
-    ImGui::InputText("##answer", &view.typed[q.id]);
-    ImGui::SameLine();
-    int& tries = view.tries[q.id];
-    auto show = [&](const char* lead) {
-        LessonAnswer a = answer(l, q);
-        view.verdict[q.id] = lead + a.worked;  // core's worked answer
-    };
-    if (ImGui::SmallButton("check")) {
-        LessonAnswer a = answer(l, q);
-        bool ok = accepts(q, a, numbers(view.typed[q.id]));
-        if (ok) {
-            view.verdict[q.id] = "Right. " + a.worked;
-            view.progress.lessons[l.id].answered.insert(q.id), save(view);
-        } else if (++tries < 2) {
-            view.verdict[q.id] = "Not yet. Hint: " + questionHint(q) + ". Try again.";
-        } else {
-            view.verdict[q.id] = "Not yet. " + a.worked;
-        }
-    }
-    ImGui::SameLine();
-    if (ImGui::SmallButton("answer")) show("The answer: ");
-    tip("Show core's worked answer");
-    auto v = view.verdict.find(q.id);
-    if (v != view.verdict.end()) {
-        bool rightNow = v->second.rfind("Right", 0) == 0;
-        ImGui::PushStyleColor(ImGuiCol_Text, rightNow ? ImVec4(0.4f, 0.9f, 0.5f, 1) : ImVec4(1, 0.6f, 0.3f, 1));
-        textWrapped("%s", v->second.c_str());
-        ImGui::PopStyleColor();
-    }
+    answerBox(view, q);
     ImGui::PopID();
 }
 
