@@ -145,11 +145,18 @@ float widthLeavingRoomFor(const char* label) {
 
 void markRect(ImDrawList* d, ImVec2 min, ImVec2 max, float pad) {
     d->AddRect(ImVec2(min.x - pad, min.y - pad), ImVec2(max.x + pad, max.y + pad), kHighlight, 0, 0, 3.0f);
+    noteMarkAt(min, max);
 }
 
-void markCircle(ImDrawList* d, ImVec2 center, float radius) { d->AddCircle(center, radius, kHighlight, 0, 3.0f); }
+void markCircle(ImDrawList* d, ImVec2 center, float radius) {
+    d->AddCircle(center, radius, kHighlight, 0, 3.0f);
+    noteMarkAt(ImVec2(center.x - radius, center.y - radius), ImVec2(center.x + radius, center.y + radius));
+}
 
-void markLine(ImDrawList* d, ImVec2 from, ImVec2 to) { d->AddLine(from, to, kHighlight, 8.0f); }
+void markLine(ImDrawList* d, ImVec2 from, ImVec2 to) {
+    d->AddLine(from, to, kHighlight, 8.0f);
+    noteMarkAt(ImVec2(std::min(from.x, to.x), std::min(from.y, to.y)), ImVec2(std::max(from.x, to.x), std::max(from.y, to.y)));
+}
 
 bool& presentingLesson() {
     static bool presenting = false;
@@ -163,8 +170,28 @@ FrameReport& frameReport() {
 
 bool marking(const std::set<std::string>& marks, const std::string& name) {
     if (!marks.count(name)) return false;
-    frameReport().highlighted.insert(name);
+    frameReport().marking.push_back(name);
     return true;
+}
+
+void noteMarkAt(ImVec2 min, ImVec2 max) {
+    FrameReport& r = frameReport();
+    if (ImGui::IsRectVisible(min, max)) {
+        r.highlighted.insert(r.marking.begin(), r.marking.end());
+    } else if (!r.marking.empty()) {  // (scrolled below its window's bottom, say, or its tab scrolled off)
+        ++r.marksOutOfSight;
+        std::string names;
+        for (const std::string& n : r.marking) names += (names.empty() ? "" : ", ") + n;
+        r.notes.push_back("a highlight out of sight: " + names);
+    }
+    r.marking.clear();
+}
+
+void noteMarkOver(const std::vector<ImVec2>& points) {
+    if (points.empty()) return noteMarkAt(ImVec2(-1e9f, -1e9f), ImVec2(-1e9f, -1e9f));  // (off every window)
+    ImVec2 min = points[0], max = points[0];
+    for (ImVec2 p : points) min = ImVec2(std::min(min.x, p.x), std::min(min.y, p.y)), max = ImVec2(std::max(max.x, p.x), std::max(max.y, p.y));
+    noteMarkAt(min, max);
 }
 
 bool markingAny(const std::set<std::string>& marks, std::initializer_list<const char*> names) {
@@ -176,10 +203,11 @@ bool markingAny(const std::set<std::string>& marks, std::initializer_list<const 
 namespace {
 Panel drawing = Panel::stage;  // the panel being drawn (notePicture's)
 
-// A panel the step's highlights name, framed (its window or its tab): noted by that name.
+// A panel the step's highlights name, framed (its window or its tab): the mark drawn next
+// is for that name.
 void notePanelMarked(Panel p) {
     for (const auto& [name, q] : exportablePanels())
-        if (q == p) frameReport().highlighted.insert(name);
+        if (q == p) frameReport().marking.push_back(name);
 }
 }  // namespace
 
@@ -189,6 +217,15 @@ void notePicture(ImVec2 min, ImVec2 max) {
     std::optional<PanelRect>& p = it->second.picture;  // several pictures: the box around them
     p = p ? PanelRect{ImVec2(std::min(p->min.x, min.x), std::min(p->min.y, min.y)), ImVec2(std::max(p->max.x, max.x), std::max(p->max.y, max.y))}
           : PanelRect{min, max};
+}
+
+// A group's tab bar, named for its tabs in their order: a lesson's step puts its panels
+// first, so each step's order is a new bar, scrolled to its start, where those tabs are
+// (a bar scrolled along on the step before had hidden the step's own, framed, tabs).
+std::string tabBarId(const Group& g) {
+    std::string id = "tabs";
+    for (Panel p : g.panels) id += "." + std::to_string(int(p));
+    return id;
 }
 
 void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Panel)>& draw,
@@ -211,6 +248,7 @@ void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Pa
         drawing = p;
         report.panels[p].front = true;
         draw(p);
+        report.marking.clear();  // (a mark asked for and not drawn: none)
         frame(p);
     };
     for (const Group& g : l.groups) {
@@ -231,7 +269,7 @@ void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Pa
         if (collapsed != g.collapsed) state.collapsed[g.id] = collapsed;
         if (open && g.panels.size() == 1) {
             drawOne(g.panels[0]);
-        } else if (open && ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {
+        } else if (open && ImGui::BeginTabBar(tabBarId(g).c_str(), ImGuiTabBarFlags_FittingPolicyScroll)) {
             for (Panel p : g.panels) {
                 bool select = revealHere && p == *wanted;
                 bool shownNow = ImGui::BeginTabItem(tabLabel(p), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);

@@ -281,6 +281,7 @@ std::string layoutReport(const Views& v, const Session& session) {
                           {"brokenNumbers", r.brokenNumbers},
                           {"notes", r.notes},
                           {"highlighted", r.highlighted},
+                          {"marksOutOfSight", r.marksOutOfSight},
                           {"error", session.error()},
                           {"lessonError", v.lesson.error},
                           {"timelineStep", session.step()},

@@ -41,6 +41,11 @@ struct Observer {
         auto pa = at(a), pb = at(b);
         if (pa && pb) d->AddLine(*pa, *pb, color, width);
     }
+    // A lesson's mark drawn along the line from a to b (noteMarkOver: where it shows).
+    void noteLine(glm::vec3 a, glm::vec3 b) const {
+        auto pa = at(a), pb = at(b);
+        noteMarkOver(pa && pb ? std::vector<ImVec2>{*pa, *pb} : std::vector<ImVec2>{});
+    }
     void text(ImDrawList* d, glm::vec3 p, ImU32 color, const char* s) const {
         if (auto q = at(p)) d->AddText(ImVec2(q->x + 4, q->y - ImGui::GetFontSize() - 2), color, s);
     }
@@ -121,7 +126,10 @@ void lessonCamera(ImDrawList* d, const Observer& o, const Camera& cam, float axi
     std::optional<ImVec2> eye = o.at(e);
     ImVec2 away(0, 0);  // the axes' mean screen direction: "eye" goes the other way
     for (const auto& a : axes) {
-        if (marking(marks, a.name)) o.line(d, e, e + a.dir * axis, kHighlight, 9.0f);  // a lesson points to it
+        if (marking(marks, a.name)) {  // a lesson points to it
+            o.line(d, e, e + a.dir * axis, kHighlight, 9.0f);
+            o.noteLine(e, e + a.dir * axis);
+        }
         o.line(d, e, e + a.dir * axis, a.color, 3.0f);
         std::optional<ImVec2> tip = o.at(e + a.dir * axis);
         if (eye && tip) {
@@ -297,11 +305,14 @@ void projectionRays(ImDrawList* d, const Observer& o, const Session& session) {
             const Mesh& mesh = stage.objects[std::size_t(r.shadowObject)].mesh;
             const std::vector<int>& face = mesh.faces[std::size_t(r.shadowFace)];
             const bool marked = marking(marks, "F'");  // a lesson points to it: a wide band under its edges
+            std::vector<ImVec2> corners;
             for (std::size_t i = 0; i < face.size(); ++i) {
                 const glm::vec3 a = mesh.positions[std::size_t(face[i])], b = mesh.positions[std::size_t(face[(i + 1) % face.size()])];
                 if (marked) o.line(d, a, b, kHighlight, 9.0f);
                 o.line(d, a, b, hit, 2.5f);
+                if (auto q = o.at(a)) corners.push_back(*q);
             }
+            if (marked) noteMarkOver(corners);
             continue;
         }
         bool lands = r.outcome == ProjectionOutcome::hit || r.outcome == ProjectionOutcome::made;

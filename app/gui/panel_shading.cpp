@@ -156,7 +156,10 @@ void crossSection(const LightTerms& t, const DrawnPlane& plane, float f, bool bl
         float rho = std::pow(std::max(0.0f, glm::dot(u, r)), f) * L * 0.9f;
         lobe.push_back(ImVec2(P.x + u.x * rho, P.y - u.y * rho));
     }
-    if (!lobe.empty() && marking(marks, "phong")) d->AddPolyline(lobe.data(), int(lobe.size()), kHighlight, 0, 6.0f);
+    if (!lobe.empty() && marking(marks, "phong")) {
+        d->AddPolyline(lobe.data(), int(lobe.size()), kHighlight, 0, 6.0f);
+        noteMarkOver(lobe);
+    }
     if (!lobe.empty()) d->AddPolyline(lobe.data(), int(lobe.size()), IM_COL32(255, 140, 200, 200), 0, 1.5f);
     arrow(d, P, plane.in(t.m), L, IM_COL32(230, 230, 230, 255), "m", marks);
     arrow(d, P, plane.in(t.s), L, IM_COL32(255, 220, 60, 255), "s", marks);

@@ -393,6 +393,7 @@ void intensityProfile(ImDrawList* d, const Canvas& c, const Session& session, La
     }
     d->AddLine(ImVec2(c.at(0, 0).x, base), ImVec2(c.at(float(c.size.x), 0).x, base), IM_COL32(255, 255, 255, 120), 1);
     d->AddPolyline(curve.data(), int(curve.size()), kHighlight, 0, 5.0f);
+    noteMarkOver(curve);
     d->AddPolyline(curve.data(), int(curve.size()), kWhite, 0, 1.5f);
     labels.add(ImVec2(c.at(0, 0).x, base - height), kWhite, "intensity along ys = " + std::to_string(row));
 }

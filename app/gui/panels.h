@@ -305,12 +305,18 @@ struct FrameReport {
     int labelOverlaps = 0;                 // labels placed over another label or a line
     int brokenNumbers = 0;                 // words (numbers) wider than the line they are on
     std::vector<std::string> notes;        // what overlapped or broke, for the report
-    std::set<std::string> highlighted;     // the lesson step's highlights drawn (marking), panels framed among them
+    std::set<std::string> highlighted;     // the lesson step's highlights drawn where the room sees them (marking)
+    int marksOutOfSight = 0;               // highlights drawn where their window does not show them
+    std::vector<std::string> marking;      // the names of the mark being drawn (marking, then a mark's noteMarkAt)
 };
 FrameReport& frameReport();                // this frame's; drawGroups starts it anew
 // Whether the lesson step's highlights `marks` name `name` (a panel draws its mark for it
-// then), and if so, noted as drawn this frame (FrameReport::highlighted).
+// then). The mark drawn next (markRect, markCircle, markLine, or noteMarkAt for one drawn
+// otherwise) notes it as drawn this frame where its window shows it
+// (FrameReport::highlighted), else as out of sight.
 bool marking(const std::set<std::string>& marks, const std::string& name);
+void noteMarkAt(ImVec2 min, ImVec2 max);  // a mark for the names marking gave, drawn over [min, max]
+void noteMarkOver(const std::vector<ImVec2>& points);  // the same, drawn through these points (none: not drawn)
 bool markingAny(const std::set<std::string>& marks, std::initializer_list<const char*> names);  // any of them (each noted)
 // Whether this frame presents a lesson (its panels then leave out their controls).
 bool& presentingLesson();
