@@ -203,6 +203,15 @@ bool markingAny(const std::set<std::string>& marks, std::initializer_list<const 
 namespace {
 Panel drawing = Panel::stage;  // the panel being drawn (notePicture's)
 
+// A group's tab bar, named for its tabs in their order: a lesson's step puts its panels
+// first, so each step's order is a new bar, scrolled to its start, where those tabs are
+// (a bar scrolled along on the step before had hidden the step's own, framed, tabs).
+std::string tabBarId(const Group& g) {
+    std::string id = "tabs";
+    for (Panel p : g.panels) id += "." + std::to_string(int(p));
+    return id;
+}
+
 // A panel the step's highlights name, framed (its window or its tab): the mark drawn next
 // is for that name.
 void notePanelMarked(Panel p) {
@@ -217,15 +226,6 @@ void notePicture(ImVec2 min, ImVec2 max) {
     std::optional<PanelRect>& p = it->second.picture;  // several pictures: the box around them
     p = p ? PanelRect{ImVec2(std::min(p->min.x, min.x), std::min(p->min.y, min.y)), ImVec2(std::max(p->max.x, max.x), std::max(p->max.y, max.y))}
           : PanelRect{min, max};
-}
-
-// A group's tab bar, named for its tabs in their order: a lesson's step puts its panels
-// first, so each step's order is a new bar, scrolled to its start, where those tabs are
-// (a bar scrolled along on the step before had hidden the step's own, framed, tabs).
-std::string tabBarId(const Group& g) {
-    std::string id = "tabs";
-    for (Panel p : g.panels) id += "." + std::to_string(int(p));
-    return id;
 }
 
 void drawGroups(const Layout& l, LayoutState& state, const std::function<void(Panel)>& draw,

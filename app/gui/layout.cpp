@@ -191,8 +191,8 @@ void lessonPresentation(Builder& b, glm::vec2 s, float fontSize, const LessonFoc
         return;
     }
     if (s.x > 1.1f * focus.aspect * s.y) {
-        float share = std::min(s.y + 2 * fontSize, 0.65f * s.x) / std::max(s.x, 1.0f);
-        std::vector<float> w = b.columns("presentation.lesson.columns", s.x, s.y, {share, 1 - share});
+        float across = std::min(s.y + 2 * fontSize, 0.65f * s.x) / std::max(s.x, 1.0f);  // the picture's column
+        std::vector<float> w = b.columns("presentation.lesson.columns", s.x, s.y, {across, 1 - across});
         b.column("presentation.lesson", 0, w[0], s.y, {{{p}}}, {1});
         b.column("presentation.caption", w[0], w[1], s.y, {{{Panel::lesson}}}, {1});
         return;

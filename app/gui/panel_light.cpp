@@ -45,9 +45,11 @@ DepthRange loadedDepthRange(const Framebuffer& fb) {
 namespace {
 
 // What this step does to the buffer, or asks of it, in words under the picture (into
-// `words`; empty when the step is neither): the element it loads or looks up, and in
-// `mark` the color to outline it.
-std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark, std::string& words) {
+// `words`; empty when the step is neither, and into `gives` the names of the numbers they
+// give, for a lesson's highlights): the element it loads or looks up, and in `mark` the
+// color to outline it.
+std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark, std::string& words,
+                                       std::vector<const char*>& gives) {
     const Scene& scene = session.stageScene();
     const Timeline& t = session.timeline();
     std::int64_t step = session.step();
@@ -61,6 +63,7 @@ std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark, std:
         words = printf("loading [%d][%d]: D = %.5f, d was %.5f: %s", px.x, px.y, px.depth() / double(kDepthFar),
                        px.oldDepth() / double(kDepthFar),
                        (px.flags & kPixelWritten) ? "D is nearer, d = D" : "d is kept");
+        gives = {"D", "d"};
     } else if (p.shadowTested) {
         const std::optional<FragmentRecord> fragmentKept = t.side(info.pixel);
         const FragmentRecord* fragment = orNull(fragmentKept);
@@ -71,8 +74,10 @@ std::optional<glm::ivec2> stepOnBuffer(const Session& session, ImU32& mark, std:
             words = printf("pixel (%d, %d): P = (%.3f, %.3f, %.3f) falls in [%d][%d], D = %.5f, d = %.5f: %s",
                            px.x, px.y, look.P.x, look.P.y, look.P.z, look.i, look.j, look.D, look.d,
                            look.shadowed ? "in shadow (ambient only)" : "lit");
+            gives = {"P", "D", "d"};
         } else {
             words = printf("pixel (%d, %d): P is outside the light camera's view: lit", px.x, px.y);
+            gives = {"P"};
         }
     }
     return element;
@@ -105,7 +110,8 @@ void lightPanel(Session& session, LightView& view) {
     // (wrapped at that width and font).
     ImU32 mark = IM_COL32(255, 80, 255, 255);
     std::string words;
-    std::optional<glm::ivec2> element = stepOnBuffer(session, mark, words);
+    std::vector<const char*> gives;
+    std::optional<glm::ivec2> element = stepOnBuffer(session, mark, words, gives);
     const std::string caption = printf("d[i][j], %d x %d: bright near the light, dark blue 1.0", n, n);
     const PictureFit fit = fitPicture(ImGui::GetContentRegionAvail(), 1, 1, {caption, words});
     const float side = fit.scale;
@@ -126,9 +132,7 @@ void lightPanel(Session& session, LightView& view) {
         ImGui::EndGroup();
         // (framed where the step's highlights name what the words give: P, D or d)
         bool marked = false;
-        for (const char* name : {"P", "D", "d"})
-            if (words.find(std::string(name) + " = ") != std::string::npos || words.find(std::string(name) + " was") != std::string::npos)
-                if (marking(session.highlights, name)) marked = true;
+        for (const char* name : gives) marked = marking(session.highlights, name) || marked;
         if (marked) markRect(ImGui::GetWindowDrawList(), ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), 2);
     }
     if (fit.inColumn) ImGui::EndGroup();

@@ -93,10 +93,10 @@ void formulaText(const Lines& lines, const std::set<std::string>* marks) {
     float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
     auto measure = [](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; };
     for (const std::string& line : lines) {
-        bool marked = marks && !marks->empty() && showsMark(line, *marks);
-        if (marked)  // (each mark this line shows, noted as drawn)
+        bool marked = false;  // (each mark this line shows, noted as drawn)
+        if (marks)
             for (const std::string& m : *marks)
-                if (showsMark(line, {m})) marking(*marks, m);
+                if (showsMark(line, {m})) marked = marking(*marks, m) || marked;
         ImVec2 top = ImGui::GetCursorScreenPos();
         for (const std::string& part : wrapFormula(line, width, measure)) ImGui::TextUnformatted(part.c_str());
         if (marked) {  // framed, with a wash behind it
